@@ -1,0 +1,60 @@
+//! Bases (frames of reference): the indices of the notation.
+//!
+//! In x̄^a and E^s_r the letters a, s and r name bases. Here a base is a type
+//! that implements [`Frame`]; it is never instantiated, it only tags the
+//! quantities expressed in it. Declare bases with [`frame!`](crate::frame!).
+
+/// A base (axis system) that tags columns, rows, tensors and transformations.
+///
+/// A base is a plain, uninhabited type: it carries no data and costs nothing at
+/// run time. Declare one with [`frame!`](crate::frame!) rather than by hand.
+pub trait Frame: 'static {
+    /// The base's symbol, used when printing in the notation: `"s"` prints
+    /// as the index of x̄^s and E^s_r.
+    const NAME: &'static str;
+}
+
+/// Declares bases: uninhabited types that implement [`Frame`].
+///
+/// Each entry is `visibility Name = "symbol";` or `visibility Name;` (the
+/// symbol then defaults to the type's name). Doc comments and attributes on
+/// an entry are kept.
+///
+/// ```
+/// hassenpflug::frame! {
+///     /// The stationary base.
+///     pub S = "s";
+///     /// The rotating base (symbol defaults to the type's name).
+///     pub R;
+/// }
+/// use hassenpflug::Frame;
+/// assert_eq!(S::NAME, "s");
+/// assert_eq!(R::NAME, "R");
+/// ```
+#[macro_export]
+macro_rules! frame {
+    () => {};
+    ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:literal; $($rest:tt)*) => {
+        $(#[$attr])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        $vis enum $name {}
+        impl $crate::Frame for $name {
+            const NAME: &'static str = $symbol;
+        }
+        $crate::frame! { $($rest)* }
+    };
+    ($(#[$attr:meta])* $vis:vis $name:ident; $($rest:tt)*) => {
+        $crate::frame! { $(#[$attr])* $vis $name = ::core::stringify!($name); $($rest)* }
+    };
+}
+
+/// The short name of a base's type, for `Debug` output (`S`, not `my_crate::S`).
+pub(crate) fn short_type_name<A: ?Sized>() -> &'static str {
+    let full = core::any::type_name::<A>();
+    // Generic paths such as `a::B<c::D>` keep their arguments whole.
+    let head = full.split('<').next().unwrap_or(full);
+    match head.rfind("::") {
+        Some(i) => &full[i + 2..],
+        None => full,
+    }
+}

@@ -1,0 +1,227 @@
+//! The traits every tagged type shares, written once.
+//!
+//! Tags are phantom type parameters, so `Clone`, `Copy`, `PartialEq`, `Debug`
+//! and the `approx` comparisons are implemented by hand: a derive would demand
+//! the same traits of the bases, which are uninhabited marker types.
+
+/// Element-wise helpers for a column's `[T; 3]`.
+pub(crate) mod vector {
+    use crate::mat3::V3;
+    pub(crate) fn zip<T: Copy>(a: V3<T>, b: V3<T>, f: impl Fn(T, T) -> T) -> V3<T> {
+        crate::mat3::zip(a, b, f)
+    }
+    pub(crate) fn map<T: Copy>(a: V3<T>, f: impl Fn(T) -> T) -> V3<T> {
+        a.map(f)
+    }
+    pub(crate) fn elements<T: Copy>(a: &V3<T>) -> impl Iterator<Item = T> + '_ {
+        a.iter().copied()
+    }
+    pub(crate) fn filled<T: Copy>(x: T) -> V3<T> {
+        [x; 3]
+    }
+}
+
+/// Element-wise helpers for a matrix's `[[T; 3]; 3]`.
+pub(crate) mod matrix {
+    use crate::mat3::M3;
+    pub(crate) fn zip<T: Copy>(a: M3<T>, b: M3<T>, f: impl Fn(T, T) -> T) -> M3<T> {
+        crate::mat3::zip_m(a, b, f)
+    }
+    pub(crate) fn map<T: Copy>(a: M3<T>, f: impl Fn(T) -> T) -> M3<T> {
+        crate::mat3::map_m(a, f)
+    }
+    pub(crate) fn elements<T: Copy>(a: &M3<T>) -> impl Iterator<Item = T> + '_ {
+        a.iter().flatten().copied()
+    }
+    pub(crate) fn filled<T: Copy>(x: T) -> M3<T> {
+        [[x; 3]; 3]
+    }
+}
+
+/// `Clone`, `Copy`, `PartialEq`, `Debug` and the `approx` traits for a tagged
+/// type `$ty<tags.., T>` whose data is the field `$field`.
+macro_rules! tagged_common {
+    ($ty:ident < $($tag:ident),+ >, $field:ident, $kind:ident) => {
+        impl<$($tag,)+ T: Copy> Clone for $ty<$($tag,)+ T> {
+            #[inline]
+            fn clone(&self) -> Self {
+                *self
+            }
+        }
+
+        impl<$($tag,)+ T: Copy> Copy for $ty<$($tag,)+ T> {}
+
+        impl<$($tag,)+ T: PartialEq> PartialEq for $ty<$($tag,)+ T> {
+            #[inline]
+            fn eq(&self, other: &Self) -> bool {
+                self.$field == other.$field
+            }
+        }
+
+        impl<$($tag,)+ T: core::fmt::Debug> core::fmt::Debug for $ty<$($tag,)+ T> {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                let tags = [$($crate::frame::short_type_name::<$tag>()),+];
+                write!(f, "{}<", stringify!($ty))?;
+                for (i, tag) in tags.iter().enumerate() {
+                    if i > 0 {
+                        f.write_str(", ")?;
+                    }
+                    f.write_str(tag)?;
+                }
+                f.write_str(">")?;
+                f.debug_tuple("").field(&self.$field).finish()
+            }
+        }
+
+        impl<$($tag,)+ T> approx::AbsDiffEq for $ty<$($tag,)+ T>
+        where
+            T: $crate::Scalar + approx::AbsDiffEq<Epsilon = T>,
+        {
+            type Epsilon = T;
+            fn default_epsilon() -> T {
+                T::default_epsilon()
+            }
+            fn abs_diff_eq(&self, other: &Self, epsilon: T) -> bool {
+                use $crate::impls::$kind::elements;
+                elements(&self.$field)
+                    .zip(elements(&other.$field))
+                    .all(|(a, b)| a.abs_diff_eq(&b, epsilon))
+            }
+        }
+
+        impl<$($tag,)+ T> approx::RelativeEq for $ty<$($tag,)+ T>
+        where
+            T: $crate::Scalar + approx::RelativeEq<Epsilon = T>,
+        {
+            fn default_max_relative() -> T {
+                T::default_max_relative()
+            }
+            fn relative_eq(&self, other: &Self, epsilon: T, max_relative: T) -> bool {
+                use $crate::impls::$kind::elements;
+                elements(&self.$field)
+                    .zip(elements(&other.$field))
+                    .all(|(a, b)| a.relative_eq(&b, epsilon, max_relative))
+            }
+        }
+
+        impl<$($tag,)+ T> approx::UlpsEq for $ty<$($tag,)+ T>
+        where
+            T: $crate::Scalar + approx::UlpsEq<Epsilon = T>,
+        {
+            fn default_max_ulps() -> u32 {
+                T::default_max_ulps()
+            }
+            fn ulps_eq(&self, other: &Self, epsilon: T, max_ulps: u32) -> bool {
+                use $crate::impls::$kind::elements;
+                elements(&self.$field)
+                    .zip(elements(&other.$field))
+                    .all(|(a, b)| a.ulps_eq(&b, epsilon, max_ulps))
+            }
+        }
+    };
+}
+
+/// Sums, differences, negation and scalar multiples within one base, for a
+/// tagged type built by `Self::from_data`.
+macro_rules! vector_space {
+    ($ty:ident < $($tag:ident),+ >, $field:ident, $kind:ident) => {
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::Add for $ty<$($tag,)+ T> {
+            type Output = Self;
+            #[inline]
+            fn add(self, rhs: Self) -> Self {
+                Self::from_data($crate::impls::$kind::zip(self.$field, rhs.$field, |a, b| a + b))
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::Sub for $ty<$($tag,)+ T> {
+            type Output = Self;
+            #[inline]
+            fn sub(self, rhs: Self) -> Self {
+                Self::from_data($crate::impls::$kind::zip(self.$field, rhs.$field, |a, b| a - b))
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::Neg for $ty<$($tag,)+ T> {
+            type Output = Self;
+            #[inline]
+            fn neg(self) -> Self {
+                Self::from_data($crate::impls::$kind::map(self.$field, |a| -a))
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::Mul<T> for $ty<$($tag,)+ T> {
+            type Output = Self;
+            #[inline]
+            fn mul(self, k: T) -> Self {
+                Self::from_data($crate::impls::$kind::map(self.$field, |a| a * k))
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::Div<T> for $ty<$($tag,)+ T> {
+            type Output = Self;
+            #[inline]
+            fn div(self, k: T) -> Self {
+                Self::from_data($crate::impls::$kind::map(self.$field, |a| a / k))
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::AddAssign for $ty<$($tag,)+ T> {
+            #[inline]
+            fn add_assign(&mut self, rhs: Self) {
+                *self = *self + rhs;
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::SubAssign for $ty<$($tag,)+ T> {
+            #[inline]
+            fn sub_assign(&mut self, rhs: Self) {
+                *self = *self - rhs;
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::MulAssign<T> for $ty<$($tag,)+ T> {
+            #[inline]
+            fn mul_assign(&mut self, k: T) {
+                *self = *self * k;
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::DivAssign<T> for $ty<$($tag,)+ T> {
+            #[inline]
+            fn div_assign(&mut self, k: T) {
+                *self = *self / k;
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::iter::Sum for $ty<$($tag,)+ T> {
+            fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
+                iter.fold(Self::default(), |a, b| a + b)
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> Default for $ty<$($tag,)+ T> {
+            /// The zero quantity.
+            fn default() -> Self {
+                Self::from_data($crate::impls::$kind::filled(T::zero()))
+            }
+        }
+
+        $crate::impls::left_scalar_mul!($ty < $($tag),+ >, f32);
+        $crate::impls::left_scalar_mul!($ty < $($tag),+ >, f64);
+    };
+}
+
+/// `k * x` for a concrete scalar type (coherence forbids a generic `T * x`).
+macro_rules! left_scalar_mul {
+    ($ty:ident < $($tag:ident),+ >, $scalar:ty) => {
+        impl<$($tag),+> core::ops::Mul<$ty<$($tag,)+ $scalar>> for $scalar {
+            type Output = $ty<$($tag,)+ $scalar>;
+            #[inline]
+            fn mul(self, x: $ty<$($tag,)+ $scalar>) -> Self::Output {
+                x * self
+            }
+        }
+    };
+}
+
+pub(crate) use {left_scalar_mul, tagged_common, vector_space};

@@ -1,0 +1,123 @@
+//! # hassenpflug
+//!
+//! The Hassenpflug matrix tensor notation, as types. A column x̄^a knows its
+//! base a; a transformation E^s_r knows it maps base r to base s. A product
+//! compiles only where the notation's adjacent indices cancel, and its type is
+//! the one the notation gives: `E^s_r · E^r_q` is `E^s_q`, and `E^s_r · x̄^s`
+//! is a compile error that names the bases.
+//!
+//! ```
+//! use hassenpflug::{Column, Transform};
+//! hassenpflug::frame! {
+//!     /// The stationary base.
+//!     pub S = "s";
+//!     /// The rotating base.
+//!     pub R = "r";
+//! }
+//! let e_sr = Transform::<S, R>::try_from_rows([
+//!     [0.0, -1.0, 0.0],
+//!     [1.0, 0.0, 0.0],
+//!     [0.0, 0.0, 1.0],
+//! ])?;
+//! let x_r = Column::<R>::new(1.0, 2.0, 3.0);
+//! let x_s = e_sr * x_r; // x̄^s = E^s_r · x̄^r (1.13)
+//! assert_eq!(format!("{x_s}"), "x̄^s = [-2, 1, 3]");
+//! # Ok::<(), hassenpflug::RotationMatrixError<f64>>(())
+//! ```
+//!
+//! ```compile_fail
+//! # use hassenpflug::{Column, Transform};
+//! # hassenpflug::frame! { pub S; pub R; }
+//! let e_sr = Transform::<S, R>::identity();
+//! let x_s = Column::<S>::new(1.0, 2.0, 3.0);
+//! let wrong = e_sr * x_s; // E^s_r · x̄^s: the indices do not cancel
+//! ```
+//!
+//! ## The notation and the types
+//!
+//! The equation numbers are those of D.N.J. Els, *The Hassenpflug Matrix
+//! Tensor Notation* (2009), after W.C. Hassenpflug (1993, 1995).
+//!
+//! | notation | type | meaning |
+//! |---|---|---|
+//! | x̄^a (1.2) | [`Column<A>`] | the elements of a vector in base a |
+//! | x̲_a (1.3) | [`Row<A>`] | the same elements as a row |
+//! | X^a_b | [`Tensor<A, B>`] | a second-rank tensor: a dyad (1.6), x̃ (1.8), an inertia tensor |
+//! | E^s_r (1.13) | [`Transform<S, R>`] | maps `Column<R>` to `Column<S>`; orthonormal, det +1 |
+//! | R̄ = R^s_s (1.18) | [`Rotation<S>`] | moves vectors within base s |
+//!
+//! `*` is the notation's `·`, defined exactly where the indices contract:
+//!
+//! | left | right | result | equation |
+//! |---|---|---|---|
+//! | `Row<A>` | `Column<A>` | scalar | (1.5b) |
+//! | `Column<A>` | `Row<B>` | `Tensor<A, B>` | (1.6) |
+//! | `Tensor<A, B>`, `Transform<A, B>` | `Column<B>` | `Column<A>` | (1.13) |
+//! | `Row<A>` | `Tensor<A, B>`, `Transform<A, B>` | `Row<B>` | |
+//! | `Tensor<A, B>` | `Tensor<B, C>` | `Tensor<A, C>` | |
+//! | `Transform<A, B>` | `Transform<B, C>` | `Transform<A, C>` | (2.17) |
+//! | `Transform<A, B>` | `Tensor<B, C>` | `Tensor<A, C>` | change of base |
+//! | `Tensor<A, B>` | `Transform<B, C>` | `Tensor<A, C>` | change of base |
+//! | `Rotation<A>` | `Column<A>` | `Column<A>` | (1.19) |
+//! | `Rotation<A>` | `Rotation<A>` | `Rotation<A>` | (2.16) |
+//! | `Rotation<A>`, `Row<A>`, `Tensor` | each other, where the bases meet | as the indices say | |
+//!
+//! ## Conventions
+//!
+//! - **Index order follows the notation**: the upper index first.
+//!   `Transform<S, R>` is E^s_r and maps `Column<R>` to `Column<S>`;
+//!   `Tensor<A, B>` is X^a_b.
+//! - **Right-handed Cartesian bases**, orthonormal; transformations and
+//!   rotations have determinant +1.
+//! - **Active versus passive**: a [`Rotation`] moves a vector within one base;
+//!   a [`Transform`] renames the components of a fixed vector from one base
+//!   to another. Where a base r is base s turned by R̄ their numbers coincide,
+//!   E^s_r = R̄ (1.21); the conversion is explicit
+//!   ([`Transform::from_rotation`], [`Transform::to_rotation`]).
+//! - **Composition reads right to left**, as matrix products do:
+//!   R̄₂ · R̄₁ applies R̄₁ first (2.16); E^s_r · E^r_q maps q to s.
+//! - **Angles** are in radians; rotations are counter-clockwise (right-hand
+//!   rule) about their axis.
+//! - **Elements** are indexed from 0 in Rust (`x[0]` is x1, `m[(0, 2)]` is
+//!   E13), from 1 in the notation and in the docs.
+//! - **Scalars**: `f64` by default, `f32` or any [`num_traits::Float`].
+//! - **Tolerances** are stated in multiples of the scalar's ε
+//!   ([`TOLERANCE_IN_EPSILON`]).
+//! - **Escape hatches** are named: `retag` changes tags without arithmetic,
+//!   `from_rows_unchecked` skips the rotation check.
+//!
+//! ## Features
+//!
+//! `std` (default) or `libm`: one of them supplies the floating-point
+//! functions, and `--no-default-features --features libm` builds for `no_std`.
+
+#![no_std]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+#![warn(clippy::must_use_candidate)]
+
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!("hassenpflug needs the `std` feature or the `libm` feature for its floating-point functions");
+
+#[cfg(feature = "std")]
+extern crate std;
+
+pub mod frame;
+mod impls;
+mod mat3;
+pub mod notation;
+pub mod orthonormal;
+pub mod rotation;
+pub mod scalar;
+pub mod tensor;
+pub mod transform;
+pub mod vector;
+
+pub use frame::Frame;
+pub use notation::{Named, Notation};
+pub use orthonormal::{RotationMatrixError, TOLERANCE_IN_EPSILON};
+pub use rotation::Rotation;
+pub use scalar::Scalar;
+pub use tensor::Tensor;
+pub use transform::Transform;
+pub use vector::{Column, NormalizeError, Row};

@@ -1,0 +1,94 @@
+//! Printing quantities in the notation.
+//!
+//! `Display` writes a quantity the way the paper typesets it, in Unicode: a
+//! column as `x̄^r = [..]` (bar above, base as superscript), a row as
+//! `x̲_r = [..]` (bar below, base as subscript), a tensor as `X^a_b = [..]`, a
+//! transformation as `E^s_r = [..]` and a rotation as `R^s_s = [..]`. The
+//! formatter's width and precision apply to every element: `{:.3}` prints
+//! three decimals. [`Notation::named`] prints under another symbol.
+//!
+//! ```
+//! use hassenpflug::{Column, Notation};
+//! hassenpflug::frame! { pub R = "r"; }
+//! let w = Column::<R>::new(0.0, 0.0, 2.5);
+//! assert_eq!(format!("{w}"), "x̄^r = [0, 0, 2.5]");
+//! assert_eq!(format!("{:.1}", w.named("ω")), "ω̄^r = [0.0, 0.0, 2.5]");
+//! ```
+
+use core::fmt::{self, Display, Formatter};
+
+/// A quantity that prints in the notation under a chosen symbol.
+pub trait Notation {
+    /// The symbol `Display` uses: `x` for columns and rows, `X` for tensors,
+    /// `E` for transformations, `R` for rotations.
+    const SYMBOL: &'static str;
+
+    /// Writes the quantity as `symbol` with its bases and elements.
+    ///
+    /// # Errors
+    /// Only those of the formatter.
+    fn fmt_named(&self, symbol: &str, f: &mut Formatter<'_>) -> fmt::Result;
+
+    /// The quantity printed under `symbol`: `x.named("ω")` shows `ω̄^r = [..]`.
+    #[must_use]
+    fn named<'a>(&'a self, symbol: &'a str) -> Named<'a, Self> {
+        Named {
+            quantity: self,
+            symbol,
+        }
+    }
+}
+
+/// A quantity with the symbol it prints under; made by [`Notation::named`].
+#[derive(Debug, Clone, Copy)]
+pub struct Named<'a, Q: ?Sized> {
+    quantity: &'a Q,
+    symbol: &'a str,
+}
+
+impl<Q: Notation + ?Sized> Display for Named<'_, Q> {
+    fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
+        self.quantity.fmt_named(self.symbol, f)
+    }
+}
+
+/// Combining macron: the bar above a column's symbol.
+pub(crate) const OVERBAR: char = '\u{0304}';
+/// Combining low line: the bar below a row's symbol.
+pub(crate) const UNDERBAR: char = '\u{0332}';
+
+/// Writes `[a, b, c]`, each element with the formatter's own options.
+pub(crate) fn write_list<T: Display>(f: &mut Formatter<'_>, items: &[T]) -> fmt::Result {
+    f.write_str("[")?;
+    for (i, x) in items.iter().enumerate() {
+        if i > 0 {
+            f.write_str(", ")?;
+        }
+        Display::fmt(x, f)?;
+    }
+    f.write_str("]")
+}
+
+/// Writes `[[..], [..], [..]]`.
+pub(crate) fn write_rows<T: Display>(f: &mut Formatter<'_>, rows: &[[T; 3]; 3]) -> fmt::Result {
+    f.write_str("[")?;
+    for (i, row) in rows.iter().enumerate() {
+        if i > 0 {
+            f.write_str(", ")?;
+        }
+        write_list(f, row)?;
+    }
+    f.write_str("]")
+}
+
+/// `Display` for a type that implements [`Notation`].
+macro_rules! display_by_notation {
+    ($ty:ident < $($tag:ident),+ >) => {
+        impl<$($tag: $crate::Frame,)+ T: core::fmt::Display> core::fmt::Display for $ty<$($tag,)+ T> {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                $crate::Notation::fmt_named(self, <Self as $crate::Notation>::SYMBOL, f)
+            }
+        }
+    };
+}
+pub(crate) use display_by_notation;

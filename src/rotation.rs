@@ -1,0 +1,148 @@
+//! Rotations R̄ = R^s_s that move vectors: section 1.3 of the paper,
+//! (1.16)–(1.22). The constructors of section 2 build on this type.
+
+use core::fmt;
+use core::marker::PhantomData;
+use core::ops::Mul;
+
+use crate::impls::tagged_common;
+use crate::mat3::{self, M3};
+use crate::notation::{display_by_notation, write_rows, Notation};
+use crate::orthonormal::rotation_matrix_api;
+use crate::{Column, Frame, Row, Scalar, Tensor, Transform};
+
+/// An active rotation R̄ = R^s_s (1.18), expressed in base s: it moves a
+/// vector, x̄_R^s = R̄ · x̄^s (1.19), and leaves the base where it is.
+///
+/// A rotation composes with rotations of its own base, R̄ = R̄₂ · R̄₁ (2.16):
+/// first R̄₁, then R̄₂. Its transpose is its inverse (1.22). It changes base
+/// like any tensor, R^r_r = E^r_s · R^s_s · E^s_r (1.20), see
+/// [`expressed_in`](Self::expressed_in).
+///
+/// ```
+/// use hassenpflug::{Column, Rotation};
+/// hassenpflug::frame! { pub S = "s"; }
+/// // A quarter turn about ē_3.
+/// let r = Rotation::<S>::try_from_rows([
+///     [0.0, -1.0, 0.0],
+///     [1.0, 0.0, 0.0],
+///     [0.0, 0.0, 1.0],
+/// ])?;
+/// assert_eq!(r * Column::e1(), Column::e2());
+/// assert_eq!(r.transpose() * r, Rotation::identity());
+/// # Ok::<(), hassenpflug::RotationMatrixError<f64>>(())
+/// ```
+pub struct Rotation<S, T = f64> {
+    rows: M3<T>,
+    bases: PhantomData<fn() -> S>,
+}
+
+tagged_common!(Rotation<S>, rows, matrix);
+display_by_notation!(Rotation<S>);
+rotation_matrix_api!(Rotation<S>, "R̄ = R^s_s");
+
+impl<S, T: Scalar> Rotation<S, T> {
+    /// The identity rotation R̄ = I.
+    #[must_use]
+    #[inline]
+    pub fn identity() -> Self {
+        Self::from_rows_unchecked(mat3::identity())
+    }
+
+    /// The inverse rotation [R̄]ᵀ = [R̄]⁻¹ (1.22).
+    #[must_use]
+    #[inline]
+    pub fn transpose(self) -> Self {
+        Self::from_rows_unchecked(mat3::transpose(&self.rows))
+    }
+
+    /// The inverse rotation [R̄]⁻¹ = [R̄]ᵀ (1.22).
+    #[must_use]
+    #[inline]
+    pub fn inverse(self) -> Self {
+        self.transpose()
+    }
+
+    /// The same numbers as a general tensor X^s_s.
+    #[must_use]
+    #[inline]
+    pub fn to_tensor(self) -> Tensor<S, S, T> {
+        Tensor::from_rows(self.rows)
+    }
+
+    /// The rotation expressed in base r: R^r_r = E^r_s · R^s_s · E^s_r (1.20).
+    #[must_use]
+    pub fn expressed_in<R>(self, e_rs: Transform<R, S, T>) -> Rotation<R, T> {
+        let tensor = e_rs * self.to_tensor() * e_rs.transpose();
+        Rotation::from_rows_unchecked(tensor.to_rows())
+    }
+
+    /// R^r_r = R^s_s (1.20): the same rotation, tagged with the base r that it
+    /// turns s into. Only then are the numbers the same in both bases; for any
+    /// other base use [`expressed_in`](Self::expressed_in).
+    #[must_use]
+    #[inline]
+    pub fn in_rotated_base<R>(self) -> Rotation<R, T> {
+        Rotation::from_rows_unchecked(self.rows)
+    }
+}
+
+impl<S, T: Scalar> Default for Rotation<S, T> {
+    /// The identity rotation.
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
+/// R̄ · x̄^s = x̄_R^s (1.19).
+impl<S, T: Scalar> Mul<Column<S, T>> for Rotation<S, T> {
+    type Output = Column<S, T>;
+    #[inline]
+    fn mul(self, x: Column<S, T>) -> Column<S, T> {
+        Column::from_array(mat3::mul_vec(&self.rows, x.as_array()))
+    }
+}
+
+/// R̄₂ · R̄₁ (2.16): first R̄₁, then R̄₂.
+impl<S, T: Scalar> Mul for Rotation<S, T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, first: Self) -> Self {
+        Self::from_rows_unchecked(mat3::mul(&self.rows, &first.rows))
+    }
+}
+
+/// x̲_s · R̄ = [R̄ᵀ · x̄^s]ᵀ.
+impl<S, T: Scalar> Mul<Rotation<S, T>> for Row<S, T> {
+    type Output = Row<S, T>;
+    #[inline]
+    fn mul(self, r: Rotation<S, T>) -> Row<S, T> {
+        Row::from_array(mat3::vec_mul(self.as_array(), &r.rows))
+    }
+}
+
+/// R^s_s · X^s_b = Y^s_b.
+impl<S, B, T: Scalar> Mul<Tensor<S, B, T>> for Rotation<S, T> {
+    type Output = Tensor<S, B, T>;
+    #[inline]
+    fn mul(self, x: Tensor<S, B, T>) -> Tensor<S, B, T> {
+        Tensor::from_rows(mat3::mul(&self.rows, x.as_rows()))
+    }
+}
+
+/// X^a_s · R^s_s = Y^a_s.
+impl<A, S, T: Scalar> Mul<Rotation<S, T>> for Tensor<A, S, T> {
+    type Output = Tensor<A, S, T>;
+    #[inline]
+    fn mul(self, r: Rotation<S, T>) -> Tensor<A, S, T> {
+        Tensor::from_rows(mat3::mul(self.as_rows(), &r.rows))
+    }
+}
+
+impl<S: Frame, T: fmt::Display> Notation for Rotation<S, T> {
+    const SYMBOL: &'static str = "R";
+    fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{symbol}^{}_{} = ", S::NAME, S::NAME)?;
+        write_rows(f, &self.rows)
+    }
+}

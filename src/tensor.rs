@@ -1,0 +1,241 @@
+//! Second-rank tensors X^a_b: dyads (1.6), cross-product tensors (1.8),
+//! inertia tensors, and the mixed-base tensors of section 3.
+
+use core::fmt;
+use core::marker::PhantomData;
+use core::ops::{Index, Mul};
+
+use crate::impls::{tagged_common, vector_space};
+use crate::mat3::{self, M3};
+use crate::notation::{display_by_notation, write_rows, Notation};
+use crate::{Column, Frame, Row, Scalar};
+
+/// A second-rank tensor X^a_b: maps a `Column<B>` to a `Column<A>`.
+///
+/// The upper index a is the base of its columns, the lower index b the base
+/// of its rows. Products contract adjacent indices:
+/// `Tensor<A, B> * Tensor<B, C> = Tensor<A, C>`, and a tensor changes base by
+/// transformations on either side, `E^r_s · X^s_s · E^s_r = X^r_r`.
+///
+/// ```
+/// use hassenpflug::{Column, Tensor};
+/// hassenpflug::frame! { pub S = "s"; }
+/// let x = Column::<S>::new(1.0, 2.0, 3.0);
+/// // (1.9): x̃ · x̃ = x̄ · x̲ − x² I
+/// let lhs = x.tilde() * x.tilde();
+/// let rhs = x * x.transpose() - Tensor::identity() * x.norm_squared();
+/// assert_eq!(lhs, rhs);
+/// ```
+pub struct Tensor<A, B, T = f64> {
+    rows: M3<T>,
+    bases: PhantomData<fn() -> (A, B)>,
+}
+
+tagged_common!(Tensor<A, B>, rows, matrix);
+vector_space!(Tensor<A, B>, rows, matrix);
+display_by_notation!(Tensor<A, B>);
+
+impl<A, B, T> Tensor<A, B, T> {
+    /// The tensor with the given rows: `rows[i][j]` is the element X_{i+1, j+1}.
+    #[must_use]
+    #[inline]
+    pub const fn from_rows(rows: [[T; 3]; 3]) -> Self {
+        Self {
+            rows,
+            bases: PhantomData,
+        }
+    }
+
+    #[inline]
+    pub(crate) const fn from_data(rows: [[T; 3]; 3]) -> Self {
+        Self::from_rows(rows)
+    }
+
+    /// The rows `[[X11, X12, X13], [X21, ..], [X31, ..]]`.
+    #[must_use]
+    #[inline]
+    pub fn to_rows(self) -> [[T; 3]; 3] {
+        self.rows
+    }
+
+    /// The rows, borrowed.
+    #[must_use]
+    #[inline]
+    pub const fn as_rows(&self) -> &[[T; 3]; 3] {
+        &self.rows
+    }
+
+    /// The same elements tagged X^c_d: an explicit escape hatch, as for
+    /// [`Column::retag`].
+    #[must_use]
+    #[inline]
+    pub fn retag<C, D>(self) -> Tensor<C, D, T> {
+        Tensor::from_rows(self.rows)
+    }
+}
+
+impl<A, B, T: Scalar> Tensor<A, B, T> {
+    /// The zero tensor.
+    #[must_use]
+    pub fn zero() -> Self {
+        Self::from_rows([[T::zero(); 3]; 3])
+    }
+
+    /// The tensor whose columns are x̄_1^a, x̄_2^a, x̄_3^a.
+    #[must_use]
+    pub fn from_columns(columns: [Column<A, T>; 3]) -> Self {
+        Self::from_rows(mat3::transpose(&columns.map(Column::to_array)))
+    }
+
+    /// Column `j` (0, 1 or 2), a column in base a.
+    ///
+    /// # Panics
+    /// If `j > 2`, like slice indexing.
+    #[must_use]
+    pub fn column(self, j: usize) -> Column<A, T> {
+        Column::new(self.rows[0][j], self.rows[1][j], self.rows[2][j])
+    }
+
+    /// Row `i` (0, 1 or 2), a row in base b.
+    ///
+    /// # Panics
+    /// If `i > 2`, like slice indexing.
+    #[must_use]
+    pub fn row(self, i: usize) -> Row<B, T> {
+        Row::from_array(self.rows[i])
+    }
+
+    /// The transpose [X^a_b]ᵀ = X^b_a: the indices swap.
+    #[must_use]
+    #[inline]
+    pub fn transpose(self) -> Tensor<B, A, T> {
+        Tensor::from_rows(mat3::transpose(&self.rows))
+    }
+
+    /// The determinant.
+    #[must_use]
+    #[inline]
+    pub fn determinant(self) -> T {
+        mat3::det(&self.rows)
+    }
+
+    /// The inverse [X^a_b]⁻¹, a tensor from base a to base b, or `None` if
+    /// the determinant is zero or not finite.
+    #[must_use]
+    pub fn try_inverse(self) -> Option<Tensor<B, A, T>> {
+        let det = self.determinant();
+        if det == T::zero() || !det.is_finite() {
+            return None;
+        }
+        let inverse = mat3::map_m(mat3::transpose(&mat3::cofactor(&self.rows)), |c| c / det);
+        inverse
+            .iter()
+            .flatten()
+            .all(|x| x.is_finite())
+            .then(|| Tensor::from_rows(inverse))
+    }
+
+    /// True when every element is finite.
+    #[must_use]
+    pub fn is_finite(self) -> bool {
+        self.rows.iter().flatten().all(|x| x.is_finite())
+    }
+}
+
+impl<A, T: Scalar> Tensor<A, A, T> {
+    /// The identity I (1.10).
+    #[must_use]
+    #[inline]
+    pub fn identity() -> Self {
+        Self::from_rows(mat3::identity())
+    }
+
+    /// The trace X11 + X22 + X33.
+    #[must_use]
+    pub fn trace(self) -> T {
+        self.rows[0][0] + self.rows[1][1] + self.rows[2][2]
+    }
+
+    /// The power Xⁿ (X⁰ = I), by repeated squaring.
+    #[must_use]
+    pub fn powi(self, n: u32) -> Self {
+        let (mut result, mut base, mut n) = (Self::identity(), self, n);
+        while n > 0 {
+            if n & 1 == 1 {
+                result = result * base;
+            }
+            base = base * base;
+            n >>= 1;
+        }
+        result
+    }
+
+    /// The symmetric part ½(X + Xᵀ).
+    #[must_use]
+    pub fn symmetric_part(self) -> Self {
+        (self + self.transpose()) * crate::scalar::lit::<T>(0.5)
+    }
+
+    /// The skew-symmetric part ½(X − Xᵀ).
+    #[must_use]
+    pub fn skew_part(self) -> Self {
+        (self - self.transpose()) * crate::scalar::lit::<T>(0.5)
+    }
+
+    /// The axial column x̄ of the skew-symmetric part: the inverse of
+    /// [`Column::tilde`], so that `x.tilde().axial() == x`.
+    #[must_use]
+    pub fn axial(self) -> Column<A, T> {
+        let m = &self.rows;
+        let half: T = crate::scalar::lit::<T>(0.5);
+        Column::new(
+            (m[2][1] - m[1][2]) * half,
+            (m[0][2] - m[2][0]) * half,
+            (m[1][0] - m[0][1]) * half,
+        )
+    }
+}
+
+impl<A, B, T> Index<(usize, usize)> for Tensor<A, B, T> {
+    type Output = T;
+    /// The element X_{i+1, j+1}.
+    #[inline]
+    fn index(&self, (i, j): (usize, usize)) -> &T {
+        &self.rows[i][j]
+    }
+}
+
+/// X^a_b · x̄^b = x̄^a.
+impl<A, B, T: Scalar> Mul<Column<B, T>> for Tensor<A, B, T> {
+    type Output = Column<A, T>;
+    #[inline]
+    fn mul(self, x: Column<B, T>) -> Column<A, T> {
+        Column::from_array(mat3::mul_vec(&self.rows, x.as_array()))
+    }
+}
+
+/// x̲_a · X^a_b = x̲_b.
+impl<A, B, T: Scalar> Mul<Tensor<A, B, T>> for Row<A, T> {
+    type Output = Row<B, T>;
+    #[inline]
+    fn mul(self, m: Tensor<A, B, T>) -> Row<B, T> {
+        Row::from_array(mat3::vec_mul(self.as_array(), &m.rows))
+    }
+}
+
+/// X^a_b · Y^b_c = Z^a_c.
+impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Tensor<A, B, T> {
+    type Output = Tensor<A, C, T>;
+    #[inline]
+    fn mul(self, other: Tensor<B, C, T>) -> Tensor<A, C, T> {
+        Tensor::from_rows(mat3::mul(&self.rows, &other.rows))
+    }
+}
+
+impl<A: Frame, B: Frame, T: fmt::Display> Notation for Tensor<A, B, T> {
+    const SYMBOL: &'static str = "X";
+    fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{symbol}^{}_{} = ", A::NAME, B::NAME)?;
+        write_rows(f, &self.rows)
+    }
+}

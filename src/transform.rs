@@ -1,0 +1,189 @@
+//! Transformation matrices E^s_r: section 1.2 of the paper, (1.11)–(1.15).
+
+use core::fmt;
+use core::marker::PhantomData;
+use core::ops::Mul;
+
+use crate::impls::tagged_common;
+use crate::mat3::{self, M3};
+use crate::notation::{display_by_notation, write_rows, Notation};
+use crate::orthonormal::rotation_matrix_api;
+use crate::{Column, Frame, Rotation, RotationMatrixError, Row, Scalar, Tensor};
+
+/// The transformation matrix E^s_r (1.13): renames the components of a vector
+/// from base r to base s, x̄^s = E^s_r · x̄^r.
+///
+/// Its columns are the unit vectors of base r expressed in s, ē_{ri}^s, and
+/// its rows those of s expressed in r (1.14). It is orthonormal with
+/// determinant +1, so its transpose is its inverse, [E^s_r]ᵀ = E^r_s (1.15);
+/// every constructor but [`from_rows_unchecked`](Self::from_rows_unchecked)
+/// checks that.
+///
+/// Products contract adjacent indices: `E^s_r · E^r_q = E^s_q` compiles,
+/// `E^s_r · x̄^s` does not.
+///
+/// ```
+/// use hassenpflug::{Column, Transform};
+/// hassenpflug::frame! { pub S = "s"; pub R = "r"; }
+/// // r is s turned a quarter turn about the third axis.
+/// let e_sr = Transform::<S, R>::try_from_rows([
+///     [0.0, -1.0, 0.0],
+///     [1.0, 0.0, 0.0],
+///     [0.0, 0.0, 1.0],
+/// ])?;
+/// let x_r = Column::<R>::new(1.0, 0.0, 0.0);
+/// let x_s: Column<S> = e_sr * x_r;
+/// assert_eq!(x_s.to_array(), [0.0, 1.0, 0.0]);
+/// assert_eq!(e_sr.transpose() * x_s, x_r);
+/// # Ok::<(), hassenpflug::RotationMatrixError<f64>>(())
+/// ```
+pub struct Transform<S, R, T = f64> {
+    rows: M3<T>,
+    bases: PhantomData<fn() -> (S, R)>,
+}
+
+tagged_common!(Transform<S, R>, rows, matrix);
+display_by_notation!(Transform<S, R>);
+rotation_matrix_api!(Transform<S, R>, "E^s_r");
+
+impl<S, R, T> Transform<S, R, T> {
+    /// The same matrix tagged E^p_q: an explicit escape hatch, as for
+    /// [`Column::retag`].
+    #[must_use]
+    #[inline]
+    pub fn retag<P, Q>(self) -> Transform<P, Q, T> {
+        Transform::from_rows_unchecked(self.rows)
+    }
+}
+
+impl<S, R, T: Scalar> Transform<S, R, T> {
+    /// E^s_r = I: bases r and s coincide.
+    #[must_use]
+    #[inline]
+    pub fn identity() -> Self {
+        Self::from_rows_unchecked(mat3::identity())
+    }
+
+    /// E^s_r = [ē_{r1}^s ē_{r2}^s ē_{r3}^s] (1.14): the transformation whose
+    /// columns are the unit vectors of base r expressed in base s.
+    ///
+    /// # Errors
+    /// As [`try_from_rows`](Self::try_from_rows).
+    pub fn try_from_columns(columns: [Column<S, T>; 3]) -> Result<Self, RotationMatrixError<T>> {
+        Self::try_from_rows(mat3::transpose(&columns.map(Column::to_array)))
+    }
+
+    /// The transpose [E^s_r]ᵀ = E^r_s (1.15), which is the inverse.
+    #[must_use]
+    #[inline]
+    pub fn transpose(self) -> Transform<R, S, T> {
+        Transform::from_rows_unchecked(mat3::transpose(&self.rows))
+    }
+
+    /// The inverse [E^s_r]⁻¹ = [E^s_r]ᵀ = E^r_s (1.15).
+    #[must_use]
+    #[inline]
+    pub fn inverse(self) -> Transform<R, S, T> {
+        self.transpose()
+    }
+
+    /// Column `j` (0, 1 or 2): the unit vector ē_{r,j+1}^s of base r,
+    /// expressed in base s (1.14).
+    ///
+    /// # Panics
+    /// If `j > 2`.
+    #[must_use]
+    pub fn column(self, j: usize) -> Column<S, T> {
+        Column::new(self.rows[0][j], self.rows[1][j], self.rows[2][j])
+    }
+
+    /// Row `i` (0, 1 or 2): the unit vector e̲_r^{s,i+1} of base s,
+    /// expressed in base r (1.14).
+    ///
+    /// # Panics
+    /// If `i > 2`.
+    #[must_use]
+    pub fn row(self, i: usize) -> Row<R, T> {
+        Row::from_array(self.rows[i])
+    }
+
+    /// The same numbers as a general tensor X^s_r, which adds and scales.
+    #[must_use]
+    #[inline]
+    pub fn to_tensor(self) -> Tensor<S, R, T> {
+        Tensor::from_rows(self.rows)
+    }
+
+    /// E^s_r = R̄ (1.21), (2.5): the transformation to base r from base s,
+    /// where r is s turned by the rotation R̄ = R^s_s.
+    ///
+    /// Active and passive coincide in numbers, not in meaning: `R̄` moves
+    /// vectors within s, `E^s_r` renames components from r to s. This is the
+    /// only bridge between them, and it is explicit.
+    #[must_use]
+    #[inline]
+    pub fn from_rotation(rotation: Rotation<S, T>) -> Self {
+        Self::from_rows_unchecked(rotation.to_rows())
+    }
+
+    /// R̄ = R^s_s = E^s_r (1.21): the rotation that turns base s into base r,
+    /// expressed in s. The inverse of [`from_rotation`](Self::from_rotation).
+    #[must_use]
+    #[inline]
+    pub fn to_rotation(self) -> Rotation<S, T> {
+        Rotation::from_rows_unchecked(self.rows)
+    }
+}
+
+/// E^s_r · x̄^r = x̄^s (1.13).
+impl<S, R, T: Scalar> Mul<Column<R, T>> for Transform<S, R, T> {
+    type Output = Column<S, T>;
+    #[inline]
+    fn mul(self, x: Column<R, T>) -> Column<S, T> {
+        Column::from_array(mat3::mul_vec(&self.rows, x.as_array()))
+    }
+}
+
+/// x̲_s · E^s_r = x̲_r.
+impl<S, R, T: Scalar> Mul<Transform<S, R, T>> for Row<S, T> {
+    type Output = Row<R, T>;
+    #[inline]
+    fn mul(self, e: Transform<S, R, T>) -> Row<R, T> {
+        Row::from_array(mat3::vec_mul(self.as_array(), &e.rows))
+    }
+}
+
+/// E^s_r · E^r_q = E^s_q (2.17).
+impl<S, R, Q, T: Scalar> Mul<Transform<R, Q, T>> for Transform<S, R, T> {
+    type Output = Transform<S, Q, T>;
+    #[inline]
+    fn mul(self, e: Transform<R, Q, T>) -> Transform<S, Q, T> {
+        Transform::from_rows_unchecked(mat3::mul(&self.rows, &e.rows))
+    }
+}
+
+/// E^s_r · X^r_b = X^s_b: a change of the tensor's upper base.
+impl<S, R, B, T: Scalar> Mul<Tensor<R, B, T>> for Transform<S, R, T> {
+    type Output = Tensor<S, B, T>;
+    #[inline]
+    fn mul(self, x: Tensor<R, B, T>) -> Tensor<S, B, T> {
+        Tensor::from_rows(mat3::mul(&self.rows, x.as_rows()))
+    }
+}
+
+/// X^a_s · E^s_r = X^a_r: a change of the tensor's lower base.
+impl<A, S, R, T: Scalar> Mul<Transform<S, R, T>> for Tensor<A, S, T> {
+    type Output = Tensor<A, R, T>;
+    #[inline]
+    fn mul(self, e: Transform<S, R, T>) -> Tensor<A, R, T> {
+        Tensor::from_rows(mat3::mul(self.as_rows(), &e.rows))
+    }
+}
+
+impl<S: Frame, R: Frame, T: fmt::Display> Notation for Transform<S, R, T> {
+    const SYMBOL: &'static str = "E";
+    fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{symbol}^{}_{} = ", S::NAME, R::NAME)?;
+        write_rows(f, &self.rows)
+    }
+}

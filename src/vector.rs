@@ -1,0 +1,307 @@
+//! Columns x̄^a and rows x̲_a: section 1.1 of the paper, (1.2)–(1.9).
+
+use core::fmt;
+use core::marker::PhantomData;
+use core::ops::{Index, Mul};
+
+use crate::impls::{tagged_common, vector_space};
+use crate::mat3::{self, V3};
+use crate::notation::{display_by_notation, write_list, Notation, OVERBAR, UNDERBAR};
+use crate::{Frame, Scalar, Tensor};
+
+/// A column vector x̄^a (1.2): the elements of a vector in base a.
+///
+/// Columns of one base add, subtract and scale; columns of different bases do
+/// not mix. `Row<A> * Column<A>` is the scalar product (1.5b), and
+/// `Tensor<B, A> * Column<A>` or `Transform<B, A> * Column<A>` gives a
+/// `Column<B>`.
+///
+/// ```
+/// use hassenpflug::Column;
+/// hassenpflug::frame! { pub S = "s"; }
+/// let x = Column::<S>::new(1.0, 2.0, 2.0);
+/// assert_eq!(x.norm(), 3.0);
+/// assert_eq!(x.transpose() * x, 9.0); // x̲_s · x̄^s
+/// ```
+pub struct Column<A, T = f64> {
+    components: V3<T>,
+    base: PhantomData<fn() -> A>,
+}
+
+/// A row vector x̲_a = [x̄^a]ᵀ (1.3): the same elements, laid out as a row.
+pub struct Row<A, T = f64> {
+    components: V3<T>,
+    base: PhantomData<fn() -> A>,
+}
+
+tagged_common!(Column<A>, components, vector);
+tagged_common!(Row<A>, components, vector);
+vector_space!(Column<A>, components, vector);
+vector_space!(Row<A>, components, vector);
+display_by_notation!(Column<A>);
+display_by_notation!(Row<A>);
+
+/// Why a column could not be normalised to unit length.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NormalizeError {
+    /// Every element is zero: the column has no direction.
+    Zero,
+    /// An element is NaN or infinite.
+    NotFinite,
+}
+
+impl fmt::Display for NormalizeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::Zero => "cannot normalise a zero column: it has no direction",
+            Self::NotFinite => "cannot normalise a column with a NaN or infinite element",
+        })
+    }
+}
+
+impl core::error::Error for NormalizeError {}
+
+macro_rules! components_api {
+    ($ty:ident, $what:literal) => {
+        impl<A, T> $ty<A, T> {
+            #[doc = concat!("The ", $what, " with elements `x1`, `x2`, `x3` in base a.")]
+            #[must_use]
+            #[inline]
+            pub const fn new(x1: T, x2: T, x3: T) -> Self {
+                Self::from_array([x1, x2, x3])
+            }
+
+            #[doc = concat!("The ", $what, " with the given elements in base a.")]
+            #[must_use]
+            #[inline]
+            pub const fn from_array(components: [T; 3]) -> Self {
+                Self {
+                    components,
+                    base: PhantomData,
+                }
+            }
+
+            #[inline]
+            pub(crate) const fn from_data(components: [T; 3]) -> Self {
+                Self::from_array(components)
+            }
+
+            /// The elements `[x1, x2, x3]`.
+            #[must_use]
+            #[inline]
+            pub fn to_array(self) -> [T; 3] {
+                self.components
+            }
+
+            /// The elements, borrowed.
+            #[must_use]
+            #[inline]
+            pub const fn as_array(&self) -> &[T; 3] {
+                &self.components
+            }
+
+            /// The same elements tagged with base `B`: an explicit escape hatch
+            /// for when you know better than the types (for example, (1.19)'s
+            /// x̄^s = x̄_R^r). Prefer a transformation wherever one exists.
+            #[must_use]
+            #[inline]
+            pub fn retag<B>(self) -> $ty<B, T> {
+                $ty::from_array(self.components)
+            }
+        }
+
+        impl<A, T: Scalar> $ty<A, T> {
+            /// The zero vector.
+            #[must_use]
+            #[inline]
+            pub fn zero() -> Self {
+                Self::from_array([T::zero(); 3])
+            }
+
+            /// True when every element is finite (not NaN, not infinite).
+            #[must_use]
+            #[inline]
+            pub fn is_finite(self) -> bool {
+                self.components.iter().all(|x| x.is_finite())
+            }
+        }
+
+        impl<A, T> Index<usize> for $ty<A, T> {
+            type Output = T;
+            /// The element `x_{i+1}`: index 0, 1, 2 for x1, x2, x3.
+            #[inline]
+            fn index(&self, i: usize) -> &T {
+                &self.components[i]
+            }
+        }
+    };
+}
+
+components_api!(Column, "column x̄^a");
+components_api!(Row, "row x̲_a");
+
+impl<A, T: Scalar> Column<A, T> {
+    /// The unit column ē_1 = [1 0 0]ᵀ along the base's first axis.
+    #[must_use]
+    pub fn e1() -> Self {
+        Self::new(T::one(), T::zero(), T::zero())
+    }
+
+    /// The unit column ē_2 = [0 1 0]ᵀ along the base's second axis.
+    #[must_use]
+    pub fn e2() -> Self {
+        Self::new(T::zero(), T::one(), T::zero())
+    }
+
+    /// The unit column ē_3 = [0 0 1]ᵀ along the base's third axis.
+    #[must_use]
+    pub fn e3() -> Self {
+        Self::new(T::zero(), T::zero(), T::one())
+    }
+
+    /// The row x̲_a = [x̄^a]ᵀ (1.3).
+    #[must_use]
+    #[inline]
+    pub fn transpose(self) -> Row<A, T> {
+        Row::from_array(self.components)
+    }
+
+    /// The scalar product x̄ • ū = x̲ · ū = x1 u1 + x2 u2 + x3 u3 (1.5b).
+    #[must_use]
+    #[inline]
+    pub fn dot(self, other: Self) -> T {
+        mat3::dot(&self.components, &other.components)
+    }
+
+    /// The squared norm x² = x̲ · x̄ (1.4b), without the square root.
+    #[must_use]
+    #[inline]
+    pub fn norm_squared(self) -> T {
+        self.dot(self)
+    }
+
+    /// The norm ‖x̄‖ = √(x̲ · x̄) (1.4b).
+    ///
+    /// Correct to a few ulps over the whole range of `T`: elements whose
+    /// squares would overflow or underflow are rescaled first. NaN in, NaN
+    /// out; an infinite element gives infinity.
+    #[must_use]
+    #[inline]
+    pub fn norm(self) -> T {
+        let n2 = self.norm_squared();
+        if n2.is_finite() && n2 > T::min_positive_value() / T::epsilon() {
+            return n2.sqrt();
+        }
+        self.norm_rescaled()
+    }
+
+    #[cold]
+    fn norm_rescaled(self) -> T {
+        let c = self.components;
+        if c.iter().any(|x| x.is_nan()) {
+            return T::nan();
+        }
+        let m = c.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+        if m == T::zero() || m.is_infinite() {
+            return m;
+        }
+        m * (self / m).norm_squared().sqrt()
+    }
+
+    /// The unit column x̄ / ‖x̄‖ in the same base.
+    ///
+    /// # Errors
+    /// [`NormalizeError::NotFinite`] if an element is NaN or infinite,
+    /// [`NormalizeError::Zero`] if every element is zero. Any other column,
+    /// however tiny or large, normalises without overflow or underflow.
+    ///
+    /// ```
+    /// use hassenpflug::{Column, NormalizeError};
+    /// hassenpflug::frame! { pub S; }
+    /// let a = Column::<S>::new(0.0, 3e-300, 4e-300).try_normalize().unwrap();
+    /// assert_eq!(a.to_array(), [0.0, 0.6, 0.8]);
+    /// assert_eq!(Column::<S>::zero().try_normalize(), Err(NormalizeError::Zero));
+    /// ```
+    pub fn try_normalize(self) -> Result<Self, NormalizeError> {
+        if !self.is_finite() {
+            return Err(NormalizeError::NotFinite);
+        }
+        let m = self.components.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+        if m == T::zero() {
+            return Err(NormalizeError::Zero);
+        }
+        let scaled = self / m;
+        Ok(scaled / scaled.norm())
+    }
+
+    /// The vector product x̄ × ū (1.7a), for two columns of the same base.
+    #[must_use]
+    #[inline]
+    pub fn cross(self, other: Self) -> Self {
+        Self::from_array(mat3::cross(&self.components, &other.components))
+    }
+
+    /// The cross-product tensor x̃ (1.8), with x̃ · ū = x̄ × ū.
+    ///
+    /// ```
+    /// use hassenpflug::Column;
+    /// hassenpflug::frame! { pub S; }
+    /// let (x, u) = (Column::<S>::new(1.0, 2.0, 3.0), Column::new(-2.0, 0.5, 4.0));
+    /// assert_eq!(x.tilde() * u, x.cross(u));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn tilde(self) -> Tensor<A, A, T> {
+        Tensor::from_rows(mat3::tilde(&self.components))
+    }
+
+    /// The dyad x̄ ∘ ū = x̄ · u̲ (1.6), a tensor from base b to base a.
+    #[must_use]
+    #[inline]
+    pub fn dyad<B>(self, u: Column<B, T>) -> Tensor<A, B, T> {
+        Tensor::from_rows(mat3::outer(&self.components, &u.components))
+    }
+}
+
+impl<A, T: Scalar> Row<A, T> {
+    /// The column x̄^a = [x̲_a]ᵀ.
+    #[must_use]
+    #[inline]
+    pub fn transpose(self) -> Column<A, T> {
+        Column::from_array(self.components)
+    }
+}
+
+/// x̲_a · ū^a: the scalar product (1.5b).
+impl<A, T: Scalar> Mul<Column<A, T>> for Row<A, T> {
+    type Output = T;
+    #[inline]
+    fn mul(self, u: Column<A, T>) -> T {
+        mat3::dot(&self.components, &u.components)
+    }
+}
+
+/// x̄^a · u̲_b: the dyad (1.6), a `Tensor<A, B>`.
+impl<A, B, T: Scalar> Mul<Row<B, T>> for Column<A, T> {
+    type Output = Tensor<A, B, T>;
+    #[inline]
+    fn mul(self, u: Row<B, T>) -> Tensor<A, B, T> {
+        self.dyad(u.transpose())
+    }
+}
+
+impl<A: Frame, T: fmt::Display> Notation for Column<A, T> {
+    const SYMBOL: &'static str = "x";
+    fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{symbol}{OVERBAR}^{} = ", A::NAME)?;
+        write_list(f, &self.components)
+    }
+}
+
+impl<A: Frame, T: fmt::Display> Notation for Row<A, T> {
+    const SYMBOL: &'static str = "x";
+    fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{symbol}{UNDERBAR}_{} = ", A::NAME)?;
+        write_list(f, &self.components)
+    }
+}
