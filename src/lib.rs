@@ -97,7 +97,9 @@
 #![warn(clippy::must_use_candidate)]
 
 #[cfg(not(any(feature = "std", feature = "libm")))]
-compile_error!("hassenpflug needs the `std` feature or the `libm` feature for its floating-point functions");
+compile_error!(
+    "hassenpflug needs the `std` feature or the `libm` feature for its floating-point functions"
+);
 
 #[cfg(feature = "std")]
 extern crate std;
@@ -107,6 +109,7 @@ mod impls;
 mod mat3;
 pub mod notation;
 pub mod orthonormal;
+mod product;
 pub mod rotation;
 pub mod scalar;
 pub mod tensor;

@@ -3,13 +3,12 @@
 
 use core::fmt;
 use core::marker::PhantomData;
-use core::ops::Mul;
 
 use crate::impls::tagged_common;
 use crate::mat3::{self, M3};
 use crate::notation::{display_by_notation, write_rows, Notation};
 use crate::orthonormal::rotation_matrix_api;
-use crate::{Column, Frame, Row, Scalar, Tensor, Transform};
+use crate::{Frame, Scalar, Tensor, Transform};
 
 /// An active rotation R̄ = R^s_s (1.18), expressed in base s: it moves a
 /// vector, x̄_R^s = R̄ · x̄^s (1.19), and leaves the base where it is.
@@ -91,51 +90,6 @@ impl<S, T: Scalar> Default for Rotation<S, T> {
     /// The identity rotation.
     fn default() -> Self {
         Self::identity()
-    }
-}
-
-/// R̄ · x̄^s = x̄_R^s (1.19).
-impl<S, T: Scalar> Mul<Column<S, T>> for Rotation<S, T> {
-    type Output = Column<S, T>;
-    #[inline]
-    fn mul(self, x: Column<S, T>) -> Column<S, T> {
-        Column::from_array(mat3::mul_vec(&self.rows, x.as_array()))
-    }
-}
-
-/// R̄₂ · R̄₁ (2.16): first R̄₁, then R̄₂.
-impl<S, T: Scalar> Mul for Rotation<S, T> {
-    type Output = Self;
-    #[inline]
-    fn mul(self, first: Self) -> Self {
-        Self::from_rows_unchecked(mat3::mul(&self.rows, &first.rows))
-    }
-}
-
-/// x̲_s · R̄ = [R̄ᵀ · x̄^s]ᵀ.
-impl<S, T: Scalar> Mul<Rotation<S, T>> for Row<S, T> {
-    type Output = Row<S, T>;
-    #[inline]
-    fn mul(self, r: Rotation<S, T>) -> Row<S, T> {
-        Row::from_array(mat3::vec_mul(self.as_array(), &r.rows))
-    }
-}
-
-/// R^s_s · X^s_b = Y^s_b.
-impl<S, B, T: Scalar> Mul<Tensor<S, B, T>> for Rotation<S, T> {
-    type Output = Tensor<S, B, T>;
-    #[inline]
-    fn mul(self, x: Tensor<S, B, T>) -> Tensor<S, B, T> {
-        Tensor::from_rows(mat3::mul(&self.rows, x.as_rows()))
-    }
-}
-
-/// X^a_s · R^s_s = Y^a_s.
-impl<A, S, T: Scalar> Mul<Rotation<S, T>> for Tensor<A, S, T> {
-    type Output = Tensor<A, S, T>;
-    #[inline]
-    fn mul(self, r: Rotation<S, T>) -> Tensor<A, S, T> {
-        Tensor::from_rows(mat3::mul(self.as_rows(), &r.rows))
     }
 }
 

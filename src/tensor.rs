@@ -3,7 +3,7 @@
 
 use core::fmt;
 use core::marker::PhantomData;
-use core::ops::{Index, Mul};
+use core::ops::Index;
 
 use crate::impls::{tagged_common, vector_space};
 use crate::mat3::{self, M3};
@@ -202,33 +202,6 @@ impl<A, B, T> Index<(usize, usize)> for Tensor<A, B, T> {
     #[inline]
     fn index(&self, (i, j): (usize, usize)) -> &T {
         &self.rows[i][j]
-    }
-}
-
-/// X^a_b · x̄^b = x̄^a.
-impl<A, B, T: Scalar> Mul<Column<B, T>> for Tensor<A, B, T> {
-    type Output = Column<A, T>;
-    #[inline]
-    fn mul(self, x: Column<B, T>) -> Column<A, T> {
-        Column::from_array(mat3::mul_vec(&self.rows, x.as_array()))
-    }
-}
-
-/// x̲_a · X^a_b = x̲_b.
-impl<A, B, T: Scalar> Mul<Tensor<A, B, T>> for Row<A, T> {
-    type Output = Row<B, T>;
-    #[inline]
-    fn mul(self, m: Tensor<A, B, T>) -> Row<B, T> {
-        Row::from_array(mat3::vec_mul(self.as_array(), &m.rows))
-    }
-}
-
-/// X^a_b · Y^b_c = Z^a_c.
-impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Tensor<A, B, T> {
-    type Output = Tensor<A, C, T>;
-    #[inline]
-    fn mul(self, other: Tensor<B, C, T>) -> Tensor<A, C, T> {
-        Tensor::from_rows(mat3::mul(&self.rows, &other.rows))
     }
 }
 

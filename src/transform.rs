@@ -2,7 +2,6 @@
 
 use core::fmt;
 use core::marker::PhantomData;
-use core::ops::Mul;
 
 use crate::impls::tagged_common;
 use crate::mat3::{self, M3};
@@ -132,51 +131,6 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[inline]
     pub fn to_rotation(self) -> Rotation<S, T> {
         Rotation::from_rows_unchecked(self.rows)
-    }
-}
-
-/// E^s_r · x̄^r = x̄^s (1.13).
-impl<S, R, T: Scalar> Mul<Column<R, T>> for Transform<S, R, T> {
-    type Output = Column<S, T>;
-    #[inline]
-    fn mul(self, x: Column<R, T>) -> Column<S, T> {
-        Column::from_array(mat3::mul_vec(&self.rows, x.as_array()))
-    }
-}
-
-/// x̲_s · E^s_r = x̲_r.
-impl<S, R, T: Scalar> Mul<Transform<S, R, T>> for Row<S, T> {
-    type Output = Row<R, T>;
-    #[inline]
-    fn mul(self, e: Transform<S, R, T>) -> Row<R, T> {
-        Row::from_array(mat3::vec_mul(self.as_array(), &e.rows))
-    }
-}
-
-/// E^s_r · E^r_q = E^s_q (2.17).
-impl<S, R, Q, T: Scalar> Mul<Transform<R, Q, T>> for Transform<S, R, T> {
-    type Output = Transform<S, Q, T>;
-    #[inline]
-    fn mul(self, e: Transform<R, Q, T>) -> Transform<S, Q, T> {
-        Transform::from_rows_unchecked(mat3::mul(&self.rows, &e.rows))
-    }
-}
-
-/// E^s_r · X^r_b = X^s_b: a change of the tensor's upper base.
-impl<S, R, B, T: Scalar> Mul<Tensor<R, B, T>> for Transform<S, R, T> {
-    type Output = Tensor<S, B, T>;
-    #[inline]
-    fn mul(self, x: Tensor<R, B, T>) -> Tensor<S, B, T> {
-        Tensor::from_rows(mat3::mul(&self.rows, x.as_rows()))
-    }
-}
-
-/// X^a_s · E^s_r = X^a_r: a change of the tensor's lower base.
-impl<A, S, R, T: Scalar> Mul<Transform<S, R, T>> for Tensor<A, S, T> {
-    type Output = Tensor<A, R, T>;
-    #[inline]
-    fn mul(self, e: Transform<S, R, T>) -> Tensor<A, R, T> {
-        Tensor::from_rows(mat3::mul(self.as_rows(), &e.rows))
     }
 }
 

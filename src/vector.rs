@@ -2,7 +2,7 @@
 
 use core::fmt;
 use core::marker::PhantomData;
-use core::ops::{Index, Mul};
+use core::ops::Index;
 
 use crate::impls::{tagged_common, vector_space};
 use crate::mat3::{self, V3};
@@ -226,7 +226,10 @@ impl<A, T: Scalar> Column<A, T> {
         if !self.is_finite() {
             return Err(NormalizeError::NotFinite);
         }
-        let m = self.components.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+        let m = self
+            .components
+            .iter()
+            .fold(T::zero(), |m, x| m.max(x.abs()));
         if m == T::zero() {
             return Err(NormalizeError::Zero);
         }
@@ -269,24 +272,6 @@ impl<A, T: Scalar> Row<A, T> {
     #[inline]
     pub fn transpose(self) -> Column<A, T> {
         Column::from_array(self.components)
-    }
-}
-
-/// x̲_a · ū^a: the scalar product (1.5b).
-impl<A, T: Scalar> Mul<Column<A, T>> for Row<A, T> {
-    type Output = T;
-    #[inline]
-    fn mul(self, u: Column<A, T>) -> T {
-        mat3::dot(&self.components, &u.components)
-    }
-}
-
-/// x̄^a · u̲_b: the dyad (1.6), a `Tensor<A, B>`.
-impl<A, B, T: Scalar> Mul<Row<B, T>> for Column<A, T> {
-    type Output = Tensor<A, B, T>;
-    #[inline]
-    fn mul(self, u: Row<B, T>) -> Tensor<A, B, T> {
-        self.dyad(u.transpose())
     }
 }
 

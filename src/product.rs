@@ -1,0 +1,155 @@
+//! The product table: `*` is the notation's `·`, defined exactly where the
+//! adjacent indices contract, with the result type the notation gives.
+//!
+//! | left | right | result | equation |
+//! |---|---|---|---|
+//! | `Row<A>` | `Column<A>` | scalar | (1.5b) |
+//! | `Column<A>` | `Row<B>` | `Tensor<A, B>` | (1.6) |
+//! | `Tensor<A, B>`, `Transform<A, B>` | `Column<B>` | `Column<A>` | (1.13) |
+//! | `Row<A>` | `Tensor<A, B>`, `Transform<A, B>`, `Rotation<A>` | `Row<B>` | |
+//! | `Tensor<A, B>` | `Tensor<B, C>` | `Tensor<A, C>` | |
+//! | `Transform<A, B>` | `Transform<B, C>` | `Transform<A, C>` | (2.17) |
+//! | `Transform`, `Rotation` | `Tensor`, either side | `Tensor` with the outer indices | change of base |
+//! | `Rotation<A>` | `Column<A>`, `Rotation<A>` | `Column<A>`, `Rotation<A>` | (1.19), (2.16) |
+//!
+//! Every other pairing is a compile error that names both types.
+
+use core::ops::Mul;
+
+use crate::mat3;
+use crate::{Column, Rotation, Row, Scalar, Tensor, Transform};
+
+/// x̲_a · ū^a: the scalar product (1.5b).
+impl<A, T: Scalar> Mul<Column<A, T>> for Row<A, T> {
+    type Output = T;
+    #[inline]
+    fn mul(self, u: Column<A, T>) -> T {
+        mat3::dot(self.as_array(), u.as_array())
+    }
+}
+
+/// x̄^a · u̲_b: the dyad (1.6), a `Tensor<A, B>`.
+impl<A, B, T: Scalar> Mul<Row<B, T>> for Column<A, T> {
+    type Output = Tensor<A, B, T>;
+    #[inline]
+    fn mul(self, u: Row<B, T>) -> Tensor<A, B, T> {
+        self.dyad(u.transpose())
+    }
+}
+
+/// X^a_b · x̄^b = x̄^a.
+impl<A, B, T: Scalar> Mul<Column<B, T>> for Tensor<A, B, T> {
+    type Output = Column<A, T>;
+    #[inline]
+    fn mul(self, x: Column<B, T>) -> Column<A, T> {
+        Column::from_array(mat3::mul_vec(self.as_rows(), x.as_array()))
+    }
+}
+
+/// x̲_a · X^a_b = x̲_b.
+impl<A, B, T: Scalar> Mul<Tensor<A, B, T>> for Row<A, T> {
+    type Output = Row<B, T>;
+    #[inline]
+    fn mul(self, m: Tensor<A, B, T>) -> Row<B, T> {
+        Row::from_array(mat3::vec_mul(self.as_array(), m.as_rows()))
+    }
+}
+
+/// X^a_b · Y^b_c = Z^a_c.
+impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Tensor<A, B, T> {
+    type Output = Tensor<A, C, T>;
+    #[inline]
+    fn mul(self, other: Tensor<B, C, T>) -> Tensor<A, C, T> {
+        Tensor::from_rows(mat3::mul(self.as_rows(), other.as_rows()))
+    }
+}
+
+/// E^s_r · x̄^r = x̄^s (1.13).
+impl<S, R, T: Scalar> Mul<Column<R, T>> for Transform<S, R, T> {
+    type Output = Column<S, T>;
+    #[inline]
+    fn mul(self, x: Column<R, T>) -> Column<S, T> {
+        Column::from_array(mat3::mul_vec(self.as_rows(), x.as_array()))
+    }
+}
+
+/// x̲_s · E^s_r = x̲_r.
+impl<S, R, T: Scalar> Mul<Transform<S, R, T>> for Row<S, T> {
+    type Output = Row<R, T>;
+    #[inline]
+    fn mul(self, e: Transform<S, R, T>) -> Row<R, T> {
+        Row::from_array(mat3::vec_mul(self.as_array(), e.as_rows()))
+    }
+}
+
+/// E^s_r · E^r_q = E^s_q (2.17).
+impl<S, R, Q, T: Scalar> Mul<Transform<R, Q, T>> for Transform<S, R, T> {
+    type Output = Transform<S, Q, T>;
+    #[inline]
+    fn mul(self, e: Transform<R, Q, T>) -> Transform<S, Q, T> {
+        Transform::from_rows_unchecked(mat3::mul(self.as_rows(), e.as_rows()))
+    }
+}
+
+/// E^s_r · X^r_b = X^s_b: a change of the tensor's upper base.
+impl<S, R, B, T: Scalar> Mul<Tensor<R, B, T>> for Transform<S, R, T> {
+    type Output = Tensor<S, B, T>;
+    #[inline]
+    fn mul(self, x: Tensor<R, B, T>) -> Tensor<S, B, T> {
+        Tensor::from_rows(mat3::mul(self.as_rows(), x.as_rows()))
+    }
+}
+
+/// X^a_s · E^s_r = X^a_r: a change of the tensor's lower base.
+impl<A, S, R, T: Scalar> Mul<Transform<S, R, T>> for Tensor<A, S, T> {
+    type Output = Tensor<A, R, T>;
+    #[inline]
+    fn mul(self, e: Transform<S, R, T>) -> Tensor<A, R, T> {
+        Tensor::from_rows(mat3::mul(self.as_rows(), e.as_rows()))
+    }
+}
+
+/// R̄ · x̄^s = x̄_R^s (1.19).
+impl<S, T: Scalar> Mul<Column<S, T>> for Rotation<S, T> {
+    type Output = Column<S, T>;
+    #[inline]
+    fn mul(self, x: Column<S, T>) -> Column<S, T> {
+        Column::from_array(mat3::mul_vec(self.as_rows(), x.as_array()))
+    }
+}
+
+/// R̄₂ · R̄₁ (2.16): first R̄₁, then R̄₂.
+impl<S, T: Scalar> Mul for Rotation<S, T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, first: Self) -> Self {
+        Self::from_rows_unchecked(mat3::mul(self.as_rows(), first.as_rows()))
+    }
+}
+
+/// x̲_s · R̄ = [R̄ᵀ · x̄^s]ᵀ.
+impl<S, T: Scalar> Mul<Rotation<S, T>> for Row<S, T> {
+    type Output = Row<S, T>;
+    #[inline]
+    fn mul(self, r: Rotation<S, T>) -> Row<S, T> {
+        Row::from_array(mat3::vec_mul(self.as_array(), r.as_rows()))
+    }
+}
+
+/// R^s_s · X^s_b = Y^s_b.
+impl<S, B, T: Scalar> Mul<Tensor<S, B, T>> for Rotation<S, T> {
+    type Output = Tensor<S, B, T>;
+    #[inline]
+    fn mul(self, x: Tensor<S, B, T>) -> Tensor<S, B, T> {
+        Tensor::from_rows(mat3::mul(self.as_rows(), x.as_rows()))
+    }
+}
+
+/// X^a_s · R^s_s = Y^a_s.
+impl<A, S, T: Scalar> Mul<Rotation<S, T>> for Tensor<A, S, T> {
+    type Output = Tensor<A, S, T>;
+    #[inline]
+    fn mul(self, r: Rotation<S, T>) -> Tensor<A, S, T> {
+        Tensor::from_rows(mat3::mul(self.as_rows(), r.as_rows()))
+    }
+}
