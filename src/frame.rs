@@ -34,7 +34,7 @@ pub trait Frame: 'static {
 #[macro_export]
 macro_rules! frame {
     () => {};
-    ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:literal; $($rest:tt)*) => {
+    ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:expr; $($rest:tt)*) => {
         $(#[$attr])*
         #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
         $vis enum $name {}
