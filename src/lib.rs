@@ -25,7 +25,7 @@
 //! # Ok::<(), hassenpflug::RotationMatrixError<f64>>(())
 //! ```
 //!
-//! ```compile_fail
+//! ```compile_fail,E0277
 //! # use hassenpflug::{Column, Transform};
 //! # hassenpflug::frame! { pub S; pub R; }
 //! let e_sr = Transform::<S, R>::identity();
@@ -124,3 +124,37 @@ pub use scalar::Scalar;
 pub use tensor::Tensor;
 pub use transform::Transform;
 pub use vector::{Column, NormalizeError, Row};
+
+/// The book's pages in `docs/src`, compiled and run as doctests so that a
+/// broken page fails `cargo test`.
+#[cfg(doctest)]
+mod book {
+    macro_rules! pages {
+        ($($page:ident = $file:literal;)*) => {
+            $(
+                #[doc = include_str!(concat!("../docs/src/", $file))]
+                struct $page;
+            )*
+        };
+    }
+    #[doc = include_str!("../README.md")]
+    struct Readme;
+
+    pages! {
+        Introduction = "introduction.md";
+        Notation = "1-notation.md";
+        BasicVectorNotation = "1-1-basic-vector-notation.md";
+        VectorTransformations = "1-2-vector-transformations.md";
+        VectorRotations = "1-3-vector-rotations.md";
+        GeneralRotations = "2-general-rotations.md";
+        Rodrigues = "2-1-rodrigues.md";
+        MultipleRotations = "2-2-multiple-rotations.md";
+        InfinitesimalRotations = "2-3-infinitesimal-rotations.md";
+        RotationKinematics = "3-rotation-kinematics.md";
+        AngularVelocity = "3-1-angular-velocity.md";
+        RotationKinematicsPage = "3-2-rotation-kinematics.md";
+        AttitudeDetermination = "4-attitude-determination.md";
+        AttitudeGeneral = "4-1-general.md";
+        EulerParameters = "4-2-euler-parameters.md";
+    }
+}

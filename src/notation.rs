@@ -5,7 +5,9 @@
 //! `x̲_r = [..]` (bar below, base as subscript), a tensor as `X^a_b = [..]`, a
 //! transformation as `E^s_r = [..]` and a rotation as `R^s_s = [..]`. The
 //! formatter's width and precision apply to every element: `{:.3}` prints
-//! three decimals. [`Notation::named`] prints under another symbol.
+//! three decimals, `{:8.3}` aligns the columns of a matrix.
+//! [`Notation::named`] prints under another symbol; a column's bar goes on
+//! the symbol's first character, so `"x_R"` prints as `x̄_R^s`.
 //!
 //! ```
 //! use hassenpflug::{Column, Notation};
@@ -56,6 +58,12 @@ impl<Q: Notation + ?Sized> Display for Named<'_, Q> {
 pub(crate) const OVERBAR: char = '\u{0304}';
 /// Combining low line: the bar below a row's symbol.
 pub(crate) const UNDERBAR: char = '\u{0332}';
+
+/// The symbol's first character and the rest: the bar of x̄_R goes on the x.
+pub(crate) fn split_first_char(symbol: &str) -> (&str, &str) {
+    let end = symbol.chars().next().map_or(0, char::len_utf8);
+    symbol.split_at(end)
+}
 
 /// Writes `[a, b, c]`, each element with the formatter's own options.
 pub(crate) fn write_list<T: Display>(f: &mut Formatter<'_>, items: &[T]) -> fmt::Result {

@@ -6,7 +6,9 @@ use core::ops::Index;
 
 use crate::impls::{tagged_common, vector_space};
 use crate::mat3::{self, V3};
-use crate::notation::{display_by_notation, write_list, Notation, OVERBAR, UNDERBAR};
+use crate::notation::{
+    display_by_notation, split_first_char, write_list, Notation, OVERBAR, UNDERBAR,
+};
 use crate::{Frame, Scalar, Tensor};
 
 /// A column vector x̄^a (1.2): the elements of a vector in base a.
@@ -278,7 +280,8 @@ impl<A, T: Scalar> Row<A, T> {
 impl<A: Frame, T: fmt::Display> Notation for Column<A, T> {
     const SYMBOL: &'static str = "x";
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{symbol}{OVERBAR}^{} = ", A::NAME)?;
+        let (head, tail) = split_first_char(symbol);
+        write!(f, "{head}{OVERBAR}{tail}^{} = ", A::NAME)?;
         write_list(f, &self.components)
     }
 }
@@ -286,7 +289,8 @@ impl<A: Frame, T: fmt::Display> Notation for Column<A, T> {
 impl<A: Frame, T: fmt::Display> Notation for Row<A, T> {
     const SYMBOL: &'static str = "x";
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{symbol}{UNDERBAR}_{} = ", A::NAME)?;
+        let (head, tail) = split_first_char(symbol);
+        write!(f, "{head}{UNDERBAR}{tail}_{} = ", A::NAME)?;
         write_list(f, &self.components)
     }
 }
