@@ -119,7 +119,7 @@ pub mod vector;
 pub use frame::Frame;
 pub use notation::{Named, Notation};
 pub use orthonormal::{RotationMatrixError, TOLERANCE_IN_EPSILON};
-pub use rotation::Rotation;
+pub use rotation::{AxisAngleError, Rotation};
 pub use scalar::Scalar;
 pub use tensor::Tensor;
 pub use transform::Transform;

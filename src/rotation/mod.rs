@@ -1,5 +1,15 @@
 //! Rotations R̄ = R^s_s that move vectors: section 1.3 of the paper,
-//! (1.16)–(1.22). The constructors of section 2 build on this type.
+//! (1.16)–(1.22), and the general rotations of section 2: the Rodrigues
+//! formula and its inverse ([`axis_angle`](Rotation::axis_angle)), the
+//! exponential map, multiple rotations (2.13)–(2.19) by composition, and
+//! infinitesimal rotations (2.20)–(2.24).
+
+mod axis_angle;
+mod exponential;
+mod interpolation;
+pub(crate) mod quaternion_kernel;
+
+pub use axis_angle::AxisAngleError;
 
 use core::fmt;
 use core::marker::PhantomData;

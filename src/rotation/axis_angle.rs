@@ -1,0 +1,160 @@
+//! The general rotation about an axis: the Rodrigues formula (2.1)–(2.5),
+//! (2.9), and its inverse, axis and angle from the matrix (2.10)–(2.12).
+
+use core::fmt;
+
+use super::quaternion_kernel;
+use crate::scalar::lit;
+use crate::{Column, NormalizeError, Rotation, Scalar};
+
+/// Why an axis and an angle (or a rotation vector) do not make a rotation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AxisAngleError {
+    /// The axis is the zero column: it has no direction.
+    ZeroAxis,
+    /// An element of the axis is NaN or infinite.
+    NonFiniteAxis,
+    /// The angle is NaN or infinite.
+    NonFiniteAngle,
+    /// An element of the rotation vector is NaN or infinite.
+    NonFiniteRotationVector,
+}
+
+impl fmt::Display for AxisAngleError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::ZeroAxis => "the rotation axis is zero: it has no direction",
+            Self::NonFiniteAxis => "the rotation axis has a NaN or infinite element",
+            Self::NonFiniteAngle => "the rotation angle is NaN or infinite",
+            Self::NonFiniteRotationVector => "the rotation vector has a NaN or infinite element",
+        })
+    }
+}
+
+impl core::error::Error for AxisAngleError {}
+
+impl<S, T: Scalar> Rotation<S, T> {
+    /// The rotation through `angle` about `axis` (2.3), by the Rodrigues
+    /// formula R̄ = I + sin ϑ ã + (1 − cos ϑ) ã·ã with ā the unit axis.
+    ///
+    /// The axis need not be unit: any non-zero finite column is normalised.
+    /// The angle is in radians, counter-clockwise about the axis (right-hand
+    /// rule); any finite angle is accepted. 1 − cos ϑ is computed as
+    /// 2 sin²(ϑ/2), so tiny angles lose nothing to cancellation. Every
+    /// element is within 4 ε of the exact rotation (`tests/rotations.rs`
+    /// measures it against a double-double reference). Its transpose (2.4) is
+    /// the rotation through −ϑ.
+    ///
+    /// # Errors
+    /// [`AxisAngleError::ZeroAxis`], [`AxisAngleError::NonFiniteAxis`] or
+    /// [`AxisAngleError::NonFiniteAngle`].
+    ///
+    /// ```
+    /// use hassenpflug::{Column, Rotation};
+    /// hassenpflug::frame! { pub S = "s"; }
+    /// let quarter = Rotation::<S>::from_axis_angle(Column::e3(), core::f64::consts::FRAC_PI_2)?;
+    /// let x = quarter * Column::e1();
+    /// assert!((x - Column::e2()).norm() < 2.0 * f64::EPSILON);
+    /// # Ok::<(), hassenpflug::rotation::AxisAngleError>(())
+    /// ```
+    pub fn from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
+        if !angle.is_finite() {
+            return Err(AxisAngleError::NonFiniteAngle);
+        }
+        let axis = axis.try_normalize().map_err(|e| match e {
+            NormalizeError::Zero => AxisAngleError::ZeroAxis,
+            NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
+        })?;
+        Ok(Self::rodrigues(axis.to_array(), angle))
+    }
+
+    /// (2.9) for a unit axis `a` and a finite angle.
+    pub(crate) fn rodrigues(a: [T; 3], angle: T) -> Self {
+        let sin = angle.sin();
+        let half_sin = (angle * lit(0.5)).sin();
+        // 1 − cos ϑ = 2 sin²(ϑ/2), without cancellation.
+        let versine = lit::<T>(2.0) * half_sin * half_sin;
+        let [a1, a2, a3] = a;
+        let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
+        let (v12, v13, v23) = (a1 * a2 * versine, a1 * a3 * versine, a2 * a3 * versine);
+        let one = T::one();
+        Self::from_rows_unchecked([
+            [one - versine * (a2 * a2 + a3 * a3), v12 - s3, v13 + s2],
+            [v12 + s3, one - versine * (a1 * a1 + a3 * a3), v23 - s1],
+            [v13 - s2, v23 + s1, one - versine * (a1 * a1 + a2 * a2)],
+        ])
+    }
+
+    /// The rotation through `angle` about ē_1 of the base.
+    ///
+    /// A NaN or infinite angle gives a matrix of NaN.
+    #[must_use]
+    pub fn about_e1(angle: T) -> Self {
+        let (s, c) = angle.sin_cos();
+        let (o, l) = (T::zero(), T::one());
+        Self::from_rows_unchecked([[l, o, o], [o, c, -s], [o, s, c]])
+    }
+
+    /// The rotation through `angle` about ē_2 of the base.
+    ///
+    /// A NaN or infinite angle gives a matrix of NaN.
+    #[must_use]
+    pub fn about_e2(angle: T) -> Self {
+        let (s, c) = angle.sin_cos();
+        let (o, l) = (T::zero(), T::one());
+        Self::from_rows_unchecked([[c, o, s], [o, l, o], [-s, o, c]])
+    }
+
+    /// The rotation through `angle` about ē_3 of the base.
+    ///
+    /// A NaN or infinite angle gives a matrix of NaN.
+    #[must_use]
+    pub fn about_e3(angle: T) -> Self {
+        let (s, c) = angle.sin_cos();
+        let (o, l) = (T::zero(), T::one());
+        Self::from_rows_unchecked([[c, -s, o], [s, c, o], [o, o, l]])
+    }
+
+    /// The unit axis ā and the angle ϑ ∈ [0, π] of the rotation: the inverse
+    /// of [`from_axis_angle`](Self::from_axis_angle), (2.10)–(2.12).
+    ///
+    /// (2.10) and (2.11) alone fail where the paper warns: arccos of the
+    /// trace loses half the digits near 0 and π, and 2 sin ϑ ā vanishes at π.
+    /// This takes the Euler parameters by the largest-parameter selection of
+    /// (4.8)–(4.11), which uses the skew part (2.11) away from π and the
+    /// symmetric part (the eigenvector of eigenvalue 1, (2.12)) near it, and
+    /// then ϑ = 2 atan2(‖q̄‖, q0). The angle is within 8 ε relative of the
+    /// exact one everywhere, tiny angles and π included; at exactly π the
+    /// axis is right up to its sign, which no matrix can tell.
+    ///
+    /// For the identity the angle is 0 and the axis is ē_1.
+    ///
+    /// ```
+    /// use hassenpflug::{Column, Rotation};
+    /// use core::f64::consts::PI;
+    /// hassenpflug::frame! { pub S = "s"; }
+    /// let axis = Column::<S>::new(1.0, -1.0, 0.0);
+    /// let half_turn = Rotation::from_axis_angle(axis, PI)?;
+    /// let (a, angle) = half_turn.axis_angle();
+    /// assert_eq!(angle, PI);
+    /// assert!(a.cross(axis).norm() < 4.0 * f64::EPSILON); // ±(1, −1, 0)/√2
+    /// # Ok::<(), hassenpflug::rotation::AxisAngleError>(())
+    /// ```
+    #[must_use]
+    pub fn axis_angle(self) -> (Column<S, T>, T) {
+        let [q0, q1, q2, q3] = quaternion_kernel::from_matrix(self.as_rows());
+        let vector = Column::<S, T>::new(q1, q2, q3);
+        let half_sin = vector.norm();
+        if half_sin == T::zero() {
+            return (Column::e1(), T::zero());
+        }
+        let angle = lit::<T>(2.0) * half_sin.atan2(q0);
+        (vector / half_sin, angle)
+    }
+
+    /// The angle ϑ ∈ [0, π] of the rotation, as [`axis_angle`](Self::axis_angle).
+    #[must_use]
+    pub fn angle(self) -> T {
+        self.axis_angle().1
+    }
+}

@@ -1,0 +1,26 @@
+//! The distance between two rotations and the geodesic between them.
+
+use crate::{Rotation, Scalar};
+
+impl<S, T: Scalar> Rotation<S, T> {
+    /// The angle of the rotation that takes `self` to `other`: the angle of
+    /// R̄₁ · R̄₀ᵀ, in [0, π]. It is the geodesic distance between the two on
+    /// the rotation group, and 0 only when they are equal.
+    #[must_use]
+    pub fn angle_to(self, other: Self) -> T {
+        (other * self.transpose()).angle()
+    }
+
+    /// The rotation a fraction `t` of the way from `self` (t = 0) to `other`
+    /// (t = 1) along the geodesic: R̄(t) = e^{t·log(R̄₁·R̄₀ᵀ)} · R̄₀, turning at
+    /// a constant rate about a fixed axis (spherical linear interpolation).
+    /// Values of `t` outside [0, 1] extrapolate along the same geodesic.
+    ///
+    /// When the two rotations are a half turn apart there are two shortest
+    /// paths; which is taken is not specified.
+    #[must_use]
+    pub fn slerp(self, other: Self, t: T) -> Self {
+        let step = (other * self.transpose()).log();
+        Self::exp(step * t) * self
+    }
+}
