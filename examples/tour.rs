@@ -73,8 +73,61 @@ fn section_1() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
+fn section_2() -> Result<(), Box<dyn std::error::Error>> {
+    use core::f64::consts::{FRAC_PI_2, PI};
+
+    heading("2.1 The general rotation matrix (Rodrigues formula)");
+    let axis = Column::<S>::new(1.0, 1.0, 1.0);
+    let angle = 2.0 * PI / 3.0;
+    let r = Rotation::from_axis_angle(axis, angle)?;
+    show("2.3, ā = (1, 1, 1)/√3, ϑ = 2π/3", r);
+    show("2.2, x̄_R^s = R̄ · ē_1", (r * Column::e1()).named("x_R"));
+    show("2.4, [R̄]ᵀ", r.transpose());
+    show("2.5, E^s_r = R̄", Transform::<S, R>::from_rotation(r));
+    let v = axis.try_normalize()? * angle;
+    show("2.8, e^{ϑã}", Rotation::exp(v));
+    show(
+        "2.7, 12 terms of the series",
+        Rotation::exp_series(v, 12).named("R"),
+    );
+    let (a, theta) = r.axis_angle();
+    show("2.11/2.12, the axis back", a.named("a"));
+    println!("ϑ = {theta:.6} = 2π/3 + {:.1e}  (2.10)", theta - angle);
+    let (a_pi, theta_pi) =
+        Rotation::<S>::from_axis_angle(Column::new(1.0, -1.0, 0.0), PI)?.axis_angle();
+    show("2.12, a half turn: ā up to sign", a_pi.named("a"));
+    println!("ϑ = {theta_pi} = π  (2.12)");
+
+    heading("2.2 Multiple rotations");
+    let r1 = Rotation::<S>::about_e3(FRAC_PI_2);
+    let r2 = Rotation::<S>::about_e1(FRAC_PI_2);
+    show("2.16, R̄ = R̄₂ · R̄₁", (r2 * r1).named("R"));
+    show("2.18, R̄₁ · R̄₂ ≠ R̄₂ · R̄₁", (r1 * r2).named("R"));
+    let sum = Rotation::exp(Column::new(FRAC_PI_2, 0.0, FRAC_PI_2));
+    println!(
+        "angle between e^{{ϑ₂ã₂}}·e^{{ϑ₁ã₁}} and e^{{ϑ₁ã₁+ϑ₂ã₂}}: {:.4} rad  (2.19)",
+        (r2 * r1).angle_to(sum)
+    );
+
+    heading("2.3 Infinitesimal rotations");
+    let small = Column::<S>::new(1e-3, -2e-3, 5e-4);
+    show(
+        "2.20, ΔR̄ ≈ I + Δϑ ã",
+        Rotation::first_order(small).named("ΔR"),
+    );
+    let error = Rotation::exp(small).to_tensor() - Rotation::first_order(small);
+    let largest = error
+        .to_rows()
+        .iter()
+        .flatten()
+        .fold(0.0_f64, |m, x| m.max(x.abs()));
+    println!("largest element of e^{{Δϑã}} − (I + Δϑã): {largest:.2e} ≈ ½Δϑ²  (2.20)");
+    Ok(())
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("The Hassenpflug notation, in types: a tour of the paper");
     section_1()?;
+    section_2()?;
     Ok(())
 }
