@@ -122,7 +122,8 @@ macro_rules! tagged_common {
 }
 
 /// Sums, differences, negation and scalar multiples within one base, for a
-/// tagged type built by `Self::from_data`.
+/// tagged type built by `Self::from_data`. (`x * k` is written out in
+/// `product.rs`, so that rustc quotes a readable impl when a product fails.)
 macro_rules! vector_space {
     ($ty:ident < $($tag:ident),+ >, $field:ident, $kind:ident) => {
         impl<$($tag,)+ T: $crate::Scalar> core::ops::Add for $ty<$($tag,)+ T> {
@@ -146,14 +147,6 @@ macro_rules! vector_space {
             #[inline]
             fn neg(self) -> Self {
                 Self::from_data($crate::impls::$kind::map(self.$field, |a| -a))
-            }
-        }
-
-        impl<$($tag,)+ T: $crate::Scalar> core::ops::Mul<T> for $ty<$($tag,)+ T> {
-            type Output = Self;
-            #[inline]
-            fn mul(self, k: T) -> Self {
-                Self::from_data($crate::impls::$kind::map(self.$field, |a| a * k))
             }
         }
 

@@ -19,6 +19,33 @@ use core::ops::Mul;
 use crate::mat3;
 use crate::{Column, Rotation, Row, Scalar, Tensor, Transform};
 
+/// x̄^a · k: a scalar multiple, in the same base.
+impl<A, T: Scalar> Mul<T> for Column<A, T> {
+    type Output = Column<A, T>;
+    #[inline]
+    fn mul(self, k: T) -> Column<A, T> {
+        Column::from_array(self.to_array().map(|x| x * k))
+    }
+}
+
+/// x̲_a · k: a scalar multiple, in the same base.
+impl<A, T: Scalar> Mul<T> for Row<A, T> {
+    type Output = Row<A, T>;
+    #[inline]
+    fn mul(self, k: T) -> Row<A, T> {
+        Row::from_array(self.to_array().map(|x| x * k))
+    }
+}
+
+/// X^a_b · k: a scalar multiple, in the same bases.
+impl<A, B, T: Scalar> Mul<T> for Tensor<A, B, T> {
+    type Output = Tensor<A, B, T>;
+    #[inline]
+    fn mul(self, k: T) -> Tensor<A, B, T> {
+        Tensor::from_rows(self.to_rows().map(|row| row.map(|x| x * k)))
+    }
+}
+
 /// x̲_a · ū^a: the scalar product (1.5b).
 impl<A, T: Scalar> Mul<Column<A, T>> for Row<A, T> {
     type Output = T;
@@ -65,61 +92,61 @@ impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Tensor<A, B, T> {
 }
 
 /// E^s_r · x̄^r = x̄^s (1.13).
-impl<S, R, T: Scalar> Mul<Column<R, T>> for Transform<S, R, T> {
-    type Output = Column<S, T>;
+impl<A, B, T: Scalar> Mul<Column<B, T>> for Transform<A, B, T> {
+    type Output = Column<A, T>;
     #[inline]
-    fn mul(self, x: Column<R, T>) -> Column<S, T> {
+    fn mul(self, x: Column<B, T>) -> Column<A, T> {
         Column::from_array(mat3::mul_vec(self.as_rows(), x.as_array()))
     }
 }
 
 /// x̲_s · E^s_r = x̲_r.
-impl<S, R, T: Scalar> Mul<Transform<S, R, T>> for Row<S, T> {
-    type Output = Row<R, T>;
+impl<A, B, T: Scalar> Mul<Transform<A, B, T>> for Row<A, T> {
+    type Output = Row<B, T>;
     #[inline]
-    fn mul(self, e: Transform<S, R, T>) -> Row<R, T> {
+    fn mul(self, e: Transform<A, B, T>) -> Row<B, T> {
         Row::from_array(mat3::vec_mul(self.as_array(), e.as_rows()))
     }
 }
 
 /// E^s_r · E^r_q = E^s_q (2.17).
-impl<S, R, Q, T: Scalar> Mul<Transform<R, Q, T>> for Transform<S, R, T> {
-    type Output = Transform<S, Q, T>;
+impl<A, B, C, T: Scalar> Mul<Transform<B, C, T>> for Transform<A, B, T> {
+    type Output = Transform<A, C, T>;
     #[inline]
-    fn mul(self, e: Transform<R, Q, T>) -> Transform<S, Q, T> {
+    fn mul(self, e: Transform<B, C, T>) -> Transform<A, C, T> {
         Transform::from_rows_unchecked(mat3::mul(self.as_rows(), e.as_rows()))
     }
 }
 
 /// E^s_r · X^r_b = X^s_b: a change of the tensor's upper base.
-impl<S, R, B, T: Scalar> Mul<Tensor<R, B, T>> for Transform<S, R, T> {
-    type Output = Tensor<S, B, T>;
+impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Transform<A, B, T> {
+    type Output = Tensor<A, C, T>;
     #[inline]
-    fn mul(self, x: Tensor<R, B, T>) -> Tensor<S, B, T> {
+    fn mul(self, x: Tensor<B, C, T>) -> Tensor<A, C, T> {
         Tensor::from_rows(mat3::mul(self.as_rows(), x.as_rows()))
     }
 }
 
 /// X^a_s · E^s_r = X^a_r: a change of the tensor's lower base.
-impl<A, S, R, T: Scalar> Mul<Transform<S, R, T>> for Tensor<A, S, T> {
-    type Output = Tensor<A, R, T>;
+impl<A, B, C, T: Scalar> Mul<Transform<B, C, T>> for Tensor<A, B, T> {
+    type Output = Tensor<A, C, T>;
     #[inline]
-    fn mul(self, e: Transform<S, R, T>) -> Tensor<A, R, T> {
+    fn mul(self, e: Transform<B, C, T>) -> Tensor<A, C, T> {
         Tensor::from_rows(mat3::mul(self.as_rows(), e.as_rows()))
     }
 }
 
 /// R̄ · x̄^s = x̄_R^s (1.19).
-impl<S, T: Scalar> Mul<Column<S, T>> for Rotation<S, T> {
-    type Output = Column<S, T>;
+impl<A, T: Scalar> Mul<Column<A, T>> for Rotation<A, T> {
+    type Output = Column<A, T>;
     #[inline]
-    fn mul(self, x: Column<S, T>) -> Column<S, T> {
+    fn mul(self, x: Column<A, T>) -> Column<A, T> {
         Column::from_array(mat3::mul_vec(self.as_rows(), x.as_array()))
     }
 }
 
 /// R̄₂ · R̄₁ (2.16): first R̄₁, then R̄₂.
-impl<S, T: Scalar> Mul for Rotation<S, T> {
+impl<A, T: Scalar> Mul<Rotation<A, T>> for Rotation<A, T> {
     type Output = Self;
     #[inline]
     fn mul(self, first: Self) -> Self {
@@ -128,28 +155,28 @@ impl<S, T: Scalar> Mul for Rotation<S, T> {
 }
 
 /// x̲_s · R̄ = [R̄ᵀ · x̄^s]ᵀ.
-impl<S, T: Scalar> Mul<Rotation<S, T>> for Row<S, T> {
-    type Output = Row<S, T>;
+impl<A, T: Scalar> Mul<Rotation<A, T>> for Row<A, T> {
+    type Output = Row<A, T>;
     #[inline]
-    fn mul(self, r: Rotation<S, T>) -> Row<S, T> {
+    fn mul(self, r: Rotation<A, T>) -> Row<A, T> {
         Row::from_array(mat3::vec_mul(self.as_array(), r.as_rows()))
     }
 }
 
 /// R^s_s · X^s_b = Y^s_b.
-impl<S, B, T: Scalar> Mul<Tensor<S, B, T>> for Rotation<S, T> {
-    type Output = Tensor<S, B, T>;
+impl<A, B, T: Scalar> Mul<Tensor<A, B, T>> for Rotation<A, T> {
+    type Output = Tensor<A, B, T>;
     #[inline]
-    fn mul(self, x: Tensor<S, B, T>) -> Tensor<S, B, T> {
+    fn mul(self, x: Tensor<A, B, T>) -> Tensor<A, B, T> {
         Tensor::from_rows(mat3::mul(self.as_rows(), x.as_rows()))
     }
 }
 
 /// X^a_s · R^s_s = Y^a_s.
-impl<A, S, T: Scalar> Mul<Rotation<S, T>> for Tensor<A, S, T> {
-    type Output = Tensor<A, S, T>;
+impl<A, B, T: Scalar> Mul<Rotation<B, T>> for Tensor<A, B, T> {
+    type Output = Tensor<A, B, T>;
     #[inline]
-    fn mul(self, r: Rotation<S, T>) -> Tensor<A, S, T> {
+    fn mul(self, r: Rotation<B, T>) -> Tensor<A, B, T> {
         Tensor::from_rows(mat3::mul(self.as_rows(), r.as_rows()))
     }
 }

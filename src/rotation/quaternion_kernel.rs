@@ -91,7 +91,7 @@ mod tests {
     #[test]
     fn round_trip_of_a_half_turn_about_a_mixed_sign_axis() {
         let h = core::f64::consts::FRAC_1_SQRT_2;
-        let m = [[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]];
+        let m: [[f64; 3]; 3] = [[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]];
         let q = from_matrix(&m);
         assert!((q[1].abs() - h).abs() < 2.0 * f64::EPSILON);
         assert_eq!(q[1].signum(), -q[2].signum());
