@@ -1,0 +1,381 @@
+//! Section 2 of the paper: general rotations, (2.1)–(2.24).
+//!
+//! Tolerances are multiples of ε = `f64::EPSILON`. The accuracy tests
+//! against the double-double reference are in `tests/rotation_accuracy.rs`.
+
+use core::f64::consts::{FRAC_PI_2, PI};
+
+use approx::assert_abs_diff_eq;
+use hassenpflug::{AxisAngleError, Column, Rotation, Tensor, Transform};
+use proptest::prelude::*;
+
+hassenpflug::frame! {
+    pub S = "s";
+    pub R = "r";
+}
+
+const EPS: f64 = f64::EPSILON;
+
+fn largest(t: Tensor<S, S>) -> f64 {
+    t.to_rows()
+        .iter()
+        .flatten()
+        .fold(0.0, |m: f64, x| m.max(x.abs()))
+}
+
+fn max_diff(a: Rotation<S>, b: Rotation<S>) -> f64 {
+    largest(a.to_tensor() - b.to_tensor())
+}
+
+fn axis() -> impl Strategy<Value = Column<S>> {
+    prop::array::uniform3(-1.0..1.0_f64)
+        .prop_filter("non-zero", |a| a.iter().map(|x| x * x).sum::<f64>() > 1e-6)
+        .prop_map(Column::from_array)
+}
+
+fn angle() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        -10.0..10.0_f64,
+        (0.0..PI),
+        (-16..-1_i32).prop_map(|k| PI - 10f64.powi(k)),
+        (-300..0_i32).prop_map(|k| 10f64.powi(k)),
+        Just(0.0),
+        Just(PI),
+    ]
+}
+
+fn rotation() -> impl Strategy<Value = Rotation<S>> {
+    (axis(), angle()).prop_map(|(a, t)| Rotation::from_axis_angle(a, t).expect("valid input"))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    /// Every constructed rotation is orthonormal with det +1 to a few ε.
+    /// Elements within 4 ε of exact give |E·Eᵀ − I| up to about 12 ε (the
+    /// worst of 10⁶ random cases near π measured 11.5 ε), so 16 ε.
+    #[test]
+    fn constructed_rotations_are_rotations(r in rotation(), v in prop::array::uniform3(-4.0..4.0_f64)) {
+        for m in [r, Rotation::exp(Column::from_array(v))] {
+            prop_assert!(m.orthonormality_error() <= 16.0 * EPS, "{}", m.orthonormality_error() / EPS);
+            prop_assert!((m.determinant() - 1.0).abs() <= 16.0 * EPS);
+            prop_assert!(Rotation::<S>::try_from_rows(m.to_rows()).is_ok());
+        }
+    }
+
+    /// (2.3) against (2.1): R̄·x̄ = x̄ + sin ϑ (ā × x̄) + (1 − cos ϑ) ā × (ā × x̄).
+    #[test]
+    fn rodrigues_matches_the_vector_form(a in axis(), t in -10.0..10.0_f64, x in prop::array::uniform3(-1.0..1.0_f64)) {
+        let x = Column::<S>::from_array(x);
+        let unit = a.try_normalize().unwrap();
+        let expected = x + unit.cross(x) * t.sin() + unit.cross(unit.cross(x)) * (1.0 - t.cos());
+        let got = Rotation::from_axis_angle(a, t).unwrap() * x;
+        prop_assert!((got - expected).norm() <= 8.0 * EPS, "{}", (got - expected).norm() / EPS);
+    }
+
+    /// (2.4): the transpose is the rotation through −ϑ, and the inverse.
+    #[test]
+    fn transpose_is_the_opposite_angle(a in axis(), t in angle()) {
+        let r = Rotation::from_axis_angle(a, t).unwrap();
+        let back = Rotation::from_axis_angle(a, -t).unwrap();
+        prop_assert!(max_diff(r.transpose(), back) <= 2.0 * EPS);
+        prop_assert!(max_diff(r.transpose() * r, Rotation::identity()) <= 8.0 * EPS);
+    }
+
+    /// The axis is unchanged by the rotation: R̄ · ā = ā (2.12).
+    #[test]
+    fn the_axis_is_the_eigenvector_of_eigenvalue_one(r in rotation()) {
+        let (a, _) = r.axis_angle();
+        prop_assert!((r * a - a).norm() <= 8.0 * EPS, "{}", (r * a - a).norm() / EPS);
+        prop_assert!((a.norm() - 1.0).abs() <= 2.0 * EPS);
+    }
+
+    /// exp∘log is the identity on rotations.
+    #[test]
+    fn exp_of_log(r in rotation()) {
+        let again = Rotation::exp(r.log());
+        prop_assert!(max_diff(again, r) <= 8.0 * EPS, "{}", max_diff(again, r) / EPS);
+    }
+
+    /// log∘exp is the identity on rotation vectors of length below π.
+    #[test]
+    fn log_of_exp(a in axis(), t in 0.0..(PI - 1e-6)) {
+        let v = a.try_normalize().unwrap() * t;
+        let back = Rotation::exp(v).log();
+        prop_assert!((back - v).norm() <= 8.0 * EPS * v.norm(), "{}", (back - v).norm() / (EPS * v.norm()));
+    }
+
+    /// axis_angle inverts from_axis_angle, for angles in [0, π].
+    #[test]
+    fn axis_angle_inverts_from_axis_angle(a in axis(), t in 1e-300..PI) {
+        let unit = a.try_normalize().unwrap();
+        let (b, u) = Rotation::from_axis_angle(unit, t).unwrap().axis_angle();
+        prop_assert!((u - t).abs() <= 8.0 * EPS * t, "angle {t}: {}", (u - t).abs() / (EPS * t));
+        // Near π the axis is defined by the matrix to within ε / (π − ϑ)
+        // in sign only; its direction is accurate.
+        prop_assert!(b.cross(unit).norm() <= 8.0 * EPS, "{}", b.cross(unit).norm() / EPS);
+        if PI - t > 1e-12 {
+            prop_assert!(b.dot(unit) > 0.0);
+        }
+    }
+
+    /// (2.16): composition is the product of the matrices, applied right to
+    /// left, and associative.
+    #[test]
+    fn composition_is_the_matrix_product(r1 in rotation(), r2 in rotation(), r3 in rotation(), x in prop::array::uniform3(-1.0..1.0_f64)) {
+        let x = Column::<S>::from_array(x);
+        let product = r2.to_tensor() * r1.to_tensor();
+        prop_assert_eq!((r2 * r1).to_rows(), product.to_rows());
+        prop_assert!(((r2 * r1) * x - r2 * (r1 * x)).norm() <= 4.0 * EPS);
+        prop_assert!(max_diff((r3 * r2) * r1, r3 * (r2 * r1)) <= 8.0 * EPS);
+        // (2.18): [R̄₂ · R̄₁]ᵀ = R̄₁ᵀ · R̄₂ᵀ, exactly: the same products.
+        prop_assert_eq!((r2 * r1).transpose(), r1.transpose() * r2.transpose());
+    }
+
+    /// (2.19): about parallel axes, rotations add.
+    #[test]
+    fn rotations_about_parallel_axes_add(a in axis(), t1 in -3.0..3.0_f64, t2 in -3.0..3.0_f64) {
+        let unit = a.try_normalize().unwrap();
+        let product = Rotation::exp(unit * t2) * Rotation::exp(unit * t1);
+        let sum = Rotation::exp(unit * (t1 + t2));
+        // Three rotations of ≤ 4 ε each and one product of ≤ 3 ε: 16 ε.
+        prop_assert!(max_diff(product, sum) <= 16.0 * EPS, "{}", max_diff(product, sum) / EPS);
+        prop_assert!(max_diff(product, Rotation::exp(unit * t1) * Rotation::exp(unit * t2)) <= 16.0 * EPS);
+    }
+
+    /// (2.19): about axes that are not parallel, rotations neither commute
+    /// nor add. For ϑ₁ā₁ and ϑ₂ā₂ the commutator's size is about
+    /// ϑ₁ϑ₂ |ā₁ × ā₂|, so the test asks for a tenth of that.
+    #[test]
+    fn rotations_about_different_axes_neither_commute_nor_add(a1 in axis(), a2 in axis(), t1 in 0.1..1.0_f64, t2 in 0.1..1.0_f64) {
+        let (u1, u2) = (a1.try_normalize().unwrap(), a2.try_normalize().unwrap());
+        let sine = u1.cross(u2).norm();
+        prop_assume!(sine > 0.1);
+        let (r1, r2) = (Rotation::exp(u1 * t1), Rotation::exp(u2 * t2));
+        let expected = 0.1 * t1 * t2 * sine;
+        prop_assert!((r2 * r1).angle_to(r1 * r2) > expected);
+        prop_assert!((r2 * r1).angle_to(Rotation::exp(u1 * t1 + u2 * t2)) > 0.5 * expected * 0.1);
+    }
+
+    /// The angle between two rotations is a metric: symmetric, zero on the
+    /// diagonal, and the triangle inequality holds.
+    #[test]
+    fn angle_to_is_a_metric(a in rotation(), b in rotation(), c in rotation()) {
+        prop_assert!(a.angle_to(a) <= 8.0 * EPS);
+        prop_assert!((a.angle_to(b) - b.angle_to(a)).abs() <= 16.0 * EPS);
+        prop_assert!(a.angle_to(c) <= a.angle_to(b) + b.angle_to(c) + 32.0 * EPS);
+        prop_assert!(a.angle_to(b) <= PI);
+    }
+
+    /// slerp starts and ends at its ends, moves at a constant rate and stays
+    /// on the rotation group.
+    #[test]
+    fn slerp_is_the_geodesic(a in rotation(), b in rotation(), t in 0.0..1.0_f64) {
+        let total = a.angle_to(b);
+        prop_assume!(total < PI - 1e-3);
+        let m = a.slerp(b, t);
+        prop_assert!(max_diff(a.slerp(b, 0.0), a) <= 8.0 * EPS);
+        prop_assert!(max_diff(a.slerp(b, 1.0), b) <= 16.0 * EPS);
+        prop_assert!((a.angle_to(m) - t * total).abs() <= 32.0 * EPS);
+        prop_assert!((m.angle_to(b) - (1.0 - t) * total).abs() <= 32.0 * EPS);
+        prop_assert!(m.orthonormality_error() <= 16.0 * EPS, "{}", m.orthonormality_error() / EPS);
+    }
+
+    /// (2.20): the first-order rotation differs from the exact one by
+    /// ½Δϑ² in its largest element (the ã² term), to within Δϑ³.
+    #[test]
+    fn first_order_error_is_second_order(a in axis(), k in 2..6_i32) {
+        let unit = a.try_normalize().unwrap();
+        let dt = 10f64.powi(-k);
+        let error = largest(Rotation::exp(unit * dt).to_tensor() - Rotation::first_order(unit * dt));
+        let second = largest((unit.tilde() * unit.tilde()) * (0.5 * dt * dt));
+        prop_assert!((error - second).abs() <= dt * dt * dt + 4.0 * EPS, "{error} vs {second}");
+    }
+}
+
+#[test]
+fn first_order_and_commutation_errors_fall_as_the_square() {
+    // (2.20) and (2.23): halving Δϑ quarters both errors.
+    let (u1, u2) = (
+        Column::<S>::new(1.0, 2.0, 2.0) / 3.0,
+        Column::<S>::new(0.0, 0.6, -0.8),
+    );
+    let mut previous: Option<(f64, f64)> = None;
+    for k in 0..8 {
+        let dt = 1e-2 / 2f64.powi(k);
+        let first = largest(Rotation::exp(u1 * dt).to_tensor() - Rotation::first_order(u1 * dt));
+        let (d1, d2) = (Rotation::first_order(u1 * dt), Rotation::first_order(u2 * dt));
+        let commutation = largest(d1 * d2 - d2 * d1);
+        if let Some((p1, p2)) = previous {
+            assert!((p1 / first - 4.0).abs() < 0.01, "first-order ratio {}", p1 / first);
+            assert!((p2 / commutation - 4.0).abs() < 1e-6, "commutation ratio {}", p2 / commutation);
+        }
+        previous = Some((first, commutation));
+    }
+}
+
+#[test]
+fn infinitesimal_rotations_add_in_any_order() {
+    // (2.24): the product of n first-order rotations is I + Σ Δϑᵢ ãᵢ to first order.
+    let steps: Vec<Column<S>> = (0..10)
+        .map(|i| Column::new(1e-6 * f64::from(i), -2e-6, 3e-6 / f64::from(i + 1)))
+        .collect();
+    let forward = steps.iter().fold(Tensor::identity(), |p, d| p * Rotation::first_order(*d));
+    let backward = steps.iter().rev().fold(Tensor::identity(), |p, d| p * Rotation::first_order(*d));
+    let sum: Column<S> = steps.iter().copied().sum();
+    let linear = Rotation::first_order(sum);
+    // The neglected terms are products of two or more steps, each element
+    // bounded by Σ_{i<j} |Δϑᵢ| |Δϑⱼ| (and smaller terms).
+    let sizes: Vec<f64> = steps.iter().map(|d| d.norm()).collect();
+    let pairs: f64 = (0..sizes.len())
+        .flat_map(|i| (i + 1..sizes.len()).map(move |j| (i, j)))
+        .map(|(i, j)| sizes[i] * sizes[j])
+        .sum();
+    assert!(largest(forward - linear) <= 1.01 * pairs, "{} > {pairs}", largest(forward - linear));
+    assert!(largest(backward - linear) <= 1.01 * pairs);
+    // ... and they are really there: the products differ in second order.
+    assert!(largest(forward - backward) > 0.0);
+}
+
+#[test]
+fn exp_series_converges_to_the_closed_form() {
+    // (2.7) truncated after n terms errs by about ϑⁿ/n!.
+    let v = Column::<S>::new(0.9, -1.2, 2.0);
+    let theta = v.norm();
+    let closed = Rotation::exp(v).to_tensor();
+    let mut factorial = 1.0;
+    for n in 1..=30_u32 {
+        factorial *= f64::from(n);
+        let error = largest(closed - Rotation::exp_series(v, n));
+        let bound = theta.powi(n as i32) / factorial * 2.0 + 8.0 * EPS;
+        assert!(error <= bound, "{n} terms: {error:e} > {bound:e}");
+    }
+    assert!(largest(closed - Rotation::exp_series(v, 40)) <= 8.0 * EPS);
+}
+
+#[test]
+fn exact_cases_at_zero_quarter_and_half_turns() {
+    let identity = Rotation::<S>::from_axis_angle(Column::new(0.0, 0.0, 5.0), 0.0).unwrap();
+    assert_eq!(identity, Rotation::identity());
+    assert_eq!(Rotation::<S>::exp(Column::zero()), Rotation::identity());
+    assert_eq!(Rotation::<S>::identity().axis_angle(), (Column::e1(), 0.0));
+    assert_eq!(Rotation::<S>::identity().log(), Column::zero());
+
+    let quarter = Rotation::<S>::from_axis_angle(Column::e3(), FRAC_PI_2).unwrap();
+    let expected = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    assert_abs_diff_eq!(quarter, Rotation::try_from_rows(expected).unwrap(), epsilon = EPS);
+    assert_abs_diff_eq!(quarter, Rotation::about_e3(FRAC_PI_2), epsilon = EPS);
+    let (a, t) = quarter.axis_angle();
+    assert_abs_diff_eq!(a, Column::e3(), epsilon = EPS);
+    assert!((t - FRAC_PI_2).abs() <= EPS);
+
+    // Half turns: R̄ = 2āā̲ − I, exactly, about each coordinate axis.
+    for (i, e) in [Column::<S>::e1(), Column::e2(), Column::e3()].into_iter().enumerate() {
+        let half = Rotation::from_axis_angle(e, PI).unwrap();
+        let exact = (e * e.transpose()) * 2.0 - Tensor::identity();
+        assert!(largest(half.to_tensor() - exact) <= EPS, "axis {i}");
+        let (a, t) = half.axis_angle();
+        assert_eq!(t, PI);
+        assert_eq!(a.cross(e), Column::zero());
+    }
+}
+
+#[test]
+fn half_turn_about_mixed_sign_axes() {
+    // The case pytransform3d got wrong: a half turn about (1, −1, 0)/√2, whose
+    // axis must come back up to sign, not as (1, 1, 0)/√2.
+    for raw in [
+        [1.0, -1.0, 0.0],
+        [1.0, 0.0, -1.0],
+        [0.0, 1.0, -1.0],
+        [1.0, -1.0, 1.0],
+        [-1.0, 2.0, -3.0],
+        [1.0, -1e-8, 0.0],
+    ] {
+        let axis = Column::<S>::from_array(raw).try_normalize().unwrap();
+        let r = Rotation::from_axis_angle(axis, PI).unwrap();
+        let (a, t) = r.axis_angle();
+        assert_eq!(t, PI, "{raw:?}");
+        assert!(a.cross(axis).norm() <= 4.0 * EPS, "{raw:?}: {a:?}");
+        let log = r.log();
+        assert!((log.norm() - PI).abs() <= 4.0 * EPS);
+        assert!(max_diff(Rotation::exp(log), r) <= 8.0 * EPS);
+    }
+}
+
+#[test]
+fn tiny_angles_lose_nothing() {
+    // sin ϑ rounds to ϑ for ϑ < 2⁻²⁶ ≈ 1.5 × 10⁻⁸.
+    for k in [9, 16, 100, 200, 300, 307] {
+        let t = 10f64.powi(-k);
+        let v = Column::<S>::new(0.0, t, 0.0);
+        let r = Rotation::exp(v);
+        assert_eq!(r.to_rows()[0][2], t, "10^-{k}");
+        assert_eq!(r.to_rows()[2][0], -t, "10^-{k}");
+        let back = r.log();
+        assert!((back - v).norm() <= EPS * t, "10^-{k}: {back:?}");
+    }
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    let e1 = Column::<S>::e1();
+    assert_eq!(Rotation::from_axis_angle(Column::<S>::zero(), 1.0), Err(AxisAngleError::ZeroAxis));
+    assert_eq!(
+        Rotation::from_axis_angle(Column::<S>::new(f64::NAN, 0.0, 1.0), 1.0),
+        Err(AxisAngleError::NonFiniteAxis)
+    );
+    assert_eq!(
+        Rotation::from_axis_angle(Column::<S>::new(f64::INFINITY, 0.0, 1.0), 1.0),
+        Err(AxisAngleError::NonFiniteAxis)
+    );
+    assert_eq!(Rotation::from_axis_angle(e1, f64::NAN), Err(AxisAngleError::NonFiniteAngle));
+    assert_eq!(Rotation::from_axis_angle(e1, f64::NEG_INFINITY), Err(AxisAngleError::NonFiniteAngle));
+    assert_eq!(
+        Rotation::try_exp(Column::<S>::new(0.0, f64::NAN, 0.0)),
+        Err(AxisAngleError::NonFiniteRotationVector)
+    );
+    assert!(Rotation::exp(Column::<S>::new(0.0, f64::NAN, 0.0)).to_rows()[0][0].is_nan());
+    assert!(Rotation::try_exp(Column::<S>::new(0.0, 1.0, 0.0)).is_ok());
+    assert!(AxisAngleError::ZeroAxis.to_string().contains("zero"));
+    // A tiny but non-zero axis is a direction.
+    assert!(Rotation::from_axis_angle(Column::<S>::new(0.0, 0.0, 1e-310), 1.0).is_ok());
+}
+
+#[test]
+fn rotations_about_the_coordinate_axes_match_from_axis_angle() {
+    for t in [-3.0, -0.5, 0.0, 1e-9, 0.7, 2.0, PI] {
+        for (r, e) in [
+            (Rotation::<S>::about_e1(t), Column::e1()),
+            (Rotation::about_e2(t), Column::e2()),
+            (Rotation::about_e3(t), Column::e3()),
+        ] {
+            assert!(max_diff(r, Rotation::from_axis_angle(e, t).unwrap()) <= 2.0 * EPS);
+        }
+    }
+}
+
+#[test]
+fn passive_reading_and_retagging() {
+    // (2.5), (1.20), (1.21): E^s_r = R̄, R^r_r = R^s_s.
+    let r = Rotation::<S>::from_axis_angle(Column::new(1.0, 2.0, 3.0), 0.8).unwrap();
+    let e_sr = Transform::<S, R>::from_rotation(r);
+    assert_eq!(e_sr.to_rows(), r.to_rows());
+    assert_eq!(e_sr.to_rotation(), r);
+    let in_r: Rotation<R> = r.expressed_in(e_sr.transpose());
+    assert!(largest((in_r.to_tensor() - r.in_rotated_base::<R>().to_tensor()).retag()) <= 4.0 * EPS);
+    // The axis has the same components in both bases: E^r_s · ā^s = ā^s.
+    let (a, _) = r.axis_angle();
+    assert!((e_sr.transpose() * a - a.retag::<R>()).norm() <= 4.0 * EPS);
+}
+
+#[test]
+fn f32_rotations() {
+    let r = Rotation::<S, f32>::from_axis_angle(Column::new(1.0, 1.0, 0.0), 1.0).unwrap();
+    assert!(r.orthonormality_error() <= 4.0 * f32::EPSILON);
+    let (a, t) = r.axis_angle();
+    assert!((t - 1.0).abs() <= 4.0 * f32::EPSILON);
+    assert!((a.to_array()[0] - core::f32::consts::FRAC_1_SQRT_2).abs() <= 4.0 * f32::EPSILON);
+    let tiny = Rotation::<S, f32>::exp(Column::new(1e-40, 0.0, 0.0));
+    assert_eq!(tiny.log().to_array()[0], 1e-40);
+}
