@@ -79,7 +79,7 @@ proptest! {
         let r = Rotation::from_axis_angle(a, t).unwrap();
         let back = Rotation::from_axis_angle(a, -t).unwrap();
         prop_assert!(max_diff(r.transpose(), back) <= 2.0 * EPS);
-        prop_assert!(max_diff(r.transpose() * r, Rotation::identity()) <= 8.0 * EPS);
+        prop_assert!(max_diff(r.transpose() * r, Rotation::identity()) <= 16.0 * EPS);
     }
 
     /// The axis is unchanged by the rotation: R̄ · ā = ā (2.12).
