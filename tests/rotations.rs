@@ -1,7 +1,11 @@
 //! Section 2 of the paper: general rotations, (2.1)–(2.24).
 //!
-//! Tolerances are multiples of ε = `f64::EPSILON`. The accuracy tests
-//! against the double-double reference are in `tests/rotation_accuracy.rs`.
+//! Tolerances are multiples of ε = `f64::EPSILON`. The accuracy tests at the
+//! end compare with a double-double reference (`tests/common/`, itself
+//! checked against mpmath by `tests/reference_check.rs`); run
+//! `cargo test --test rotations -- --nocapture accuracy` to see the figures.
+
+mod common;
 
 use core::f64::consts::{FRAC_PI_2, PI};
 
@@ -378,4 +382,127 @@ fn f32_rotations() {
     assert!((a.to_array()[0] - core::f32::consts::FRAC_1_SQRT_2).abs() <= 4.0 * f32::EPSILON);
     let tiny = Rotation::<S, f32>::exp(Column::new(1e-40, 0.0, 0.0));
     assert_eq!(tiny.log().to_array()[0], 1e-40);
+}
+
+mod accuracy {
+    //! Every element of `from_axis_angle` and `exp` within 4 ε of the exact
+    //! rotation; the angle of `axis_angle` and the vector of `log` within 8 ε
+    //! relative, over 10⁴ mixed cases and every special angle.
+
+    use super::common::double_double::Dd;
+    use super::common::reference::{self, Case};
+    use super::*;
+
+    const CASES: usize = 12_000;
+
+    fn all_cases() -> Vec<Case> {
+        let mut cases = reference::labelled_cases(CASES, 0x5eed_2024);
+        cases.extend(reference::special_cases(0x5eed_0002));
+        cases
+    }
+
+    /// The worst error over the cases, in ε, and the case it came from.
+    #[derive(Default)]
+    struct Worst {
+        error: f64,
+        case: Option<Case>,
+        count: usize,
+    }
+
+    impl Worst {
+        fn record(&mut self, error: f64, case: Case) {
+            self.count += 1;
+            if !(error <= self.error) {
+                self.error = error;
+                self.case = Some(case);
+            }
+        }
+
+        fn check(&self, what: &str, bound: f64) {
+            eprintln!(
+                "accuracy: {what}: worst {:.2} ε over {} cases (bound {bound} ε), at {:?}",
+                self.error, self.count, self.case
+            );
+            assert!(self.count >= CASES, "{what}: only {} cases", self.count);
+            assert!(self.error <= bound, "{what}: {} ε > {bound} ε at {:?}", self.error, self.case);
+        }
+    }
+
+    #[test]
+    fn accuracy_from_axis_angle_and_exp_every_element_within_4_eps() {
+        let (mut rodrigues, mut exp) = (Worst::default(), Worst::default());
+        for case in all_cases() {
+            let r = Rotation::<S>::from_axis_angle(Column::from_array(case.axis), case.angle).unwrap();
+            let exact = reference::rodrigues(case.axis, case.angle);
+            rodrigues.record(reference::max_abs_diff_mat(&r.to_rows(), &exact) / EPS, case);
+
+            let v = Column::<S>::from_array(case.axis) * case.angle;
+            let exact = reference::exp_map(v.to_array());
+            exp.record(reference::max_abs_diff_mat(&Rotation::exp(v).to_rows(), &exact) / EPS, case);
+        }
+        rodrigues.check("from_axis_angle, max element error", 4.0);
+        exp.check("exp, max element error", 4.0);
+    }
+
+    /// The angle in [0, π] and the rotation vector of the exact rotation
+    /// about `axis` through `angle` (which may exceed π by an ulp or two).
+    fn exact_log(case: &Case) -> (Dd, [Dd; 3]) {
+        let a = reference::unit_axis(case.axis);
+        let theta = Dd::from_f64(case.angle);
+        if theta > Dd::PI {
+            let folded = Dd::PI * 2.0 - theta;
+            (folded, a.map(|x| -x * folded))
+        } else {
+            (theta, a.map(|x| x * theta))
+        }
+    }
+
+    fn relative(error: Dd, size: Dd) -> f64 {
+        if size.is_zero() {
+            error.to_f64()
+        } else {
+            (error / size).to_f64()
+        }
+    }
+
+    #[test]
+    fn accuracy_axis_angle_and_log_within_8_eps_relative() {
+        let (mut angles, mut vectors, mut axes) = (Worst::default(), Worst::default(), 0);
+        for case in all_cases() {
+            let rows = reference::mat_to_f64(&reference::rodrigues(case.axis, case.angle));
+            let r = Rotation::<S>::from_rows_unchecked(rows);
+            let (exact_angle, exact_vector) = exact_log(&case);
+
+            let (axis, angle) = r.axis_angle();
+            let angle_error = (Dd::from_f64(angle) - exact_angle).abs();
+            angles.record(relative(angle_error, exact_angle) / EPS, case);
+
+            let log = r.log().to_array();
+            let distance = |sign: f64| {
+                let d: Vec<Dd> = (0..3).map(|i| Dd::from_f64(sign * log[i]) - exact_vector[i]).collect();
+                (d[0].sqr() + d[1].sqr() + d[2].sqr()).sqrt()
+            };
+            let size = (exact_vector[0].sqr() + exact_vector[1].sqr() + exact_vector[2].sqr()).sqrt();
+            // At ϑ = π exactly, ±πā are both logarithms of the matrix; a
+            // correctly rounded matrix cannot tell them apart.
+            let error = if case.angle == PI {
+                let (plus, minus) = (distance(1.0), distance(-1.0));
+                if plus < minus { plus } else { minus }
+            } else {
+                distance(1.0)
+            };
+            vectors.record(relative(error, size) / EPS, case);
+
+            if exact_angle.to_f64() > 0.0 {
+                let unit = reference::unit_axis(case.axis);
+                let sign = if case.angle > PI { -1.0 } else { 1.0 };
+                let along: Dd = (0..3).map(|i| unit[i] * (sign * axis.to_array()[i])).sum();
+                assert!(case.angle == PI || along.to_f64() > 0.0, "axis sign wrong at {case:?}");
+                axes += 1;
+            }
+        }
+        angles.check("axis_angle, relative angle error", 8.0);
+        vectors.check("log, relative rotation-vector error", 8.0);
+        assert!(axes > CASES / 2);
+    }
 }

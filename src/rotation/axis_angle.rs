@@ -69,19 +69,36 @@ impl<S, T: Scalar> Rotation<S, T> {
     }
 
     /// (2.9) for a unit axis `a` and a finite angle.
+    ///
+    /// Each element is formed so that no large product is subtracted from a
+    /// number of similar size: 1 − cos ϑ is 2 sin²(ϑ/2) when cos ϑ > 0 and
+    /// 1 − cos ϑ otherwise, and a diagonal element is cos ϑ + (1 − cos ϑ) aᵢ²
+    /// for a small aᵢ and 1 − (1 − cos ϑ)(aⱼ² + aₖ²) for a large one.
     pub(crate) fn rodrigues(a: [T; 3], angle: T) -> Self {
-        let sin = angle.sin();
-        let half_sin = (angle * lit(0.5)).sin();
-        // 1 − cos ϑ = 2 sin²(ϑ/2), without cancellation.
-        let versine = lit::<T>(2.0) * half_sin * half_sin;
-        let [a1, a2, a3] = a;
-        let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
-        let (v12, v13, v23) = (a1 * a2 * versine, a1 * a3 * versine, a2 * a3 * versine);
+        let (sin, cos) = angle.sin_cos();
         let one = T::one();
+        let versine = if cos > T::zero() {
+            let half_sin = (angle * lit(0.5)).sin();
+            lit::<T>(2.0) * half_sin * half_sin
+        } else {
+            one - cos
+        };
+        let [a1, a2, a3] = a;
+        let squares = [a1 * a1, a2 * a2, a3 * a3];
+        let diagonal = |i: usize| {
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            if squares[i] < lit(0.5) {
+                cos + versine * squares[i]
+            } else {
+                one - versine * (squares[j] + squares[k])
+            }
+        };
+        let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
+        let (v12, v13, v23) = (versine * (a1 * a2), versine * (a1 * a3), versine * (a2 * a3));
         Self::from_rows_unchecked([
-            [one - versine * (a2 * a2 + a3 * a3), v12 - s3, v13 + s2],
-            [v12 + s3, one - versine * (a1 * a1 + a3 * a3), v23 - s1],
-            [v13 - s2, v23 + s1, one - versine * (a1 * a1 + a2 * a2)],
+            [diagonal(0), v12 - s3, v13 + s2],
+            [v12 + s3, diagonal(1), v23 - s1],
+            [v13 - s2, v23 + s1, diagonal(2)],
         ])
     }
 
