@@ -58,3 +58,7 @@ pub(crate) fn short_type_name<A: ?Sized>() -> &'static str {
         None => full,
     }
 }
+
+/// The phantom field of a tagged type. `fn() -> X` keeps the tags from
+/// affecting `Send`, `Sync`, `Copy` or variance, and costs nothing.
+pub(crate) type Tags<X> = core::marker::PhantomData<fn() -> X>;

@@ -106,6 +106,7 @@ extern crate std;
 
 pub mod frame;
 mod impls;
+pub mod kinematics;
 mod mat3;
 pub mod notation;
 pub mod orthonormal;

@@ -12,12 +12,15 @@ use crate::scalar::{lit, Scalar};
 /// multiples of the scalar's machine epsilon ε.
 ///
 /// A matrix passes when every element of E·Eᵀ − I is within
-/// `TOLERANCE_IN_EPSILON · ε` (7.1 × 10⁻¹⁵ for `f64`, 3.8 × 10⁻⁶ for `f32`)
-/// and its determinant is within twice that of +1. The products of a few
-/// hundred rotations built by this crate stay inside it; a matrix read from
-/// six-decimal text does not, and wants
-/// [`orthonormalize`](crate::Transform::orthonormalize).
-pub const TOLERANCE_IN_EPSILON: u32 = 32;
+/// `TOLERANCE_IN_EPSILON · ε` (2.8 × 10⁻¹⁴ for `f64`, 1.5 × 10⁻⁵ for `f32`)
+/// and its determinant is within twice that of +1.
+///
+/// A single rotation built by this crate is within about 12 ε; rounding
+/// grows with every product, and over 20,000 random chains the worst
+/// product of 50 rotations measured 46 ε and of 200 rotations 112 ε
+/// (`tests/transformations.rs`). Longer chains, and a matrix read from
+/// six-decimal text, want [`orthonormalize`](crate::Transform::orthonormalize).
+pub const TOLERANCE_IN_EPSILON: u32 = 128;
 
 /// The default tolerance [`TOLERANCE_IN_EPSILON`] · ε in the scalar type `T`.
 #[must_use]

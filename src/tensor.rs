@@ -28,7 +28,7 @@ use crate::{Column, Frame, Row, Scalar};
 /// ```
 pub struct Tensor<A, B, T = f64> {
     rows: M3<T>,
-    bases: PhantomData<fn() -> (A, B)>,
+    bases: crate::frame::Tags<(A, B)>,
 }
 
 tagged_common!(Tensor<A, B>, rows, matrix);

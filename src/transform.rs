@@ -1,7 +1,6 @@
 //! Transformation matrices E^s_r: section 1.2 of the paper, (1.11)–(1.15).
 
 use core::fmt;
-use core::marker::PhantomData;
 
 use crate::impls::tagged_common;
 use crate::mat3::{self, M3};
@@ -38,7 +37,7 @@ use crate::{Column, Frame, Rotation, RotationMatrixError, Row, Scalar, Tensor};
 /// ```
 pub struct Transform<S, R, T = f64> {
     rows: M3<T>,
-    bases: PhantomData<fn() -> (S, R)>,
+    bases: crate::frame::Tags<(S, R)>,
 }
 
 tagged_common!(Transform<S, R>, rows, matrix);

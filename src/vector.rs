@@ -27,13 +27,13 @@ use crate::{Frame, Scalar, Tensor};
 /// ```
 pub struct Column<A, T = f64> {
     components: V3<T>,
-    base: PhantomData<fn() -> A>,
+    base: crate::frame::Tags<A>,
 }
 
 /// A row vector x̲_a = [x̄^a]ᵀ (1.3): the same elements, laid out as a row.
 pub struct Row<A, T = f64> {
     components: V3<T>,
-    base: PhantomData<fn() -> A>,
+    base: crate::frame::Tags<A>,
 }
 
 tagged_common!(Column<A>, components, vector);

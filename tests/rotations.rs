@@ -208,11 +208,22 @@ fn first_order_and_commutation_errors_fall_as_the_square() {
     for k in 0..8 {
         let dt = 1e-2 / 2f64.powi(k);
         let first = largest(Rotation::exp(u1 * dt).to_tensor() - Rotation::first_order(u1 * dt));
-        let (d1, d2) = (Rotation::first_order(u1 * dt), Rotation::first_order(u2 * dt));
+        let (d1, d2) = (
+            Rotation::first_order(u1 * dt),
+            Rotation::first_order(u2 * dt),
+        );
         let commutation = largest(d1 * d2 - d2 * d1);
         if let Some((p1, p2)) = previous {
-            assert!((p1 / first - 4.0).abs() < 0.01, "first-order ratio {}", p1 / first);
-            assert!((p2 / commutation - 4.0).abs() < 1e-6, "commutation ratio {}", p2 / commutation);
+            assert!(
+                (p1 / first - 4.0).abs() < 0.01,
+                "first-order ratio {}",
+                p1 / first
+            );
+            assert!(
+                (p2 / commutation - 4.0).abs() < 1e-6,
+                "commutation ratio {}",
+                p2 / commutation
+            );
         }
         previous = Some((first, commutation));
     }
@@ -224,8 +235,13 @@ fn infinitesimal_rotations_add_in_any_order() {
     let steps: Vec<Column<S>> = (0..10)
         .map(|i| Column::new(1e-6 * f64::from(i), -2e-6, 3e-6 / f64::from(i + 1)))
         .collect();
-    let forward = steps.iter().fold(Tensor::identity(), |p, d| p * Rotation::first_order(*d));
-    let backward = steps.iter().rev().fold(Tensor::identity(), |p, d| p * Rotation::first_order(*d));
+    let forward = steps
+        .iter()
+        .fold(Tensor::identity(), |p, d| p * Rotation::first_order(*d));
+    let backward = steps
+        .iter()
+        .rev()
+        .fold(Tensor::identity(), |p, d| p * Rotation::first_order(*d));
     let sum: Column<S> = steps.iter().copied().sum();
     let linear = Rotation::first_order(sum);
     // The neglected terms are products of two or more steps, each element
@@ -235,7 +251,11 @@ fn infinitesimal_rotations_add_in_any_order() {
         .flat_map(|i| (i + 1..sizes.len()).map(move |j| (i, j)))
         .map(|(i, j)| sizes[i] * sizes[j])
         .sum();
-    assert!(largest(forward - linear) <= 1.01 * pairs, "{} > {pairs}", largest(forward - linear));
+    assert!(
+        largest(forward - linear) <= 1.01 * pairs,
+        "{} > {pairs}",
+        largest(forward - linear)
+    );
     assert!(largest(backward - linear) <= 1.01 * pairs);
     // ... and they are really there: the products differ in second order.
     assert!(largest(forward - backward) > 0.0);
@@ -267,14 +287,21 @@ fn exact_cases_at_zero_quarter_and_half_turns() {
 
     let quarter = Rotation::<S>::from_axis_angle(Column::e3(), FRAC_PI_2).unwrap();
     let expected = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
-    assert_abs_diff_eq!(quarter, Rotation::try_from_rows(expected).unwrap(), epsilon = EPS);
+    assert_abs_diff_eq!(
+        quarter,
+        Rotation::try_from_rows(expected).unwrap(),
+        epsilon = EPS
+    );
     assert_abs_diff_eq!(quarter, Rotation::about_e3(FRAC_PI_2), epsilon = EPS);
     let (a, t) = quarter.axis_angle();
     assert_abs_diff_eq!(a, Column::e3(), epsilon = EPS);
     assert!((t - FRAC_PI_2).abs() <= EPS);
 
     // Half turns: R̄ = 2āā̲ − I, exactly, about each coordinate axis.
-    for (i, e) in [Column::<S>::e1(), Column::e2(), Column::e3()].into_iter().enumerate() {
+    for (i, e) in [Column::<S>::e1(), Column::e2(), Column::e3()]
+        .into_iter()
+        .enumerate()
+    {
         let half = Rotation::from_axis_angle(e, PI).unwrap();
         let exact = (e * e.transpose()) * 2.0 - Tensor::identity();
         assert!(largest(half.to_tensor() - exact) <= EPS, "axis {i}");
@@ -324,7 +351,10 @@ fn tiny_angles_lose_nothing() {
 #[test]
 fn bad_input_is_an_error() {
     let e1 = Column::<S>::e1();
-    assert_eq!(Rotation::from_axis_angle(Column::<S>::zero(), 1.0), Err(AxisAngleError::ZeroAxis));
+    assert_eq!(
+        Rotation::from_axis_angle(Column::<S>::zero(), 1.0),
+        Err(AxisAngleError::ZeroAxis)
+    );
     assert_eq!(
         Rotation::from_axis_angle(Column::<S>::new(f64::NAN, 0.0, 1.0), 1.0),
         Err(AxisAngleError::NonFiniteAxis)
@@ -333,8 +363,14 @@ fn bad_input_is_an_error() {
         Rotation::from_axis_angle(Column::<S>::new(f64::INFINITY, 0.0, 1.0), 1.0),
         Err(AxisAngleError::NonFiniteAxis)
     );
-    assert_eq!(Rotation::from_axis_angle(e1, f64::NAN), Err(AxisAngleError::NonFiniteAngle));
-    assert_eq!(Rotation::from_axis_angle(e1, f64::NEG_INFINITY), Err(AxisAngleError::NonFiniteAngle));
+    assert_eq!(
+        Rotation::from_axis_angle(e1, f64::NAN),
+        Err(AxisAngleError::NonFiniteAngle)
+    );
+    assert_eq!(
+        Rotation::from_axis_angle(e1, f64::NEG_INFINITY),
+        Err(AxisAngleError::NonFiniteAngle)
+    );
     assert_eq!(
         Rotation::try_exp(Column::<S>::new(0.0, f64::NAN, 0.0)),
         Err(AxisAngleError::NonFiniteRotationVector)
@@ -367,7 +403,9 @@ fn passive_reading_and_retagging() {
     assert_eq!(e_sr.to_rows(), r.to_rows());
     assert_eq!(e_sr.to_rotation(), r);
     let in_r: Rotation<R> = r.expressed_in(e_sr.transpose());
-    assert!(largest((in_r.to_tensor() - r.in_rotated_base::<R>().to_tensor()).retag()) <= 4.0 * EPS);
+    assert!(
+        largest((in_r.to_tensor() - r.in_rotated_base::<R>().to_tensor()).retag()) <= 4.0 * EPS
+    );
     // The axis has the same components in both bases: E^r_s · ā^s = ā^s.
     let (a, _) = r.axis_angle();
     assert!((e_sr.transpose() * a - a.retag::<R>()).norm() <= 4.0 * EPS);
@@ -412,7 +450,7 @@ mod accuracy {
     impl Worst {
         fn record(&mut self, error: f64, case: Case) {
             self.count += 1;
-            if !(error <= self.error) {
+            if error.is_nan() || error > self.error {
                 self.error = error;
                 self.case = Some(case);
             }
@@ -424,7 +462,12 @@ mod accuracy {
                 self.error, self.count, self.case
             );
             assert!(self.count >= CASES, "{what}: only {} cases", self.count);
-            assert!(self.error <= bound, "{what}: {} ε > {bound} ε at {:?}", self.error, self.case);
+            assert!(
+                self.error <= bound,
+                "{what}: {} ε > {bound} ε at {:?}",
+                self.error,
+                self.case
+            );
         }
     }
 
@@ -432,13 +475,20 @@ mod accuracy {
     fn accuracy_from_axis_angle_and_exp_every_element_within_4_eps() {
         let (mut rodrigues, mut exp) = (Worst::default(), Worst::default());
         for case in all_cases() {
-            let r = Rotation::<S>::from_axis_angle(Column::from_array(case.axis), case.angle).unwrap();
+            let r =
+                Rotation::<S>::from_axis_angle(Column::from_array(case.axis), case.angle).unwrap();
             let exact = reference::rodrigues(case.axis, case.angle);
-            rodrigues.record(reference::max_abs_diff_mat(&r.to_rows(), &exact) / EPS, case);
+            rodrigues.record(
+                reference::max_abs_diff_mat(&r.to_rows(), &exact) / EPS,
+                case,
+            );
 
             let v = Column::<S>::from_array(case.axis) * case.angle;
             let exact = reference::exp_map(v.to_array());
-            exp.record(reference::max_abs_diff_mat(&Rotation::exp(v).to_rows(), &exact) / EPS, case);
+            exp.record(
+                reference::max_abs_diff_mat(&Rotation::exp(v).to_rows(), &exact) / EPS,
+                case,
+            );
         }
         rodrigues.check("from_axis_angle, max element error", 4.0);
         exp.check("exp, max element error", 4.0);
@@ -479,15 +529,22 @@ mod accuracy {
 
             let log = r.log().to_array();
             let distance = |sign: f64| {
-                let d: Vec<Dd> = (0..3).map(|i| Dd::from_f64(sign * log[i]) - exact_vector[i]).collect();
+                let d: Vec<Dd> = (0..3)
+                    .map(|i| Dd::from_f64(sign * log[i]) - exact_vector[i])
+                    .collect();
                 (d[0].sqr() + d[1].sqr() + d[2].sqr()).sqrt()
             };
-            let size = (exact_vector[0].sqr() + exact_vector[1].sqr() + exact_vector[2].sqr()).sqrt();
+            let size =
+                (exact_vector[0].sqr() + exact_vector[1].sqr() + exact_vector[2].sqr()).sqrt();
             // At ϑ = π exactly, ±πā are both logarithms of the matrix; a
             // correctly rounded matrix cannot tell them apart.
             let error = if case.angle == PI {
                 let (plus, minus) = (distance(1.0), distance(-1.0));
-                if plus < minus { plus } else { minus }
+                if plus < minus {
+                    plus
+                } else {
+                    minus
+                }
             } else {
                 distance(1.0)
             };
@@ -497,7 +554,10 @@ mod accuracy {
                 let unit = reference::unit_axis(case.axis);
                 let sign = if case.angle > PI { -1.0 } else { 1.0 };
                 let along: Dd = (0..3).map(|i| unit[i] * (sign * axis.to_array()[i])).sum();
-                assert!(case.angle == PI || along.to_f64() > 0.0, "axis sign wrong at {case:?}");
+                assert!(
+                    case.angle == PI || along.to_f64() > 0.0,
+                    "axis sign wrong at {case:?}"
+                );
                 axes += 1;
             }
         }

@@ -94,7 +94,11 @@ impl<S, T: Scalar> Rotation<S, T> {
             }
         };
         let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
-        let (v12, v13, v23) = (versine * (a1 * a2), versine * (a1 * a3), versine * (a2 * a3));
+        let (v12, v13, v23) = (
+            versine * (a1 * a2),
+            versine * (a1 * a3),
+            versine * (a2 * a3),
+        );
         Self::from_rows_unchecked([
             [diagonal(0), v12 - s3, v13 + s2],
             [v12 + s3, diagonal(1), v23 - s1],

@@ -12,7 +12,6 @@ pub(crate) mod quaternion_kernel;
 pub use axis_angle::AxisAngleError;
 
 use core::fmt;
-use core::marker::PhantomData;
 
 use crate::impls::tagged_common;
 use crate::mat3::{self, M3};
@@ -43,7 +42,7 @@ use crate::{Frame, Scalar, Tensor, Transform};
 /// ```
 pub struct Rotation<S, T = f64> {
     rows: M3<T>,
-    bases: PhantomData<fn() -> S>,
+    bases: crate::frame::Tags<S>,
 }
 
 tagged_common!(Rotation<S>, rows, matrix);

@@ -1,0 +1,252 @@
+//! Angular velocity ω̄ (3.6)–(3.8) and angular acceleration, with the three
+//! bases that give them meaning.
+
+use core::fmt;
+use core::marker::PhantomData;
+use core::ops::{Add, Mul, Neg, Sub};
+
+use typenum::U1;
+
+use super::{TensorRate, TimeStep};
+use crate::impls::tagged_common;
+use crate::notation::{display_by_notation, write_list, Notation, OVERBAR};
+use crate::{Column, Frame, Scalar, Transform};
+
+/// The angular velocity ω̄ of base r **relative to** base s, with its
+/// components **expressed in** base e: ω̄^r or ω̄^s of the paper (3.16), for
+/// `E = R` or `E = S`.
+///
+/// It is a defined vector, not the derivative of anything (the paper's
+/// warning after (3.8)): it does not integrate to an attitude. What the
+/// types allow follows the physics:
+///
+/// - a change of the expressed base by a transformation,
+///   `E^s_r · ω̄^r = ω̄^s`;
+/// - negation swaps the turning and reference bases, −ω_rs = ω_sr;
+/// - angular velocities add only when they chain and share a base,
+///   ω_qs = ω_qr + ω_rs (`AngularVelocity<Q, R, E> + AngularVelocity<R, S, E>`);
+/// - ω̃ (3.6) is a [`TensorRate`] of order 1 in base e.
+///
+/// ```
+/// use hassenpflug::Transform;
+/// use hassenpflug::kinematics::AngularVelocity;
+/// hassenpflug::frame! { pub S = "s"; pub R = "r"; pub Q = "q"; }
+/// let w_qr = AngularVelocity::<Q, R, S>::new(0.0, 0.0, 1.0); // q turns in r
+/// let w_rs = AngularVelocity::<R, S, S>::new(0.5, 0.0, 0.0); // r turns in s
+/// let w_qs: AngularVelocity<Q, S, S> = w_qr + w_rs;
+/// assert_eq!(w_qs.to_array(), [0.5, 0.0, 1.0]);
+/// let w_sq: AngularVelocity<S, Q, S> = -w_qs;
+/// let e_rs = Transform::<R, S>::identity();
+/// let in_r: AngularVelocity<Q, S, R> = e_rs * w_qs;
+/// # let _ = (w_sq, in_r);
+/// ```
+pub struct AngularVelocity<R, S, E, T = f64> {
+    components: [T; 3],
+    bases: crate::frame::Tags<(R, S, E)>,
+}
+
+/// The angular acceleration ω̇ of base r relative to base s, expressed in e.
+///
+/// The derivative of ω_rs is the same taken in r or in s (ω × ω = 0), so
+/// where e is r or s it is the derivative of the components ω̄^e.
+pub struct AngularAcceleration<R, S, E, T = f64> {
+    components: [T; 3],
+    bases: crate::frame::Tags<(R, S, E)>,
+}
+
+tagged_common!(AngularVelocity<R, S, E>, components, vector);
+tagged_common!(AngularAcceleration<R, S, E>, components, vector);
+display_by_notation!(AngularVelocity<R, S, E>);
+display_by_notation!(AngularAcceleration<R, S, E>);
+
+macro_rules! three_base_vector {
+    ($ty:ident, $what:literal) => {
+        impl<R, S, E, T> $ty<R, S, E, T> {
+            #[doc = concat!("The ", $what, " with elements `w1`, `w2`, `w3` in base e.")]
+            #[must_use]
+            #[inline]
+            pub const fn new(w1: T, w2: T, w3: T) -> Self {
+                Self::from_array([w1, w2, w3])
+            }
+
+            #[doc = concat!("The ", $what, " with the given elements in base e.")]
+            #[must_use]
+            #[inline]
+            pub const fn from_array(components: [T; 3]) -> Self {
+                Self {
+                    components,
+                    bases: PhantomData,
+                }
+            }
+
+            /// The elements `[w1, w2, w3]`.
+            #[must_use]
+            #[inline]
+            pub fn to_array(self) -> [T; 3] {
+                self.components
+            }
+
+            /// The elements as a plain column in base e: an explicit escape
+            /// hatch that forgets which bases turn.
+            #[must_use]
+            #[inline]
+            pub fn to_column(self) -> Column<E, T> {
+                Column::from_array(self.components)
+            }
+        }
+
+        impl<R, S, E, T: Scalar> $ty<R, S, E, T> {
+            #[doc = concat!("The zero ", $what, ".")]
+            #[must_use]
+            pub fn zero() -> Self {
+                Self::from_array([T::zero(); 3])
+            }
+
+            /// The magnitude.
+            #[must_use]
+            pub fn norm(self) -> T {
+                self.to_column().norm()
+            }
+        }
+
+        /// E^f_e · ω̄^e = ω̄^f: the same vector expressed in another base.
+        impl<A, B, P, Q, T: Scalar> Mul<$ty<P, Q, B, T>> for Transform<A, B, T> {
+            type Output = $ty<P, Q, A, T>;
+            #[inline]
+            fn mul(self, w: $ty<P, Q, B, T>) -> Self::Output {
+                $ty::from_array((self * w.to_column()).to_array())
+            }
+        }
+
+        /// −ω_rs = ω_sr: the reference and the turning base swap.
+        impl<R, S, E, T: Scalar> Neg for $ty<R, S, E, T> {
+            type Output = $ty<S, R, E, T>;
+            #[inline]
+            fn neg(self) -> Self::Output {
+                $ty::from_array(self.components.map(|x| -x))
+            }
+        }
+
+        /// A scalar multiple, with the same bases.
+        impl<R, S, E, T: Scalar> Mul<T> for $ty<R, S, E, T> {
+            type Output = Self;
+            #[inline]
+            fn mul(self, k: T) -> Self {
+                Self::from_array(self.components.map(|x| x * k))
+            }
+        }
+    };
+}
+
+three_base_vector!(AngularVelocity, "angular velocity");
+three_base_vector!(AngularAcceleration, "angular acceleration");
+
+/// ω_qr + ω_rs = ω_qs: angular velocities chain like the subscripts.
+impl<Q, R, S, E, T: Scalar> Add<AngularVelocity<R, S, E, T>> for AngularVelocity<Q, R, E, T> {
+    type Output = AngularVelocity<Q, S, E, T>;
+    #[inline]
+    fn add(self, w_rs: AngularVelocity<R, S, E, T>) -> Self::Output {
+        AngularVelocity::from_array((self.to_column() + w_rs.to_column()).to_array())
+    }
+}
+
+/// ω_qs − ω_rs = ω_qr.
+impl<Q, R, S, E, T: Scalar> Sub<AngularVelocity<R, S, E, T>> for AngularVelocity<Q, S, E, T> {
+    type Output = AngularVelocity<Q, R, E, T>;
+    #[inline]
+    fn sub(self, w_rs: AngularVelocity<R, S, E, T>) -> Self::Output {
+        AngularVelocity::from_array((self.to_column() - w_rs.to_column()).to_array())
+    }
+}
+
+impl<R, S, E, T: Scalar> AngularVelocity<R, S, E, T> {
+    /// The cross-product tensor ω̃^e_e (3.6), with ω̃ · x̄ = ω̄ × x̄ (3.7):
+    /// a tensor of rate order 1.
+    #[must_use]
+    pub fn tilde(self) -> TensorRate<E, E, U1, T> {
+        TensorRate::from_rows(self.to_column().tilde().to_rows())
+    }
+
+    /// ω̄ × x̄ (3.7): the velocity of a vector x̄ fixed in r, seen from s.
+    #[must_use]
+    pub fn cross(self, x: Column<E, T>) -> Column<E, T> {
+        self.to_column().cross(x)
+    }
+}
+
+/// ω̄ · Δt = Δϑ̄ (3.2), (3.8): the rotation vector of base r relative to s
+/// over a step short enough for ω to be constant, in base e.
+impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularVelocity<R, S, E, T> {
+    type Output = Column<E, T>;
+    #[inline]
+    fn mul(self, dt: TimeStep<T>) -> Column<E, T> {
+        self.to_column() * dt.0
+    }
+}
+
+/// ω̇ · Δt = Δω: the change of angular velocity over the step.
+impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularAcceleration<R, S, E, T> {
+    type Output = AngularVelocity<R, S, E, T>;
+    #[inline]
+    fn mul(self, dt: TimeStep<T>) -> Self::Output {
+        AngularVelocity::from_array((self.to_column() * dt.0).to_array())
+    }
+}
+
+impl<R, S, T: Scalar> AngularAcceleration<R, S, R, T> {
+    /// (ω̄^r(t + Δt) − ω̄^r(t)) / Δt: a finite difference of the components in
+    /// the turning base r.
+    #[must_use]
+    pub fn from_difference_in_turning_base(
+        before: AngularVelocity<R, S, R, T>,
+        after: AngularVelocity<R, S, R, T>,
+        dt: TimeStep<T>,
+    ) -> Self {
+        Self::from_array(((after.to_column() - before.to_column()) / dt.0).to_array())
+    }
+}
+
+impl<R, S, T: Scalar> AngularAcceleration<R, S, S, T> {
+    /// (ω̄^s(t + Δt) − ω̄^s(t)) / Δt: a finite difference of the components in
+    /// the reference base s.
+    #[must_use]
+    pub fn from_difference_in_reference_base(
+        before: AngularVelocity<R, S, S, T>,
+        after: AngularVelocity<R, S, S, T>,
+        dt: TimeStep<T>,
+    ) -> Self {
+        Self::from_array(((after.to_column() - before.to_column()) / dt.0).to_array())
+    }
+}
+
+impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularVelocity<R, S, E, T> {
+    const SYMBOL: &'static str = "ω";
+    /// `ω̄_rs^e = [..]`: ω of r relative to s, in base e.
+    fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (head, tail) = crate::notation::split_first_char(symbol);
+        write!(
+            f,
+            "{head}{OVERBAR}{tail}_{}{}^{} = ",
+            R::NAME,
+            S::NAME,
+            E::NAME
+        )?;
+        write_list(f, &self.components)
+    }
+}
+
+impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularAcceleration<R, S, E, T> {
+    const SYMBOL: &'static str = "ω";
+    /// `ω̇_rs^e = [..]`.
+    fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (head, tail) = crate::notation::split_first_char(symbol);
+        write!(
+            f,
+            "{head}\u{0307}{OVERBAR}{tail}_{}{}^{} = ",
+            R::NAME,
+            S::NAME,
+            E::NAME
+        )?;
+        write_list(f, &self.components)
+    }
+}

@@ -1,0 +1,361 @@
+//! Time derivatives that know the base they were taken in, and their order.
+
+use core::fmt;
+use core::marker::PhantomData;
+use core::ops::{Add, Div, Mul};
+
+use typenum::{Add1, Sub1, Unsigned, B1, U0};
+
+use crate::impls::{tagged_common, vector_space};
+use crate::notation::{write_list, write_rows, Notation, OVERBAR};
+use crate::{Column, Frame, Rotation, Scalar, Tensor, Transform};
+
+/// A time step Δt: multiplying a derivative by it lowers the derivative's
+/// order by one, dividing raises it.
+///
+/// A plain scalar leaves the order alone (`v * 2.0` is still a velocity); a
+/// `TimeStep` changes it (`v * dt` is a displacement). The unit is yours:
+/// the crate only requires that it is the same everywhere.
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd, Default)]
+pub struct TimeStep<T = f64>(pub T);
+
+/// The N-th time derivative of a vector, **taken in base W**, with its
+/// components **expressed in base A**: (d^N x̄^w/dt^N) turned into base a.
+///
+/// d/dt of the components x̄^r is ẋ^r, "taken in r, expressed in r":
+/// `Derivative<R, R, U1>`. Turned into base s by E^s_r it is E^s_r · ẋ^r,
+/// "taken in r, expressed in s": `Derivative<S, R, U1>`, which is **not**
+/// ẋ^s, the derivative taken in s (`Derivative<S, S, U1>`). The two differ by
+/// the rotation of r relative to s, and only the transport theorem (3.12),
+/// [`Derivative::transport`], turns one into the other.
+///
+/// The order N is a [`typenum`] unsigned integer: `U1` for a velocity, `U2`
+/// for an acceleration; [`Velocity`] and [`Acceleration`] name them.
+/// Derivatives add only with derivatives of the same three parameters.
+///
+/// ```
+/// use hassenpflug::{Column, Transform};
+/// use hassenpflug::kinematics::{TimeStep, Velocity};
+/// hassenpflug::frame! { pub S = "s"; pub R = "r"; }
+/// let x0 = Column::<R>::new(1.0, 0.0, 0.0);
+/// let x1 = Column::<R>::new(1.0, 0.5, 0.0);
+/// let apparent: Velocity<R, R> = (x1 - x0) / TimeStep(0.5);   // ẋ^r
+/// let turned: Velocity<S, R> = Transform::<S, R>::identity() * apparent; // E^s_r · ẋ^r
+/// assert_eq!(apparent * TimeStep(0.5) + x0, x1);              // x̄^r + ẋ^r Δt
+/// ```
+pub struct Derivative<A, W, N, T = f64> {
+    components: [T; 3],
+    tags: crate::frame::Tags<(A, W, N)>,
+}
+
+/// A velocity: the first derivative taken in base W, expressed in base A.
+pub type Velocity<A, W, T = f64> = Derivative<A, W, typenum::U1, T>;
+
+/// An acceleration: the second derivative taken in base W, expressed in base A.
+pub type Acceleration<A, W, T = f64> = Derivative<A, W, typenum::U2, T>;
+
+tagged_common!(Derivative<A, W, N>, components, vector);
+vector_space!(Derivative<A, W, N>, components, vector);
+
+impl<A, W, N, T> Derivative<A, W, N, T> {
+    /// The derivative with the given elements.
+    #[must_use]
+    #[inline]
+    pub const fn new(x1: T, x2: T, x3: T) -> Self {
+        Self::from_array([x1, x2, x3])
+    }
+
+    /// The derivative with the given elements.
+    #[must_use]
+    #[inline]
+    pub const fn from_array(components: [T; 3]) -> Self {
+        Self {
+            components,
+            tags: PhantomData,
+        }
+    }
+
+    #[inline]
+    pub(crate) const fn from_data(components: [T; 3]) -> Self {
+        Self::from_array(components)
+    }
+
+    /// The elements `[x1, x2, x3]`.
+    #[must_use]
+    #[inline]
+    pub fn to_array(self) -> [T; 3] {
+        self.components
+    }
+
+    /// The elements, borrowed.
+    #[must_use]
+    #[inline]
+    pub const fn as_array(&self) -> &[T; 3] {
+        &self.components
+    }
+
+    /// The elements as a plain column in base a, forgetting the base the
+    /// derivative was taken in and its order: an explicit escape hatch.
+    #[must_use]
+    #[inline]
+    pub fn to_column(self) -> Column<A, T> {
+        Column::from_array(self.components)
+    }
+
+    /// The same elements with other tags: an explicit escape hatch.
+    #[must_use]
+    #[inline]
+    pub fn retag<B, V, M>(self) -> Derivative<B, V, M, T> {
+        Derivative::from_array(self.components)
+    }
+}
+
+impl<A, W, N, T: Scalar> Derivative<A, W, N, T> {
+    /// The zero derivative.
+    #[must_use]
+    pub fn zero() -> Self {
+        Self::from_array([T::zero(); 3])
+    }
+
+    /// The norm, as [`Column::norm`].
+    #[must_use]
+    pub fn norm(self) -> T {
+        self.to_column().norm()
+    }
+}
+
+impl<A, N, T: Scalar> Derivative<A, A, N, T> {
+    /// The derivative of the components in base a, taken in a: the elements
+    /// of d^N x̄^a/dt^N, computed or measured by you.
+    #[must_use]
+    #[inline]
+    pub fn of_components(column: Column<A, T>) -> Self {
+        Self::from_array(column.to_array())
+    }
+}
+
+/// (d^N x/dt^N) · Δt = d^(N−1) x/dt^(N−1) over the step: the order drops.
+impl<A, W, N, T: Scalar> Mul<TimeStep<T>> for Derivative<A, W, N, T>
+where
+    N: core::ops::Sub<B1>,
+{
+    type Output = Derivative<A, W, Sub1<N>, T>;
+    #[inline]
+    fn mul(self, dt: TimeStep<T>) -> Self::Output {
+        Derivative::from_array(self.components.map(|x| x * dt.0))
+    }
+}
+
+/// (d^N x/dt^N) / Δt: a finite difference of derivatives; the order rises.
+impl<A, W, N, T: Scalar> Div<TimeStep<T>> for Derivative<A, W, N, T>
+where
+    N: Add<B1>,
+{
+    type Output = Derivative<A, W, Add1<N>, T>;
+    #[inline]
+    fn div(self, dt: TimeStep<T>) -> Self::Output {
+        Derivative::from_array(self.components.map(|x| x / dt.0))
+    }
+}
+
+/// Δx̄^a / Δt: the finite difference of a column's components in base a is a
+/// velocity taken in a.
+impl<A, T: Scalar> Div<TimeStep<T>> for Column<A, T> {
+    type Output = Derivative<A, A, typenum::U1, T>;
+    #[inline]
+    fn div(self, dt: TimeStep<T>) -> Self::Output {
+        Derivative::from_array(self.to_array().map(|x| x / dt.0))
+    }
+}
+
+/// x̄^a + Δx̄^a: a column advanced by a displacement taken in its own base
+/// (for example ẋ^a · Δt).
+impl<A, T: Scalar> Add<Derivative<A, A, U0, T>> for Column<A, T> {
+    type Output = Column<A, T>;
+    #[inline]
+    fn add(self, step: Derivative<A, A, U0, T>) -> Column<A, T> {
+        self + step.to_column()
+    }
+}
+
+/// E^s_a · (d^N x/dt^N, expressed in a) = the same derivative expressed in
+/// s: the base it was taken in does not change.
+impl<A, B, W, N, T: Scalar> Mul<Derivative<B, W, N, T>> for Transform<A, B, T> {
+    type Output = Derivative<A, W, N, T>;
+    #[inline]
+    fn mul(self, d: Derivative<B, W, N, T>) -> Self::Output {
+        Derivative::from_array((self * d.to_column()).to_array())
+    }
+}
+
+/// R̄ · (a derivative in base a): the vector turned within a.
+impl<A, W, N, T: Scalar> Mul<Derivative<A, W, N, T>> for Rotation<A, T> {
+    type Output = Derivative<A, W, N, T>;
+    #[inline]
+    fn mul(self, d: Derivative<A, W, N, T>) -> Self::Output {
+        Derivative::from_array((self * d.to_column()).to_array())
+    }
+}
+
+/// The combining marks for N dots above a symbol, or `None` past two.
+fn dots(order: usize) -> Option<&'static str> {
+    match order {
+        0 => Some(""),
+        1 => Some("\u{0307}"),
+        2 => Some("\u{0308}"),
+        _ => None,
+    }
+}
+
+impl<A: Frame, W: Frame, N: Unsigned, T: fmt::Display> Notation for Derivative<A, W, N, T> {
+    const SYMBOL: &'static str = "x";
+    /// `ẋ^a = [..]`, or `ẋ^a (taken in w) = [..]` when the bases differ;
+    /// orders past two print as `x^(3)`.
+    fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (head, tail) = crate::notation::split_first_char(symbol);
+        match dots(N::USIZE) {
+            Some(d) => write!(f, "{head}{d}{OVERBAR}{tail}^{}", A::NAME)?,
+            None => write!(f, "{head}{OVERBAR}{tail}^{}_({})", A::NAME, N::USIZE)?,
+        }
+        if A::NAME != W::NAME {
+            write!(f, " (taken in {})", W::NAME)?;
+        }
+        f.write_str(" = ")?;
+        write_list(f, &self.components)
+    }
+}
+
+/// A tensor of rate order N: Ė^s_r, ω̃^s_s, ω̃^r_r (3.9)–(3.13) are of order 1.
+///
+/// It multiplies with transformations where the indices contract, like a
+/// [`Tensor`], and keeps its order: Ė^s_r = ω̃^s_s · E^s_r (3.9) is
+/// `TensorRate<S, S, U1> * Transform<S, R> = TensorRate<S, R, U1>`.
+pub struct TensorRate<A, B, N, T = f64> {
+    rows: [[T; 3]; 3],
+    tags: crate::frame::Tags<(A, B, N)>,
+}
+
+tagged_common!(TensorRate<A, B, N>, rows, matrix);
+vector_space!(TensorRate<A, B, N>, rows, matrix);
+
+impl<A, B, N, T> TensorRate<A, B, N, T> {
+    /// The rate tensor with the given rows.
+    #[must_use]
+    #[inline]
+    pub const fn from_rows(rows: [[T; 3]; 3]) -> Self {
+        Self {
+            rows,
+            tags: PhantomData,
+        }
+    }
+
+    #[inline]
+    pub(crate) const fn from_data(rows: [[T; 3]; 3]) -> Self {
+        Self::from_rows(rows)
+    }
+
+    /// The rows.
+    #[must_use]
+    #[inline]
+    pub fn to_rows(self) -> [[T; 3]; 3] {
+        self.rows
+    }
+
+    /// The same numbers as a plain tensor X^a_b, forgetting the order: an
+    /// explicit escape hatch.
+    #[must_use]
+    #[inline]
+    pub fn to_tensor(self) -> Tensor<A, B, T> {
+        Tensor::from_rows(self.rows)
+    }
+}
+
+impl<A, B, N, T: Scalar> TensorRate<A, B, N, T> {
+    /// The transpose, with the indices swapped.
+    #[must_use]
+    pub fn transpose(self) -> TensorRate<B, A, N, T> {
+        TensorRate::from_rows(self.to_tensor().transpose().to_rows())
+    }
+}
+
+impl<A, N, T: Scalar> TensorRate<A, A, N, T> {
+    /// The axial column of the skew-symmetric part, as [`Tensor::axial`]:
+    /// ω̄ from ω̃.
+    #[must_use]
+    pub fn axial(self) -> Derivative<A, A, N, T> {
+        Derivative::from_array(self.to_tensor().axial().to_array())
+    }
+}
+
+/// E^a_b · X^b_c (rate N) = X^a_c (rate N).
+impl<A, B, C, N, T: Scalar> Mul<TensorRate<B, C, N, T>> for Transform<A, B, T> {
+    type Output = TensorRate<A, C, N, T>;
+    #[inline]
+    fn mul(self, x: TensorRate<B, C, N, T>) -> Self::Output {
+        TensorRate::from_rows((self * x.to_tensor()).to_rows())
+    }
+}
+
+/// X^a_b (rate N) · E^b_c = X^a_c (rate N).
+impl<A, B, C, N, T: Scalar> Mul<Transform<B, C, T>> for TensorRate<A, B, N, T> {
+    type Output = TensorRate<A, C, N, T>;
+    #[inline]
+    fn mul(self, e: Transform<B, C, T>) -> Self::Output {
+        TensorRate::from_rows((self.to_tensor() * e).to_rows())
+    }
+}
+
+/// X (rate N) · Δt: the change over the step, of order N − 1.
+impl<A, B, N, T: Scalar> Mul<TimeStep<T>> for TensorRate<A, B, N, T>
+where
+    N: core::ops::Sub<B1>,
+{
+    type Output = TensorRate<A, B, Sub1<N>, T>;
+    #[inline]
+    fn mul(self, dt: TimeStep<T>) -> Self::Output {
+        TensorRate::from_rows(self.rows.map(|r| r.map(|x| x * dt.0)))
+    }
+}
+
+impl<A: Frame, B: Frame, N: Unsigned, T: fmt::Display> Notation for TensorRate<A, B, N, T> {
+    const SYMBOL: &'static str = "X";
+    /// `Ẋ^a_b = [..]` (one dot per order, up to two).
+    fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (head, tail) = crate::notation::split_first_char(symbol);
+        match dots(N::USIZE) {
+            Some(d) => write!(f, "{head}{d}{tail}^{}_{} = ", A::NAME, B::NAME)?,
+            None => write!(f, "{head}{tail}^{}_{}_({}) = ", A::NAME, B::NAME, N::USIZE)?,
+        }
+        write_rows(f, &self.rows)
+    }
+}
+
+/// A scalar multiple of a derivative: the order stays.
+impl<A, W, N, T: Scalar> Mul<T> for Derivative<A, W, N, T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, k: T) -> Self {
+        Self::from_array(self.components.map(|x| x * k))
+    }
+}
+
+/// A scalar multiple of a rate tensor: the order stays.
+impl<A, B, N, T: Scalar> Mul<T> for TensorRate<A, B, N, T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, k: T) -> Self {
+        Self::from_rows(self.rows.map(|r| r.map(|x| x * k)))
+    }
+}
+
+impl<A: Frame, W: Frame, N: Unsigned, T: fmt::Display> fmt::Display for Derivative<A, W, N, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.fmt_named(Self::SYMBOL, f)
+    }
+}
+
+impl<A: Frame, B: Frame, N: Unsigned, T: fmt::Display> fmt::Display for TensorRate<A, B, N, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.fmt_named(Self::SYMBOL, f)
+    }
+}

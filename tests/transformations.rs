@@ -1,0 +1,1039 @@
+//! Sections 1.2 and 1.3 of the paper, (1.11)–(1.22): transformation matrices
+//! E^s_r, rotations R̄, their checked construction and their repair.
+//!
+//! Random rotations come from random unit quaternions through the standard
+//! quaternion-to-matrix formula. Their rows are orthonormal only to within
+//! η = max |E·Eᵀ − I|, which that formula leaves at up to ~10 ε; every
+//! tolerance below is k·ε (rounding) plus c·η (the matrix's own departure
+//! from orthonormal), scaled to the operands, with the reasoning beside it.
+//! The rounding analysis uses |fl(a·b) − a·b| ≤ γ₃ Σ|aᵢ||bᵢ|, γ₃ ≈ 1.5 ε.
+
+use std::cell::RefCell;
+
+use hassenpflug::{Column, Rotation, RotationMatrixError, Tensor, Transform, TOLERANCE_IN_EPSILON};
+use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
+use proptest::test_runner::{TestRng, TestRunner};
+
+hassenpflug::frame! {
+    /// The stationary base s.
+    pub S = "s";
+    /// A base r.
+    pub R = "r";
+    /// A base q.
+    pub Q = "q";
+    /// A base p.
+    pub P = "p";
+}
+
+type Rows = [[f64; 3]; 3];
+
+const EPS: f64 = f64::EPSILON;
+const CASES: u32 = 1000;
+/// The default tolerance of `try_from_rows` on max |E·Eᵀ − I|.
+const TOLERANCE: f64 = TOLERANCE_IN_EPSILON as f64 * EPS;
+
+/// At least 1000 cases per property. A failing case is kept beside this file
+/// (`<name>.proptest-regressions`), where proptest looks for it next time.
+fn config() -> ProptestConfig {
+    ProptestConfig {
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
+            "proptest-regressions",
+        ))),
+        ..ProptestConfig::with_cases(CASES)
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Random rotations
+// ---------------------------------------------------------------------------
+
+/// The rows of the rotation by the unit quaternion q/|q|, q = (w, x, y, z):
+/// the standard formula, a proper rotation.
+fn quaternion_rows(q: [f64; 4]) -> Rows {
+    let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
+    let [w, x, y, z] = q.map(|c| c / n);
+    [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - z * w),
+            2.0 * (x * z + y * w),
+        ],
+        [
+            2.0 * (x * y + z * w),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - x * w),
+        ],
+        [
+            2.0 * (x * z - y * w),
+            2.0 * (y * z + x * w),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ]
+}
+
+/// A random quaternion, not too short to normalise accurately.
+fn quaternion() -> impl Strategy<Value = [f64; 4]> {
+    prop::array::uniform4(-1.0..=1.0f64).prop_filter("|q| < 0.1", |q| {
+        q.iter().map(|c| c * c).sum::<f64>() >= 0.01
+    })
+}
+
+/// The rows of a random rotation.
+fn rotation_rows() -> impl Strategy<Value = Rows> {
+    quaternion().prop_map(quaternion_rows)
+}
+
+/// A random transformation E^a_b.
+fn transform<A: 'static, B: 'static>() -> impl Strategy<Value = Transform<A, B>> {
+    rotation_rows().prop_map(|rows| Transform::try_from_rows(rows).expect("a rotation"))
+}
+
+/// A random rotation R̄ in base a.
+fn rotation<A: 'static>() -> impl Strategy<Value = Rotation<A>> {
+    rotation_rows().prop_map(|rows| Rotation::try_from_rows(rows).expect("a rotation"))
+}
+
+/// The rows of a small rotation, by an angle θ in [1e-5, 0.5] about a random
+/// axis: the quaternion (cos θ/2, sin θ/2 · a).
+fn small_rotation_rows() -> impl Strategy<Value = Rows> {
+    (prop::array::uniform3(-1.0..=1.0f64), -5.0..=-0.3f64).prop_filter_map(
+        "zero axis",
+        |(a, log_theta)| {
+            let a = Column::<S>::from_array(a).try_normalize().ok()?;
+            let half = 10f64.powf(log_theta) / 2.0;
+            let [x, y, z] = (a * half.sin()).to_array();
+            Some(quaternion_rows([half.cos(), x, y, z]))
+        },
+    )
+}
+
+/// A mantissa in [-1, 1] times 10^[-8, 8].
+fn wide() -> impl Strategy<Value = f64> {
+    (-1.0..=1.0f64, -8..=8i32).prop_map(|(m, e)| m * 10f64.powi(e))
+}
+
+/// A column of base a: O(1), or a common scale 10^[-8, 8], or each element
+/// in its own decade.
+fn column<A: 'static>() -> impl Strategy<Value = Column<A>> {
+    prop_oneof![
+        prop::array::uniform3(-1.0..=1.0f64).prop_map(Column::from_array),
+        (prop::array::uniform3(-1.0..=1.0f64), -8..=8i32)
+            .prop_map(|(m, e)| Column::from_array(m.map(|x| x * 10f64.powi(e)))),
+        prop::array::uniform3(wide()).prop_map(Column::from_array),
+    ]
+}
+
+/// A general tensor X^a_b: O(1) elements, or each in its own decade.
+fn tensor<A: 'static, B: 'static>() -> impl Strategy<Value = Tensor<A, B>> {
+    prop_oneof![
+        prop::array::uniform3(prop::array::uniform3(-1.0..=1.0f64)).prop_map(Tensor::from_rows),
+        prop::array::uniform3(prop::array::uniform3(wide())).prop_map(Tensor::from_rows),
+    ]
+}
+
+// ---------------------------------------------------------------------------
+// Helpers
+// ---------------------------------------------------------------------------
+
+/// max |aᵢⱼ − bᵢⱼ|.
+fn distance(a: Rows, b: Rows) -> f64 {
+    let mut m = 0.0f64;
+    for i in 0..3 {
+        for j in 0..3 {
+            m = m.max((a[i][j] - b[i][j]).abs());
+        }
+    }
+    m
+}
+
+/// max |aᵢ − bᵢ|.
+fn column_distance<A>(a: Column<A>, b: Column<A>) -> f64 {
+    let (a, b) = (a.to_array(), b.to_array());
+    (0..3).fold(0.0, |m, i| m.max((a[i] - b[i]).abs()))
+}
+
+/// ‖a − b‖_F.
+fn frobenius_distance(a: Rows, b: Rows) -> f64 {
+    frobenius(sub(a, b))
+}
+
+fn frobenius(a: Rows) -> f64 {
+    a.iter().flatten().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+fn sub(a: Rows, b: Rows) -> Rows {
+    core::array::from_fn(|i| core::array::from_fn(|j| a[i][j] - b[i][j]))
+}
+
+fn mul(a: Rows, b: Rows) -> Rows {
+    core::array::from_fn(|i| core::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+const IDENTITY: Rows = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// η: how far the rows and the columns of `e` are from orthonormal,
+/// max(max |E·Eᵀ − I|, max |Eᵀ·E − I|).
+fn eta<A, B>(e: Transform<A, B>) -> f64 {
+    e.orthonormality_error()
+        .max(e.transpose().orthonormality_error())
+}
+
+/// Fails the case unless `difference ≤ bound`, reporting in units of ε.
+macro_rules! prop_assert_within {
+    ($difference:expr, $bound:expr, $what:literal) => {{
+        let (difference, bound): (f64, f64) = ($difference, $bound);
+        prop_assert!(
+            difference <= bound,
+            "{}: |Δ| = {:e} ({:.2} ε) exceeds {:e} ({:.2} ε)",
+            $what,
+            difference,
+            difference / EPS,
+            bound,
+            bound / EPS
+        );
+    }};
+}
+
+/// The 24 signed permutation matrices of determinant +1: exact rotations.
+fn exact_rotations() -> Vec<Rows> {
+    let permutations = [
+        [0, 1, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [0, 2, 1],
+        [2, 1, 0],
+        [1, 0, 2],
+    ];
+    let mut out = Vec::new();
+    for (p, perm) in permutations.iter().enumerate() {
+        let parity = if p < 3 { 1.0 } else { -1.0 };
+        for signs in 0..8 {
+            let s: [f64; 3] =
+                core::array::from_fn(|i| if signs >> i & 1 == 1 { -1.0 } else { 1.0 });
+            if s[0] * s[1] * s[2] * parity > 0.0 {
+                let mut m = [[0.0; 3]; 3];
+                for i in 0..3 {
+                    m[i][perm[i]] = s[i];
+                }
+                out.push(m);
+            }
+        }
+    }
+    assert_eq!(out.len(), 24);
+    out
+}
+
+// ---------------------------------------------------------------------------
+// Checked construction: try_from_rows accepts rotations...
+// ---------------------------------------------------------------------------
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// Every rotation from a unit quaternion passes both checks, and the
+    /// accessors give its numbers back.
+    #[test]
+    fn try_from_rows_accepts_rotations(rows in rotation_rows()) {
+        let e = Transform::<S, R>::try_from_rows(rows);
+        prop_assert!(e.is_ok(), "{:?}", e);
+        let e = e.unwrap();
+        prop_assert_eq!(e.to_rows(), rows);
+        prop_assert!(e.orthonormality_error() <= TOLERANCE);
+        prop_assert!((e.determinant() - 1.0).abs() <= 2.0 * TOLERANCE);
+        let r = Rotation::<S>::try_from_rows(rows);
+        prop_assert!(r.is_ok(), "{:?}", r);
+        prop_assert_eq!(r.unwrap().to_rows(), rows);
+        for i in 0..3 {
+            for j in 0..3 {
+                prop_assert_eq!(e[(i, j)], rows[i][j]);
+            }
+        }
+    }
+}
+
+/// The growth of η in products of n random rotations, 1 ≤ n ≤ 50, over 1000
+/// chains (a fixed seed, so the numbers printed are reproducible).
+///
+/// Each product adds rounding of about γ₃ to η and, more, the η of the new
+/// factor, partly cancelling: η grows like a random walk. `try_from_rows`
+/// (128 ε) accepts products of up to 10 with a wide margin, and of 50 too
+/// (`products_of_50_rotations_pass_the_default_check`). Here every product
+/// must stay within a linear bound, 16 ε + 4 n ε.
+#[test]
+fn products_of_up_to_50_rotations() {
+    // A fixed seed: nothing to persist, and the numbers are reproducible.
+    let config = ProptestConfig {
+        failure_persistence: None,
+        ..ProptestConfig::with_cases(CASES)
+    };
+    let mut runner = TestRunner::new_with_rng(
+        config.clone(),
+        TestRng::deterministic_rng(config.rng_algorithm),
+    );
+    let worst = RefCell::new([0.0f64; 51]);
+    let worst_rotation = RefCell::new([0.0f64; 51]);
+    runner
+        .run(&prop::collection::vec(rotation_rows(), 1..=50), |chain| {
+            let mut e = Transform::<S, S>::identity();
+            let mut r = Rotation::<S>::identity();
+            for (i, rows) in chain.iter().enumerate() {
+                let n = i + 1;
+                e = e * Transform::try_from_rows(*rows).unwrap();
+                r = Rotation::try_from_rows(*rows).unwrap() * r;
+                let (eta_e, eta_r) = (e.orthonormality_error(), r.orthonormality_error());
+                let mut w = worst.borrow_mut();
+                w[n] = w[n].max(eta_e / EPS);
+                let mut wr = worst_rotation.borrow_mut();
+                wr[n] = wr[n].max(eta_r / EPS);
+                let bound = (16.0 + 4.0 * n as f64) * EPS;
+                prop_assert!(
+                    eta_e <= bound,
+                    "η of a product of {} = {} ε",
+                    n,
+                    eta_e / EPS
+                );
+                prop_assert!(
+                    eta_r <= bound,
+                    "η of a product of {} = {} ε",
+                    n,
+                    eta_r / EPS
+                );
+                prop_assert!((e.determinant() - 1.0).abs() <= 2.0 * bound);
+                if n <= 10 {
+                    let t = Transform::<S, S>::try_from_rows(e.to_rows());
+                    prop_assert!(t.is_ok(), "product of {}: {:?}", n, t);
+                    let t = Rotation::<S>::try_from_rows(r.to_rows());
+                    prop_assert!(t.is_ok(), "product of {}: {:?}", n, t);
+                }
+            }
+            Ok(())
+        })
+        .unwrap();
+    let (w, wr) = (worst.borrow(), worst_rotation.borrow());
+    eprintln!("worst orthonormality_error() of a product of n rotations, in ε ({CASES} chains):");
+    eprintln!("    n   E·E·…·E   R̄ₙ·…·R̄₁");
+    for n in [1, 2, 3, 5, 10, 15, 20, 25, 30, 40, 50] {
+        eprintln!("  {n:3}   {:7.2}   {:7.2}", w[n], wr[n]);
+    }
+    // The first factor alone is an accepted rotation.
+    assert!(w[1] * EPS <= TOLERANCE);
+}
+
+/// What the documentation of `TOLERANCE_IN_EPSILON` promises: products of
+/// 50 rotations from unit quaternions pass the default check (the worst
+/// seen over 20,000 chains was ≈ 46 ε at n = 50, ≈ 112 ε at n = 200).
+#[test]
+fn products_of_50_rotations_pass_the_default_check() {
+    let config = ProptestConfig {
+        failure_persistence: None,
+        ..ProptestConfig::with_cases(10 * CASES)
+    };
+    let mut runner = TestRunner::new_with_rng(
+        config.clone(),
+        TestRng::deterministic_rng(config.rng_algorithm),
+    );
+    runner
+        .run(&prop::collection::vec(rotation_rows(), 50), |chain| {
+            let e = chain.iter().fold(Transform::<S, S>::identity(), |e, rows| {
+                e * Transform::try_from_rows(*rows).unwrap()
+            });
+            let t = Transform::<S, S>::try_from_rows(e.to_rows());
+            prop_assert!(t.is_ok(), "{:?}", t);
+            Ok(())
+        })
+        .unwrap();
+}
+
+/// The exact rotations (signed permutations) have η = 0 and det = 1 exactly.
+#[test]
+fn exact_rotations_are_exact() {
+    for rows in exact_rotations() {
+        let e = Transform::<S, R>::try_from_rows(rows).unwrap();
+        assert_eq!(e.orthonormality_error(), 0.0);
+        assert_eq!(e.determinant(), 1.0);
+        assert_eq!(e * e.transpose(), Transform::identity());
+    }
+}
+
+/// The tolerance is `TOLERANCE_IN_EPSILON` ε on max |E·Eᵀ − I|: a scale
+/// 1 + kε makes E·Eᵀ = (1 + 2kε) I exactly, so k = half the tolerance − 1
+/// passes and k = half + 1 does not.
+#[test]
+fn tolerance_is_as_documented() {
+    let half = f64::from(TOLERANCE_IN_EPSILON / 2);
+    for rows in exact_rotations() {
+        let inside = (1.0 + (half - 1.0) * EPS, 1.0 + (half + 1.0) * EPS);
+        let scaled = |s: f64| rows.map(|row| row.map(|x| x * s));
+        assert!(Transform::<S, R>::try_from_rows(scaled(inside.0)).is_ok());
+        assert!(Rotation::<S>::try_from_rows(scaled(inside.0)).is_ok());
+        match Transform::<S, R>::try_from_rows(scaled(inside.1)) {
+            Err(RotationMatrixError::NotOrthonormal {
+                deviation,
+                tolerance,
+            }) => {
+                assert_eq!(deviation, 2.0 * (half + 1.0) * EPS);
+                assert_eq!(tolerance, TOLERANCE);
+            }
+            other => panic!("expected NotOrthonormal, got {other:?}"),
+        }
+        // With your own tolerance the same matrix passes.
+        assert!(Transform::<S, R>::try_from_rows_within(scaled(inside.1), 4.0 * TOLERANCE).is_ok());
+    }
+}
+
+// ---------------------------------------------------------------------------
+// ... and rejects everything else, saying why
+// ---------------------------------------------------------------------------
+
+type Check = fn(Rows) -> Result<(), RotationMatrixError<f64>>;
+
+const CHECKS: [(&str, Check); 2] = [
+    ("Transform", |rows| {
+        Transform::<S, R>::try_from_rows(rows).map(drop)
+    }),
+    ("Rotation", |rows| {
+        Rotation::<S>::try_from_rows(rows).map(drop)
+    }),
+];
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// A reflection (one row negated, or two rows swapped) has orthonormal
+    /// rows and det = −1 (within 3 ε + η): `NotProper`.
+    #[test]
+    fn rejects_reflections(rows in rotation_rows(), i in 0..3usize, swap in any::<bool>()) {
+        let mut m = rows;
+        if swap {
+            m.swap(i, (i + 1) % 3);
+        } else {
+            m[i] = m[i].map(|x| -x);
+        }
+        let eta = Transform::<S, R>::try_from_rows(rows).unwrap().orthonormality_error();
+        for (name, check) in CHECKS {
+            match check(m) {
+                Err(RotationMatrixError::NotProper { determinant, tolerance }) => {
+                    let bound = 4.0 * EPS + 2.0 * eta;
+                    prop_assert_within!((determinant + 1.0).abs(), bound, "det = −1");
+                    prop_assert_eq!(tolerance, 2.0 * TOLERANCE);
+                }
+                other => prop_assert!(false, "{}: expected NotProper, got {:?}", name, other),
+            }
+        }
+    }
+
+    /// 1.001·E: E·Eᵀ = 1.002001 I, `NotOrthonormal` with deviation 0.002001.
+    #[test]
+    fn rejects_scaled_rotations(rows in rotation_rows()) {
+        let m = rows.map(|row| row.map(|x| 1.001 * x));
+        let eta = Transform::<S, R>::try_from_rows(rows).unwrap().orthonormality_error();
+        for (name, check) in CHECKS {
+            match check(m) {
+                Err(RotationMatrixError::NotOrthonormal { deviation, tolerance }) => {
+                    // 1.001² (η + a few ε of rounding in the Gram matrix).
+                    prop_assert_within!(
+                        (deviation - (1.001f64 * 1.001 - 1.0)).abs(), 4.0 * EPS + 2.0 * eta,
+                        "deviation of 1.001·E"
+                    );
+                    prop_assert_eq!(tolerance, TOLERANCE);
+                }
+                other => prop_assert!(false, "{}: expected NotOrthonormal, got {:?}", name, other),
+            }
+        }
+    }
+
+    /// A shear E·[[1, s, 0], [0, 1, 0], [0, 0, 1]], |s| ≥ 1e-6: not orthonormal.
+    #[test]
+    fn rejects_shears(rows in rotation_rows(), s in prop_oneof![1e-6..=0.5f64, -0.5..=-1e-6f64]) {
+        let shear = [[1.0, s, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let m = mul(rows, shear);
+        for (name, check) in CHECKS {
+            match check(m) {
+                Err(RotationMatrixError::NotOrthonormal { deviation, .. }) => {
+                    // E·S·Sᵀ·Eᵀ − I = E·(S·Sᵀ − I)·Eᵀ, whose largest element is
+                    // at least its spectral norm / 3 ≥ |s|(1 − |s|)/3.
+                    prop_assert!(deviation >= s.abs() * (1.0 - s.abs()) / 3.0, "{}", deviation);
+                }
+                other => prop_assert!(false, "{}: expected NotOrthonormal, got {:?}", name, other),
+            }
+        }
+    }
+}
+
+#[test]
+fn rejects_the_plain_shear() {
+    let shear = [[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    for (name, check) in CHECKS {
+        // E·Eᵀ = [[1.01, 0.1, 0], [0.1, 1, 0], [0, 0, 1]].
+        match check(shear) {
+            Err(RotationMatrixError::NotOrthonormal { deviation, .. }) => {
+                assert_eq!(deviation, 0.1, "{name}");
+            }
+            other => panic!("{name}: expected NotOrthonormal, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn rejects_non_finite_elements_where_they_are() {
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for i in 0..3 {
+            for j in 0..3 {
+                let mut m = IDENTITY;
+                m[i][j] = bad;
+                for (name, check) in CHECKS {
+                    assert_eq!(
+                        check(m),
+                        Err(RotationMatrixError::NotFinite { row: i, column: j }),
+                        "{name}: {bad} at ({i}, {j})"
+                    );
+                }
+            }
+        }
+    }
+    // The first in row-major order is reported.
+    let mut m = IDENTITY;
+    m[2][0] = f64::NAN;
+    m[0][2] = f64::INFINITY;
+    m[1][1] = f64::NAN;
+    for (_, check) in CHECKS {
+        assert_eq!(
+            check(m),
+            Err(RotationMatrixError::NotFinite { row: 0, column: 2 })
+        );
+    }
+}
+
+#[test]
+fn rejects_the_zero_and_singular_matrices() {
+    let singular = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]];
+    for (name, check) in CHECKS {
+        assert!(
+            matches!(
+                check([[0.0; 3]; 3]),
+                Err(RotationMatrixError::NotOrthonormal { deviation, .. }) if deviation == 1.0
+            ),
+            "{name}"
+        );
+        assert!(
+            matches!(
+                check(singular),
+                Err(RotationMatrixError::NotOrthonormal { deviation, .. }) if deviation == 1.0
+            ),
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn errors_name_the_check_and_the_amount() {
+    let reflection = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+    let e = Transform::<S, R>::try_from_rows(reflection).unwrap_err();
+    assert_eq!(
+        e,
+        RotationMatrixError::NotProper {
+            determinant: -1.0,
+            tolerance: 2.0 * TOLERANCE
+        }
+    );
+    let text = e.to_string();
+    assert!(text.contains("determinant -1 "), "{text}");
+    assert!(text.contains("reflection"), "{text}");
+    assert!(text.contains(&format!("{:e}", 2.0 * TOLERANCE)), "{text}");
+
+    let scaled = IDENTITY.map(|row| row.map(|x| 1.001 * x));
+    let e = Rotation::<S>::try_from_rows(scaled).unwrap_err();
+    let RotationMatrixError::NotOrthonormal {
+        deviation,
+        tolerance,
+    } = e
+    else {
+        panic!("{e:?}")
+    };
+    assert!((deviation - 0.002001).abs() < 1e-15);
+    let text = e.to_string();
+    assert!(text.contains("not orthonormal"), "{text}");
+    assert!(text.contains(&format!("{deviation:e}")), "{text}");
+    assert!(text.contains(&format!("{tolerance:e}")), "{text}");
+
+    let mut m = IDENTITY;
+    m[1][2] = f64::NAN;
+    let text = Transform::<S, R>::try_from_rows(m).unwrap_err().to_string();
+    assert!(text.contains("(1, 2)") && text.contains("NaN"), "{text}");
+
+    let text = Transform::<S, R>::orthonormalize(reflection)
+        .unwrap_err()
+        .to_string();
+    assert!(text.contains("determinant -1e0"), "{text}");
+    assert!(text.contains("not positive"), "{text}");
+
+    // The error is a std::error::Error.
+    let boxed: Box<dyn std::error::Error> = Box::new(e);
+    assert!(boxed.to_string().contains("orthonormal"));
+}
+
+// ---------------------------------------------------------------------------
+// (1.12)–(1.15): E^s_r, its transpose and its inverse
+// ---------------------------------------------------------------------------
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// (1.12), (1.15): E·Eᵀ = I and Eᵀ·E = I within η; Eᵀ = E⁻¹.
+    #[test]
+    fn transpose_is_inverse(e in transform::<S, R>()) {
+        let gram = (e * e.transpose()).to_rows();
+        prop_assert_eq!(distance(gram, IDENTITY), e.orthonormality_error());
+        prop_assert!(distance(gram, IDENTITY) <= TOLERANCE);
+        prop_assert!(distance((e.transpose() * e).to_rows(), IDENTITY) <= TOLERANCE);
+        prop_assert_eq!(e.inverse(), e.transpose());
+        prop_assert_eq!(e.transpose().transpose(), e);
+        prop_assert_eq!(e.transpose().to_tensor(), e.to_tensor().transpose());
+        // The general inverse: cofactors / det. E⁻¹ = Eᵀ(E·Eᵀ)⁻¹ differs from
+        // Eᵀ by ≤ √3 η; the cofactors (γ₂), det (≈ 3 ε) and the division
+        // round by ≤ 5 ε: k = 5, c = 2.
+        let inverse = e.to_tensor().try_inverse().unwrap();
+        prop_assert_within!(
+            distance(inverse.to_rows(), e.transpose().to_rows()), 5.0 * EPS + 2.0 * eta(e),
+            "Tensor::try_inverse(E) = Eᵀ"
+        );
+    }
+
+    /// (1.13): x̄^r = E^r_s·x̄^s and back, x̄^s = E^s_r·x̄^r.
+    ///
+    /// Eᵀ(E x) = x + (EᵀE − I) x: the second term ≤ √3 η|x|. Each product
+    /// rounds by γ₃|x| per element, and the first one's error passes through
+    /// Eᵀ as ≤ √3 γ₃|x|: (1.5 + 2.6) ε|x|. k = 5, c = 2.
+    #[test]
+    fn components_round_trip(e_sr in transform::<S, R>(), x_s in column::<S>()) {
+        let e_rs = e_sr.transpose();
+        let x_r: Column<R> = e_rs * x_s;
+        let back: Column<S> = e_sr * x_r;
+        prop_assert_within!(
+            column_distance(back, x_s), (5.0 * EPS + 2.0 * eta(e_sr)) * x_s.norm(),
+            "E^s_r·(E^r_s·x̄^s) = x̄^s"
+        );
+        // A row changes base from the other side: x̲_s·E^s_r = x̲_r, exactly
+        // [E^r_s·x̄^s]ᵀ (the same products, summed in the same order).
+        prop_assert_eq!((x_s.transpose() * e_sr).transpose(), x_r);
+    }
+
+    /// (1.14): the columns of E^s_r are the unit vectors ē_{rj}^s of r in s,
+    /// E^s_r·ē_j (exact: two of the three products are by zero); its rows
+    /// are the unit vectors of s in r.
+    #[test]
+    fn columns_and_rows(e_sr in transform::<S, R>()) {
+        let unit = [Column::<R>::e1(), Column::e2(), Column::e3()];
+        for (j, e_j) in unit.into_iter().enumerate() {
+            prop_assert_eq!(e_sr.column(j), e_sr * e_j);
+            prop_assert_eq!(e_sr.row(j), e_j.retag::<S>().transpose() * e_sr);
+            prop_assert_eq!(e_sr.row(j).transpose(), e_sr.transpose().column(j));
+            prop_assert_eq!(e_sr.column(j), e_sr.to_tensor().column(j));
+            // Unit length: |c|² = (EᵀE)_jj, so ||c| − 1| ≤ η/2 + 2 ε.
+            let length = e_sr.column(j).norm();
+            prop_assert_within!((length - 1.0).abs(), 2.0 * EPS + eta(e_sr), "|ē_rj^s| = 1");
+        }
+        let columns = [e_sr.column(0), e_sr.column(1), e_sr.column(2)];
+        prop_assert_eq!(Transform::<S, R>::try_from_columns(columns).unwrap(), e_sr);
+        prop_assert_eq!(Tensor::from_columns(columns), e_sr.to_tensor());
+        // Right-handed: ē_r1 × ē_r2 = ē_r3 within η and the cross product's
+        // rounding (γ₂ per element).
+        prop_assert_within!(
+            column_distance(columns[0].cross(columns[1]), columns[2]), 2.0 * EPS + 3.0 * eta(e_sr),
+            "ē_r1 × ē_r2 = ē_r3"
+        );
+    }
+
+    /// Associativity, (E^s_r E^r_q) E^q_p = E^s_r (E^r_q E^q_p), and
+    /// (E·E)·x̄ = E·(E·x̄).
+    ///
+    /// Both sides round the same exact product. Rows and columns are unit,
+    /// so Σₖ|aᵢₖ||bₖⱼ| ≤ 1 (Cauchy–Schwarz): the first product errs by ≤ γ₃
+    /// per element, which the second carries as ≤ √3 γ₃ (‖column‖₁ ≤ √3),
+    /// and the second rounds by ≤ γ₃ itself: (1 + √3) γ₃ ≈ 4.1 ε per side,
+    /// k = 9 for the difference. With a column x̄ the same count, in |x|.
+    #[test]
+    fn products_associate(
+        e_sr in transform::<S, R>(),
+        e_rq in transform::<R, Q>(),
+        e_qp in transform::<Q, P>(),
+        x_p in column::<P>(),
+    ) {
+        let left: Transform<S, P> = (e_sr * e_rq) * e_qp;
+        let right: Transform<S, P> = e_sr * (e_rq * e_qp);
+        prop_assert_within!(distance(left.to_rows(), right.to_rows()), 9.0 * EPS, "(EE)E = E(EE)");
+        let e_sq = e_sr * e_rq;
+        let x_q: Column<Q> = e_qp * x_p;
+        prop_assert_within!(
+            column_distance(e_sq * x_q, e_sr * (e_rq * x_q)), 9.0 * EPS * x_q.norm(),
+            "(EE)x = E(Ex)"
+        );
+    }
+
+    /// The inverse of a composition, (E^s_r E^r_q)ᵀ = E^q_r E^r_s: exact,
+    /// since (AB)ᵀᵢⱼ and (BᵀAᵀ)ᵢⱼ are the same products in the same order.
+    #[test]
+    fn inverse_of_a_composition(e_sr in transform::<S, R>(), e_rq in transform::<R, Q>()) {
+        let e_qs: Transform<Q, S> = (e_sr * e_rq).transpose();
+        prop_assert_eq!(e_qs, e_rq.transpose() * e_sr.transpose());
+        prop_assert_eq!(e_qs, (e_sr * e_rq).inverse());
+    }
+
+    /// Change of base of a tensor, X^r_r = E^r_s·X^s_s·E^s_r: it preserves
+    /// the trace and the determinant.
+    ///
+    /// Trace: tr(EᵀXE) = tr(X) + tr(X(EEᵀ − I)), the second term
+    /// ≤ Σ|Xᵢⱼ|η ≤ 3η‖X‖_F; the two products round each diagonal element by
+    /// ≤ 3γ₃‖X‖_F and the trace sums add ≤ 2√3 ε‖X‖_F: k = 16, c = 3.
+    /// Determinant: det(EᵀXE) = det X det²E, |det²E − 1| ≤ 3η; the rounded
+    /// elements (≤ 4.5 ε‖X‖_F each) move det by ≤ ‖adj X‖_F‖ΔX‖_F
+    /// ≤ 7.8 ε‖X‖³_F, and each det rounds by ≤ 3 ε‖X‖³_F: k = 16, c = 3.
+    #[test]
+    fn tensor_changes_base(e_sr in transform::<S, R>(), x_ss in tensor::<S, S>()) {
+        let e_rs = e_sr.transpose();
+        let x_rr: Tensor<R, R> = e_rs * x_ss * e_sr;
+        // Either grouping is the same product of three: as for
+        // `products_associate`, Σ|eᵢₖ||xₖₗ||eₗⱼ| ≤ ‖X‖_F and each side rounds
+        // by ≤ 2γ₃‖X‖_F: k = 6.
+        let f = frobenius(x_ss.to_rows());
+        prop_assert_within!(
+            distance(x_rr.to_rows(), (e_rs * (x_ss * e_sr)).to_rows()), 6.0 * EPS * f,
+            "(E X) E = E (X E)"
+        );
+        prop_assert_within!(
+            (x_rr.trace() - x_ss.trace()).abs(), (16.0 * EPS + 3.0 * eta(e_sr)) * f,
+            "tr X^r_r = tr X^s_s"
+        );
+        prop_assert_within!(
+            (x_rr.determinant() - x_ss.determinant()).abs(),
+            (16.0 * EPS + 3.0 * eta(e_sr)) * f * f * f,
+            "det X^r_r = det X^s_s"
+        );
+        // And it goes back: E^s_r·X^r_r·E^r_s = X^s_s, within η (twice) and
+        // rounding (twice the above).
+        let back: Tensor<S, S> = e_sr * x_rr * e_rs;
+        prop_assert_within!(
+            distance(back.to_rows(), x_ss.to_rows()), (22.0 * EPS + 6.0 * eta(e_sr)) * f,
+            "X^s_s round trip"
+        );
+    }
+
+    /// The dyad changes base consistently:
+    /// E^r_s·(x̄^s ∘ ū^s)·E^s_r = x̄^r ∘ ū^r, x̄^r = E^r_s·x̄^s.
+    ///
+    /// In exact arithmetic both sides are (E x)(E u)ᵀ, whatever η. Left:
+    /// xᵢuⱼ within ε/2 and two products each within γ₃ (carried with factors
+    /// ≤ √3): ≤ 6 ε|x||u|. Right: E x, E u within γ₃|x|, γ₃|u| per element,
+    /// their product within ε/2: 3.5 ε|x||u|. k = 10.
+    #[test]
+    fn dyad_changes_base(e_sr in transform::<S, R>(), x_s in column::<S>(), u_s in column::<S>()) {
+        let e_rs = e_sr.transpose();
+        let lhs: Tensor<R, R> = e_rs * (x_s * u_s.transpose()) * e_sr;
+        let rhs: Tensor<R, R> = (e_rs * x_s) * (e_rs * u_s).transpose();
+        prop_assert_within!(
+            distance(lhs.to_rows(), rhs.to_rows()), 10.0 * EPS * x_s.norm() * u_s.norm(),
+            "E^r_s (x ∘ u) E^s_r = x^r ∘ u^r"
+        );
+    }
+
+    /// E preserves lengths and scalar products.
+    ///
+    /// |Ex|² = |x|² + xᵀ(EᵀE − I)x, so ||Ex| − |x|| ≤ 1.5 η|x|; the product
+    /// rounds by ≤ √3 γ₃|x| and the norm by 1.25 ε|x|: k = 4, c = 2.
+    /// (Ex)·(Eu) = x·u + xᵀ(EᵀE − I)u, ≤ 3η|x||u|; E x and E u round by
+    /// √3 γ₃ (2.6 ε) each, and both dot products by γ₃: k = 9, c = 3.
+    #[test]
+    fn transform_preserves_lengths_and_angles(
+        e_sr in transform::<S, R>(),
+        x_r in column::<R>(),
+        u_r in column::<R>(),
+    ) {
+        let (x_s, u_s) = (e_sr * x_r, e_sr * u_r);
+        let (nx, nu) = (x_r.norm(), u_r.norm());
+        let bound = (4.0 * EPS + 2.0 * eta(e_sr)) * nx;
+        prop_assert_within!((x_s.norm() - nx).abs(), bound, "|E x| = |x|");
+        prop_assert_within!(
+            (x_s.dot(u_s) - x_r.dot(u_r)).abs(), (9.0 * EPS + 3.0 * eta(e_sr)) * nx * nu,
+            "(E x)·(E u) = x·u"
+        );
+        // The cross product turns with the base (det E = 1):
+        // E(x × u) = (Ex) × (Eu), within η and rounding (k = 12, c = 6).
+        prop_assert_within!(
+            column_distance(e_sr * x_r.cross(u_r), x_s.cross(u_s)),
+            (12.0 * EPS + 6.0 * eta(e_sr)) * nx * nu,
+            "E(x × u) = (Ex) × (Eu)"
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------
+// (1.16)–(1.22): rotations
+// ---------------------------------------------------------------------------
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// (1.20): R^r_r = E^r_s·R^s_s·E^s_r is what `expressed_in` computes
+    /// (exactly: the same products), and it acts on x̄^r as R̄ acts on x̄^s.
+    ///
+    /// R^r x^r = E R Eᵀ E x = E R x + E R (EᵀE − I) x: ≤ √3 η|x| from η,
+    /// and five products each rounding by ≤ √3 γ₃|x|: k = 13, c = 2.
+    #[test]
+    fn expressed_in_is_1_20(
+        r_ss in rotation::<S>(),
+        e_rs in transform::<R, S>(),
+        x_s in column::<S>(),
+    ) {
+        let r_rr: Rotation<R> = r_ss.expressed_in(e_rs);
+        let by_hand: Tensor<R, R> = e_rs * r_ss.to_tensor() * e_rs.transpose();
+        prop_assert_eq!(r_rr.to_tensor(), by_hand);
+        let x_r = e_rs * x_s;
+        prop_assert_within!(
+            column_distance(r_rr * x_r, e_rs * (r_ss * x_s)),
+            (13.0 * EPS + 2.0 * eta(e_rs)) * x_s.norm(),
+            "R^r_r x^r = E^r_s R^s_s x^s"
+        );
+        // In the same base (E = I) it is the same rotation, exactly.
+        prop_assert_eq!(r_ss.expressed_in(Transform::<S, S>::identity()), r_ss);
+        // The rotated matrix is still a rotation: η grows by ≤ 2η_E + rounding.
+        prop_assert!(r_rr.orthonormality_error() <= 3.0 * TOLERANCE);
+    }
+
+    /// (1.20) for the base r that R̄ turns s into, E^s_r = R̄ (1.21): there
+    /// R^r_r = E^r_s R̄ E^s_r = R̄ᵀ R̄ R̄ = R̄, the numbers `in_rotated_base`
+    /// gives. R̄ᵀR̄R̄ − R̄ = (R̄ᵀR̄ − I)R̄ ≤ √3 η, and two products round by
+    /// ≤ 5.2 ε: k = 6, c = 2.
+    #[test]
+    fn in_rotated_base_is_expressed_in(r_ss in rotation::<S>()) {
+        let e_sr = Transform::<S, R>::from_rotation(r_ss);
+        prop_assert_eq!(e_sr.to_rows(), r_ss.to_rows());
+        prop_assert_eq!(e_sr.to_rotation(), r_ss);
+        let tagged: Rotation<R> = r_ss.in_rotated_base();
+        prop_assert_eq!(tagged.to_rows(), r_ss.to_rows());
+        let computed: Rotation<R> = r_ss.expressed_in(e_sr.transpose());
+        prop_assert_within!(
+            distance(computed.to_rows(), tagged.to_rows()),
+            6.0 * EPS + 2.0 * eta(e_sr),
+            "E^r_s R̄ E^s_r = R̄"
+        );
+    }
+
+    /// (1.19): x̄_R^s = R̄·x̄^s = E^s_r·x̄_R^r, with E^s_r = R̄ (1.21) and
+    /// x̄_R^r = x̄^s in numbers (the vector is fixed in the turning base).
+    /// Exact: the same numbers through the same product.
+    #[test]
+    fn active_and_passive_1_19(r_ss in rotation::<S>(), x_s in column::<S>()) {
+        let e_sr = Transform::<S, R>::from_rotation(r_ss);
+        let x_rot_s = r_ss * x_s;
+        let x_rot_r: Column<R> = x_s.retag();
+        prop_assert_eq!(x_rot_s, e_sr * x_rot_r);
+        // And back: E^r_s·x̄_R^s = R̄ᵀR̄ x̄^s = x̄^s (k = 5, c = 2 as for
+        // `components_round_trip`).
+        prop_assert_within!(
+            column_distance(e_sr.transpose() * x_rot_s, x_rot_r),
+            (5.0 * EPS + 2.0 * eta(e_sr)) * x_s.norm(),
+            "E^r_s x̄_R^s = x̄_R^r"
+        );
+    }
+
+    /// Composition (2.16) and inverse (1.22) of rotations: (R̄₂R̄₁)x̄ =
+    /// R̄₂(R̄₁x̄) (k = 9 as for `products_associate`), R̄⁻¹ = R̄ᵀ, and
+    /// (R̄₂R̄₁)⁻¹ = R̄₁⁻¹R̄₂⁻¹ exactly.
+    #[test]
+    fn rotations_compose_and_invert(
+        r1 in rotation::<S>(),
+        r2 in rotation::<S>(),
+        x in column::<S>(),
+    ) {
+        let r = r2 * r1;
+        prop_assert_within!(
+            column_distance(r * x, r2 * (r1 * x)), 9.0 * EPS * x.norm(), "(R̄₂R̄₁)x = R̄₂(R̄₁x)"
+        );
+        prop_assert_eq!(r.inverse(), r1.inverse() * r2.inverse());
+        prop_assert_eq!(r1.inverse(), r1.transpose());
+        let eta1 = eta(Transform::<S, S>::from_rotation(r1));
+        prop_assert!(distance((r1.inverse() * r1).to_rows(), IDENTITY) <= eta1);
+        prop_assert_within!(
+            column_distance(r1.inverse() * (r1 * x), x), (5.0 * EPS + 2.0 * eta1) * x.norm(),
+            "R̄⁻¹R̄x = x"
+        );
+        // Composition is not commutative (2.18), but both orders are rotations.
+        prop_assert!(Rotation::<S>::try_from_rows((r1 * r2).to_rows()).is_ok());
+        // A rotation preserves lengths (as E does).
+        let bound = (4.0 * EPS + 2.0 * eta1) * x.norm();
+        prop_assert_within!(((r1 * x).norm() - x.norm()).abs(), bound, "|R̄x| = |x|");
+    }
+}
+
+// ---------------------------------------------------------------------------
+// orthonormalize: the nearest rotation
+// ---------------------------------------------------------------------------
+
+/// Uniform noise in [-δ, δ] on each element.
+fn noise(delta: f64) -> impl Strategy<Value = Rows> {
+    prop::array::uniform3(prop::array::uniform3(-delta..=delta))
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// A rotation Q plus noise N of size δ = 1e-6 or 1e-3 is repaired: the
+    /// result passes `try_from_rows` and lies within ‖N‖_F of Q. (To first
+    /// order the polar factor of Q + N is Q(I + skew(QᵀN)), and
+    /// ‖skew(A)‖_F ≤ ‖A‖_F; allow 10‖N‖²_F for the second order.) It is
+    /// nearer to M than Q and than rotations near either.
+    #[test]
+    fn orthonormalize_repairs_noise(
+        q in rotation_rows(),
+        delta in prop_oneof![Just(1e-6), Just(1e-3)],
+        n in prop::array::uniform3(prop::array::uniform3(-1.0..=1.0f64)),
+        turn in small_rotation_rows(),
+    ) {
+        let n = n.map(|row| row.map(|x| x * delta));
+        let m: Rows = core::array::from_fn(|i| core::array::from_fn(|j| q[i][j] + n[i][j]));
+        let o = Transform::<S, R>::orthonormalize(m);
+        prop_assert!(o.is_ok(), "{:?}", o);
+        let o = o.unwrap().to_rows();
+        prop_assert!(Transform::<S, R>::try_from_rows(o).is_ok());
+        prop_assert!(Rotation::<S>::try_from_rows(o).is_ok());
+        let nf = frobenius(n);
+        let bound = nf + 10.0 * nf * nf + 16.0 * EPS;
+        prop_assert_within!(frobenius_distance(o, q), bound, "‖O − Q‖_F ≤ ‖N‖_F");
+        // The nearest: no other rotation tried is nearer to M (to within the
+        // rounding of the norms, 8 ε·‖M‖_F).
+        let d = frobenius_distance(o, m);
+        let slack = 8.0 * EPS * frobenius(m);
+        for other in [q, mul(o, turn), mul(turn, o), mul(q, turn)] {
+            prop_assert!(d <= frobenius_distance(other, m) + slack,
+                "‖O − M‖ = {:e} > ‖P − M‖ = {:e}", d, frobenius_distance(other, m));
+        }
+        // The same for a Rotation.
+        prop_assert_eq!(Rotation::<S>::orthonormalize(m).unwrap().to_rows(), o);
+    }
+
+    /// On a rotation it changes elements by at most about its own η (the
+    /// nearest exact rotation is that close) plus a few ε; and it is
+    /// idempotent on its own result.
+    #[test]
+    fn orthonormalize_is_idempotent(q in rotation_rows()) {
+        let eta = eta(Transform::<S, S>::try_from_rows(q).unwrap());
+        let o = Transform::<S, R>::orthonormalize(q).unwrap();
+        prop_assert_within!(distance(o.to_rows(), q), 4.0 * EPS + eta, "orthonormalize(Q) = Q");
+        let eta_o = o.orthonormality_error();
+        prop_assert!(eta_o <= 4.0 * EPS, "η = {} ε", eta_o / EPS);
+        let oo = Transform::<S, R>::orthonormalize(o.to_rows()).unwrap();
+        prop_assert_within!(distance(oo.to_rows(), o.to_rows()), 4.0 * EPS, "orthonormalize twice");
+    }
+
+    /// Far from orthonormal: M = Q·H with H symmetric positive definite (the
+    /// polar decomposition) gives back Q. H = U diag(d) Uᵀ with d in
+    /// [0.1, 10]; the polar factor's condition is about (d_max + d_min)/
+    /// (d_i + d_j) ≤ 100, so allow 64 ε plus η of Q and U.
+    #[test]
+    fn orthonormalize_polar_factor(
+        q in rotation_rows(),
+        u in rotation_rows(),
+        d in prop::array::uniform3(0.1..=10.0f64),
+    ) {
+        let diag = [[d[0], 0.0, 0.0], [0.0, d[1], 0.0], [0.0, 0.0, d[2]]];
+        let ut: Rows = core::array::from_fn(|i| core::array::from_fn(|j| u[j][i]));
+        let h = mul(mul(u, diag), ut);
+        let m = mul(q, h);
+        let o = Transform::<S, R>::orthonormalize(m).unwrap();
+        let eta = eta(Transform::<S, S>::try_from_rows(q).unwrap())
+            + eta(Transform::<S, S>::try_from_rows(u).unwrap());
+        let bound = 64.0 * EPS + 16.0 * eta;
+        prop_assert_within!(distance(o.to_rows(), q), bound, "polar factor of Q·H");
+    }
+}
+
+#[test]
+fn orthonormalize_diagonal_gives_identity() {
+    for d in [
+        [1.0, 2.0, 3.0],
+        [3.0, 2.0, 1.0],
+        [1e-3, 1.0, 1e3],
+        [1e-6, 1e-6, 1e-6],
+        [1e6, 1e6, 2e6],
+    ] {
+        let m = [[d[0], 0.0, 0.0], [0.0, d[1], 0.0], [0.0, 0.0, d[2]]];
+        let o = Transform::<S, R>::orthonormalize(m).unwrap();
+        assert!(
+            distance(o.to_rows(), IDENTITY) <= 4.0 * EPS,
+            "{d:?} -> {:?}",
+            o.to_rows()
+        );
+    }
+    // Any exact rotation comes back within a few ε (24 signed permutations).
+    for q in exact_rotations() {
+        let o = Transform::<S, R>::orthonormalize(q).unwrap();
+        assert!(
+            distance(o.to_rows(), q) <= 2.0 * EPS,
+            "{q:?} -> {:?}",
+            o.to_rows()
+        );
+        // diag(1, 2, 3)·Q has polar factor Q... only if Q commutes; use Q·diag.
+        let m = mul(q, [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]]);
+        let o = Rotation::<S>::orthonormalize(m).unwrap();
+        assert!(
+            distance(o.to_rows(), q) <= 4.0 * EPS,
+            "{q:?} -> {:?}",
+            o.to_rows()
+        );
+    }
+}
+
+#[test]
+fn orthonormalize_rejects_degenerate_matrices() {
+    let singular = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]];
+    let rank_one = [[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [-1.0, -2.0, -3.0]];
+    let nearly_singular = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-20]];
+    let reflection = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+    for (m, det) in [
+        (singular, 0.0),
+        (rank_one, 0.0),
+        (nearly_singular, 1e-20),
+        (reflection, -1.0),
+        ([[0.0; 3]; 3], 0.0),
+    ] {
+        assert_eq!(
+            Transform::<S, R>::orthonormalize(m),
+            Err(RotationMatrixError::Degenerate { determinant: det }),
+            "{m:?}"
+        );
+        assert_eq!(
+            Rotation::<S>::orthonormalize(m),
+            Err(RotationMatrixError::Degenerate { determinant: det }),
+            "{m:?}"
+        );
+    }
+    for bad in [f64::NAN, f64::INFINITY] {
+        for (i, j) in [(0, 0), (1, 2), (2, 1)] {
+            let mut m = IDENTITY;
+            m[i][j] = bad;
+            assert_eq!(
+                Transform::<S, R>::orthonormalize(m),
+                Err(RotationMatrixError::NotFinite { row: i, column: j })
+            );
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// A random reflection (a rotation with one row negated), however
+    /// perturbed, has no rotation near it: `Degenerate` with det ≈ −1.
+    #[test]
+    fn orthonormalize_rejects_reflections(q in rotation_rows(), i in 0..3usize, n in noise(1e-3)) {
+        let mut m: Rows = core::array::from_fn(|r| core::array::from_fn(|c| q[r][c] + n[r][c]));
+        m[i] = m[i].map(|x| -x);
+        match Transform::<S, R>::orthonormalize(m) {
+            Err(RotationMatrixError::Degenerate { determinant }) => {
+                prop_assert!((determinant + 1.0).abs() < 1e-2, "{}", determinant);
+            }
+            other => prop_assert!(false, "expected Degenerate, got {:?}", other),
+        }
+    }
+}

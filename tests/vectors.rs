@@ -1,0 +1,643 @@
+//! Section 1.1 of the paper, (1.1)–(1.10): columns, rows, the scalar, dyadic
+//! and vector products, the cross-product tensor x̃ and its identities (1.9).
+//!
+//! Every floating-point property has a tolerance in multiples of
+//! ε = `f64::EPSILON`, scaled by the magnitudes of its operands, with the
+//! reasoning behind the multiple next to it. The error analysis uses the
+//! standard bound for a computed n-term dot product,
+//! |fl(a·b) − a·b| ≤ γₙ Σ|aᵢ||bᵢ| with γₙ ≈ n·ε/2, so γ₂ ≈ ε and γ₃ ≈ 1.5 ε,
+//! and Σ|aᵢ||bᵢ| ≤ ‖a‖‖b‖ (Cauchy–Schwarz).
+//!
+//! Elements are generated over sixteen decades: O(1), a common scale
+//! 10^[-8, 8], and each element in its own decade 10^[-8, 8].
+
+use core::mem::size_of;
+
+use approx::{assert_relative_eq, assert_ulps_eq, relative_eq, ulps_eq};
+use hassenpflug::{Column, NormalizeError, Rotation, Row, Tensor, Transform};
+use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
+
+hassenpflug::frame! {
+    /// A base s.
+    pub S = "s";
+    /// Another base r.
+    pub R = "r";
+}
+
+const EPS: f64 = f64::EPSILON;
+const CASES: u32 = 1000;
+
+/// At least 1000 cases per property. A failing case is kept beside this file
+/// (`<name>.proptest-regressions`), where proptest looks for it next time.
+fn config() -> ProptestConfig {
+    ProptestConfig {
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
+            "proptest-regressions",
+        ))),
+        ..ProptestConfig::with_cases(CASES)
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Strategies and helpers
+// ---------------------------------------------------------------------------
+
+/// A mantissa in [-1, 1] times 10^e, e in [-8, 8].
+fn wide() -> impl Strategy<Value = f64> {
+    (-1.0..=1.0f64, -8..=8i32).prop_map(|(m, e)| m * 10f64.powi(e))
+}
+
+/// Columns of base `A`: O(1); three elements of one common scale
+/// 10^[-8, 8]; and each element in its own decade.
+fn column<A: 'static>() -> impl Strategy<Value = Column<A>> {
+    prop_oneof![
+        prop::array::uniform3(-1.0..=1.0f64).prop_map(Column::from_array),
+        (prop::array::uniform3(-1.0..=1.0f64), -8..=8i32)
+            .prop_map(|(m, e)| Column::from_array(m.map(|x| x * 10f64.powi(e)))),
+        prop::array::uniform3(wide()).prop_map(Column::from_array),
+    ]
+}
+
+/// A unit column: any column of [`column`] that is not zero, normalised.
+fn unit_column() -> impl Strategy<Value = Column<S>> {
+    column::<S>().prop_filter_map("zero column", |x| x.try_normalize().ok())
+}
+
+/// max |aᵢ − bᵢ|.
+fn distance<A>(a: Column<A>, b: Column<A>) -> f64 {
+    let (a, b) = (a.to_array(), b.to_array());
+    (0..3).fold(0.0, |m, i| m.max((a[i] - b[i]).abs()))
+}
+
+/// max |Aᵢⱼ − Bᵢⱼ|.
+fn tensor_distance<A, B>(a: Tensor<A, B>, b: Tensor<A, B>) -> f64 {
+    let (a, b) = (a.to_rows(), b.to_rows());
+    let mut m = 0.0f64;
+    for i in 0..3 {
+        for j in 0..3 {
+            m = m.max((a[i][j] - b[i][j]).abs());
+        }
+    }
+    m
+}
+
+/// Fails the case unless `difference ≤ bound`, and says by how much in
+/// units of `scale` · ε.
+macro_rules! prop_assert_within {
+    ($difference:expr, $k:expr, $scale:expr, $what:literal) => {{
+        let (difference, k, scale): (f64, f64, f64) = ($difference, $k, $scale);
+        let bound = k * EPS * scale;
+        prop_assert!(
+            difference <= bound,
+            "{}: |Δ| = {:e} = {:.2} ε·scale, allowed {} ε·scale (scale {:e})",
+            $what,
+            difference,
+            difference / (EPS * scale),
+            k,
+            scale
+        );
+    }};
+}
+
+// ---------------------------------------------------------------------------
+// (1.9): the identities of the cross-product tensor
+// ---------------------------------------------------------------------------
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// [x̃]ᵀ = −x̃: exact, since negation is exact and x̃ only moves elements.
+    #[test]
+    fn tilde_is_skew_symmetric(x in column::<S>()) {
+        prop_assert_eq!(x.tilde().transpose(), -x.tilde());
+        prop_assert_eq!(x.tilde().skew_part(), x.tilde());
+        prop_assert_eq!(x.tilde().symmetric_part(), Tensor::zero());
+    }
+
+    /// x̃·ū = −ũ·x̄ (x × u = −u × x).
+    ///
+    /// Each element is a two-term difference, so each side is within
+    /// γ₂|x||u| ≈ ε|x||u| of the exact value: k = 2. (In IEEE arithmetic the
+    /// two roundings are in fact mirror images and the sides agree exactly.)
+    #[test]
+    fn tilde_product_anticommutes(x in column::<S>(), u in column::<S>()) {
+        let scale = x.norm() * u.norm();
+        prop_assert_within!(distance(x.tilde() * u, -(u.tilde() * x)), 2.0, scale, "x̃ū = −ũx̄");
+    }
+
+    /// (x̃ū)~ = x̃ũ − ũx̃: the tilde of x × u is the commutator.
+    ///
+    /// Left: each element of x × u within γ₂|x||u| ≈ ε|x||u|. Right: each
+    /// element of x̃ũ is a 3-term dot product of a row of x̃ and a column of
+    /// ũ (norms ≤ |x|, |u|), within γ₃|x||u| ≈ 1.5 ε|x||u|; two of them and
+    /// the subtraction (≤ ε|x||u|) give 4 ε|x||u|. Total k = 5; allow 6.
+    #[test]
+    fn tilde_of_cross_is_commutator(x in column::<S>(), u in column::<S>()) {
+        let scale = x.norm() * u.norm();
+        let lhs = x.cross(u).tilde();
+        let rhs = x.tilde() * u.tilde() - u.tilde() * x.tilde();
+        prop_assert_within!(tensor_distance(lhs, rhs), 6.0, scale, "(x̃ū)~ = x̃ũ − ũx̃");
+    }
+
+    /// (x̄ + ū)~ = x̃ + ũ: exact, both sides round the same sums ±(xᵢ + uᵢ).
+    #[test]
+    fn tilde_is_additive(x in column::<S>(), u in column::<S>()) {
+        prop_assert_eq!((x + u).tilde(), x.tilde() + u.tilde());
+        prop_assert_eq!((x - u).tilde(), x.tilde() - u.tilde());
+    }
+
+    /// x̃² = x̄·x̲ − x²I.
+    ///
+    /// Left: 3-term dot products of vectors of norm ≤ |x|: γ₃|x|² = 1.5 ε|x|².
+    /// Right: xᵢxⱼ rounds by ε/2·|x|², x² by γ₃|x|², and the subtraction by
+    /// ≤ ε|x|²: 3 ε|x|². Total k = 4.5; allow 6.
+    #[test]
+    fn tilde_squared(x in column::<S>()) {
+        let scale = x.norm_squared();
+        let lhs = x.tilde() * x.tilde();
+        let rhs = x * x.transpose() - Tensor::identity() * x.norm_squared();
+        prop_assert_within!(tensor_distance(lhs, rhs), 6.0, scale, "x̃² = x̄x̲ − x²I");
+        prop_assert_within!(tensor_distance(x.tilde().powi(2), rhs), 6.0, scale, "powi(2)");
+    }
+
+    /// x̃³ = −x²x̃.
+    ///
+    /// Left: two 3×3 products; each adds γ₃ times |x̃||x̃||x̃|, whose elements
+    /// are ≤ ‖|x̃|‖₂³ ≤ (√2|x|)³ (‖|x̃|‖_F = √2|x|): 2·1.5·2.83 ≈ 8.5 ε|x|³.
+    /// Right: x² within γ₃, the product within ε/2: 2 ε|x|³. Total k ≈ 10.5;
+    /// allow 12 (observed ≤ 2).
+    #[test]
+    fn tilde_cubed(x in column::<S>()) {
+        let scale = x.norm_squared() * x.norm();
+        let rhs = x.tilde() * -x.norm_squared();
+        let lhs = x.tilde() * x.tilde() * x.tilde();
+        prop_assert_within!(tensor_distance(lhs, rhs), 12.0, scale, "x̃³ = −x²x̃");
+        prop_assert_within!(tensor_distance(x.tilde().powi(3), rhs), 12.0, scale, "powi(3)");
+    }
+
+    /// For a unit x̄: x̃^{2n} = (−1)^{n−1} x̃² and x̃^{2n−1} = (−1)^{n−1} x̃,
+    /// n = 1..6 (the Errata: these powers hold for a unit vector).
+    ///
+    /// ‖x̃‖₂ = |x| = 1, so the powers neither grow nor shrink and the
+    /// rounding error of x̃^m grows linearly with m: each of the products of
+    /// `powi` adds at most a few ε, and a normalised column has
+    /// |x² − 1| ≤ 2 ε, which x̃^m carries about m/2 times. k = 4m
+    /// (observed ≤ 1.3 m).
+    #[test]
+    fn unit_tilde_powers(a in unit_column()) {
+        let (t, t2) = (a.tilde(), a.tilde().powi(2));
+        for n in 1..=6u32 {
+            let sign = if n % 2 == 1 { 1.0 } else { -1.0 };
+            let (even, odd) = (2 * n, 2 * n - 1);
+            prop_assert_within!(
+                tensor_distance(t.powi(even), t2 * sign), 4.0 * f64::from(even), 1.0,
+                "x̃^{2n} = (−1)^{n−1} x̃²"
+            );
+            prop_assert_within!(
+                tensor_distance(t.powi(odd), t * sign), 4.0 * f64::from(odd), 1.0,
+                "x̃^{2n−1} = (−1)^{n−1} x̃"
+            );
+        }
+    }
+
+    /// Without the unit length the powers carry the factor (−x²)^{n−1}:
+    /// x̃^{2n−1} = (−x²)^{n−1} x̃ and x̃^{2n} = (−x²)^{n−1} x̃². The errors are
+    /// relative to |x|^m; the same linear growth, plus (n−1) roundings of
+    /// x² (γ₃ each) in the factor: k = 6m.
+    #[test]
+    fn tilde_powers(x in column::<S>()) {
+        let (t, t2, x2) = (x.tilde(), x.tilde().powi(2), x.norm_squared());
+        for n in 1..=6u32 {
+            let factor = (-x2).powi(n as i32 - 1);
+            let (even, odd) = (2 * n, 2 * n - 1);
+            prop_assert_within!(
+                tensor_distance(t.powi(even), t2 * factor), 6.0 * f64::from(even),
+                x.norm().powi(even as i32), "x̃^{2n} = (−x²)^{n−1} x̃²"
+            );
+            prop_assert_within!(
+                tensor_distance(t.powi(odd), t * factor), 6.0 * f64::from(odd),
+                x.norm().powi(odd as i32), "x̃^{2n−1} = (−x²)^{n−1} x̃"
+            );
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// (1.2)–(1.8): norm, scalar product, dyad, cross product, x̃
+// ---------------------------------------------------------------------------
+
+/// A unit column e and a unit column f ⟂ e, from two random directions.
+fn orthonormal_pair() -> impl Strategy<Value = (Column<S>, Column<S>)> {
+    (
+        prop::array::uniform3(-1.0..=1.0f64),
+        prop::array::uniform3(-1.0..=1.0f64),
+    )
+        .prop_filter_map("nearly parallel directions", |(e, w)| {
+            let e = Column::<S>::from_array(e);
+            let w = Column::<S>::from_array(w);
+            let (ne, nw) = (e.norm(), w.norm());
+            // |e × w| ≥ ½|e||w|: f = e × w is well away from the rounding level.
+            let c = e.cross(w);
+            if ne > 0.1 && nw > 0.1 && c.norm() >= 0.5 * ne * nw {
+                Some((e.try_normalize().ok()?, c.try_normalize().ok()?))
+            } else {
+                None
+            }
+        })
+}
+
+/// A magnitude 10^[-8, 8] times [0.1, 1].
+fn magnitude() -> impl Strategy<Value = f64> {
+    (0.1..=1.0f64, -8..=8i32).prop_map(|(m, e)| m * 10f64.powi(e))
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// (1.4b): ‖x̄‖ = √(x̲·x̄) = √(x1² + x2² + x3²).
+    ///
+    /// Against `hypot` applied twice (each within 1 ulp): the sum of three
+    /// positive squares is within γ₃ = 1.5 ε relative, its square root
+    /// within 0.75 ε + 0.5 ε; with the reference's 2 ulps, k = 4 relative.
+    #[test]
+    fn norm_is_root_of_row_times_column(x in column::<S>()) {
+        let [x1, x2, x3] = x.to_array();
+        let reference = x1.hypot(x2).hypot(x3);
+        prop_assert_within!((x.norm() - reference).abs(), 4.0, reference, "‖x̄‖ against hypot");
+        // x̲·x̄ and x1² + x2² + x3² are the same sum, rounded the same way.
+        prop_assert_eq!(x.transpose() * x, x.norm_squared());
+        prop_assert_eq!(x.norm_squared(), x1 * x1 + x2 * x2 + x3 * x3);
+        prop_assert_eq!((-x).norm(), x.norm());
+    }
+
+    /// ‖2^j x̄‖ = 2^j ‖x̄‖ over the whole exponent range, j in [-1000, 1000]:
+    /// no overflow or underflow of the squares. Scaling by 2^j is exact (but
+    /// for elements pushed into the subnormal range, which lose at most
+    /// 2⁻¹⁰⁷⁵ each); the fast and the rescaled path may each round
+    /// differently, by ≤ 2 ε relative: k = 4 relative, plus 4·2⁻¹⁰⁷⁴.
+    #[test]
+    fn norm_scales_over_the_exponent_range(
+        x in prop::array::uniform3(-1.0..=1.0f64).prop_map(Column::<S>::from_array),
+        j in -1000..=1000i32,
+    ) {
+        let scale = 2f64.powi(j);
+        let expected = x.norm() * scale;
+        let got = (x * scale).norm();
+        let bound = 4.0 * EPS * expected + 4.0 * f64::from_bits(1);
+        prop_assert!((got - expected).abs() <= bound, "‖2^{j} x‖ = {got:e}, expected {expected:e}");
+        prop_assert!(got.is_finite());
+    }
+
+    /// A normalised column has unit length, whatever its scale
+    /// (10^[-300, 300]): within ~2 ε, allow 4 ε.
+    #[test]
+    fn normalize_gives_unit_length(
+        m in prop::array::uniform3(-1.0..=1.0f64),
+        e in -300..=300i32,
+    ) {
+        let x = Column::<S>::from_array(m.map(|c| c * 10f64.powi(e)));
+        prop_assume!(x.to_array().iter().any(|&c| c != 0.0));
+        let a = x.try_normalize().unwrap();
+        prop_assert_within!((a.norm() - 1.0).abs(), 4.0, 1.0, "‖x̄/‖x̄‖‖ = 1");
+        // Same direction: a × x ≈ 0 relative to |x|.
+        let x1 = x / x.norm();
+        prop_assert_within!(distance(a, x1), 4.0, 1.0, "direction");
+    }
+
+    /// (1.5b): x̄ • ū = x̲·ū = x1u1 + x2u2 + x3u3, and it is symmetric. All
+    /// exact: the same three products summed in the same order.
+    #[test]
+    fn dot_is_row_times_column(x in column::<S>(), u in column::<S>()) {
+        let ([x1, x2, x3], [u1, u2, u3]) = (x.to_array(), u.to_array());
+        prop_assert_eq!(x.dot(u), x.transpose() * u);
+        prop_assert_eq!(x.dot(u), x1 * u1 + x2 * u2 + x3 * u3);
+        prop_assert_eq!(x.dot(u), u.dot(x));
+        prop_assert_eq!(x.transpose() * u, u.transpose() * x);
+    }
+
+    /// (1.5a): x·u = x u cos φ, for columns built at a known angle φ:
+    /// x̄ = a ē, ū = b (cos φ ē + sin φ f̄) with ē ⟂ f̄ unit.
+    ///
+    /// ē and f̄ are unit within 2 ε and e·f is within ~4 ε of 0 (f̄ is the
+    /// normalised ē × w̄ with |ē × w̄| ≥ ½|w̄|); building ū rounds by ~2 ε
+    /// relative; the dot product by γ₃ = 1.5 ε: k ≈ 9.5 in a b; allow 12.
+    #[test]
+    fn dot_is_cosine_of_angle(
+        (e, f) in orthonormal_pair(),
+        phi in 0.0..=core::f64::consts::PI,
+        a in magnitude(),
+        b in magnitude(),
+    ) {
+        let x = e * a;
+        let u = (e * phi.cos() + f * phi.sin()) * b;
+        prop_assert_within!((x.dot(u) - a * b * phi.cos()).abs(), 12.0, a * b, "x·u = x u cos φ");
+        // (1.7b) ‖x × u‖ = x u sin φ, with the same budget plus the norm.
+        prop_assert_within!(
+            (x.cross(u).norm() - a * b * phi.sin()).abs(), 12.0, a * b,
+            "‖x × u‖ = x u sin φ"
+        );
+    }
+
+    /// (1.6): the dyad x̄ ∘ ū = x̄·u̲ has elements xᵢuⱼ (exact: one rounded
+    /// product each), and `Column * Row` is the dyad, across bases.
+    #[test]
+    fn dyad_elements(x in column::<S>(), u in column::<R>(), v in column::<R>()) {
+        let d: Tensor<S, R> = x * u.transpose();
+        prop_assert_eq!(d, x.dyad(u));
+        let (xa, ua) = (x.to_array(), u.to_array());
+        for i in 0..3 {
+            for j in 0..3 {
+                prop_assert_eq!(d[(i, j)], xa[i] * ua[j]);
+            }
+        }
+        prop_assert_eq!(d.transpose(), u.dyad(x));
+        // (x̄ ∘ ū)·v̄ = x̄ (u̲·v̄). Left: xᵢuⱼ within ε/2, then the dot product
+        // within γ₃: 2 ε|x||u||v|. Right: u·v within γ₃, times xᵢ within ε/2:
+        // 2 ε|x||u||v|. k = 4.
+        let scale = x.norm() * u.norm() * v.norm();
+        let (lhs, rhs) = (d * v, x * (u.transpose() * v));
+        prop_assert_within!(distance(lhs, rhs), 4.0, scale, "(x∘u)·v = x (u·v)");
+    }
+
+    /// (1.7a): x̄ × ū = (x2u3 − x3u2, x3u1 − x1u3, x1u2 − x2u1); exact, the
+    /// same expressions.
+    #[test]
+    fn cross_components(x in column::<S>(), u in column::<S>()) {
+        let ([x1, x2, x3], [u1, u2, u3]) = (x.to_array(), u.to_array());
+        prop_assert_eq!(
+            x.cross(u).to_array(),
+            [x2 * u3 - x3 * u2, x3 * u1 - x1 * u3, x1 * u2 - x2 * u1]
+        );
+        prop_assert_eq!(x.cross(u), -u.cross(x));
+        prop_assert_eq!(x.cross(x), Column::zero());
+    }
+
+    /// x × u ⟂ x and u.
+    ///
+    /// c = x × u has elements within γ₂ Σ|xⱼuₖ| of exact, so
+    /// |δc·x| ≤ ε Σᵢ|xᵢ|(|xⱼuₖ| + |xₖuⱼ|) ≤ 2 ε|x|²|u|; the dot product adds
+    /// γ₃|c||x| ≤ 1.5 ε|x|²|u|. k = 3.5; allow 4.
+    #[test]
+    fn cross_is_perpendicular(x in column::<S>(), u in column::<S>()) {
+        let c = x.cross(u);
+        let (nx, nu) = (x.norm(), u.norm());
+        prop_assert_within!(c.dot(x).abs(), 4.0, nx * nx * nu, "(x × u)·x = 0");
+        prop_assert_within!(c.dot(u).abs(), 4.0, nx * nu * nu, "(x × u)·u = 0");
+    }
+
+    /// (1.8): x̃ has the layout of (1.8), x̃·ū = x̄ × ū (exact: the zero
+    /// element adds nothing and the other two products are the same), and
+    /// `axial` inverts `tilde` (exact: (xᵢ − (−xᵢ))/2 = xᵢ).
+    #[test]
+    fn tilde_times_column_is_cross(x in column::<S>(), u in column::<S>()) {
+        let [x1, x2, x3] = x.to_array();
+        prop_assert_eq!(
+            x.tilde().to_rows(),
+            [[0.0, -x3, x2], [x3, 0.0, -x1], [-x2, x1, 0.0]]
+        );
+        prop_assert_eq!(x.tilde() * u, x.cross(u));
+        prop_assert_eq!(x.tilde().axial(), x);
+        // A row times x̃: u̲·x̃ = [x̃ᵀ·ū]ᵀ = −[x̃·ū]ᵀ, exact.
+        prop_assert_eq!(u.transpose() * x.tilde(), -(x.cross(u)).transpose());
+    }
+
+    /// (1.3): transpose takes a column to the row of the same elements and
+    /// back; x̲·X = [Xᵀ·x̄]ᵀ, exact (the same products in the same order).
+    #[test]
+    fn transpose_column_row(
+        x in column::<S>(),
+        rows in prop::array::uniform3(prop::array::uniform3(wide())),
+    ) {
+        let row: Row<S> = x.transpose();
+        prop_assert_eq!(row.to_array(), x.to_array());
+        prop_assert_eq!(row.transpose(), x);
+        let m = Tensor::<S, R>::from_rows(rows);
+        prop_assert_eq!((x.transpose() * m).transpose(), m.transpose() * x);
+        for i in 0..3 {
+            prop_assert_eq!(row[i], x[i]);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Exact cases
+// ---------------------------------------------------------------------------
+
+#[test]
+fn norm_does_not_underflow() {
+    // The squares (9e-600) underflow to zero; the norm must not.
+    assert_eq!(Column::<S>::new(3e-300, 4e-300, 0.0).norm(), 5e-300);
+    assert_eq!(Column::<S>::new(0.0, -3e-300, 4e-300).norm(), 5e-300);
+    // The smallest subnormal.
+    let tiny = f64::from_bits(1);
+    assert_eq!(Column::<S>::new(tiny, 0.0, 0.0).norm(), tiny);
+}
+
+#[test]
+fn norm_does_not_overflow() {
+    // The squares (9e400) overflow; the norm is finite and within 1 ulp of
+    // the correctly rounded 5e200. See `norm_is_correctly_rounded_at_5e200`.
+    let n = Column::<S>::new(3e200, 4e200, 0.0).norm();
+    assert!(n.is_finite());
+    assert!((n - 5e200).abs() <= EPS * 5e200, "{n:e}");
+    // The largest finite column: the norm overflows only because the value does.
+    assert_eq!(Column::<S>::new(f64::MAX, 0.0, 0.0).norm(), f64::MAX);
+    assert_eq!(
+        Column::<S>::new(f64::MAX, f64::MAX, 0.0).norm(),
+        f64::INFINITY
+    );
+    assert_eq!(
+        Column::<S>::new(f64::INFINITY, 1.0, 0.0).norm(),
+        f64::INFINITY
+    );
+    assert!(Column::<S>::new(f64::NAN, 1.0, 0.0).norm().is_nan());
+}
+
+#[test]
+fn try_normalize_errors() {
+    assert_eq!(
+        Column::<S>::zero().try_normalize(),
+        Err(NormalizeError::Zero)
+    );
+    assert_eq!(
+        Column::<S>::new(-0.0, 0.0, -0.0).try_normalize(),
+        Err(NormalizeError::Zero)
+    );
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for i in 0..3 {
+            let mut c = [1.0, 0.0, 2.0];
+            c[i] = bad;
+            assert_eq!(
+                Column::<S>::from_array(c).try_normalize(),
+                Err(NormalizeError::NotFinite),
+                "{c:?}"
+            );
+        }
+    }
+    // NaN wins over zero: a NaN column is not "zero".
+    assert_eq!(
+        Column::<S>::new(f64::NAN, 0.0, 0.0).try_normalize(),
+        Err(NormalizeError::NotFinite)
+    );
+    assert!(NormalizeError::Zero.to_string().contains("zero"));
+    assert!(NormalizeError::NotFinite.to_string().contains("NaN"));
+}
+
+#[test]
+fn try_normalize_extremes() {
+    let tiny = f64::from_bits(1);
+    assert_eq!(
+        Column::<S>::new(0.0, tiny, 0.0).try_normalize().unwrap(),
+        Column::e2()
+    );
+    assert_eq!(
+        Column::<S>::new(0.0, 0.0, -f64::MAX)
+            .try_normalize()
+            .unwrap(),
+        -Column::e3()
+    );
+    let a = Column::<S>::new(f64::MAX, f64::MAX, 0.0)
+        .try_normalize()
+        .unwrap();
+    assert_ulps_eq!(
+        a,
+        Column::new(
+            core::f64::consts::FRAC_1_SQRT_2,
+            core::f64::consts::FRAC_1_SQRT_2,
+            0.0
+        ),
+        max_ulps = 2
+    );
+    assert_eq!(
+        Column::<S>::new(0.0, 3e-300, 4e-300)
+            .try_normalize()
+            .unwrap()
+            .to_array(),
+        [0.0, 0.6, 0.8]
+    );
+}
+
+#[test]
+fn unit_columns_of_the_base() {
+    assert_eq!(Column::<S>::e1().to_array(), [1.0, 0.0, 0.0]);
+    assert_eq!(Column::<S>::e1().cross(Column::e2()), Column::e3());
+    assert_eq!(Column::<S>::e2().cross(Column::e3()), Column::e1());
+    assert_eq!(Column::<S>::e3().cross(Column::e1()), Column::e2());
+    assert_eq!(
+        Tensor::<S, S>::identity().to_rows(),
+        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    );
+    // (1.9) on exact small integers: every identity holds exactly.
+    let (x, u) = (Column::<S>::new(1.0, 2.0, 3.0), Column::new(-2.0, 0.5, 4.0));
+    assert_eq!(x.tilde().powi(3), x.tilde() * -14.0);
+    assert_eq!(
+        x.cross(u).tilde(),
+        x.tilde() * u.tilde() - u.tilde() * x.tilde()
+    );
+}
+
+#[test]
+fn f32_works() {
+    let x = Column::<S, f32>::new(1.0, 2.0, 2.0);
+    let u = Column::<S, f32>::new(0.0, -1.0, 0.5);
+    assert_eq!(x.norm(), 3.0f32);
+    assert_eq!(x.dot(u), -1.0f32);
+    assert_eq!(x.transpose() * u, -1.0f32);
+    assert_eq!(x.tilde() * u, x.cross(u));
+    assert_eq!(x.cross(u).to_array(), [3.0f32, -0.5, -1.0]);
+    assert_eq!(x.tilde().axial(), x);
+    assert_eq!(2.0f32 * x, x + x);
+    let a = x.try_normalize().unwrap();
+    assert!((a.norm() - 1.0).abs() <= 2.0 * f32::EPSILON);
+    assert_eq!(Column::<S, f32>::new(3e-30, 4e-30, 0.0).norm(), 5e-30f32);
+    let t = x.tilde();
+    let rhs = x * x.transpose() - Tensor::identity() * x.norm_squared();
+    assert_eq!(t * t, rhs);
+    assert_eq!(format!("{x}"), "x\u{304}^s = [1, 2, 2]");
+    let e =
+        Transform::<S, R, f32>::try_from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+            .unwrap();
+    assert_eq!(e * Column::<R, f32>::e1(), Column::e2());
+}
+
+#[test]
+fn sizes_are_those_of_the_numbers() {
+    assert_eq!(size_of::<Column<S>>(), 24);
+    assert_eq!(size_of::<Row<S>>(), 24);
+    assert_eq!(size_of::<Tensor<S, R>>(), 72);
+    assert_eq!(size_of::<Transform<S, R>>(), 72);
+    assert_eq!(size_of::<Rotation<S>>(), 72);
+    assert_eq!(size_of::<Column<S, f32>>(), 12);
+    assert_eq!(size_of::<Transform<S, R, f32>>(), 36);
+}
+
+/// The tags are `PhantomData<fn() -> ..>`: they never take `Send`, `Sync`,
+/// `Copy` or `Unpin` away, even from an uninhabited base.
+#[test]
+fn tags_do_not_affect_auto_traits() {
+    fn assert_traits<X: Send + Sync + Copy + Unpin + 'static>() {}
+    assert_traits::<Column<S>>();
+    assert_traits::<Row<S>>();
+    assert_traits::<Tensor<S, R>>();
+    assert_traits::<Transform<S, R>>();
+    assert_traits::<Rotation<S>>();
+}
+
+#[test]
+fn display_in_the_notation() {
+    let x = Column::<S>::new(1.0, 2.0, 3.0);
+    assert_eq!(format!("{x}"), "x\u{304}^s = [1, 2, 3]");
+    assert_eq!(format!("{}", x.transpose()), "x\u{332}_s = [1, 2, 3]");
+    let m = Tensor::<S, R>::from_rows([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]]);
+    assert_eq!(format!("{m}"), "X^s_r = [[1, 2, 3], [4, 5, 6], [7, 8, 9]]");
+    assert_eq!(
+        format!("{}", Transform::<S, R>::identity()),
+        "E^s_r = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]"
+    );
+    assert_eq!(
+        format!("{}", Rotation::<R>::identity()),
+        "R^r_r = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]"
+    );
+    // Precision applies to every element.
+    let y = Column::<R>::new(1.0, -0.125, 2.0 / 3.0);
+    assert_eq!(format!("{y:.2}"), "x\u{304}^r = [1.00, -0.12, 0.67]");
+    assert_eq!(
+        format!("{:.2}", y.transpose()),
+        "x\u{332}_r = [1.00, -0.12, 0.67]"
+    );
+    assert_eq!(
+        format!("{:.1}", m * 0.5),
+        "X^s_r = [[0.5, 1.0, 1.5], [2.0, 2.5, 3.0], [3.5, 4.0, 4.5]]"
+    );
+}
+
+#[test]
+fn debug_names_the_bases() {
+    let x = Column::<S>::new(1.0, 2.0, 3.0);
+    let d = format!("{x:?}");
+    assert!(d.starts_with("Column<S>"), "{d}");
+    assert!(d.contains("1.0") && d.contains("3.0"), "{d}");
+    assert!(format!("{:?}", x.transpose()).starts_with("Row<S>"));
+    assert!(format!("{:?}", Tensor::<S, R>::zero()).starts_with("Tensor<S, R>"));
+    assert!(format!("{:?}", Transform::<S, R>::identity()).starts_with("Transform<S, R>"));
+    assert!(format!("{:?}", Rotation::<R>::identity()).starts_with("Rotation<R>"));
+}
+
+#[test]
+fn approx_comparisons() {
+    let x = Column::<S>::new(1.0, 2.0, 3.0);
+    let y = Column::<S>::new(1.0 + EPS, 2.0, 3.0 - 2.0 * EPS);
+    assert_ne!(x, y);
+    assert_relative_eq!(x, y, max_relative = 2.0 * EPS);
+    assert_ulps_eq!(x, y, max_ulps = 4);
+    assert!(!relative_eq!(x, x * 1.001, max_relative = 1e-6));
+    assert!(!ulps_eq!(x, x * 1.001));
+
+    let m = x.tilde() * x.tilde();
+    let n = x * x.transpose() - Tensor::identity() * x.norm_squared();
+    assert_relative_eq!(m, n);
+    assert_ulps_eq!(m, n * (1.0 + EPS), max_ulps = 2);
+    assert_relative_eq!(m, n + Tensor::identity() * 1e-13, epsilon = 1e-12);
+    assert!(!relative_eq!(m, n + Tensor::identity() * 1e-6));
+}
