@@ -125,9 +125,66 @@ fn section_2() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
+fn section_3() -> Result<(), Box<dyn std::error::Error>> {
+    use hassenpflug::kinematics::{
+        AngularVelocity, AxisAngleMotion, Derivative, TimeStep, Velocity,
+    };
+
+    heading("3.1 Angular velocity");
+    let e_sr = Transform::<S, R>::from_rotation(Rotation::about_e3(0.5));
+    let w_r = AngularVelocity::<R, S, R>::new(0.0, 0.0, 2.0);
+    show("3.8, ω of r relative to s, in r", w_r);
+    show("ω̄^s = E^s_r · ω̄^r", e_sr * w_r);
+    show("3.6, ω̃^r_r", w_r.tilde().named("ω̃"));
+    show(
+        "3.10, Ė^s_r = E^s_r · ω̃^r_r",
+        e_sr.derivative_from_body(w_r).named("Ė"),
+    );
+    show(
+        "3.9, Ė^s_r = ω̃^s_s · E^s_r",
+        e_sr.derivative_from_spatial(e_sr * w_r).named("Ė"),
+    );
+    show(
+        "3.13, ω̄^r from E^r_s · Ė^s_r",
+        e_sr.body_angular_velocity(e_sr.derivative_from_body(w_r)),
+    );
+
+    heading("3.2 Rotation kinematics");
+    let x_r = Column::<R>::new(1.0, 0.0, 0.0);
+    let apparent = Velocity::<R, R>::new(0.1, 0.0, 0.0);
+    show("3.11, x̄^s = E^s_r · x̄^r", e_sr * x_r);
+    show("the apparent velocity ẋ^r", apparent);
+    show("E^s_r · ẋ^r: still apparent, written in s", e_sr * apparent);
+    let absolute: Velocity<S, S> = e_sr * apparent.transport(x_r, w_r);
+    show("3.12, ẋ^s = E^s_r · [ẋ^r + ω̃^r_r · x̄^r]", absolute);
+    show(
+        "ẋ^r · Δt, a displacement",
+        apparent * TimeStep(0.1),
+    );
+
+    let axis = Column::<S>::new(0.0, 0.6, 0.8);
+    let motion = AxisAngleMotion::<S, R>::new(axis, 1.2, Derivative::new(1.0, 0.0, 0.0), 0.5)?;
+    show("3.16, ω̄^r from ϑ, ϑ̇, ā, ȧ", motion.body_angular_velocity());
+    show("3.16, ω̄^s", motion.spatial_angular_velocity());
+    let w = motion.body_angular_velocity().norm();
+    let (theta, rate) = (motion.angle(), motion.axis_rate().norm());
+    let rhs = (0.5_f64.powi(2) + 4.0 * (theta / 2.0).sin().powi(2) * rate * rate).sqrt();
+    println!(
+        "|ω| = {w:.6}, √(ϑ̇² + 4 sin²(ϑ/2) ȧ²) = {rhs:.6}  (3.17, with the square the text loses)"
+    );
+    let back = AxisAngleMotion::from_body(axis, 1.2, motion.body_angular_velocity())?;
+    println!("ϑ̇ = a̲ · ω̄^r = {:.6}  (3.18)", back.angle_rate());
+    show("3.20, ȧ = K_r · ω̄^r", back.axis_rate().named("a"));
+    if let Err(e) = AxisAngleMotion::<S, R>::from_body(axis, 0.0, motion.body_angular_velocity()) {
+        println!("at ϑ = 0: {e}  (3.20)");
+    }
+    Ok(())
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("The Hassenpflug notation, in types: a tour of the paper");
     section_1()?;
     section_2()?;
+    section_3()?;
     Ok(())
 }

@@ -178,6 +178,15 @@ impl<A, T: Scalar> Add<Derivative<A, A, U0, T>> for Column<A, T> {
     }
 }
 
+/// Δx̄^a + x̄^a, as above.
+impl<A, T: Scalar> Add<Column<A, T>> for Derivative<A, A, U0, T> {
+    type Output = Column<A, T>;
+    #[inline]
+    fn add(self, x: Column<A, T>) -> Column<A, T> {
+        self.to_column() + x
+    }
+}
+
 /// E^s_a · (d^N x/dt^N, expressed in a) = the same derivative expressed in
 /// s: the base it was taken in does not change.
 impl<A, B, W, N, T: Scalar> Mul<Derivative<B, W, N, T>> for Transform<A, B, T> {
@@ -317,15 +326,12 @@ where
     }
 }
 
-impl<A: Frame, B: Frame, N: Unsigned, T: fmt::Display> Notation for TensorRate<A, B, N, T> {
-    const SYMBOL: &'static str = "X";
-    /// `Ẋ^a_b = [..]` (one dot per order, up to two).
+impl<A: Frame, B: Frame, N, T: fmt::Display> Notation for TensorRate<A, B, N, T> {
+    const SYMBOL: &'static str = "Ẋ";
+    /// `Ẋ^a_b = [..]`; the symbol is written as given, so name Ė^s_r `"Ė"`
+    /// and ω̃^r_r `"ω̃"`.
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (head, tail) = crate::notation::split_first_char(symbol);
-        match dots(N::USIZE) {
-            Some(d) => write!(f, "{head}{d}{tail}^{}_{} = ", A::NAME, B::NAME)?,
-            None => write!(f, "{head}{tail}^{}_{}_({}) = ", A::NAME, B::NAME, N::USIZE)?,
-        }
+        write!(f, "{symbol}^{}_{} = ", A::NAME, B::NAME)?;
         write_rows(f, &self.rows)
     }
 }
@@ -354,7 +360,7 @@ impl<A: Frame, W: Frame, N: Unsigned, T: fmt::Display> fmt::Display for Derivati
     }
 }
 
-impl<A: Frame, B: Frame, N: Unsigned, T: fmt::Display> fmt::Display for TensorRate<A, B, N, T> {
+impl<A: Frame, B: Frame, N, T: fmt::Display> fmt::Display for TensorRate<A, B, N, T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         self.fmt_named(Self::SYMBOL, f)
     }
