@@ -104,6 +104,8 @@ compile_error!(
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod attitude;
+pub mod euler_parameters;
 pub mod frame;
 mod impls;
 pub mod kinematics;
@@ -117,6 +119,7 @@ pub mod tensor;
 pub mod transform;
 pub mod vector;
 
+pub use euler_parameters::{EulerParameters, EulerParametersError, EulerParametersRate};
 pub use frame::Frame;
 pub use notation::{Named, Notation};
 pub use orthonormal::{RotationMatrixError, TOLERANCE_IN_EPSILON};

@@ -59,7 +59,6 @@ fn norm4<T: Scalar>(q: &[T; 4]) -> T {
 
 /// The rotation matrix of a unit quaternion (4.3)/(4.5), for section 4:
 /// E = I + 2 q0 q̃ + 2 q̃·q̃.
-#[allow(dead_code)] // the Euler parameters of section 4 convert with it
 pub(crate) fn to_matrix<T: Scalar>(q: &[T; 4]) -> M3<T> {
     let [q0, q1, q2, q3] = *q;
     let one = T::one();

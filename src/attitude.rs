@@ -1,0 +1,166 @@
+//! Attitude propagation: section 4 of the paper. The angular velocity does
+//! not integrate to an attitude (the note after (3.8)); these integrators
+//! solve the kinematic equations instead, from ω̄^r(t) given as a closure.
+//!
+//! | method | solves | order | cost per step | stays a rotation by |
+//! |---|---|---|---|---|
+//! | [`direct_step`] | Ė^s_r = E^s_r ω̃^r (4.1) by classical RK4 | 4 | 3 ω, 4 matrix products, one polar step | re-orthonormalising every step |
+//! | [`euler_parameters_rk4_step`] | (4.13) by classical RK4 | 4 | 3 ω, 4 evaluations of (4.13) | renormalising (4.6) every step |
+//! | [`exponential_step`] | E_{n+1} = E_n e^{Δt ω̃(t + Δt/2)} | 2; exact for constant ω | 1 ω, one exp, one product | construction |
+//! | [`rkmk4_step`] | (4.1) by Runge–Kutta–Munthe-Kaas | 4 | 3 ω, 3 dexp⁻¹, one exp, one product | construction |
+//!
+//! "3 ω" counts the evaluations of the closure: RK4 and RKMK4 sample ω at
+//! t, t + Δt/2 (once, shared by the two midpoint stages) and t + Δt.
+//! Orders and drift are measured in `tests/integration.rs` and by
+//! `cargo run --release --example attitude`.
+
+use crate::kinematics::{AngularVelocity, TimeStep};
+use crate::mat3::{self, M3};
+use crate::scalar::lit;
+use crate::{Column, EulerParameters, Rotation, Scalar, Transform};
+
+/// ω̄^r as a plain array at time t.
+fn sample<S, R, T: Scalar>(omega: &impl Fn(T) -> AngularVelocity<R, S, R, T>, t: T) -> [T; 3] {
+    omega(t).to_array()
+}
+
+/// E · ω̃: the right-hand side of (4.1), Ė^s_r = E^s_r · ω̃^r_r.
+fn matrix_rate<T: Scalar>(e: &M3<T>, w: &[T; 3]) -> M3<T> {
+    mat3::mul(e, &mat3::tilde(w))
+}
+
+/// One step of Ė^s_r = E^s_r · ω̃^r_r (4.1) by classical RK4 on the nine
+/// elements, then back onto the rotations by one Newton step of the polar
+/// decomposition, E ← ½(E + E⁻ᵀ): the paper's direct integration with
+/// "frequent normalization".
+///
+/// Order 4. The repair is first order in the drift it removes, which after
+/// one RK4 step is already at the level of the truncation error.
+#[must_use]
+pub fn direct_step<S, R, T: Scalar>(
+    e: Transform<S, R, T>,
+    t: T,
+    dt: TimeStep<T>,
+    omega: impl Fn(T) -> AngularVelocity<R, S, R, T>,
+) -> Transform<S, R, T> {
+    let h = dt.0;
+    let half = lit::<T>(0.5);
+    let (w0, w_mid, w1) = (
+        sample(&omega, t),
+        sample(&omega, t + h * half),
+        sample(&omega, t + h),
+    );
+    let y = e.to_rows();
+    let add = |a: &M3<T>, b: &M3<T>, k: T| mat3::zip_m(*a, *b, |x, y| x + k * y);
+    let k1 = matrix_rate(&y, &w0);
+    let k2 = matrix_rate(&add(&y, &k1, h * half), &w_mid);
+    let k3 = matrix_rate(&add(&y, &k2, h * half), &w_mid);
+    let k4 = matrix_rate(&add(&y, &k3, h), &w1);
+    let sixth = h / lit(6.0);
+    let next = mat3::zip_m(y, k1, |a, b| a + sixth * b);
+    let next = add(&next, &k2, sixth + sixth);
+    let next = add(&next, &k3, sixth + sixth);
+    let next = add(&next, &k4, sixth);
+    Transform::from_rows_unchecked(polar_step(&next))
+}
+
+/// One Newton step towards the orthogonal polar factor: ½(M + M⁻ᵀ).
+fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
+    let det = mat3::det(m);
+    let inverse_t = mat3::map_m(mat3::cofactor(m), |c| c / det);
+    mat3::zip_m(*m, inverse_t, |a, b| lit::<T>(0.5) * (a + b))
+}
+
+/// One step of the Euler parameters' equation (4.13),
+/// q̇ = ½ [0, −ω̲_r; ω̄^r, −ω̃^r] q, by classical RK4, then renormalised to
+/// (4.6).
+///
+/// Order 4.
+#[must_use]
+pub fn euler_parameters_rk4_step<S, R, T: Scalar>(
+    q: EulerParameters<S, R, T>,
+    t: T,
+    dt: TimeStep<T>,
+    omega: impl Fn(T) -> AngularVelocity<R, S, R, T>,
+) -> EulerParameters<S, R, T> {
+    let h = dt.0;
+    let half = lit::<T>(0.5);
+    let (w0, w_mid, w1) = (omega(t), omega(t + h * half), omega(t + h));
+    let y = q.to_array();
+    let f = |y: [T; 4], w: AngularVelocity<R, S, R, T>| {
+        EulerParameters::<S, R, T>::from_array_unchecked(y)
+            .derivative_from_body(w)
+            .to_array()
+    };
+    let add = |a: [T; 4], b: [T; 4], k: T| -> [T; 4] { core::array::from_fn(|i| a[i] + k * b[i]) };
+    let k1 = f(y, w0);
+    let k2 = f(add(y, k1, h * half), w_mid);
+    let k3 = f(add(y, k2, h * half), w_mid);
+    let k4 = f(add(y, k3, h), w1);
+    let sixth = h / lit(6.0);
+    let next: [T; 4] =
+        core::array::from_fn(|i| y[i] + sixth * (k1[i] + (k2[i] + k3[i]) * lit(2.0) + k4[i]));
+    EulerParameters::normalize(next).unwrap_or(q)
+}
+
+/// One step of the exponential map, E_{n+1} = E_n · e^{Δt ω̃^r(t + Δt/2)}:
+/// exact when ω̄^r is constant over the step, and of order 2 (the midpoint
+/// rule on the rotation group) when it varies.
+#[must_use]
+pub fn exponential_step<S, R, T: Scalar>(
+    e: Transform<S, R, T>,
+    t: T,
+    dt: TimeStep<T>,
+    omega: impl Fn(T) -> AngularVelocity<R, S, R, T>,
+) -> Transform<S, R, T> {
+    let w = omega(t + dt.0 * lit(0.5));
+    right_multiply_by_exp(e, w * dt)
+}
+
+/// E · e^{ũ} for a rotation vector ū in base r.
+fn right_multiply_by_exp<S, R, T: Scalar>(
+    e: Transform<S, R, T>,
+    u: Column<R, T>,
+) -> Transform<S, R, T> {
+    let step = Rotation::<R, T>::exp(u);
+    Transform::from_rows_unchecked(mat3::mul(e.as_rows(), step.as_rows()))
+}
+
+/// dexp⁻¹ for the right-trivialised equation Ė = E ω̃: with E(τ) = E_n e^{ũ(τ)},
+/// u̇ = dexp⁻¹_{−u}(ω) = ω + ½ u × ω + (1/12) u × (u × ω) + O(|u|⁴), which is
+/// as far as a fourth-order method needs.
+fn dexp_inverse<T: Scalar>(u: &[T; 3], w: &[T; 3]) -> [T; 3] {
+    let uxw = mat3::cross(u, w);
+    let uxuxw = mat3::cross(u, &uxw);
+    core::array::from_fn(|i| w[i] + lit::<T>(0.5) * uxw[i] + uxuxw[i] / lit(12.0))
+}
+
+/// One step of the Runge–Kutta–Munthe-Kaas method of order 4 (Munthe-Kaas
+/// 1998, "Runge–Kutta methods on Lie groups", BIT 38) on Ė = E ω̃^r: the
+/// classical RK4 tableau applied to the rotation vector ū of the step,
+/// E_{n+1} = E_n e^{ũ}, so the attitude is a rotation by construction.
+///
+/// Order 4 for any smooth ω̄^r(t).
+#[must_use]
+pub fn rkmk4_step<S, R, T: Scalar>(
+    e: Transform<S, R, T>,
+    t: T,
+    dt: TimeStep<T>,
+    omega: impl Fn(T) -> AngularVelocity<R, S, R, T>,
+) -> Transform<S, R, T> {
+    let h = dt.0;
+    let half = lit::<T>(0.5);
+    let (w0, w_mid, w1) = (
+        sample(&omega, t),
+        sample(&omega, t + h * half),
+        sample(&omega, t + h),
+    );
+    let scale = |v: &[T; 3], k: T| v.map(|x| x * k);
+    let k1 = w0;
+    let k2 = dexp_inverse(&scale(&k1, h * half), &w_mid);
+    let k3 = dexp_inverse(&scale(&k2, h * half), &w_mid);
+    let k4 = dexp_inverse(&scale(&k3, h), &w1);
+    let sixth = h / lit(6.0);
+    let u: [T; 3] = core::array::from_fn(|i| sixth * (k1[i] + (k2[i] + k3[i]) * lit(2.0) + k4[i]));
+    right_multiply_by_exp(e, Column::from_array(u))
+}

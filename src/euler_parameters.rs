@@ -1,0 +1,488 @@
+//! Euler (symmetric) parameters: section 4.2 of the paper, (4.2)–(4.14).
+//!
+//! The unit quaternion (q0, q̄) of a transformation E^s_r, tagged with the
+//! same two bases and composing the same way.
+
+use core::fmt;
+use core::ops::Mul;
+
+use crate::frame::Tags;
+use crate::kinematics::AngularVelocity;
+use crate::rotation::quaternion_kernel;
+use crate::scalar::lit;
+use crate::{AxisAngleError, Column, Frame, Rotation, Scalar, Transform};
+
+/// The Euler parameters (q0, q̄) of the transformation E^s_r (4.2):
+/// q0 = cos(ϑ/2), q̄ = sin(ϑ/2) ā, a unit quaternion with q0² + q̲·q̄ = 1
+/// (4.6), scalar first as in the paper.
+///
+/// They compose like the transformations they stand for,
+/// `EulerParameters<S, R> * EulerParameters<R, Q> = EulerParameters<S, Q>`
+/// (the Hamilton product, matching E^s_r · E^r_q), and the conjugate (4.4)
+/// is `EulerParameters<R, S>`.
+///
+/// **Component order.** [`to_array`](Self::to_array) and
+/// [`try_from_array`](Self::try_from_array) are `[q0, q1, q2, q3]`, scalar
+/// first, as the paper, Eigen's constructor and Drake. glam, SciPy, ROS and
+/// nalgebra's storage are scalar last, `[x, y, z, w]`: use
+/// [`to_xyzw`](Self::to_xyzw) and [`try_from_xyzw`](Self::try_from_xyzw).
+///
+/// **Sign.** (q0, q̄) and (−q0, −q̄) give the same E^s_r (4.7). Every
+/// constructor here returns the canonical one: q0 > 0, or, for a half turn
+/// (q0 = 0), the first non-zero of q1, q2, q3 positive. Products and
+/// `try_from_array` keep the sign you give them; [`canonical`](Self::canonical)
+/// restores it.
+///
+/// ```
+/// use hassenpflug::{Column, EulerParameters, Transform};
+/// use core::f64::consts::FRAC_PI_2;
+/// hassenpflug::frame! { pub S = "s"; pub R = "r"; }
+/// let q = EulerParameters::<S, R>::from_axis_angle(Column::e3(), FRAC_PI_2)?;
+/// let x_s = q.rotate(Column::<R>::e1()); // E^s_r · x̄^r, without the matrix
+/// assert!((x_s - Column::e2()).norm() < 2.0 * f64::EPSILON);
+/// let e_sr: Transform<S, R> = q.to_transform();
+/// assert!((e_sr * Column::e1() - x_s).norm() < 2.0 * f64::EPSILON);
+/// # Ok::<(), hassenpflug::AxisAngleError>(())
+/// ```
+pub struct EulerParameters<S, R, T = f64> {
+    q: [T; 4],
+    bases: Tags<(S, R)>,
+}
+
+/// The rate q̇ = (q̇0, q̇̄) of Euler parameters (4.13).
+pub struct EulerParametersRate<S, R, T = f64> {
+    q: [T; 4],
+    bases: Tags<(S, R)>,
+}
+
+/// Why an array is not a set of Euler parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EulerParametersError<T> {
+    /// Component `index` (0 for q0) is NaN or infinite.
+    NotFinite {
+        /// The first offending component, in the order given.
+        index: usize,
+    },
+    /// q0² + q̲·q̄ is not 1 within the tolerance (4.6).
+    NotUnit {
+        /// q0² + q̲·q̄ − 1.
+        deviation: T,
+        /// The largest |deviation| accepted.
+        tolerance: T,
+    },
+    /// Every component is zero: there is nothing to normalise.
+    Zero,
+}
+
+impl<T: fmt::Display + fmt::LowerExp> fmt::Display for EulerParametersError<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NotFinite { index } => {
+                write!(f, "not Euler parameters: component {index} is NaN or infinite")
+            }
+            Self::NotUnit {
+                deviation,
+                tolerance,
+            } => write!(
+                f,
+                "not Euler parameters: q0² + q̲·q̄ − 1 = {deviation:e} exceeds the tolerance {tolerance:e} (4.6)"
+            ),
+            Self::Zero => f.write_str("cannot normalise Euler parameters that are all zero"),
+        }
+    }
+}
+
+impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for EulerParametersError<T> {}
+
+macro_rules! four_components {
+    ($ty:ident) => {
+        impl<S, R, T: Copy> Clone for $ty<S, R, T> {
+            fn clone(&self) -> Self {
+                *self
+            }
+        }
+
+        impl<S, R, T: Copy> Copy for $ty<S, R, T> {}
+
+        impl<S, R, T: PartialEq> PartialEq for $ty<S, R, T> {
+            fn eq(&self, other: &Self) -> bool {
+                self.q == other.q
+            }
+        }
+
+        impl<S, R, T: fmt::Debug> fmt::Debug for $ty<S, R, T> {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                let (s, r) = (
+                    crate::frame::short_type_name::<S>(),
+                    crate::frame::short_type_name::<R>(),
+                );
+                write!(f, "{}<{s}, {r}>", stringify!($ty))?;
+                f.debug_tuple("").field(&self.q).finish()
+            }
+        }
+
+        impl<S, R, T> approx::AbsDiffEq for $ty<S, R, T>
+        where
+            T: Scalar + approx::AbsDiffEq<Epsilon = T>,
+        {
+            type Epsilon = T;
+            fn default_epsilon() -> T {
+                T::default_epsilon()
+            }
+            fn abs_diff_eq(&self, other: &Self, epsilon: T) -> bool {
+                self.q
+                    .iter()
+                    .zip(&other.q)
+                    .all(|(a, b)| a.abs_diff_eq(b, epsilon))
+            }
+        }
+
+        impl<S, R, T> approx::RelativeEq for $ty<S, R, T>
+        where
+            T: Scalar + approx::RelativeEq<Epsilon = T>,
+        {
+            fn default_max_relative() -> T {
+                T::default_max_relative()
+            }
+            fn relative_eq(&self, other: &Self, epsilon: T, max_relative: T) -> bool {
+                self.q
+                    .iter()
+                    .zip(&other.q)
+                    .all(|(a, b)| a.relative_eq(b, epsilon, max_relative))
+            }
+        }
+
+        impl<S, R, T> approx::UlpsEq for $ty<S, R, T>
+        where
+            T: Scalar + approx::UlpsEq<Epsilon = T>,
+        {
+            fn default_max_ulps() -> u32 {
+                T::default_max_ulps()
+            }
+            fn ulps_eq(&self, other: &Self, epsilon: T, max_ulps: u32) -> bool {
+                self.q
+                    .iter()
+                    .zip(&other.q)
+                    .all(|(a, b)| a.ulps_eq(b, epsilon, max_ulps))
+            }
+        }
+
+        impl<S, R, T> $ty<S, R, T> {
+            /// The components `[q0, q1, q2, q3]`, scalar first.
+            #[must_use]
+            #[inline]
+            pub fn to_array(self) -> [T; 4] {
+                self.q
+            }
+
+            /// The components `[q1, q2, q3, q0]`, scalar last (glam, SciPy,
+            /// ROS `[x, y, z, w]`).
+            #[must_use]
+            #[inline]
+            pub fn to_xyzw(self) -> [T; 4] {
+                let [q0, q1, q2, q3] = self.q;
+                [q1, q2, q3, q0]
+            }
+        }
+    };
+}
+
+four_components!(EulerParameters);
+four_components!(EulerParametersRate);
+
+impl<S, R, T> EulerParameters<S, R, T> {
+    /// The parameters `[q0, q1, q2, q3]`, taken on trust as a unit quaternion.
+    ///
+    /// For values you have just computed as unit; prefer
+    /// [`try_from_array`](Self::try_from_array).
+    #[must_use]
+    #[inline]
+    pub const fn from_array_unchecked(q: [T; 4]) -> Self {
+        Self {
+            q,
+            bases: core::marker::PhantomData,
+        }
+    }
+}
+
+impl<S, R, T> EulerParametersRate<S, R, T> {
+    /// The rate `[q̇0, q̇1, q̇2, q̇3]`.
+    #[must_use]
+    #[inline]
+    pub const fn from_array(q: [T; 4]) -> Self {
+        Self {
+            q,
+            bases: core::marker::PhantomData,
+        }
+    }
+}
+
+fn dot4<T: Scalar>(a: &[T; 4], b: &[T; 4]) -> T {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+}
+
+impl<S, R, T: Scalar> EulerParameters<S, R, T> {
+    /// The default tolerance of [`try_from_array`](Self::try_from_array) on
+    /// |q0² + q̲·q̄ − 1|: [`TOLERANCE_IN_EPSILON`](crate::TOLERANCE_IN_EPSILON) · ε.
+    #[must_use]
+    pub fn tolerance() -> T {
+        crate::orthonormal::default_tolerance()
+    }
+
+    /// The parameters `[q0, q1, q2, q3]` (scalar first), if they are finite
+    /// and of unit norm within [`tolerance`](Self::tolerance) (4.6). The sign
+    /// is kept as given.
+    ///
+    /// # Errors
+    /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::NotUnit`].
+    pub fn try_from_array(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
+        if let Some(index) = q.iter().position(|x| !x.is_finite()) {
+            return Err(EulerParametersError::NotFinite { index });
+        }
+        let deviation = dot4(&q, &q) - T::one();
+        let tolerance = Self::tolerance();
+        if deviation.abs() > tolerance {
+            return Err(EulerParametersError::NotUnit {
+                deviation,
+                tolerance,
+            });
+        }
+        Ok(Self::from_array_unchecked(q))
+    }
+
+    /// As [`try_from_array`](Self::try_from_array), from the scalar-last
+    /// order `[q1, q2, q3, q0]` (`[x, y, z, w]`).
+    ///
+    /// # Errors
+    /// As `try_from_array`; `index` counts in the order given.
+    pub fn try_from_xyzw(xyzw: [T; 4]) -> Result<Self, EulerParametersError<T>> {
+        let [x, y, z, w] = xyzw;
+        Self::try_from_array([w, x, y, z]).map_err(|e| match e {
+            EulerParametersError::NotFinite { index } => EulerParametersError::NotFinite {
+                index: (index + 3) % 4,
+            },
+            other => other,
+        })
+    }
+
+    /// The unit quaternion along `[q0, q1, q2, q3]`, of any non-zero length:
+    /// the repair for parameters that drifted off (4.6).
+    ///
+    /// # Errors
+    /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::Zero`].
+    pub fn normalize(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
+        if let Some(index) = q.iter().position(|x| !x.is_finite()) {
+            return Err(EulerParametersError::NotFinite { index });
+        }
+        let scale = q.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+        if scale == T::zero() {
+            return Err(EulerParametersError::Zero);
+        }
+        let scaled = q.map(|x| x / scale);
+        let norm = dot4(&scaled, &scaled).sqrt();
+        Ok(Self::from_array_unchecked(scaled.map(|x| x / norm)))
+    }
+
+    /// The identity, (1, 0̄): E^s_r = I.
+    #[must_use]
+    pub fn identity() -> Self {
+        let o = T::zero();
+        Self::from_array_unchecked([T::one(), o, o, o])
+    }
+
+    /// q0 = cos(ϑ/2), q̄ = sin(ϑ/2) ā (4.2): the parameters of E^s_r = R̄(ϑ, ā),
+    /// canonical (q0 ≥ 0).
+    ///
+    /// # Errors
+    /// As [`Rotation::from_axis_angle`]: a zero or non-finite axis, a
+    /// non-finite angle.
+    pub fn from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
+        if !angle.is_finite() {
+            return Err(AxisAngleError::NonFiniteAngle);
+        }
+        let a = axis.try_normalize().map_err(|e| match e {
+            crate::NormalizeError::Zero => AxisAngleError::ZeroAxis,
+            crate::NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
+        })?;
+        let (sin, cos) = (angle * lit(0.5)).sin_cos();
+        let [a1, a2, a3] = a.to_array();
+        Ok(Self::from_array_unchecked([cos, sin * a1, sin * a2, sin * a3]).canonical())
+    }
+
+    /// The parameters of E^s_r by the largest-parameter selection of
+    /// (4.8)–(4.11) (Shepperd's method), the chosen column normalised as
+    /// Markley (2008) does; canonical.
+    ///
+    /// (4.11) is garbled in the text conversion; the four columns used are
+    /// 4q_i·(q0, q1, q2, q3) from (4.8) and (4.9), for the largest of
+    /// 4q0² = 1 + E11 + E22 + E33, 4q1² = 1 + E11 − E22 − E33, and so on.
+    /// Every component is within 3 ε of the exact parameters of a rotation
+    /// (`tests/euler_parameters.rs`).
+    #[must_use]
+    pub fn from_transform(e: Transform<S, R, T>) -> Self {
+        Self::from_array_unchecked(quaternion_kernel::from_matrix(e.as_rows())).canonical()
+    }
+
+    /// E^s_r = I + 2q0 q̃ + 2 q̃·q̃ (4.3), in element form (4.5). Every
+    /// element is within 4 ε of exact for unit parameters.
+    #[must_use]
+    pub fn to_transform(self) -> Transform<S, R, T> {
+        Transform::from_rows_unchecked(quaternion_kernel::to_matrix(&self.q))
+    }
+
+    /// The rotation R̄ = E^s_r (1.21) in base s, as [`Transform::to_rotation`].
+    #[must_use]
+    pub fn to_rotation(self) -> Rotation<S, T> {
+        self.to_transform().to_rotation()
+    }
+
+    /// The conjugate (q0, −q̄): the parameters of E^r_s = E^s_r(q0, −q̄) (4.4).
+    #[must_use]
+    pub fn conjugate(self) -> EulerParameters<R, S, T> {
+        let [q0, q1, q2, q3] = self.q;
+        EulerParameters::from_array_unchecked([q0, -q1, -q2, -q3])
+    }
+
+    /// The inverse, which for unit parameters is the conjugate (4.4).
+    #[must_use]
+    pub fn inverse(self) -> EulerParameters<R, S, T> {
+        self.conjugate()
+    }
+
+    /// The same rotation with the canonical sign (4.7): q0 > 0, or for a half
+    /// turn the first non-zero of q1, q2, q3 positive.
+    #[must_use]
+    pub fn canonical(self) -> Self {
+        let leading = self.q.iter().copied().find(|x| *x != T::zero());
+        match leading {
+            Some(x) if x < T::zero() => Self::from_array_unchecked(self.q.map(|c| -c)),
+            _ => self,
+        }
+    }
+
+    /// E^s_r · x̄^r = x̄^r + 2q0 (q̄ × x̄^r) + 2 q̄ × (q̄ × x̄^r), from the
+    /// parameters directly (the columns of (4.3) applied without the matrix).
+    #[must_use]
+    pub fn rotate(self, x: Column<R, T>) -> Column<S, T> {
+        let [q0, q1, q2, q3] = self.q;
+        let v = Column::<R, T>::new(q1, q2, q3);
+        let two = lit::<T>(2.0);
+        let t = v.cross(x) * two;
+        (x + t * q0 + v.cross(t)).retag()
+    }
+
+    /// q0² + q̲·q̄ − 1: how far the parameters have drifted from (4.6).
+    #[must_use]
+    pub fn norm_error(self) -> T {
+        dot4(&self.q, &self.q) - T::one()
+    }
+
+    /// The angle ϑ ∈ [0, π] of the rotation, 2 atan2(‖q̄‖, |q0|).
+    #[must_use]
+    pub fn angle(self) -> T {
+        let [q0, q1, q2, q3] = self.q;
+        let v = Column::<S, T>::new(q1, q2, q3).norm();
+        lit::<T>(2.0) * v.atan2(q0.abs())
+    }
+
+    /// The angle of the rotation that takes `self` to `other`, in [0, π].
+    #[must_use]
+    pub fn angle_to(self, other: Self) -> T {
+        (self.conjugate() * other).angle()
+    }
+
+    /// The geodesic from `self` (t = 0) to `other` (t = 1), turning at a
+    /// constant rate about a fixed axis: spherical linear interpolation of
+    /// the parameters along the shorter arc (Shoemake 1985).
+    #[must_use]
+    pub fn slerp(self, other: Self, t: T) -> Self {
+        let mut cos = dot4(&self.q, &other.q);
+        let mut end = other.q;
+        if cos < T::zero() {
+            cos = -cos;
+            end = end.map(|x| -x);
+        }
+        // Beyond this the arc is too short for sin: interpolate linearly.
+        let (w0, w1) = if cos > T::one() - lit::<T>(1e-6) {
+            (T::one() - t, t)
+        } else {
+            let theta = cos.min(T::one()).acos();
+            let sin = theta.sin();
+            (
+                ((T::one() - t) * theta).sin() / sin,
+                (t * theta).sin() / sin,
+            )
+        };
+        let q: [T; 4] = core::array::from_fn(|i| w0 * self.q[i] + w1 * end[i]);
+        Self::normalize(q).unwrap_or(self)
+    }
+
+    /// q̇ = ½ [0, −ω̲_r; ω̄^r, −ω̃^r_r] · q (4.13), from the angular velocity
+    /// of r relative to s in r.
+    #[must_use]
+    pub fn derivative_from_body(
+        self,
+        omega: AngularVelocity<R, S, R, T>,
+    ) -> EulerParametersRate<S, R, T> {
+        self.rate(omega.to_array(), -T::one())
+    }
+
+    /// q̇ = ½ [0, −ω̲_s; ω̄^s, +ω̃^s_s] · q (4.13), from the angular velocity
+    /// of r relative to s in s.
+    #[must_use]
+    pub fn derivative_from_spatial(
+        self,
+        omega: AngularVelocity<R, S, S, T>,
+    ) -> EulerParametersRate<S, R, T> {
+        self.rate(omega.to_array(), T::one())
+    }
+
+    /// (4.13) with `sign` on the ω̃ term: −1 for ω̄^r, +1 for ω̄^s.
+    fn rate(self, w: [T; 3], sign: T) -> EulerParametersRate<S, R, T> {
+        let [q0, q1, q2, q3] = self.q;
+        let half = lit::<T>(0.5);
+        let q = Column::<S, T>::new(q1, q2, q3);
+        let w = Column::<S, T>::from_array(w);
+        let vector = w * q0 + w.cross(q) * sign;
+        let [v1, v2, v3] = vector.to_array();
+        EulerParametersRate::from_array([-w.dot(q) * half, v1 * half, v2 * half, v3 * half])
+    }
+
+    /// [q0 q̲] · [q̇0; q̇̄] (4.14): zero for a rate that keeps (4.6).
+    #[must_use]
+    pub fn constraint_rate(self, rate: EulerParametersRate<S, R, T>) -> T {
+        dot4(&self.q, &rate.q)
+    }
+}
+
+/// q_sr ⊗ q_rq = q_sq: the Hamilton product, so that
+/// E(q_sr ⊗ q_rq) = E^s_r · E^r_q.
+impl<S, R, Q, T: Scalar> Mul<EulerParameters<R, Q, T>> for EulerParameters<S, R, T> {
+    type Output = EulerParameters<S, Q, T>;
+    #[inline]
+    fn mul(self, other: EulerParameters<R, Q, T>) -> Self::Output {
+        let [a0, a1, a2, a3] = self.q;
+        let [b0, b1, b2, b3] = other.q;
+        EulerParameters::from_array_unchecked([
+            a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
+            a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+            a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+            a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+        ])
+    }
+}
+
+impl<S, R, T: Scalar> Default for EulerParameters<S, R, T> {
+    /// The identity (1, 0̄).
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
+impl<S: Frame, R: Frame, T: fmt::Display> fmt::Display for EulerParameters<S, R, T> {
+    /// `q_sr = [q0, q1, q2, q3]`: the parameters of E^s_r.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "q_{}{} = ", S::NAME, R::NAME)?;
+        crate::notation::write_list(f, &self.q)
+    }
+}
