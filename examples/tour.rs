@@ -157,10 +157,7 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
     show("E^s_r · ẋ^r: still apparent, written in s", e_sr * apparent);
     let absolute: Velocity<S, S> = e_sr * apparent.transport(x_r, w_r);
     show("3.12, ẋ^s = E^s_r · [ẋ^r + ω̃^r_r · x̄^r]", absolute);
-    show(
-        "ẋ^r · Δt, a displacement",
-        apparent * TimeStep(0.1),
-    );
+    show("ẋ^r · Δt, a displacement", apparent * TimeStep(0.1));
 
     let axis = Column::<S>::new(0.0, 0.6, 0.8);
     let motion = AxisAngleMotion::<S, R>::new(axis, 1.2, Derivative::new(1.0, 0.0, 0.0), 0.5)?;
@@ -181,10 +178,54 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
+fn section_4() -> Result<(), Box<dyn std::error::Error>> {
+    use hassenpflug::attitude::{euler_parameters_rk4_step, rkmk4_step};
+    use hassenpflug::kinematics::{AngularVelocity, TimeStep};
+    use hassenpflug::EulerParameters;
+
+    heading("4.1 General");
+    let spin = |t: f64| AngularVelocity::<R, S, R>::new(0.3 * t.cos(), 0.0, 1.0);
+    let (mut e, dt) = (Transform::<S, R>::identity(), TimeStep(0.01));
+    for i in 0..100 {
+        e = rkmk4_step(e, f64::from(i) * 0.01, dt, spin);
+    }
+    show("4.1 integrated for 1 s (RKMK4)", e);
+    println!("|E·Eᵀ − I| = {:.1e}", e.orthonormality_error());
+
+    heading("4.2 Euler symmetric parameters");
+    let q = EulerParameters::<S, R>::from_axis_angle(
+        Column::new(1.0, 1.0, 1.0),
+        2.0 * core::f64::consts::PI / 3.0,
+    )?;
+    println!("{q:.4}  (4.2)");
+    show("4.3/4.5, E^s_r(q0, q̄)", q.to_transform());
+    println!("{:.4}  (4.4, the conjugate)", q.conjugate());
+    println!(
+        "{:.4}  (4.8–4.11, from E^s_r)",
+        EulerParameters::from_transform(q.to_transform())
+    );
+    println!("q0² + q̲·q̄ − 1 = {:.1e}  (4.6)", q.norm_error());
+    let w_r = AngularVelocity::<R, S, R>::new(0.0, 0.0, 1.0);
+    let rate = q.derivative_from_body(w_r);
+    println!("q̇ = {:.4?}  (4.13)", rate.to_array());
+    println!("[q0 q̲] · q̇ = {:.1e}  (4.14)", q.constraint_rate(rate));
+    let mut p = EulerParameters::<S, R>::identity();
+    for i in 0..100 {
+        p = euler_parameters_rk4_step(p, f64::from(i) * 0.01, dt, spin);
+    }
+    println!("{p:.4}  (4.13 integrated for 1 s, RK4)");
+    println!(
+        "angle between the two integrations: {:.1e} rad",
+        p.to_rotation().angle_to(e.to_rotation())
+    );
+    Ok(())
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("The Hassenpflug notation, in types: a tour of the paper");
     section_1()?;
     section_2()?;
     section_3()?;
+    section_4()?;
     Ok(())
 }
