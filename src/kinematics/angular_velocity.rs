@@ -5,7 +5,7 @@ use core::fmt;
 use core::marker::PhantomData;
 use core::ops::{Add, Mul, Neg, Sub};
 
-use typenum::U1;
+use super::Order1;
 
 use super::{TensorRate, TimeStep};
 use crate::impls::tagged_common;
@@ -163,7 +163,7 @@ impl<R, S, E, T: Scalar> AngularVelocity<R, S, E, T> {
     /// The cross-product tensor ω̃^e_e (3.6), with ω̃ · x̄ = ω̄ × x̄ (3.7):
     /// a tensor of rate order 1.
     #[must_use]
-    pub fn tilde(self) -> TensorRate<E, E, U1, T> {
+    pub fn tilde(self) -> TensorRate<E, E, Order1, T> {
         TensorRate::from_rows(self.to_column().tilde().to_rows())
     }
 

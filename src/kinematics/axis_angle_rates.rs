@@ -2,7 +2,7 @@
 
 use core::fmt;
 
-use typenum::U1;
+use super::Order1;
 
 use super::{AngularVelocity, Derivative};
 use crate::scalar::lit;
@@ -59,7 +59,7 @@ impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for AxisRa
 pub struct AxisAngleMotion<S, R, T = f64> {
     axis: Column<S, T>,
     angle: T,
-    axis_rate: Derivative<S, S, U1, T>,
+    axis_rate: Derivative<S, S, Order1, T>,
     angle_rate: T,
     turning: crate::frame::Tags<R>,
 }
@@ -156,7 +156,7 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     pub fn new(
         axis: Column<S, T>,
         angle: T,
-        axis_rate: Derivative<S, S, U1, T>,
+        axis_rate: Derivative<S, S, Order1, T>,
         angle_rate: T,
     ) -> Result<Self, AxisAngleError> {
         let axis = unit_axis(axis, angle)?;
@@ -227,7 +227,7 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
 
     /// The rate of the axis ȧ, perpendicular to ā.
     #[must_use]
-    pub fn axis_rate(self) -> Derivative<S, S, U1, T> {
+    pub fn axis_rate(self) -> Derivative<S, S, Order1, T> {
         self.axis_rate
     }
 

@@ -4,7 +4,7 @@ use core::fmt;
 use core::marker::PhantomData;
 use core::ops::{Add, Div, Mul};
 
-use typenum::{Add1, Sub1, Unsigned, B1, U0};
+use super::order::{Lower, Order, Order0, Order1, Order2, Raise};
 
 use crate::impls::{tagged_common, vector_space};
 use crate::notation::{write_list, write_rows, Notation, OVERBAR};
@@ -29,8 +29,9 @@ pub struct TimeStep<T = f64>(pub T);
 /// the rotation of r relative to s, and only the transport theorem (3.12),
 /// [`Derivative::transport`], turns one into the other.
 ///
-/// The order N is a [`typenum`] unsigned integer: `U1` for a velocity, `U2`
-/// for an acceleration; [`Velocity`] and [`Acceleration`] name them.
+/// The order N is a marker, [`Order1`](super::Order1) for a velocity,
+/// [`Order2`](super::Order2) for an acceleration, with typenum arithmetic
+/// behind it; [`Velocity`] and [`Acceleration`] name the common ones.
 /// Derivatives add only with derivatives of the same three parameters.
 ///
 /// ```
@@ -49,10 +50,10 @@ pub struct Derivative<A, W, N, T = f64> {
 }
 
 /// A velocity: the first derivative taken in base W, expressed in base A.
-pub type Velocity<A, W, T = f64> = Derivative<A, W, typenum::U1, T>;
+pub type Velocity<A, W, T = f64> = Derivative<A, W, Order1, T>;
 
 /// An acceleration: the second derivative taken in base W, expressed in base A.
-pub type Acceleration<A, W, T = f64> = Derivative<A, W, typenum::U2, T>;
+pub type Acceleration<A, W, T = f64> = Derivative<A, W, Order2, T>;
 
 tagged_common!(Derivative<A, W, N>, components, vector);
 vector_space!(Derivative<A, W, N>, components, vector);
@@ -135,11 +136,8 @@ impl<A, N, T: Scalar> Derivative<A, A, N, T> {
 }
 
 /// (d^N x/dt^N) · Δt = d^(N−1) x/dt^(N−1) over the step: the order drops.
-impl<A, W, N, T: Scalar> Mul<TimeStep<T>> for Derivative<A, W, N, T>
-where
-    N: core::ops::Sub<B1>,
-{
-    type Output = Derivative<A, W, Sub1<N>, T>;
+impl<A, W, N: Lower, T: Scalar> Mul<TimeStep<T>> for Derivative<A, W, N, T> {
+    type Output = Derivative<A, W, N::Down, T>;
     #[inline]
     fn mul(self, dt: TimeStep<T>) -> Self::Output {
         Derivative::from_array(self.components.map(|x| x * dt.0))
@@ -147,11 +145,8 @@ where
 }
 
 /// (d^N x/dt^N) / Δt: a finite difference of derivatives; the order rises.
-impl<A, W, N, T: Scalar> Div<TimeStep<T>> for Derivative<A, W, N, T>
-where
-    N: Add<B1>,
-{
-    type Output = Derivative<A, W, Add1<N>, T>;
+impl<A, W, N: Raise, T: Scalar> Div<TimeStep<T>> for Derivative<A, W, N, T> {
+    type Output = Derivative<A, W, N::Up, T>;
     #[inline]
     fn div(self, dt: TimeStep<T>) -> Self::Output {
         Derivative::from_array(self.components.map(|x| x / dt.0))
@@ -161,7 +156,7 @@ where
 /// Δx̄^a / Δt: the finite difference of a column's components in base a is a
 /// velocity taken in a.
 impl<A, T: Scalar> Div<TimeStep<T>> for Column<A, T> {
-    type Output = Derivative<A, A, typenum::U1, T>;
+    type Output = Derivative<A, A, Order1, T>;
     #[inline]
     fn div(self, dt: TimeStep<T>) -> Self::Output {
         Derivative::from_array(self.to_array().map(|x| x / dt.0))
@@ -170,16 +165,16 @@ impl<A, T: Scalar> Div<TimeStep<T>> for Column<A, T> {
 
 /// x̄^a + Δx̄^a: a column advanced by a displacement taken in its own base
 /// (for example ẋ^a · Δt).
-impl<A, T: Scalar> Add<Derivative<A, A, U0, T>> for Column<A, T> {
+impl<A, T: Scalar> Add<Derivative<A, A, Order0, T>> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
-    fn add(self, step: Derivative<A, A, U0, T>) -> Column<A, T> {
+    fn add(self, step: Derivative<A, A, Order0, T>) -> Column<A, T> {
         self + step.to_column()
     }
 }
 
 /// Δx̄^a + x̄^a, as above.
-impl<A, T: Scalar> Add<Column<A, T>> for Derivative<A, A, U0, T> {
+impl<A, T: Scalar> Add<Column<A, T>> for Derivative<A, A, Order0, T> {
     type Output = Column<A, T>;
     #[inline]
     fn add(self, x: Column<A, T>) -> Column<A, T> {
@@ -216,15 +211,15 @@ fn dots(order: usize) -> Option<&'static str> {
     }
 }
 
-impl<A: Frame, W: Frame, N: Unsigned, T: fmt::Display> Notation for Derivative<A, W, N, T> {
+impl<A: Frame, W: Frame, N: Order, T: fmt::Display> Notation for Derivative<A, W, N, T> {
     const SYMBOL: &'static str = "x";
     /// `ẋ^a = [..]`, or `ẋ^a (taken in w) = [..]` when the bases differ;
     /// orders past two print as `x^(3)`.
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let (head, tail) = crate::notation::split_first_char(symbol);
-        match dots(N::USIZE) {
+        match dots(<N::Count as typenum::Unsigned>::USIZE) {
             Some(d) => write!(f, "{head}{d}{OVERBAR}{tail}^{}", A::NAME)?,
-            None => write!(f, "{head}{OVERBAR}{tail}^{}_({})", A::NAME, N::USIZE)?,
+            None => write!(f, "{head}{OVERBAR}{tail}^{}_({})", A::NAME, <N::Count as typenum::Unsigned>::USIZE)?,
         }
         if A::NAME != W::NAME {
             write!(f, " (taken in {})", W::NAME)?;
@@ -234,11 +229,12 @@ impl<A: Frame, W: Frame, N: Unsigned, T: fmt::Display> Notation for Derivative<A
     }
 }
 
-/// A tensor of rate order N: Ė^s_r, ω̃^s_s, ω̃^r_r (3.9)–(3.13) are of order 1.
+/// A tensor of rate order N: Ė^s_r, ω̃^s_s, ω̃^r_r (3.9)–(3.13) are of order 1
+/// ([`Order1`](super::Order1)).
 ///
 /// It multiplies with transformations where the indices contract, like a
 /// [`Tensor`], and keeps its order: Ė^s_r = ω̃^s_s · E^s_r (3.9) is
-/// `TensorRate<S, S, U1> * Transform<S, R> = TensorRate<S, R, U1>`.
+/// `TensorRate<S, S, Order1> * Transform<S, R> = TensorRate<S, R, Order1>`.
 pub struct TensorRate<A, B, N, T = f64> {
     rows: [[T; 3]; 3],
     tags: crate::frame::Tags<(A, B, N)>,
@@ -315,11 +311,8 @@ impl<A, B, C, N, T: Scalar> Mul<Transform<B, C, T>> for TensorRate<A, B, N, T> {
 }
 
 /// X (rate N) · Δt: the change over the step, of order N − 1.
-impl<A, B, N, T: Scalar> Mul<TimeStep<T>> for TensorRate<A, B, N, T>
-where
-    N: core::ops::Sub<B1>,
-{
-    type Output = TensorRate<A, B, Sub1<N>, T>;
+impl<A, B, N: Lower, T: Scalar> Mul<TimeStep<T>> for TensorRate<A, B, N, T> {
+    type Output = TensorRate<A, B, N::Down, T>;
     #[inline]
     fn mul(self, dt: TimeStep<T>) -> Self::Output {
         TensorRate::from_rows(self.rows.map(|r| r.map(|x| x * dt.0)))
@@ -354,7 +347,7 @@ impl<A, B, N, T: Scalar> Mul<T> for TensorRate<A, B, N, T> {
     }
 }
 
-impl<A: Frame, W: Frame, N: Unsigned, T: fmt::Display> fmt::Display for Derivative<A, W, N, T> {
+impl<A: Frame, W: Frame, N: Order, T: fmt::Display> fmt::Display for Derivative<A, W, N, T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         self.fmt_named(Self::SYMBOL, f)
     }

@@ -9,7 +9,8 @@
 //!   (3.12), [`Derivative::transport`], is the only bridge.
 //! - **The order of a derivative.** Positions, velocities and accelerations
 //!   do not add; a [`TimeStep`] lowers the order (v · Δt is a displacement)
-//!   and raises it when it divides. The order is a [`typenum`] integer.
+//!   and raises it when it divides. The order is a marker type, [`Order1`]
+//!   for a velocity, with [`typenum`] arithmetic behind it.
 //! - **Which base turns relative to which.** [`AngularVelocity<R, S, E>`] is
 //!   ω of r relative to s, in base e; ω_qs = ω_qr + ω_rs only when the bases
 //!   chain.
@@ -20,6 +21,7 @@
 mod angular_velocity;
 mod axis_angle_rates;
 mod derivative;
+mod order;
 mod transport;
 
 pub use angular_velocity::{AngularAcceleration, AngularVelocity};
@@ -28,4 +30,4 @@ pub use axis_angle_rates::{
     AxisRateError,
 };
 pub use derivative::{Acceleration, Derivative, TensorRate, TimeStep, Velocity};
-pub use typenum::{U0, U1, U2, U3};
+pub use order::{Counted, Lower, Lowered, Order, Order0, Order1, Order2, Order3, Order4, Raise, Raised};

@@ -1,12 +1,12 @@
 //! The transport theorem (3.12), and the derivative of a transformation
 //! matrix (3.9), (3.10), (3.13).
 
-use typenum::{U1, U2};
+use super::{Order1, Order2};
 
 use super::{AngularAcceleration, AngularVelocity, Derivative, TensorRate};
 use crate::{Column, Scalar, Transform};
 
-impl<E, R, T: Scalar> Derivative<E, R, U1, T> {
+impl<E, R, T: Scalar> Derivative<E, R, Order1, T> {
     /// The transport theorem (3.12): the velocity taken in base s from the
     /// velocity taken in base r,
     ///
@@ -32,12 +32,12 @@ impl<E, R, T: Scalar> Derivative<E, R, U1, T> {
         self,
         position: Column<E, T>,
         omega: AngularVelocity<R, S, E, T>,
-    ) -> Derivative<E, S, U1, T> {
+    ) -> Derivative<E, S, Order1, T> {
         Derivative::from_array((self.to_column() + omega.cross(position)).to_array())
     }
 }
 
-impl<E, R, T: Scalar> Derivative<E, R, U2, T> {
+impl<E, R, T: Scalar> Derivative<E, R, Order2, T> {
     /// The transport theorem applied twice: the acceleration taken in base s
     /// from the motion taken in base r,
     ///
@@ -49,10 +49,10 @@ impl<E, R, T: Scalar> Derivative<E, R, U2, T> {
     pub fn transport<S>(
         self,
         position: Column<E, T>,
-        velocity: Derivative<E, R, U1, T>,
+        velocity: Derivative<E, R, Order1, T>,
         omega: AngularVelocity<R, S, E, T>,
         omega_dot: AngularAcceleration<R, S, E, T>,
-    ) -> Derivative<E, S, U2, T> {
+    ) -> Derivative<E, S, Order2, T> {
         let two = T::one() + T::one();
         let coriolis = omega.cross(velocity.to_column()) * two;
         let euler = omega_dot.to_column().cross(position);
@@ -68,7 +68,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     pub fn derivative_from_spatial(
         self,
         omega: AngularVelocity<R, S, S, T>,
-    ) -> TensorRate<S, R, U1, T> {
+    ) -> TensorRate<S, R, Order1, T> {
         omega.tilde() * self
     }
 
@@ -78,7 +78,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     pub fn derivative_from_body(
         self,
         omega: AngularVelocity<R, S, R, T>,
-    ) -> TensorRate<S, R, U1, T> {
+    ) -> TensorRate<S, R, Order1, T> {
         self * omega.tilde()
     }
 
@@ -88,7 +88,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[must_use]
     pub fn body_angular_velocity(
         self,
-        rate: TensorRate<S, R, U1, T>,
+        rate: TensorRate<S, R, Order1, T>,
     ) -> AngularVelocity<R, S, R, T> {
         AngularVelocity::from_array((self.transpose() * rate).axial().to_array())
     }
@@ -98,7 +98,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[must_use]
     pub fn spatial_angular_velocity(
         self,
-        rate: TensorRate<S, R, U1, T>,
+        rate: TensorRate<S, R, Order1, T>,
     ) -> AngularVelocity<R, S, S, T> {
         AngularVelocity::from_array((rate * self.transpose()).axial().to_array())
     }
