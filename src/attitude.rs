@@ -6,11 +6,18 @@
 //! |---|---|---|---|---|
 //! | [`direct_step`] | Ė^s_r = E^s_r ω̃^r (4.1) by classical RK4 | 4 | 3 ω, 4 matrix products, one polar step | re-orthonormalising every step |
 //! | [`euler_parameters_rk4_step`] | (4.13) by classical RK4 | 4 | 3 ω, 4 evaluations of (4.13) | renormalising (4.6) every step |
-//! | [`exponential_step`] | E_{n+1} = E_n e^{Δt ω̃(t + Δt/2)} | 2; exact for constant ω | 1 ω, one exp, one product | construction |
-//! | [`rkmk4_step`] | (4.1) by Runge–Kutta–Munthe-Kaas | 4 | 3 ω, 3 dexp⁻¹, one exp, one product | construction |
+//! | [`exponential_step`] | E_{n+1} = E_n e^{Δt ω̃(t + Δt/2)} | 2; exact for constant ω | 1 ω, one exp, one product, one polar step | construction, and a polar step against rounding |
+//! | [`rkmk4_step`] | (4.1) by Runge–Kutta–Munthe-Kaas | 4 | 3 ω, 3 dexp⁻¹, one exp, one product, one polar step | construction, and a polar step against rounding |
 //!
 //! "3 ω" counts the evaluations of the closure: RK4 and RKMK4 sample ω at
 //! t, t + Δt/2 (once, shared by the two midpoint stages) and t + Δt.
+//!
+//! A product of rotations is a rotation only up to rounding, and with a
+//! steady ω that rounding has the same sign every step: without repair the
+//! exponential and RKMK4 steps drifted 2.6 × 10⁵ ε from orthonormal in 10⁶
+//! steps. Each step therefore ends with one Newton step of the polar
+//! decomposition, E ← ½(E + E⁻ᵀ), which removes the drift to first order
+//! and changes a rotation by nothing more than rounding.
 //! Orders and drift are measured in `tests/integration.rs` and by
 //! `cargo run --release --example attitude`.
 
@@ -117,13 +124,14 @@ pub fn exponential_step<S, R, T: Scalar>(
     right_multiply_by_exp(e, w * dt)
 }
 
-/// E · e^{ũ} for a rotation vector ū in base r.
+/// E · e^{ũ} for a rotation vector ū in base r, with the rounding of the
+/// product polished off by one polar step.
 fn right_multiply_by_exp<S, R, T: Scalar>(
     e: Transform<S, R, T>,
     u: Column<R, T>,
 ) -> Transform<S, R, T> {
     let step = Rotation::<R, T>::exp(u);
-    Transform::from_rows_unchecked(mat3::mul(e.as_rows(), step.as_rows()))
+    Transform::from_rows_unchecked(polar_step(&mat3::mul(e.as_rows(), step.as_rows())))
 }
 
 /// dexp⁻¹ for the right-trivialised equation Ė = E ω̃: with E(τ) = E_n e^{ũ(τ)},
