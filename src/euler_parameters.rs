@@ -256,13 +256,13 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// # Errors
     /// As `try_from_array`; `index` counts in the order given.
     pub fn try_from_xyzw(xyzw: [T; 4]) -> Result<Self, EulerParametersError<T>> {
+        // Checked here, in the order given, so that `index` is the first
+        // offending component of `xyzw` (not of the reordered array).
+        if let Some(index) = xyzw.iter().position(|x| !x.is_finite()) {
+            return Err(EulerParametersError::NotFinite { index });
+        }
         let [x, y, z, w] = xyzw;
-        Self::try_from_array([w, x, y, z]).map_err(|e| match e {
-            EulerParametersError::NotFinite { index } => EulerParametersError::NotFinite {
-                index: (index + 3) % 4,
-            },
-            other => other,
-        })
+        Self::try_from_array([w, x, y, z])
     }
 
     /// The unit quaternion along `[q0, q1, q2, q3]`, of any non-zero length:
@@ -396,18 +396,24 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// the parameters along the shorter arc (Shoemake 1985).
     #[must_use]
     pub fn slerp(self, other: Self, t: T) -> Self {
-        let mut cos = dot4(&self.q, &other.q);
         let mut end = other.q;
-        if cos < T::zero() {
-            cos = -cos;
+        if dot4(&self.q, &other.q) < T::zero() {
             end = end.map(|x| -x);
         }
-        // Beyond this the arc is too short for sin: interpolate linearly.
-        let (w0, w1) = if cos > T::one() - lit::<T>(1e-6) {
+        // The arc θ between the two unit 4-vectors from the chords,
+        // θ = 2 atan2(|b − a|, |b + a|): accurate for every arc, where
+        // acos(a·b) loses half the digits of a short one. sin(tθ)/sin θ is
+        // then accurate down to the smallest θ, so the linear weights are
+        // needed only for θ = 0.
+        let chord = |sign: T| {
+            let d: [T; 4] = core::array::from_fn(|i| end[i] + sign * self.q[i]);
+            dot4(&d, &d).sqrt()
+        };
+        let theta = lit::<T>(2.0) * chord(-T::one()).atan2(chord(T::one()));
+        let sin = theta.sin();
+        let (w0, w1) = if sin == T::zero() {
             (T::one() - t, t)
         } else {
-            let theta = cos.min(T::one()).acos();
-            let sin = theta.sin();
             (
                 ((T::one() - t) * theta).sin() / sin,
                 (t * theta).sin() / sin,

@@ -184,6 +184,25 @@ impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularVelocity<R, S, E, T> {
     }
 }
 
+/// Angular accelerations of the same bases add: they are derivatives of the
+/// same ω_rs, so sums are what finite-difference formulas need.
+impl<R, S, E, T: Scalar> Add for AngularAcceleration<R, S, E, T> {
+    type Output = Self;
+    #[inline]
+    fn add(self, other: Self) -> Self {
+        Self::from_array((self.to_column() + other.to_column()).to_array())
+    }
+}
+
+/// The difference of two angular accelerations of the same bases.
+impl<R, S, E, T: Scalar> Sub for AngularAcceleration<R, S, E, T> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, other: Self) -> Self {
+        Self::from_array((self.to_column() - other.to_column()).to_array())
+    }
+}
+
 /// ω̇ · Δt = Δω: the change of angular velocity over the step.
 impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularAcceleration<R, S, E, T> {
     type Output = AngularVelocity<R, S, E, T>;
@@ -195,7 +214,7 @@ impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularAcceleration<R, S, E, T> {
 
 impl<R, S, T: Scalar> AngularAcceleration<R, S, R, T> {
     /// (ω̄^r(t + Δt) − ω̄^r(t)) / Δt: a finite difference of the components in
-    /// the turning base r.
+    /// the turning base r, of second order at the midpoint t + Δt/2.
     #[must_use]
     pub fn from_difference_in_turning_base(
         before: AngularVelocity<R, S, R, T>,
@@ -208,7 +227,7 @@ impl<R, S, T: Scalar> AngularAcceleration<R, S, R, T> {
 
 impl<R, S, T: Scalar> AngularAcceleration<R, S, S, T> {
     /// (ω̄^s(t + Δt) − ω̄^s(t)) / Δt: a finite difference of the components in
-    /// the reference base s.
+    /// the reference base s, of second order at the midpoint t + Δt/2.
     #[must_use]
     pub fn from_difference_in_reference_base(
         before: AngularVelocity<R, S, S, T>,

@@ -33,6 +33,8 @@ pub enum AxisRateError<T> {
     },
     /// The axis or the angle is not usable.
     AxisAngle(AxisAngleError),
+    /// The angular velocity has a NaN or infinite element.
+    NonFiniteAngularVelocity,
 }
 
 impl<T: fmt::Display + fmt::LowerExp> fmt::Display for AxisRateError<T> {
@@ -44,6 +46,9 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for AxisRateError<T> {
                  so the rate of the axis is undefined"
             ),
             Self::AxisAngle(e) => fmt::Display::fmt(e, f),
+            Self::NonFiniteAngularVelocity => {
+                f.write_str("the angular velocity has a NaN or infinite element")
+            }
         }
     }
 }
@@ -152,7 +157,8 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     /// component of `axis_rate` along ā is removed.
     ///
     /// # Errors
-    /// A zero or non-finite axis, or a non-finite angle.
+    /// A zero or non-finite axis, a non-finite angle, or a non-finite rate
+    /// ([`AxisAngleError::NonFiniteRate`]).
     pub fn new(
         axis: Column<S, T>,
         angle: T,
@@ -160,14 +166,13 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
         angle_rate: T,
     ) -> Result<Self, AxisAngleError> {
         let axis = unit_axis(axis, angle)?;
-        if !angle_rate.is_finite() {
-            return Err(AxisAngleError::NonFiniteAngle);
-        }
         let rate = axis_rate.to_column();
-        if !rate.is_finite() {
-            return Err(AxisAngleError::NonFiniteAxis);
+        if !angle_rate.is_finite() || !rate.is_finite() {
+            return Err(AxisAngleError::NonFiniteRate);
         }
-        let perpendicular = rate - axis * axis.dot(rate);
+        // Twice: the first pass leaves ε·|ȧ| along ā, the second removes it.
+        let once = rate - axis * axis.dot(rate);
+        let perpendicular = once - axis * axis.dot(once);
         Ok(Self {
             axis,
             angle,
@@ -188,9 +193,12 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
         angle: T,
         omega: AngularVelocity<R, S, R, T>,
     ) -> Result<Self, AxisRateError<T>> {
+        let w = omega.to_column();
+        if !w.is_finite() {
+            return Err(AxisRateError::NonFiniteAngularVelocity);
+        }
         let k = axis_rate_tensor_body::<S, R, T>(axis, angle)?;
         let a = unit_axis(axis, angle).map_err(AxisRateError::AxisAngle)?;
-        let w = omega.to_column();
         let angle_rate = a.dot(w.retag());
         Self::new(a, angle, Derivative::of_components(k * w), angle_rate)
             .map_err(AxisRateError::AxisAngle)
@@ -206,9 +214,12 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
         angle: T,
         omega: AngularVelocity<R, S, S, T>,
     ) -> Result<Self, AxisRateError<T>> {
+        let w = omega.to_column();
+        if !w.is_finite() {
+            return Err(AxisRateError::NonFiniteAngularVelocity);
+        }
         let k = axis_rate_tensor_spatial(axis, angle)?;
         let a = unit_axis(axis, angle).map_err(AxisRateError::AxisAngle)?;
-        let w = omega.to_column();
         Self::new(a, angle, Derivative::of_components(k * w), a.dot(w))
             .map_err(AxisRateError::AxisAngle)
     }
@@ -223,6 +234,13 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     #[must_use]
     pub fn angle(self) -> T {
         self.angle
+    }
+
+    /// The unit axis in the turning base, ā^r: the same components as ā^s
+    /// (the note after (2.5)), for products with columns in r such as (3.18).
+    #[must_use]
+    pub fn axis_in_turning_base(self) -> Column<R, T> {
+        self.axis.retag()
     }
 
     /// The rate of the axis ȧ, perpendicular to ā.

@@ -219,7 +219,12 @@ impl<A: Frame, W: Frame, N: Order, T: fmt::Display> Notation for Derivative<A, W
         let (head, tail) = crate::notation::split_first_char(symbol);
         match dots(<N::Count as typenum::Unsigned>::USIZE) {
             Some(d) => write!(f, "{head}{d}{OVERBAR}{tail}^{}", A::NAME)?,
-            None => write!(f, "{head}{OVERBAR}{tail}^{}_({})", A::NAME, <N::Count as typenum::Unsigned>::USIZE)?,
+            None => write!(
+                f,
+                "{head}{OVERBAR}{tail}^{}_({})",
+                A::NAME,
+                <N::Count as typenum::Unsigned>::USIZE
+            )?,
         }
         if A::NAME != W::NAME {
             write!(f, " (taken in {})", W::NAME)?;

@@ -30,4 +30,6 @@ pub use axis_angle_rates::{
     AxisRateError,
 };
 pub use derivative::{Acceleration, Derivative, TensorRate, TimeStep, Velocity};
-pub use order::{Counted, Lower, Lowered, Order, Order0, Order1, Order2, Order3, Order4, Raise, Raised};
+pub use order::{
+    Counted, Lower, Lowered, Order, Order0, Order1, Order2, Order3, Order4, Raise, Raised,
+};

@@ -18,6 +18,8 @@ pub enum AxisAngleError {
     NonFiniteAngle,
     /// An element of the rotation vector is NaN or infinite.
     NonFiniteRotationVector,
+    /// The rate of the angle or of the axis is NaN or infinite.
+    NonFiniteRate,
 }
 
 impl fmt::Display for AxisAngleError {
@@ -27,6 +29,7 @@ impl fmt::Display for AxisAngleError {
             Self::NonFiniteAxis => "the rotation axis has a NaN or infinite element",
             Self::NonFiniteAngle => "the rotation angle is NaN or infinite",
             Self::NonFiniteRotationVector => "the rotation vector has a NaN or infinite element",
+            Self::NonFiniteRate => "the rate of the angle or of the axis is NaN or infinite",
         })
     }
 }
