@@ -10,7 +10,7 @@ use crate::frame::Tags;
 use crate::kinematics::AngularVelocity;
 use crate::rotation::quaternion_kernel;
 use crate::scalar::lit;
-use crate::{AxisAngleError, Column, Frame, Rotation, Scalar, Transform};
+use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform};
 
 /// The Euler parameters (q0, q̄) of the transformation E^s_r (4.2):
 /// q0 = cos(ϑ/2), q̄ = sin(ϑ/2) ā, a unit quaternion with q0² + q̲·q̄ = 1
@@ -117,7 +117,9 @@ macro_rules! four_components {
                     crate::frame::short_type_name::<R>(),
                 );
                 write!(f, "{}<{s}, {r}>", stringify!($ty))?;
-                f.debug_tuple("").field(&self.q).finish()
+                f.write_str("(")?;
+                core::fmt::Debug::fmt(&self.q, f)?;
+                f.write_str(")")
             }
         }
 
@@ -486,9 +488,26 @@ impl<S, R, T: Scalar> Default for EulerParameters<S, R, T> {
 }
 
 impl<S: Frame, R: Frame, T: fmt::Display> fmt::Display for EulerParameters<S, R, T> {
-    /// `q_sr = [q0, q1, q2, q3]`: the parameters of E^s_r.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "q_{}{} = ", S::NAME, R::NAME)?;
+        self.fmt_named(Self::SYMBOL, f)
+    }
+}
+
+impl<S: Frame, R: Frame, T: fmt::Display> Notation for EulerParameters<S, R, T> {
+    const SYMBOL: &'static str = "q";
+    /// `q_sr = [q0, q1, q2, q3]`: the parameters of E^s_r.
+    fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{symbol}_{}{} = ", S::NAME, R::NAME)?;
         crate::notation::write_list(f, &self.q)
+    }
+
+    const LATEX_SYMBOL: &'static str = "q";
+    /// `q_{sr} = \begin{bmatrix} q_0 \\ q_1 \\ q_2 \\ q_3 \end{bmatrix}`
+    fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{symbol}_{{")?;
+        crate::notation::write_latex_base(f, S::NAME)?;
+        crate::notation::write_latex_base(f, R::NAME)?;
+        f.write_str("}")?;
+        crate::notation::write_latex_column(f, &self.q)
     }
 }

@@ -69,7 +69,9 @@ macro_rules! tagged_common {
                     f.write_str(tag)?;
                 }
                 f.write_str(">")?;
-                f.debug_tuple("").field(&self.$field).finish()
+                f.write_str("(")?;
+                core::fmt::Debug::fmt(&self.$field, f)?;
+                f.write_str(")")
             }
         }
 

@@ -121,7 +121,7 @@ pub mod vector;
 
 pub use euler_parameters::{EulerParameters, EulerParametersError, EulerParametersRate};
 pub use frame::Frame;
-pub use notation::{Named, Notation};
+pub use notation::{Latex, Named, Notation};
 pub use orthonormal::{RotationMatrixError, TOLERANCE_IN_EPSILON};
 pub use rotation::{AxisAngleError, Rotation};
 pub use scalar::Scalar;

@@ -39,6 +39,104 @@ pub trait Notation {
             symbol,
         }
     }
+
+    /// The symbol of the LaTeX rendering: `x`, `X`, `E`, `R`, `\omega`.
+    const LATEX_SYMBOL: &'static str;
+
+    /// Writes the quantity in LaTeX, in the Hassenpflug typography, as
+    /// `symbol` with its bases and elements.
+    ///
+    /// # Errors
+    /// Only those of the formatter.
+    fn fmt_latex(&self, symbol: &str, f: &mut Formatter<'_>) -> fmt::Result;
+
+    /// The LaTeX rendering: a column is `\overline{x}^{a}`, a row
+    /// `\underline{x}_{a}`, a tensor `\underline{\overline{X}}^{a}_{b}`, each
+    /// followed by ` = ` and a `bmatrix` of its elements.
+    #[must_use]
+    fn latex(&self) -> Latex<'_, Self> {
+        self.latex_named(Self::LATEX_SYMBOL)
+    }
+
+    /// The LaTeX rendering under another symbol, such as `\tilde{x}` for a
+    /// cross-product tensor or `\omega` for an angular velocity.
+    #[must_use]
+    fn latex_named<'a>(&'a self, symbol: &'a str) -> Latex<'a, Self> {
+        Latex {
+            quantity: self,
+            symbol,
+        }
+    }
+}
+
+/// A quantity rendered as LaTeX; made by [`Notation::latex`].
+#[derive(Debug, Clone, Copy)]
+pub struct Latex<'a, Q: ?Sized> {
+    quantity: &'a Q,
+    symbol: &'a str,
+}
+
+impl<Q: Notation + ?Sized> Display for Latex<'_, Q> {
+    fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
+        self.quantity.fmt_latex(self.symbol, f)
+    }
+}
+
+/// Writes a base's symbol as a LaTeX index: one letter as it is, a longer
+/// name upright (`\mathrm{ned}`), so that it does not read as a product.
+pub(crate) fn write_latex_base(f: &mut Formatter<'_>, name: &str) -> fmt::Result {
+    if name.chars().count() > 1 {
+        write!(f, "\\mathrm{{{name}}}")
+    } else {
+        f.write_str(name)
+    }
+}
+
+/// `^{a}` for a base.
+pub(crate) fn write_latex_upper(f: &mut Formatter<'_>, name: &str) -> fmt::Result {
+    f.write_str("^{")?;
+    write_latex_base(f, name)?;
+    f.write_str("}")
+}
+
+/// `_{a}` for a base.
+pub(crate) fn write_latex_lower(f: &mut Formatter<'_>, name: &str) -> fmt::Result {
+    f.write_str("_{")?;
+    write_latex_base(f, name)?;
+    f.write_str("}")
+}
+
+/// Writes ` = \begin{bmatrix} .. \end{bmatrix}` with the rows given, each
+/// element with the formatter's own options.
+pub(crate) fn write_latex_matrix<T: Display, const C: usize>(
+    f: &mut Formatter<'_>,
+    rows: &[[T; C]],
+) -> fmt::Result {
+    f.write_str(" = \\begin{bmatrix} ")?;
+    for (i, row) in rows.iter().enumerate() {
+        if i > 0 {
+            f.write_str(" \\\\ ")?;
+        }
+        for (j, x) in row.iter().enumerate() {
+            if j > 0 {
+                f.write_str(" & ")?;
+            }
+            Display::fmt(x, f)?;
+        }
+    }
+    f.write_str(" \\end{bmatrix}")
+}
+
+/// A column of elements as a LaTeX `bmatrix`.
+pub(crate) fn write_latex_column<T: Display>(f: &mut Formatter<'_>, items: &[T]) -> fmt::Result {
+    f.write_str(" = \\begin{bmatrix} ")?;
+    for (i, x) in items.iter().enumerate() {
+        if i > 0 {
+            f.write_str(" \\\\ ")?;
+        }
+        Display::fmt(x, f)?;
+    }
+    f.write_str(" \\end{bmatrix}")
 }
 
 /// A quantity with the symbol it prints under; made by [`Notation::named`].

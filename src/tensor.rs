@@ -8,6 +8,7 @@ use core::ops::Index;
 use crate::impls::{tagged_common, vector_space};
 use crate::mat3::{self, M3};
 use crate::notation::{display_by_notation, write_rows, Notation};
+use crate::notation::{write_latex_lower, write_latex_matrix, write_latex_upper};
 use crate::{Column, Frame, Row, Scalar};
 
 /// A second-rank tensor X^a_b: maps a `Column<B>` to a `Column<A>`.
@@ -210,5 +211,14 @@ impl<A: Frame, B: Frame, T: fmt::Display> Notation for Tensor<A, B, T> {
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{symbol}^{}_{} = ", A::NAME, B::NAME)?;
         write_rows(f, &self.rows)
+    }
+
+    const LATEX_SYMBOL: &'static str = "X";
+    /// `\underline{\overline{X}}^{a}_{b} = \begin{bmatrix} .. \end{bmatrix}`
+    fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "\\underline{{\\overline{{{symbol}}}}}")?;
+        write_latex_upper(f, A::NAME)?;
+        write_latex_lower(f, B::NAME)?;
+        write_latex_matrix(f, &self.rows)
     }
 }

@@ -5,6 +5,7 @@ use core::fmt;
 use crate::impls::tagged_common;
 use crate::mat3::{self, M3};
 use crate::notation::{display_by_notation, write_rows, Notation};
+use crate::notation::{write_latex_lower, write_latex_matrix, write_latex_upper};
 use crate::orthonormal::rotation_matrix_api;
 use crate::{Column, Frame, Rotation, RotationMatrixError, Row, Scalar, Tensor};
 
@@ -138,5 +139,14 @@ impl<S: Frame, R: Frame, T: fmt::Display> Notation for Transform<S, R, T> {
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{symbol}^{}_{} = ", S::NAME, R::NAME)?;
         write_rows(f, &self.rows)
+    }
+
+    const LATEX_SYMBOL: &'static str = "E";
+    /// `\underline{\overline{E}}^{s}_{r} = \begin{bmatrix} .. \end{bmatrix}`
+    fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "\\underline{{\\overline{{{symbol}}}}}")?;
+        write_latex_upper(f, S::NAME)?;
+        write_latex_lower(f, R::NAME)?;
+        write_latex_matrix(f, &self.rows)
     }
 }

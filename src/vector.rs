@@ -9,6 +9,9 @@ use crate::mat3::{self, V3};
 use crate::notation::{
     display_by_notation, split_first_char, write_list, Notation, OVERBAR, UNDERBAR,
 };
+use crate::notation::{
+    write_latex_column, write_latex_lower, write_latex_matrix, write_latex_upper,
+};
 use crate::{Frame, Scalar, Tensor};
 
 /// A column vector x̄^a (1.2): the elements of a vector in base a.
@@ -284,6 +287,14 @@ impl<A: Frame, T: fmt::Display> Notation for Column<A, T> {
         write!(f, "{head}{OVERBAR}{tail}^{} = ", A::NAME)?;
         write_list(f, &self.components)
     }
+
+    const LATEX_SYMBOL: &'static str = "x";
+    /// `\overline{x}^{a} = \begin{bmatrix} x_1 \\ x_2 \\ x_3 \end{bmatrix}`
+    fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "\\overline{{{symbol}}}")?;
+        write_latex_upper(f, A::NAME)?;
+        write_latex_column(f, &self.components)
+    }
 }
 
 impl<A: Frame, T: fmt::Display> Notation for Row<A, T> {
@@ -292,5 +303,13 @@ impl<A: Frame, T: fmt::Display> Notation for Row<A, T> {
         let (head, tail) = split_first_char(symbol);
         write!(f, "{head}{UNDERBAR}{tail}_{} = ", A::NAME)?;
         write_list(f, &self.components)
+    }
+
+    const LATEX_SYMBOL: &'static str = "x";
+    /// `\underline{x}_{a} = \begin{bmatrix} x_1 & x_2 & x_3 \end{bmatrix}`
+    fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "\\underline{{{symbol}}}")?;
+        write_latex_lower(f, A::NAME)?;
+        write_latex_matrix(f, core::slice::from_ref(&self.components))
     }
 }

@@ -9,7 +9,10 @@ use super::Order1;
 
 use super::{TensorRate, TimeStep};
 use crate::impls::tagged_common;
-use crate::notation::{display_by_notation, write_list, Notation, OVERBAR};
+use crate::notation::{
+    display_by_notation, write_latex_base, write_latex_column, write_latex_upper, write_list,
+    Notation, OVERBAR,
+};
 use crate::{Column, Frame, Scalar, Transform};
 
 /// The angular velocity ω̄ of base r **relative to** base s, with its
@@ -252,6 +255,17 @@ impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularVelocity
         )?;
         write_list(f, &self.components)
     }
+
+    const LATEX_SYMBOL: &'static str = "\\omega";
+    /// `\overline{\omega}_{rs}^{e} = \begin{bmatrix} .. \end{bmatrix}`
+    fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "\\overline{{{symbol}}}_{{")?;
+        write_latex_base(f, R::NAME)?;
+        write_latex_base(f, S::NAME)?;
+        f.write_str("}")?;
+        write_latex_upper(f, E::NAME)?;
+        write_latex_column(f, &self.components)
+    }
 }
 
 impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularAcceleration<R, S, E, T> {
@@ -267,5 +281,16 @@ impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularAccelera
             E::NAME
         )?;
         write_list(f, &self.components)
+    }
+
+    const LATEX_SYMBOL: &'static str = "\\omega";
+    /// `\dot{\overline{\omega}}_{rs}^{e} = \begin{bmatrix} .. \end{bmatrix}`
+    fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "\\dot{{\\overline{{{symbol}}}}}_{{")?;
+        write_latex_base(f, R::NAME)?;
+        write_latex_base(f, S::NAME)?;
+        f.write_str("}")?;
+        write_latex_upper(f, E::NAME)?;
+        write_latex_column(f, &self.components)
     }
 }

@@ -7,7 +7,10 @@ use core::ops::{Add, Div, Mul};
 use super::order::{Lower, Order, Order0, Order1, Order2, Raise};
 
 use crate::impls::{tagged_common, vector_space};
-use crate::notation::{write_list, write_rows, Notation, OVERBAR};
+use crate::notation::{
+    write_latex_column, write_latex_lower, write_latex_matrix, write_latex_upper, write_list,
+    write_rows, Notation, OVERBAR,
+};
 use crate::{Column, Frame, Rotation, Scalar, Tensor, Transform};
 
 /// A time step Δt: multiplying a derivative by it lowers the derivative's
@@ -232,6 +235,28 @@ impl<A: Frame, W: Frame, N: Order, T: fmt::Display> Notation for Derivative<A, W
         f.write_str(" = ")?;
         write_list(f, &self.components)
     }
+
+    const LATEX_SYMBOL: &'static str = "x";
+    /// `\dot{\overline{x}}^{a}` for a derivative taken in its own base;
+    /// `\underline{\overline{E}}^{a}_{w} \dot{\overline{x}}^{w}` for one
+    /// taken in w and written in a, which is what it is; orders past two as
+    /// `\overline{x}^{(n)}`.
+    fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if A::NAME != W::NAME {
+            f.write_str("\\underline{\\overline{E}}")?;
+            write_latex_upper(f, A::NAME)?;
+            write_latex_lower(f, W::NAME)?;
+            f.write_str(" ")?;
+        }
+        match <N::Count as typenum::Unsigned>::USIZE {
+            0 => write!(f, "\\overline{{{symbol}}}")?,
+            1 => write!(f, "\\dot{{\\overline{{{symbol}}}}}")?,
+            2 => write!(f, "\\ddot{{\\overline{{{symbol}}}}}")?,
+            n => write!(f, "\\overline{{{symbol}}}^{{({n})}}")?,
+        }
+        write_latex_upper(f, W::NAME)?;
+        write_latex_column(f, &self.components)
+    }
 }
 
 /// A tensor of rate order N: Ė^s_r, ω̃^s_s, ω̃^r_r (3.9)–(3.13) are of order 1
@@ -331,6 +356,16 @@ impl<A: Frame, B: Frame, N, T: fmt::Display> Notation for TensorRate<A, B, N, T>
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{symbol}^{}_{} = ", A::NAME, B::NAME)?;
         write_rows(f, &self.rows)
+    }
+
+    const LATEX_SYMBOL: &'static str = "\\dot{X}";
+    /// `\underline{\overline{\dot{X}}}^{a}_{b} = \begin{bmatrix} .. \end{bmatrix}`;
+    /// name Ė^s_r `\dot{E}` and ω̃^r_r `\tilde{\omega}`.
+    fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "\\underline{{\\overline{{{symbol}}}}}")?;
+        write_latex_upper(f, A::NAME)?;
+        write_latex_lower(f, B::NAME)?;
+        write_latex_matrix(f, &self.rows)
     }
 }
 

@@ -16,6 +16,7 @@ use core::fmt;
 use crate::impls::tagged_common;
 use crate::mat3::{self, M3};
 use crate::notation::{display_by_notation, write_rows, Notation};
+use crate::notation::{write_latex_lower, write_latex_matrix, write_latex_upper};
 use crate::orthonormal::rotation_matrix_api;
 use crate::{Frame, Scalar, Tensor, Transform};
 
@@ -107,5 +108,14 @@ impl<S: Frame, T: fmt::Display> Notation for Rotation<S, T> {
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{symbol}^{}_{} = ", S::NAME, S::NAME)?;
         write_rows(f, &self.rows)
+    }
+
+    const LATEX_SYMBOL: &'static str = "R";
+    /// `\underline{\overline{R}}^{s}_{s} = \begin{bmatrix} .. \end{bmatrix}`
+    fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "\\underline{{\\overline{{{symbol}}}}}")?;
+        write_latex_upper(f, S::NAME)?;
+        write_latex_lower(f, S::NAME)?;
+        write_latex_matrix(f, &self.rows)
     }
 }
