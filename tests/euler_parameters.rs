@@ -1,0 +1,802 @@
+//! Section 4.2 of the paper: the Euler parameters, (4.2)–(4.14).
+//!
+//! Tolerances are multiples of ε = `f64::EPSILON`. The accuracy tests
+//! (`mod accuracy`, at the end) compare with the double-double reference of
+//! `tests/common/` over 10⁵ cases; run
+//! `cargo test --test euler_parameters -- --nocapture accuracy` to see the
+//! figures. The property tests bound what the accuracy figures imply, with
+//! the worst value measured over 10⁶ random cases quoted beside each bound.
+
+mod common;
+
+use core::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI};
+
+use hassenpflug::kinematics::AngularVelocity;
+use hassenpflug::{Column, EulerParameters, EulerParametersError, Rotation, Tensor, Transform};
+use proptest::prelude::*;
+
+use common::double_double::Dd;
+use common::reference;
+
+hassenpflug::frame! {
+    pub S = "s";
+    pub R = "r";
+    pub Q = "q";
+}
+
+const EPS: f64 = f64::EPSILON;
+
+type Params = EulerParameters<S, R>;
+
+fn max_diff4(a: [f64; 4], b: [f64; 4]) -> f64 {
+    a.iter()
+        .zip(&b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The distance between two sets of parameters of the same rotation: the
+/// smaller of |a − b| and |a + b| (4.7), component-wise.
+fn max_diff4_up_to_sign(a: [f64; 4], b: [f64; 4]) -> f64 {
+    max_diff4(a, b).min(max_diff4(a, b.map(|x| -x)))
+}
+
+fn max_diff_rows(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> f64 {
+    a.iter()
+        .flatten()
+        .zip(b.iter().flatten())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+fn norm4(q: [f64; 4]) -> f64 {
+    q.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// Is `q` in the documented canonical form: q0 > 0, or q0 = 0 and the first
+/// non-zero of q1, q2, q3 positive?
+fn is_canonical(q: [f64; 4]) -> bool {
+    q.iter()
+        .copied()
+        .find(|x| *x != 0.0)
+        .is_some_and(|x| x > 0.0)
+}
+
+fn axis() -> impl Strategy<Value = Column<S>> {
+    prop::array::uniform3(-1.0..1.0_f64)
+        .prop_filter("non-zero", |a| a.iter().map(|x| x * x).sum::<f64>() > 1e-6)
+        .prop_map(Column::from_array)
+}
+
+fn angle() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        -10.0..10.0_f64,
+        (0.0..PI),
+        (-16..-1_i32).prop_map(|k| PI - 10f64.powi(k)),
+        (-300..0_i32).prop_map(|k| 10f64.powi(k)),
+        Just(0.0),
+        Just(FRAC_PI_2),
+        Just(PI),
+    ]
+}
+
+/// Canonical parameters of E^s_r, from (4.2).
+fn params() -> impl Strategy<Value = Params> {
+    (axis(), angle()).prop_map(|(a, t)| Params::from_axis_angle(a, t).expect("valid input"))
+}
+
+/// Parameters of E^r_q.
+fn params_rq() -> impl Strategy<Value = EulerParameters<R, Q>> {
+    (axis(), angle())
+        .prop_map(|(a, t)| EulerParameters::from_axis_angle(a.retag(), t).expect("valid input"))
+}
+
+fn column_r() -> impl Strategy<Value = Column<R>> {
+    prop::array::uniform3(-10.0..10.0_f64).prop_map(Column::from_array)
+}
+
+/// ω̄^r, the angular velocity of r relative to s in r.
+fn omega_r() -> impl Strategy<Value = AngularVelocity<R, S, R>> {
+    prop::array::uniform3(-10.0..10.0_f64).prop_map(AngularVelocity::from_array)
+}
+
+/// (4.3) written with the crate's tensors: I + 2 q0 q̃ + 2 q̃·q̃.
+fn matrix_by_4_3(q: Params) -> [[f64; 3]; 3] {
+    let [q0, q1, q2, q3] = q.to_array();
+    let q_tilde = Column::<S>::new(q1, q2, q3).tilde();
+    let e: Tensor<S, S> = Tensor::identity() + q_tilde * (2.0 * q0) + q_tilde * q_tilde * 2.0;
+    e.to_rows()
+}
+
+/// (4.13) as printed, ½ [0, −ω̲; ω̄, ∓ω̃] · [q0; q̄], as a 4 × 4 matrix product
+/// (`sign` −1 for ω̄^r, +1 for ω̄^s).
+fn rate_by_4_13(q: [f64; 4], w: [f64; 3], sign: f64) -> [f64; 4] {
+    let [w1, w2, w3] = w;
+    let w_tilde = [[0.0, -w3, w2], [w3, 0.0, -w1], [-w2, w1, 0.0]];
+    let mut m = [[0.0; 4]; 4];
+    for i in 0..3 {
+        m[0][i + 1] = -w[i];
+        m[i + 1][0] = w[i];
+        for j in 0..3 {
+            m[i + 1][j + 1] = sign * w_tilde[i][j];
+        }
+    }
+    core::array::from_fn(|i| 0.5 * (0..4).map(|j| m[i][j] * q[j]).sum::<f64>())
+}
+
+/// The exact half turn E = 2 ā āᵀ − I about `direction`, formed in
+/// double-double and rounded: a symmetric matrix, as every half turn is.
+fn exact_half_turn(direction: [f64; 3]) -> [[f64; 3]; 3] {
+    let a = reference::unit_axis(direction);
+    let mut m = [[0.0; 3]; 3];
+    for (i, row) in m.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            let delta = if i == j { Dd::ONE } else { Dd::ZERO };
+            *x = (a[i] * a[j] * 2.0 - delta).to_f64();
+        }
+    }
+    m
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    /// (4.2): q0 = cos(ϑ/2), q̄ = sin(ϑ/2) ā, in the canonical sign (the
+    /// same operations as the test's: measured 0); and E^s_r(q) (4.3)/(4.5)
+    /// is the Rodrigues matrix R̄(ϑ, ā) of (2.3). Each matrix is within a
+    /// few ε of exact (accuracy below): their difference within 12 ε
+    /// (measured: 6 ε).
+    #[test]
+    fn from_axis_angle_is_4_2(a in axis(), t in angle()) {
+        let q = Params::from_axis_angle(a, t).unwrap();
+        let unit = a.try_normalize().unwrap().to_array();
+        let (s, c) = (0.5 * t).sin_cos();
+        let expected = [c, s * unit[0], s * unit[1], s * unit[2]];
+        let sign = if c < 0.0 { -1.0 } else { 1.0 };
+        prop_assert!(max_diff4(q.to_array(), expected.map(|x| sign * x)) <= 2.0 * EPS);
+        let rodrigues = Transform::<S, R>::from_rotation(Rotation::from_axis_angle(a, t).unwrap());
+        let d = max_diff_rows(q.to_transform().to_rows(), rodrigues.to_rows());
+        prop_assert!(d <= 12.0 * EPS, "{} ε", d / EPS);
+        let r = max_diff_rows(q.to_rotation().to_rows(), rodrigues.to_rows());
+        prop_assert!(r <= 12.0 * EPS, "{} ε", r / EPS);
+    }
+
+    /// (4.5), the element form the crate uses, against (4.3),
+    /// I + 2 q0 q̃ + 2 q̃·q̃, with the crate's tensors: to 4 ε (measured: 0,
+    /// the two round the same products).
+    #[test]
+    fn element_form_4_5_is_4_3(q in params()) {
+        let d = max_diff_rows(q.to_transform().to_rows(), matrix_by_4_3(q));
+        prop_assert!(d <= 4.0 * EPS, "{} ε", d / EPS);
+    }
+
+    /// (4.4): E^r_s = E^s_r(q0, −q̄) = (E^s_r)ᵀ. (4.5) forms each pair of
+    /// transposed elements from the same products, so the match is exact.
+    #[test]
+    fn conjugate_is_the_transpose_4_4(q in params()) {
+        let e_rs: Transform<R, S> = q.conjugate().to_transform();
+        prop_assert_eq!(e_rs.to_rows(), q.to_transform().transpose().to_rows());
+        prop_assert_eq!(q.inverse(), q.conjugate());
+        let [q0, q1, q2, q3] = q.to_array();
+        prop_assert_eq!(q.conjugate().to_array(), [q0, -q1, -q2, -q3]);
+        // q ⊗ q* = (1, 0̄): E^s_r · E^r_s = I, to 6 ε (measured: 3 ε).
+        let identity: EulerParameters<S, S> = q * q.conjugate();
+        prop_assert!(max_diff4(identity.to_array(), [1.0, 0.0, 0.0, 0.0]) <= 6.0 * EPS);
+    }
+
+    /// (4.6): every constructor gives unit parameters: |q| − 1 within 2 ε
+    /// (measured: 1.5 ε), and q0² + q̲·q̄ − 1 as `norm_error` computes it,
+    /// with its own rounding, within 6 ε (measured: 3 ε); `normalize` at any
+    /// scale from 10⁻³⁰⁰ to 10³⁰⁰.
+    #[test]
+    fn every_constructor_is_unit_4_6(
+        a in axis(),
+        t in angle(),
+        p in params(),
+        raw in prop::array::uniform4(-1.0..1.0_f64),
+        scale in -300..300_i32,
+        f in 0.0..1.0_f64,
+    ) {
+        let q = Params::from_axis_angle(a, t).unwrap();
+        let from_rotation = Params::from_transform(Transform::from_rotation(
+            Rotation::from_axis_angle(a, t).unwrap(),
+        ));
+        let scaled = raw.map(|x| x * 10f64.powi(scale));
+        let mut all = vec![
+            ("from_axis_angle", q),
+            ("from_transform", from_rotation),
+            ("from_transform(to_transform)", Params::from_transform(p.to_transform())),
+            ("identity", Params::identity()),
+            ("default", Params::default()),
+            ("canonical", Params::from_array_unchecked(q.to_array().map(|x| -x)).canonical()),
+            ("slerp", q.slerp(p, f)),
+            ("try_from_array", Params::try_from_array(q.to_array()).unwrap()),
+            ("try_from_xyzw", Params::try_from_xyzw(q.to_xyzw()).unwrap()),
+            ("conjugate", q.conjugate().conjugate()),
+        ];
+        if scaled.iter().any(|x| *x != 0.0) {
+            all.push(("normalize", Params::normalize(scaled).unwrap()));
+        }
+        for (name, x) in all {
+            prop_assert!(x.norm_error().abs() <= 6.0 * EPS, "{}: {} ε", name, x.norm_error() / EPS);
+            prop_assert!((norm4(x.to_array()) - 1.0).abs() <= 2.0 * EPS, "{}", name);
+        }
+        // The product of two unit sets is unit to rounding, to 10 ε
+        // (measured: 5 ε).
+        let product = q * p.conjugate();
+        prop_assert!(product.norm_error().abs() <= 10.0 * EPS, "{} ε", product.norm_error() / EPS);
+    }
+
+    /// (4.7): −q gives the same matrix, and the same rotated vectors,
+    /// exactly (every term of (4.5) is a product of two parameters); the
+    /// angle between q and −q is 0 to rounding (measured: 0.7 ε).
+    #[test]
+    fn the_sign_does_not_matter_4_7(q in params(), x in column_r()) {
+        let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
+        prop_assert_eq!(minus.to_transform().to_rows(), q.to_transform().to_rows());
+        prop_assert_eq!(minus.rotate(x).to_array(), q.rotate(x).to_array());
+        prop_assert!(minus.angle_to(q) <= 2.0 * EPS);
+        prop_assert_eq!(minus.canonical(), q);
+        prop_assert_eq!(minus.angle(), q.angle());
+    }
+
+    /// Composition: E(q_sr ⊗ q_rq) = E^s_r · E^r_q, to 16 ε (measured: 9 ε),
+    /// and rotating by the product is rotating by each, to 16 ε |x̄|
+    /// (measured: 9 ε).
+    #[test]
+    fn product_is_composition(q_sr in params(), q_rq in params_rq(), x in prop::array::uniform3(-10.0..10.0_f64)) {
+        let q_sq: EulerParameters<S, Q> = q_sr * q_rq;
+        let e_sq: Transform<S, Q> = q_sr.to_transform() * q_rq.to_transform();
+        let d = max_diff_rows(q_sq.to_transform().to_rows(), e_sq.to_rows());
+        prop_assert!(d <= 16.0 * EPS, "{} ε", d / EPS);
+        let x = Column::<Q>::from_array(x);
+        let via_parameters = q_sr.rotate(q_rq.rotate(x));
+        prop_assert!((q_sq.rotate(x) - via_parameters).norm() <= 16.0 * EPS * x.norm());
+    }
+
+    /// `rotate` is E^s_r · x̄^r without the matrix, to 8 ε |x̄| (measured:
+    /// 4 ε).
+    #[test]
+    fn rotate_is_the_matrix_product(q in params(), x in column_r()) {
+        let d = (q.rotate(x) - q.to_transform() * x).norm();
+        prop_assert!(d <= 8.0 * EPS * x.norm(), "{} ε", d / (EPS * x.norm()));
+    }
+
+    /// from_transform ∘ to_transform is the identity on canonical parameters,
+    /// to 6 ε (measured: 3 ε). Where |q0| is at rounding level (a half turn
+    /// to within ε) the sign of q0 is not determined by the matrix: compare
+    /// up to sign there.
+    #[test]
+    fn from_transform_inverts_to_transform(q in params()) {
+        let back = Params::from_transform(q.to_transform());
+        prop_assert!(is_canonical(back.to_array()));
+        let d = if q.to_array()[0] > 4.0 * EPS {
+            max_diff4(back.to_array(), q.to_array())
+        } else {
+            max_diff4_up_to_sign(back.to_array(), q.to_array())
+        };
+        prop_assert!(d <= 6.0 * EPS, "{} ε", d / EPS);
+        // The sign given is irrelevant: the matrix is the same (4.7).
+        let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
+        prop_assert_eq!(Params::from_transform(minus.to_transform()), back);
+    }
+
+    /// The canonical form: q0 > 0 for any angle; for an exact half turn
+    /// (q0 = 0) about any axis, the first non-zero component positive. The
+    /// axis is within 3 ε of ±ā (measured: 1.04 ε) and the matrix within
+    /// 8 ε of the half turn (measured: 4.5 ε).
+    #[test]
+    fn constructors_return_the_canonical_form(a in axis(), t in -20.0..20.0_f64) {
+        let q = Params::from_axis_angle(a, t).unwrap();
+        prop_assert!(q.to_array()[0] > 0.0, "{:?}", q);
+        let m = exact_half_turn(a.to_array());
+        let half = Params::from_transform(Transform::from_rows_unchecked(m));
+        prop_assert_eq!(half.to_array()[0], 0.0);
+        prop_assert!(is_canonical(half.to_array()), "{:?}", half);
+        let exact = reference::unit_axis(a.to_array());
+        let mut v = [Dd::ZERO; 4];
+        v[1..].copy_from_slice(&exact);
+        let d = reference::max_abs_diff_vec(&half.to_array(), &v)
+            .min(reference::max_abs_diff_vec(&half.to_array().map(|x| -x), &v));
+        prop_assert!(d <= 3.0 * EPS, "{} ε", d / EPS);
+        let e = max_diff_rows(half.to_transform().to_rows(), m);
+        prop_assert!(e <= 8.0 * EPS, "{} ε", e / EPS);
+    }
+
+    /// (4.13) both ways: the rate from ω̄^r and from ω̄^s = E^s_r · ω̄^r
+    /// agree (to 6 ε |ω|; measured 3.0 ε, most of it the rounding of ω̄^s),
+    /// and each matches the matrix of (4.13) as printed (to 2 ε |ω|;
+    /// measured 0.77 ε).
+    #[test]
+    fn rate_from_body_and_spatial_agree_4_13(q in params(), w in omega_r()) {
+        let w_s: AngularVelocity<R, S, S> = q.to_transform() * w;
+        let body = q.derivative_from_body(w).to_array();
+        let spatial = q.derivative_from_spatial(w_s).to_array();
+        let size = w.norm();
+        let d = max_diff4(body, spatial);
+        prop_assert!(d <= 6.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
+        let d = max_diff4(body, rate_by_4_13(q.to_array(), w.to_array(), -1.0));
+        prop_assert!(d <= 2.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
+        let d = max_diff4(spatial, rate_by_4_13(q.to_array(), w_s.to_array(), 1.0));
+        prop_assert!(d <= 2.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
+    }
+
+    /// (4.13) against (3.10): the rate of (4.5) along q̇ is Ė^s_r = E^s_r ω̃^r.
+    /// (4.5) is quadratic in q, so the central difference
+    /// [E(q + hq̇) − E(q − hq̇)] / 2h is its derivative exactly, and (4.5)'s
+    /// diagonal, 1 − 2(q_j² + q_k²), differentiates as (4.3)'s because
+    /// q·q̇ = 0 (4.14). To 16 ε |ω| (measured: 4.3 ε).
+    #[test]
+    fn rate_of_the_parameters_is_the_rate_of_the_matrix(q in params(), w in omega_r()) {
+        let rate = q.derivative_from_body(w).to_array();
+        let size = w.norm();
+        let h = 1.0 / size.max(1.0);
+        let at = |k: f64| {
+            let p: [f64; 4] = core::array::from_fn(|i| q.to_array()[i] + k * h * rate[i]);
+            Params::from_array_unchecked(p).to_transform().to_rows()
+        };
+        let (plus, minus) = (at(1.0), at(-1.0));
+        let difference: [[f64; 3]; 3] =
+            core::array::from_fn(|i| core::array::from_fn(|j| (plus[i][j] - minus[i][j]) / (2.0 * h)));
+        let expected = q.to_transform().derivative_from_body(w).to_rows();
+        let d = max_diff_rows(difference, expected);
+        prop_assert!(d <= 16.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
+    }
+
+    /// (4.14): q·q̇ = 0 for the rate (4.13) of either form, to 2 ε |ω|
+    /// (measured: 0.55 ε).
+    #[test]
+    fn the_rate_keeps_the_constraint_4_14(q in params(), w in omega_r()) {
+        let w_s: AngularVelocity<R, S, S> = q.to_transform() * w;
+        let size = w.norm();
+        let body = q.constraint_rate(q.derivative_from_body(w));
+        let spatial = q.constraint_rate(q.derivative_from_spatial(w_s));
+        prop_assert!(body.abs() <= 2.0 * EPS * size, "{} ε|ω|", body / (EPS * size));
+        prop_assert!(spatial.abs() <= 2.0 * EPS * size, "{} ε|ω|", spatial / (EPS * size));
+    }
+
+    /// (4.13) against a finite difference of a known motion: a product of
+    /// two rotations about fixed axes, q_sr(t) = q_sq(θ₁(t)) ⊗ q_qr(θ₂(t)),
+    /// whose angular velocity is ω_rs = ω_rq + ω_qs, with ω̄_qs = θ̇₁ ā and
+    /// ω̄_rq = θ̇₂ b̄ (the axes are fixed in both bases of each factor). The
+    /// fourth-order central difference with h = 10⁻³ has a truncation error
+    /// of h⁴|q⁽⁵⁾|/30 ≲ h⁴(|ω|/2)⁵/30 ≈ 10⁻¹⁰ for |ω| up to 10 rad/s here,
+    /// and a rounding error of about 1.5 ε / h ≈ 3·10⁻¹³: the tolerance is
+    /// 10⁻⁹ (measured over 10⁵ cases: 6.6·10⁻¹¹).
+    #[test]
+    fn rate_matches_a_finite_difference_of_a_known_motion(
+        a in axis(),
+        b in axis(),
+        c in prop::array::uniform4(-2.0..2.0_f64),
+        t in -2.0..2.0_f64,
+    ) {
+        let b = b.retag::<Q>();
+        let theta = |t: f64| (c[0] * t + 0.5 * c[1] * t * t, c[2] * t + (c[3] * t).sin());
+        let theta_rate = |t: f64| (c[0] + c[1] * t, c[2] + c[3] * (c[3] * t).cos());
+        let motion = |t: f64| {
+            let (t1, t2) = theta(t);
+            let q_sq = EulerParameters::<S, Q>::from_axis_angle(a, t1).unwrap();
+            let q_qr = EulerParameters::<Q, R>::from_axis_angle(b, t2).unwrap();
+            (q_sq, q_qr, q_sq * q_qr)
+        };
+        let (q_sq, q_qr, q) = motion(t);
+        // Align each sample's sign with q(t): the canonical sign may flip.
+        let sample = |t: f64| {
+            let p = motion(t).2.to_array();
+            let dot: f64 = (0..4).map(|i| p[i] * q.to_array()[i]).sum();
+            p.map(|x| if dot < 0.0 { -x } else { x })
+        };
+        let h = 1e-3;
+        let (p2, p1, m1, m2) = (sample(t + 2.0 * h), sample(t + h), sample(t - h), sample(t - 2.0 * h));
+        let difference: [f64; 4] =
+            core::array::from_fn(|i| (m2[i] - 8.0 * m1[i] + 8.0 * p1[i] - p2[i]) / (12.0 * h));
+
+        let (r1, r2) = theta_rate(t);
+        let unit_a = a.try_normalize().unwrap() * r1;
+        let unit_b = b.try_normalize().unwrap() * r2;
+        let w_qs_q = AngularVelocity::<Q, S, Q>::from_array(unit_a.to_array());
+        let w_rq_r = AngularVelocity::<R, Q, R>::from_array(unit_b.to_array());
+        let w_rq_q = AngularVelocity::<R, Q, Q>::from_array(unit_b.to_array());
+        let w_qs_s = AngularVelocity::<Q, S, S>::from_array(unit_a.to_array());
+        let body: AngularVelocity<R, S, R> = w_rq_r + q_qr.to_transform().transpose() * w_qs_q;
+        let spatial: AngularVelocity<R, S, S> = q_sq.to_transform() * w_rq_q + w_qs_s;
+        for rate in [q.derivative_from_body(body), q.derivative_from_spatial(spatial)] {
+            let d = max_diff4(rate.to_array(), difference);
+            prop_assert!(d <= 1e-9, "{:e}", d);
+        }
+    }
+
+    /// slerp: the endpoints (t = 1 gives `other` up to sign, the shorter
+    /// arc; to 4 ε, measured 2 ε), a constant rate about a fixed axis (the
+    /// angle from `self` is t times the whole, to 8 ε rad; measured 4 ε),
+    /// the shorter arc whatever the sign of `other`, and the same path as
+    /// `Rotation::slerp` (to 16 ε rad; measured 6.4 ε).
+    #[test]
+    fn slerp_is_the_geodesic(p in params(), q in params(), t in 0.0..1.0_f64) {
+        let start = p.slerp(q, 0.0);
+        prop_assert!(max_diff4(start.to_array(), p.to_array()) <= 4.0 * EPS);
+        let end = p.slerp(q, 1.0);
+        prop_assert!(max_diff4_up_to_sign(end.to_array(), q.to_array()) <= 4.0 * EPS,
+            "{} ε", max_diff4_up_to_sign(end.to_array(), q.to_array()) / EPS);
+        prop_assert!(end.angle_to(q) <= 8.0 * EPS);
+        let whole = p.angle_to(q);
+        prop_assert!((0.0..=PI).contains(&whole));
+        let m = p.slerp(q, t);
+        // Constant rate, and m lies on the arc between them.
+        let d1 = (p.angle_to(m) - t * whole).abs();
+        let d2 = (m.angle_to(q) - (1.0 - t) * whole).abs();
+        prop_assert!(d1 <= 8.0 * EPS, "{} ε", d1 / EPS);
+        prop_assert!(d2 <= 8.0 * EPS, "{} ε", d2 / EPS);
+        // The shorter arc whatever the sign of `other`.
+        let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
+        prop_assert!(p.slerp(minus, t).angle_to(m) <= 4.0 * EPS);
+        // The same geodesic as the matrices', where it is unique.
+        if whole < PI - 1e-6 {
+            let r = p.to_rotation().slerp(q.to_rotation(), t);
+            let d = m.to_rotation().angle_to(r);
+            prop_assert!(d <= 16.0 * EPS, "{} ε", d / EPS);
+        }
+    }
+
+    /// angle_to is the angle of p* ⊗ q in [0, π], symmetric (to 8 ε;
+    /// measured 3 ε), and the angle between the two matrices
+    /// (`Rotation::angle_to`, to 16 ε; measured 7 ε); `angle` is the
+    /// matrix's angle (to 8 ε relative above 1 rad; measured 3.3 ε).
+    #[test]
+    fn angle_to_is_the_rotation_angle_between(p in params(), q in params()) {
+        let a = p.angle_to(q);
+        prop_assert!((0.0..=PI).contains(&a));
+        prop_assert!((a - q.angle_to(p)).abs() <= 8.0 * EPS);
+        let m = p.to_rotation().angle_to(q.to_rotation());
+        prop_assert!((a - m).abs() <= 16.0 * EPS, "{} ε", (a - m).abs() / EPS);
+        prop_assert!(p.angle_to(p) <= 2.0 * EPS);
+        prop_assert!((p.angle() - p.to_rotation().angle()).abs() <= 8.0 * EPS * p.angle().max(1.0));
+    }
+
+    /// The scalar-last order `[x, y, z, w]` round trips exactly.
+    #[test]
+    fn xyzw_round_trips(q in params()) {
+        let [q0, q1, q2, q3] = q.to_array();
+        prop_assert_eq!(q.to_xyzw(), [q1, q2, q3, q0]);
+        prop_assert_eq!(Params::try_from_xyzw(q.to_xyzw()).unwrap(), q);
+        prop_assert_eq!(Params::try_from_array(q.to_array()).unwrap(), q);
+    }
+}
+
+/// slerp turns at a constant rate on arcs of every length, to 4 ε relative
+/// (measured: 2.8 ε), including those about 2.8·10⁻³ rad long, where an
+/// earlier version switched to normalised linear interpolation and was off
+/// the geodesic by up to 9·10⁻¹¹ rad.
+#[test]
+fn slerp_has_a_constant_rate_on_short_arcs() {
+    let mut worst: f64 = 0.0;
+    let p = Params::identity();
+    let arcs = (0..=600)
+        .map(|k| 1e-3 * 1.005f64.powi(k))
+        .chain((1..=300).map(|k| 10f64.powi(-k)));
+    for arc in arcs {
+        let q = Params::from_axis_angle(Column::new(1.0, -2.0, 0.5), arc).unwrap();
+        let whole = p.angle_to(q);
+        for i in 1..10 {
+            let t = f64::from(i) / 10.0;
+            let m = p.slerp(q, t);
+            worst = worst.max((p.angle_to(m) - t * whole).abs() / (EPS * whole));
+        }
+    }
+    eprintln!("slerp: worst constant-rate error on short arcs {worst:.2} ε relative");
+    assert!(worst <= 4.0, "{worst} ε");
+}
+
+#[test]
+fn exact_cases_at_0_half_pi_and_pi() {
+    let e3 = Column::<S>::e3();
+    // ϑ = 0: exactly the identity.
+    let zero = Params::from_axis_angle(e3, 0.0).unwrap();
+    assert_eq!(zero, Params::identity());
+    assert_eq!(zero.to_array(), [1.0, 0.0, 0.0, 0.0]);
+    assert_eq!(
+        zero.to_transform().to_rows(),
+        Transform::<S, R>::identity().to_rows()
+    );
+    assert_eq!(
+        Params::from_transform(Transform::identity()),
+        Params::identity()
+    );
+    assert_eq!(zero.angle(), 0.0);
+
+    // ϑ = π/2 about ē_3: q = (√½, 0, 0, √½), E = [[0, −1, 0], [1, 0, 0], [0, 0, 1]].
+    let quarter = Params::from_axis_angle(e3, FRAC_PI_2).unwrap();
+    assert!(max_diff4(quarter.to_array(), [FRAC_1_SQRT_2, 0.0, 0.0, FRAC_1_SQRT_2]) <= EPS);
+    let e = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    assert!(max_diff_rows(quarter.to_transform().to_rows(), e) <= 2.0 * EPS);
+    let from_matrix = Params::from_transform(Transform::from_rows_unchecked(e));
+    // 2/√8 rounds to one ulp below √½; the zeros are exact.
+    let [q0, q1, q2, q3] = from_matrix.to_array();
+    assert!(max_diff4([q0, q1, q2, q3], [FRAC_1_SQRT_2, 0.0, 0.0, FRAC_1_SQRT_2]) <= EPS);
+    assert_eq!([q1, q2], [0.0, 0.0]);
+    let x = quarter.rotate(Column::<R>::e1());
+    assert!((x - Column::e2()).norm() <= 2.0 * EPS);
+    assert!((quarter.angle() - FRAC_PI_2).abs() <= 2.0 * EPS);
+    assert!((Params::identity().angle_to(quarter) - FRAC_PI_2).abs() <= 2.0 * EPS);
+
+    // ϑ = π about ē_3: E = diag(−1, −1, 1); the matrix gives q = (0, 0, 0, 1).
+    let half = Params::from_axis_angle(e3, PI).unwrap();
+    assert!(max_diff4(half.to_array(), [0.0, 0.0, 0.0, 1.0]) <= EPS);
+    let e = [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]];
+    assert!(max_diff_rows(half.to_transform().to_rows(), e) <= 2.0 * EPS);
+    let from_matrix = Params::from_transform(Transform::from_rows_unchecked(e));
+    assert_eq!(from_matrix.to_array(), [0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(from_matrix.angle(), PI);
+    assert_eq!(Params::identity().angle_to(from_matrix), PI);
+    // A half turn about −ē_3 is the same matrix, and the same canonical q.
+    let e_minus = Transform::from_rows_unchecked(exact_half_turn([0.0, 0.0, -1.0]));
+    assert_eq!(Params::from_transform(e_minus), from_matrix);
+    // The rate at a half turn: q̇0 = −½ ω̲·q̄ is the whole turning rate.
+    let w = AngularVelocity::<R, S, R>::new(0.0, 0.0, 2.0);
+    let rate = from_matrix.derivative_from_body(w).to_array();
+    assert_eq!(rate, [-1.0, 0.0, 0.0, 0.0]);
+    assert_eq!(
+        from_matrix.constraint_rate(from_matrix.derivative_from_body(w)),
+        0.0
+    );
+}
+
+#[test]
+fn half_turns_about_mixed_sign_axes_are_canonical() {
+    for direction in reference::MIXED_SIGN_DIRECTIONS {
+        for sign in [1.0, -1.0] {
+            let m = exact_half_turn(direction.map(|x| sign * x));
+            let q = Params::from_transform(Transform::from_rows_unchecked(m)).to_array();
+            assert_eq!(q[0], 0.0, "{direction:?}");
+            assert!(is_canonical(q), "{direction:?}: {q:?}");
+            // The axis ±ā, with the sign fixed by its first non-zero component.
+            let a = reference::unit_axis(direction);
+            let leading = a.iter().find(|x| x.to_f64() != 0.0).unwrap().to_f64();
+            let expected: Vec<Dd> = a
+                .iter()
+                .map(|&x| if leading < 0.0 { -x } else { x })
+                .collect();
+            let d = reference::max_abs_diff_vec(
+                &[q[1], q[2], q[3]],
+                &[expected[0], expected[1], expected[2]],
+            );
+            assert!(d <= 3.0 * EPS, "{direction:?}: {} ε", d / EPS);
+        }
+    }
+    // The documented examples of the rule.
+    let canonical = |q: [f64; 4]| Params::from_array_unchecked(q).canonical().to_array();
+    assert_eq!(canonical([0.0, -0.6, 0.8, 0.0]), [0.0, 0.6, -0.8, 0.0]);
+    assert_eq!(canonical([0.0, 0.0, -1.0, 0.0]), [0.0, 0.0, 1.0, 0.0]);
+    assert_eq!(canonical([-0.0, 0.0, 0.0, -1.0]), [0.0, -0.0, -0.0, 1.0]);
+    assert_eq!(canonical([-0.5, 0.5, -0.5, 0.5]), [0.5, -0.5, 0.5, -0.5]);
+    assert_eq!(canonical([0.5, -0.5, -0.5, -0.5]), [0.5, -0.5, -0.5, -0.5]);
+    // Products and try_from_array keep the sign they are given.
+    let minus = Params::try_from_array([-1.0, 0.0, 0.0, 0.0]).unwrap();
+    assert_eq!(minus.to_array(), [-1.0, 0.0, 0.0, 0.0]);
+    assert_eq!((minus * Params::identity().conjugate()).to_array()[0], -1.0);
+}
+
+#[test]
+fn try_from_array_checks_finite_and_unit() {
+    for index in 0..4 {
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let mut q = [0.5; 4];
+            q[index] = bad;
+            assert_eq!(
+                Params::try_from_array(q),
+                Err(EulerParametersError::NotFinite { index })
+            );
+            assert_eq!(
+                Params::try_from_xyzw(q),
+                Err(EulerParametersError::NotFinite { index }),
+                "xyzw"
+            );
+            assert_eq!(
+                Params::normalize(q),
+                Err(EulerParametersError::NotFinite { index })
+            );
+        }
+    }
+    // The first offending component, in the order given.
+    let q = [1.0, f64::NAN, 0.0, f64::INFINITY];
+    assert_eq!(
+        Params::try_from_array(q),
+        Err(EulerParametersError::NotFinite { index: 1 })
+    );
+    assert_eq!(
+        Params::try_from_xyzw(q),
+        Err(EulerParametersError::NotFinite { index: 1 })
+    );
+
+    let tolerance = f64::from(hassenpflug::TOLERANCE_IN_EPSILON) * EPS;
+    assert_eq!(Params::tolerance(), tolerance);
+    assert_eq!(
+        Params::try_from_array([1.0, 1.0, 0.0, 0.0]),
+        Err(EulerParametersError::NotUnit {
+            deviation: 1.0,
+            tolerance
+        })
+    );
+    match Params::try_from_xyzw([0.0, 0.0, 0.0, 0.5]) {
+        Err(EulerParametersError::NotUnit { deviation, .. }) => assert_eq!(deviation, -0.75),
+        other => panic!("{other:?}"),
+    }
+    // Within the tolerance (128 ε on q0² + q̲·q̄ − 1) is accepted as given.
+    let inside = 1.0 + 50.0 * EPS; // q0² − 1 ≈ 100 ε
+    assert_eq!(
+        Params::try_from_array([inside, 0.0, 0.0, 0.0])
+            .unwrap()
+            .to_array(),
+        [inside, 0.0, 0.0, 0.0]
+    );
+    let h = FRAC_1_SQRT_2 * (1.0 - 60.0 * EPS); // 2h² − 1 ≈ −120 ε
+    assert!(Params::try_from_array([h, 0.0, -h, 0.0]).is_ok());
+    let outside = 1.0 + 70.0 * EPS; // ≈ 140 ε
+    assert!(matches!(
+        Params::try_from_array([outside, 0.0, 0.0, 0.0]),
+        Err(EulerParametersError::NotUnit { .. })
+    ));
+    assert!(Params::try_from_array([0.0, 0.0, 0.0, 0.0]).is_err());
+    let message = Params::try_from_array([1.0, 1.0, 0.0, 0.0])
+        .unwrap_err()
+        .to_string();
+    assert!(message.contains("(4.6)"), "{message}");
+}
+
+#[test]
+fn normalize_repairs_any_non_zero_length() {
+    assert_eq!(Params::normalize([0.0; 4]), Err(EulerParametersError::Zero));
+    assert_eq!(
+        Params::normalize([0.0, -0.0, 0.0, -0.0]),
+        Err(EulerParametersError::Zero)
+    );
+    assert_eq!(
+        Params::normalize([2.0, 0.0, 0.0, 0.0]).unwrap().to_array(),
+        [1.0, 0.0, 0.0, 0.0]
+    );
+    assert_eq!(
+        Params::normalize([-2.0, 0.0, 0.0, 0.0]).unwrap().to_array(),
+        [-1.0, 0.0, 0.0, 0.0]
+    );
+    for scale in [1e-310, 1e-300, 1.0, 1e300, 1e307] {
+        let q = Params::normalize([3.0, 0.0, -4.0, 0.0].map(|x| x * scale)).unwrap();
+        assert!(
+            max_diff4(q.to_array(), [0.6, 0.0, -0.8, 0.0]) <= EPS,
+            "{scale:e}: {q:?}"
+        );
+        let q = Params::normalize([scale; 4]).unwrap();
+        assert_eq!(q.to_array(), [0.5; 4], "{scale:e}");
+    }
+    let e = Params::normalize([0.0; 4]).unwrap_err();
+    assert!(!e.to_string().is_empty());
+}
+
+/// The rate type's plain accessors.
+#[test]
+fn rate_components() {
+    let w = AngularVelocity::<R, S, R>::new(1.0, 0.0, 0.0);
+    let rate = Params::identity().derivative_from_body(w);
+    assert_eq!(rate.to_array(), [0.0, 0.5, 0.0, 0.0]);
+    assert_eq!(rate.to_xyzw(), [0.5, 0.0, 0.0, 0.0]);
+}
+
+mod accuracy {
+    //! `from_transform` of the correctly rounded matrix of the exact rotation
+    //! has every component within 3 ε of the exact parameters (up to the
+    //! sign (4.7)); `to_transform` of the correctly rounded exact parameters
+    //! has every element within 4 ε of the exact matrix. Over 10⁵ mixed
+    //! cases (random, π − 10⁻ᵏ, π ± ulps, exactly π, 10⁻ᵏ for k up to 300,
+    //! zero), every special angle, and 3000 more within 10⁻⁸ of π.
+
+    use super::common::reference::{self, AngleClass, AxisClass, Case, SplitMix64};
+    use super::*;
+
+    const CASES: usize = 100_000;
+
+    fn all_cases() -> Vec<Case> {
+        let mut cases = reference::labelled_cases(CASES, 0x4e75_2024);
+        cases.extend(reference::special_cases(0x4e75_0002));
+        // π − δ for δ log-uniform in [10⁻¹⁷, 10⁻⁸] (those below half an ulp
+        // of π round to π), about each kind of axis.
+        let mut rng = SplitMix64::new(0x4e75_0003);
+        for i in 0..3_000 {
+            let exponent = rng.uniform(8.0, 17.0);
+            let axis_class = [
+                AxisClass::Random,
+                AxisClass::MixedSign,
+                AxisClass::Coordinate,
+            ][i % 3];
+            let axis = match axis_class {
+                AxisClass::Random => reference::random_axis(&mut rng),
+                AxisClass::MixedSign => {
+                    reference::normalize_f64(*rng.pick(&reference::MIXED_SIGN_DIRECTIONS))
+                }
+                AxisClass::Coordinate => *rng.pick(&reference::COORDINATE_AXES),
+            };
+            cases.push(Case {
+                axis,
+                angle: PI - 10f64.powf(-exponent),
+                axis_class,
+                angle_class: AngleClass::NearPi(exponent as u32),
+            });
+        }
+        cases
+    }
+
+    /// The worst error over the cases, in ε, and the case it came from.
+    #[derive(Default)]
+    struct Worst {
+        error: f64,
+        case: Option<Case>,
+        count: usize,
+    }
+
+    impl Worst {
+        fn record(&mut self, error: f64, case: Case) {
+            self.count += 1;
+            if error.is_nan() || error > self.error {
+                self.error = error;
+                self.case = Some(case);
+            }
+        }
+
+        fn check(&self, what: &str, bound: f64) {
+            eprintln!(
+                "accuracy: {what}: worst {:.2} ε over {} cases (bound {bound} ε), at {:?}",
+                self.error, self.count, self.case
+            );
+            assert!(self.count >= CASES, "{what}: only {} cases", self.count);
+            assert!(
+                self.error <= bound,
+                "{what}: {} ε > {bound} ε at {:?}",
+                self.error,
+                self.case
+            );
+        }
+    }
+
+    #[test]
+    fn accuracy_from_transform_within_3_eps_and_to_transform_within_4_eps() {
+        let (mut from, mut to, mut axis_angle) =
+            (Worst::default(), Worst::default(), Worst::default());
+        let (mut near_pi, mut tiny) = (0, 0);
+        for case in all_cases() {
+            let exact = reference::quaternion(case.axis, case.angle);
+            let minus = exact.map(|x| -x);
+
+            let rows = reference::mat_to_f64(&reference::rodrigues(case.axis, case.angle));
+            let q = Params::from_transform(Transform::from_rows_unchecked(rows)).to_array();
+            let error = reference::max_abs_diff_vec(&q, &exact)
+                .min(reference::max_abs_diff_vec(&q, &minus));
+            from.record(error / EPS, case);
+
+            let rounded = reference::vec_to_f64(&exact);
+            let e = Params::from_array_unchecked(rounded)
+                .to_transform()
+                .to_rows();
+            to.record(
+                reference::max_abs_diff_mat(&e, &reference::quaternion_to_matrix(exact)) / EPS,
+                case,
+            );
+
+            let q = Params::from_axis_angle(Column::from_array(case.axis), case.angle)
+                .unwrap()
+                .to_array();
+            let error = reference::max_abs_diff_vec(&q, &exact)
+                .min(reference::max_abs_diff_vec(&q, &minus));
+            axis_angle.record(error / EPS, case);
+
+            match case.angle_class {
+                AngleClass::NearPi(k) if k >= 8 => near_pi += 1,
+                AngleClass::PiUlps(_) | AngleClass::Pi => near_pi += 1,
+                AngleClass::Tiny(_) => tiny += 1,
+                _ => {}
+            }
+        }
+        eprintln!("accuracy: {near_pi} cases within 1e-8 of π, {tiny} of angle 10^-k");
+        from.check("from_transform, max component error", 3.0);
+        to.check("to_transform, max element error", 4.0);
+        axis_angle.check("from_axis_angle, max component error", 2.0);
+        assert!(near_pi > CASES / 10 && tiny > CASES / 4);
+    }
+}
