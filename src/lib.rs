@@ -6,6 +6,18 @@
 //! the one the notation gives: `E^s_r · E^r_q` is `E^s_q`, and `E^s_r · x̄^s`
 //! is a compile error that names the bases.
 //!
+//! <div class="math">
+//! \overline{x}^{s} = \underline{\overline{E}}^{s}_{r}\cdot\overline{x}^{r}
+//! \qquad
+//! \underline{\overline{E}}^{s}_{r}\cdot\underline{\overline{E}}^{r}_{q} = \underline{\overline{E}}^{s}_{q}
+//! \qquad
+//! \dot{\overline{x}}^{s} = \underline{\overline{E}}^{s}_{r}\cdot\left[\dot{\overline{x}}^{r} + \underline{\overline{\tilde{\omega}}}^{r}_{r}\cdot\overline{x}^{r}\right]
+//! </div>
+//!
+//! (The equations are typeset by the KaTeX shipped in `docs/src/katex`, with
+//! no network access, when the docs are built by `docs/build.sh`; elsewhere
+//! they show as LaTeX source.)
+//!
 //! ```
 //! use hassenpflug::{Column, Transform};
 //! hassenpflug::frame! {

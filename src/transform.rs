@@ -12,6 +12,14 @@ use crate::{Column, Frame, Rotation, RotationMatrixError, Row, Scalar, Tensor};
 /// The transformation matrix E^s_r (1.13): renames the components of a vector
 /// from base r to base s, x̄^s = E^s_r · x̄^r.
 ///
+/// <div class="math">
+/// \overline{x}^{s} = \underline{\overline{E}}^{s}_{r}\cdot\overline{x}^{r}
+/// \qquad
+/// \underline{\overline{E}}^{s}_{r} = \begin{bmatrix} \overline{e}^{s}_{r1} & \overline{e}^{s}_{r2} & \overline{e}^{s}_{r3} \end{bmatrix}
+/// \qquad
+/// \left[\underline{\overline{E}}^{s}_{r}\right]^{\mathsf{T}} = \underline{\overline{E}}^{r}_{s}
+/// </div>
+///
 /// Its columns are the unit vectors of base r expressed in s, ē_{ri}^s, and
 /// its rows those of s expressed in r (1.14). It is orthonormal with
 /// determinant +1, so its transpose is its inverse, [E^s_r]ᵀ = E^r_s (1.15);

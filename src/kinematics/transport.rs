@@ -15,6 +15,10 @@ impl<E, R, T: Scalar> Derivative<E, R, Order1, T> {
     /// with every vector expressed in one base e. With e = r it is the
     /// bracket of (3.12), ẋ^r + ω̃^r_r · x̄^r, and `E^s_r *` the result is ẋ^s.
     ///
+    /// <div class="math">
+    /// \dot{\overline{x}}^{s} = \underline{\overline{E}}^{s}_{r}\cdot\left[\dot{\overline{x}}^{r} + \underline{\overline{\tilde{\omega}}}^{r}_{r}\cdot\overline{x}^{r}\right]
+    /// </div>
+    ///
     /// ```
     /// use hassenpflug::{Column, Transform};
     /// use hassenpflug::kinematics::{AngularVelocity, Velocity};

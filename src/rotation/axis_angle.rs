@@ -40,6 +40,10 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// The rotation through `angle` about `axis` (2.3), by the Rodrigues
     /// formula R̄ = I + sin ϑ ã + (1 − cos ϑ) ã·ã with ā the unit axis.
     ///
+    /// <div class="math">
+    /// \underline{\overline{R}} = \underline{\overline{I}} + \sin\vartheta\,\underline{\overline{\tilde{a}}} + (1-\cos\vartheta)\,\underline{\overline{\tilde{a}}}\cdot\underline{\overline{\tilde{a}}}
+    /// </div>
+    ///
     /// The axis need not be unit: any non-zero finite column is normalised.
     /// The angle is in radians, counter-clockwise about the axis (right-hand
     /// rule); any finite angle is accepted. 1 − cos ϑ is computed as
