@@ -26,9 +26,15 @@ use crate::mat3::{self, M3};
 use crate::scalar::lit;
 use crate::{Column, EulerParameters, Rotation, Scalar, Transform};
 
-/// ω̄^r as a plain array at time t.
-fn sample<S, R, T: Scalar>(omega: &impl Fn(T) -> AngularVelocity<R, S, R, T>, t: T) -> [T; 3] {
-    omega(t).to_array()
+/// ω̄^r at the three nodes of a step, t, t + Δt/2 and t + Δt, as plain
+/// arrays: the samples RK4 and RKMK4 share.
+fn samples<S, R, T: Scalar>(
+    omega: &impl Fn(T) -> AngularVelocity<R, S, R, T>,
+    t: T,
+    h: T,
+) -> [[T; 3]; 3] {
+    let half = lit::<T>(0.5);
+    [omega(t), omega(t + h * half), omega(t + h)].map(AngularVelocity::to_array)
 }
 
 /// E · ω̃: the right-hand side of (4.1), Ė^s_r = E^s_r · ω̃^r_r.
@@ -52,11 +58,7 @@ pub fn direct_step<S, R, T: Scalar>(
 ) -> Transform<S, R, T> {
     let h = dt.0;
     let half = lit::<T>(0.5);
-    let (w0, w_mid, w1) = (
-        sample(&omega, t),
-        sample(&omega, t + h * half),
-        sample(&omega, t + h),
-    );
+    let [w0, w_mid, w1] = samples(&omega, t, h);
     let y = e.to_rows();
     let add = |a: &M3<T>, b: &M3<T>, k: T| mat3::zip_m(*a, *b, |x, y| x + k * y);
     let k1 = matrix_rate(&y, &w0);
@@ -158,11 +160,7 @@ pub fn rkmk4_step<S, R, T: Scalar>(
 ) -> Transform<S, R, T> {
     let h = dt.0;
     let half = lit::<T>(0.5);
-    let (w0, w_mid, w1) = (
-        sample(&omega, t),
-        sample(&omega, t + h * half),
-        sample(&omega, t + h),
-    );
+    let [w0, w_mid, w1] = samples(&omega, t, h);
     let scale = |v: &[T; 3], k: T| v.map(|x| x * k);
     let k1 = w0;
     let k2 = dexp_inverse(&scale(&k1, h * half), &w_mid);

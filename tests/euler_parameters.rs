@@ -689,6 +689,7 @@ mod accuracy {
     //! zero), every special angle, and 3000 more within 10⁻⁸ of π.
 
     use super::common::reference::{self, AngleClass, AxisClass, Case, SplitMix64};
+    use super::common::worst::Worst;
     use super::*;
 
     const CASES: usize = 100_000;
@@ -721,38 +722,6 @@ mod accuracy {
             });
         }
         cases
-    }
-
-    /// The worst error over the cases, in ε, and the case it came from.
-    #[derive(Default)]
-    struct Worst {
-        error: f64,
-        case: Option<Case>,
-        count: usize,
-    }
-
-    impl Worst {
-        fn record(&mut self, error: f64, case: Case) {
-            self.count += 1;
-            if error.is_nan() || error > self.error {
-                self.error = error;
-                self.case = Some(case);
-            }
-        }
-
-        fn check(&self, what: &str, bound: f64) {
-            eprintln!(
-                "accuracy: {what}: worst {:.2} ε over {} cases (bound {bound} ε), at {:?}",
-                self.error, self.count, self.case
-            );
-            assert!(self.count >= CASES, "{what}: only {} cases", self.count);
-            assert!(
-                self.error <= bound,
-                "{what}: {} ε > {bound} ε at {:?}",
-                self.error,
-                self.case
-            );
-        }
     }
 
     #[test]
@@ -794,9 +763,9 @@ mod accuracy {
             }
         }
         eprintln!("accuracy: {near_pi} cases within 1e-8 of π, {tiny} of angle 10^-k");
-        from.check("from_transform, max component error", 3.0);
-        to.check("to_transform, max element error", 4.0);
-        axis_angle.check("from_axis_angle, max component error", 2.0);
+        from.check("from_transform, max component error", 3.0, CASES);
+        to.check("to_transform, max element error", 4.0, CASES);
+        axis_angle.check("from_axis_angle, max component error", 2.0, CASES);
         assert!(near_pi > CASES / 10 && tiny > CASES / 4);
     }
 }

@@ -429,6 +429,7 @@ mod accuracy {
 
     use super::common::double_double::Dd;
     use super::common::reference::{self, Case};
+    use super::common::worst::Worst;
     use super::*;
 
     const CASES: usize = 12_000;
@@ -437,38 +438,6 @@ mod accuracy {
         let mut cases = reference::labelled_cases(CASES, 0x5eed_2024);
         cases.extend(reference::special_cases(0x5eed_0002));
         cases
-    }
-
-    /// The worst error over the cases, in ε, and the case it came from.
-    #[derive(Default)]
-    struct Worst {
-        error: f64,
-        case: Option<Case>,
-        count: usize,
-    }
-
-    impl Worst {
-        fn record(&mut self, error: f64, case: Case) {
-            self.count += 1;
-            if error.is_nan() || error > self.error {
-                self.error = error;
-                self.case = Some(case);
-            }
-        }
-
-        fn check(&self, what: &str, bound: f64) {
-            eprintln!(
-                "accuracy: {what}: worst {:.2} ε over {} cases (bound {bound} ε), at {:?}",
-                self.error, self.count, self.case
-            );
-            assert!(self.count >= CASES, "{what}: only {} cases", self.count);
-            assert!(
-                self.error <= bound,
-                "{what}: {} ε > {bound} ε at {:?}",
-                self.error,
-                self.case
-            );
-        }
     }
 
     #[test]
@@ -490,8 +459,8 @@ mod accuracy {
                 case,
             );
         }
-        rodrigues.check("from_axis_angle, max element error", 4.0);
-        exp.check("exp, max element error", 4.0);
+        rodrigues.check("from_axis_angle, max element error", 4.0, CASES);
+        exp.check("exp, max element error", 4.0, CASES);
     }
 
     /// The angle in [0, π] and the rotation vector of the exact rotation
@@ -561,8 +530,8 @@ mod accuracy {
                 axes += 1;
             }
         }
-        angles.check("axis_angle, relative angle error", 8.0);
-        vectors.check("log, relative rotation-vector error", 8.0);
+        angles.check("axis_angle, relative angle error", 8.0, CASES);
+        vectors.check("log, relative rotation-vector error", 8.0, CASES);
         assert!(axes > CASES / 2);
     }
 }

@@ -8,3 +8,4 @@
 
 pub mod double_double;
 pub mod reference;
+pub mod worst;
