@@ -48,14 +48,34 @@ macro_rules! frame {
     };
 }
 
-/// The short name of a base's type, for `Debug` output (`S`, not `my_crate::S`).
-pub(crate) fn short_type_name<A: ?Sized>() -> &'static str {
-    let full = core::any::type_name::<A>();
-    // Generic paths such as `a::B<c::D>` keep their arguments whole.
-    let head = full.split('<').next().unwrap_or(full);
-    match head.rfind("::") {
-        Some(i) => &full[i + 2..],
-        None => full,
+/// A base's type name for `Debug` output, each path shortened to its last
+/// segment: `Ned<Airfield>`, not `my_crate::Ned<my_crate::Airfield>`.
+pub(crate) struct ShortTypeName<A: ?Sized>(core::marker::PhantomData<fn() -> *const A>);
+
+/// The short name of `A`'s type, as [`ShortTypeName`].
+pub(crate) fn short_type_name<A: ?Sized>() -> ShortTypeName<A> {
+    ShortTypeName(core::marker::PhantomData)
+}
+
+impl<A: ?Sized> core::fmt::Display for ShortTypeName<A> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let full = core::any::type_name::<A>();
+        // Write each identifier path without its leading modules; keep the
+        // punctuation of generic arguments as it is.
+        let mut rest = full;
+        while !rest.is_empty() {
+            let end = rest
+                .find(|c: char| matches!(c, '<' | '>' | ',' | ' ' | '(' | ')' | '[' | ']' | ';' | '&'))
+                .unwrap_or(rest.len());
+            let (path, tail) = rest.split_at(end);
+            f.write_str(path.rsplit("::").next().unwrap_or(path))?;
+            let mut chars = tail.chars();
+            if let Some(c) = chars.next() {
+                write!(f, "{c}")?;
+            }
+            rest = chars.as_str();
+        }
+        Ok(())
     }
 }
 

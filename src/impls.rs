@@ -60,14 +60,13 @@ macro_rules! tagged_common {
 
         impl<$($tag,)+ T: core::fmt::Debug> core::fmt::Debug for $ty<$($tag,)+ T> {
             fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-                let tags = [$($crate::frame::short_type_name::<$tag>()),+];
                 write!(f, "{}<", stringify!($ty))?;
-                for (i, tag) in tags.iter().enumerate() {
-                    if i > 0 {
-                        f.write_str(", ")?;
-                    }
-                    f.write_str(tag)?;
-                }
+                let mut separator = "";
+                $(
+                    write!(f, "{separator}{}", $crate::frame::short_type_name::<$tag>())?;
+                    separator = ", ";
+                )+
+                let _ = separator;
                 f.write_str(">")?;
                 f.write_str("(")?;
                 core::fmt::Debug::fmt(&self.$field, f)?;

@@ -172,6 +172,7 @@ mod book {
         AttitudeDetermination = "4-attitude-determination.md";
         AttitudeGeneral = "4-1-general.md";
         EulerParameters = "4-2-euler-parameters.md";
+        Frames = "5-frames.md";
         FrameErrors = "frame-errors.md";
         Translation = "translation.md";
     }

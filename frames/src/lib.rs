@@ -1,23 +1,64 @@
 //! A catalogue of conventional bases for [`hassenpflug`], each with its axis
-//! convention written down, so that mixing them up is a compile error.
+//! convention written down, their exact relations, and the Earth: so that a
+//! NED/ENU or FRD/FLU mix-up, or the north of one airfield used at another,
+//! is a compile error.
 //!
-//! This is the start of the catalogue: the local-level and body bases below.
-//! Their exact relations, Earth-fixed and inertial bases, and sites follow.
+//! | base | ē_1, ē_2, ē_3 | symbol |
+//! |---|---|---|
+//! | [`Ned<S>`](Ned) | north, east, down at site `S` | `ned`, `ned(site)` |
+//! | [`Enu<S>`](Enu) | east, north, up at site `S` | `enu`, `enu(site)` |
+//! | [`Frd`] | forward, right, down (aircraft body) | `frd` |
+//! | [`Flu`] | forward, left, up (ROS body, ISO 8855 vehicle) | `flu` |
+//! | [`Optical`] | image right, image down, optical axis (camera) | `optical` |
+//! | [`Ecef`] | WGS 84 Earth-centred, Earth-fixed | `ecef` |
+//! | [`Eci`] | ECEF turned back by the Earth rotation angle | `eci` |
+//!
+//! The relations:
+//!
+//! - exact constants between conventions, named as the notation reads:
+//!   [`Ned::FROM_ENU`] is E^ned_enu, [`Frd::FROM_FLU`] is E^frd_flu, and
+//!   [`Enu::FROM_NED`], [`Flu::FROM_FRD`], [`Flu::FROM_OPTICAL`],
+//!   [`Optical::FROM_FLU`], [`Frd::FROM_OPTICAL`], [`Optical::FROM_FRD`];
+//! - the local level at a point: [`Geodetic::ecef_from_ned`],
+//!   [`Geodetic::ecef_from_enu`] and their transposes;
+//! - [`Geodetic`] ↔ ECEF on the WGS 84 ellipsoid: the height correctly
+//!   rounded (within 0.93 nm up to 10⁷ m), the latitude within about a unit
+//!   in its last place;
+//! - the Earth's rotation: [`earth::EARTH_ROTATION`], the angular velocity of
+//!   ECEF relative to ECI, and [`earth::eci_from_ecef`] at an Earth rotation
+//!   angle from [`earth::rotation_angle`].
+//!
+//! ```
+//! use hassenpflug::Column;
+//! use hassenpflug_frames::{Ecef, Geodetic, Ned};
+//! hassenpflug_frames::site! {
+//!     /// The airfield.
+//!     pub Airfield = "airfield";
+//! }
+//! let airfield = Geodetic::from_degrees(52.0, 4.5, 0.0)?;
+//! let wind_ned = Column::<Ned<Airfield>>::new(-5.0, 0.0, 0.0); // from the north
+//! let wind_ecef: Column<Ecef> = airfield.ecef_from_ned() * wind_ned;
+//! assert!((wind_ecef.norm() - 5.0).abs() < 1e-14);
+//! # Ok::<(), hassenpflug_frames::GeodeticError>(())
+//! ```
+//!
+//! ## Features
+//!
+//! `std` (default) or `libm`, forwarded to `hassenpflug`:
+//! `--no-default-features --features libm` builds for `no_std`.
 
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
+#![warn(clippy::must_use_candidate)]
 
-hassenpflug::frame! {
-    /// Local level, North-East-Down: ē_1 points to true north, ē_2 east,
-    /// ē_3 down along the ellipsoid normal.
-    pub Ned = "ned";
-    /// Local level, East-North-Up: ē_1 east, ē_2 north, ē_3 up along the
-    /// ellipsoid normal.
-    pub Enu = "enu";
-    /// Body, Forward-Right-Down (aerospace): ē_1 forward along the body's
-    /// longitudinal axis, ē_2 to the right wing, ē_3 down.
-    pub Frd = "frd";
-    /// Body, Forward-Left-Up (ROS REP 103): ē_1 forward, ē_2 left, ē_3 up.
-    pub Flu = "flu";
-}
+pub mod body;
+mod dd;
+pub mod earth;
+mod geodetic;
+pub mod local;
+
+pub use body::{Flu, Frd, Optical};
+pub use earth::{Ecef, Eci};
+pub use geodetic::{Geodetic, GeodeticError};
+pub use local::{Enu, Here, Ned, Site};

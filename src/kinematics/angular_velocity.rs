@@ -248,9 +248,8 @@ impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularVelocity
         let (head, tail) = crate::notation::split_first_char(symbol);
         write!(
             f,
-            "{head}{OVERBAR}{tail}_{}{}^{} = ",
-            R::NAME,
-            S::NAME,
+            "{head}{OVERBAR}{tail}_{}^{} = ",
+            Pair(R::NAME, S::NAME),
             E::NAME
         )?;
         write_list(f, &self.components)
@@ -261,6 +260,9 @@ impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularVelocity
     fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "\\overline{{{symbol}}}_{{")?;
         write_latex_base(f, R::NAME)?;
+        if !Pair(R::NAME, S::NAME).is_short() {
+            f.write_str(",")?;
+        }
         write_latex_base(f, S::NAME)?;
         f.write_str("}")?;
         write_latex_upper(f, E::NAME)?;
@@ -275,9 +277,8 @@ impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularAccelera
         let (head, tail) = crate::notation::split_first_char(symbol);
         write!(
             f,
-            "{head}\u{0307}{OVERBAR}{tail}_{}{}^{} = ",
-            R::NAME,
-            S::NAME,
+            "{head}\u{0307}{OVERBAR}{tail}_{}^{} = ",
+            Pair(R::NAME, S::NAME),
             E::NAME
         )?;
         write_list(f, &self.components)
@@ -288,9 +289,32 @@ impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularAccelera
     fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "\\dot{{\\overline{{{symbol}}}}}_{{")?;
         write_latex_base(f, R::NAME)?;
+        if !Pair(R::NAME, S::NAME).is_short() {
+            f.write_str(",")?;
+        }
         write_latex_base(f, S::NAME)?;
         f.write_str("}")?;
         write_latex_upper(f, E::NAME)?;
         write_latex_column(f, &self.components)
+    }
+}
+
+/// The subscript pair "rs" of ω_rs, written `(ecef,eci)` when a name has more
+/// than one letter, so that it still reads as two bases.
+struct Pair(&'static str, &'static str);
+
+impl Pair {
+    fn is_short(&self) -> bool {
+        self.0.chars().count() == 1 && self.1.chars().count() == 1
+    }
+}
+
+impl fmt::Display for Pair {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.is_short() {
+            write!(f, "{}{}", self.0, self.1)
+        } else {
+            write!(f, "({},{})", self.0, self.1)
+        }
     }
 }

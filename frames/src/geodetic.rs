@@ -1,0 +1,402 @@
+//! Geodetic coordinates on the WGS 84 ellipsoid, their conversion to and from
+//! ECEF, and the local-level bases at a point.
+
+use core::f64::consts::FRAC_PI_2;
+use core::fmt;
+
+use hassenpflug::{Column, Transform};
+use num_traits::Float;
+
+use crate::dd::Dd;
+use crate::earth::wgs84::{ECCENTRICITY_SQUARED as E2, SEMI_MAJOR_AXIS as A};
+use crate::earth::Ecef;
+use crate::local::{Enu, Ned, Site};
+
+/// e² − `E2`: the rest of the exact WGS 84 e² = f(2 − f) with
+/// 1/f = 298.257223563 (mpmath), below the `f64` constant's last place. It
+/// moves the height by up to 2 pm.
+const E2_LO: f64 = 5.351_096_905_123_051e-19;
+/// 1 − e² = (1 − f)².
+const E2M: f64 = 1.0 - E2;
+/// e⁴.
+const E4: f64 = E2 * E2;
+/// a e²: the largest distance of a normal's foot on the axis from the
+/// centre, about 42.7 km.
+const A_E2: f64 = A * E2;
+/// Beyond 2a/ε from the centre the geodetic and geocentric latitudes agree
+/// to within 10⁻¹⁸ rad, and the closed form's squares would overflow far
+/// later: past it the latitude is geocentric (after Karney).
+const MAX_RADIUS: f64 = 2.0 * A / f64::EPSILON;
+
+/// A point given by geodetic latitude φ, longitude λ (radians) and
+/// ellipsoidal height h (metres) on the WGS 84 ellipsoid.
+///
+/// - φ ∈ [−π/2, π/2]: the angle between the ellipsoid's normal at the point
+///   and the equatorial plane, positive north;
+/// - λ: the angle east of the reference meridian (any finite value; the
+///   conversions from ECEF give λ ∈ [−π, π]);
+/// - h: the distance along the normal from the ellipsoid, positive outside.
+///
+/// The fields are checked on construction ([`new`](Self::new)), so every
+/// `Geodetic` converts to a finite ECEF column.
+///
+/// ```
+/// use hassenpflug_frames::Geodetic;
+/// let mont_blanc = Geodetic::from_degrees(45.832_622, 6.865_169, 4_808.7)?;
+/// let x = mont_blanc.to_ecef();
+/// let back = Geodetic::from_ecef(x)?;
+/// assert!((back.latitude() - mont_blanc.latitude()).abs() < 1e-15);
+/// assert!((back.height() - mont_blanc.height()).abs() < 1e-8);
+/// assert!(Geodetic::new(2.0, 0.0, 0.0).is_err()); // |φ| > π/2
+/// # Ok::<(), hassenpflug_frames::GeodeticError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Geodetic {
+    latitude: f64,
+    longitude: f64,
+    height: f64,
+}
+
+/// Why coordinates do not make a [`Geodetic`] point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum GeodeticError {
+    /// The latitude (radians) is NaN or |φ| > π/2.
+    Latitude(f64),
+    /// The longitude (radians) is NaN or infinite.
+    Longitude(f64),
+    /// The height (metres) is NaN or infinite.
+    Height(f64),
+    /// The ECEF element `index` (from 0) is NaN or infinite.
+    EcefNotFinite {
+        /// The index of the first offending element.
+        index: usize,
+    },
+}
+
+impl fmt::Display for GeodeticError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Latitude(x) => write!(
+                f,
+                "not a geodetic latitude: {x} rad is NaN or outside [−π/2, π/2]"
+            ),
+            Self::Longitude(x) => write!(f, "not a longitude: {x} rad is not finite"),
+            Self::Height(x) => write!(f, "not a height: {x} m is not finite"),
+            Self::EcefNotFinite { index } => {
+                write!(
+                    f,
+                    "not an ECEF position: element {index} is NaN or infinite"
+                )
+            }
+        }
+    }
+}
+
+impl core::error::Error for GeodeticError {}
+
+impl Geodetic {
+    /// The point at `latitude` and `longitude` (radians) and `height`
+    /// (metres above the ellipsoid).
+    ///
+    /// # Errors
+    /// [`GeodeticError::Latitude`] if the latitude is NaN or |φ| > π/2 (the
+    /// `f64` nearest π/2 is accepted), [`GeodeticError::Longitude`] or
+    /// [`GeodeticError::Height`] if they are NaN or infinite.
+    pub fn new(latitude: f64, longitude: f64, height: f64) -> Result<Self, GeodeticError> {
+        if !(-FRAC_PI_2..=FRAC_PI_2).contains(&latitude) {
+            return Err(GeodeticError::Latitude(latitude));
+        }
+        if !longitude.is_finite() {
+            return Err(GeodeticError::Longitude(longitude));
+        }
+        if !height.is_finite() {
+            return Err(GeodeticError::Height(height));
+        }
+        Ok(Self {
+            latitude,
+            longitude,
+            height,
+        })
+    }
+
+    /// The point at `latitude` and `longitude` in degrees and `height` in
+    /// metres.
+    ///
+    /// # Errors
+    /// As [`new`](Self::new); ±90° is accepted.
+    pub fn from_degrees(latitude: f64, longitude: f64, height: f64) -> Result<Self, GeodeticError> {
+        let phi = latitude.to_radians();
+        // ±90° is the pole, whichever way `to_radians` rounds it (today to
+        // the f64 nearest π/2).
+        let phi = if Float::abs(latitude) == 90.0 {
+            Float::copysign(FRAC_PI_2, latitude)
+        } else {
+            phi
+        };
+        Self::new(phi, longitude.to_radians(), height)
+    }
+
+    /// The geodetic latitude φ, radians, in [−π/2, π/2].
+    #[must_use]
+    #[inline]
+    pub fn latitude(&self) -> f64 {
+        self.latitude
+    }
+
+    /// The longitude λ, radians.
+    #[must_use]
+    #[inline]
+    pub fn longitude(&self) -> f64 {
+        self.longitude
+    }
+
+    /// The ellipsoidal height h, metres.
+    #[must_use]
+    #[inline]
+    pub fn height(&self) -> f64 {
+        self.height
+    }
+
+    /// x̄^ecef: the ECEF position, metres,
+    ///
+    /// x̄^ecef = ((N + h) cos φ cos λ, (N + h) cos φ sin λ, (N (1 − e²) + h) sin φ),
+    ///
+    /// with N = a / √(1 − e² sin² φ) the radius of curvature in the prime
+    /// vertical. Each element is within a few units in the last place.
+    #[must_use]
+    pub fn to_ecef(&self) -> Column<Ecef> {
+        let (sp, cp) = Float::sin_cos(self.latitude);
+        let (sl, cl) = Float::sin_cos(self.longitude);
+        let n = A / Float::sqrt(1.0 - E2 * sp * sp);
+        let r = (n + self.height) * cp;
+        Column::new(r * cl, r * sl, (n * E2M + self.height) * sp)
+    }
+
+    /// The geodetic coordinates of the ECEF position `x` (metres).
+    ///
+    /// The method is the closed form of H. Vermeille, "An analytical method
+    /// to transform geocentric into geodetic coordinates", J. Geodesy 85,
+    /// 105–117 (2011), with the care of C.F.F. Karney, "Geodesics on an
+    /// ellipsoid of revolution", arXiv:1102.1215, appendix B (as in
+    /// GeographicLib's `Geocentric`): it is defined for every finite point,
+    /// the Earth's centre and the polar axis included, and is accurate to
+    /// a few nanometres. One Newton step on the normal condition,
+    /// with the residual in double-double arithmetic, then corrects the
+    /// latitude, and the height is evaluated in double-double arithmetic
+    /// (it is stationary in the latitude, so the `f64` direction suffices).
+    ///
+    /// Accuracy, measured against mpmath at 60 digits on 1261 points
+    /// (`frames/tests/geodetic_reference.rs`: the poles, the equator, the
+    /// antimeridian, the polar axis, random points; heights from −10 km to
+    /// 10⁷ m): the height is correctly rounded (within 0.93 nm of the exact
+    /// value at 10⁷ m, where half a unit in its last place is 0.93 nm), the
+    /// latitude within 1.9 × 10⁻¹⁶ rad (1.2 units in its last place; the
+    /// `f64` atan2 rounds it), the longitude within a unit in its last place.
+    ///
+    /// Points within about 43 km of the centre, inside the evolute of the
+    /// meridian ellipse, have more than one normal through them; the one to
+    /// the nearest point of the ellipsoid is returned (the centre itself
+    /// gives φ = π/2, h = −b). On the polar axis the longitude is 0.
+    ///
+    /// # Errors
+    /// [`GeodeticError::EcefNotFinite`] for a NaN or infinite element, and
+    /// [`GeodeticError::Height`] for a point so far out (beyond 10³⁰⁸ m)
+    /// that its height overflows.
+    pub fn from_ecef(x: Column<Ecef>) -> Result<Self, GeodeticError> {
+        let [x, y, z] = x.to_array();
+        if let Some(index) = [x, y, z].iter().position(|v| !v.is_finite()) {
+            return Err(GeodeticError::EcefNotFinite { index });
+        }
+        let longitude = if x == 0.0 && y == 0.0 {
+            0.0
+        } else {
+            Float::atan2(y, x)
+        };
+        // Halved so that nothing overflows for any finite input.
+        let r_half = Float::hypot(x / 2.0, y / 2.0);
+        let d_half = Float::hypot(r_half, z / 2.0);
+        let (latitude, height) = if d_half > MAX_RADIUS / 2.0 {
+            far_away(r_half, z / 2.0, d_half)
+        } else {
+            let (c0, s0) = closed_form(2.0 * r_half, z);
+            refined(x, y, z, c0, s0)
+        };
+        Self::new(latitude, longitude, height)
+    }
+
+    /// E^ecef_ned: the NED base of a site at this point, in ECEF. Its
+    /// columns are north, east and down in ECEF:
+    ///
+    /// ```text
+    /// [ −sin φ cos λ   −sin λ   −cos φ cos λ ]
+    /// [ −sin φ sin λ    cos λ   −cos φ sin λ ]
+    /// [  cos φ            0     −sin φ       ]
+    /// ```
+    ///
+    /// The height does not enter. The site `S` is usually inferred; name it
+    /// with `ecef_from_ned::<Airfield>()`.
+    ///
+    /// ```
+    /// use hassenpflug::Column;
+    /// use hassenpflug_frames::{Ecef, Geodetic, Ned};
+    /// let equator = Geodetic::new(0.0, 0.0, 0.0)?;
+    /// let down: Column<Ecef> = equator.ecef_from_ned() * Column::<Ned>::new(0.0, 0.0, 1.0);
+    /// assert_eq!(down.to_array(), [-1.0, 0.0, 0.0]);
+    /// # Ok::<(), hassenpflug_frames::GeodeticError>(())
+    /// ```
+    #[must_use]
+    pub fn ecef_from_ned<S: Site>(&self) -> Transform<Ecef, Ned<S>> {
+        let (sp, cp) = Float::sin_cos(self.latitude);
+        let (sl, cl) = Float::sin_cos(self.longitude);
+        Transform::from_rows_unchecked([
+            [-sp * cl, -sl, -cp * cl],
+            [-sp * sl, cl, -cp * sl],
+            [cp, 0.0, -sp],
+        ])
+    }
+
+    /// E^ned_ecef = [E^ecef_ned]ᵀ: ECEF components to the NED components
+    /// of a site at this point.
+    #[must_use]
+    pub fn ned_from_ecef<S: Site>(&self) -> Transform<Ned<S>, Ecef> {
+        self.ecef_from_ned().transpose()
+    }
+
+    /// E^ecef_enu: the ENU base of a site at this point, in ECEF. Its
+    /// columns are east, north and up in ECEF:
+    ///
+    /// ```text
+    /// [ −sin λ   −sin φ cos λ   cos φ cos λ ]
+    /// [  cos λ   −sin φ sin λ   cos φ sin λ ]
+    /// [    0        cos φ         sin φ     ]
+    /// ```
+    #[must_use]
+    pub fn ecef_from_enu<S: Site>(&self) -> Transform<Ecef, Enu<S>> {
+        let (sp, cp) = Float::sin_cos(self.latitude);
+        let (sl, cl) = Float::sin_cos(self.longitude);
+        Transform::from_rows_unchecked([
+            [-sl, -sp * cl, cp * cl],
+            [cl, -sp * sl, cp * sl],
+            [0.0, cp, sp],
+        ])
+    }
+
+    /// E^enu_ecef = [E^ecef_enu]ᵀ.
+    #[must_use]
+    pub fn enu_from_ecef<S: Site>(&self) -> Transform<Enu<S>, Ecef> {
+        self.ecef_from_enu().transpose()
+    }
+}
+
+/// Prints `φ = 45.832622°, λ = 6.865169°, h = 4808.7 m`; the formatter's
+/// precision applies to the degrees and to the metres.
+impl fmt::Display for Geodetic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("φ = ")?;
+        fmt::Display::fmt(&self.latitude.to_degrees(), f)?;
+        f.write_str("°, λ = ")?;
+        fmt::Display::fmt(&self.longitude.to_degrees(), f)?;
+        f.write_str("°, h = ")?;
+        fmt::Display::fmt(&self.height, f)?;
+        f.write_str(" m")
+    }
+}
+
+/// Latitude and height of a point further than 2a/ε from the centre, from
+/// its halved distance from the axis, halved z and halved distance: the
+/// latitude is the geocentric one.
+fn far_away(r_half: f64, z_half: f64, d_half: f64) -> (f64, f64) {
+    let (c, s) = (r_half / d_half, z_half / d_half);
+    let w = Float::sqrt(c * c + E2M * s * s);
+    let height = 2.0 * (r_half * c + z_half * s) - A * w;
+    (Float::atan2(s, c), height)
+}
+
+/// The direction (cos φ, sin φ) of the normal through the point at
+/// distance `r` ≥ 0 from the axis and height `z` above the equatorial plane:
+/// Vermeille's closed form with Karney's changes (arXiv:1102.1215, appendix
+/// B). Accurate to a few ε; defined for every finite (r, z) with
+/// √(r² + z²) ≤ 2a/ε.
+fn closed_form(r: f64, z: f64) -> (f64, f64) {
+    let p = (r / A) * (r / A);
+    let q = E2M * (z / A) * (z / A);
+    let rr = (p + q - E4) / 6.0;
+    if E4 * q == 0.0 && rr <= 0.0 {
+        // In the equatorial plane inside the evolute (k = 0 in the general
+        // formulas): the limit z → 0.
+        let zz = Float::sqrt((E4 - p) / E2M);
+        let xx = Float::sqrt(p);
+        let hh = Float::hypot(zz, xx);
+        let s = if z < 0.0 { -zz / hh } else { zz / hh };
+        return (xx / hh, s);
+    }
+    // Vermeille's s and t, multiplied through by r³ and r so that r = 0
+    // divides nothing.
+    let ss = E4 * p * q / 4.0; // r³ s
+    let r2 = rr * rr;
+    let r3 = rr * r2;
+    let disc = ss * (2.0 * r3 + ss);
+    let mut u = rr;
+    if disc >= 0.0 {
+        // The sign of the root that maximises |t³| avoids cancellation;
+        // u does not depend on it.
+        let mut t3 = ss + r3;
+        t3 += if t3 < 0.0 {
+            -Float::sqrt(disc)
+        } else {
+            Float::sqrt(disc)
+        };
+        let t = Float::cbrt(t3); // r t
+        u += t + if t == 0.0 { 0.0 } else { r2 / t };
+    } else {
+        // Three real roots (r < 0): the one that avoids cancellation.
+        let angle = Float::atan2(Float::sqrt(-disc), -(ss + r3));
+        u += 2.0 * rr * Float::cos(angle / 3.0);
+    }
+    let v = Float::sqrt(u * u + E4 * q); // > 0
+                                         // u + v > 0, without cancellation when u < 0.
+    let uv = if u < 0.0 { E4 * q / (v - u) } else { u + v };
+    let w = Float::max(0.0, E2 * (uv - q) / (2.0 * v));
+    let k = uv / (Float::sqrt(uv + w * w) + w); // > 0
+    let (zk, rk) = (z / k, r / (k + E2));
+    let hh = Float::hypot(zk, rk);
+    (rk / hh, zk / hh)
+}
+
+/// Latitude and height of (x, y, z) from the normal's direction
+/// (c0, s0) ≈ (cos φ, sin φ): one Newton step on the normal condition
+///
+/// F(φ) = ρ sin φ − z cos φ − a e² sin φ cos φ / W = 0, W = √(1 − e² sin² φ),
+///
+/// (ρ the distance from the axis) with F in double-double arithmetic, and
+/// the height h = ρ cos φ + z sin φ − a W in double-double arithmetic.
+fn refined(x: f64, y: f64, z: f64, c0: f64, s0: f64) -> (f64, f64) {
+    let rho = Dd::product(x, x).add(Dd::product(y, y)).sqrt();
+    // (c0, s0) is a unit vector to within an ε or so; F and F' are
+    // homogeneous of degree one in it, so their ratio does not care.
+    let norm2 = Dd::product(c0, c0).add(Dd::product(s0, s0));
+    let s0s0 = Dd::product(s0, s0);
+    let w2 = norm2
+        .sub(s0s0.mul_f64(E2))
+        .sub(Dd::from_f64(s0s0.hi * E2_LO));
+    let w = Float::sqrt(w2.to_f64());
+    let f = rho.mul_f64(s0).sub(Dd::product(z, c0)).to_f64() - A_E2 * s0 * c0 / w;
+    let rho_f = rho.to_f64();
+    let f_prime = rho_f * c0 + z * s0
+        - A_E2 * ((c0 * c0 - s0 * s0) / w + E2 * s0 * s0 * c0 * c0 / (w * w * w));
+    let phi0 = Float::atan2(s0, c0);
+    let delta = -f / f_prime;
+    // Outside the evolute F' ≈ M + h > 0 and δ is a few ε; inside it (within
+    // ~43 km of the centre) the closed form's root is kept as it is.
+    let latitude = if f_prime > 0.0 && Float::abs(delta) < 1e-9 {
+        (phi0 + delta).clamp(-FRAC_PI_2, FRAC_PI_2)
+    } else {
+        phi0
+    };
+    let numerator = rho
+        .mul_f64(c0)
+        .add(Dd::product(z, s0))
+        .sub(w2.sqrt().mul_f64(A));
+    let height = numerator.div(norm2.sqrt()).to_f64();
+    (latitude, height)
+}

@@ -1,0 +1,239 @@
+//! Local-level bases, [`Ned`] and [`Enu`], and the [`Site`]s they belong to.
+//!
+//! A local-level base is tied to a point on the Earth: north at one airfield
+//! is not north at another, so the NED bases of two sites are different
+//! bases. `Ned<S>` is the NED base of site `S`; the site defaults to
+//! [`Here`], so a program with one site writes plain `Ned` and `Enu`, and a
+//! program with several declares them with [`site!`](crate::site!) and
+//! writes `Ned<Airfield>`. Mixing them is a compile error that names both:
+//! "expected `Column<Ned>`, found `Column<Ned<Airfield>>`".
+//!
+//! ```
+//! use hassenpflug::Column;
+//! use hassenpflug_frames::{Enu, Ned};
+//! hassenpflug_frames::site! {
+//!     /// The airfield.
+//!     pub Airfield = "airfield";
+//! }
+//! let v_here = Column::<Ned>::new(10.0, 0.0, -1.0);
+//! let v_enu: Column<Enu> = Enu::FROM_NED * v_here;
+//! assert_eq!(v_enu.to_array(), [0.0, 10.0, 1.0]);
+//! let v_airfield = Column::<Ned<Airfield>>::new(5.0, 5.0, 0.0);
+//! assert_eq!(format!("{v_airfield}"), "x̄^ned(airfield) = [5, 5, 0]");
+//! ```
+//!
+//! ```compile_fail,E0308
+//! # use hassenpflug::Column;
+//! # use hassenpflug_frames::Ned;
+//! # hassenpflug_frames::site! { pub Airfield = "airfield"; }
+//! let there = Column::<Ned<Airfield>>::new(5.0, 5.0, 0.0);
+//! let here: Column<Ned> = there; // north at the airfield is not north here
+//! ```
+//!
+//! The exact constants belong to every site: `Ned::FROM_ENU` takes its site
+//! from the product it is in. Named on its own, write `<Ned>::FROM_ENU` for
+//! the default site or `Ned::<Airfield>::FROM_ENU`; a bare
+//! `let e = Ned::FROM_ENU;` is "type annotations needed".
+
+use core::convert::Infallible;
+use core::fmt;
+use core::hash::{Hash, Hasher};
+use core::marker::PhantomData;
+
+use hassenpflug::{Frame, Transform};
+
+/// A place on the Earth that owns local-level bases: `Ned<S>` and `Enu<S>`
+/// are the NED and ENU bases of site `S`.
+///
+/// A site is a marker type, like a base; declare sites with
+/// [`site!`](crate::site!), which also writes the symbols below. Where a site
+/// is (its latitude and longitude) is data, given to
+/// [`Geodetic::ecef_from_ned`](crate::Geodetic::ecef_from_ned) and its
+/// siblings; a site that moves (a ship's local level) is still one site.
+pub trait Site: 'static {
+    /// The site's symbol, e.g. `"airfield"`.
+    const NAME: &'static str;
+    /// The symbol of the site's NED base, e.g. `"ned(airfield)"`:
+    /// [`Frame::NAME`] of `Ned<Self>`.
+    const NED_NAME: &'static str;
+    /// The symbol of the site's ENU base, e.g. `"enu(airfield)"`.
+    const ENU_NAME: &'static str;
+}
+
+/// Declares sites: uninhabited types that implement [`Site`].
+///
+/// Each entry is `visibility Name = "symbol";` or `visibility Name;` (the
+/// symbol then defaults to the type's name). The symbol must be a string
+/// literal. The site's bases print as `ned(symbol)` and `enu(symbol)`.
+///
+/// ```
+/// use hassenpflug::Frame;
+/// use hassenpflug_frames::{Ned, Site};
+/// hassenpflug_frames::site! {
+///     /// The airfield.
+///     pub Airfield = "airfield";
+///     /// The control tower (symbol "Tower").
+///     pub Tower;
+/// }
+/// assert_eq!(Airfield::NAME, "airfield");
+/// assert_eq!(<Ned<Airfield>>::NAME, "ned(airfield)");
+/// assert_eq!(<Ned<Tower>>::NAME, "ned(Tower)");
+/// ```
+#[macro_export]
+macro_rules! site {
+    () => {};
+    ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:literal; $($rest:tt)*) => {
+        $(#[$attr])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        $vis enum $name {}
+        impl $crate::Site for $name {
+            const NAME: &'static str = $symbol;
+            const NED_NAME: &'static str = ::core::concat!("ned(", $symbol, ")");
+            const ENU_NAME: &'static str = ::core::concat!("enu(", $symbol, ")");
+        }
+        $crate::site! { $($rest)* }
+    };
+    ($(#[$attr:meta])* $vis:vis $name:ident; $($rest:tt)*) => {
+        $(#[$attr])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        $vis enum $name {}
+        impl $crate::Site for $name {
+            const NAME: &'static str = ::core::stringify!($name);
+            const NED_NAME: &'static str = ::core::concat!("ned(", ::core::stringify!($name), ")");
+            const ENU_NAME: &'static str = ::core::concat!("enu(", ::core::stringify!($name), ")");
+        }
+        $crate::site! { $($rest)* }
+    };
+}
+
+/// The default site: the one place a single-site program works at. Its
+/// bases print plainly, `ned` and `enu`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Here {}
+
+impl Site for Here {
+    const NAME: &'static str = "here";
+    const NED_NAME: &'static str = "ned";
+    const ENU_NAME: &'static str = "enu";
+}
+
+/// Local level, North-East-Down, at site `S` (default [`Here`]):
+///
+/// - ē_1 north: along the meridian, towards the north pole, in the plane
+///   tangent to the WGS 84 ellipsoid;
+/// - ē_2 east;
+/// - ē_3 down: along the inward normal of the ellipsoid (geodetic, not
+///   geocentric, down; not the plumb line either, which differs by the
+///   deflection of the vertical, up to about 1′).
+///
+/// The base of aircraft navigation: a body's [`Frd`](crate::Frd) coincides
+/// with it at zero yaw, pitch and roll. Its relation to ECEF is
+/// [`Geodetic::ecef_from_ned`](crate::Geodetic::ecef_from_ned).
+pub enum Ned<S = Here> {
+    #[doc(hidden)]
+    Never(Infallible, PhantomData<fn() -> S>),
+}
+
+/// Local level, East-North-Up, at site `S` (default [`Here`]):
+///
+/// - ē_1 east;
+/// - ē_2 north;
+/// - ē_3 up: along the outward normal of the WGS 84 ellipsoid.
+///
+/// The base of surveying, of ROS (REP 103 "map"/"odom" frames) and of most
+/// ground robotics: a body's [`Flu`](crate::Flu) coincides with it when the
+/// body is level and faces east. Its relation to ECEF is
+/// [`Geodetic::ecef_from_enu`](crate::Geodetic::ecef_from_enu).
+pub enum Enu<S = Here> {
+    #[doc(hidden)]
+    Never(Infallible, PhantomData<fn() -> S>),
+}
+
+/// `Frame`, and the traits `frame!` derives, for an uninhabited base that
+/// is generic over its site (derives would demand them of the site).
+macro_rules! site_base {
+    ($base:ident, $name:ident) => {
+        impl<S: Site> Frame for $base<S> {
+            const NAME: &'static str = S::$name;
+        }
+
+        impl<S> $base<S> {
+            fn never(&self) -> ! {
+                match *self {
+                    Self::Never(never, _) => match never {},
+                }
+            }
+        }
+
+        impl<S> fmt::Debug for $base<S> {
+            fn fmt(&self, _: &mut fmt::Formatter<'_>) -> fmt::Result {
+                self.never()
+            }
+        }
+
+        impl<S> Clone for $base<S> {
+            fn clone(&self) -> Self {
+                *self
+            }
+        }
+
+        impl<S> Copy for $base<S> {}
+
+        impl<S> PartialEq for $base<S> {
+            fn eq(&self, _: &Self) -> bool {
+                self.never()
+            }
+        }
+
+        impl<S> Eq for $base<S> {}
+
+        impl<S> PartialOrd for $base<S> {
+            fn partial_cmp(&self, other: &Self) -> Option<core::cmp::Ordering> {
+                Some(self.cmp(other))
+            }
+        }
+
+        impl<S> Ord for $base<S> {
+            fn cmp(&self, _: &Self) -> core::cmp::Ordering {
+                self.never()
+            }
+        }
+
+        impl<S> Hash for $base<S> {
+            fn hash<H: Hasher>(&self, _: &mut H) {
+                self.never()
+            }
+        }
+    };
+}
+
+site_base!(Ned, NED_NAME);
+site_base!(Enu, ENU_NAME);
+
+/// The signed permutation that swaps the first two axes and reverses the
+/// third: E^ned_enu and E^enu_ned alike.
+const SWAP_12_FLIP_3: [[f64; 3]; 3] = [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]];
+
+impl<S: Site> Ned<S> {
+    /// E^ned_enu: ENU components to NED components at the same site, exact.
+    ///
+    /// ```text
+    /// [ 0  1  0 ]   north = north
+    /// [ 1  0  0 ]   east  = east
+    /// [ 0  0 −1 ]   down  = −up
+    /// ```
+    ///
+    /// It is its own inverse and transpose, [`Enu::FROM_NED`].
+    pub const FROM_ENU: Transform<Ned<S>, Enu<S>> = Transform::from_rows_unchecked(SWAP_12_FLIP_3);
+}
+
+impl<S: Site> Enu<S> {
+    /// E^enu_ned: NED components to ENU components at the same site, exact.
+    ///
+    /// ```text
+    /// [ 0  1  0 ]   east  = east
+    /// [ 1  0  0 ]   north = north
+    /// [ 0  0 −1 ]   up    = −down
+    /// ```
+    pub const FROM_NED: Transform<Enu<S>, Ned<S>> = Transform::from_rows_unchecked(SWAP_12_FLIP_3);
+}

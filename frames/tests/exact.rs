@@ -1,0 +1,159 @@
+//! The constant transformations between axis conventions are exact in every
+//! element, and so are their products: `assert_eq!` throughout.
+
+use hassenpflug::{Column, Transform};
+use hassenpflug_frames::{Enu, Flu, Frd, Ned, Optical, Site};
+
+hassenpflug_frames::site! {
+    /// A second site, to check the constants at any site.
+    pub Airfield = "airfield";
+}
+
+const IDENTITY: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// Every element is 0 or ±1, each row and column has one nonzero, and the
+/// determinant is +1 exactly: a proper signed permutation.
+fn assert_signed_permutation<S, R>(e: Transform<S, R>) {
+    let rows = e.to_rows();
+    for i in 0..3 {
+        assert_eq!(rows[i].iter().filter(|x| **x != 0.0).count(), 1, "{rows:?}");
+        assert_eq!((0..3).filter(|&k| rows[k][i] != 0.0).count(), 1, "{rows:?}");
+        assert!(
+            rows[i].iter().all(|x| [0.0, 1.0, -1.0].contains(x)),
+            "{rows:?}"
+        );
+    }
+    assert_eq!(e.determinant(), 1.0, "{rows:?}");
+    assert_eq!(e.orthonormality_error(), 0.0, "{rows:?}");
+    assert!(Transform::<S, R>::try_from_rows(rows).is_ok());
+}
+
+#[test]
+fn every_constant_is_a_proper_signed_permutation() {
+    assert_signed_permutation(<Ned>::FROM_ENU);
+    assert_signed_permutation(<Enu>::FROM_NED);
+    assert_signed_permutation(Ned::<Airfield>::FROM_ENU);
+    assert_signed_permutation(Frd::FROM_FLU);
+    assert_signed_permutation(Flu::FROM_FRD);
+    assert_signed_permutation(Flu::FROM_OPTICAL);
+    assert_signed_permutation(Optical::FROM_FLU);
+    assert_signed_permutation(Frd::FROM_OPTICAL);
+    assert_signed_permutation(Optical::FROM_FRD);
+}
+
+#[test]
+fn the_matrices_are_the_documented_ones() {
+    assert_eq!(
+        <Ned>::FROM_ENU.to_rows(),
+        [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]]
+    );
+    assert_eq!(
+        Frd::FROM_FLU.to_rows(),
+        [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    );
+    assert_eq!(
+        Flu::FROM_OPTICAL.to_rows(),
+        [[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]]
+    );
+    assert_eq!(
+        Frd::FROM_OPTICAL.to_rows(),
+        [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
+    );
+}
+
+#[test]
+fn round_trips_are_the_identity_exactly() {
+    assert_eq!((<Ned>::FROM_ENU * <Enu>::FROM_NED).to_rows(), IDENTITY);
+    assert_eq!((<Enu>::FROM_NED * <Ned>::FROM_ENU).to_rows(), IDENTITY);
+    assert_eq!(
+        (Enu::<Airfield>::FROM_NED * Ned::<Airfield>::FROM_ENU).to_rows(),
+        IDENTITY
+    );
+    assert_eq!((Frd::FROM_FLU * Flu::FROM_FRD).to_rows(), IDENTITY);
+    assert_eq!((Flu::FROM_OPTICAL * Optical::FROM_FLU).to_rows(), IDENTITY);
+    assert_eq!((Optical::FROM_FLU * Flu::FROM_OPTICAL).to_rows(), IDENTITY);
+    assert_eq!((Frd::FROM_OPTICAL * Optical::FROM_FRD).to_rows(), IDENTITY);
+    // And the column NED → ENU → NED comes back bit for bit.
+    let x = Column::<Ned>::new(0.1, -2.5e-300, 7.0e300);
+    assert_eq!(<Ned>::FROM_ENU * (<Enu>::FROM_NED * x), x);
+}
+
+#[test]
+fn transposes_are_inverses() {
+    assert_eq!(<Ned>::FROM_ENU.transpose(), <Enu>::FROM_NED);
+    assert_eq!(Frd::FROM_FLU.transpose(), Flu::FROM_FRD);
+    assert_eq!(Flu::FROM_OPTICAL.transpose(), Optical::FROM_FLU);
+    assert_eq!(Frd::FROM_OPTICAL.transpose(), Optical::FROM_FRD);
+}
+
+#[test]
+fn compositions_agree() {
+    // E^frd_optical = E^frd_flu · E^flu_optical, and the other ways round.
+    assert_eq!(Frd::FROM_FLU * Flu::FROM_OPTICAL, Frd::FROM_OPTICAL);
+    assert_eq!(Optical::FROM_FLU * Flu::FROM_FRD, Optical::FROM_FRD);
+    assert_eq!(Flu::FROM_FRD * Frd::FROM_OPTICAL, Flu::FROM_OPTICAL);
+    assert_eq!(Optical::FROM_FRD * Frd::FROM_FLU, Optical::FROM_FLU);
+}
+
+#[test]
+fn axes_point_where_the_names_say() {
+    // FLU's left is FRD's −right; FLU's up is FRD's −down.
+    assert_eq!(
+        (Frd::FROM_FLU * Column::<Flu>::new(0.0, 1.0, 0.0)).to_array(),
+        [0.0, -1.0, 0.0]
+    );
+    assert_eq!(
+        (Frd::FROM_FLU * Column::<Flu>::new(0.0, 0.0, 1.0)).to_array(),
+        [0.0, 0.0, -1.0]
+    );
+    // The optical axis (z) is forward; image right (x) is FRD right; image
+    // down (y) is FRD down.
+    assert_eq!(
+        Frd::FROM_OPTICAL * Column::<Optical>::e3(),
+        Column::<Frd>::e1()
+    );
+    assert_eq!(
+        Frd::FROM_OPTICAL * Column::<Optical>::e1(),
+        Column::<Frd>::e2()
+    );
+    assert_eq!(
+        Frd::FROM_OPTICAL * Column::<Optical>::e2(),
+        Column::<Frd>::e3()
+    );
+    assert_eq!(
+        Flu::FROM_OPTICAL * Column::<Optical>::e1(),
+        -Column::<Flu>::e2()
+    );
+    assert_eq!(
+        Flu::FROM_OPTICAL * Column::<Optical>::e2(),
+        -Column::<Flu>::e3()
+    );
+    // ENU's east is NED's east; ENU's up is NED's −down.
+    assert_eq!(<Ned>::FROM_ENU * Column::<Enu>::e1(), Column::<Ned>::e2());
+    assert_eq!(<Ned>::FROM_ENU * Column::<Enu>::e2(), Column::<Ned>::e1());
+    assert_eq!(<Ned>::FROM_ENU * Column::<Enu>::e3(), -Column::<Ned>::e3());
+}
+
+#[test]
+fn constants_are_usable_in_const_context() {
+    const E: Transform<Ned<Airfield>, Enu<Airfield>> = Ned::<Airfield>::FROM_ENU;
+    assert_eq!(E.to_rows()[2][2], -1.0);
+}
+
+#[test]
+fn site_symbols() {
+    use hassenpflug::Frame;
+    assert_eq!(<Ned>::NAME, "ned");
+    assert_eq!(<Enu>::NAME, "enu");
+    assert_eq!(<Ned<Airfield>>::NAME, "ned(airfield)");
+    assert_eq!(<Enu<Airfield>>::NAME, "enu(airfield)");
+    assert_eq!(Airfield::NAME, "airfield");
+    assert_eq!(
+        format!("{}", Ned::<Airfield>::FROM_ENU),
+        "E^ned(airfield)_enu(airfield) = [[0, 1, 0], [1, 0, 0], [0, 0, -1]]"
+    );
+    assert_eq!(
+        format!("{}", Frd::FROM_FLU),
+        "E^frd_flu = [[1, 0, 0], [0, -1, 0], [0, 0, -1]]"
+    );
+}

@@ -1,0 +1,8 @@
+// E^optical_flu takes FLU components; a column in FRD (right, down) is not one.
+use hassenpflug::Column;
+use hassenpflug_frames::{Frd, Optical};
+
+fn main() {
+    let thrust_frd = Column::<Frd>::new(1.0, 0.0, 0.0);
+    let _in_camera: Column<Optical> = Optical::FROM_FLU * thrust_frd;
+}

@@ -1,0 +1,12 @@
+// A function that wants a body velocity in FRD does not take one in FLU.
+use hassenpflug::kinematics::Velocity;
+use hassenpflug_frames::{Flu, Frd, Ned};
+
+fn sideslip(_v: Velocity<Frd, Ned>) -> f64 {
+    0.0
+}
+
+fn main() {
+    let v_flu = Velocity::<Flu, Ned>::new(50.0, 2.0, 0.0);
+    let _beta = sideslip(v_flu);
+}
