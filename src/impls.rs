@@ -127,6 +127,10 @@ macro_rules! tagged_common {
 /// `product.rs`, so that rustc quotes a readable impl when a product fails.)
 macro_rules! vector_space {
     ($ty:ident < $($tag:ident),+ >, $field:ident, $kind:ident) => {
+        $crate::impls::vector_space!(@sums $ty < $($tag),+ >, $field, $kind);
+        $crate::impls::vector_space!(@rest $ty < $($tag),+ >, $field, $kind);
+    };
+    (@sums $ty:ident < $($tag:ident),+ >, $field:ident, $kind:ident) => {
         impl<$($tag,)+ T: $crate::Scalar> core::ops::Add for $ty<$($tag,)+ T> {
             type Output = Self;
             #[inline]
@@ -143,6 +147,8 @@ macro_rules! vector_space {
             }
         }
 
+    };
+    (@rest $ty:ident < $($tag:ident),+ >, $field:ident, $kind:ident) => {
         impl<$($tag,)+ T: $crate::Scalar> core::ops::Neg for $ty<$($tag,)+ T> {
             type Output = Self;
             #[inline]

@@ -41,7 +41,27 @@ pub struct Row<A, T = f64> {
 
 tagged_common!(Column<A>, components, vector);
 tagged_common!(Row<A>, components, vector);
-vector_space!(Column<A>, components, vector);
+vector_space!(@rest Column<A>, components, vector);
+
+// Written out rather than generated, so that rustc quotes a readable impl when
+// columns of different bases are added.
+/// x̄^a + ū^a, in one base.
+impl<A, T: Scalar> core::ops::Add<Column<A, T>> for Column<A, T> {
+    type Output = Column<A, T>;
+    #[inline]
+    fn add(self, u: Column<A, T>) -> Column<A, T> {
+        Column::from_array(mat3::zip(self.components, u.components, |a, b| a + b))
+    }
+}
+
+/// x̄^a − ū^a, in one base.
+impl<A, T: Scalar> core::ops::Sub<Column<A, T>> for Column<A, T> {
+    type Output = Column<A, T>;
+    #[inline]
+    fn sub(self, u: Column<A, T>) -> Column<A, T> {
+        Column::from_array(mat3::zip(self.components, u.components, |a, b| a - b))
+    }
+}
 vector_space!(Row<A>, components, vector);
 display_by_notation!(Column<A>);
 display_by_notation!(Row<A>);
