@@ -57,6 +57,16 @@
 //! | X^a_b | [`Tensor<A, B>`] | a second-rank tensor: a dyad (1.6), x̃ (1.8), an inertia tensor |
 //! | E^s_r (1.13) | [`Transform<S, R>`] | maps `Column<R>` to `Column<S>`; orthonormal, det +1 |
 //! | R̄ = R^s_s (1.18) | [`Rotation<S>`] | moves vectors within base s |
+//! | ẋ^r, E^s_r·ẋ^r, ẋ^s (3.5), (3.12) | [`Velocity<R, R>`](kinematics::Velocity), `Velocity<S, R>`, `Velocity<S, S>` | a derivative taken in one base, expressed in another |
+//! | ω̄^r, ω̄^s (3.6), (3.16) | [`AngularVelocity<R, S, R>`](kinematics::AngularVelocity), `AngularVelocity<R, S, S>` | ω of r relative to s |
+//! | Ė^s_r, ω̃^r_r (3.9)–(3.13) | [`TensorRate<S, R, Order1>`](kinematics::TensorRate) | tensors of rate order 1 |
+//! | (q0, q̄) (4.2) | [`EulerParameters<S, R>`] | the unit quaternion of E^s_r |
+//!
+//! The modules follow the paper: [`vector`], [`tensor`], [`transform`] and
+//! [`rotation`] for sections 1 and 2, [`kinematics`] for section 3,
+//! [`euler_parameters`] and [`attitude`] for section 4, and [`notation`] for
+//! printing. The book in `docs/` reads the paper section by section beside
+//! this code.
 //!
 //! `*` is the notation's `·`, defined exactly where the indices contract:
 //!
@@ -117,6 +127,7 @@ compile_error!(
 extern crate std;
 
 pub mod attitude;
+pub mod batch;
 pub mod euler_parameters;
 pub mod frame;
 mod impls;
