@@ -65,7 +65,9 @@ impl<A: ?Sized> core::fmt::Display for ShortTypeName<A> {
         let mut rest = full;
         while !rest.is_empty() {
             let end = rest
-                .find(|c: char| matches!(c, '<' | '>' | ',' | ' ' | '(' | ')' | '[' | ']' | ';' | '&'))
+                .find(|c: char| {
+                    matches!(c, '<' | '>' | ',' | ' ' | '(' | ')' | '[' | ']' | ';' | '&')
+                })
                 .unwrap_or(rest.len());
             let (path, tail) = rest.split_at(end);
             f.write_str(path.rsplit("::").next().unwrap_or(path))?;
