@@ -33,18 +33,21 @@ pub trait Frame: 'static {
 /// ```
 #[macro_export]
 macro_rules! frame {
-    () => {};
-    ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:expr; $($rest:tt)*) => {
-        $(#[$attr])*
-        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-        $vis enum $name {}
-        impl $crate::Frame for $name {
-            const NAME: &'static str = $symbol;
-        }
-        $crate::frame! { $($rest)* }
+    (@symbol $name:ident $symbol:expr) => {
+        $symbol
     };
-    ($(#[$attr:meta])* $vis:vis $name:ident; $($rest:tt)*) => {
-        $crate::frame! { $(#[$attr])* $vis $name = ::core::stringify!($name); $($rest)* }
+    (@symbol $name:ident) => {
+        ::core::stringify!($name)
+    };
+    ($($(#[$attr:meta])* $vis:vis $name:ident $(= $symbol:expr)?;)*) => {
+        $(
+            $(#[$attr])*
+            #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+            $vis enum $name {}
+            impl $crate::Frame for $name {
+                const NAME: &'static str = $crate::frame!(@symbol $name $($symbol)?);
+            }
+        )*
     };
 }
 
