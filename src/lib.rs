@@ -127,6 +127,7 @@ compile_error!(
 extern crate std;
 
 pub mod attitude;
+pub mod batch;
 pub mod euler_parameters;
 pub mod frame;
 mod impls;

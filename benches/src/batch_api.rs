@@ -1,0 +1,182 @@
+//! Batches of N = 256 E·x̄ through the library's batch API
+//! (`hassenpflug::batch`), next to plain loops: the throughput figures.
+
+use core::hint::black_box;
+
+use hassenpflug::batch::Columns;
+use hassenpflug::{Column, Transform};
+
+use crate::k_ours::{R, S};
+use crate::{plain, Pair, Runner, N};
+
+/// `Transform::apply_to_slice` on N columns (array of structures).
+#[inline(never)]
+pub fn ours_slice(e: &Transform<S, R>, x: &[Column<R>; N], out: &mut [Column<S>; N]) {
+    e.apply_to_slice(x, out);
+}
+
+/// `Transform::apply_to_columns` on N columns (structure of arrays).
+#[inline(never)]
+pub fn ours_soa(e: &Transform<S, R>, x: &Columns<R, N>, out: &mut Columns<S, N>) {
+    e.apply_to_columns(x, out);
+}
+
+/// `Transform::apply_to_columns_fused` on N columns (structure of arrays,
+/// fused multiply-adds).
+#[inline(never)]
+pub fn ours_soa_fused(e: &Transform<S, R>, x: &Columns<R, N>, out: &mut Columns<S, N>) {
+    e.apply_to_columns_fused(x, out);
+}
+
+/// Plain arrays, structure of arrays: the untagged twin of `ours_soa`.
+#[inline(never)]
+pub fn twin_soa(m: &[[f64; 3]; 3], x: &[[f64; N]; 3], out: &mut [[f64; N]; 3]) {
+    let row = |r: &[f64; 3], i: usize| r[0] * x[0][i] + r[1] * x[1][i] + r[2] * x[2][i];
+    for i in 0..N {
+        out[0][i] = row(&m[0], i);
+        out[1][i] = row(&m[1], i);
+        out[2][i] = row(&m[2], i);
+    }
+}
+
+/// As `twin_soa` with fused multiply-adds (`f64::mul_add`): a measured
+/// alternative, not what the library does (the results would differ from
+/// `e * x` in the last bit, and without the `fma` target feature
+/// `mul_add` is a slow library call).
+#[inline(never)]
+pub fn twin_soa_fma(m: &[[f64; 3]; 3], x: &[[f64; N]; 3], out: &mut [[f64; N]; 3]) {
+    let row = |r: &[f64; 3], i: usize| r[2].mul_add(x[2][i], r[1].mul_add(x[1][i], r[0] * x[0][i]));
+    for i in 0..N {
+        out[0][i] = row(&m[0], i);
+        out[1][i] = row(&m[1], i);
+        out[2][i] = row(&m[2], i);
+    }
+}
+
+fn e() -> Transform<S, R> {
+    Transform::try_from_rows(plain::e(0)).expect("a rotation")
+}
+
+fn columns() -> [Column<R>; N] {
+    core::array::from_fn(|i| Column::from_array(plain::v3(i)))
+}
+
+fn soa() -> [[f64; N]; 3] {
+    core::array::from_fn(|k| core::array::from_fn(|i| plain::v3(i)[k]))
+}
+
+fn prepare_slice() -> Runner {
+    let e = e();
+    let mut pair = Pair::boxed(columns(), [Column::<S>::zero(); N]);
+    Box::new(move |iters| {
+        let pair = &mut *pair;
+        for _ in 0..iters {
+            ours_slice(
+                black_box(&e),
+                black_box(&pair.input),
+                black_box(&mut pair.output),
+            );
+        }
+    })
+}
+
+fn prepare_soa() -> Runner {
+    let e = e();
+    let mut pair = Pair::boxed(
+        Columns::<R, N>::from_columns(&columns()),
+        Columns::<S, N>::zero(),
+    );
+    Box::new(move |iters| {
+        let pair = &mut *pair;
+        for _ in 0..iters {
+            ours_soa(
+                black_box(&e),
+                black_box(&pair.input),
+                black_box(&mut pair.output),
+            );
+        }
+    })
+}
+
+fn prepare_soa_fused() -> Runner {
+    let e = e();
+    let mut pair = Pair::boxed(
+        Columns::<R, N>::from_columns(&columns()),
+        Columns::<S, N>::zero(),
+    );
+    Box::new(move |iters| {
+        let pair = &mut *pair;
+        for _ in 0..iters {
+            ours_soa_fused(
+                black_box(&e),
+                black_box(&pair.input),
+                black_box(&mut pair.output),
+            );
+        }
+    })
+}
+
+fn prepare_twin_soa() -> Runner {
+    let m = plain::e(0);
+    let mut pair = Pair::boxed(soa(), [[0.0; N]; 3]);
+    Box::new(move |iters| {
+        let pair = &mut *pair;
+        for _ in 0..iters {
+            twin_soa(
+                black_box(&m),
+                black_box(&pair.input),
+                black_box(&mut pair.output),
+            );
+        }
+    })
+}
+
+fn prepare_twin_soa_fma() -> Runner {
+    let m = plain::e(0);
+    let mut pair = Pair::boxed(soa(), [[0.0; N]; 3]);
+    Box::new(move |iters| {
+        let pair = &mut *pair;
+        for _ in 0..iters {
+            twin_soa_fma(
+                black_box(&m),
+                black_box(&pair.input),
+                black_box(&mut pair.output),
+            );
+        }
+    })
+}
+
+/// The batch variants of N E·x̄: a name and a runner of one batch per
+/// iteration. The loops of `e * x` one at a time are the `batch` forms of
+/// `mat_vec` in each implementation.
+pub const VARIANTS: &[(&str, fn() -> Runner)] = &[
+    (
+        "ours: loop of e * x",
+        crate::k_ours::mat_vec::ENTRY.prepare[1],
+    ),
+    ("ours: apply_to_slice", prepare_slice),
+    ("ours: apply_to_columns (SoA)", prepare_soa),
+    ("ours: apply_to_columns_fused (SoA, FMA)", prepare_soa_fused),
+    ("twin: loop", crate::k_twin::mat_vec::ENTRY.prepare[1]),
+    ("twin: SoA", prepare_twin_soa),
+    ("twin: SoA, mul_add", prepare_twin_soa_fma),
+    (
+        "glam: loop of DMat3 * DVec3",
+        crate::k_glam::mat_vec::ENTRY.prepare[1],
+    ),
+    (
+        "nalgebra: loop of Rotation3 * Vector3",
+        crate::k_na::mat_vec::ENTRY.prepare[1],
+    ),
+];
+
+/// A check that the batch API gives the bits of `e * x`.
+#[must_use]
+pub fn agrees() -> bool {
+    let (e, x) = (e(), columns());
+    let mut slice = [Column::<S>::zero(); N];
+    ours_slice(&e, &x, &mut slice);
+    let mut out = Columns::<S, N>::zero();
+    ours_soa(&e, &Columns::from_columns(&x), &mut out);
+    (0..N).all(|i| slice[i] == e * x[i] && out.column(i) == e * x[i])
+}

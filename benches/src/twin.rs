@@ -1,0 +1,532 @@
+//! The untagged twin: the library's own kernels, copied from `src/mat3.rs`,
+//! `src/rotation/quaternion_kernel.rs`, `src/rotation/axis_angle.rs`,
+//! `src/rotation/exponential.rs`, `src/vector.rs`,
+//! `src/euler_parameters.rs` and `src/attitude.rs`, on plain `[T; 3]`,
+//! `[[T; 3]; 3]` and `[T; 4]`: the same arithmetic in the same order, generic
+//! over the same `Scalar` and instantiated at `f64`, with no frame tags.
+//!
+//! If the tagged library ever costs an instruction more than this, the tags
+//! are not free; `zero-cost-guard.sh` checks exactly that. Keep the two in
+//! step: a change of a kernel in `src/` is a change here.
+
+use hassenpflug::Scalar;
+
+pub type V3<T = f64> = [T; 3];
+pub type M3<T = f64> = [[T; 3]; 3];
+pub type Q4<T = f64> = [T; 4];
+
+/// `scalar::lit`: an `f64` constant in `T`.
+#[allow(clippy::unwrap_used)]
+fn lit<T: Scalar>(x: f64) -> T {
+    T::from(x).unwrap_or_else(T::nan)
+}
+
+// ---- src/mat3.rs -----------------------------------------------------------
+
+#[inline]
+pub fn dot<T: Scalar>(a: &V3<T>, b: &V3<T>) -> T {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+#[inline]
+pub fn cross<T: Scalar>(a: &V3<T>, b: &V3<T>) -> V3<T> {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+#[inline]
+pub fn zip<T: Copy, const N: usize>(a: [T; N], b: [T; N], f: impl Fn(T, T) -> T) -> [T; N] {
+    core::array::from_fn(|i| f(a[i], b[i]))
+}
+
+#[inline]
+pub fn zip_m<T: Copy>(a: M3<T>, b: M3<T>, f: impl Fn(T, T) -> T) -> M3<T> {
+    core::array::from_fn(|i| zip(a[i], b[i], &f))
+}
+
+#[inline]
+pub fn map_m<T: Copy>(a: M3<T>, f: impl Fn(T) -> T) -> M3<T> {
+    a.map(|row| row.map(&f))
+}
+
+#[inline]
+pub fn identity<T: Scalar>() -> M3<T> {
+    let (o, l) = (T::zero(), T::one());
+    [[l, o, o], [o, l, o], [o, o, l]]
+}
+
+#[inline]
+pub fn transpose<T: Copy>(m: &M3<T>) -> M3<T> {
+    [
+        [m[0][0], m[1][0], m[2][0]],
+        [m[0][1], m[1][1], m[2][1]],
+        [m[0][2], m[1][2], m[2][2]],
+    ]
+}
+
+#[inline]
+pub fn mul_vec<T: Scalar>(m: &M3<T>, v: &V3<T>) -> V3<T> {
+    [dot(&m[0], v), dot(&m[1], v), dot(&m[2], v)]
+}
+
+#[inline]
+pub fn vec_mul<T: Scalar>(v: &V3<T>, m: &M3<T>) -> V3<T> {
+    core::array::from_fn(|j| v[0] * m[0][j] + v[1] * m[1][j] + v[2] * m[2][j])
+}
+
+#[inline]
+pub fn mul<T: Scalar>(a: &M3<T>, b: &M3<T>) -> M3<T> {
+    core::array::from_fn(|i| vec_mul(&a[i], b))
+}
+
+#[inline]
+pub fn det<T: Scalar>(m: &M3<T>) -> T {
+    dot(&m[0], &cross(&m[1], &m[2]))
+}
+
+#[inline]
+pub fn cofactor<T: Scalar>(m: &M3<T>) -> M3<T> {
+    [
+        cross(&m[1], &m[2]),
+        cross(&m[2], &m[0]),
+        cross(&m[0], &m[1]),
+    ]
+}
+
+#[inline]
+pub fn tilde<T: Scalar>(x: &V3<T>) -> M3<T> {
+    let o = T::zero();
+    [[o, -x[2], x[1]], [x[2], o, -x[0]], [-x[1], x[0], o]]
+}
+
+// ---- src/product.rs and src/transform.rs: the operators, by value ----------
+
+/// `Transform * Column` (and `Rotation * Column`), (1.13).
+#[inline]
+pub fn tr_mul_col<T: Scalar>(e: M3<T>, x: V3<T>) -> V3<T> {
+    mul_vec(&e, &x)
+}
+
+/// `Transform * Transform`, (2.17).
+#[inline]
+pub fn tr_mul_tr<T: Scalar>(a: M3<T>, b: M3<T>) -> M3<T> {
+    mul(&a, &b)
+}
+
+/// `Transform::transpose`, (1.15).
+#[inline]
+pub fn tr_transpose<T: Scalar>(e: M3<T>) -> M3<T> {
+    transpose(&e)
+}
+
+// ---- src/vector.rs and src/impls.rs: Column, by value as the API takes it ----
+
+/// `Column * k` (src/product.rs).
+#[inline]
+pub fn col_scale<T: Scalar>(a: V3<T>, k: T) -> V3<T> {
+    a.map(|x| x * k)
+}
+
+/// `Column / k` (vector_space!).
+#[inline]
+pub fn col_div<T: Scalar>(a: V3<T>, k: T) -> V3<T> {
+    a.map(|x| x / k)
+}
+
+/// `Column + Column` (vector_space!).
+#[inline]
+pub fn col_add<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
+    zip(a, b, |a, b| a + b)
+}
+
+/// `Column::dot`.
+#[inline]
+pub fn col_dot<T: Scalar>(a: V3<T>, b: V3<T>) -> T {
+    dot(&a, &b)
+}
+
+/// `Column::cross`.
+#[inline]
+pub fn col_cross<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
+    cross(&a, &b)
+}
+
+/// `Column::is_finite`.
+#[inline]
+pub fn is_finite<T: Scalar>(a: V3<T>) -> bool {
+    a.iter().all(|x| x.is_finite())
+}
+
+/// `Column::norm_squared`.
+#[inline]
+pub fn norm_squared<T: Scalar>(a: V3<T>) -> T {
+    col_dot(a, a)
+}
+
+/// `Column::norm`.
+#[inline]
+pub fn norm<T: Scalar>(a: V3<T>) -> T {
+    let n2 = norm_squared(a);
+    if n2.is_finite() && n2 > T::min_positive_value() / T::epsilon() {
+        return n2.sqrt();
+    }
+    norm_rescaled(a)
+}
+
+#[cold]
+fn norm_rescaled<T: Scalar>(c: V3<T>) -> T {
+    if c.iter().any(|x| x.is_nan()) {
+        return T::nan();
+    }
+    let m = c.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+    if m == T::zero() || m.is_infinite() {
+        return m;
+    }
+    m * norm_squared(col_div(c, m)).sqrt()
+}
+
+/// Why a column could not be normalised (`NormalizeError`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NormalizeError {
+    Zero,
+    NotFinite,
+}
+
+/// `Column::try_normalize`.
+pub fn try_normalize<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeError> {
+    if !is_finite(a) {
+        return Err(NormalizeError::NotFinite);
+    }
+    let m = a.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+    if m == T::zero() {
+        return Err(NormalizeError::Zero);
+    }
+    let scaled = col_div(a, m);
+    Ok(col_div(scaled, norm(scaled)))
+}
+
+// ---- src/rotation/axis_angle.rs -------------------------------------------
+
+/// `AxisAngleError`, as far as these kernels need it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AxisAngleError {
+    ZeroAxis,
+    NonFiniteAxis,
+    NonFiniteAngle,
+    NonFiniteRotationVector,
+    NonFiniteRate,
+}
+
+/// `Rotation::from_axis_angle`.
+pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAngleError> {
+    if !angle.is_finite() {
+        return Err(AxisAngleError::NonFiniteAngle);
+    }
+    let axis = try_normalize(axis).map_err(|e| match e {
+        NormalizeError::Zero => AxisAngleError::ZeroAxis,
+        NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
+    })?;
+    Ok(rodrigues(axis, angle))
+}
+
+/// `Rotation::rodrigues`.
+pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
+    let (sin, cos) = angle.sin_cos();
+    let one = T::one();
+    let versine = if cos > T::zero() {
+        let half_sin = (angle * lit(0.5)).sin();
+        lit::<T>(2.0) * half_sin * half_sin
+    } else {
+        one - cos
+    };
+    let [a1, a2, a3] = a;
+    let squares = [a1 * a1, a2 * a2, a3 * a3];
+    let diagonal = |i: usize| {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        if squares[i] < lit(0.5) {
+            cos + versine * squares[i]
+        } else {
+            one - versine * (squares[j] + squares[k])
+        }
+    };
+    let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
+    let (v12, v13, v23) = (
+        versine * (a1 * a2),
+        versine * (a1 * a3),
+        versine * (a2 * a3),
+    );
+    [
+        [diagonal(0), v12 - s3, v13 + s2],
+        [v12 + s3, diagonal(1), v23 - s1],
+        [v13 - s2, v23 + s1, diagonal(2)],
+    ]
+}
+
+// ---- src/rotation/exponential.rs ------------------------------------------
+
+/// `Rotation::exp`.
+pub fn exp<T: Scalar>(rotation_vector: V3<T>) -> M3<T> {
+    match try_normalize(rotation_vector) {
+        Ok(axis) => rodrigues(axis, norm(rotation_vector)),
+        Err(NormalizeError::Zero) => identity(),
+        Err(NormalizeError::NotFinite) => [[T::nan(); 3]; 3],
+    }
+}
+
+// ---- src/rotation/quaternion_kernel.rs ------------------------------------
+
+/// `quaternion_kernel::from_matrix`.
+pub fn quaternion_from_matrix<T: Scalar>(m: &M3<T>) -> Q4<T> {
+    let one = T::one();
+    let trace = m[0][0] + m[1][1] + m[2][2];
+    let column = if trace >= m[0][0] && trace >= m[1][1] && trace >= m[2][2] {
+        [
+            one + trace,
+            m[2][1] - m[1][2],
+            m[0][2] - m[2][0],
+            m[1][0] - m[0][1],
+        ]
+    } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
+        [
+            m[2][1] - m[1][2],
+            one + m[0][0] + m[0][0] - trace,
+            m[0][1] + m[1][0],
+            m[0][2] + m[2][0],
+        ]
+    } else if m[1][1] >= m[2][2] {
+        [
+            m[0][2] - m[2][0],
+            m[0][1] + m[1][0],
+            one + m[1][1] + m[1][1] - trace,
+            m[1][2] + m[2][1],
+        ]
+    } else {
+        [
+            m[1][0] - m[0][1],
+            m[0][2] + m[2][0],
+            m[1][2] + m[2][1],
+            one + m[2][2] + m[2][2] - trace,
+        ]
+    };
+    let norm = norm4(&column);
+    let sign = if column[0] < T::zero() { -one } else { one };
+    column.map(|c| sign * c / norm)
+}
+
+fn norm4<T: Scalar>(q: &Q4<T>) -> T {
+    (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt()
+}
+
+/// `quaternion_kernel::to_matrix`.
+pub fn quaternion_to_matrix<T: Scalar>(q: &Q4<T>) -> M3<T> {
+    let [q0, q1, q2, q3] = *q;
+    let one = T::one();
+    let two = one + one;
+    let diagonal = |a: T, b: T| one - two * (a * a + b * b);
+    [
+        [
+            diagonal(q2, q3),
+            two * (q1 * q2 - q3 * q0),
+            two * (q1 * q3 + q2 * q0),
+        ],
+        [
+            two * (q1 * q2 + q3 * q0),
+            diagonal(q1, q3),
+            two * (q2 * q3 - q1 * q0),
+        ],
+        [
+            two * (q1 * q3 - q2 * q0),
+            two * (q2 * q3 + q1 * q0),
+            diagonal(q1, q2),
+        ],
+    ]
+}
+
+// ---- src/euler_parameters.rs ----------------------------------------------
+
+fn dot4<T: Scalar>(a: &Q4<T>, b: &Q4<T>) -> T {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+}
+
+/// `EulerParameters::canonical`.
+pub fn canonical<T: Scalar>(q: Q4<T>) -> Q4<T> {
+    let leading = q.iter().copied().find(|x| *x != T::zero());
+    match leading {
+        Some(x) if x < T::zero() => q.map(|c| -c),
+        _ => q,
+    }
+}
+
+/// `EulerParameters::from_transform`.
+pub fn euler_from_transform<T: Scalar>(e: M3<T>) -> Q4<T> {
+    canonical(quaternion_from_matrix(&e))
+}
+
+/// `EulerParameters::to_transform`.
+pub fn euler_to_transform<T: Scalar>(q: Q4<T>) -> M3<T> {
+    quaternion_to_matrix(&q)
+}
+
+/// `EulerParameters::from_axis_angle`.
+pub fn euler_from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Q4<T>, AxisAngleError> {
+    if !angle.is_finite() {
+        return Err(AxisAngleError::NonFiniteAngle);
+    }
+    let a = try_normalize(axis).map_err(|e| match e {
+        NormalizeError::Zero => AxisAngleError::ZeroAxis,
+        NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
+    })?;
+    let (sin, cos) = (angle * lit(0.5)).sin_cos();
+    let [a1, a2, a3] = a;
+    Ok(canonical([cos, sin * a1, sin * a2, sin * a3]))
+}
+
+/// `EulerParameters::rotate`.
+pub fn euler_rotate<T: Scalar>(q: Q4<T>, x: V3<T>) -> V3<T> {
+    let [q0, q1, q2, q3] = q;
+    let v = [q1, q2, q3];
+    let two = lit::<T>(2.0);
+    let t = col_scale(col_cross(v, x), two);
+    col_add(col_add(x, col_scale(t, q0)), col_cross(v, t))
+}
+
+/// `EulerParameters * EulerParameters`, the Hamilton product.
+#[inline]
+pub fn euler_mul<T: Scalar>(a: Q4<T>, b: Q4<T>) -> Q4<T> {
+    let [a0, a1, a2, a3] = a;
+    let [b0, b1, b2, b3] = b;
+    [
+        a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
+        a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+        a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+        a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+    ]
+}
+
+/// `EulerParametersError`, as far as `normalize` needs it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EulerParametersError<T> {
+    NotFinite { index: usize },
+    NotUnit { deviation: T, tolerance: T },
+    Zero,
+}
+
+/// `EulerParameters::normalize`.
+pub fn euler_normalize<T: Scalar>(q: Q4<T>) -> Result<Q4<T>, EulerParametersError<T>> {
+    if let Some(index) = q.iter().position(|x| !x.is_finite()) {
+        return Err(EulerParametersError::NotFinite { index });
+    }
+    let scale = q.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+    if scale == T::zero() {
+        return Err(EulerParametersError::Zero);
+    }
+    let scaled = q.map(|x| x / scale);
+    let norm = dot4(&scaled, &scaled).sqrt();
+    Ok(scaled.map(|x| x / norm))
+}
+
+/// `EulerParameters::derivative_from_body`.
+pub fn euler_derivative_from_body<T: Scalar>(q: Q4<T>, omega: V3<T>) -> Q4<T> {
+    euler_rate(q, omega, -T::one())
+}
+
+/// `EulerParameters::rate`.
+fn euler_rate<T: Scalar>(q: Q4<T>, w: V3<T>, sign: T) -> Q4<T> {
+    let [q0, q1, q2, q3] = q;
+    let half = lit::<T>(0.5);
+    let qv = [q1, q2, q3];
+    let vector = col_add(col_scale(w, q0), col_scale(col_cross(w, qv), sign));
+    let [v1, v2, v3] = vector;
+    [-col_dot(w, qv) * half, v1 * half, v2 * half, v3 * half]
+}
+
+// ---- src/attitude.rs --------------------------------------------------------
+
+fn samples<T: Scalar>(omega: &impl Fn(T) -> V3<T>, t: T, h: T) -> [V3<T>; 3] {
+    let half = lit::<T>(0.5);
+    [omega(t), omega(t + h * half), omega(t + h)].map(|w| w)
+}
+
+fn matrix_rate<T: Scalar>(e: &M3<T>, w: &V3<T>) -> M3<T> {
+    mul(e, &tilde(w))
+}
+
+/// `attitude::direct_step`.
+pub fn direct_step<T: Scalar>(e: M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> M3<T> {
+    let half = lit::<T>(0.5);
+    let [w0, w_mid, w1] = samples(&omega, t, h);
+    let y = e;
+    let add = |a: &M3<T>, b: &M3<T>, k: T| zip_m(*a, *b, |x, y| x + k * y);
+    let k1 = matrix_rate(&y, &w0);
+    let k2 = matrix_rate(&add(&y, &k1, h * half), &w_mid);
+    let k3 = matrix_rate(&add(&y, &k2, h * half), &w_mid);
+    let k4 = matrix_rate(&add(&y, &k3, h), &w1);
+    let sixth = h / lit(6.0);
+    let next = zip_m(y, k1, |a, b| a + sixth * b);
+    let next = add(&next, &k2, sixth + sixth);
+    let next = add(&next, &k3, sixth + sixth);
+    let next = add(&next, &k4, sixth);
+    polar_step(&next)
+}
+
+fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
+    let det = det(m);
+    let inverse_t = map_m(cofactor(m), |c| c / det);
+    zip_m(*m, inverse_t, |a, b| lit::<T>(0.5) * (a + b))
+}
+
+/// `attitude::euler_parameters_rk4_step`.
+pub fn euler_parameters_rk4_step<T: Scalar>(
+    q: Q4<T>,
+    t: T,
+    h: T,
+    omega: impl Fn(T) -> V3<T>,
+) -> Q4<T> {
+    let half = lit::<T>(0.5);
+    let (w0, w_mid, w1) = (omega(t), omega(t + h * half), omega(t + h));
+    let y = q;
+    let f = |y: Q4<T>, w: V3<T>| euler_derivative_from_body(y, w);
+    let add = |a: Q4<T>, b: Q4<T>, k: T| -> Q4<T> { core::array::from_fn(|i| a[i] + k * b[i]) };
+    let k1 = f(y, w0);
+    let k2 = f(add(y, k1, h * half), w_mid);
+    let k3 = f(add(y, k2, h * half), w_mid);
+    let k4 = f(add(y, k3, h), w1);
+    let sixth = h / lit(6.0);
+    let next: Q4<T> =
+        core::array::from_fn(|i| y[i] + sixth * (k1[i] + (k2[i] + k3[i]) * lit(2.0) + k4[i]));
+    euler_normalize(next).unwrap_or(q)
+}
+
+/// `attitude::exponential_step`.
+pub fn exponential_step<T: Scalar>(e: M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> M3<T> {
+    let w = omega(t + h * lit(0.5));
+    right_multiply_by_exp(e, col_scale(w, h))
+}
+
+fn right_multiply_by_exp<T: Scalar>(e: M3<T>, u: V3<T>) -> M3<T> {
+    let step = exp(u);
+    polar_step(&mul(&e, &step))
+}
+
+fn dexp_inverse<T: Scalar>(u: &V3<T>, w: &V3<T>) -> V3<T> {
+    let uxw = cross(u, w);
+    let uxuxw = cross(u, &uxw);
+    core::array::from_fn(|i| w[i] + lit::<T>(0.5) * uxw[i] + uxuxw[i] / lit(12.0))
+}
+
+/// `attitude::rkmk4_step`.
+pub fn rkmk4_step<T: Scalar>(e: M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> M3<T> {
+    let half = lit::<T>(0.5);
+    let [w0, w_mid, w1] = samples(&omega, t, h);
+    let scale = |v: &V3<T>, k: T| v.map(|x| x * k);
+    let k1 = w0;
+    let k2 = dexp_inverse(&scale(&k1, h * half), &w_mid);
+    let k3 = dexp_inverse(&scale(&k2, h * half), &w_mid);
+    let k4 = dexp_inverse(&scale(&k3, h), &w1);
+    let sixth = h / lit(6.0);
+    let u: V3<T> = core::array::from_fn(|i| sixth * (k1[i] + (k2[i] + k3[i]) * lit(2.0) + k4[i]));
+    right_multiply_by_exp(e, u)
+}
