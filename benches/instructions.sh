@@ -8,6 +8,8 @@
 #                                      instructions than its untagged twin
 set -euo pipefail
 cd "$(dirname "$0")"
+# This crate builds into its own target/ whatever the caller set.
+export CARGO_TARGET_DIR="$PWD/target"
 
 cargo build --release --quiet
 bin=target/release/hassenpflug-benches
