@@ -197,6 +197,15 @@ pub enum NormalizeError {
 
 /// `Column::try_normalize`.
 pub fn try_normalize<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeError> {
+    let n2 = norm_squared(a);
+    if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
+        return Ok(col_div(a, n2.sqrt()));
+    }
+    try_normalize_rescaled(a)
+}
+
+#[cold]
+fn try_normalize_rescaled<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeError> {
     if !is_finite(a) {
         return Err(NormalizeError::NotFinite);
     }
