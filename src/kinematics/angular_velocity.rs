@@ -245,28 +245,14 @@ impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularVelocity
     const SYMBOL: &'static str = "ω";
     /// `ω̄_rs^e = [..]`: ω of r relative to s, in base e.
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (head, tail) = crate::notation::split_first_char(symbol);
-        write!(
-            f,
-            "{head}{OVERBAR}{tail}_{}^{} = ",
-            Pair(R::NAME, S::NAME),
-            E::NAME
-        )?;
-        write_list(f, &self.components)
+        write_three_base::<R, S, E, T>(f, symbol, "", &self.components)
     }
 
     const LATEX_SYMBOL: &'static str = "\\omega";
     /// `\overline{\omega}_{rs}^{e} = \begin{bmatrix} .. \end{bmatrix}`
     fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "\\overline{{{symbol}}}_{{")?;
-        write_latex_base(f, R::NAME)?;
-        if !Pair(R::NAME, S::NAME).is_short() {
-            f.write_str(",")?;
-        }
-        write_latex_base(f, S::NAME)?;
-        f.write_str("}")?;
-        write_latex_upper(f, E::NAME)?;
-        write_latex_column(f, &self.components)
+        write!(f, "\\overline{{{symbol}}}")?;
+        write_three_base_latex::<R, S, E, T>(f, &self.components)
     }
 }
 
@@ -274,29 +260,48 @@ impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularAccelera
     const SYMBOL: &'static str = "ω";
     /// `ω̇_rs^e = [..]`.
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (head, tail) = crate::notation::split_first_char(symbol);
-        write!(
-            f,
-            "{head}\u{0307}{OVERBAR}{tail}_{}^{} = ",
-            Pair(R::NAME, S::NAME),
-            E::NAME
-        )?;
-        write_list(f, &self.components)
+        write_three_base::<R, S, E, T>(f, symbol, "\u{0307}", &self.components)
     }
 
     const LATEX_SYMBOL: &'static str = "\\omega";
     /// `\dot{\overline{\omega}}_{rs}^{e} = \begin{bmatrix} .. \end{bmatrix}`
     fn fmt_latex(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "\\dot{{\\overline{{{symbol}}}}}_{{")?;
-        write_latex_base(f, R::NAME)?;
-        if !Pair(R::NAME, S::NAME).is_short() {
-            f.write_str(",")?;
-        }
-        write_latex_base(f, S::NAME)?;
-        f.write_str("}")?;
-        write_latex_upper(f, E::NAME)?;
-        write_latex_column(f, &self.components)
+        write!(f, "\\dot{{\\overline{{{symbol}}}}}")?;
+        write_three_base_latex::<R, S, E, T>(f, &self.components)
     }
+}
+
+/// `ω̄_rs^e = [..]`, with `dot` (a combining mark or nothing) on the symbol.
+fn write_three_base<R: Frame, S: Frame, E: Frame, T: fmt::Display>(
+    f: &mut fmt::Formatter<'_>,
+    symbol: &str,
+    dot: &str,
+    components: &[T; 3],
+) -> fmt::Result {
+    let (head, tail) = crate::notation::split_first_char(symbol);
+    write!(
+        f,
+        "{head}{dot}{OVERBAR}{tail}_{}^{} = ",
+        Pair(R::NAME, S::NAME),
+        E::NAME
+    )?;
+    write_list(f, components)
+}
+
+/// The LaTeX indices `_{rs}^{e}` and the elements, after the symbol.
+fn write_three_base_latex<R: Frame, S: Frame, E: Frame, T: fmt::Display>(
+    f: &mut fmt::Formatter<'_>,
+    components: &[T; 3],
+) -> fmt::Result {
+    f.write_str("_{")?;
+    write_latex_base(f, R::NAME)?;
+    if !Pair(R::NAME, S::NAME).is_short() {
+        f.write_str(",")?;
+    }
+    write_latex_base(f, S::NAME)?;
+    f.write_str("}")?;
+    write_latex_upper(f, E::NAME)?;
+    write_latex_column(f, components)
 }
 
 /// The subscript pair "rs" of ω_rs, written `(ecef,eci)` when a name has more
