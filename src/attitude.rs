@@ -4,7 +4,7 @@
 //!
 //! | method | solves | order | cost per step | stays a rotation by |
 //! |---|---|---|---|---|
-//! | [`direct_step`] | Ė^s_r = E^s_r ω̃^r (4.1) by classical RK4 | 4 | 3 ω, 4 matrix products, one polar step | re-orthonormalising every step |
+//! | [`direct_step`] | Ė^s_r = E^s_r ω̃^r (4.1) by classical RK4 | 4 | 3 ω, 4 evaluations of E ω̃, one polar step | re-orthonormalising every step |
 //! | [`euler_parameters_rk4_step`] | (4.13) by classical RK4 | 4 | 3 ω, 4 evaluations of (4.13) | renormalising (4.6) every step |
 //! | [`exponential_step`] | E_{n+1} = E_n e^{Δt ω̃(t + Δt/2)} | 2; exact for constant ω | 1 ω, one exp, one product, one polar step | construction, and a polar step against rounding |
 //! | [`rkmk4_step`] | (4.1) by Runge–Kutta–Munthe-Kaas | 4 | 3 ω, 3 dexp⁻¹, one exp, one product, one polar step | construction, and a polar step against rounding |
@@ -24,7 +24,7 @@
 use crate::kinematics::{AngularVelocity, TimeStep};
 use crate::mat3::{self, M3};
 use crate::scalar::lit;
-use crate::{Column, EulerParameters, Rotation, Scalar, Transform};
+use crate::{Column, EulerParameters, Scalar, Transform};
 
 /// ω̄^r at the three nodes of a step, t, t + Δt/2 and t + Δt, as plain
 /// arrays: the samples RK4 and RKMK4 share.
@@ -37,9 +37,15 @@ fn samples<S, R, T: Scalar>(
     [omega(t), omega(t + h * half), omega(t + h)].map(AngularVelocity::to_array)
 }
 
-/// E · ω̃: the right-hand side of (4.1), Ė^s_r = E^s_r · ω̃^r_r.
+/// E · ω̃: the right-hand side of (4.1), Ė^s_r = E^s_r · ω̃^r_r, as the
+/// rows of E crossed with ω̄ ((E ω̃)ᵢ = eᵢ × ω̄): the product with the zeros
+/// of ω̃ left out, 27 flops instead of 45.
 fn matrix_rate<T: Scalar>(e: &M3<T>, w: &[T; 3]) -> M3<T> {
-    mat3::mul(e, &mat3::tilde(w))
+    [
+        mat3::cross(&e[0], w),
+        mat3::cross(&e[1], w),
+        mat3::cross(&e[2], w),
+    ]
 }
 
 /// One step of Ė^s_r = E^s_r · ω̃^r_r (4.1) by classical RK4 on the nine
@@ -66,17 +72,19 @@ pub fn direct_step<S, R, T: Scalar>(
     let k3 = matrix_rate(&add(&y, &k2, h * half), &w_mid);
     let k4 = matrix_rate(&add(&y, &k3, h), &w1);
     let sixth = h / lit(6.0);
-    let next = mat3::zip_m(y, k1, |a, b| a + sixth * b);
-    let next = add(&next, &k2, sixth + sixth);
-    let next = add(&next, &k3, sixth + sixth);
-    let next = add(&next, &k4, sixth);
+    let next: M3<T> = core::array::from_fn(|i| {
+        core::array::from_fn(|j| {
+            y[i][j] + sixth * (k1[i][j] + (k2[i][j] + k3[i][j]) * lit(2.0) + k4[i][j])
+        })
+    });
     Transform::from_rows_unchecked(polar_step(&next))
 }
 
-/// One Newton step towards the orthogonal polar factor: ½(M + M⁻ᵀ).
+/// One Newton step towards the orthogonal polar factor: ½(M + M⁻ᵀ), with
+/// M⁻ᵀ = cofactor(M) · (1 / det M): one division, not nine.
 fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
-    let det = mat3::det(m);
-    let inverse_t = mat3::map_m(mat3::cofactor(m), |c| c / det);
+    let inverse_det = T::one() / mat3::det(m);
+    let inverse_t = mat3::map_m(mat3::cofactor(m), |c| c * inverse_det);
     mat3::zip_m(*m, inverse_t, |a, b| lit::<T>(0.5) * (a + b))
 }
 
@@ -132,8 +140,8 @@ fn right_multiply_by_exp<S, R, T: Scalar>(
     e: Transform<S, R, T>,
     u: Column<R, T>,
 ) -> Transform<S, R, T> {
-    let step = Rotation::<R, T>::exp(u);
-    Transform::from_rows_unchecked(polar_step(&mat3::mul(e.as_rows(), step.as_rows())))
+    let step = crate::rotation::exponential::exp(u.to_array());
+    Transform::from_rows_unchecked(polar_step(&mat3::mul(e.as_rows(), &step)))
 }
 
 /// dexp⁻¹ for the right-trivialised equation Ė = E ω̃: with E(τ) = E_n e^{ũ(τ)},

@@ -223,6 +223,74 @@ fn dot4<T: Scalar>(a: &[T; 4], b: &[T; 4]) -> T {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
 }
 
+/// Whether a sum of squares is a normal number well inside the range, so
+/// that dividing by its square root loses nothing: the fast paths' test.
+#[inline]
+fn well_scaled<T: Scalar>(squares: T) -> bool {
+    squares > T::min_positive_value() / T::epsilon() && squares <= T::max_value()
+}
+
+/// q / ‖q‖: directly when q·q is well scaled, else rescaled by max |q_i|.
+#[inline]
+fn normalized<T: Scalar>(q: [T; 4]) -> Result<[T; 4], EulerParametersError<T>> {
+    let n2 = dot4(&q, &q);
+    if well_scaled(n2) {
+        let norm = n2.sqrt();
+        return Ok(q.map(|x| x / norm));
+    }
+    normalized_rescaled(q)
+}
+
+#[cold]
+fn normalized_rescaled<T: Scalar>(q: [T; 4]) -> Result<[T; 4], EulerParametersError<T>> {
+    if let Some(index) = q.iter().position(|x| !x.is_finite()) {
+        return Err(EulerParametersError::NotFinite { index });
+    }
+    let scale = q.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+    if scale == T::zero() {
+        return Err(EulerParametersError::Zero);
+    }
+    let scaled = q.map(|x| x / scale);
+    let norm = dot4(&scaled, &scaled).sqrt();
+    Ok(scaled.map(|x| x / norm))
+}
+
+/// (cos(ϑ/2), (sin(ϑ/2) / ϑ) ū) with ϑ = ‖ū‖, canonical.
+#[inline]
+fn from_rotation_vector<T: Scalar>(u: [T; 3]) -> Result<[T; 4], AxisAngleError> {
+    let n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    if !well_scaled(n2) {
+        return from_rotation_vector_rescaled(u);
+    }
+    let angle = n2.sqrt();
+    let (sin, cos) = (angle * lit(0.5)).sin_cos();
+    Ok(half_angle_parameters(u, cos, sin / angle))
+}
+
+/// [cos, k ū], negated when cos < 0 (ϑ > π) so that q0 ≥ 0. cos(ϑ/2) is
+/// never exactly zero for a finite ϑ, so q0 alone decides the sign.
+#[inline]
+fn half_angle_parameters<T: Scalar>(u: [T; 3], cos: T, k: T) -> [T; 4] {
+    let k = if cos < T::zero() { -k } else { k };
+    [cos.abs(), k * u[0], k * u[1], k * u[2]]
+}
+
+#[cold]
+fn from_rotation_vector_rescaled<T: Scalar>(u: [T; 3]) -> Result<[T; 4], AxisAngleError> {
+    let column = Column::<(), T>::from_array(u);
+    let angle = column.norm();
+    if !angle.is_finite() {
+        return Err(AxisAngleError::NonFiniteRotationVector);
+    }
+    if angle < T::epsilon().sqrt() {
+        // sin(ϑ/2)/ϑ = ½ (1 − ϑ²/24 + …) is ½ to the last bit here, and ϑ/2
+        // itself could lose the last bit of a subnormal ϑ.
+        return Ok([T::one(), u[0] * lit(0.5), u[1] * lit(0.5), u[2] * lit(0.5)]);
+    }
+    let (sin, cos) = (angle * lit(0.5)).sin_cos();
+    Ok(half_angle_parameters(u, cos, sin / angle))
+}
+
 impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// The default tolerance of [`try_from_array`](Self::try_from_array) on
     /// |q0² + q̲·q̄ − 1|: [`TOLERANCE_IN_EPSILON`](crate::TOLERANCE_IN_EPSILON) · ε.
@@ -273,16 +341,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// # Errors
     /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::Zero`].
     pub fn normalize(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
-        if let Some(index) = q.iter().position(|x| !x.is_finite()) {
-            return Err(EulerParametersError::NotFinite { index });
-        }
-        let scale = q.iter().fold(T::zero(), |m, x| m.max(x.abs()));
-        if scale == T::zero() {
-            return Err(EulerParametersError::Zero);
-        }
-        let scaled = q.map(|x| x / scale);
-        let norm = dot4(&scaled, &scaled).sqrt();
-        Ok(Self::from_array_unchecked(scaled.map(|x| x / norm)))
+        normalized(q).map(Self::from_array_unchecked)
     }
 
     /// The identity, (1, 0̄): E^s_r = I.
@@ -309,6 +368,30 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
         let (sin, cos) = (angle * lit(0.5)).sin_cos();
         let [a1, a2, a3] = a.to_array();
         Ok(Self::from_array_unchecked([cos, sin * a1, sin * a2, sin * a3]).canonical())
+    }
+
+    /// The parameters of e^{ũ} (2.8) for the rotation vector ū = ϑā:
+    /// q0 = cos(ϑ/2), q̄ = (sin(ϑ/2) / ϑ) ū (4.2) with ϑ = ‖ū‖, canonical
+    /// (q0 ≥ 0). The same rotation as [`Rotation::exp`], without the matrix;
+    /// the zero vector gives the identity and a tiny one (ū/2 to the last
+    /// bit) loses nothing.
+    ///
+    /// One norm, one `sin_cos` and one division: cheaper than
+    /// `from_axis_angle(ū, ū.norm())`, which normalises ū first.
+    ///
+    /// # Errors
+    /// [`AxisAngleError::NonFiniteRotationVector`].
+    ///
+    /// ```
+    /// use hassenpflug::{Column, EulerParameters};
+    /// hassenpflug::frame! { pub S; pub R; }
+    /// let half_turn = EulerParameters::<S, R>::from_rotation_vector(Column::new(0.0, 0.0, core::f64::consts::PI))?;
+    /// assert!(half_turn.to_array()[0].abs() < 1e-16);
+    /// assert_eq!(half_turn.to_array()[3], 1.0);
+    /// # Ok::<(), hassenpflug::rotation::AxisAngleError>(())
+    /// ```
+    pub fn from_rotation_vector(rotation_vector: Column<S, T>) -> Result<Self, AxisAngleError> {
+        from_rotation_vector(rotation_vector.to_array()).map(Self::from_array_unchecked)
     }
 
     /// The parameters of E^s_r by the largest-parameter selection of

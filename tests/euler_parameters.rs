@@ -12,6 +12,7 @@ mod common;
 use core::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI};
 
 use hassenpflug::kinematics::AngularVelocity;
+use hassenpflug::rotation::AxisAngleError;
 use hassenpflug::{Column, EulerParameters, EulerParametersError, Rotation, Tensor, Transform};
 use proptest::prelude::*;
 
@@ -158,6 +159,24 @@ proptest! {
         let d = max_diff_rows(q.to_transform().to_rows(), rodrigues.to_rows());
         prop_assert!(d <= 12.0 * EPS, "{} ε", d / EPS);
         let r = max_diff_rows(q.to_rotation().to_rows(), rodrigues.to_rows());
+        prop_assert!(r <= 12.0 * EPS, "{} ε", r / EPS);
+    }
+
+    /// The exponential map of the parameters: from_rotation_vector(ϑā) is
+    /// (4.2) for the angle ‖ϑā‖ and the axis ϑā/‖ϑā‖, canonical for any
+    /// length, 4π and more included (the two ways round differently:
+    /// within 2 ε, measured 1 ε), and the same rotation as Rotation::exp
+    /// (within 12 ε, as above).
+    #[test]
+    fn from_rotation_vector_is_4_2_of_the_norm(a in axis(), t in -15.0..15.0_f64) {
+        let u = a * t;
+        let q = Params::from_rotation_vector(u).unwrap();
+        let via_axis = Params::from_axis_angle(u, u.norm()).unwrap();
+        let d = max_diff4(q.to_array(), via_axis.to_array());
+        prop_assert!(d <= 2.0 * EPS, "{} ε", d / EPS);
+        prop_assert!(is_canonical(q.to_array()));
+        let exp = Rotation::<S>::exp(u);
+        let r = max_diff_rows(q.to_rotation().to_rows(), exp.to_rows());
         prop_assert!(r <= 12.0 * EPS, "{} ε", r / EPS);
     }
 
@@ -671,6 +690,45 @@ fn normalize_repairs_any_non_zero_length() {
     assert!(!e.to_string().is_empty());
 }
 
+/// from_rotation_vector at zero, tiny (subnormal included: q̄ = ū/2
+/// correctly rounded), exactly π, beyond π, huge and non-finite vectors.
+#[test]
+fn from_rotation_vector_exact_cases() {
+    let q = |u: [f64; 3]| Params::from_rotation_vector(Column::from_array(u)).map(|q| q.to_array());
+    assert_eq!(q([0.0; 3]), Ok([1.0, 0.0, 0.0, 0.0]));
+    assert_eq!(q([0.0, 0.0, 1e-300]), Ok([1.0, 0.0, 0.0, 5e-301]));
+    assert_eq!(q([3e-320, -4e-320, 0.0]), Ok([1.0, 1.5e-320, -2e-320, 0.0]));
+    assert_eq!(q([0.0, 2e-9, 0.0]), Ok([1.0, 0.0, 1e-9, 0.0]));
+    // ϑ = π: q0 = cos(π/2) rounded (6.1e-17), q̄ = ē_2.
+    let half_turn = q([0.0, PI, 0.0]).unwrap();
+    assert!(half_turn[0] > 0.0 && half_turn[0] < EPS);
+    assert_eq!(half_turn[1..], [0.0, 1.0, 0.0]);
+    // ϑ = 3π/2 about ē_1 is −π/2 about it: canonical (q0 ≥ 0), q1 < 0.
+    let three_quarters = q([1.5 * PI, 0.0, 0.0]).unwrap();
+    let expected = [FRAC_1_SQRT_2, -FRAC_1_SQRT_2, 0.0, 0.0];
+    assert!(
+        max_diff4(three_quarters, expected) <= EPS,
+        "{three_quarters:?}"
+    );
+    // A length beyond the square root of the range: rescaled, still unit.
+    let huge = q([3e200, 4e200, 0.0]).unwrap();
+    assert!((norm4(huge) - 1.0).abs() <= 2.0 * EPS, "{huge:?}");
+    for bad in [
+        [f64::NAN, 0.0, 0.0],
+        [0.0, f64::INFINITY, 0.0],
+        [0.0, 0.0, f64::NEG_INFINITY],
+        [f64::MAX, f64::MAX, f64::MAX],
+    ] {
+        assert_eq!(
+            q(bad),
+            Err(AxisAngleError::NonFiniteRotationVector),
+            "{bad:?}"
+        );
+    }
+    let message = AxisAngleError::NonFiniteRotationVector.to_string();
+    assert!(message.contains("rotation vector"), "{message}");
+}
+
 /// The rate type's plain accessors.
 #[test]
 fn rate_components() {
@@ -726,8 +784,12 @@ mod accuracy {
 
     #[test]
     fn accuracy_from_transform_within_3_eps_and_to_transform_within_4_eps() {
-        let (mut from, mut to, mut axis_angle) =
-            (Worst::default(), Worst::default(), Worst::default());
+        let (mut from, mut to, mut axis_angle, mut rotation_vector) = (
+            Worst::default(),
+            Worst::default(),
+            Worst::default(),
+            Worst::default(),
+        );
         let (mut near_pi, mut tiny) = (0, 0);
         for case in all_cases() {
             let exact = reference::quaternion(case.axis, case.angle);
@@ -755,6 +817,14 @@ mod accuracy {
                 .min(reference::max_abs_diff_vec(&q, &minus));
             axis_angle.record(error / EPS, case);
 
+            // The rotation vector rounded to f64 moves the exact parameters
+            // by at most ½ε ϑ/2 in each component; the bound allows for it.
+            let u = Column::<S>::from_array(case.axis) * case.angle;
+            let q = Params::from_rotation_vector(u).unwrap().to_array();
+            let error = reference::max_abs_diff_vec(&q, &exact)
+                .min(reference::max_abs_diff_vec(&q, &minus));
+            rotation_vector.record(error / EPS, case);
+
             match case.angle_class {
                 AngleClass::NearPi(k) if k >= 8 => near_pi += 1,
                 AngleClass::PiUlps(_) | AngleClass::Pi => near_pi += 1,
@@ -766,6 +836,7 @@ mod accuracy {
         from.check("from_transform, max component error", 3.0, CASES);
         to.check("to_transform, max element error", 4.0, CASES);
         axis_angle.check("from_axis_angle, max component error", 2.0, CASES);
+        rotation_vector.check("from_rotation_vector, max component error", 3.0, CASES);
         assert!(near_pi > CASES / 10 && tiny > CASES / 4);
     }
 }

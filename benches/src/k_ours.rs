@@ -136,7 +136,7 @@ crate::ops! { "ours";
         };
     rotvec_to_quat: Column<S> => EulerParameters<S, R>,
         gen |i| col(plain::v3(i)),
-        |d, p| EulerParameters::from_axis_angle(*p, p.norm()).unwrap_or(EulerParameters::identity()),
+        |d, p| EulerParameters::from_rotation_vector(*p).unwrap_or(EulerParameters::identity()),
         fb |o, p| bump_v(p, o.to_array()[0] * 0.0);
     direct_step: (Transform<S, R>, f64) => Transform<S, R>,
         gen |i| (tr(plain::rot(i)), plain::T + plain::DT * i as f64),

@@ -103,7 +103,7 @@ crate::ops! { "twin";
         };
     rotvec_to_quat: V3 => Q4,
         gen |i| plain::v3(i),
-        |d, p| twin::euler_from_axis_angle(*p, twin::norm(*p)).unwrap_or([1.0, 0.0, 0.0, 0.0]),
+        |d, p| twin::euler_from_rotation_vector(*p).unwrap_or([1.0, 0.0, 0.0, 0.0]),
         fb |o, p| bump_v(p, o[0] * 0.0);
     direct_step: (M3, f64) => M3,
         gen |i| (plain::rot(i), plain::T + plain::DT * i as f64),

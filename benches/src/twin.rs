@@ -246,8 +246,7 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
     let (sin, cos) = angle.sin_cos();
     let one = T::one();
     let versine = if cos > T::zero() {
-        let half_sin = (angle * lit(0.5)).sin();
-        lit::<T>(2.0) * half_sin * half_sin
+        sin * sin / (one + cos)
     } else {
         one - cos
     };
@@ -276,10 +275,21 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
 
 // ---- src/rotation/exponential.rs ------------------------------------------
 
-/// `Rotation::exp`.
-pub fn exp<T: Scalar>(rotation_vector: V3<T>) -> M3<T> {
-    match try_normalize(rotation_vector) {
-        Ok(axis) => rodrigues(axis, norm(rotation_vector)),
+/// `Rotation::exp` (`exponential::exp`).
+#[inline]
+pub fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
+    let n2 = dot(&u, &u);
+    if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
+        let angle = n2.sqrt();
+        return rodrigues(u.map(|x| x / angle), angle);
+    }
+    exp_rescaled(u)
+}
+
+#[cold]
+fn exp_rescaled<T: Scalar>(u: V3<T>) -> M3<T> {
+    match try_normalize(u) {
+        Ok(axis) => rodrigues(axis, norm(u)),
         Err(NormalizeError::Zero) => identity(),
         Err(NormalizeError::NotFinite) => [[T::nan(); 3]; 3],
     }
@@ -330,27 +340,18 @@ fn norm4<T: Scalar>(q: &Q4<T>) -> T {
 }
 
 /// `quaternion_kernel::to_matrix`.
+#[inline]
 pub fn quaternion_to_matrix<T: Scalar>(q: &Q4<T>) -> M3<T> {
     let [q0, q1, q2, q3] = *q;
     let one = T::one();
-    let two = one + one;
-    let diagonal = |a: T, b: T| one - two * (a * a + b * b);
+    let (d1, d2, d3) = (q1 + q1, q2 + q2, q3 + q3);
+    let (xx, yy, zz) = (q1 * d1, q2 * d2, q3 * d3);
+    let (xy, xz, yz) = (q1 * d2, q1 * d3, q2 * d3);
+    let (wx, wy, wz) = (q0 * d1, q0 * d2, q0 * d3);
     [
-        [
-            diagonal(q2, q3),
-            two * (q1 * q2 - q3 * q0),
-            two * (q1 * q3 + q2 * q0),
-        ],
-        [
-            two * (q1 * q2 + q3 * q0),
-            diagonal(q1, q3),
-            two * (q2 * q3 - q1 * q0),
-        ],
-        [
-            two * (q1 * q3 - q2 * q0),
-            two * (q2 * q3 + q1 * q0),
-            diagonal(q1, q2),
-        ],
+        [one - (yy + zz), xy - wz, xz + wy],
+        [xy + wz, one - (xx + zz), yz - wx],
+        [xz - wy, yz + wx, one - (xx + yy)],
     ]
 }
 
@@ -393,6 +394,37 @@ pub fn euler_from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Q4<T>, 
     Ok(canonical([cos, sin * a1, sin * a2, sin * a3]))
 }
 
+/// `EulerParameters::from_rotation_vector`.
+#[inline]
+pub fn euler_from_rotation_vector<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleError> {
+    let n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    if !well_scaled(n2) {
+        return euler_from_rotation_vector_rescaled(u);
+    }
+    let angle = n2.sqrt();
+    let (sin, cos) = (angle * lit(0.5)).sin_cos();
+    Ok(half_angle_parameters(u, cos, sin / angle))
+}
+
+#[inline]
+fn half_angle_parameters<T: Scalar>(u: V3<T>, cos: T, k: T) -> Q4<T> {
+    let k = if cos < T::zero() { -k } else { k };
+    [cos.abs(), k * u[0], k * u[1], k * u[2]]
+}
+
+#[cold]
+fn euler_from_rotation_vector_rescaled<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleError> {
+    let angle = norm(u);
+    if !angle.is_finite() {
+        return Err(AxisAngleError::NonFiniteRotationVector);
+    }
+    if angle < T::epsilon().sqrt() {
+        return Ok([T::one(), u[0] * lit(0.5), u[1] * lit(0.5), u[2] * lit(0.5)]);
+    }
+    let (sin, cos) = (angle * lit(0.5)).sin_cos();
+    Ok(half_angle_parameters(u, cos, sin / angle))
+}
+
 /// `EulerParameters::rotate`.
 pub fn euler_rotate<T: Scalar>(q: Q4<T>, x: V3<T>) -> V3<T> {
     let [q0, q1, q2, q3] = q;
@@ -423,8 +455,23 @@ pub enum EulerParametersError<T> {
     Zero,
 }
 
-/// `EulerParameters::normalize`.
+fn well_scaled<T: Scalar>(squares: T) -> bool {
+    squares > T::min_positive_value() / T::epsilon() && squares <= T::max_value()
+}
+
+/// `EulerParameters::normalize` (`normalized`).
+#[inline]
 pub fn euler_normalize<T: Scalar>(q: Q4<T>) -> Result<Q4<T>, EulerParametersError<T>> {
+    let n2 = dot4(&q, &q);
+    if well_scaled(n2) {
+        let norm = n2.sqrt();
+        return Ok(q.map(|x| x / norm));
+    }
+    euler_normalize_rescaled(q)
+}
+
+#[cold]
+fn euler_normalize_rescaled<T: Scalar>(q: Q4<T>) -> Result<Q4<T>, EulerParametersError<T>> {
     if let Some(index) = q.iter().position(|x| !x.is_finite()) {
         return Err(EulerParametersError::NotFinite { index });
     }
@@ -460,7 +507,7 @@ fn samples<T: Scalar>(omega: &impl Fn(T) -> V3<T>, t: T, h: T) -> [V3<T>; 3] {
 }
 
 fn matrix_rate<T: Scalar>(e: &M3<T>, w: &V3<T>) -> M3<T> {
-    mul(e, &tilde(w))
+    [cross(&e[0], w), cross(&e[1], w), cross(&e[2], w)]
 }
 
 /// `attitude::direct_step`.
@@ -474,16 +521,17 @@ pub fn direct_step<T: Scalar>(e: M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) 
     let k3 = matrix_rate(&add(&y, &k2, h * half), &w_mid);
     let k4 = matrix_rate(&add(&y, &k3, h), &w1);
     let sixth = h / lit(6.0);
-    let next = zip_m(y, k1, |a, b| a + sixth * b);
-    let next = add(&next, &k2, sixth + sixth);
-    let next = add(&next, &k3, sixth + sixth);
-    let next = add(&next, &k4, sixth);
+    let next: M3<T> = core::array::from_fn(|i| {
+        core::array::from_fn(|j| {
+            y[i][j] + sixth * (k1[i][j] + (k2[i][j] + k3[i][j]) * lit(2.0) + k4[i][j])
+        })
+    });
     polar_step(&next)
 }
 
 fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
-    let det = det(m);
-    let inverse_t = map_m(cofactor(m), |c| c / det);
+    let inverse_det = T::one() / det(m);
+    let inverse_t = map_m(cofactor(m), |c| c * inverse_det);
     zip_m(*m, inverse_t, |a, b| lit::<T>(0.5) * (a + b))
 }
 

@@ -6,7 +6,7 @@ use super::Order1;
 
 use super::{AngularVelocity, Derivative};
 use crate::scalar::lit;
-use crate::{AxisAngleError, Column, NormalizeError, Rotation, Scalar, Tensor, Transform};
+use crate::{AxisAngleError, Column, NormalizeError, Scalar, Tensor, Transform};
 
 /// The threshold of (3.20): [`AxisAngleMotion::from_body`] and the K tensors
 /// refuse an angle with |sin(ϑ/2)| below √ε (1.5 × 10⁻⁸ for `f64`).
@@ -258,7 +258,10 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     /// E^s_r = R̄(ϑ, ā) (2.3), (2.5).
     #[must_use]
     pub fn transform(self) -> Transform<S, R, T> {
-        Transform::from_rotation(Rotation::rodrigues(self.axis.to_array(), self.angle))
+        Transform::from_rows_unchecked(crate::rotation::axis_angle::rodrigues(
+            self.axis.to_array(),
+            self.angle,
+        ))
     }
 
     /// The two parts of (3.16) shared by ω̄^r and ω̄^s: ϑ̇ā + sin ϑ ȧ, and

@@ -4,6 +4,7 @@
 use core::fmt;
 
 use super::quaternion_kernel;
+use crate::mat3::M3;
 use crate::scalar::lit;
 use crate::{Column, NormalizeError, Rotation, Scalar};
 
@@ -16,7 +17,8 @@ pub enum AxisAngleError {
     NonFiniteAxis,
     /// The angle is NaN or infinite.
     NonFiniteAngle,
-    /// An element of the rotation vector is NaN or infinite.
+    /// An element of the rotation vector is NaN or infinite, or its norm,
+    /// the angle, is beyond the range of the scalar.
     NonFiniteRotationVector,
     /// The rate of the angle or of the axis is NaN or infinite.
     NonFiniteRate,
@@ -28,7 +30,9 @@ impl fmt::Display for AxisAngleError {
             Self::ZeroAxis => "the rotation axis is zero: it has no direction",
             Self::NonFiniteAxis => "the rotation axis has a NaN or infinite element",
             Self::NonFiniteAngle => "the rotation angle is NaN or infinite",
-            Self::NonFiniteRotationVector => "the rotation vector has a NaN or infinite element",
+            Self::NonFiniteRotationVector => {
+                "the rotation vector has a NaN or infinite element or an infinite norm"
+            }
             Self::NonFiniteRate => "the rate of the angle or of the axis is NaN or infinite",
         })
     }
@@ -47,7 +51,8 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// The axis need not be unit: any non-zero finite column is normalised.
     /// The angle is in radians, counter-clockwise about the axis (right-hand
     /// rule); any finite angle is accepted. 1 − cos ϑ is computed as
-    /// 2 sin²(ϑ/2), so tiny angles lose nothing to cancellation. Every
+    /// sin²ϑ / (1 + cos ϑ) where cos ϑ > 0, so tiny angles lose nothing to
+    /// cancellation. Every
     /// element is within 4 ε of the exact rotation (`tests/rotations.rs`
     /// measures it against a double-double reference). Its transpose (2.4) is
     /// the rotation through −ϑ.
@@ -72,45 +77,7 @@ impl<S, T: Scalar> Rotation<S, T> {
             NormalizeError::Zero => AxisAngleError::ZeroAxis,
             NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
         })?;
-        Ok(Self::rodrigues(axis.to_array(), angle))
-    }
-
-    /// (2.9) for a unit axis `a` and a finite angle.
-    ///
-    /// Each element is formed so that no large product is subtracted from a
-    /// number of similar size: 1 − cos ϑ is 2 sin²(ϑ/2) when cos ϑ > 0 and
-    /// 1 − cos ϑ otherwise, and a diagonal element is cos ϑ + (1 − cos ϑ) aᵢ²
-    /// for a small aᵢ and 1 − (1 − cos ϑ)(aⱼ² + aₖ²) for a large one.
-    pub(crate) fn rodrigues(a: [T; 3], angle: T) -> Self {
-        let (sin, cos) = angle.sin_cos();
-        let one = T::one();
-        let versine = if cos > T::zero() {
-            let half_sin = (angle * lit(0.5)).sin();
-            lit::<T>(2.0) * half_sin * half_sin
-        } else {
-            one - cos
-        };
-        let [a1, a2, a3] = a;
-        let squares = [a1 * a1, a2 * a2, a3 * a3];
-        let diagonal = |i: usize| {
-            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-            if squares[i] < lit(0.5) {
-                cos + versine * squares[i]
-            } else {
-                one - versine * (squares[j] + squares[k])
-            }
-        };
-        let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
-        let (v12, v13, v23) = (
-            versine * (a1 * a2),
-            versine * (a1 * a3),
-            versine * (a2 * a3),
-        );
-        Self::from_rows_unchecked([
-            [diagonal(0), v12 - s3, v13 + s2],
-            [v12 + s3, diagonal(1), v23 - s1],
-            [v13 - s2, v23 + s1, diagonal(2)],
-        ])
+        Ok(Self::from_rows_unchecked(rodrigues(axis.to_array(), angle)))
     }
 
     /// The rotation through `angle` about ē_1 of the base.
@@ -185,4 +152,43 @@ impl<S, T: Scalar> Rotation<S, T> {
     pub fn angle(self) -> T {
         self.axis_angle().1
     }
+}
+
+/// (2.9) for a unit axis `a` and a finite angle, on plain rows.
+///
+/// Each element is formed so that no large product is subtracted from a
+/// number of similar size: the versine 1 − cos ϑ is sin²ϑ / (1 + cos ϑ) when
+/// cos ϑ > 0 (as free of cancellation as 2 sin²(ϑ/2), and one `sin_cos`
+/// serves both) and 1 − cos ϑ otherwise; a diagonal element is
+/// cos ϑ + (1 − cos ϑ) aᵢ² for a small aᵢ and 1 − (1 − cos ϑ)(aⱼ² + aₖ²) for
+/// a large one.
+pub(crate) fn rodrigues<T: Scalar>(a: [T; 3], angle: T) -> M3<T> {
+    let (sin, cos) = angle.sin_cos();
+    let one = T::one();
+    let versine = if cos > T::zero() {
+        sin * sin / (one + cos)
+    } else {
+        one - cos
+    };
+    let [a1, a2, a3] = a;
+    let squares = [a1 * a1, a2 * a2, a3 * a3];
+    let diagonal = |i: usize| {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        if squares[i] < lit(0.5) {
+            cos + versine * squares[i]
+        } else {
+            one - versine * (squares[j] + squares[k])
+        }
+    };
+    let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
+    let (v12, v13, v23) = (
+        versine * (a1 * a2),
+        versine * (a1 * a3),
+        versine * (a2 * a3),
+    );
+    [
+        [diagonal(0), v12 - s3, v13 + s2],
+        [v12 + s3, diagonal(1), v23 - s1],
+        [v13 - s2, v23 + s1, diagonal(2)],
+    ]
 }

@@ -1,8 +1,9 @@
 //! The exponential map R̄ = e^{ϑã} (2.6)–(2.8), its inverse, and
 //! infinitesimal rotations (2.20)–(2.24).
 
+use super::axis_angle::rodrigues;
 use super::AxisAngleError;
-use crate::mat3;
+use crate::mat3::{self, M3, V3};
 use crate::{Column, Rotation, Scalar, Tensor};
 
 impl<S, T: Scalar> Rotation<S, T> {
@@ -26,19 +27,16 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// ```
     #[must_use]
     pub fn exp(rotation_vector: Column<S, T>) -> Self {
-        match rotation_vector.try_normalize() {
-            Ok(axis) => Self::rodrigues(axis.to_array(), rotation_vector.norm()),
-            Err(crate::NormalizeError::Zero) => Self::identity(),
-            Err(crate::NormalizeError::NotFinite) => Self::from_rows_unchecked([[T::nan(); 3]; 3]),
-        }
+        Self::from_rows_unchecked(exp(rotation_vector.to_array()))
     }
 
-    /// As [`exp`](Self::exp), with an error for a NaN or infinite element.
+    /// As [`exp`](Self::exp), with an error for a NaN or infinite element,
+    /// or for a norm beyond the range of `T` (three elements near `T::MAX`).
     ///
     /// # Errors
     /// [`AxisAngleError::NonFiniteRotationVector`].
     pub fn try_exp(rotation_vector: Column<S, T>) -> Result<Self, AxisAngleError> {
-        if rotation_vector.is_finite() {
+        if rotation_vector.norm().is_finite() {
             Ok(Self::exp(rotation_vector))
         } else {
             Err(AxisAngleError::NonFiniteRotationVector)
@@ -81,5 +79,30 @@ impl<S, T: Scalar> Rotation<S, T> {
     #[must_use]
     pub fn first_order(rotation_vector: Column<S, T>) -> Tensor<S, S, T> {
         Tensor::from_rows(mat3::identity()) + rotation_vector.tilde()
+    }
+}
+
+/// e^{ũ} (2.8) on plain rows: ϑ = ‖ū‖ and ā = ū / ϑ, then (2.9).
+///
+/// The usual case, ū² a normal number well inside the range, takes the
+/// norm once and divides by it; anything else (zero, tiny, huge, NaN,
+/// infinite) goes the rescaling way of `try_normalize` and `norm`.
+#[inline]
+pub(crate) fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
+    let n2 = mat3::dot(&u, &u);
+    if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
+        let angle = n2.sqrt();
+        return rodrigues(u.map(|x| x / angle), angle);
+    }
+    exp_rescaled(u)
+}
+
+#[cold]
+fn exp_rescaled<T: Scalar>(u: V3<T>) -> M3<T> {
+    let u = Column::<(), T>::from_array(u);
+    match u.try_normalize() {
+        Ok(axis) => rodrigues(axis.to_array(), u.norm()),
+        Err(crate::NormalizeError::Zero) => mat3::identity(),
+        Err(crate::NormalizeError::NotFinite) => [[T::nan(); 3]; 3],
     }
 }

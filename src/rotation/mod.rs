@@ -4,8 +4,8 @@
 //! exponential map, multiple rotations (2.13)–(2.19) by composition, and
 //! infinitesimal rotations (2.20)–(2.24).
 
-mod axis_angle;
-mod exponential;
+pub(crate) mod axis_angle;
+pub(crate) mod exponential;
 mod interpolation;
 pub(crate) mod quaternion_kernel;
 

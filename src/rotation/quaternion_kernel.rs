@@ -58,28 +58,20 @@ fn norm4<T: Scalar>(q: &[T; 4]) -> T {
 }
 
 /// The rotation matrix of a unit quaternion (4.3)/(4.5), for section 4:
-/// E = I + 2 q0 q̃ + 2 q̃·q̃.
+/// E = I + 2 q0 q̃ + 2 q̃·q̃, with the doublings 2q_i formed once (exact, so
+/// the same bits as doubling each product).
+#[inline]
 pub(crate) fn to_matrix<T: Scalar>(q: &[T; 4]) -> M3<T> {
     let [q0, q1, q2, q3] = *q;
     let one = T::one();
-    let two = one + one;
-    let diagonal = |a: T, b: T| one - two * (a * a + b * b);
+    let (d1, d2, d3) = (q1 + q1, q2 + q2, q3 + q3);
+    let (xx, yy, zz) = (q1 * d1, q2 * d2, q3 * d3);
+    let (xy, xz, yz) = (q1 * d2, q1 * d3, q2 * d3);
+    let (wx, wy, wz) = (q0 * d1, q0 * d2, q0 * d3);
     [
-        [
-            diagonal(q2, q3),
-            two * (q1 * q2 - q3 * q0),
-            two * (q1 * q3 + q2 * q0),
-        ],
-        [
-            two * (q1 * q2 + q3 * q0),
-            diagonal(q1, q3),
-            two * (q2 * q3 - q1 * q0),
-        ],
-        [
-            two * (q1 * q3 - q2 * q0),
-            two * (q2 * q3 + q1 * q0),
-            diagonal(q1, q2),
-        ],
+        [one - (yy + zz), xy - wz, xz + wy],
+        [xy + wz, one - (xx + zz), yz - wx],
+        [xz - wy, yz + wx, one - (xx + yy)],
     ]
 }
 
