@@ -257,7 +257,9 @@ impl<A, T: Scalar> Column<A, T> {
         self.try_normalize_rescaled()
     }
 
-    #[cold]
+    // Inlined, not `#[cold]`: a call would return its `Result` through
+    // memory, and the fast path would pay for that merge (8 instructions).
+    #[inline(always)]
     fn try_normalize_rescaled(self) -> Result<Self, NormalizeError> {
         if !self.is_finite() {
             return Err(NormalizeError::NotFinite);

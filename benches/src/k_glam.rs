@@ -157,7 +157,7 @@ crate::ops! { "glam";
         fb |o, p| o;
     normalize: DVec3 => DVec3,
         gen |i| v(plain::v3(i)),
-        |d, p| p.try_normalize().unwrap_or(*p),
+        |d, p| p.try_normalize().unwrap_or_else(|| *p),
         fb |o, p| o;
     mat_vec: DVec3 => DVec3,
         gen |i| v(plain::v3(i)),

@@ -162,7 +162,7 @@ crate::ops! { "nalgebra";
         fb |o, p| o;
     normalize: Vector3<f64> => Vector3<f64>,
         gen |i| v(plain::v3(i)),
-        |d, p| p.try_normalize(0.0).unwrap_or(*p),
+        |d, p| p.try_normalize(0.0).unwrap_or_else(|| *p),
         fb |o, p| o;
     mat_vec: Vector3<f64> => Vector3<f64>,
         gen |i| v(plain::v3(i)),

@@ -97,7 +97,7 @@ crate::ops! { "ours";
         fb |o, p| o;
     normalize: Column<S> => Column<S>,
         gen |i| col(plain::v3(i)),
-        |d, p| p.try_normalize().unwrap_or(*p),
+        |d, p| p.try_normalize().unwrap_or_else(|_| *p),
         fb |o, p| o;
     mat_vec: Column<R> => Column<S>,
         gen |i| col(plain::v3(i)),
@@ -129,14 +129,14 @@ crate::ops! { "ours";
         fb |o, p| bump_m(p, o.to_array()[0] * 0.0);
     rodrigues: (Column<S>, f64) => Rotation<S>,
         gen |i| (col(plain::v3(i)), plain::angle(i)),
-        |d, p| Rotation::from_axis_angle(p.0, p.1).unwrap_or(Rotation::identity()),
+        |d, p| Rotation::from_axis_angle(p.0, p.1).unwrap_or_else(|_| Rotation::identity()),
         fb |o, p| {
             let z = o[(0, 0)] * 0.0;
             (bump_v(p.0, z), p.1 + z)
         };
     rotvec_to_quat: Column<S> => EulerParameters<S, R>,
         gen |i| col(plain::v3(i)),
-        |d, p| EulerParameters::from_rotation_vector(*p).unwrap_or(EulerParameters::identity()),
+        |d, p| EulerParameters::from_rotation_vector(*p).unwrap_or_else(|_| EulerParameters::identity()),
         fb |o, p| bump_v(p, o.to_array()[0] * 0.0);
     direct_step: (Transform<S, R>, f64) => Transform<S, R>,
         gen |i| (tr(plain::rot(i)), plain::T + plain::DT * i as f64),

@@ -64,7 +64,7 @@ crate::ops! { "twin";
         fb |o, p| o;
     normalize: V3 => V3,
         gen |i| plain::v3(i),
-        |d, p| twin::try_normalize(*p).unwrap_or(*p),
+        |d, p| twin::try_normalize(*p).unwrap_or_else(|_| *p),
         fb |o, p| o;
     mat_vec: V3 => V3,
         gen |i| plain::v3(i),
@@ -96,14 +96,14 @@ crate::ops! { "twin";
         fb |o, p| bump_m(p, o[0] * 0.0);
     rodrigues: (V3, f64) => M3,
         gen |i| (plain::v3(i), plain::angle(i)),
-        |d, p| twin::from_axis_angle(p.0, p.1).unwrap_or(twin::identity()),
+        |d, p| twin::from_axis_angle(p.0, p.1).unwrap_or_else(|_| twin::identity()),
         fb |o, p| {
             let z = o[0][0] * 0.0;
             (bump_v(p.0, z), p.1 + z)
         };
     rotvec_to_quat: V3 => Q4,
         gen |i| plain::v3(i),
-        |d, p| twin::euler_from_rotation_vector(*p).unwrap_or([1.0, 0.0, 0.0, 0.0]),
+        |d, p| twin::euler_from_rotation_vector(*p).unwrap_or_else(|_| [1.0, 0.0, 0.0, 0.0]),
         fb |o, p| bump_v(p, o[0] * 0.0);
     direct_step: (M3, f64) => M3,
         gen |i| (plain::rot(i), plain::T + plain::DT * i as f64),

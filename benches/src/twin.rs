@@ -204,7 +204,7 @@ pub fn try_normalize<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeError> {
     try_normalize_rescaled(a)
 }
 
-#[cold]
+#[inline(always)]
 fn try_normalize_rescaled<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeError> {
     if !is_finite(a) {
         return Err(NormalizeError::NotFinite);
