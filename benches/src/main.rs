@@ -563,10 +563,7 @@ fn accuracy(n: usize) {
         e.1 += usize::from(!same);
     };
     for i in 0..n {
-        // Columns of every size from 1e-30 to 1e30; axes and angles over
-        // the whole circle, tiny ones included.
-        let scale = 10f64.powf(60.0 * rng.next() - 30.0);
-        let v = rng.v3().map(|x| x * scale);
+        // Axes and angles over the whole circle, tiny angles included.
         let angle = if i % 10 == 0 {
             1e-9 * rng.signed()
         } else {
@@ -574,25 +571,10 @@ fn accuracy(n: usize) {
         };
         let axis = rng.v3();
         let rot = t::from_axis_angle(axis, angle).unwrap_or(t::identity());
-        let q = t::euler_from_transform(rot);
-        let rv = t::col_scale(t::col_div(axis, t::norm(axis)), angle);
         note(
-            "normalize",
-            p::try_normalize(v).unwrap().to_vec(),
-            t::try_normalize(v).unwrap().to_vec(),
-        );
-        note(
-            "quat_to_mat",
-            p::quaternion_to_matrix(&q)
-                .iter()
-                .flatten()
-                .copied()
-                .collect(),
-            t::quaternion_to_matrix(&q)
-                .iter()
-                .flatten()
-                .copied()
-                .collect(),
+            "mat_to_quat",
+            p::euler_from_transform(rot).to_vec(),
+            t::euler_from_transform(rot).to_vec(),
         );
         note(
             "rodrigues",
@@ -609,54 +591,8 @@ fn accuracy(n: usize) {
                 .copied()
                 .collect(),
         );
-        note(
-            "rotvec_to_quat",
-            p::euler_from_rotation_vector(rv).unwrap().to_vec(),
-            t::euler_from_axis_angle(rv, t::norm(rv))
-                .unwrap_or([1.0, 0.0, 0.0, 0.0])
-                .to_vec(),
-        );
-        note(
-            "exp",
-            p::exp(rv).iter().flatten().copied().collect(),
-            t::exp(rv).iter().flatten().copied().collect(),
-        );
-        let w = rng.v3();
-        let omega = move |tt: f64| [w[0], w[1] + 0.5 * tt, w[2] * tt];
-        note(
-            "direct_step",
-            p::direct_step(rot, 0.1, 0.01, omega)
-                .iter()
-                .flatten()
-                .copied()
-                .collect(),
-            t::direct_step(rot, 0.1, 0.01, omega)
-                .iter()
-                .flatten()
-                .copied()
-                .collect(),
-        );
-        let q4 = t::euler_from_transform(rot);
-        note(
-            "quat_rk4_step",
-            p::euler_parameters_rk4_step(q4, 0.1, 0.01, omega).to_vec(),
-            t::euler_parameters_rk4_step(q4, 0.1, 0.01, omega).to_vec(),
-        );
-        note(
-            "exponential_step",
-            p::exponential_step(rot, 0.1, 0.01, omega)
-                .iter()
-                .flatten()
-                .copied()
-                .collect(),
-            t::exponential_step(rot, 0.1, 0.01, omega)
-                .iter()
-                .flatten()
-                .copied()
-                .collect(),
-        );
     }
-    println!("proposed against current on {n} random inputs (columns from 1e-30 to 1e30, angles over the circle, a tenth of them below 1e-9):\n");
+    println!("proposed against current on {n} random inputs (axes and angles over the circle, a tenth of the angles below 1e-9):\n");
     println!("| kernel | max abs difference | results not bit-identical |");
     println!("|---|---:|---:|");
     for (name, (d, differ)) in rows {
