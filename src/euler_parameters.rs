@@ -9,7 +9,6 @@ use core::ops::Mul;
 use crate::frame::Tags;
 use crate::kinematics::AngularVelocity;
 use crate::rotation::quaternion_kernel;
-use crate::scalar::lit;
 use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform};
 
 /// The Euler parameters (q0, q̄) of the transformation E^s_r (4.2):
@@ -132,10 +131,7 @@ macro_rules! four_components {
                 T::default_epsilon()
             }
             fn abs_diff_eq(&self, other: &Self, epsilon: T) -> bool {
-                self.q
-                    .iter()
-                    .zip(&other.q)
-                    .all(|(a, b)| a.abs_diff_eq(b, epsilon))
+                crate::impls::elements::abs_diff_eq(&self.q, &other.q, epsilon)
             }
         }
 
@@ -147,10 +143,7 @@ macro_rules! four_components {
                 T::default_max_relative()
             }
             fn relative_eq(&self, other: &Self, epsilon: T, max_relative: T) -> bool {
-                self.q
-                    .iter()
-                    .zip(&other.q)
-                    .all(|(a, b)| a.relative_eq(b, epsilon, max_relative))
+                crate::impls::elements::relative_eq(&self.q, &other.q, epsilon, max_relative)
             }
         }
 
@@ -162,10 +155,7 @@ macro_rules! four_components {
                 T::default_max_ulps()
             }
             fn ulps_eq(&self, other: &Self, epsilon: T, max_ulps: u32) -> bool {
-                self.q
-                    .iter()
-                    .zip(&other.q)
-                    .all(|(a, b)| a.ulps_eq(b, epsilon, max_ulps))
+                crate::impls::elements::ulps_eq(&self.q, &other.q, epsilon, max_ulps)
             }
         }
 
@@ -219,9 +209,7 @@ impl<S, R, T> EulerParametersRate<S, R, T> {
     }
 }
 
-fn dot4<T: Scalar>(a: &[T; 4], b: &[T; 4]) -> T {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
-}
+use quaternion_kernel::dot4;
 
 impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// The default tolerance of [`try_from_array`](Self::try_from_array) on
@@ -238,18 +226,10 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// # Errors
     /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::NotUnit`].
     pub fn try_from_array(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
-        if let Some(index) = q.iter().position(|x| !x.is_finite()) {
-            return Err(EulerParametersError::NotFinite { index });
+        match quaternion_kernel::check_unit(&q) {
+            Ok(()) => Ok(Self::from_array_unchecked(q)),
+            Err(e) => Err(e),
         }
-        let deviation = dot4(&q, &q) - T::one();
-        let tolerance = Self::tolerance();
-        if deviation.abs() > tolerance {
-            return Err(EulerParametersError::NotUnit {
-                deviation,
-                tolerance,
-            });
-        }
-        Ok(Self::from_array_unchecked(q))
     }
 
     /// As [`try_from_array`](Self::try_from_array), from the scalar-last
@@ -258,13 +238,10 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// # Errors
     /// As `try_from_array`; `index` counts in the order given.
     pub fn try_from_xyzw(xyzw: [T; 4]) -> Result<Self, EulerParametersError<T>> {
-        // Checked here, in the order given, so that `index` is the first
-        // offending component of `xyzw` (not of the reordered array).
-        if let Some(index) = xyzw.iter().position(|x| !x.is_finite()) {
-            return Err(EulerParametersError::NotFinite { index });
+        match quaternion_kernel::from_xyzw(xyzw) {
+            Ok(q) => Ok(Self::from_array_unchecked(q)),
+            Err(e) => Err(e),
         }
-        let [x, y, z, w] = xyzw;
-        Self::try_from_array([w, x, y, z])
     }
 
     /// The unit quaternion along `[q0, q1, q2, q3]`, of any non-zero length:
@@ -288,8 +265,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// The identity, (1, 0̄): E^s_r = I.
     #[must_use]
     pub fn identity() -> Self {
-        let o = T::zero();
-        Self::from_array_unchecked([T::one(), o, o, o])
+        Self::from_array_unchecked(quaternion_kernel::identity())
     }
 
     /// q0 = cos(ϑ/2), q̄ = sin(ϑ/2) ā (4.2): the parameters of E^s_r = R̄(ϑ, ā),
@@ -299,16 +275,10 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// As [`Rotation::from_axis_angle`]: a zero or non-finite axis, a
     /// non-finite angle.
     pub fn from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
-        if !angle.is_finite() {
-            return Err(AxisAngleError::NonFiniteAngle);
+        match quaternion_kernel::from_axis_angle(axis.to_array(), angle) {
+            Ok(q) => Ok(Self::from_array_unchecked(q)),
+            Err(e) => Err(e),
         }
-        let a = axis.try_normalize().map_err(|e| match e {
-            crate::NormalizeError::Zero => AxisAngleError::ZeroAxis,
-            crate::NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
-        })?;
-        let (sin, cos) = (angle * lit(0.5)).sin_cos();
-        let [a1, a2, a3] = a.to_array();
-        Ok(Self::from_array_unchecked([cos, sin * a1, sin * a2, sin * a3]).canonical())
     }
 
     /// The parameters of E^s_r by the largest-parameter selection of
@@ -322,7 +292,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// (`tests/euler_parameters.rs`).
     #[must_use]
     pub fn from_transform(e: Transform<S, R, T>) -> Self {
-        Self::from_array_unchecked(quaternion_kernel::from_matrix(e.as_rows())).canonical()
+        Self::from_array_unchecked(quaternion_kernel::from_matrix_canonical(e.as_rows()))
     }
 
     /// E^s_r = I + 2q0 q̃ + 2 q̃·q̃ (4.3), in element form (4.5). Every
@@ -341,8 +311,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// The conjugate (q0, −q̄): the parameters of E^r_s = E^s_r(q0, −q̄) (4.4).
     #[must_use]
     pub fn conjugate(self) -> EulerParameters<R, S, T> {
-        let [q0, q1, q2, q3] = self.q;
-        EulerParameters::from_array_unchecked([q0, -q1, -q2, -q3])
+        EulerParameters::from_array_unchecked(quaternion_kernel::conjugate(&self.q))
     }
 
     /// The inverse, which for unit parameters is the conjugate (4.4).
@@ -355,42 +324,32 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// turn the first non-zero of q1, q2, q3 positive.
     #[must_use]
     pub fn canonical(self) -> Self {
-        let leading = self.q.iter().copied().find(|x| *x != T::zero());
-        match leading {
-            Some(x) if x < T::zero() => Self::from_array_unchecked(self.q.map(|c| -c)),
-            _ => self,
-        }
+        Self::from_array_unchecked(quaternion_kernel::canonical(self.q))
     }
 
     /// E^s_r · x̄^r = x̄^r + 2q0 (q̄ × x̄^r) + 2 q̄ × (q̄ × x̄^r), from the
     /// parameters directly (the columns of (4.3) applied without the matrix).
     #[must_use]
     pub fn rotate(self, x: Column<R, T>) -> Column<S, T> {
-        let [q0, q1, q2, q3] = self.q;
-        let v = Column::<R, T>::new(q1, q2, q3);
-        let two = lit::<T>(2.0);
-        let t = v.cross(x) * two;
-        (x + t * q0 + v.cross(t)).retag()
+        Column::from_array(quaternion_kernel::rotate(&self.q, x.as_array()))
     }
 
     /// q0² + q̲·q̄ − 1: how far the parameters have drifted from (4.6).
     #[must_use]
     pub fn norm_error(self) -> T {
-        dot4(&self.q, &self.q) - T::one()
+        quaternion_kernel::norm_error(&self.q)
     }
 
     /// The angle ϑ ∈ [0, π] of the rotation, 2 atan2(‖q̄‖, |q0|).
     #[must_use]
     pub fn angle(self) -> T {
-        let [q0, q1, q2, q3] = self.q;
-        let v = Column::<S, T>::new(q1, q2, q3).norm();
-        lit::<T>(2.0) * v.atan2(q0.abs())
+        quaternion_kernel::angle(&self.q)
     }
 
     /// The angle of the rotation that takes `self` to `other`, in [0, π].
     #[must_use]
     pub fn angle_to(self, other: Self) -> T {
-        (self.conjugate() * other).angle()
+        quaternion_kernel::angle_to(&self.q, &other.q)
     }
 
     /// The geodesic from `self` (t = 0) to `other` (t = 1), turning at a
@@ -398,31 +357,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// the parameters along the shorter arc (Shoemake 1985).
     #[must_use]
     pub fn slerp(self, other: Self, t: T) -> Self {
-        let mut end = other.q;
-        if dot4(&self.q, &other.q) < T::zero() {
-            end = end.map(|x| -x);
-        }
-        // The arc θ between the two unit 4-vectors from the chords,
-        // θ = 2 atan2(|b − a|, |b + a|): accurate for every arc, where
-        // acos(a·b) loses half the digits of a short one. sin(tθ)/sin θ is
-        // then accurate down to the smallest θ, so the linear weights are
-        // needed only for θ = 0.
-        let chord = |sign: T| {
-            let d: [T; 4] = core::array::from_fn(|i| end[i] + sign * self.q[i]);
-            dot4(&d, &d).sqrt()
-        };
-        let theta = lit::<T>(2.0) * chord(-T::one()).atan2(chord(T::one()));
-        let sin = theta.sin();
-        let (w0, w1) = if sin == T::zero() {
-            (T::one() - t, t)
-        } else {
-            (
-                ((T::one() - t) * theta).sin() / sin,
-                (t * theta).sin() / sin,
-            )
-        };
-        let q: [T; 4] = core::array::from_fn(|i| w0 * self.q[i] + w1 * end[i]);
-        Self::normalize(q).unwrap_or(self)
+        Self::from_array_unchecked(quaternion_kernel::slerp(&self.q, &other.q, t))
     }
 
     /// q̇ = ½ [0, −ω̲_r; ω̄^r, −ω̃^r_r] · q (4.13), from the angular velocity
@@ -447,19 +382,13 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
 
     /// (4.13) with `sign` on the ω̃ term: −1 for ω̄^r, +1 for ω̄^s.
     fn rate(self, w: [T; 3], sign: T) -> EulerParametersRate<S, R, T> {
-        let [q0, q1, q2, q3] = self.q;
-        let half = lit::<T>(0.5);
-        let q = Column::<S, T>::new(q1, q2, q3);
-        let w = Column::<S, T>::from_array(w);
-        let vector = w * q0 + w.cross(q) * sign;
-        let [v1, v2, v3] = vector.to_array();
-        EulerParametersRate::from_array([-w.dot(q) * half, v1 * half, v2 * half, v3 * half])
+        EulerParametersRate::from_array(quaternion_kernel::rate(&self.q, &w, sign))
     }
 
     /// [q0 q̲] · [q̇0; q̇̄] (4.14): zero for a rate that keeps (4.6).
     #[must_use]
     pub fn constraint_rate(self, rate: EulerParametersRate<S, R, T>) -> T {
-        dot4(&self.q, &rate.q)
+        quaternion_kernel::dot4(&self.q, &rate.q)
     }
 }
 
@@ -469,14 +398,7 @@ impl<S, R, Q, T: Scalar> Mul<EulerParameters<R, Q, T>> for EulerParameters<S, R,
     type Output = EulerParameters<S, Q, T>;
     #[inline]
     fn mul(self, other: EulerParameters<R, Q, T>) -> Self::Output {
-        let [a0, a1, a2, a3] = self.q;
-        let [b0, b1, b2, b3] = other.q;
-        EulerParameters::from_array_unchecked([
-            a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
-            a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
-            a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
-            a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
-        ])
+        EulerParameters::from_array_unchecked(quaternion_kernel::hamilton(&self.q, &other.q))
     }
 }
 

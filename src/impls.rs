@@ -4,37 +4,171 @@
 //! and the `approx` comparisons are implemented by hand: a derive would demand
 //! the same traits of the bases, which are uninhabited marker types.
 
-/// Element-wise helpers for a column's `[T; 3]`.
+/// Element-wise kernels for a column's `[T; 3]`, generic over the scalar
+/// only: the tagged impls call them, so that a new tag instantiates a
+/// one-line wrapper and nothing beneath it (no closure of a tag-generic body,
+/// which would be a new type, and a new `map`, for every tag).
 pub(crate) mod vector {
     use crate::mat3::V3;
-    pub(crate) fn zip<T: Copy>(a: V3<T>, b: V3<T>, f: impl Fn(T, T) -> T) -> V3<T> {
-        crate::mat3::zip(a, b, f)
+    use crate::Scalar;
+
+    /// `a + b`
+    #[inline]
+    pub(crate) fn add<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
+        crate::mat3::zip(a, b, |a, b| a + b)
     }
-    pub(crate) fn map<T: Copy>(a: V3<T>, f: impl Fn(T) -> T) -> V3<T> {
-        a.map(f)
+
+    /// `a − b`
+    #[inline]
+    pub(crate) fn sub<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
+        crate::mat3::zip(a, b, |a, b| a - b)
     }
-    pub(crate) fn elements<T: Copy>(a: &V3<T>) -> impl Iterator<Item = T> + '_ {
-        a.iter().copied()
+
+    /// `−a`
+    #[inline]
+    pub(crate) fn neg<T: Scalar>(a: V3<T>) -> V3<T> {
+        a.map(|a| -a)
     }
+
+    /// `a · k`
+    #[inline]
+    pub(crate) fn scale<T: Scalar>(a: V3<T>, k: T) -> V3<T> {
+        a.map(|x| x * k)
+    }
+
+    /// `a / k`
+    #[inline]
+    pub(crate) fn div<T: Scalar>(a: V3<T>, k: T) -> V3<T> {
+        a.map(|a| a / k)
+    }
+
+    #[inline]
     pub(crate) fn filled<T: Copy>(x: T) -> V3<T> {
         [x; 3]
     }
+
+    /// True when every element is finite.
+    #[inline]
+    pub(crate) fn is_finite<T: Scalar>(a: &V3<T>) -> bool {
+        a.iter().all(|x| x.is_finite())
+    }
+
+    pub(crate) fn abs_diff_eq<T>(a: &V3<T>, b: &V3<T>, epsilon: T) -> bool
+    where
+        T: approx::AbsDiffEq<Epsilon = T> + Copy,
+    {
+        super::elements::abs_diff_eq(a, b, epsilon)
+    }
+
+    pub(crate) fn relative_eq<T>(a: &V3<T>, b: &V3<T>, epsilon: T, max_relative: T) -> bool
+    where
+        T: approx::RelativeEq<Epsilon = T> + Copy,
+    {
+        super::elements::relative_eq(a, b, epsilon, max_relative)
+    }
+
+    pub(crate) fn ulps_eq<T>(a: &V3<T>, b: &V3<T>, epsilon: T, max_ulps: u32) -> bool
+    where
+        T: approx::UlpsEq<Epsilon = T> + Copy,
+    {
+        super::elements::ulps_eq(a, b, epsilon, max_ulps)
+    }
 }
 
-/// Element-wise helpers for a matrix's `[[T; 3]; 3]`.
+/// Element-wise kernels for a matrix's `[[T; 3]; 3]`, as [`vector`]'s.
 pub(crate) mod matrix {
     use crate::mat3::M3;
-    pub(crate) fn zip<T: Copy>(a: M3<T>, b: M3<T>, f: impl Fn(T, T) -> T) -> M3<T> {
-        crate::mat3::zip_m(a, b, f)
+    use crate::Scalar;
+
+    /// `a + b`
+    #[inline]
+    pub(crate) fn add<T: Scalar>(a: M3<T>, b: M3<T>) -> M3<T> {
+        crate::mat3::zip_m(a, b, |a, b| a + b)
     }
-    pub(crate) fn map<T: Copy>(a: M3<T>, f: impl Fn(T) -> T) -> M3<T> {
-        crate::mat3::map_m(a, f)
+
+    /// `a − b`
+    #[inline]
+    pub(crate) fn sub<T: Scalar>(a: M3<T>, b: M3<T>) -> M3<T> {
+        crate::mat3::zip_m(a, b, |a, b| a - b)
     }
-    pub(crate) fn elements<T: Copy>(a: &M3<T>) -> impl Iterator<Item = T> + '_ {
-        a.iter().flatten().copied()
+
+    /// `−a`
+    #[inline]
+    pub(crate) fn neg<T: Scalar>(a: M3<T>) -> M3<T> {
+        crate::mat3::map_m(a, |a| -a)
     }
+
+    /// `a · k`
+    #[inline]
+    pub(crate) fn scale<T: Scalar>(a: M3<T>, k: T) -> M3<T> {
+        a.map(|row| row.map(|x| x * k))
+    }
+
+    /// `a / k`
+    #[inline]
+    pub(crate) fn div<T: Scalar>(a: M3<T>, k: T) -> M3<T> {
+        crate::mat3::map_m(a, |a| a / k)
+    }
+
+    #[inline]
     pub(crate) fn filled<T: Copy>(x: T) -> M3<T> {
         [[x; 3]; 3]
+    }
+
+    /// True when every element is finite.
+    #[inline]
+    pub(crate) fn is_finite<T: Scalar>(a: &M3<T>) -> bool {
+        a.iter().flatten().all(|x| x.is_finite())
+    }
+
+    pub(crate) fn abs_diff_eq<T>(a: &M3<T>, b: &M3<T>, epsilon: T) -> bool
+    where
+        T: approx::AbsDiffEq<Epsilon = T> + Copy,
+    {
+        super::elements::abs_diff_eq(a.as_flattened(), b.as_flattened(), epsilon)
+    }
+
+    pub(crate) fn relative_eq<T>(a: &M3<T>, b: &M3<T>, epsilon: T, max_relative: T) -> bool
+    where
+        T: approx::RelativeEq<Epsilon = T> + Copy,
+    {
+        super::elements::relative_eq(a.as_flattened(), b.as_flattened(), epsilon, max_relative)
+    }
+
+    pub(crate) fn ulps_eq<T>(a: &M3<T>, b: &M3<T>, epsilon: T, max_ulps: u32) -> bool
+    where
+        T: approx::UlpsEq<Epsilon = T> + Copy,
+    {
+        super::elements::ulps_eq(a.as_flattened(), b.as_flattened(), epsilon, max_ulps)
+    }
+}
+
+/// The `approx` comparisons element by element, on slices of any length:
+/// the kernels behind every tagged type's `approx` impls.
+pub(crate) mod elements {
+    pub(crate) fn abs_diff_eq<T>(a: &[T], b: &[T], epsilon: T) -> bool
+    where
+        T: approx::AbsDiffEq<Epsilon = T> + Copy,
+    {
+        a.iter().zip(b).all(|(a, b)| a.abs_diff_eq(b, epsilon))
+    }
+
+    pub(crate) fn relative_eq<T>(a: &[T], b: &[T], epsilon: T, max_relative: T) -> bool
+    where
+        T: approx::RelativeEq<Epsilon = T> + Copy,
+    {
+        a.iter()
+            .zip(b)
+            .all(|(a, b)| a.relative_eq(b, epsilon, max_relative))
+    }
+
+    pub(crate) fn ulps_eq<T>(a: &[T], b: &[T], epsilon: T, max_ulps: u32) -> bool
+    where
+        T: approx::UlpsEq<Epsilon = T> + Copy,
+    {
+        a.iter()
+            .zip(b)
+            .all(|(a, b)| a.ulps_eq(b, epsilon, max_ulps))
     }
 }
 
@@ -83,10 +217,7 @@ macro_rules! tagged_common {
                 T::default_epsilon()
             }
             fn abs_diff_eq(&self, other: &Self, epsilon: T) -> bool {
-                use $crate::impls::$kind::elements;
-                elements(&self.$field)
-                    .zip(elements(&other.$field))
-                    .all(|(a, b)| a.abs_diff_eq(&b, epsilon))
+                $crate::impls::$kind::abs_diff_eq(&self.$field, &other.$field, epsilon)
             }
         }
 
@@ -98,10 +229,7 @@ macro_rules! tagged_common {
                 T::default_max_relative()
             }
             fn relative_eq(&self, other: &Self, epsilon: T, max_relative: T) -> bool {
-                use $crate::impls::$kind::elements;
-                elements(&self.$field)
-                    .zip(elements(&other.$field))
-                    .all(|(a, b)| a.relative_eq(&b, epsilon, max_relative))
+                $crate::impls::$kind::relative_eq(&self.$field, &other.$field, epsilon, max_relative)
             }
         }
 
@@ -113,10 +241,7 @@ macro_rules! tagged_common {
                 T::default_max_ulps()
             }
             fn ulps_eq(&self, other: &Self, epsilon: T, max_ulps: u32) -> bool {
-                use $crate::impls::$kind::elements;
-                elements(&self.$field)
-                    .zip(elements(&other.$field))
-                    .all(|(a, b)| a.ulps_eq(&b, epsilon, max_ulps))
+                $crate::impls::$kind::ulps_eq(&self.$field, &other.$field, epsilon, max_ulps)
             }
         }
     };
@@ -135,7 +260,7 @@ macro_rules! vector_space {
             type Output = Self;
             #[inline]
             fn add(self, rhs: Self) -> Self {
-                Self::from_data($crate::impls::$kind::zip(self.$field, rhs.$field, |a, b| a + b))
+                Self::from_data($crate::impls::$kind::add(self.$field, rhs.$field))
             }
         }
 
@@ -143,7 +268,7 @@ macro_rules! vector_space {
             type Output = Self;
             #[inline]
             fn sub(self, rhs: Self) -> Self {
-                Self::from_data($crate::impls::$kind::zip(self.$field, rhs.$field, |a, b| a - b))
+                Self::from_data($crate::impls::$kind::sub(self.$field, rhs.$field))
             }
         }
 
@@ -153,7 +278,7 @@ macro_rules! vector_space {
             type Output = Self;
             #[inline]
             fn neg(self) -> Self {
-                Self::from_data($crate::impls::$kind::map(self.$field, |a| -a))
+                Self::from_data($crate::impls::$kind::neg(self.$field))
             }
         }
 
@@ -161,41 +286,47 @@ macro_rules! vector_space {
             type Output = Self;
             #[inline]
             fn div(self, k: T) -> Self {
-                Self::from_data($crate::impls::$kind::map(self.$field, |a| a / k))
+                Self::from_data($crate::impls::$kind::div(self.$field, k))
             }
         }
 
         impl<$($tag,)+ T: $crate::Scalar> core::ops::AddAssign for $ty<$($tag,)+ T> {
             #[inline]
             fn add_assign(&mut self, rhs: Self) {
-                *self = *self + rhs;
+                self.$field = $crate::impls::$kind::add(self.$field, rhs.$field);
             }
         }
 
         impl<$($tag,)+ T: $crate::Scalar> core::ops::SubAssign for $ty<$($tag,)+ T> {
             #[inline]
             fn sub_assign(&mut self, rhs: Self) {
-                *self = *self - rhs;
+                self.$field = $crate::impls::$kind::sub(self.$field, rhs.$field);
             }
         }
 
         impl<$($tag,)+ T: $crate::Scalar> core::ops::MulAssign<T> for $ty<$($tag,)+ T> {
             #[inline]
             fn mul_assign(&mut self, k: T) {
-                *self = *self * k;
+                self.$field = $crate::impls::$kind::scale(self.$field, k);
             }
         }
 
         impl<$($tag,)+ T: $crate::Scalar> core::ops::DivAssign<T> for $ty<$($tag,)+ T> {
             #[inline]
             fn div_assign(&mut self, k: T) {
-                *self = *self / k;
+                self.$field = $crate::impls::$kind::div(self.$field, k);
             }
         }
 
         impl<$($tag,)+ T: $crate::Scalar> core::iter::Sum for $ty<$($tag,)+ T> {
             fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
-                iter.fold(Self::default(), |a, b| a + b)
+                // A loop, not `fold` with a closure: a closure here would be
+                // a new type, and a new `fold`, for every tag.
+                let mut sum = $crate::impls::$kind::filled(T::zero());
+                for x in iter {
+                    sum = $crate::impls::$kind::add(sum, x.$field);
+                }
+                Self::from_data(sum)
             }
         }
 

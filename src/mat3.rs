@@ -3,6 +3,7 @@
 //! typed operation and its untagged twin.
 
 use crate::scalar::Scalar;
+use crate::NormalizeError;
 
 pub(crate) type V3<T> = [T; 3];
 pub(crate) type M3<T> = [[T; 3]; 3];
@@ -110,4 +111,148 @@ pub(crate) fn tilde<T: Scalar>(x: &V3<T>) -> M3<T> {
 #[inline]
 pub(crate) fn outer<T: Scalar>(x: &V3<T>, u: &V3<T>) -> M3<T> {
     core::array::from_fn(|i| core::array::from_fn(|j| x[i] * u[j]))
+}
+
+/// The norm ‖x̄‖ of [`Column::norm`](crate::Column::norm): √(x²) when x² is
+/// finite and normal, else rescaled first.
+#[inline]
+pub(crate) fn norm<T: Scalar>(c: &V3<T>) -> T {
+    let n2 = dot(c, c);
+    if n2.is_finite() && n2 > T::min_positive_value() / T::epsilon() {
+        return n2.sqrt();
+    }
+    norm_rescaled(c)
+}
+
+#[cold]
+fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
+    if c.iter().any(|x| x.is_nan()) {
+        return T::nan();
+    }
+    let m = c.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+    if m == T::zero() || m.is_infinite() {
+        return m;
+    }
+    let scaled = crate::impls::vector::div(*c, m);
+    m * dot(&scaled, &scaled).sqrt()
+}
+
+/// The rescaling path of [`Column::try_normalize`](crate::Column::try_normalize).
+#[cold]
+pub(crate) fn try_normalize_rescaled<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> {
+    if !crate::impls::vector::is_finite(&c) {
+        return Err(NormalizeError::NotFinite);
+    }
+    let m = c.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+    if m == T::zero() {
+        return Err(NormalizeError::Zero);
+    }
+    let scaled = crate::impls::vector::div(c, m);
+    Ok(crate::impls::vector::div(scaled, norm(&scaled)))
+}
+
+/// The inverse of [`Tensor::try_inverse`](crate::Tensor::try_inverse): the
+/// transposed cofactors over the determinant, `None` if the determinant is
+/// zero or not finite or an element of the inverse is not finite.
+pub(crate) fn try_inverse<T: Scalar>(m: &M3<T>) -> Option<M3<T>> {
+    let det = det(m);
+    if det == T::zero() || !det.is_finite() {
+        return None;
+    }
+    let inverse = map_m(transpose(&cofactor(m)), |c| c / det);
+    crate::impls::matrix::is_finite(&inverse).then_some(inverse)
+}
+
+/// m11 + m22 + m33
+#[inline]
+pub(crate) fn trace<T: Scalar>(m: &M3<T>) -> T {
+    m[0][0] + m[1][1] + m[2][2]
+}
+
+/// mⁿ (m⁰ = I), by repeated squaring.
+pub(crate) fn powi<T: Scalar>(m: &M3<T>, n: u32) -> M3<T> {
+    let (mut result, mut base, mut n) = (identity(), *m, n);
+    while n > 0 {
+        if n & 1 == 1 {
+            result = mul(&result, &base);
+        }
+        base = mul(&base, &base);
+        n >>= 1;
+    }
+    result
+}
+
+/// ½(m + mᵀ)
+pub(crate) fn symmetric_part<T: Scalar>(m: &M3<T>) -> M3<T> {
+    use crate::impls::matrix;
+    matrix::scale(matrix::add(*m, transpose(m)), crate::scalar::lit::<T>(0.5))
+}
+
+/// ½(m − mᵀ)
+pub(crate) fn skew_part<T: Scalar>(m: &M3<T>) -> M3<T> {
+    use crate::impls::matrix;
+    matrix::scale(matrix::sub(*m, transpose(m)), crate::scalar::lit::<T>(0.5))
+}
+
+/// The axial column of m's skew-symmetric part, the inverse of [`tilde`].
+pub(crate) fn axial<T: Scalar>(m: &M3<T>) -> V3<T> {
+    let half: T = crate::scalar::lit::<T>(0.5);
+    [
+        (m[2][1] - m[1][2]) * half,
+        (m[0][2] - m[2][0]) * half,
+        (m[1][0] - m[0][1]) * half,
+    ]
+}
+
+/// e · m · eᵀ: the change of base of (1.20).
+#[inline]
+pub(crate) fn change_base<T: Scalar>(e: &M3<T>, m: &M3<T>) -> M3<T> {
+    mul(&mul(e, m), &transpose(e))
+}
+
+/// The rotation through `angle` about ē_1.
+#[inline]
+pub(crate) fn about_e1<T: Scalar>(angle: T) -> M3<T> {
+    let (s, c) = angle.sin_cos();
+    let (o, l) = (T::zero(), T::one());
+    [[l, o, o], [o, c, -s], [o, s, c]]
+}
+
+/// The rotation through `angle` about ē_2.
+#[inline]
+pub(crate) fn about_e2<T: Scalar>(angle: T) -> M3<T> {
+    let (s, c) = angle.sin_cos();
+    let (o, l) = (T::zero(), T::one());
+    [[c, o, s], [o, l, o], [-s, o, c]]
+}
+
+/// The rotation through `angle` about ē_3.
+#[inline]
+pub(crate) fn about_e3<T: Scalar>(angle: T) -> M3<T> {
+    let (s, c) = angle.sin_cos();
+    let (o, l) = (T::zero(), T::one());
+    [[c, -s, o], [s, c, o], [o, o, l]]
+}
+
+/// The series (2.7) of [`Rotation::exp_series`](crate::Rotation::exp_series),
+/// summed to `terms` terms.
+pub(crate) fn exp_series<T: Scalar>(rotation_vector: &V3<T>, terms: u32) -> M3<T> {
+    use crate::impls::matrix;
+    let generator = tilde(rotation_vector);
+    let mut term = identity();
+    let mut sum = matrix::filled(T::zero());
+    for n in 0..terms {
+        sum = matrix::add(sum, term);
+        term = matrix::div(
+            mul(&term, &generator),
+            T::from(n + 1).unwrap_or_else(T::nan),
+        );
+    }
+    sum
+}
+
+/// I + ϑã (2.20).
+#[inline]
+pub(crate) fn first_order<T: Scalar>(rotation_vector: &V3<T>) -> M3<T> {
+    crate::impls::matrix::add(identity(), tilde(rotation_vector))
 }

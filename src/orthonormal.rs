@@ -253,8 +253,10 @@ macro_rules! rotation_matrix_api {
                 rows: [[T; 3]; 3],
                 tolerance: T,
             ) -> Result<Self, $crate::RotationMatrixError<T>> {
-                $crate::orthonormal::check(&rows, tolerance)?;
-                Ok(Self::from_rows_unchecked(rows))
+                match $crate::orthonormal::check(&rows, tolerance) {
+                    Ok(()) => Ok(Self::from_rows_unchecked(rows)),
+                    Err(e) => Err(e),
+                }
             }
 
             #[doc = concat!("The rotation nearest to `rows`, as ", $symbol, ": the repair for a matrix that has drifted.")]
@@ -272,7 +274,10 @@ macro_rules! rotation_matrix_api {
             pub fn orthonormalize(
                 rows: [[T; 3]; 3],
             ) -> Result<Self, $crate::RotationMatrixError<T>> {
-                $crate::orthonormal::nearest_rotation(&rows).map(Self::from_rows_unchecked)
+                match $crate::orthonormal::nearest_rotation(&rows) {
+                    Ok(rows) => Ok(Self::from_rows_unchecked(rows)),
+                    Err(e) => Err(e),
+                }
             }
 
             /// max |(E·Eᵀ − I)_ij|: how far the matrix has drifted from

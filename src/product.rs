@@ -16,6 +16,7 @@
 
 use core::ops::Mul;
 
+use crate::impls::{matrix, vector};
 use crate::mat3;
 use crate::{Column, Rotation, Row, Scalar, Tensor, Transform};
 
@@ -24,7 +25,7 @@ impl<A, T: Scalar> Mul<T> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn mul(self, k: T) -> Column<A, T> {
-        Column::from_array(self.to_array().map(|x| x * k))
+        Column::from_array(vector::scale(self.to_array(), k))
     }
 }
 
@@ -33,7 +34,7 @@ impl<A, T: Scalar> Mul<T> for Row<A, T> {
     type Output = Row<A, T>;
     #[inline]
     fn mul(self, k: T) -> Row<A, T> {
-        Row::from_array(self.to_array().map(|x| x * k))
+        Row::from_array(vector::scale(self.to_array(), k))
     }
 }
 
@@ -42,7 +43,7 @@ impl<A, B, T: Scalar> Mul<T> for Tensor<A, B, T> {
     type Output = Tensor<A, B, T>;
     #[inline]
     fn mul(self, k: T) -> Tensor<A, B, T> {
-        Tensor::from_rows(self.to_rows().map(|row| row.map(|x| x * k)))
+        Tensor::from_rows(matrix::scale(self.to_rows(), k))
     }
 }
 
@@ -60,7 +61,7 @@ impl<A, B, T: Scalar> Mul<Row<B, T>> for Column<A, T> {
     type Output = Tensor<A, B, T>;
     #[inline]
     fn mul(self, u: Row<B, T>) -> Tensor<A, B, T> {
-        self.dyad(u.transpose())
+        Tensor::from_rows(mat3::outer(self.as_array(), u.as_array()))
     }
 }
 

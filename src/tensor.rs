@@ -5,7 +5,7 @@ use core::fmt;
 use core::marker::PhantomData;
 use core::ops::Index;
 
-use crate::impls::{tagged_common, vector_space};
+use crate::impls::{matrix, tagged_common, vector_space};
 use crate::mat3::{self, M3};
 use crate::notation::{display_by_notation, write_rows, Notation};
 use crate::notation::{write_latex_lower, write_latex_matrix, write_latex_upper};
@@ -85,7 +85,12 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     /// The tensor whose columns are x̄_1^a, x̄_2^a, x̄_3^a.
     #[must_use]
     pub fn from_columns(columns: [Column<A, T>; 3]) -> Self {
-        Self::from_rows(mat3::transpose(&columns.map(Column::to_array)))
+        let [x1, x2, x3] = columns;
+        Self::from_rows(mat3::transpose(&[
+            x1.to_array(),
+            x2.to_array(),
+            x3.to_array(),
+        ]))
     }
 
     /// Column `j` (0, 1 or 2), a column in base a.
@@ -124,22 +129,16 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     /// the determinant is zero or not finite.
     #[must_use]
     pub fn try_inverse(self) -> Option<Tensor<B, A, T>> {
-        let det = self.determinant();
-        if det == T::zero() || !det.is_finite() {
-            return None;
+        match mat3::try_inverse(&self.rows) {
+            Some(inverse) => Some(Tensor::from_rows(inverse)),
+            None => None,
         }
-        let inverse = mat3::map_m(mat3::transpose(&mat3::cofactor(&self.rows)), |c| c / det);
-        inverse
-            .iter()
-            .flatten()
-            .all(|x| x.is_finite())
-            .then(|| Tensor::from_rows(inverse))
     }
 
     /// True when every element is finite.
     #[must_use]
     pub fn is_finite(self) -> bool {
-        self.rows.iter().flatten().all(|x| x.is_finite())
+        matrix::is_finite(&self.rows)
     }
 }
 
@@ -154,46 +153,32 @@ impl<A, T: Scalar> Tensor<A, A, T> {
     /// The trace X11 + X22 + X33.
     #[must_use]
     pub fn trace(self) -> T {
-        self.rows[0][0] + self.rows[1][1] + self.rows[2][2]
+        mat3::trace(&self.rows)
     }
 
     /// The power Xⁿ (X⁰ = I), by repeated squaring.
     #[must_use]
     pub fn powi(self, n: u32) -> Self {
-        let (mut result, mut base, mut n) = (Self::identity(), self, n);
-        while n > 0 {
-            if n & 1 == 1 {
-                result = result * base;
-            }
-            base = base * base;
-            n >>= 1;
-        }
-        result
+        Self::from_rows(mat3::powi(&self.rows, n))
     }
 
     /// The symmetric part ½(X + Xᵀ).
     #[must_use]
     pub fn symmetric_part(self) -> Self {
-        (self + self.transpose()) * crate::scalar::lit::<T>(0.5)
+        Self::from_rows(mat3::symmetric_part(&self.rows))
     }
 
     /// The skew-symmetric part ½(X − Xᵀ).
     #[must_use]
     pub fn skew_part(self) -> Self {
-        (self - self.transpose()) * crate::scalar::lit::<T>(0.5)
+        Self::from_rows(mat3::skew_part(&self.rows))
     }
 
     /// The axial column x̄ of the skew-symmetric part: the inverse of
     /// [`Column::tilde`], so that `x.tilde().axial() == x`.
     #[must_use]
     pub fn axial(self) -> Column<A, T> {
-        let m = &self.rows;
-        let half: T = crate::scalar::lit::<T>(0.5);
-        Column::new(
-            (m[2][1] - m[1][2]) * half,
-            (m[0][2] - m[2][0]) * half,
-            (m[1][0] - m[0][1]) * half,
-        )
+        Column::from_array(mat3::axial(&self.rows))
     }
 }
 

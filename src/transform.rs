@@ -77,7 +77,12 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     /// # Errors
     /// As [`try_from_rows`](Self::try_from_rows).
     pub fn try_from_columns(columns: [Column<S, T>; 3]) -> Result<Self, RotationMatrixError<T>> {
-        Self::try_from_rows(mat3::transpose(&columns.map(Column::to_array)))
+        let [x1, x2, x3] = columns;
+        Self::try_from_rows(mat3::transpose(&[
+            x1.to_array(),
+            x2.to_array(),
+            x3.to_array(),
+        ]))
     }
 
     /// The transpose [E^s_r]ᵀ = E^r_s (1.15), which is the inverse.

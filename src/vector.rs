@@ -4,7 +4,7 @@ use core::fmt;
 use core::marker::PhantomData;
 use core::ops::Index;
 
-use crate::impls::{tagged_common, vector_space};
+use crate::impls::{tagged_common, vector, vector_space};
 use crate::mat3::{self, V3};
 use crate::notation::{
     display_by_notation, split_first_char, write_list, Notation, OVERBAR, UNDERBAR,
@@ -50,7 +50,7 @@ impl<A, T: Scalar> core::ops::Add<Column<A, T>> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn add(self, u: Column<A, T>) -> Column<A, T> {
-        Column::from_array(mat3::zip(self.components, u.components, |a, b| a + b))
+        Column::from_array(vector::add(self.components, u.components))
     }
 }
 
@@ -59,7 +59,7 @@ impl<A, T: Scalar> core::ops::Sub<Column<A, T>> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn sub(self, u: Column<A, T>) -> Column<A, T> {
-        Column::from_array(mat3::zip(self.components, u.components, |a, b| a - b))
+        Column::from_array(vector::sub(self.components, u.components))
     }
 }
 vector_space!(Row<A>, components, vector);
@@ -147,7 +147,7 @@ macro_rules! components_api {
             #[must_use]
             #[inline]
             pub fn is_finite(self) -> bool {
-                self.components.iter().all(|x| x.is_finite())
+                vector::is_finite(&self.components)
             }
         }
 
@@ -202,7 +202,7 @@ impl<A, T: Scalar> Column<A, T> {
     #[must_use]
     #[inline]
     pub fn norm_squared(self) -> T {
-        self.dot(self)
+        mat3::dot(&self.components, &self.components)
     }
 
     /// The norm ‖x̄‖ = √(x̲ · x̄) (1.4b).
@@ -213,24 +213,7 @@ impl<A, T: Scalar> Column<A, T> {
     #[must_use]
     #[inline]
     pub fn norm(self) -> T {
-        let n2 = self.norm_squared();
-        if n2.is_finite() && n2 > T::min_positive_value() / T::epsilon() {
-            return n2.sqrt();
-        }
-        self.norm_rescaled()
-    }
-
-    #[cold]
-    fn norm_rescaled(self) -> T {
-        let c = self.components;
-        if c.iter().any(|x| x.is_nan()) {
-            return T::nan();
-        }
-        let m = c.iter().fold(T::zero(), |m, x| m.max(x.abs()));
-        if m == T::zero() || m.is_infinite() {
-            return m;
-        }
-        m * (self / m).norm_squared().sqrt()
+        mat3::norm(&self.components)
     }
 
     /// The unit column x̄ / ‖x̄‖ in the same base.
@@ -259,18 +242,10 @@ impl<A, T: Scalar> Column<A, T> {
 
     #[cold]
     fn try_normalize_rescaled(self) -> Result<Self, NormalizeError> {
-        if !self.is_finite() {
-            return Err(NormalizeError::NotFinite);
+        match mat3::try_normalize_rescaled(self.components) {
+            Ok(unit) => Ok(Self::from_array(unit)),
+            Err(e) => Err(e),
         }
-        let m = self
-            .components
-            .iter()
-            .fold(T::zero(), |m, x| m.max(x.abs()));
-        if m == T::zero() {
-            return Err(NormalizeError::Zero);
-        }
-        let scaled = self / m;
-        Ok(scaled / scaled.norm())
     }
 
     /// The vector product x̄ × ū (1.7a), for two columns of the same base.

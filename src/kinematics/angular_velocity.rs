@@ -108,7 +108,7 @@ macro_rules! three_base_vector {
             /// The magnitude.
             #[must_use]
             pub fn norm(self) -> T {
-                self.to_column().norm()
+                crate::mat3::norm(&self.components)
             }
         }
 
@@ -117,7 +117,7 @@ macro_rules! three_base_vector {
             type Output = $ty<P, Q, A, T>;
             #[inline]
             fn mul(self, w: $ty<P, Q, B, T>) -> Self::Output {
-                $ty::from_array((self * w.to_column()).to_array())
+                $ty::from_array(crate::mat3::mul_vec(self.as_rows(), &w.components))
             }
         }
 
@@ -126,7 +126,7 @@ macro_rules! three_base_vector {
             type Output = $ty<S, R, E, T>;
             #[inline]
             fn neg(self) -> Self::Output {
-                $ty::from_array(self.components.map(|x| -x))
+                $ty::from_array(crate::impls::vector::neg(self.components))
             }
         }
 
@@ -135,7 +135,7 @@ macro_rules! three_base_vector {
             type Output = Self;
             #[inline]
             fn mul(self, k: T) -> Self {
-                Self::from_array(self.components.map(|x| x * k))
+                Self::from_array(crate::impls::vector::scale(self.components, k))
             }
         }
     };
@@ -149,7 +149,7 @@ impl<Q, R, S, E, T: Scalar> Add<AngularVelocity<R, S, E, T>> for AngularVelocity
     type Output = AngularVelocity<Q, S, E, T>;
     #[inline]
     fn add(self, w_rs: AngularVelocity<R, S, E, T>) -> Self::Output {
-        AngularVelocity::from_array((self.to_column() + w_rs.to_column()).to_array())
+        AngularVelocity::from_array(crate::impls::vector::add(self.components, w_rs.components))
     }
 }
 
@@ -158,7 +158,7 @@ impl<Q, R, S, E, T: Scalar> Sub<AngularVelocity<R, S, E, T>> for AngularVelocity
     type Output = AngularVelocity<Q, R, E, T>;
     #[inline]
     fn sub(self, w_rs: AngularVelocity<R, S, E, T>) -> Self::Output {
-        AngularVelocity::from_array((self.to_column() - w_rs.to_column()).to_array())
+        AngularVelocity::from_array(crate::impls::vector::sub(self.components, w_rs.components))
     }
 }
 
@@ -167,13 +167,13 @@ impl<R, S, E, T: Scalar> AngularVelocity<R, S, E, T> {
     /// a tensor of rate order 1.
     #[must_use]
     pub fn tilde(self) -> TensorRate<E, E, Order1, T> {
-        TensorRate::from_rows(self.to_column().tilde().to_rows())
+        TensorRate::from_rows(crate::mat3::tilde(&self.components))
     }
 
     /// ω̄ × x̄ (3.7): the velocity of a vector x̄ fixed in r, seen from s.
     #[must_use]
     pub fn cross(self, x: Column<E, T>) -> Column<E, T> {
-        self.to_column().cross(x)
+        Column::from_array(crate::mat3::cross(&self.components, x.as_array()))
     }
 }
 
@@ -183,7 +183,7 @@ impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularVelocity<R, S, E, T> {
     type Output = Column<E, T>;
     #[inline]
     fn mul(self, dt: TimeStep<T>) -> Column<E, T> {
-        self.to_column() * dt.0
+        Column::from_array(crate::impls::vector::scale(self.components, dt.0))
     }
 }
 
@@ -193,7 +193,7 @@ impl<R, S, E, T: Scalar> Add for AngularAcceleration<R, S, E, T> {
     type Output = Self;
     #[inline]
     fn add(self, other: Self) -> Self {
-        Self::from_array((self.to_column() + other.to_column()).to_array())
+        Self::from_array(crate::impls::vector::add(self.components, other.components))
     }
 }
 
@@ -202,7 +202,7 @@ impl<R, S, E, T: Scalar> Sub for AngularAcceleration<R, S, E, T> {
     type Output = Self;
     #[inline]
     fn sub(self, other: Self) -> Self {
-        Self::from_array((self.to_column() - other.to_column()).to_array())
+        Self::from_array(crate::impls::vector::sub(self.components, other.components))
     }
 }
 
@@ -211,7 +211,7 @@ impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularAcceleration<R, S, E, T> {
     type Output = AngularVelocity<R, S, E, T>;
     #[inline]
     fn mul(self, dt: TimeStep<T>) -> Self::Output {
-        AngularVelocity::from_array((self.to_column() * dt.0).to_array())
+        AngularVelocity::from_array(crate::impls::vector::scale(self.components, dt.0))
     }
 }
 
@@ -224,7 +224,10 @@ impl<R, S, T: Scalar> AngularAcceleration<R, S, R, T> {
         after: AngularVelocity<R, S, R, T>,
         dt: TimeStep<T>,
     ) -> Self {
-        Self::from_array(((after.to_column() - before.to_column()) / dt.0).to_array())
+        Self::from_array(crate::impls::vector::div(
+            crate::impls::vector::sub(after.components, before.components),
+            dt.0,
+        ))
     }
 }
 
@@ -237,7 +240,10 @@ impl<R, S, T: Scalar> AngularAcceleration<R, S, S, T> {
         after: AngularVelocity<R, S, S, T>,
         dt: TimeStep<T>,
     ) -> Self {
-        Self::from_array(((after.to_column() - before.to_column()) / dt.0).to_array())
+        Self::from_array(crate::impls::vector::div(
+            crate::impls::vector::sub(after.components, before.components),
+            dt.0,
+        ))
     }
 }
 

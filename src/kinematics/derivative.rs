@@ -124,7 +124,7 @@ impl<A, W, N, T: Scalar> Derivative<A, W, N, T> {
     /// The norm, as [`Column::norm`].
     #[must_use]
     pub fn norm(self) -> T {
-        self.to_column().norm()
+        crate::mat3::norm(&self.components)
     }
 }
 
@@ -143,7 +143,7 @@ impl<A, W, N: Lower, T: Scalar> Mul<TimeStep<T>> for Derivative<A, W, N, T> {
     type Output = Derivative<A, W, N::Down, T>;
     #[inline]
     fn mul(self, dt: TimeStep<T>) -> Self::Output {
-        Derivative::from_array(self.components.map(|x| x * dt.0))
+        Derivative::from_array(crate::impls::vector::scale(self.components, dt.0))
     }
 }
 
@@ -152,7 +152,7 @@ impl<A, W, N: Raise, T: Scalar> Div<TimeStep<T>> for Derivative<A, W, N, T> {
     type Output = Derivative<A, W, N::Up, T>;
     #[inline]
     fn div(self, dt: TimeStep<T>) -> Self::Output {
-        Derivative::from_array(self.components.map(|x| x / dt.0))
+        Derivative::from_array(crate::impls::vector::div(self.components, dt.0))
     }
 }
 
@@ -162,7 +162,7 @@ impl<A, T: Scalar> Div<TimeStep<T>> for Column<A, T> {
     type Output = Derivative<A, A, Order1, T>;
     #[inline]
     fn div(self, dt: TimeStep<T>) -> Self::Output {
-        Derivative::from_array(self.to_array().map(|x| x / dt.0))
+        Derivative::from_array(crate::impls::vector::div(self.to_array(), dt.0))
     }
 }
 
@@ -172,7 +172,7 @@ impl<A, T: Scalar> Add<Derivative<A, A, Order0, T>> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn add(self, step: Derivative<A, A, Order0, T>) -> Column<A, T> {
-        self + step.to_column()
+        Column::from_array(crate::impls::vector::add(self.to_array(), step.components))
     }
 }
 
@@ -181,7 +181,7 @@ impl<A, T: Scalar> Add<Column<A, T>> for Derivative<A, A, Order0, T> {
     type Output = Column<A, T>;
     #[inline]
     fn add(self, x: Column<A, T>) -> Column<A, T> {
-        self.to_column() + x
+        Column::from_array(crate::impls::vector::add(self.components, x.to_array()))
     }
 }
 
@@ -191,7 +191,7 @@ impl<A, B, W, N, T: Scalar> Mul<Derivative<B, W, N, T>> for Transform<A, B, T> {
     type Output = Derivative<A, W, N, T>;
     #[inline]
     fn mul(self, d: Derivative<B, W, N, T>) -> Self::Output {
-        Derivative::from_array((self * d.to_column()).to_array())
+        Derivative::from_array(crate::mat3::mul_vec(self.as_rows(), &d.components))
     }
 }
 
@@ -200,7 +200,7 @@ impl<A, W, N, T: Scalar> Mul<Derivative<A, W, N, T>> for Rotation<A, T> {
     type Output = Derivative<A, W, N, T>;
     #[inline]
     fn mul(self, d: Derivative<A, W, N, T>) -> Self::Output {
-        Derivative::from_array((self * d.to_column()).to_array())
+        Derivative::from_array(crate::mat3::mul_vec(self.as_rows(), &d.components))
     }
 }
 
@@ -309,7 +309,7 @@ impl<A, B, N, T: Scalar> TensorRate<A, B, N, T> {
     /// The transpose, with the indices swapped.
     #[must_use]
     pub fn transpose(self) -> TensorRate<B, A, N, T> {
-        TensorRate::from_rows(self.to_tensor().transpose().to_rows())
+        TensorRate::from_rows(crate::mat3::transpose(&self.rows))
     }
 }
 
@@ -318,7 +318,7 @@ impl<A, N, T: Scalar> TensorRate<A, A, N, T> {
     /// ω̄ from ω̃.
     #[must_use]
     pub fn axial(self) -> Derivative<A, A, N, T> {
-        Derivative::from_array(self.to_tensor().axial().to_array())
+        Derivative::from_array(crate::mat3::axial(&self.rows))
     }
 }
 
@@ -327,7 +327,7 @@ impl<A, B, C, N, T: Scalar> Mul<TensorRate<B, C, N, T>> for Transform<A, B, T> {
     type Output = TensorRate<A, C, N, T>;
     #[inline]
     fn mul(self, x: TensorRate<B, C, N, T>) -> Self::Output {
-        TensorRate::from_rows((self * x.to_tensor()).to_rows())
+        TensorRate::from_rows(crate::mat3::mul(self.as_rows(), &x.rows))
     }
 }
 
@@ -336,7 +336,7 @@ impl<A, B, C, N, T: Scalar> Mul<Transform<B, C, T>> for TensorRate<A, B, N, T> {
     type Output = TensorRate<A, C, N, T>;
     #[inline]
     fn mul(self, e: Transform<B, C, T>) -> Self::Output {
-        TensorRate::from_rows((self.to_tensor() * e).to_rows())
+        TensorRate::from_rows(crate::mat3::mul(&self.rows, e.as_rows()))
     }
 }
 
@@ -345,7 +345,7 @@ impl<A, B, N: Lower, T: Scalar> Mul<TimeStep<T>> for TensorRate<A, B, N, T> {
     type Output = TensorRate<A, B, N::Down, T>;
     #[inline]
     fn mul(self, dt: TimeStep<T>) -> Self::Output {
-        TensorRate::from_rows(self.rows.map(|r| r.map(|x| x * dt.0)))
+        TensorRate::from_rows(crate::impls::matrix::scale(self.rows, dt.0))
     }
 }
 
@@ -374,7 +374,7 @@ impl<A, W, N, T: Scalar> Mul<T> for Derivative<A, W, N, T> {
     type Output = Self;
     #[inline]
     fn mul(self, k: T) -> Self {
-        Self::from_array(self.components.map(|x| x * k))
+        Self::from_array(crate::impls::vector::scale(self.components, k))
     }
 }
 
@@ -383,7 +383,7 @@ impl<A, B, N, T: Scalar> Mul<T> for TensorRate<A, B, N, T> {
     type Output = Self;
     #[inline]
     fn mul(self, k: T) -> Self {
-        Self::from_rows(self.rows.map(|r| r.map(|x| x * k)))
+        Self::from_rows(crate::impls::matrix::scale(self.rows, k))
     }
 }
 

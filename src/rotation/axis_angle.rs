@@ -118,9 +118,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// A NaN or infinite angle gives a matrix of NaN.
     #[must_use]
     pub fn about_e1(angle: T) -> Self {
-        let (s, c) = angle.sin_cos();
-        let (o, l) = (T::zero(), T::one());
-        Self::from_rows_unchecked([[l, o, o], [o, c, -s], [o, s, c]])
+        Self::from_rows_unchecked(crate::mat3::about_e1(angle))
     }
 
     /// The rotation through `angle` about ē_2 of the base.
@@ -128,9 +126,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// A NaN or infinite angle gives a matrix of NaN.
     #[must_use]
     pub fn about_e2(angle: T) -> Self {
-        let (s, c) = angle.sin_cos();
-        let (o, l) = (T::zero(), T::one());
-        Self::from_rows_unchecked([[c, o, s], [o, l, o], [-s, o, c]])
+        Self::from_rows_unchecked(crate::mat3::about_e2(angle))
     }
 
     /// The rotation through `angle` about ē_3 of the base.
@@ -138,9 +134,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// A NaN or infinite angle gives a matrix of NaN.
     #[must_use]
     pub fn about_e3(angle: T) -> Self {
-        let (s, c) = angle.sin_cos();
-        let (o, l) = (T::zero(), T::one());
-        Self::from_rows_unchecked([[c, -s, o], [s, c, o], [o, o, l]])
+        Self::from_rows_unchecked(crate::mat3::about_e3(angle))
     }
 
     /// The unit axis ā and the angle ϑ ∈ [0, π] of the rotation: the inverse
@@ -170,19 +164,13 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// ```
     #[must_use]
     pub fn axis_angle(self) -> (Column<S, T>, T) {
-        let [q0, q1, q2, q3] = quaternion_kernel::from_matrix(self.as_rows());
-        let vector = Column::<S, T>::new(q1, q2, q3);
-        let half_sin = vector.norm();
-        if half_sin == T::zero() {
-            return (Column::e1(), T::zero());
-        }
-        let angle = lit::<T>(2.0) * half_sin.atan2(q0);
-        (vector / half_sin, angle)
+        let (axis, angle) = quaternion_kernel::axis_angle(self.as_rows());
+        (Column::from_array(axis), angle)
     }
 
     /// The angle ϑ ∈ [0, π] of the rotation, as [`axis_angle`](Self::axis_angle).
     #[must_use]
     pub fn angle(self) -> T {
-        self.axis_angle().1
+        quaternion_kernel::axis_angle(self.as_rows()).1
     }
 }

@@ -53,8 +53,8 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// not specified.
     #[must_use]
     pub fn log(self) -> Column<S, T> {
-        let (axis, angle) = self.axis_angle();
-        axis * angle
+        let (axis, angle) = super::quaternion_kernel::axis_angle(self.as_rows());
+        Column::from_array(crate::impls::vector::scale(axis, angle))
     }
 
     /// The series (2.7), I + ϑã + (ϑã)²/2! + … + (ϑã)ⁿ⁻¹/(n − 1)!, summed to
@@ -64,14 +64,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// `exp` for computing.
     #[must_use]
     pub fn exp_series(rotation_vector: Column<S, T>, terms: u32) -> Tensor<S, S, T> {
-        let generator = rotation_vector.tilde();
-        let mut term = Tensor::identity();
-        let mut sum = Tensor::zero();
-        for n in 0..terms {
-            sum += term;
-            term = term * generator / T::from(n + 1).unwrap_or_else(T::nan);
-        }
-        sum
+        Tensor::from_rows(mat3::exp_series(rotation_vector.as_array(), terms))
     }
 
     /// The first-order rotation ΔR̄ ≈ I + Δϑ ã (2.20) of a small rotation
@@ -80,6 +73,6 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// add and commute (2.22)–(2.24), not a way to build a rotation.
     #[must_use]
     pub fn first_order(rotation_vector: Column<S, T>) -> Tensor<S, S, T> {
-        Tensor::from_rows(mat3::identity()) + rotation_vector.tilde()
+        Tensor::from_rows(mat3::first_order(rotation_vector.as_array()))
     }
 }

@@ -1,5 +1,6 @@
 //! The distance between two rotations and the geodesic between them.
 
+use crate::mat3::{self, M3};
 use crate::{Rotation, Scalar};
 
 impl<S, T: Scalar> Rotation<S, T> {
@@ -8,7 +9,11 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// the rotation group, and 0 only when they are equal.
     #[must_use]
     pub fn angle_to(self, other: Self) -> T {
-        (other * self.transpose()).angle()
+        super::quaternion_kernel::axis_angle(&mat3::mul(
+            other.as_rows(),
+            &mat3::transpose(self.as_rows()),
+        ))
+        .1
     }
 
     /// The rotation a fraction `t` of the way from `self` (t = 0) to `other`
@@ -20,7 +25,17 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// paths; which is taken is not specified.
     #[must_use]
     pub fn slerp(self, other: Self, t: T) -> Self {
-        let step = (other * self.transpose()).log();
-        Self::exp(step * t) * self
+        Self::from_rows_unchecked(slerp(self.as_rows(), other.as_rows(), t))
     }
+}
+
+/// [`Rotation::slerp`] on the rows: e^{t·log(R̄₁·R̄₀ᵀ)} · R̄₀, computed with
+/// the untagged `Rotation<()>`, once for each scalar type.
+fn slerp<T: Scalar>(from: &M3<T>, to: &M3<T>, t: T) -> M3<T> {
+    let (from, to) = (
+        Rotation::<(), T>::from_rows_unchecked(*from),
+        Rotation::<(), T>::from_rows_unchecked(*to),
+    );
+    let step = (to * from.transpose()).log();
+    (Rotation::exp(step * t) * from).to_rows()
 }

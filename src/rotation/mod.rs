@@ -82,8 +82,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// The rotation expressed in base r: R^r_r = E^r_s · R^s_s · E^s_r (1.20).
     #[must_use]
     pub fn expressed_in<R>(self, e_rs: Transform<R, S, T>) -> Rotation<R, T> {
-        let tensor = e_rs * self.to_tensor() * e_rs.transpose();
-        Rotation::from_rows_unchecked(tensor.to_rows())
+        Rotation::from_rows_unchecked(mat3::change_base(e_rs.as_rows(), &self.rows))
     }
 
     /// R^r_r = R^s_s (1.20): the same rotation, tagged with the base r that it

@@ -1,8 +1,10 @@
 //! Unit quaternions (Euler parameters) on plain arrays, scalar first: the
 //! kernel behind `axis_angle`, `log` and, in section 4, the Euler parameters.
 
-use crate::mat3::M3;
-use crate::scalar::Scalar;
+use crate::impls::vector;
+use crate::mat3::{self, M3, V3};
+use crate::scalar::{lit, Scalar};
+use crate::{AxisAngleError, Column, EulerParameters, EulerParametersError, NormalizeError};
 
 /// The unit quaternion [q0, q1, q2, q3] of a rotation matrix, with q0 ≥ 0.
 ///
@@ -81,6 +83,191 @@ pub(crate) fn to_matrix<T: Scalar>(q: &[T; 4]) -> M3<T> {
             diagonal(q1, q2),
         ],
     ]
+}
+
+/// q0² + q̲·q̄ over four elements, a · b.
+#[inline]
+pub(crate) fn dot4<T: Scalar>(a: &[T; 4], b: &[T; 4]) -> T {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+}
+
+/// The identity (1, 0̄).
+#[inline]
+pub(crate) fn identity<T: Scalar>() -> [T; 4] {
+    let o = T::zero();
+    [T::one(), o, o, o]
+}
+
+/// The checks of [`EulerParameters::try_from_array`](crate::EulerParameters::try_from_array):
+/// finite, and of unit norm within the default tolerance (4.6).
+pub(crate) fn check_unit<T: Scalar>(q: &[T; 4]) -> Result<(), EulerParametersError<T>> {
+    if let Some(index) = q.iter().position(|x| !x.is_finite()) {
+        return Err(EulerParametersError::NotFinite { index });
+    }
+    let deviation = dot4(q, q) - T::one();
+    let tolerance = crate::orthonormal::default_tolerance();
+    if deviation.abs() > tolerance {
+        return Err(EulerParametersError::NotUnit {
+            deviation,
+            tolerance,
+        });
+    }
+    Ok(())
+}
+
+/// [`EulerParameters::try_from_xyzw`](crate::EulerParameters::try_from_xyzw):
+/// `[q0, q1, q2, q3]` from `[q1, q2, q3, q0]`, checked.
+pub(crate) fn from_xyzw<T: Scalar>(xyzw: [T; 4]) -> Result<[T; 4], EulerParametersError<T>> {
+    // Checked here, in the order given, so that `index` is the first
+    // offending component of `xyzw` (not of the reordered array).
+    if let Some(index) = xyzw.iter().position(|x| !x.is_finite()) {
+        return Err(EulerParametersError::NotFinite { index });
+    }
+    let [x, y, z, w] = xyzw;
+    let q = [w, x, y, z];
+    check_unit(&q)?;
+    Ok(q)
+}
+
+/// q0 = cos(ϑ/2), q̄ = sin(ϑ/2) ā (4.2) for any non-zero finite axis,
+/// canonical.
+pub(crate) fn from_axis_angle<T: Scalar>(axis: [T; 3], angle: T) -> Result<[T; 4], AxisAngleError> {
+    if !angle.is_finite() {
+        return Err(AxisAngleError::NonFiniteAngle);
+    }
+    let a = Column::<(), T>::from_array(axis)
+        .try_normalize()
+        .map_err(|e| match e {
+            NormalizeError::Zero => AxisAngleError::ZeroAxis,
+            NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
+        })?;
+    let (sin, cos) = (angle * lit(0.5)).sin_cos();
+    let [a1, a2, a3] = a.to_array();
+    Ok(canonical([cos, sin * a1, sin * a2, sin * a3]))
+}
+
+/// [`from_matrix`], then [`canonical`].
+pub(crate) fn from_matrix_canonical<T: Scalar>(m: &M3<T>) -> [T; 4] {
+    canonical(from_matrix(m))
+}
+
+/// The canonical sign (4.7): q0 > 0, or for a half turn the first non-zero
+/// of q1, q2, q3 positive.
+#[inline]
+pub(crate) fn canonical<T: Scalar>(q: [T; 4]) -> [T; 4] {
+    let leading = q.iter().copied().find(|x| *x != T::zero());
+    match leading {
+        Some(x) if x < T::zero() => q.map(|c| -c),
+        _ => q,
+    }
+}
+
+/// The conjugate (q0, −q̄) (4.4).
+#[inline]
+pub(crate) fn conjugate<T: Scalar>(q: &[T; 4]) -> [T; 4] {
+    let [q0, q1, q2, q3] = *q;
+    [q0, -q1, -q2, -q3]
+}
+
+/// The Hamilton product a ⊗ b.
+#[inline]
+pub(crate) fn hamilton<T: Scalar>(a: &[T; 4], b: &[T; 4]) -> [T; 4] {
+    let [a0, a1, a2, a3] = *a;
+    let [b0, b1, b2, b3] = *b;
+    [
+        a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
+        a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+        a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+        a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+    ]
+}
+
+/// E(q) · x̄ = x̄ + 2q0 (q̄ × x̄) + 2 q̄ × (q̄ × x̄), without the matrix.
+#[inline]
+pub(crate) fn rotate<T: Scalar>(q: &[T; 4], x: &V3<T>) -> V3<T> {
+    let [q0, q1, q2, q3] = *q;
+    let v = [q1, q2, q3];
+    let two = lit::<T>(2.0);
+    let t = vector::scale(mat3::cross(&v, x), two);
+    vector::add(vector::add(*x, vector::scale(t, q0)), mat3::cross(&v, &t))
+}
+
+/// q0² + q̲·q̄ − 1.
+#[inline]
+pub(crate) fn norm_error<T: Scalar>(q: &[T; 4]) -> T {
+    dot4(q, q) - T::one()
+}
+
+/// The angle ϑ ∈ [0, π], 2 atan2(‖q̄‖, |q0|).
+pub(crate) fn angle<T: Scalar>(q: &[T; 4]) -> T {
+    let [q0, q1, q2, q3] = *q;
+    let v = mat3::norm(&[q1, q2, q3]);
+    lit::<T>(2.0) * v.atan2(q0.abs())
+}
+
+/// The angle of a* ⊗ b.
+pub(crate) fn angle_to<T: Scalar>(a: &[T; 4], b: &[T; 4]) -> T {
+    angle(&hamilton(&conjugate(a), b))
+}
+
+/// [`EulerParameters::slerp`](crate::EulerParameters::slerp): the geodesic
+/// from `a` (t = 0) to `b` (t = 1).
+pub(crate) fn slerp<T: Scalar>(a: &[T; 4], b: &[T; 4], t: T) -> [T; 4] {
+    let mut end = *b;
+    if dot4(a, b) < T::zero() {
+        end = end.map(|x| -x);
+    }
+    // The arc θ between the two unit 4-vectors from the chords,
+    // θ = 2 atan2(|b − a|, |b + a|): accurate for every arc, where
+    // acos(a·b) loses half the digits of a short one. sin(tθ)/sin θ is
+    // then accurate down to the smallest θ, so the linear weights are
+    // needed only for θ = 0.
+    let chord = |sign: T| {
+        let d: [T; 4] = core::array::from_fn(|i| end[i] + sign * a[i]);
+        dot4(&d, &d).sqrt()
+    };
+    let theta = lit::<T>(2.0) * chord(-T::one()).atan2(chord(T::one()));
+    let sin = theta.sin();
+    let (w0, w1) = if sin == T::zero() {
+        (T::one() - t, t)
+    } else {
+        (
+            ((T::one() - t) * theta).sin() / sin,
+            (t * theta).sin() / sin,
+        )
+    };
+    let q: [T; 4] = core::array::from_fn(|i| w0 * a[i] + w1 * end[i]);
+    match EulerParameters::<(), (), T>::normalize(q) {
+        Ok(unit) => unit.to_array(),
+        Err(_) => *a,
+    }
+}
+
+/// q̇ = ½ [0, −ω̲; ω̄, sign · ω̃] · q (4.13).
+pub(crate) fn rate<T: Scalar>(q: &[T; 4], w: &V3<T>, sign: T) -> [T; 4] {
+    let [q0, q1, q2, q3] = *q;
+    let half = lit::<T>(0.5);
+    let v = [q1, q2, q3];
+    let vector = vector::add(
+        vector::scale(*w, q0),
+        vector::scale(mat3::cross(w, &v), sign),
+    );
+    let [v1, v2, v3] = vector;
+    [-mat3::dot(w, &v) * half, v1 * half, v2 * half, v3 * half]
+}
+
+/// The unit axis and the angle ϑ ∈ [0, π] of a rotation matrix, as
+/// [`Rotation::axis_angle`](crate::Rotation::axis_angle): ē_1 and 0 for the
+/// identity.
+pub(crate) fn axis_angle<T: Scalar>(m: &M3<T>) -> (V3<T>, T) {
+    let [q0, q1, q2, q3] = from_matrix(m);
+    let vector = [q1, q2, q3];
+    let half_sin = mat3::norm(&vector);
+    if half_sin == T::zero() {
+        return ([T::one(), T::zero(), T::zero()], T::zero());
+    }
+    let angle = lit::<T>(2.0) * half_sin.atan2(q0);
+    (vector::div(vector, half_sin), angle)
 }
 
 #[cfg(test)]
