@@ -44,8 +44,8 @@ use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform
 /// # Ok::<(), hassenpflug::AxisAngleError>(())
 /// ```
 pub struct EulerParameters<S, R, T = f64> {
-    q: [T; 4],
-    bases: Tags<(S, R)>,
+    pub(crate) q: [T; 4],
+    pub(crate) bases: Tags<(S, R)>,
 }
 
 /// The rate q̇ = (q̇0, q̇̄) of Euler parameters (4.13).
@@ -292,7 +292,10 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// (`tests/euler_parameters.rs`).
     #[must_use]
     pub fn from_transform(e: Transform<S, R, T>) -> Self {
-        Self::from_array_unchecked(quaternion_kernel::from_matrix_canonical(e.as_rows()))
+        Self {
+            q: quaternion_kernel::from_matrix_canonical(&e.rows),
+            bases: core::marker::PhantomData,
+        }
     }
 
     /// E^s_r = I + 2q0 q̃ + 2 q̃·q̃ (4.3), in element form (4.5). Every
@@ -331,7 +334,10 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// parameters directly (the columns of (4.3) applied without the matrix).
     #[must_use]
     pub fn rotate(self, x: Column<R, T>) -> Column<S, T> {
-        Column::from_array(quaternion_kernel::rotate(&self.q, x.as_array()))
+        Column {
+            components: quaternion_kernel::rotate(&self.q, &x.components),
+            base: core::marker::PhantomData,
+        }
     }
 
     /// q0² + q̲·q̄ − 1: how far the parameters have drifted from (4.6).

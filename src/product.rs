@@ -14,6 +14,7 @@
 //!
 //! Every other pairing is a compile error that names both types.
 
+use core::marker::PhantomData;
 use core::ops::Mul;
 
 use crate::impls::{matrix, vector};
@@ -25,7 +26,10 @@ impl<A, T: Scalar> Mul<T> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn mul(self, k: T) -> Column<A, T> {
-        Column::from_array(vector::scale(self.to_array(), k))
+        Column {
+            components: vector::scale(self.components, k),
+            base: PhantomData,
+        }
     }
 }
 
@@ -34,7 +38,10 @@ impl<A, T: Scalar> Mul<T> for Row<A, T> {
     type Output = Row<A, T>;
     #[inline]
     fn mul(self, k: T) -> Row<A, T> {
-        Row::from_array(vector::scale(self.to_array(), k))
+        Row {
+            components: vector::scale(self.components, k),
+            base: PhantomData,
+        }
     }
 }
 
@@ -43,7 +50,10 @@ impl<A, B, T: Scalar> Mul<T> for Tensor<A, B, T> {
     type Output = Tensor<A, B, T>;
     #[inline]
     fn mul(self, k: T) -> Tensor<A, B, T> {
-        Tensor::from_rows(matrix::scale(self.to_rows(), k))
+        Tensor {
+            rows: matrix::scale(self.rows, k),
+            bases: PhantomData,
+        }
     }
 }
 
@@ -52,7 +62,7 @@ impl<A, T: Scalar> Mul<Column<A, T>> for Row<A, T> {
     type Output = T;
     #[inline]
     fn mul(self, u: Column<A, T>) -> T {
-        mat3::dot(self.as_array(), u.as_array())
+        mat3::dot(&self.components, &u.components)
     }
 }
 
@@ -61,7 +71,10 @@ impl<A, B, T: Scalar> Mul<Row<B, T>> for Column<A, T> {
     type Output = Tensor<A, B, T>;
     #[inline]
     fn mul(self, u: Row<B, T>) -> Tensor<A, B, T> {
-        Tensor::from_rows(mat3::outer(self.as_array(), u.as_array()))
+        Tensor {
+            rows: mat3::outer(&self.components, &u.components),
+            bases: PhantomData,
+        }
     }
 }
 
@@ -70,7 +83,10 @@ impl<A, B, T: Scalar> Mul<Column<B, T>> for Tensor<A, B, T> {
     type Output = Column<A, T>;
     #[inline]
     fn mul(self, x: Column<B, T>) -> Column<A, T> {
-        Column::from_array(mat3::mul_vec(self.as_rows(), x.as_array()))
+        Column {
+            components: mat3::mul_vec(&self.rows, &x.components),
+            base: PhantomData,
+        }
     }
 }
 
@@ -79,7 +95,10 @@ impl<A, B, T: Scalar> Mul<Tensor<A, B, T>> for Row<A, T> {
     type Output = Row<B, T>;
     #[inline]
     fn mul(self, m: Tensor<A, B, T>) -> Row<B, T> {
-        Row::from_array(mat3::vec_mul(self.as_array(), m.as_rows()))
+        Row {
+            components: mat3::vec_mul(&self.components, &m.rows),
+            base: PhantomData,
+        }
     }
 }
 
@@ -88,7 +107,10 @@ impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Tensor<A, B, T> {
     type Output = Tensor<A, C, T>;
     #[inline]
     fn mul(self, other: Tensor<B, C, T>) -> Tensor<A, C, T> {
-        Tensor::from_rows(mat3::mul(self.as_rows(), other.as_rows()))
+        Tensor {
+            rows: mat3::mul(&self.rows, &other.rows),
+            bases: PhantomData,
+        }
     }
 }
 
@@ -97,7 +119,10 @@ impl<A, B, T: Scalar> Mul<Column<B, T>> for Transform<A, B, T> {
     type Output = Column<A, T>;
     #[inline]
     fn mul(self, x: Column<B, T>) -> Column<A, T> {
-        Column::from_array(mat3::mul_vec(self.as_rows(), x.as_array()))
+        Column {
+            components: mat3::mul_vec(&self.rows, &x.components),
+            base: PhantomData,
+        }
     }
 }
 
@@ -106,7 +131,10 @@ impl<A, B, T: Scalar> Mul<Transform<A, B, T>> for Row<A, T> {
     type Output = Row<B, T>;
     #[inline]
     fn mul(self, e: Transform<A, B, T>) -> Row<B, T> {
-        Row::from_array(mat3::vec_mul(self.as_array(), e.as_rows()))
+        Row {
+            components: mat3::vec_mul(&self.components, &e.rows),
+            base: PhantomData,
+        }
     }
 }
 
@@ -115,7 +143,10 @@ impl<A, B, C, T: Scalar> Mul<Transform<B, C, T>> for Transform<A, B, T> {
     type Output = Transform<A, C, T>;
     #[inline]
     fn mul(self, e: Transform<B, C, T>) -> Transform<A, C, T> {
-        Transform::from_rows_unchecked(mat3::mul(self.as_rows(), e.as_rows()))
+        Transform {
+            rows: mat3::mul(&self.rows, &e.rows),
+            bases: PhantomData,
+        }
     }
 }
 
@@ -124,7 +155,10 @@ impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Transform<A, B, T> {
     type Output = Tensor<A, C, T>;
     #[inline]
     fn mul(self, x: Tensor<B, C, T>) -> Tensor<A, C, T> {
-        Tensor::from_rows(mat3::mul(self.as_rows(), x.as_rows()))
+        Tensor {
+            rows: mat3::mul(&self.rows, &x.rows),
+            bases: PhantomData,
+        }
     }
 }
 
@@ -133,7 +167,10 @@ impl<A, B, C, T: Scalar> Mul<Transform<B, C, T>> for Tensor<A, B, T> {
     type Output = Tensor<A, C, T>;
     #[inline]
     fn mul(self, e: Transform<B, C, T>) -> Tensor<A, C, T> {
-        Tensor::from_rows(mat3::mul(self.as_rows(), e.as_rows()))
+        Tensor {
+            rows: mat3::mul(&self.rows, &e.rows),
+            bases: PhantomData,
+        }
     }
 }
 
@@ -142,7 +179,10 @@ impl<A, T: Scalar> Mul<Column<A, T>> for Rotation<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn mul(self, x: Column<A, T>) -> Column<A, T> {
-        Column::from_array(mat3::mul_vec(self.as_rows(), x.as_array()))
+        Column {
+            components: mat3::mul_vec(&self.rows, &x.components),
+            base: PhantomData,
+        }
     }
 }
 
@@ -151,7 +191,10 @@ impl<A, T: Scalar> Mul<Rotation<A, T>> for Rotation<A, T> {
     type Output = Self;
     #[inline]
     fn mul(self, first: Self) -> Self {
-        Self::from_rows_unchecked(mat3::mul(self.as_rows(), first.as_rows()))
+        Self {
+            rows: mat3::mul(&self.rows, &first.rows),
+            bases: PhantomData,
+        }
     }
 }
 
@@ -160,7 +203,10 @@ impl<A, T: Scalar> Mul<Rotation<A, T>> for Row<A, T> {
     type Output = Row<A, T>;
     #[inline]
     fn mul(self, r: Rotation<A, T>) -> Row<A, T> {
-        Row::from_array(mat3::vec_mul(self.as_array(), r.as_rows()))
+        Row {
+            components: mat3::vec_mul(&self.components, &r.rows),
+            base: PhantomData,
+        }
     }
 }
 
@@ -169,7 +215,10 @@ impl<A, B, T: Scalar> Mul<Tensor<A, B, T>> for Rotation<A, T> {
     type Output = Tensor<A, B, T>;
     #[inline]
     fn mul(self, x: Tensor<A, B, T>) -> Tensor<A, B, T> {
-        Tensor::from_rows(mat3::mul(self.as_rows(), x.as_rows()))
+        Tensor {
+            rows: mat3::mul(&self.rows, &x.rows),
+            bases: PhantomData,
+        }
     }
 }
 
@@ -178,6 +227,9 @@ impl<A, B, T: Scalar> Mul<Rotation<B, T>> for Tensor<A, B, T> {
     type Output = Tensor<A, B, T>;
     #[inline]
     fn mul(self, r: Rotation<B, T>) -> Tensor<A, B, T> {
-        Tensor::from_rows(mat3::mul(self.as_rows(), r.as_rows()))
+        Tensor {
+            rows: mat3::mul(&self.rows, &r.rows),
+            bases: PhantomData,
+        }
     }
 }

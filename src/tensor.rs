@@ -28,8 +28,8 @@ use crate::{Column, Frame, Row, Scalar};
 /// assert_eq!(lhs, rhs);
 /// ```
 pub struct Tensor<A, B, T = f64> {
-    rows: M3<T>,
-    bases: crate::frame::Tags<(A, B)>,
+    pub(crate) rows: M3<T>,
+    pub(crate) bases: crate::frame::Tags<(A, B)>,
 }
 
 tagged_common!(Tensor<A, B>, rows, matrix);
@@ -49,7 +49,10 @@ impl<A, B, T> Tensor<A, B, T> {
 
     #[inline]
     pub(crate) const fn from_data(rows: [[T; 3]; 3]) -> Self {
-        Self::from_rows(rows)
+        Self {
+            rows,
+            bases: PhantomData,
+        }
     }
 
     /// The rows `[[X11, X12, X13], [X21, ..], [X31, ..]]`.

@@ -1,6 +1,7 @@
 //! Transformation matrices E^s_r: section 1.2 of the paper, (1.11)–(1.15).
 
 use core::fmt;
+use core::marker::PhantomData;
 
 use crate::impls::tagged_common;
 use crate::mat3::{self, M3};
@@ -45,8 +46,8 @@ use crate::{Column, Frame, Rotation, RotationMatrixError, Row, Scalar, Tensor};
 /// # Ok::<(), hassenpflug::RotationMatrixError<f64>>(())
 /// ```
 pub struct Transform<S, R, T = f64> {
-    rows: M3<T>,
-    bases: crate::frame::Tags<(S, R)>,
+    pub(crate) rows: M3<T>,
+    pub(crate) bases: crate::frame::Tags<(S, R)>,
 }
 
 tagged_common!(Transform<S, R>, rows, matrix);
@@ -68,7 +69,10 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[must_use]
     #[inline]
     pub fn identity() -> Self {
-        Self::from_rows_unchecked(mat3::identity())
+        Self {
+            rows: mat3::identity(),
+            bases: PhantomData,
+        }
     }
 
     /// E^s_r = [ē_{r1}^s ē_{r2}^s ē_{r3}^s] (1.14): the transformation whose
@@ -89,7 +93,10 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[must_use]
     #[inline]
     pub fn transpose(self) -> Transform<R, S, T> {
-        Transform::from_rows_unchecked(mat3::transpose(&self.rows))
+        Transform {
+            rows: mat3::transpose(&self.rows),
+            bases: PhantomData,
+        }
     }
 
     /// The inverse [E^s_r]⁻¹ = [E^s_r]ᵀ = E^r_s (1.15).

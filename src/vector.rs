@@ -29,14 +29,14 @@ use crate::{Frame, Scalar, Tensor};
 /// assert_eq!(x.transpose() * x, 9.0); // x̲_s · x̄^s
 /// ```
 pub struct Column<A, T = f64> {
-    components: V3<T>,
-    base: crate::frame::Tags<A>,
+    pub(crate) components: V3<T>,
+    pub(crate) base: crate::frame::Tags<A>,
 }
 
 /// A row vector x̲_a = [x̄^a]ᵀ (1.3): the same elements, laid out as a row.
 pub struct Row<A, T = f64> {
-    components: V3<T>,
-    base: crate::frame::Tags<A>,
+    pub(crate) components: V3<T>,
+    pub(crate) base: crate::frame::Tags<A>,
 }
 
 tagged_common!(Column<A>, components, vector);
@@ -50,7 +50,10 @@ impl<A, T: Scalar> core::ops::Add<Column<A, T>> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn add(self, u: Column<A, T>) -> Column<A, T> {
-        Column::from_array(vector::add(self.components, u.components))
+        Column {
+            components: vector::add(self.components, u.components),
+            base: PhantomData,
+        }
     }
 }
 
@@ -59,7 +62,10 @@ impl<A, T: Scalar> core::ops::Sub<Column<A, T>> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn sub(self, u: Column<A, T>) -> Column<A, T> {
-        Column::from_array(vector::sub(self.components, u.components))
+        Column {
+            components: vector::sub(self.components, u.components),
+            base: PhantomData,
+        }
     }
 }
 vector_space!(Row<A>, components, vector);
@@ -93,7 +99,10 @@ macro_rules! components_api {
             #[must_use]
             #[inline]
             pub const fn new(x1: T, x2: T, x3: T) -> Self {
-                Self::from_array([x1, x2, x3])
+                Self {
+                    components: [x1, x2, x3],
+                    base: PhantomData,
+                }
             }
 
             #[doc = concat!("The ", $what, " with the given elements in base a.")]
@@ -108,7 +117,10 @@ macro_rules! components_api {
 
             #[inline]
             pub(crate) const fn from_data(components: [T; 3]) -> Self {
-                Self::from_array(components)
+                Self {
+                    components,
+                    base: PhantomData,
+                }
             }
 
             /// The elements `[x1, x2, x3]`.

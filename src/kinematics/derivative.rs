@@ -286,7 +286,10 @@ impl<A, B, N, T> TensorRate<A, B, N, T> {
 
     #[inline]
     pub(crate) const fn from_data(rows: [[T; 3]; 3]) -> Self {
-        Self::from_rows(rows)
+        Self {
+            rows,
+            tags: PhantomData,
+        }
     }
 
     /// The rows.

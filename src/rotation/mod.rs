@@ -42,8 +42,8 @@ use crate::{Frame, Scalar, Tensor, Transform};
 /// # Ok::<(), hassenpflug::RotationMatrixError<f64>>(())
 /// ```
 pub struct Rotation<S, T = f64> {
-    rows: M3<T>,
-    bases: crate::frame::Tags<S>,
+    pub(crate) rows: M3<T>,
+    pub(crate) bases: crate::frame::Tags<S>,
 }
 
 tagged_common!(Rotation<S>, rows, matrix);
@@ -55,14 +55,20 @@ impl<S, T: Scalar> Rotation<S, T> {
     #[must_use]
     #[inline]
     pub fn identity() -> Self {
-        Self::from_rows_unchecked(mat3::identity())
+        Self {
+            rows: mat3::identity(),
+            bases: core::marker::PhantomData,
+        }
     }
 
     /// The inverse rotation [R̄]ᵀ = [R̄]⁻¹ (1.22).
     #[must_use]
     #[inline]
     pub fn transpose(self) -> Self {
-        Self::from_rows_unchecked(mat3::transpose(&self.rows))
+        Self {
+            rows: mat3::transpose(&self.rows),
+            bases: core::marker::PhantomData,
+        }
     }
 
     /// The inverse rotation [R̄]⁻¹ = [R̄]ᵀ (1.22).
