@@ -132,6 +132,9 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     /// the determinant is zero or not finite.
     #[must_use]
     pub fn try_inverse(self) -> Option<Tensor<B, A, T>> {
+        // A match, not `Option::map`: that would be instantiated for every
+        // pair of tags.
+        #[allow(clippy::manual_map)]
         match mat3::try_inverse(&self.rows) {
             Some(inverse) => Some(Tensor::from_rows(inverse)),
             None => None,
