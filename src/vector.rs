@@ -4,7 +4,7 @@ use core::fmt;
 use core::marker::PhantomData;
 use core::ops::Index;
 
-use crate::impls::{tagged_common, vector_space};
+use crate::impls::{tagged_common, vector, vector_space};
 use crate::mat3::{self, V3};
 use crate::notation::{
     display_by_notation, split_first_char, write_list, Notation, OVERBAR, UNDERBAR,
@@ -29,14 +29,14 @@ use crate::{Frame, Scalar, Tensor};
 /// assert_eq!(x.transpose() * x, 9.0); // x̲_s · x̄^s
 /// ```
 pub struct Column<A, T = f64> {
-    components: V3<T>,
-    base: crate::frame::Tags<A>,
+    pub(crate) components: V3<T>,
+    pub(crate) base: crate::frame::Tags<A>,
 }
 
 /// A row vector x̲_a = [x̄^a]ᵀ (1.3): the same elements, laid out as a row.
 pub struct Row<A, T = f64> {
-    components: V3<T>,
-    base: crate::frame::Tags<A>,
+    pub(crate) components: V3<T>,
+    pub(crate) base: crate::frame::Tags<A>,
 }
 
 tagged_common!(Column<A>, components, vector);
@@ -50,7 +50,10 @@ impl<A, T: Scalar> core::ops::Add<Column<A, T>> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn add(self, u: Column<A, T>) -> Column<A, T> {
-        Column::from_array(mat3::zip(self.components, u.components, |a, b| a + b))
+        Column {
+            components: vector::add(self.components, u.components),
+            base: PhantomData,
+        }
     }
 }
 
@@ -59,7 +62,10 @@ impl<A, T: Scalar> core::ops::Sub<Column<A, T>> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn sub(self, u: Column<A, T>) -> Column<A, T> {
-        Column::from_array(mat3::zip(self.components, u.components, |a, b| a - b))
+        Column {
+            components: vector::sub(self.components, u.components),
+            base: PhantomData,
+        }
     }
 }
 vector_space!(Row<A>, components, vector);
@@ -93,7 +99,10 @@ macro_rules! components_api {
             #[must_use]
             #[inline]
             pub const fn new(x1: T, x2: T, x3: T) -> Self {
-                Self::from_array([x1, x2, x3])
+                Self {
+                    components: [x1, x2, x3],
+                    base: PhantomData,
+                }
             }
 
             #[doc = concat!("The ", $what, " with the given elements in base a.")]
@@ -108,7 +117,10 @@ macro_rules! components_api {
 
             #[inline]
             pub(crate) const fn from_data(components: [T; 3]) -> Self {
-                Self::from_array(components)
+                Self {
+                    components,
+                    base: PhantomData,
+                }
             }
 
             /// The elements `[x1, x2, x3]`.
@@ -147,7 +159,7 @@ macro_rules! components_api {
             #[must_use]
             #[inline]
             pub fn is_finite(self) -> bool {
-                self.components.iter().all(|x| x.is_finite())
+                vector::is_finite(&self.components)
             }
         }
 
@@ -202,7 +214,7 @@ impl<A, T: Scalar> Column<A, T> {
     #[must_use]
     #[inline]
     pub fn norm_squared(self) -> T {
-        self.dot(self)
+        mat3::dot(&self.components, &self.components)
     }
 
     /// The norm ‖x̄‖ = √(x̲ · x̄) (1.4b).
@@ -213,24 +225,7 @@ impl<A, T: Scalar> Column<A, T> {
     #[must_use]
     #[inline]
     pub fn norm(self) -> T {
-        let n2 = self.norm_squared();
-        if n2.is_finite() && n2 > T::min_positive_value() / T::epsilon() {
-            return n2.sqrt();
-        }
-        self.norm_rescaled()
-    }
-
-    #[cold]
-    fn norm_rescaled(self) -> T {
-        let c = self.components;
-        if c.iter().any(|x| x.is_nan()) {
-            return T::nan();
-        }
-        let m = c.iter().fold(T::zero(), |m, x| m.max(x.abs()));
-        if m == T::zero() || m.is_infinite() {
-            return m;
-        }
-        m * (self / m).norm_squared().sqrt()
+        mat3::norm(&self.components)
     }
 
     /// The unit column x̄ / ‖x̄‖ in the same base.
@@ -261,18 +256,10 @@ impl<A, T: Scalar> Column<A, T> {
     // memory, and the fast path would pay for that merge (8 instructions).
     #[inline(always)]
     fn try_normalize_rescaled(self) -> Result<Self, NormalizeError> {
-        if !self.is_finite() {
-            return Err(NormalizeError::NotFinite);
+        match mat3::try_normalize_rescaled(self.components) {
+            Ok(unit) => Ok(Self::from_array(unit)),
+            Err(e) => Err(e),
         }
-        let m = self
-            .components
-            .iter()
-            .fold(T::zero(), |m, x| m.max(x.abs()));
-        if m == T::zero() {
-            return Err(NormalizeError::Zero);
-        }
-        let scaled = self / m;
-        Ok(scaled / scaled.norm())
     }
 
     /// The vector product x̄ × ū (1.7a), for two columns of the same base.

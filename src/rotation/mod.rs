@@ -42,8 +42,8 @@ use crate::{Frame, Scalar, Tensor, Transform};
 /// # Ok::<(), hassenpflug::RotationMatrixError<f64>>(())
 /// ```
 pub struct Rotation<S, T = f64> {
-    rows: M3<T>,
-    bases: crate::frame::Tags<S>,
+    pub(crate) rows: M3<T>,
+    pub(crate) bases: crate::frame::Tags<S>,
 }
 
 tagged_common!(Rotation<S>, rows, matrix);
@@ -55,14 +55,20 @@ impl<S, T: Scalar> Rotation<S, T> {
     #[must_use]
     #[inline]
     pub fn identity() -> Self {
-        Self::from_rows_unchecked(mat3::identity())
+        Self {
+            rows: mat3::identity(),
+            bases: core::marker::PhantomData,
+        }
     }
 
     /// The inverse rotation [R̄]ᵀ = [R̄]⁻¹ (1.22).
     #[must_use]
     #[inline]
     pub fn transpose(self) -> Self {
-        Self::from_rows_unchecked(mat3::transpose(&self.rows))
+        Self {
+            rows: mat3::transpose(&self.rows),
+            bases: core::marker::PhantomData,
+        }
     }
 
     /// The inverse rotation [R̄]⁻¹ = [R̄]ᵀ (1.22).
@@ -82,8 +88,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// The rotation expressed in base r: R^r_r = E^r_s · R^s_s · E^s_r (1.20).
     #[must_use]
     pub fn expressed_in<R>(self, e_rs: Transform<R, S, T>) -> Rotation<R, T> {
-        let tensor = e_rs * self.to_tensor() * e_rs.transpose();
-        Rotation::from_rows_unchecked(tensor.to_rows())
+        Rotation::from_rows_unchecked(mat3::change_base(e_rs.as_rows(), &self.rows))
     }
 
     /// R^r_r = R^s_s (1.20): the same rotation, tagged with the base r that it
