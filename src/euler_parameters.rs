@@ -9,6 +9,7 @@ use core::ops::Mul;
 use crate::frame::Tags;
 use crate::kinematics::AngularVelocity;
 use crate::rotation::quaternion_kernel;
+use crate::scalar::lit;
 use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform};
 
 /// The Euler parameters (q0, q̄) of the transformation E^s_r (4.2):

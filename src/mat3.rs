@@ -137,9 +137,23 @@ fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
     m * dot(&scaled, &scaled).sqrt()
 }
 
-/// The rescaling path of [`Column::try_normalize`](crate::Column::try_normalize).
-#[cold]
-pub(crate) fn try_normalize_rescaled<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> {
+/// [`Column::try_normalize`](crate::Column::try_normalize): the usual
+/// case, c² a normal number well inside the range, as c / √(c²), which
+/// loses nothing; anything else rescaled first.
+#[inline]
+pub(crate) fn try_normalize<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> {
+    let n2 = dot(&c, &c);
+    if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
+        return Ok(crate::impls::vector::div(c, n2.sqrt()));
+    }
+    try_normalize_rescaled(c)
+}
+
+/// The rescaling path of [`try_normalize`]: inlined, not `#[cold]`, because
+/// a call would return its `Result` through memory and the fast path would
+/// pay for that merge (8 instructions, `benches/instructions.sh`).
+#[inline(always)]
+fn try_normalize_rescaled<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> {
     if !crate::impls::vector::is_finite(&c) {
         return Err(NormalizeError::NotFinite);
     }

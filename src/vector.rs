@@ -243,20 +243,7 @@ impl<A, T: Scalar> Column<A, T> {
     /// assert_eq!(Column::<S>::zero().try_normalize(), Err(NormalizeError::Zero));
     /// ```
     pub fn try_normalize(self) -> Result<Self, NormalizeError> {
-        // The usual case: x² a normal number well inside the range, so
-        // x̄ / √(x²) loses nothing. Anything else is rescaled first.
-        let n2 = self.norm_squared();
-        if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
-            return Ok(self / n2.sqrt());
-        }
-        self.try_normalize_rescaled()
-    }
-
-    // Inlined, not `#[cold]`: a call would return its `Result` through
-    // memory, and the fast path would pay for that merge (8 instructions).
-    #[inline(always)]
-    fn try_normalize_rescaled(self) -> Result<Self, NormalizeError> {
-        match mat3::try_normalize_rescaled(self.components) {
+        match mat3::try_normalize(self.components) {
             Ok(unit) => Ok(Self::from_array(unit)),
             Err(e) => Err(e),
         }
