@@ -18,6 +18,7 @@ fn alternative_kernels_against_the_current_ones() {
     let cases = cases(200_000, 0x5EED);
     let (mut rod_now, mut rod_new) = (0.0_f64, 0.0_f64);
     let (mut q_now, mut q_new) = (0.0_f64, 0.0_f64);
+    let (mut rod_glam, mut rod_na, mut q_glam, mut q_na) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
     for (axis, angle) in cases {
         let exact = reference::rodrigues(axis, angle);
         rod_now = rod_now.max(max_abs_diff_mat(
@@ -38,14 +39,32 @@ fn alternative_kernels_against_the_current_ones() {
         };
         q_now = q_now.max(nearer(t::euler_from_transform(rows)));
         q_new = q_new.max(nearer(p::euler_from_transform(rows)));
+        // The peers, on the same inputs (rows of the f64 matrices).
+        let g = glam::DMat3::from_axis_angle(glam::DVec3::from(axis).normalize(), angle);
+        let g_rows = g.transpose().to_cols_array_2d();
+        rod_glam = rod_glam.max(max_abs_diff_mat(&g_rows, &exact));
+        let n = nalgebra::Rotation3::from_axis_angle(
+            &nalgebra::Unit::new_normalize(nalgebra::Vector3::from(axis)),
+            angle,
+        );
+        let n_rows: [[f64; 3]; 3] = core::array::from_fn(|i| core::array::from_fn(|j| n[(i, j)]));
+        rod_na = rod_na.max(max_abs_diff_mat(&n_rows, &exact));
+        let gq = glam::DQuat::from_mat3(&glam::DMat3::from_cols_array_2d(&rows).transpose());
+        q_glam = q_glam.max(nearer([gq.w, gq.x, gq.y, gq.z]));
+        let nm = nalgebra::Matrix3::from_fn(|i, j| rows[i][j]);
+        let nq = nalgebra::UnitQuaternion::from_rotation_matrix(
+            &nalgebra::Rotation3::from_matrix_unchecked(nm),
+        );
+        q_na = q_na.max(nearer([nq.w, nq.i, nq.j, nq.k]));
     }
-    println!("| kernel | current | alternative |");
-    println!("|---|---:|---:|");
-    for (name, now, new) in [
-        ("Rodrigues (from_axis_angle)", rod_now, rod_new),
-        ("E → Euler parameters (from_transform)", q_now, q_new),
+    println!("| kernel | current | alternative | glam | nalgebra |");
+    println!("|---|---:|---:|---:|---:|");
+    for (name, now, new, g, n) in [
+        ("Rodrigues (from_axis_angle)", rod_now, rod_new, rod_glam, rod_na),
+        ("E → Euler parameters (from_transform)", q_now, q_new, q_glam, q_na),
     ] {
-        println!("| {name} | {:.2} ε | {:.2} ε |", now / EPS, new / EPS);
+        let e = |x: f64| x / EPS;
+        println!("| {name} | {:.2} ε | {:.2} ε | {:.2} ε | {:.2} ε |", e(now), e(new), e(g), e(n));
     }
     // The library documents 4 ε and 3 ε for these.
     assert!(rod_now <= 4.0 * EPS && rod_new <= 4.0 * EPS);
