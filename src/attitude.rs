@@ -141,7 +141,7 @@ fn right_multiply_by_exp<S, R, T: Scalar>(
     u: Column<R, T>,
 ) -> Transform<S, R, T> {
     let step = crate::rotation::exponential::exp(u.to_array());
-    Transform::from_rows_unchecked(polar_step(&mat3::mul(e.as_rows(), &step)))
+    Transform::from_rows_unchecked(polar_step(&mat3::mul(&e.to_rows(), &step)))
 }
 
 /// dexp⁻¹ for the right-trivialised equation Ė = E ω̃: with E(τ) = E_n e^{ũ(τ)},

@@ -70,12 +70,25 @@ fn same_length(input: usize, output: usize) {
 /// slice functions below.
 #[inline(always)]
 fn mul_vec_slice<A, B, T: Scalar>(
-    m: &[[T; 3]; 3],
+    columns: &[[T; 3]; 3],
     input: &[Column<A, T>],
     output: &mut [Column<B, T>],
 ) {
     for (x, y) in input.iter().zip(output.iter_mut()) {
-        *y = Column::from_array(mat3::mul_vec(m, x.as_array()));
+        *y = Column::from_array(mat3::vec_mul(x.as_array(), columns));
+    }
+}
+
+/// Eᵀ · x̄ for every column, E given by its columns: the dot products of x̄
+/// with the columns.
+#[inline(always)]
+fn transpose_mul_vec_slice<A, B, T: Scalar>(
+    columns: &[[T; 3]; 3],
+    input: &[Column<A, T>],
+    output: &mut [Column<B, T>],
+) {
+    for (x, y) in input.iter().zip(output.iter_mut()) {
+        *y = Column::from_array(mat3::mul_vec(columns, x.as_array()));
     }
 }
 
@@ -90,7 +103,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[track_caller]
     pub fn apply_to_slice(&self, input: &[Column<R, T>], output: &mut [Column<S, T>]) {
         same_length(input.len(), output.len());
-        mul_vec_slice(self.as_rows(), input, output);
+        mul_vec_slice(&self.columns, input, output);
     }
 
     /// x̄^r_i = E^r_s · x̄^s_i = [E^s_r]ᵀ · x̄^s_i (1.15) for every column of
@@ -103,7 +116,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[track_caller]
     pub fn transpose_apply_to_slice(&self, input: &[Column<S, T>], output: &mut [Column<R, T>]) {
         same_length(input.len(), output.len());
-        mul_vec_slice(&mat3::transpose(self.as_rows()), input, output);
+        transpose_mul_vec_slice(&self.columns, input, output);
     }
 
     /// x̄^s_i = E^s_r · x̄^r_i (1.13) for the N columns of a structure of
@@ -116,7 +129,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
         input: &Columns<R, N, T>,
         output: &mut Columns<S, N, T>,
     ) {
-        soa_mul_vec(self.as_rows(), input, output);
+        soa_mul_vec(&self.to_rows(), input, output);
     }
 
     /// As [`apply_to_columns`](Self::apply_to_columns), with each row's
@@ -132,7 +145,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
         input: &Columns<R, N, T>,
         output: &mut Columns<S, N, T>,
     ) {
-        soa_mul_vec_fused(self.as_rows(), input, output);
+        soa_mul_vec_fused(&self.to_rows(), input, output);
     }
 }
 
@@ -147,16 +160,16 @@ impl<S, T: Scalar> Rotation<S, T> {
     #[track_caller]
     pub fn apply_to_slice(&self, input: &[Column<S, T>], output: &mut [Column<S, T>]) {
         same_length(input.len(), output.len());
-        mul_vec_slice(self.as_rows(), input, output);
+        mul_vec_slice(&self.columns, input, output);
     }
 
     /// x̄^s_i ← R̄ · x̄^s_i (1.19): every column of the slice rotated where
     /// it lies.
     #[inline]
     pub fn apply_in_place(&self, columns: &mut [Column<S, T>]) {
-        let m = self.as_rows();
+        let m = &self.columns;
         for x in columns {
-            *x = Column::from_array(mat3::mul_vec(m, x.as_array()));
+            *x = Column::from_array(mat3::vec_mul(x.as_array(), m));
         }
     }
 
@@ -168,7 +181,7 @@ impl<S, T: Scalar> Rotation<S, T> {
         input: &Columns<S, N, T>,
         output: &mut Columns<S, N, T>,
     ) {
-        soa_mul_vec(self.as_rows(), input, output);
+        soa_mul_vec(&self.to_rows(), input, output);
     }
 }
 

@@ -377,7 +377,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     #[must_use]
     pub fn from_transform(e: Transform<S, R, T>) -> Self {
         Self {
-            q: quaternion_kernel::from_matrix_canonical(&e.rows),
+            q: quaternion_kernel::from_matrix_canonical(&e.columns),
             bases: core::marker::PhantomData,
         }
     }

@@ -9,6 +9,14 @@
 /// one-line wrapper and nothing beneath it (no closure of a tag-generic body,
 /// which would be a new type, and a new `map`, for every tag).
 pub(crate) mod vector {
+    /// `Debug` of the components.
+    pub(crate) fn debug<T: core::fmt::Debug>(
+        a: &[T; 3],
+        f: &mut core::fmt::Formatter<'_>,
+    ) -> core::fmt::Result {
+        core::fmt::Debug::fmt(a, f)
+    }
+
     use crate::mat3::V3;
     use crate::Scalar;
 
@@ -77,6 +85,14 @@ pub(crate) mod vector {
 
 /// Element-wise kernels for a matrix's `[[T; 3]; 3]`, as [`vector`]'s.
 pub(crate) mod matrix {
+    /// `Debug` of a matrix stored by columns: its rows, as they are read.
+    pub(crate) fn debug<T: core::fmt::Debug>(
+        columns: &[[T; 3]; 3],
+        f: &mut core::fmt::Formatter<'_>,
+    ) -> core::fmt::Result {
+        core::fmt::Debug::fmt(&crate::notation::rows_of(columns), f)
+    }
+
     use crate::mat3::M3;
     use crate::Scalar;
 
@@ -203,7 +219,7 @@ macro_rules! tagged_common {
                 let _ = separator;
                 f.write_str(">")?;
                 f.write_str("(")?;
-                core::fmt::Debug::fmt(&self.$field, f)?;
+                $crate::impls::$kind::debug(&self.$field, f)?;
                 f.write_str(")")
             }
         }

@@ -1,6 +1,14 @@
 //! Untagged 3×3 kernels on plain arrays: the arithmetic behind every tagged
 //! product. Keeping it here means the tags are the only difference between a
 //! typed operation and its untagged twin.
+//!
+//! The kernels take and give matrices as rows, `m[i][j]` the element
+//! (i+1, j+1). The tagged matrices (`Tensor`, `Transform`, `Rotation`) store
+//! their columns, as glam and nalgebra do, so that E·x̄ is a sum of scaled
+//! columns, x1 ē1 + x2 ē2 + x3 ē3, which vectorises; their stored array is
+//! the transpose of the rows, and their products call these kernels with
+//! the operands swapped: (A·B)ᵀ = Bᵀ·Aᵀ, the same operations in the same
+//! order, so the same bits.
 
 use crate::scalar::Scalar;
 use crate::NormalizeError;
@@ -41,6 +49,14 @@ pub(crate) fn map_m<T: Copy>(a: M3<T>, f: impl Fn(T) -> T) -> M3<T> {
 pub(crate) fn identity<T: Scalar>() -> M3<T> {
     let (o, l) = (T::zero(), T::one());
     [[l, o, o], [o, l, o], [o, o, l]]
+}
+
+/// The transpose, by value and for any element type: how the tagged
+/// matrices turn their column storage into rows and back.
+#[inline]
+pub(crate) const fn transposed<T: Copy>(m: M3<T>) -> M3<T> {
+    let [[a, b, c], [d, e, f], [g, h, i]] = m;
+    [[a, d, g], [b, e, h], [c, f, i]]
 }
 
 #[inline]

@@ -187,6 +187,27 @@ pub(crate) fn write_rows<T: Display>(f: &mut Formatter<'_>, rows: &[[T; 3]; 3]) 
     f.write_str("]")
 }
 
+/// Writes `[[..], [..], [..]]`, the rows of a matrix stored by columns.
+pub(crate) fn write_columns_as_rows<T: Display>(
+    f: &mut Formatter<'_>,
+    columns: &[[T; 3]; 3],
+) -> fmt::Result {
+    write_rows(f, &rows_of(columns))
+}
+
+/// ` = \begin{bmatrix} .. \end{bmatrix}` of a matrix stored by columns.
+pub(crate) fn write_latex_columns<T: Display>(
+    f: &mut Formatter<'_>,
+    columns: &[[T; 3]; 3],
+) -> fmt::Result {
+    write_latex_matrix(f, &rows_of(columns))
+}
+
+/// The rows of a matrix stored by columns, borrowed element by element.
+pub(crate) fn rows_of<T>(columns: &[[T; 3]; 3]) -> [[&T; 3]; 3] {
+    core::array::from_fn(|i| core::array::from_fn(|j| &columns[j][i]))
+}
+
 /// `Display` for a type that implements [`Notation`].
 macro_rules! display_by_notation {
     ($ty:ident < $($tag:ident),+ >) => {

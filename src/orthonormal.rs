@@ -197,7 +197,7 @@ fn check_finite<T: Scalar>(m: &M3<T>) -> Result<(), RotationMatrixError<T>> {
 /// [`Transform`](crate::Transform) and [`Rotation`](crate::Rotation).
 macro_rules! rotation_matrix_api {
     ($ty:ident < $($tag:ident),+ >, $symbol:literal) => {
-        impl<$($tag,)+ T> $ty<$($tag,)+ T> {
+        impl<$($tag,)+ T: Copy> $ty<$($tag,)+ T> {
             #[doc = concat!("The matrix ", $symbol, " with the given rows, taken on trust.")]
             ///
             /// For rows you have just computed from a rotation (a product of
@@ -207,8 +207,14 @@ macro_rules! rotation_matrix_api {
             #[must_use]
             #[inline]
             pub const fn from_rows_unchecked(rows: [[T; 3]; 3]) -> Self {
+                Self::from_data($crate::mat3::transposed(rows))
+            }
+
+            /// The matrix with the given stored columns, taken on trust.
+            #[inline]
+            pub(crate) const fn from_data(columns: [[T; 3]; 3]) -> Self {
                 Self {
-                    rows,
+                    columns,
                     bases: core::marker::PhantomData,
                 }
             }
@@ -217,14 +223,7 @@ macro_rules! rotation_matrix_api {
             #[must_use]
             #[inline]
             pub fn to_rows(self) -> [[T; 3]; 3] {
-                self.rows
-            }
-
-            /// The rows, borrowed.
-            #[must_use]
-            #[inline]
-            pub const fn as_rows(&self) -> &[[T; 3]; 3] {
-                &self.rows
+                $crate::mat3::transposed(self.columns)
             }
         }
 
@@ -284,14 +283,14 @@ macro_rules! rotation_matrix_api {
             /// orthonormal (0 up to rounding for an exact rotation).
             #[must_use]
             pub fn orthonormality_error(self) -> T {
-                $crate::orthonormal::orthonormality_error(&self.rows)
+                $crate::orthonormal::orthonormality_error(&self.to_rows())
             }
 
             /// The determinant (+1 up to rounding).
             #[must_use]
             #[inline]
             pub fn determinant(self) -> T {
-                $crate::mat3::det(&self.rows)
+                $crate::mat3::det(&self.to_rows())
             }
         }
 
@@ -300,7 +299,7 @@ macro_rules! rotation_matrix_api {
             /// The element E_{i+1, j+1}.
             #[inline]
             fn index(&self, (i, j): (usize, usize)) -> &T {
-                &self.rows[i][j]
+                &self.columns[j][i]
             }
         }
     };

@@ -51,7 +51,7 @@ impl<A, B, T: Scalar> Mul<T> for Tensor<A, B, T> {
     #[inline]
     fn mul(self, k: T) -> Tensor<A, B, T> {
         Tensor {
-            rows: matrix::scale(self.rows, k),
+            columns: matrix::scale(self.columns, k),
             bases: PhantomData,
         }
     }
@@ -72,7 +72,7 @@ impl<A, B, T: Scalar> Mul<Row<B, T>> for Column<A, T> {
     #[inline]
     fn mul(self, u: Row<B, T>) -> Tensor<A, B, T> {
         Tensor {
-            rows: mat3::outer(&self.components, &u.components),
+            columns: mat3::outer(&u.components, &self.components),
             bases: PhantomData,
         }
     }
@@ -84,7 +84,7 @@ impl<A, B, T: Scalar> Mul<Column<B, T>> for Tensor<A, B, T> {
     #[inline]
     fn mul(self, x: Column<B, T>) -> Column<A, T> {
         Column {
-            components: mat3::mul_vec(&self.rows, &x.components),
+            components: mat3::vec_mul(&x.components, &self.columns),
             base: PhantomData,
         }
     }
@@ -96,7 +96,7 @@ impl<A, B, T: Scalar> Mul<Tensor<A, B, T>> for Row<A, T> {
     #[inline]
     fn mul(self, m: Tensor<A, B, T>) -> Row<B, T> {
         Row {
-            components: mat3::vec_mul(&self.components, &m.rows),
+            components: mat3::mul_vec(&m.columns, &self.components),
             base: PhantomData,
         }
     }
@@ -108,7 +108,7 @@ impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Tensor<A, B, T> {
     #[inline]
     fn mul(self, other: Tensor<B, C, T>) -> Tensor<A, C, T> {
         Tensor {
-            rows: mat3::mul(&self.rows, &other.rows),
+            columns: mat3::mul(&other.columns, &self.columns),
             bases: PhantomData,
         }
     }
@@ -120,7 +120,7 @@ impl<A, B, T: Scalar> Mul<Column<B, T>> for Transform<A, B, T> {
     #[inline]
     fn mul(self, x: Column<B, T>) -> Column<A, T> {
         Column {
-            components: mat3::mul_vec(&self.rows, &x.components),
+            components: mat3::vec_mul(&x.components, &self.columns),
             base: PhantomData,
         }
     }
@@ -132,7 +132,7 @@ impl<A, B, T: Scalar> Mul<Transform<A, B, T>> for Row<A, T> {
     #[inline]
     fn mul(self, e: Transform<A, B, T>) -> Row<B, T> {
         Row {
-            components: mat3::vec_mul(&self.components, &e.rows),
+            components: mat3::mul_vec(&e.columns, &self.components),
             base: PhantomData,
         }
     }
@@ -144,7 +144,7 @@ impl<A, B, C, T: Scalar> Mul<Transform<B, C, T>> for Transform<A, B, T> {
     #[inline]
     fn mul(self, e: Transform<B, C, T>) -> Transform<A, C, T> {
         Transform {
-            rows: mat3::mul(&self.rows, &e.rows),
+            columns: mat3::mul(&e.columns, &self.columns),
             bases: PhantomData,
         }
     }
@@ -156,7 +156,7 @@ impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Transform<A, B, T> {
     #[inline]
     fn mul(self, x: Tensor<B, C, T>) -> Tensor<A, C, T> {
         Tensor {
-            rows: mat3::mul(&self.rows, &x.rows),
+            columns: mat3::mul(&x.columns, &self.columns),
             bases: PhantomData,
         }
     }
@@ -168,7 +168,7 @@ impl<A, B, C, T: Scalar> Mul<Transform<B, C, T>> for Tensor<A, B, T> {
     #[inline]
     fn mul(self, e: Transform<B, C, T>) -> Tensor<A, C, T> {
         Tensor {
-            rows: mat3::mul(&self.rows, &e.rows),
+            columns: mat3::mul(&e.columns, &self.columns),
             bases: PhantomData,
         }
     }
@@ -180,7 +180,7 @@ impl<A, T: Scalar> Mul<Column<A, T>> for Rotation<A, T> {
     #[inline]
     fn mul(self, x: Column<A, T>) -> Column<A, T> {
         Column {
-            components: mat3::mul_vec(&self.rows, &x.components),
+            components: mat3::vec_mul(&x.components, &self.columns),
             base: PhantomData,
         }
     }
@@ -192,7 +192,7 @@ impl<A, T: Scalar> Mul<Rotation<A, T>> for Rotation<A, T> {
     #[inline]
     fn mul(self, first: Self) -> Self {
         Self {
-            rows: mat3::mul(&self.rows, &first.rows),
+            columns: mat3::mul(&first.columns, &self.columns),
             bases: PhantomData,
         }
     }
@@ -204,7 +204,7 @@ impl<A, T: Scalar> Mul<Rotation<A, T>> for Row<A, T> {
     #[inline]
     fn mul(self, r: Rotation<A, T>) -> Row<A, T> {
         Row {
-            components: mat3::vec_mul(&self.components, &r.rows),
+            components: mat3::mul_vec(&r.columns, &self.components),
             base: PhantomData,
         }
     }
@@ -216,7 +216,7 @@ impl<A, B, T: Scalar> Mul<Tensor<A, B, T>> for Rotation<A, T> {
     #[inline]
     fn mul(self, x: Tensor<A, B, T>) -> Tensor<A, B, T> {
         Tensor {
-            rows: mat3::mul(&self.rows, &x.rows),
+            columns: mat3::mul(&x.columns, &self.columns),
             bases: PhantomData,
         }
     }
@@ -228,7 +228,7 @@ impl<A, B, T: Scalar> Mul<Rotation<B, T>> for Tensor<A, B, T> {
     #[inline]
     fn mul(self, r: Rotation<B, T>) -> Tensor<A, B, T> {
         Tensor {
-            rows: mat3::mul(&self.rows, &r.rows),
+            columns: mat3::mul(&r.columns, &self.columns),
             bases: PhantomData,
         }
     }

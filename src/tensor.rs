@@ -7,8 +7,8 @@ use core::ops::Index;
 
 use crate::impls::{matrix, tagged_common, vector_space};
 use crate::mat3::{self, M3};
-use crate::notation::{display_by_notation, write_rows, Notation};
-use crate::notation::{write_latex_lower, write_latex_matrix, write_latex_upper};
+use crate::notation::{display_by_notation, write_columns_as_rows, Notation};
+use crate::notation::{write_latex_columns, write_latex_lower, write_latex_upper};
 use crate::{Column, Frame, Row, Scalar};
 
 /// A second-rank tensor X^a_b: maps a `Column<B>` to a `Column<A>`.
@@ -28,29 +28,28 @@ use crate::{Column, Frame, Row, Scalar};
 /// assert_eq!(lhs, rhs);
 /// ```
 pub struct Tensor<A, B, T = f64> {
-    pub(crate) rows: M3<T>,
+    /// The columns: `columns[j][i]` is X_{i+1, j+1}.
+    pub(crate) columns: M3<T>,
     pub(crate) bases: crate::frame::Tags<(A, B)>,
 }
 
-tagged_common!(Tensor<A, B>, rows, matrix);
-vector_space!(Tensor<A, B>, rows, matrix);
+tagged_common!(Tensor<A, B>, columns, matrix);
+vector_space!(Tensor<A, B>, columns, matrix);
 display_by_notation!(Tensor<A, B>);
 
-impl<A, B, T> Tensor<A, B, T> {
+impl<A, B, T: Copy> Tensor<A, B, T> {
     /// The tensor with the given rows: `rows[i][j]` is the element X_{i+1, j+1}.
     #[must_use]
     #[inline]
     pub const fn from_rows(rows: [[T; 3]; 3]) -> Self {
-        Self {
-            rows,
-            bases: PhantomData,
-        }
+        Self::from_data(mat3::transposed(rows))
     }
 
+    /// The tensor with the given stored columns.
     #[inline]
-    pub(crate) const fn from_data(rows: [[T; 3]; 3]) -> Self {
+    pub(crate) const fn from_data(columns: [[T; 3]; 3]) -> Self {
         Self {
-            rows,
+            columns,
             bases: PhantomData,
         }
     }
@@ -59,14 +58,7 @@ impl<A, B, T> Tensor<A, B, T> {
     #[must_use]
     #[inline]
     pub fn to_rows(self) -> [[T; 3]; 3] {
-        self.rows
-    }
-
-    /// The rows, borrowed.
-    #[must_use]
-    #[inline]
-    pub const fn as_rows(&self) -> &[[T; 3]; 3] {
-        &self.rows
+        mat3::transposed(self.columns)
     }
 
     /// The same elements tagged X^c_d: an explicit escape hatch, as for
@@ -74,7 +66,7 @@ impl<A, B, T> Tensor<A, B, T> {
     #[must_use]
     #[inline]
     pub fn retag<C, D>(self) -> Tensor<C, D, T> {
-        Tensor::from_rows(self.rows)
+        Tensor::from_data(self.columns)
     }
 }
 
@@ -89,11 +81,7 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     #[must_use]
     pub fn from_columns(columns: [Column<A, T>; 3]) -> Self {
         let [x1, x2, x3] = columns;
-        Self::from_rows(mat3::transpose(&[
-            x1.to_array(),
-            x2.to_array(),
-            x3.to_array(),
-        ]))
+        Self::from_data([x1.components, x2.components, x3.components])
     }
 
     /// Column `j` (0, 1 or 2), a column in base a.
@@ -102,7 +90,7 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     /// If `j > 2`, like slice indexing.
     #[must_use]
     pub fn column(self, j: usize) -> Column<A, T> {
-        Column::new(self.rows[0][j], self.rows[1][j], self.rows[2][j])
+        Column::from_array(self.columns[j])
     }
 
     /// Row `i` (0, 1 or 2), a row in base b.
@@ -111,21 +99,22 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     /// If `i > 2`, like slice indexing.
     #[must_use]
     pub fn row(self, i: usize) -> Row<B, T> {
-        Row::from_array(self.rows[i])
+        let c = self.columns;
+        Row::new(c[0][i], c[1][i], c[2][i])
     }
 
     /// The transpose [X^a_b]ᵀ = X^b_a: the indices swap.
     #[must_use]
     #[inline]
     pub fn transpose(self) -> Tensor<B, A, T> {
-        Tensor::from_rows(mat3::transpose(&self.rows))
+        Tensor::from_data(mat3::transpose(&self.columns))
     }
 
     /// The determinant.
     #[must_use]
     #[inline]
     pub fn determinant(self) -> T {
-        mat3::det(&self.rows)
+        mat3::det(&self.to_rows())
     }
 
     /// The inverse [X^a_b]⁻¹, a tensor from base a to base b, or `None` if
@@ -135,7 +124,7 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
         // A match, not `Option::map`: that would be instantiated for every
         // pair of tags.
         #[allow(clippy::manual_map)]
-        match mat3::try_inverse(&self.rows) {
+        match mat3::try_inverse(&self.to_rows()) {
             Some(inverse) => Some(Tensor::from_rows(inverse)),
             None => None,
         }
@@ -144,7 +133,7 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     /// True when every element is finite.
     #[must_use]
     pub fn is_finite(self) -> bool {
-        matrix::is_finite(&self.rows)
+        matrix::is_finite(&self.columns)
     }
 }
 
@@ -159,32 +148,32 @@ impl<A, T: Scalar> Tensor<A, A, T> {
     /// The trace X11 + X22 + X33.
     #[must_use]
     pub fn trace(self) -> T {
-        mat3::trace(&self.rows)
+        mat3::trace(&self.to_rows())
     }
 
     /// The power Xⁿ (X⁰ = I), by repeated squaring.
     #[must_use]
     pub fn powi(self, n: u32) -> Self {
-        Self::from_rows(mat3::powi(&self.rows, n))
+        Self::from_rows(mat3::powi(&self.to_rows(), n))
     }
 
     /// The symmetric part ½(X + Xᵀ).
     #[must_use]
     pub fn symmetric_part(self) -> Self {
-        Self::from_rows(mat3::symmetric_part(&self.rows))
+        Self::from_rows(mat3::symmetric_part(&self.to_rows()))
     }
 
     /// The skew-symmetric part ½(X − Xᵀ).
     #[must_use]
     pub fn skew_part(self) -> Self {
-        Self::from_rows(mat3::skew_part(&self.rows))
+        Self::from_rows(mat3::skew_part(&self.to_rows()))
     }
 
     /// The axial column x̄ of the skew-symmetric part: the inverse of
     /// [`Column::tilde`], so that `x.tilde().axial() == x`.
     #[must_use]
     pub fn axial(self) -> Column<A, T> {
-        Column::from_array(mat3::axial(&self.rows))
+        Column::from_array(mat3::axial(&self.to_rows()))
     }
 }
 
@@ -193,7 +182,7 @@ impl<A, B, T> Index<(usize, usize)> for Tensor<A, B, T> {
     /// The element X_{i+1, j+1}.
     #[inline]
     fn index(&self, (i, j): (usize, usize)) -> &T {
-        &self.rows[i][j]
+        &self.columns[j][i]
     }
 }
 
@@ -201,7 +190,7 @@ impl<A: Frame, B: Frame, T: fmt::Display> Notation for Tensor<A, B, T> {
     const SYMBOL: &'static str = "X";
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{symbol}^{}_{} = ", A::NAME, B::NAME)?;
-        write_rows(f, &self.rows)
+        write_columns_as_rows(f, &self.columns)
     }
 
     const LATEX_SYMBOL: &'static str = "X";
@@ -210,6 +199,6 @@ impl<A: Frame, B: Frame, T: fmt::Display> Notation for Tensor<A, B, T> {
         write!(f, "\\underline{{\\overline{{{symbol}}}}}")?;
         write_latex_upper(f, A::NAME)?;
         write_latex_lower(f, B::NAME)?;
-        write_latex_matrix(f, &self.rows)
+        write_latex_columns(f, &self.columns)
     }
 }

@@ -1,12 +1,11 @@
 //! Transformation matrices E^s_r: section 1.2 of the paper, (1.11)–(1.15).
 
 use core::fmt;
-use core::marker::PhantomData;
 
 use crate::impls::tagged_common;
 use crate::mat3::{self, M3};
-use crate::notation::{display_by_notation, write_rows, Notation};
-use crate::notation::{write_latex_lower, write_latex_matrix, write_latex_upper};
+use crate::notation::{display_by_notation, write_columns_as_rows, Notation};
+use crate::notation::{write_latex_columns, write_latex_lower, write_latex_upper};
 use crate::orthonormal::rotation_matrix_api;
 use crate::{Column, Frame, Rotation, RotationMatrixError, Row, Scalar, Tensor};
 
@@ -46,21 +45,22 @@ use crate::{Column, Frame, Rotation, RotationMatrixError, Row, Scalar, Tensor};
 /// # Ok::<(), hassenpflug::RotationMatrixError<f64>>(())
 /// ```
 pub struct Transform<S, R, T = f64> {
-    pub(crate) rows: M3<T>,
+    /// The columns: `columns[j][i]` is E_{i+1, j+1}; column j is ē_{r,j+1}^s.
+    pub(crate) columns: M3<T>,
     pub(crate) bases: crate::frame::Tags<(S, R)>,
 }
 
-tagged_common!(Transform<S, R>, rows, matrix);
+tagged_common!(Transform<S, R>, columns, matrix);
 display_by_notation!(Transform<S, R>);
 rotation_matrix_api!(Transform<S, R>, "E^s_r");
 
-impl<S, R, T> Transform<S, R, T> {
+impl<S, R, T: Copy> Transform<S, R, T> {
     /// The same matrix tagged E^p_q: an explicit escape hatch, as for
     /// [`Column::retag`].
     #[must_use]
     #[inline]
     pub fn retag<P, Q>(self) -> Transform<P, Q, T> {
-        Transform::from_rows_unchecked(self.rows)
+        Transform::from_data(self.columns)
     }
 }
 
@@ -69,10 +69,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[must_use]
     #[inline]
     pub fn identity() -> Self {
-        Self {
-            rows: mat3::identity(),
-            bases: PhantomData,
-        }
+        Self::from_data(mat3::identity())
     }
 
     /// E^s_r = [ē_{r1}^s ē_{r2}^s ē_{r3}^s] (1.14): the transformation whose
@@ -82,10 +79,10 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     /// As [`try_from_rows`](Self::try_from_rows).
     pub fn try_from_columns(columns: [Column<S, T>; 3]) -> Result<Self, RotationMatrixError<T>> {
         let [x1, x2, x3] = columns;
-        Self::try_from_rows(mat3::transpose(&[
-            x1.to_array(),
-            x2.to_array(),
-            x3.to_array(),
+        Self::try_from_rows(mat3::transposed([
+            x1.components,
+            x2.components,
+            x3.components,
         ]))
     }
 
@@ -93,10 +90,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[must_use]
     #[inline]
     pub fn transpose(self) -> Transform<R, S, T> {
-        Transform {
-            rows: mat3::transpose(&self.rows),
-            bases: PhantomData,
-        }
+        Transform::from_data(mat3::transpose(&self.columns))
     }
 
     /// The inverse [E^s_r]⁻¹ = [E^s_r]ᵀ = E^r_s (1.15).
@@ -113,7 +107,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     /// If `j > 2`.
     #[must_use]
     pub fn column(self, j: usize) -> Column<S, T> {
-        Column::new(self.rows[0][j], self.rows[1][j], self.rows[2][j])
+        Column::from_array(self.columns[j])
     }
 
     /// Row `i` (0, 1 or 2): the unit vector e̲_r^{s,i+1} of base s,
@@ -123,14 +117,15 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     /// If `i > 2`.
     #[must_use]
     pub fn row(self, i: usize) -> Row<R, T> {
-        Row::from_array(self.rows[i])
+        let c = self.columns;
+        Row::new(c[0][i], c[1][i], c[2][i])
     }
 
     /// The same numbers as a general tensor X^s_r, which adds and scales.
     #[must_use]
     #[inline]
     pub fn to_tensor(self) -> Tensor<S, R, T> {
-        Tensor::from_rows(self.rows)
+        Tensor::from_data(self.columns)
     }
 
     /// E^s_r = R̄ (1.21), (2.5): the transformation to base r from base s,
@@ -142,7 +137,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[must_use]
     #[inline]
     pub fn from_rotation(rotation: Rotation<S, T>) -> Self {
-        Self::from_rows_unchecked(rotation.to_rows())
+        Self::from_data(rotation.columns)
     }
 
     /// R̄ = R^s_s = E^s_r (1.21): the rotation that turns base s into base r,
@@ -150,7 +145,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[must_use]
     #[inline]
     pub fn to_rotation(self) -> Rotation<S, T> {
-        Rotation::from_rows_unchecked(self.rows)
+        Rotation::from_data(self.columns)
     }
 }
 
@@ -158,7 +153,7 @@ impl<S: Frame, R: Frame, T: fmt::Display> Notation for Transform<S, R, T> {
     const SYMBOL: &'static str = "E";
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{symbol}^{}_{} = ", S::NAME, R::NAME)?;
-        write_rows(f, &self.rows)
+        write_columns_as_rows(f, &self.columns)
     }
 
     const LATEX_SYMBOL: &'static str = "E";
@@ -167,6 +162,6 @@ impl<S: Frame, R: Frame, T: fmt::Display> Notation for Transform<S, R, T> {
         write!(f, "\\underline{{\\overline{{{symbol}}}}}")?;
         write_latex_upper(f, S::NAME)?;
         write_latex_lower(f, R::NAME)?;
-        write_latex_matrix(f, &self.rows)
+        write_latex_columns(f, &self.columns)
     }
 }

@@ -117,7 +117,7 @@ macro_rules! three_base_vector {
             type Output = $ty<P, Q, A, T>;
             #[inline]
             fn mul(self, w: $ty<P, Q, B, T>) -> Self::Output {
-                $ty::from_array(crate::mat3::mul_vec(self.as_rows(), &w.components))
+                $ty::from_array(crate::mat3::vec_mul(&w.components, &self.columns))
             }
         }
 

@@ -8,8 +8,7 @@ use super::order::{Lower, Order, Order0, Order1, Order2, Raise};
 
 use crate::impls::{tagged_common, vector_space};
 use crate::notation::{
-    write_latex_column, write_latex_lower, write_latex_matrix, write_latex_upper, write_list,
-    write_rows, Notation, OVERBAR,
+    write_latex_column, write_latex_lower, write_latex_upper, write_list, Notation, OVERBAR,
 };
 use crate::{Column, Frame, Rotation, Scalar, Tensor, Transform};
 
@@ -191,7 +190,7 @@ impl<A, B, W, N, T: Scalar> Mul<Derivative<B, W, N, T>> for Transform<A, B, T> {
     type Output = Derivative<A, W, N, T>;
     #[inline]
     fn mul(self, d: Derivative<B, W, N, T>) -> Self::Output {
-        Derivative::from_array(crate::mat3::mul_vec(self.as_rows(), &d.components))
+        Derivative::from_array(crate::mat3::vec_mul(&d.components, &self.columns))
     }
 }
 
@@ -200,7 +199,7 @@ impl<A, W, N, T: Scalar> Mul<Derivative<A, W, N, T>> for Rotation<A, T> {
     type Output = Derivative<A, W, N, T>;
     #[inline]
     fn mul(self, d: Derivative<A, W, N, T>) -> Self::Output {
-        Derivative::from_array(crate::mat3::mul_vec(self.as_rows(), &d.components))
+        Derivative::from_array(crate::mat3::vec_mul(&d.components, &self.columns))
     }
 }
 
@@ -266,28 +265,27 @@ impl<A: Frame, W: Frame, N: Order, T: fmt::Display> Notation for Derivative<A, W
 /// [`Tensor`], and keeps its order: Ė^s_r = ω̃^s_s · E^s_r (3.9) is
 /// `TensorRate<S, S, Order1> * Transform<S, R> = TensorRate<S, R, Order1>`.
 pub struct TensorRate<A, B, N, T = f64> {
-    rows: [[T; 3]; 3],
+    /// The columns, as a [`Tensor`] stores them.
+    columns: [[T; 3]; 3],
     tags: crate::frame::Tags<(A, B, N)>,
 }
 
-tagged_common!(TensorRate<A, B, N>, rows, matrix);
-vector_space!(TensorRate<A, B, N>, rows, matrix);
+tagged_common!(TensorRate<A, B, N>, columns, matrix);
+vector_space!(TensorRate<A, B, N>, columns, matrix);
 
-impl<A, B, N, T> TensorRate<A, B, N, T> {
+impl<A, B, N, T: Copy> TensorRate<A, B, N, T> {
     /// The rate tensor with the given rows.
     #[must_use]
     #[inline]
     pub const fn from_rows(rows: [[T; 3]; 3]) -> Self {
-        Self {
-            rows,
-            tags: PhantomData,
-        }
+        Self::from_data(crate::mat3::transposed(rows))
     }
 
+    /// The rate tensor with the given stored columns.
     #[inline]
-    pub(crate) const fn from_data(rows: [[T; 3]; 3]) -> Self {
+    pub(crate) const fn from_data(columns: [[T; 3]; 3]) -> Self {
         Self {
-            rows,
+            columns,
             tags: PhantomData,
         }
     }
@@ -296,7 +294,7 @@ impl<A, B, N, T> TensorRate<A, B, N, T> {
     #[must_use]
     #[inline]
     pub fn to_rows(self) -> [[T; 3]; 3] {
-        self.rows
+        crate::mat3::transposed(self.columns)
     }
 
     /// The same numbers as a plain tensor X^a_b, forgetting the order: an
@@ -304,7 +302,7 @@ impl<A, B, N, T> TensorRate<A, B, N, T> {
     #[must_use]
     #[inline]
     pub fn to_tensor(self) -> Tensor<A, B, T> {
-        Tensor::from_rows(self.rows)
+        Tensor::from_data(self.columns)
     }
 }
 
@@ -312,7 +310,7 @@ impl<A, B, N, T: Scalar> TensorRate<A, B, N, T> {
     /// The transpose, with the indices swapped.
     #[must_use]
     pub fn transpose(self) -> TensorRate<B, A, N, T> {
-        TensorRate::from_rows(crate::mat3::transpose(&self.rows))
+        TensorRate::from_data(crate::mat3::transpose(&self.columns))
     }
 }
 
@@ -321,7 +319,7 @@ impl<A, N, T: Scalar> TensorRate<A, A, N, T> {
     /// ω̄ from ω̃.
     #[must_use]
     pub fn axial(self) -> Derivative<A, A, N, T> {
-        Derivative::from_array(crate::mat3::axial(&self.rows))
+        Derivative::from_array(crate::mat3::axial(&self.to_rows()))
     }
 }
 
@@ -330,7 +328,7 @@ impl<A, B, C, N, T: Scalar> Mul<TensorRate<B, C, N, T>> for Transform<A, B, T> {
     type Output = TensorRate<A, C, N, T>;
     #[inline]
     fn mul(self, x: TensorRate<B, C, N, T>) -> Self::Output {
-        TensorRate::from_rows(crate::mat3::mul(self.as_rows(), &x.rows))
+        TensorRate::from_data(crate::mat3::mul(&x.columns, &self.columns))
     }
 }
 
@@ -339,7 +337,7 @@ impl<A, B, C, N, T: Scalar> Mul<Transform<B, C, T>> for TensorRate<A, B, N, T> {
     type Output = TensorRate<A, C, N, T>;
     #[inline]
     fn mul(self, e: Transform<B, C, T>) -> Self::Output {
-        TensorRate::from_rows(crate::mat3::mul(&self.rows, e.as_rows()))
+        TensorRate::from_data(crate::mat3::mul(&e.columns, &self.columns))
     }
 }
 
@@ -348,7 +346,7 @@ impl<A, B, N: Lower, T: Scalar> Mul<TimeStep<T>> for TensorRate<A, B, N, T> {
     type Output = TensorRate<A, B, N::Down, T>;
     #[inline]
     fn mul(self, dt: TimeStep<T>) -> Self::Output {
-        TensorRate::from_rows(crate::impls::matrix::scale(self.rows, dt.0))
+        TensorRate::from_data(crate::impls::matrix::scale(self.columns, dt.0))
     }
 }
 
@@ -358,7 +356,7 @@ impl<A: Frame, B: Frame, N, T: fmt::Display> Notation for TensorRate<A, B, N, T>
     /// and ω̃^r_r `"ω̃"`.
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{symbol}^{}_{} = ", A::NAME, B::NAME)?;
-        write_rows(f, &self.rows)
+        crate::notation::write_columns_as_rows(f, &self.columns)
     }
 
     const LATEX_SYMBOL: &'static str = "\\dot{X}";
@@ -368,7 +366,7 @@ impl<A: Frame, B: Frame, N, T: fmt::Display> Notation for TensorRate<A, B, N, T>
         write!(f, "\\underline{{\\overline{{{symbol}}}}}")?;
         write_latex_upper(f, A::NAME)?;
         write_latex_lower(f, B::NAME)?;
-        write_latex_matrix(f, &self.rows)
+        crate::notation::write_latex_columns(f, &self.columns)
     }
 }
 
@@ -386,7 +384,7 @@ impl<A, B, N, T: Scalar> Mul<T> for TensorRate<A, B, N, T> {
     type Output = Self;
     #[inline]
     fn mul(self, k: T) -> Self {
-        Self::from_rows(crate::impls::matrix::scale(self.rows, k))
+        Self::from_data(crate::impls::matrix::scale(self.columns, k))
     }
 }
 

@@ -131,14 +131,14 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// ```
     #[must_use]
     pub fn axis_angle(self) -> (Column<S, T>, T) {
-        let (axis, angle) = quaternion_kernel::axis_angle(self.as_rows());
+        let (axis, angle) = quaternion_kernel::axis_angle(&self.columns);
         (Column::from_array(axis), angle)
     }
 
     /// The angle ϑ ∈ [0, π] of the rotation, as [`axis_angle`](Self::axis_angle).
     #[must_use]
     pub fn angle(self) -> T {
-        quaternion_kernel::axis_angle(self.as_rows()).1
+        quaternion_kernel::axis_angle(&self.columns).1
     }
 }
 

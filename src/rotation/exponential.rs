@@ -51,7 +51,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// not specified.
     #[must_use]
     pub fn log(self) -> Column<S, T> {
-        let (axis, angle) = super::quaternion_kernel::axis_angle(self.as_rows());
+        let (axis, angle) = super::quaternion_kernel::axis_angle(&self.columns);
         Column::from_array(crate::impls::vector::scale(axis, angle))
     }
 

@@ -9,9 +9,10 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// the rotation group, and 0 only when they are equal.
     #[must_use]
     pub fn angle_to(self, other: Self) -> T {
+        // The columns of R̄₁ · R̄₀ᵀ are the rows of R̄₀ · R̄₁ᵀ.
         super::quaternion_kernel::axis_angle(&mat3::mul(
-            other.as_rows(),
-            &mat3::transpose(self.as_rows()),
+            &self.to_rows(),
+            &mat3::transpose(&other.to_rows()),
         ))
         .1
     }
@@ -25,7 +26,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// paths; which is taken is not specified.
     #[must_use]
     pub fn slerp(self, other: Self, t: T) -> Self {
-        Self::from_rows_unchecked(slerp(self.as_rows(), other.as_rows(), t))
+        Self::from_rows_unchecked(slerp(&self.to_rows(), &other.to_rows(), t))
     }
 }
 

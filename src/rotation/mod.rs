@@ -15,8 +15,8 @@ use core::fmt;
 
 use crate::impls::tagged_common;
 use crate::mat3::{self, M3};
-use crate::notation::{display_by_notation, write_rows, Notation};
-use crate::notation::{write_latex_lower, write_latex_matrix, write_latex_upper};
+use crate::notation::{display_by_notation, write_columns_as_rows, Notation};
+use crate::notation::{write_latex_columns, write_latex_lower, write_latex_upper};
 use crate::orthonormal::rotation_matrix_api;
 use crate::{Frame, Scalar, Tensor, Transform};
 
@@ -42,11 +42,12 @@ use crate::{Frame, Scalar, Tensor, Transform};
 /// # Ok::<(), hassenpflug::RotationMatrixError<f64>>(())
 /// ```
 pub struct Rotation<S, T = f64> {
-    pub(crate) rows: M3<T>,
+    /// The columns: `columns[j][i]` is R_{i+1, j+1}.
+    pub(crate) columns: M3<T>,
     pub(crate) bases: crate::frame::Tags<S>,
 }
 
-tagged_common!(Rotation<S>, rows, matrix);
+tagged_common!(Rotation<S>, columns, matrix);
 display_by_notation!(Rotation<S>);
 rotation_matrix_api!(Rotation<S>, "R̄ = R^s_s");
 
@@ -55,20 +56,14 @@ impl<S, T: Scalar> Rotation<S, T> {
     #[must_use]
     #[inline]
     pub fn identity() -> Self {
-        Self {
-            rows: mat3::identity(),
-            bases: core::marker::PhantomData,
-        }
+        Self::from_data(mat3::identity())
     }
 
     /// The inverse rotation [R̄]ᵀ = [R̄]⁻¹ (1.22).
     #[must_use]
     #[inline]
     pub fn transpose(self) -> Self {
-        Self {
-            rows: mat3::transpose(&self.rows),
-            bases: core::marker::PhantomData,
-        }
+        Self::from_data(mat3::transpose(&self.columns))
     }
 
     /// The inverse rotation [R̄]⁻¹ = [R̄]ᵀ (1.22).
@@ -82,13 +77,13 @@ impl<S, T: Scalar> Rotation<S, T> {
     #[must_use]
     #[inline]
     pub fn to_tensor(self) -> Tensor<S, S, T> {
-        Tensor::from_rows(self.rows)
+        Tensor::from_data(self.columns)
     }
 
     /// The rotation expressed in base r: R^r_r = E^r_s · R^s_s · E^s_r (1.20).
     #[must_use]
     pub fn expressed_in<R>(self, e_rs: Transform<R, S, T>) -> Rotation<R, T> {
-        Rotation::from_rows_unchecked(mat3::change_base(e_rs.as_rows(), &self.rows))
+        Rotation::from_rows_unchecked(mat3::change_base(&e_rs.to_rows(), &self.to_rows()))
     }
 
     /// R^r_r = R^s_s (1.20): the same rotation, tagged with the base r that it
@@ -97,7 +92,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     #[must_use]
     #[inline]
     pub fn in_rotated_base<R>(self) -> Rotation<R, T> {
-        Rotation::from_rows_unchecked(self.rows)
+        Rotation::from_data(self.columns)
     }
 }
 
@@ -112,7 +107,7 @@ impl<S: Frame, T: fmt::Display> Notation for Rotation<S, T> {
     const SYMBOL: &'static str = "R";
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{symbol}^{}_{} = ", S::NAME, S::NAME)?;
-        write_rows(f, &self.rows)
+        write_columns_as_rows(f, &self.columns)
     }
 
     const LATEX_SYMBOL: &'static str = "R";
@@ -121,6 +116,6 @@ impl<S: Frame, T: fmt::Display> Notation for Rotation<S, T> {
         write!(f, "\\underline{{\\overline{{{symbol}}}}}")?;
         write_latex_upper(f, S::NAME)?;
         write_latex_lower(f, S::NAME)?;
-        write_latex_matrix(f, &self.rows)
+        write_latex_columns(f, &self.columns)
     }
 }

@@ -6,7 +6,8 @@ use crate::mat3::{self, M3, V3};
 use crate::scalar::{lit, Scalar};
 use crate::{AxisAngleError, Column, EulerParameters, EulerParametersError, NormalizeError};
 
-/// The unit quaternion [q0, q1, q2, q3] of a rotation matrix, with q0 ≥ 0.
+/// The unit quaternion [q0, q1, q2, q3] of a rotation matrix given by its
+/// columns (`columns[j][i]` = E_{i+1, j+1}), with q0 ≥ 0.
 ///
 /// The largest-parameter selection of (4.8)–(4.11) (Shepperd 1978,
 /// "Quaternion from rotation matrix", J. Guidance and Control 1(3)): of
@@ -15,37 +16,39 @@ use crate::{AxisAngleError, Column, EulerParameters, EulerParametersError, Norma
 /// quaternion from rotation matrix", J. Guidance, Control, and Dynamics
 /// 31(2), 2008) does, so the result has unit norm even when the matrix has
 /// drifted a little from orthonormal.
-pub(crate) fn from_matrix<T: Scalar>(m: &M3<T>) -> [T; 4] {
+pub(crate) fn from_matrix<T: Scalar>(columns: &M3<T>) -> [T; 4] {
+    // E_{i+1, j+1}, read from the column storage of the tagged matrices.
+    let m = |i: usize, j: usize| columns[j][i];
     let one = T::one();
-    let trace = m[0][0] + m[1][1] + m[2][2];
+    let trace = m(0, 0) + m(1, 1) + m(2, 2);
     // Each column is 4·q_i·[q0, q1, q2, q3] for the chosen i.
-    let column = if trace >= m[0][0] && trace >= m[1][1] && trace >= m[2][2] {
+    let column = if trace >= m(0, 0) && trace >= m(1, 1) && trace >= m(2, 2) {
         [
             one + trace,
-            m[2][1] - m[1][2],
-            m[0][2] - m[2][0],
-            m[1][0] - m[0][1],
+            m(2, 1) - m(1, 2),
+            m(0, 2) - m(2, 0),
+            m(1, 0) - m(0, 1),
         ]
-    } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
+    } else if m(0, 0) >= m(1, 1) && m(0, 0) >= m(2, 2) {
         [
-            m[2][1] - m[1][2],
-            one + m[0][0] + m[0][0] - trace,
-            m[0][1] + m[1][0],
-            m[0][2] + m[2][0],
+            m(2, 1) - m(1, 2),
+            one + m(0, 0) + m(0, 0) - trace,
+            m(0, 1) + m(1, 0),
+            m(0, 2) + m(2, 0),
         ]
-    } else if m[1][1] >= m[2][2] {
+    } else if m(1, 1) >= m(2, 2) {
         [
-            m[0][2] - m[2][0],
-            m[0][1] + m[1][0],
-            one + m[1][1] + m[1][1] - trace,
-            m[1][2] + m[2][1],
+            m(0, 2) - m(2, 0),
+            m(0, 1) + m(1, 0),
+            one + m(1, 1) + m(1, 1) - trace,
+            m(1, 2) + m(2, 1),
         ]
     } else {
         [
-            m[1][0] - m[0][1],
-            m[0][2] + m[2][0],
-            m[1][2] + m[2][1],
-            one + m[2][2] + m[2][2] - trace,
+            m(1, 0) - m(0, 1),
+            m(0, 2) + m(2, 0),
+            m(1, 2) + m(2, 1),
+            one + m(2, 2) + m(2, 2) - trace,
         ]
     };
     let norm = norm4(&column);
@@ -248,11 +251,11 @@ pub(crate) fn rate<T: Scalar>(q: &[T; 4], w: &V3<T>, sign: T) -> [T; 4] {
     [-mat3::dot(w, &v) * half, v1 * half, v2 * half, v3 * half]
 }
 
-/// The unit axis and the angle ϑ ∈ [0, π] of a rotation matrix, as
-/// [`Rotation::axis_angle`](crate::Rotation::axis_angle): ē_1 and 0 for the
-/// identity.
-pub(crate) fn axis_angle<T: Scalar>(m: &M3<T>) -> (V3<T>, T) {
-    let [q0, q1, q2, q3] = from_matrix(m);
+/// The unit axis and the angle ϑ ∈ [0, π] of a rotation matrix given by its
+/// columns, as [`Rotation::axis_angle`](crate::Rotation::axis_angle): ē_1
+/// and 0 for the identity.
+pub(crate) fn axis_angle<T: Scalar>(columns: &M3<T>) -> (V3<T>, T) {
+    let [q0, q1, q2, q3] = from_matrix(columns);
     let vector = [q1, q2, q3];
     let half_sin = mat3::norm(&vector);
     if half_sin == T::zero() {
