@@ -10,7 +10,7 @@
 use hassenpflug::Scalar;
 
 use crate::plain;
-use crate::twin::{self, M3, Q4, V3};
+use crate::twin::{self, Cols, M3, Q4, V3};
 
 fn lit<T: Scalar>(x: f64) -> T {
     T::from(x).unwrap_or_else(T::nan)
@@ -23,37 +23,38 @@ fn lit<T: Scalar>(x: f64) -> T {
 /// the largest), the column still normalised as a whole (Markley), and the
 /// sign and the normalisation one multiplication by ±1/‖column‖.
 #[inline]
-pub fn quaternion_from_matrix<T: Scalar>(m: &M3<T>) -> Q4<T> {
+pub fn quaternion_from_matrix<T: Scalar>(columns: &M3<T>) -> Q4<T> {
+    let m = |i: usize, j: usize| columns[j][i];
     let one = T::one();
-    let column = if m[2][2] <= T::zero() {
-        if m[0][0] >= m[1][1] {
+    let column = if m(2, 2) <= T::zero() {
+        if m(0, 0) >= m(1, 1) {
             [
-                m[2][1] - m[1][2],
-                one + m[0][0] - m[1][1] - m[2][2],
-                m[0][1] + m[1][0],
-                m[0][2] + m[2][0],
+                m(2, 1) - m(1, 2),
+                one + m(0, 0) - m(1, 1) - m(2, 2),
+                m(0, 1) + m(1, 0),
+                m(0, 2) + m(2, 0),
             ]
         } else {
             [
-                m[0][2] - m[2][0],
-                m[0][1] + m[1][0],
-                one - m[0][0] + m[1][1] - m[2][2],
-                m[1][2] + m[2][1],
+                m(0, 2) - m(2, 0),
+                m(0, 1) + m(1, 0),
+                one - m(0, 0) + m(1, 1) - m(2, 2),
+                m(1, 2) + m(2, 1),
             ]
         }
-    } else if m[0][0] >= -m[1][1] {
+    } else if m(0, 0) >= -m(1, 1) {
         [
-            one + m[0][0] + m[1][1] + m[2][2],
-            m[2][1] - m[1][2],
-            m[0][2] - m[2][0],
-            m[1][0] - m[0][1],
+            one + m(0, 0) + m(1, 1) + m(2, 2),
+            m(2, 1) - m(1, 2),
+            m(0, 2) - m(2, 0),
+            m(1, 0) - m(0, 1),
         ]
     } else {
         [
-            m[1][0] - m[0][1],
-            m[0][2] + m[2][0],
-            m[1][2] + m[2][1],
-            one - m[0][0] - m[1][1] + m[2][2],
+            m(1, 0) - m(0, 1),
+            m(0, 2) + m(2, 0),
+            m(1, 2) + m(2, 1),
+            one - m(0, 0) - m(1, 1) + m(2, 2),
         ]
     };
     let [c0, c1, c2, c3] = column;
@@ -64,8 +65,8 @@ pub fn quaternion_from_matrix<T: Scalar>(m: &M3<T>) -> Q4<T> {
 
 /// `EulerParameters::from_transform` with the `quaternion_from_matrix`
 /// above.
-pub fn euler_from_transform<T: Scalar>(e: M3<T>) -> Q4<T> {
-    twin::canonical(quaternion_from_matrix(&e))
+pub fn euler_from_transform<T: Scalar>(e: Cols<T>) -> Q4<T> {
+    twin::canonical(quaternion_from_matrix(&e.0))
 }
 
 /// `axis_angle::rodrigues` from the half angle: (s, c) = sin, cos ϑ/2 by
@@ -102,7 +103,7 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
 }
 
 /// `Rotation::from_axis_angle` with the `rodrigues` above.
-pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, twin::AxisAngleError> {
+pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, twin::AxisAngleError> {
     if !angle.is_finite() {
         return Err(twin::AxisAngleError::NonFiniteAngle);
     }
@@ -110,7 +111,7 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, twin::
         twin::NormalizeError::Zero => twin::AxisAngleError::ZeroAxis,
         twin::NormalizeError::NotFinite => twin::AxisAngleError::NonFiniteAxis,
     })?;
-    Ok(rodrigues(axis, angle))
+    Ok(twin::from_rows(rodrigues(axis, angle)))
 }
 
 /// The data every input of an operation shares (the twin's).
@@ -122,20 +123,20 @@ fn bump_v(c: V3, z: f64) -> V3 {
 }
 
 #[inline(always)]
-fn bump_m(m: M3, z: f64) -> M3 {
-    m.map(|r| r.map(|x| x + z))
+fn bump_m(m: Cols, z: f64) -> Cols {
+    Cols(m.0.map(|r| r.map(|x| x + z)))
 }
 
 crate::ops! { "proposed";
-    mat_to_quat: M3 => Q4,
-        gen |i| plain::rot(i),
+    mat_to_quat: Cols => Q4,
+        gen |i| twin::from_rows(plain::rot(i)),
         |d, p| euler_from_transform(*p),
         fb |o, p| bump_m(p, o[0] * 0.0);
-    rodrigues: (V3, f64) => M3,
+    rodrigues: (V3, f64) => Cols,
         gen |i| (plain::v3(i), plain::angle(i)),
-        |d, p| from_axis_angle(p.0, p.1).unwrap_or_else(|_| twin::identity()),
+        |d, p| from_axis_angle(p.0, p.1).unwrap_or_else(|_| Cols(twin::identity())),
         fb |o, p| {
-            let z = o[0][0] * 0.0;
+            let z = o.0[0][0] * 0.0;
             (bump_v(p.0, z), p.1 + z)
         };
 }

@@ -133,6 +133,11 @@ impl ToPlain for [[f64; 3]; 3] {
         self.iter().flatten().copied().collect()
     }
 }
+impl ToPlain for crate::twin::Cols {
+    fn to_plain(&self) -> Vec<f64> {
+        crate::twin::to_rows(*self).to_plain()
+    }
+}
 impl ToPlain for [f64; 4] {
     fn to_plain(&self) -> Vec<f64> {
         quat_plain(self[0], self[1], self[2], self[3])

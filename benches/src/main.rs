@@ -553,7 +553,7 @@ fn compare(a: &[f64], b: &[f64]) -> (f64, bool) {
 }
 
 fn accuracy(n: usize) {
-    use hassenpflug_benches::{k_proposed as p, twin as t};
+    use hassenpflug_benches::{k_proposed as p, twin as t, ToPlain};
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
     let mut rows: BTreeMap<&str, (f64, usize)> = BTreeMap::new();
     let mut note = |name: &'static str, a: Vec<f64>, b: Vec<f64>| {
@@ -570,7 +570,7 @@ fn accuracy(n: usize) {
             std::f64::consts::PI * rng.signed()
         };
         let axis = rng.v3();
-        let rot = t::from_axis_angle(axis, angle).unwrap_or(t::identity());
+        let rot = t::from_axis_angle(axis, angle).unwrap_or(t::Cols(t::identity()));
         note(
             "mat_to_quat",
             p::euler_from_transform(rot).to_vec(),
@@ -578,18 +578,8 @@ fn accuracy(n: usize) {
         );
         note(
             "rodrigues",
-            p::from_axis_angle(axis, angle)
-                .unwrap()
-                .iter()
-                .flatten()
-                .copied()
-                .collect(),
-            t::from_axis_angle(axis, angle)
-                .unwrap()
-                .iter()
-                .flatten()
-                .copied()
-                .collect(),
+            p::from_axis_angle(axis, angle).unwrap().to_plain(),
+            t::from_axis_angle(axis, angle).unwrap().to_plain(),
         );
     }
     println!("proposed against current on {n} random inputs (axes and angles over the circle, a tenth of the angles below 1e-9):\n");

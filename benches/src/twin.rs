@@ -15,6 +15,23 @@ pub type V3<T = f64> = [T; 3];
 pub type M3<T = f64> = [[T; 3]; 3];
 pub type Q4<T = f64> = [T; 4];
 
+/// A `Transform` or `Rotation` without its tags: the matrix stored by its
+/// columns, `Cols(c)` with `c[j][i]` = E_{i+1, j+1}, as the library stores it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cols<T = f64>(pub M3<T>);
+
+/// `from_rows_unchecked`: the columns of the matrix with these rows.
+#[inline]
+pub fn from_rows<T: Scalar>(rows: M3<T>) -> Cols<T> {
+    Cols(transpose(&rows))
+}
+
+/// `to_rows`.
+#[inline]
+pub fn to_rows<T: Scalar>(e: Cols<T>) -> M3<T> {
+    transpose(&e.0)
+}
+
 /// `scalar::lit`: an `f64` constant in `T`.
 #[allow(clippy::unwrap_used)]
 fn lit<T: Scalar>(x: f64) -> T {
@@ -104,22 +121,23 @@ pub fn tilde<T: Scalar>(x: &V3<T>) -> M3<T> {
 
 // ---- src/product.rs and src/transform.rs: the operators, by value ----------
 
-/// `Transform * Column` (and `Rotation * Column`), (1.13).
+/// `Transform * Column` (and `Rotation * Column`), (1.13): the columns
+/// scaled by x̄'s elements and summed.
 #[inline]
-pub fn tr_mul_col<T: Scalar>(e: M3<T>, x: V3<T>) -> V3<T> {
-    mul_vec(&e, &x)
+pub fn tr_mul_col<T: Scalar>(e: Cols<T>, x: V3<T>) -> V3<T> {
+    vec_mul(&x, &e.0)
 }
 
-/// `Transform * Transform`, (2.17).
+/// `Transform * Transform`, (2.17), on columns: (A·B)ᵀ = Bᵀ·Aᵀ.
 #[inline]
-pub fn tr_mul_tr<T: Scalar>(a: M3<T>, b: M3<T>) -> M3<T> {
-    mul(&a, &b)
+pub fn tr_mul_tr<T: Scalar>(a: Cols<T>, b: Cols<T>) -> Cols<T> {
+    Cols(mul(&b.0, &a.0))
 }
 
 /// `Transform::transpose`, (1.15).
 #[inline]
-pub fn tr_transpose<T: Scalar>(e: M3<T>) -> M3<T> {
-    transpose(&e)
+pub fn tr_transpose<T: Scalar>(e: Cols<T>) -> Cols<T> {
+    Cols(transpose(&e.0))
 }
 
 // ---- src/vector.rs and src/impls.rs: Column, by value as the API takes it ----
@@ -230,7 +248,7 @@ pub enum AxisAngleError {
 }
 
 /// `Rotation::from_axis_angle`.
-pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAngleError> {
+pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleError> {
     if !angle.is_finite() {
         return Err(AxisAngleError::NonFiniteAngle);
     }
@@ -238,7 +256,7 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAn
         NormalizeError::Zero => AxisAngleError::ZeroAxis,
         NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
     })?;
-    Ok(rodrigues(axis, angle))
+    Ok(from_rows(rodrigues(axis, angle)))
 }
 
 /// `Rotation::rodrigues`.
@@ -298,36 +316,37 @@ fn exp_rescaled<T: Scalar>(u: V3<T>) -> M3<T> {
 // ---- src/rotation/quaternion_kernel.rs ------------------------------------
 
 /// `quaternion_kernel::from_matrix`.
-pub fn quaternion_from_matrix<T: Scalar>(m: &M3<T>) -> Q4<T> {
+pub fn quaternion_from_matrix<T: Scalar>(columns: &M3<T>) -> Q4<T> {
+    let m = |i: usize, j: usize| columns[j][i];
     let one = T::one();
-    let trace = m[0][0] + m[1][1] + m[2][2];
-    let column = if trace >= m[0][0] && trace >= m[1][1] && trace >= m[2][2] {
+    let trace = m(0, 0) + m(1, 1) + m(2, 2);
+    let column = if trace >= m(0, 0) && trace >= m(1, 1) && trace >= m(2, 2) {
         [
             one + trace,
-            m[2][1] - m[1][2],
-            m[0][2] - m[2][0],
-            m[1][0] - m[0][1],
+            m(2, 1) - m(1, 2),
+            m(0, 2) - m(2, 0),
+            m(1, 0) - m(0, 1),
         ]
-    } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
+    } else if m(0, 0) >= m(1, 1) && m(0, 0) >= m(2, 2) {
         [
-            m[2][1] - m[1][2],
-            one + m[0][0] + m[0][0] - trace,
-            m[0][1] + m[1][0],
-            m[0][2] + m[2][0],
+            m(2, 1) - m(1, 2),
+            one + m(0, 0) + m(0, 0) - trace,
+            m(0, 1) + m(1, 0),
+            m(0, 2) + m(2, 0),
         ]
-    } else if m[1][1] >= m[2][2] {
+    } else if m(1, 1) >= m(2, 2) {
         [
-            m[0][2] - m[2][0],
-            m[0][1] + m[1][0],
-            one + m[1][1] + m[1][1] - trace,
-            m[1][2] + m[2][1],
+            m(0, 2) - m(2, 0),
+            m(0, 1) + m(1, 0),
+            one + m(1, 1) + m(1, 1) - trace,
+            m(1, 2) + m(2, 1),
         ]
     } else {
         [
-            m[1][0] - m[0][1],
-            m[0][2] + m[2][0],
-            m[1][2] + m[2][1],
-            one + m[2][2] + m[2][2] - trace,
+            m(1, 0) - m(0, 1),
+            m(0, 2) + m(2, 0),
+            m(1, 2) + m(2, 1),
+            one + m(2, 2) + m(2, 2) - trace,
         ]
     };
     let norm = norm4(&column);
@@ -371,13 +390,13 @@ pub fn canonical<T: Scalar>(q: Q4<T>) -> Q4<T> {
 }
 
 /// `EulerParameters::from_transform`.
-pub fn euler_from_transform<T: Scalar>(e: M3<T>) -> Q4<T> {
-    canonical(quaternion_from_matrix(&e))
+pub fn euler_from_transform<T: Scalar>(e: Cols<T>) -> Q4<T> {
+    canonical(quaternion_from_matrix(&e.0))
 }
 
 /// `EulerParameters::to_transform`.
-pub fn euler_to_transform<T: Scalar>(q: Q4<T>) -> M3<T> {
-    quaternion_to_matrix(&q)
+pub fn euler_to_transform<T: Scalar>(q: Q4<T>) -> Cols<T> {
+    from_rows(quaternion_to_matrix(&q))
 }
 
 /// `EulerParameters::from_axis_angle`.
@@ -511,10 +530,10 @@ fn matrix_rate<T: Scalar>(e: &M3<T>, w: &V3<T>) -> M3<T> {
 }
 
 /// `attitude::direct_step`.
-pub fn direct_step<T: Scalar>(e: M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> M3<T> {
+pub fn direct_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
     let half = lit::<T>(0.5);
     let [w0, w_mid, w1] = samples(&omega, t, h);
-    let y = e;
+    let y = to_rows(e);
     let add = |a: &M3<T>, b: &M3<T>, k: T| zip_m(*a, *b, |x, y| x + k * y);
     let k1 = matrix_rate(&y, &w0);
     let k2 = matrix_rate(&add(&y, &k1, h * half), &w_mid);
@@ -526,7 +545,7 @@ pub fn direct_step<T: Scalar>(e: M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) 
             y[i][j] + sixth * (k1[i][j] + (k2[i][j] + k3[i][j]) * lit(2.0) + k4[i][j])
         })
     });
-    polar_step(&next)
+    from_rows(polar_step(&next))
 }
 
 fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
@@ -558,14 +577,14 @@ pub fn euler_parameters_rk4_step<T: Scalar>(
 }
 
 /// `attitude::exponential_step`.
-pub fn exponential_step<T: Scalar>(e: M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> M3<T> {
+pub fn exponential_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
     let w = omega(t + h * lit(0.5));
     right_multiply_by_exp(e, col_scale(w, h))
 }
 
-fn right_multiply_by_exp<T: Scalar>(e: M3<T>, u: V3<T>) -> M3<T> {
+fn right_multiply_by_exp<T: Scalar>(e: Cols<T>, u: V3<T>) -> Cols<T> {
     let step = exp(u);
-    polar_step(&mul(&e, &step))
+    from_rows(polar_step(&mul(&to_rows(e), &step)))
 }
 
 fn dexp_inverse<T: Scalar>(u: &V3<T>, w: &V3<T>) -> V3<T> {
@@ -575,7 +594,7 @@ fn dexp_inverse<T: Scalar>(u: &V3<T>, w: &V3<T>) -> V3<T> {
 }
 
 /// `attitude::rkmk4_step`.
-pub fn rkmk4_step<T: Scalar>(e: M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> M3<T> {
+pub fn rkmk4_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
     let half = lit::<T>(0.5);
     let [w0, w_mid, w1] = samples(&omega, t, h);
     let scale = |v: &V3<T>, k: T| v.map(|x| x * k);

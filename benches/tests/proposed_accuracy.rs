@@ -22,11 +22,11 @@ fn alternative_kernels_against_the_current_ones() {
     for (axis, angle) in cases {
         let exact = reference::rodrigues(axis, angle);
         rod_now = rod_now.max(max_abs_diff_mat(
-            &t::from_axis_angle(axis, angle).unwrap(),
+            &t::to_rows(t::from_axis_angle(axis, angle).unwrap()),
             &exact,
         ));
         rod_new = rod_new.max(max_abs_diff_mat(
-            &p::from_axis_angle(axis, angle).unwrap(),
+            &t::to_rows(p::from_axis_angle(axis, angle).unwrap()),
             &exact,
         ));
         // From the correctly rounded exact matrix to the exact parameters,
@@ -37,8 +37,8 @@ fn alternative_kernels_against_the_current_ones() {
             let minus = q.map(|x| -x);
             max_abs_diff_vec(&q, &q_exact).min(max_abs_diff_vec(&minus, &q_exact))
         };
-        q_now = q_now.max(nearer(t::euler_from_transform(rows)));
-        q_new = q_new.max(nearer(p::euler_from_transform(rows)));
+        q_now = q_now.max(nearer(t::euler_from_transform(t::from_rows(rows))));
+        q_new = q_new.max(nearer(p::euler_from_transform(t::from_rows(rows))));
         // The peers, on the same inputs (rows of the f64 matrices).
         let g = glam::DMat3::from_axis_angle(glam::DVec3::from(axis).normalize(), angle);
         let g_rows = g.transpose().to_cols_array_2d();
@@ -60,11 +60,29 @@ fn alternative_kernels_against_the_current_ones() {
     println!("| kernel | current | alternative | glam | nalgebra |");
     println!("|---|---:|---:|---:|---:|");
     for (name, now, new, g, n) in [
-        ("Rodrigues (from_axis_angle)", rod_now, rod_new, rod_glam, rod_na),
-        ("E → Euler parameters (from_transform)", q_now, q_new, q_glam, q_na),
+        (
+            "Rodrigues (from_axis_angle)",
+            rod_now,
+            rod_new,
+            rod_glam,
+            rod_na,
+        ),
+        (
+            "E → Euler parameters (from_transform)",
+            q_now,
+            q_new,
+            q_glam,
+            q_na,
+        ),
     ] {
         let e = |x: f64| x / EPS;
-        println!("| {name} | {:.2} ε | {:.2} ε | {:.2} ε | {:.2} ε |", e(now), e(new), e(g), e(n));
+        println!(
+            "| {name} | {:.2} ε | {:.2} ε | {:.2} ε | {:.2} ε |",
+            e(now),
+            e(new),
+            e(g),
+            e(n)
+        );
     }
     // The library documents 4 ε and 3 ε for these.
     assert!(rod_now <= 4.0 * EPS && rod_new <= 4.0 * EPS);

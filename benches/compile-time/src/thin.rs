@@ -14,7 +14,7 @@ mod twin;
 use core::marker::PhantomData;
 
 pub struct Column<A>([f64; 3], PhantomData<fn() -> A>);
-pub struct Transform<A, B>([[f64; 3]; 3], PhantomData<fn() -> (A, B)>);
+pub struct Transform<A, B>(twin::Cols, PhantomData<fn() -> (A, B)>);
 pub struct EulerParameters<A, B>([f64; 4], PhantomData<fn() -> (A, B)>);
 
 impl<A> Clone for Column<A> {
@@ -53,11 +53,11 @@ impl<A> Column<A> {
 impl<A, B> Transform<A, B> {
     #[inline]
     pub fn from_rows_unchecked(m: [[f64; 3]; 3]) -> Self {
-        Self(m, PhantomData)
+        Self(twin::from_rows(m), PhantomData)
     }
     #[inline]
     pub fn identity() -> Self {
-        Self(twin::identity(), PhantomData)
+        Self(twin::Cols(twin::identity()), PhantomData)
     }
     #[inline]
     pub fn transpose(self) -> Transform<B, A> {
@@ -65,7 +65,7 @@ impl<A, B> Transform<A, B> {
     }
     #[inline]
     pub fn determinant(self) -> f64 {
-        twin::det(&self.0)
+        twin::det(&twin::to_rows(self.0))
     }
 }
 
