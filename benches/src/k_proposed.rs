@@ -12,10 +12,6 @@ use hassenpflug::Scalar;
 use crate::plain;
 use crate::twin::{self, Cols, M3, Q4, V3};
 
-fn lit<T: Scalar>(x: f64) -> T {
-    T::from(x).unwrap_or_else(T::nan)
-}
-
 /// `quaternion_kernel::from_matrix` with the pivot chosen by two
 /// comparisons instead of up to five, as glam chooses it (E33 ≤ 0 means
 /// q1² + q2² ≥ q0² + q3², then E11 ≥ E22 picks q1 or q2; otherwise
@@ -69,26 +65,18 @@ pub fn euler_from_transform<T: Scalar>(e: Cols<T>) -> Q4<T> {
     twin::canonical(quaternion_from_matrix(&e.0))
 }
 
-/// `axis_angle::rodrigues` from the half angle: (s, c) = sin, cos ϑ/2 by
-/// one `sin_cos`, then sin ϑ = 2sc, 1 − cos ϑ = 2s², cos ϑ = (c − s)(c + s):
-/// no division and no branch for the versine; the elements formed as now.
+/// `axis_angle::rodrigues` with one form for every diagonal element,
+/// cos ϑ + (1 − cos ϑ) aᵢ², instead of a choice of two by the size of aᵢ:
+/// no branch.
 pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
-    let (hs, hc) = (angle * lit(0.5)).sin_cos();
+    let (sin, cos) = angle.sin_cos();
     let one = T::one();
-    let two = one + one;
-    let sin = two * hs * hc;
-    let versine = two * hs * hs;
-    let cos = (hc - hs) * (hc + hs);
-    let [a1, a2, a3] = a;
-    let squares = [a1 * a1, a2 * a2, a3 * a3];
-    let diagonal = |i: usize| {
-        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-        if squares[i] < lit(0.5) {
-            cos + versine * squares[i]
-        } else {
-            one - versine * (squares[j] + squares[k])
-        }
+    let versine = if cos > T::zero() {
+        sin * sin / (one + cos)
+    } else {
+        one - cos
     };
+    let [a1, a2, a3] = a;
     let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
     let (v12, v13, v23) = (
         versine * (a1 * a2),
@@ -96,22 +84,23 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
         versine * (a2 * a3),
     );
     [
-        [diagonal(0), v12 - s3, v13 + s2],
-        [v12 + s3, diagonal(1), v23 - s1],
-        [v13 - s2, v23 + s1, diagonal(2)],
+        [cos + versine * (a1 * a1), v12 - s3, v13 + s2],
+        [v12 + s3, cos + versine * (a2 * a2), v23 - s1],
+        [v13 - s2, v23 + s1, cos + versine * (a3 * a3)],
     ]
 }
 
 /// `Rotation::from_axis_angle` with the `rodrigues` above.
+#[inline(always)]
 pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, twin::AxisAngleError> {
     if !angle.is_finite() {
         return Err(twin::AxisAngleError::NonFiniteAngle);
     }
-    let axis = twin::try_normalize(axis).map_err(|e| match e {
-        twin::NormalizeError::Zero => twin::AxisAngleError::ZeroAxis,
-        twin::NormalizeError::NotFinite => twin::AxisAngleError::NonFiniteAxis,
-    })?;
-    Ok(twin::from_rows(rodrigues(axis, angle)))
+    match twin::try_normalize(axis) {
+        Ok(unit) => Ok(twin::from_rows(rodrigues(unit, angle))),
+        Err(twin::NormalizeError::Zero) => Err(twin::AxisAngleError::ZeroAxis),
+        Err(twin::NormalizeError::NotFinite) => Err(twin::AxisAngleError::NonFiniteAxis),
+    }
 }
 
 /// The data every input of an operation shares (the twin's).

@@ -247,16 +247,17 @@ pub enum AxisAngleError {
     NonFiniteRate,
 }
 
-/// `Rotation::from_axis_angle`.
+/// `Rotation::from_axis_angle` (`axis_angle::from_axis_angle`).
+#[inline(always)]
 pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleError> {
     if !angle.is_finite() {
         return Err(AxisAngleError::NonFiniteAngle);
     }
-    let axis = try_normalize(axis).map_err(|e| match e {
-        NormalizeError::Zero => AxisAngleError::ZeroAxis,
-        NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
-    })?;
-    Ok(from_rows(rodrigues(axis, angle)))
+    match try_normalize(axis) {
+        Ok(unit) => Ok(from_rows(rodrigues(unit, angle))),
+        Err(NormalizeError::Zero) => Err(AxisAngleError::ZeroAxis),
+        Err(NormalizeError::NotFinite) => Err(AxisAngleError::NonFiniteAxis),
+    }
 }
 
 /// `Rotation::rodrigues`.

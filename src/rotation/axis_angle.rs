@@ -4,7 +4,7 @@
 use core::fmt;
 
 use super::quaternion_kernel;
-use crate::mat3::M3;
+use crate::mat3::{self, M3, V3};
 use crate::scalar::lit;
 use crate::{Column, NormalizeError, Rotation, Scalar};
 
@@ -69,15 +69,12 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// assert!((x - Column::e2()).norm() < 2.0 * f64::EPSILON);
     /// # Ok::<(), hassenpflug::rotation::AxisAngleError>(())
     /// ```
+    #[inline]
     pub fn from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
-        if !angle.is_finite() {
-            return Err(AxisAngleError::NonFiniteAngle);
+        match from_axis_angle(axis.components, angle) {
+            Ok(columns) => Ok(Self::from_data(columns)),
+            Err(e) => Err(e),
         }
-        let axis = axis.try_normalize().map_err(|e| match e {
-            NormalizeError::Zero => AxisAngleError::ZeroAxis,
-            NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
-        })?;
-        Ok(Self::from_rows_unchecked(rodrigues(axis.to_array(), angle)))
     }
 
     /// The rotation through `angle` about ē_1 of the base.
@@ -139,6 +136,21 @@ impl<S, T: Scalar> Rotation<S, T> {
     #[must_use]
     pub fn angle(self) -> T {
         quaternion_kernel::axis_angle(&self.columns).1
+    }
+}
+
+/// [`Rotation::from_axis_angle`] on plain arrays: the checks, then the
+/// columns of (2.9). Always inlined, so that a caller who matches on the
+/// `Result` gets the matrix without a copy through memory.
+#[inline(always)]
+pub(crate) fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAngleError> {
+    if !angle.is_finite() {
+        return Err(AxisAngleError::NonFiniteAngle);
+    }
+    match mat3::try_normalize(axis) {
+        Ok(unit) => Ok(mat3::transposed(rodrigues(unit, angle))),
+        Err(NormalizeError::Zero) => Err(AxisAngleError::ZeroAxis),
+        Err(NormalizeError::NotFinite) => Err(AxisAngleError::NonFiniteAxis),
     }
 }
 
