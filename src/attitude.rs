@@ -28,6 +28,7 @@ use crate::{Column, EulerParameters, Scalar, Transform};
 
 /// ω̄^r at the three nodes of a step, t, t + Δt/2 and t + Δt, as plain
 /// arrays: the samples RK4 and RKMK4 share.
+#[inline]
 fn samples<S, R, T: Scalar>(
     omega: &impl Fn(T) -> AngularVelocity<R, S, R, T>,
     t: T,
@@ -40,6 +41,7 @@ fn samples<S, R, T: Scalar>(
 /// E · ω̃: the right-hand side of (4.1), Ė^s_r = E^s_r · ω̃^r_r, as the
 /// rows of E crossed with ω̄ ((E ω̃)ᵢ = eᵢ × ω̄): the product with the zeros
 /// of ω̃ left out, 27 flops instead of 45.
+#[inline]
 fn matrix_rate<T: Scalar>(e: &M3<T>, w: &[T; 3]) -> M3<T> {
     [
         mat3::cross(&e[0], w),
@@ -82,6 +84,7 @@ pub fn direct_step<S, R, T: Scalar>(
 
 /// One Newton step towards the orthogonal polar factor: ½(M + M⁻ᵀ), with
 /// M⁻ᵀ = cofactor(M) · (1 / det M): one division, not nine.
+#[inline]
 fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
     let inverse_det = T::one() / mat3::det(m);
     let inverse_t = mat3::map_m(mat3::cofactor(m), |c| c * inverse_det);
@@ -136,6 +139,7 @@ pub fn exponential_step<S, R, T: Scalar>(
 
 /// E · e^{ũ} for a rotation vector ū in base r, with the rounding of the
 /// product polished off by one polar step.
+#[inline(always)]
 fn right_multiply_by_exp<S, R, T: Scalar>(
     e: Transform<S, R, T>,
     u: Column<R, T>,
@@ -147,6 +151,7 @@ fn right_multiply_by_exp<S, R, T: Scalar>(
 /// dexp⁻¹ for the right-trivialised equation Ė = E ω̃: with E(τ) = E_n e^{ũ(τ)},
 /// u̇ = dexp⁻¹_{−u}(ω) = ω + ½ u × ω + (1/12) u × (u × ω) + O(|u|⁴), which is
 /// as far as a fourth-order method needs.
+#[inline]
 fn dexp_inverse<T: Scalar>(u: &[T; 3], w: &[T; 3]) -> [T; 3] {
     let uxw = mat3::cross(u, w);
     let uxuxw = mat3::cross(u, &uxw);

@@ -247,13 +247,17 @@ fn normalized_rescaled<T: Scalar>(q: [T; 4]) -> Result<[T; 4], EulerParametersEr
 /// (cos(ϑ/2), (sin(ϑ/2) / ϑ) ū) with ϑ = ‖ū‖, canonical.
 #[inline]
 fn from_rotation_vector<T: Scalar>(u: [T; 3]) -> Result<[T; 4], AxisAngleError> {
+    // Both ways meet in (cos ϑ/2, sin(ϑ/2)/ϑ), two scalars in registers,
+    // not in two finished arrays, which would meet in memory.
     let n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    if !well_scaled(n2) {
-        return from_rotation_vector_rescaled(u);
-    }
-    let angle = n2.sqrt();
-    let (sin, cos) = (angle * lit(0.5)).sin_cos();
-    Ok(half_angle_parameters(u, cos, sin / angle))
+    let (cos, k) = if well_scaled(n2) {
+        let angle = n2.sqrt();
+        let (sin, cos) = (angle * lit(0.5)).sin_cos();
+        (cos, sin / angle)
+    } else {
+        half_angle_rescaled(u)?
+    };
+    Ok(half_angle_parameters(u, cos, k))
 }
 
 /// [cos, k ū], negated when cos < 0 (ϑ > π) so that q0 ≥ 0. cos(ϑ/2) is
@@ -264,20 +268,21 @@ fn half_angle_parameters<T: Scalar>(u: [T; 3], cos: T, k: T) -> [T; 4] {
     [cos.abs(), k * u[0], k * u[1], k * u[2]]
 }
 
+/// (cos ϑ/2, sin(ϑ/2)/ϑ) for a rotation vector that is zero, tiny, huge or
+/// not finite.
 #[cold]
-fn from_rotation_vector_rescaled<T: Scalar>(u: [T; 3]) -> Result<[T; 4], AxisAngleError> {
-    let column = Column::<(), T>::from_array(u);
-    let angle = column.norm();
+fn half_angle_rescaled<T: Scalar>(u: [T; 3]) -> Result<(T, T), AxisAngleError> {
+    let angle = Column::<(), T>::from_array(u).norm();
     if !angle.is_finite() {
         return Err(AxisAngleError::NonFiniteRotationVector);
     }
     if angle < T::epsilon().sqrt() {
         // sin(ϑ/2)/ϑ = ½ (1 − ϑ²/24 + …) is ½ to the last bit here, and ϑ/2
         // itself could lose the last bit of a subnormal ϑ.
-        return Ok([T::one(), u[0] * lit(0.5), u[1] * lit(0.5), u[2] * lit(0.5)]);
+        return Ok((T::one(), lit(0.5)));
     }
     let (sin, cos) = (angle * lit(0.5)).sin_cos();
-    Ok(half_angle_parameters(u, cos, sin / angle))
+    Ok((cos, sin / angle))
 }
 
 impl<S, R, T: Scalar> EulerParameters<S, R, T> {

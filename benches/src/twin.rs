@@ -261,6 +261,7 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, Axis
 }
 
 /// `Rotation::rodrigues`.
+#[inline]
 pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
     let (sin, cos) = angle.sin_cos();
     let one = T::one();
@@ -297,20 +298,26 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
 /// `Rotation::exp` (`exponential::exp`).
 #[inline]
 pub fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
+    let (axis, angle) = axis_and_angle(u);
+    rodrigues(axis, angle)
+}
+
+#[inline]
+fn axis_and_angle<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
     let n2 = dot(&u, &u);
     if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
         let angle = n2.sqrt();
-        return rodrigues(u.map(|x| x / angle), angle);
+        return (u.map(|x| x / angle), angle);
     }
-    exp_rescaled(u)
+    axis_and_angle_rescaled(u)
 }
 
 #[cold]
-fn exp_rescaled<T: Scalar>(u: V3<T>) -> M3<T> {
+fn axis_and_angle_rescaled<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
     match try_normalize(u) {
-        Ok(axis) => rodrigues(axis, norm(u)),
-        Err(NormalizeError::Zero) => identity(),
-        Err(NormalizeError::NotFinite) => [[T::nan(); 3]; 3],
+        Ok(axis) => (axis, norm(u)),
+        Err(NormalizeError::Zero) => ([T::one(), T::zero(), T::zero()], T::zero()),
+        Err(NormalizeError::NotFinite) => ([T::nan(); 3], T::nan()),
     }
 }
 
@@ -418,12 +425,14 @@ pub fn euler_from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Q4<T>, 
 #[inline]
 pub fn euler_from_rotation_vector<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleError> {
     let n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    if !well_scaled(n2) {
-        return euler_from_rotation_vector_rescaled(u);
-    }
-    let angle = n2.sqrt();
-    let (sin, cos) = (angle * lit(0.5)).sin_cos();
-    Ok(half_angle_parameters(u, cos, sin / angle))
+    let (cos, k) = if well_scaled(n2) {
+        let angle = n2.sqrt();
+        let (sin, cos) = (angle * lit(0.5)).sin_cos();
+        (cos, sin / angle)
+    } else {
+        half_angle_rescaled(u)?
+    };
+    Ok(half_angle_parameters(u, cos, k))
 }
 
 #[inline]
@@ -433,16 +442,16 @@ fn half_angle_parameters<T: Scalar>(u: V3<T>, cos: T, k: T) -> Q4<T> {
 }
 
 #[cold]
-fn euler_from_rotation_vector_rescaled<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleError> {
+fn half_angle_rescaled<T: Scalar>(u: V3<T>) -> Result<(T, T), AxisAngleError> {
     let angle = norm(u);
     if !angle.is_finite() {
         return Err(AxisAngleError::NonFiniteRotationVector);
     }
     if angle < T::epsilon().sqrt() {
-        return Ok([T::one(), u[0] * lit(0.5), u[1] * lit(0.5), u[2] * lit(0.5)]);
+        return Ok((T::one(), lit(0.5)));
     }
     let (sin, cos) = (angle * lit(0.5)).sin_cos();
-    Ok(half_angle_parameters(u, cos, sin / angle))
+    Ok((cos, sin / angle))
 }
 
 /// `EulerParameters::rotate`.
@@ -521,11 +530,13 @@ fn euler_rate<T: Scalar>(q: Q4<T>, w: V3<T>, sign: T) -> Q4<T> {
 
 // ---- src/attitude.rs --------------------------------------------------------
 
+#[inline]
 fn samples<T: Scalar>(omega: &impl Fn(T) -> V3<T>, t: T, h: T) -> [V3<T>; 3] {
     let half = lit::<T>(0.5);
     [omega(t), omega(t + h * half), omega(t + h)].map(|w| w)
 }
 
+#[inline]
 fn matrix_rate<T: Scalar>(e: &M3<T>, w: &V3<T>) -> M3<T> {
     [cross(&e[0], w), cross(&e[1], w), cross(&e[2], w)]
 }
@@ -549,6 +560,7 @@ pub fn direct_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>
     from_rows(polar_step(&next))
 }
 
+#[inline]
 fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
     let inverse_det = T::one() / det(m);
     let inverse_t = map_m(cofactor(m), |c| c * inverse_det);
@@ -583,11 +595,13 @@ pub fn exponential_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> 
     right_multiply_by_exp(e, col_scale(w, h))
 }
 
+#[inline(always)]
 fn right_multiply_by_exp<T: Scalar>(e: Cols<T>, u: V3<T>) -> Cols<T> {
     let step = exp(u);
     from_rows(polar_step(&mul(&to_rows(e), &step)))
 }
 
+#[inline]
 fn dexp_inverse<T: Scalar>(u: &V3<T>, w: &V3<T>) -> V3<T> {
     let uxw = cross(u, w);
     let uxuxw = cross(u, &uxw);

@@ -162,6 +162,7 @@ pub(crate) fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>,
 /// serves both) and 1 − cos ϑ otherwise; a diagonal element is
 /// cos ϑ + (1 − cos ϑ) aᵢ² for a small aᵢ and 1 − (1 − cos ϑ)(aⱼ² + aₖ²) for
 /// a large one.
+#[inline]
 pub(crate) fn rodrigues<T: Scalar>(a: [T; 3], angle: T) -> M3<T> {
     let (sin, cos) = angle.sin_cos();
     let one = T::one();

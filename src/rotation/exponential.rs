@@ -79,23 +79,36 @@ impl<S, T: Scalar> Rotation<S, T> {
 ///
 /// The usual case, ū² a normal number well inside the range, takes the
 /// norm once and divides by it; anything else (zero, tiny, huge, NaN,
-/// infinite) goes the rescaling way of `try_normalize` and `norm`.
+/// infinite) goes the rescaling way of `try_normalize` and `norm`. Both
+/// ways end in the one call of `rodrigues`: had each its own, the two
+/// matrices would meet in memory, and reading the fast one back through
+/// wider loads than wrote it stalls store forwarding (measured: an
+/// exponential step took 65 ns instead of 37).
 #[inline]
 pub(crate) fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
+    let (axis, angle) = axis_and_angle(u);
+    rodrigues(axis, angle)
+}
+
+/// (ū / ‖ū‖, ‖ū‖), with the fast path of [`exp`].
+#[inline]
+fn axis_and_angle<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
     let n2 = mat3::dot(&u, &u);
     if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
         let angle = n2.sqrt();
-        return rodrigues(u.map(|x| x / angle), angle);
+        return (u.map(|x| x / angle), angle);
     }
-    exp_rescaled(u)
+    axis_and_angle_rescaled(u)
 }
 
+/// The rest: the zero vector as (ē_1, 0), whose Rodrigues matrix is I
+/// exactly; NaN or infinite elements as NaN, whose matrix is all NaN.
 #[cold]
-fn exp_rescaled<T: Scalar>(u: V3<T>) -> M3<T> {
+fn axis_and_angle_rescaled<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
     let u = Column::<(), T>::from_array(u);
     match u.try_normalize() {
-        Ok(axis) => rodrigues(axis.to_array(), u.norm()),
-        Err(crate::NormalizeError::Zero) => mat3::identity(),
-        Err(crate::NormalizeError::NotFinite) => [[T::nan(); 3]; 3],
+        Ok(axis) => (axis.to_array(), u.norm()),
+        Err(crate::NormalizeError::Zero) => ([T::one(), T::zero(), T::zero()], T::zero()),
+        Err(crate::NormalizeError::NotFinite) => ([T::nan(); 3], T::nan()),
     }
 }
