@@ -67,7 +67,7 @@ pub fn direct_step<S, R, T: Scalar>(
     let h = dt.0;
     let half = lit::<T>(0.5);
     let [w0, w_mid, w1] = samples(&omega, t, h);
-    let y = e.to_rows();
+    let y = mat3::transposed(e.columns);
     let add = |a: &M3<T>, b: &M3<T>, k: T| mat3::zip_m(*a, *b, |x, y| x + k * y);
     let k1 = matrix_rate(&y, &w0);
     let k2 = matrix_rate(&add(&y, &k1, h * half), &w_mid);
@@ -79,7 +79,7 @@ pub fn direct_step<S, R, T: Scalar>(
             y[i][j] + sixth * (k1[i][j] + (k2[i][j] + k3[i][j]) * lit(2.0) + k4[i][j])
         })
     });
-    Transform::from_rows_unchecked(polar_step(&next))
+    Transform::from_data(mat3::transposed(polar_step(&next)))
 }
 
 /// One Newton step towards the orthogonal polar factor: ½(M + M⁻ᵀ), with
@@ -145,7 +145,10 @@ fn right_multiply_by_exp<S, R, T: Scalar>(
     u: Column<R, T>,
 ) -> Transform<S, R, T> {
     let step = crate::rotation::exponential::exp(u.to_array());
-    Transform::from_rows_unchecked(polar_step(&mat3::mul(&e.to_rows(), &step)))
+    Transform::from_data(mat3::transposed(polar_step(&mat3::mul(
+        &mat3::transposed(e.columns),
+        &step,
+    ))))
 }
 
 /// dexp⁻¹ for the right-trivialised equation Ė = E ω̃: with E(τ) = E_n e^{ũ(τ)},

@@ -129,7 +129,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
         input: &Columns<R, N, T>,
         output: &mut Columns<S, N, T>,
     ) {
-        soa_mul_vec(&self.to_rows(), input, output);
+        soa_mul_vec(&crate::mat3::transposed(self.columns), input, output);
     }
 
     /// As [`apply_to_columns`](Self::apply_to_columns), with each row's
@@ -145,7 +145,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
         input: &Columns<R, N, T>,
         output: &mut Columns<S, N, T>,
     ) {
-        soa_mul_vec_fused(&self.to_rows(), input, output);
+        soa_mul_vec_fused(&crate::mat3::transposed(self.columns), input, output);
     }
 }
 
@@ -181,7 +181,7 @@ impl<S, T: Scalar> Rotation<S, T> {
         input: &Columns<S, N, T>,
         output: &mut Columns<S, N, T>,
     ) {
-        soa_mul_vec(&self.to_rows(), input, output);
+        soa_mul_vec(&crate::mat3::transposed(self.columns), input, output);
     }
 }
 

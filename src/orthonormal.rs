@@ -283,14 +283,14 @@ macro_rules! rotation_matrix_api {
             /// orthonormal (0 up to rounding for an exact rotation).
             #[must_use]
             pub fn orthonormality_error(self) -> T {
-                $crate::orthonormal::orthonormality_error(&self.to_rows())
+                $crate::orthonormal::orthonormality_error(&$crate::mat3::transposed(self.columns))
             }
 
             /// The determinant (+1 up to rounding).
             #[must_use]
             #[inline]
             pub fn determinant(self) -> T {
-                $crate::mat3::det(&self.to_rows())
+                $crate::mat3::det(&$crate::mat3::transposed(self.columns))
             }
         }
 

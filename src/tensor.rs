@@ -114,7 +114,7 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     #[must_use]
     #[inline]
     pub fn determinant(self) -> T {
-        mat3::det(&self.to_rows())
+        mat3::det(&mat3::transposed(self.columns))
     }
 
     /// The inverse [X^a_b]⁻¹, a tensor from base a to base b, or `None` if
@@ -124,7 +124,7 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
         // A match, not `Option::map`: that would be instantiated for every
         // pair of tags.
         #[allow(clippy::manual_map)]
-        match mat3::try_inverse(&self.to_rows()) {
+        match mat3::try_inverse(&mat3::transposed(self.columns)) {
             Some(inverse) => Some(Tensor::from_rows(inverse)),
             None => None,
         }
@@ -142,38 +142,45 @@ impl<A, T: Scalar> Tensor<A, A, T> {
     #[must_use]
     #[inline]
     pub fn identity() -> Self {
-        Self::from_rows(mat3::identity())
+        Self::from_data(mat3::identity())
     }
 
     /// The trace X11 + X22 + X33.
     #[must_use]
     pub fn trace(self) -> T {
-        mat3::trace(&self.to_rows())
+        mat3::trace(&mat3::transposed(self.columns))
     }
 
     /// The power Xⁿ (X⁰ = I), by repeated squaring.
     #[must_use]
     pub fn powi(self, n: u32) -> Self {
-        Self::from_rows(mat3::powi(&self.to_rows(), n))
+        Self::from_data(mat3::transposed(mat3::powi(
+            &mat3::transposed(self.columns),
+            n,
+        )))
     }
 
     /// The symmetric part ½(X + Xᵀ).
     #[must_use]
     pub fn symmetric_part(self) -> Self {
-        Self::from_rows(mat3::symmetric_part(&self.to_rows()))
+        Self::from_data(mat3::transposed(mat3::symmetric_part(&mat3::transposed(
+            self.columns,
+        ))))
     }
 
     /// The skew-symmetric part ½(X − Xᵀ).
     #[must_use]
     pub fn skew_part(self) -> Self {
-        Self::from_rows(mat3::skew_part(&self.to_rows()))
+        Self::from_data(mat3::transposed(mat3::skew_part(&mat3::transposed(
+            self.columns,
+        ))))
     }
 
     /// The axial column x̄ of the skew-symmetric part: the inverse of
     /// [`Column::tilde`], so that `x.tilde().axial() == x`.
     #[must_use]
     pub fn axial(self) -> Column<A, T> {
-        Column::from_array(mat3::axial(&self.to_rows()))
+        Column::from_array(mat3::axial(&mat3::transposed(self.columns)))
     }
 }
 

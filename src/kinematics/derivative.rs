@@ -319,7 +319,7 @@ impl<A, N, T: Scalar> TensorRate<A, A, N, T> {
     /// ω̄ from ω̃.
     #[must_use]
     pub fn axial(self) -> Derivative<A, A, N, T> {
-        Derivative::from_array(crate::mat3::axial(&self.to_rows()))
+        Derivative::from_array(crate::mat3::axial(&crate::mat3::transposed(self.columns)))
     }
 }
 

@@ -11,8 +11,8 @@ impl<S, T: Scalar> Rotation<S, T> {
     pub fn angle_to(self, other: Self) -> T {
         // The columns of R̄₁ · R̄₀ᵀ are the rows of R̄₀ · R̄₁ᵀ.
         super::quaternion_kernel::axis_angle(&mat3::mul(
-            &self.to_rows(),
-            &mat3::transpose(&other.to_rows()),
+            &mat3::transposed(self.columns),
+            &other.columns,
         ))
         .1
     }
@@ -26,7 +26,11 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// paths; which is taken is not specified.
     #[must_use]
     pub fn slerp(self, other: Self, t: T) -> Self {
-        Self::from_rows_unchecked(slerp(&self.to_rows(), &other.to_rows(), t))
+        Self::from_data(mat3::transposed(slerp(
+            &mat3::transposed(self.columns),
+            &mat3::transposed(other.columns),
+            t,
+        )))
     }
 }
 

@@ -83,7 +83,10 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// The rotation expressed in base r: R^r_r = E^r_s · R^s_s · E^s_r (1.20).
     #[must_use]
     pub fn expressed_in<R>(self, e_rs: Transform<R, S, T>) -> Rotation<R, T> {
-        Rotation::from_rows_unchecked(mat3::change_base(&e_rs.to_rows(), &self.to_rows()))
+        Rotation::from_data(mat3::transposed(mat3::change_base(
+            &mat3::transposed(e_rs.columns),
+            &mat3::transposed(self.columns),
+        )))
     }
 
     /// R^r_r = R^s_s (1.20): the same rotation, tagged with the base r that it
