@@ -102,6 +102,9 @@
 //!   rule) about their axis.
 //! - **Elements** are indexed from 0 in Rust (`x[0]` is x1, `m[(0, 2)]` is
 //!   E13), from 1 in the notation and in the docs.
+//! - **Matrices are read and written by rows** (`from_rows`, `to_rows`,
+//!   `m[(i, j)]`) **and stored by columns**, as glam and nalgebra store
+//!   them, so that E · x̄ = x1 ē1 + x2 ē2 + x3 ē3 is a sum of scaled columns.
 //! - **Scalars**: `f64` by default, `f32` or any [`num_traits::Float`].
 //! - **Tolerances** are stated in multiples of the scalar's ε
 //!   ([`TOLERANCE_IN_EPSILON`]).
