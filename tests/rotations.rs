@@ -371,6 +371,31 @@ fn bad_input_is_an_error() {
         Rotation::from_axis_angle(e1, f64::NEG_INFINITY),
         Err(AxisAngleError::NonFiniteAngle)
     );
+    // The angle is checked on the result (a NaN element): every axis
+    // direction, both diagonal forms, and a bad angle before a bad axis.
+    for axis in [
+        Column::<S>::e2(),
+        Column::new(0.0, 0.0, -3.0),
+        Column::new(1.0, 1.0, 1.0),
+        Column::new(1e-300, 0.0, 0.0),
+    ] {
+        for angle in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(
+                Rotation::from_axis_angle(axis, angle),
+                Err(AxisAngleError::NonFiniteAngle),
+                "{axis:?} {angle}"
+            );
+        }
+    }
+    assert_eq!(
+        Rotation::from_axis_angle(Column::<S>::zero(), f64::NAN),
+        Err(AxisAngleError::NonFiniteAngle)
+    );
+    assert_eq!(
+        Rotation::from_axis_angle(Column::<S>::new(f64::NAN, 0.0, 0.0), f64::INFINITY),
+        Err(AxisAngleError::NonFiniteAngle)
+    );
+    assert!(Rotation::from_axis_angle(e1, f64::MAX).is_ok());
     assert_eq!(
         Rotation::try_exp(Column::<S>::new(0.0, f64::NAN, 0.0)),
         Err(AxisAngleError::NonFiniteRotationVector)

@@ -3,9 +3,9 @@
 //! `benches/README.md` gives what each would gain in instructions, and
 //! `tests/proposed_accuracy.rs` what it would cost in accuracy, against the
 //! double-double reference. (The earlier proposals, a fast path for
-//! `try_normalize`, Rodrigues with one `sin_cos`, exp with one norm,
-//! `EulerParameters::from_rotation_vector`, E·ω̃ as cross products and the
-//! polar step with one division, are in the library now.)
+//! `try_normalize`, Rodrigues with one `sin_cos` of the half angle, exp
+//! with one norm, `EulerParameters::from_rotation_vector`, E·ω̃ as cross
+//! products and the polar step with one division, are in the library now.)
 
 use hassenpflug::Scalar;
 
@@ -69,13 +69,12 @@ pub fn euler_from_transform<T: Scalar>(e: Cols<T>) -> Q4<T> {
 /// cos ϑ + (1 − cos ϑ) aᵢ², instead of a choice of two by the size of aᵢ:
 /// no branch.
 pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
-    let (sin, cos) = angle.sin_cos();
+    let (s, c) = (angle * (T::one() / (T::one() + T::one()))).sin_cos();
     let one = T::one();
-    let versine = if cos > T::zero() {
-        sin * sin / (one + cos)
-    } else {
-        one - cos
-    };
+    let two = one + one;
+    let sin = two * s * c;
+    let versine = two * s * s;
+    let cos = (c - s) * (c + s);
     let [a1, a2, a3] = a;
     let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
     let (v12, v13, v23) = (

@@ -250,11 +250,16 @@ pub enum AxisAngleError {
 /// `Rotation::from_axis_angle` (`axis_angle::from_axis_angle`).
 #[inline(always)]
 pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleError> {
-    if !angle.is_finite() {
-        return Err(AxisAngleError::NonFiniteAngle);
-    }
     match try_normalize(axis) {
-        Ok(unit) => Ok(from_rows(rodrigues(unit, angle))),
+        Ok(unit) => {
+            let rows = rodrigues(unit, angle);
+            if rows[0][0].is_nan() {
+                Err(AxisAngleError::NonFiniteAngle)
+            } else {
+                Ok(from_rows(rows))
+            }
+        }
+        Err(_) if !angle.is_finite() => Err(AxisAngleError::NonFiniteAngle),
         Err(NormalizeError::Zero) => Err(AxisAngleError::ZeroAxis),
         Err(NormalizeError::NotFinite) => Err(AxisAngleError::NonFiniteAxis),
     }
@@ -263,13 +268,15 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, Axis
 /// `Rotation::rodrigues`.
 #[inline]
 pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
-    let (sin, cos) = angle.sin_cos();
+    // From the half angle: sin ϑ = 2sc, 1 − cos ϑ = 2s² and
+    // cos ϑ = (c − s)(c + s), each to a few ulps relative, with no
+    // division and no branch on the way to the elements.
+    let (s, c) = (angle * lit(0.5)).sin_cos();
     let one = T::one();
-    let versine = if cos > T::zero() {
-        sin * sin / (one + cos)
-    } else {
-        one - cos
-    };
+    let two = one + one;
+    let sin = two * s * c;
+    let versine = two * s * s;
+    let cos = (c - s) * (c + s);
     let [a1, a2, a3] = a;
     let squares = [a1 * a1, a2 * a2, a3 * a3];
     let diagonal = |i: usize| {

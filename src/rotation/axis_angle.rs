@@ -51,8 +51,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// The axis need not be unit: any non-zero finite column is normalised.
     /// The angle is in radians, counter-clockwise about the axis (right-hand
     /// rule); any finite angle is accepted. 1 − cos ϑ is computed as
-    /// sin²ϑ / (1 + cos ϑ) where cos ϑ > 0, so tiny angles lose nothing to
-    /// cancellation. Every
+    /// 2 sin²(ϑ/2), so tiny angles lose nothing to cancellation. Every
     /// element is within 4 ε of the exact rotation (`tests/rotations.rs`
     /// measures it against a double-double reference). Its transpose (2.4) is
     /// the rotation through −ϑ.
@@ -144,11 +143,20 @@ impl<S, T: Scalar> Rotation<S, T> {
 /// `Result` gets the matrix without a copy through memory.
 #[inline(always)]
 pub(crate) fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAngleError> {
-    if !angle.is_finite() {
-        return Err(AxisAngleError::NonFiniteAngle);
-    }
     match mat3::try_normalize(axis) {
-        Ok(unit) => Ok(mat3::transposed(rodrigues(unit, angle))),
+        Ok(unit) => {
+            // With a unit axis only a NaN or infinite angle gives a NaN
+            // element (its sine and cosine are NaN, and every element
+            // takes them in): one test of the result instead of one of the
+            // angle before.
+            let rows = rodrigues(unit, angle);
+            if rows[0][0].is_nan() {
+                Err(AxisAngleError::NonFiniteAngle)
+            } else {
+                Ok(mat3::transposed(rows))
+            }
+        }
+        Err(_) if !angle.is_finite() => Err(AxisAngleError::NonFiniteAngle),
         Err(NormalizeError::Zero) => Err(AxisAngleError::ZeroAxis),
         Err(NormalizeError::NotFinite) => Err(AxisAngleError::NonFiniteAxis),
     }
@@ -157,20 +165,21 @@ pub(crate) fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>,
 /// (2.9) for a unit axis `a` and a finite angle, on plain rows.
 ///
 /// Each element is formed so that no large product is subtracted from a
-/// number of similar size: the versine 1 − cos ϑ is sin²ϑ / (1 + cos ϑ) when
-/// cos ϑ > 0 (as free of cancellation as 2 sin²(ϑ/2), and one `sin_cos`
-/// serves both) and 1 − cos ϑ otherwise; a diagonal element is
-/// cos ϑ + (1 − cos ϑ) aᵢ² for a small aᵢ and 1 − (1 − cos ϑ)(aⱼ² + aₖ²) for
-/// a large one.
+/// number of similar size: sin ϑ, the versine 1 − cos ϑ and cos ϑ come from
+/// one `sin_cos` of ϑ/2, each free of cancellation, and a diagonal element
+/// is cos ϑ + (1 − cos ϑ) aᵢ² for a small aᵢ and 1 − (1 − cos ϑ)(aⱼ² + aₖ²)
+/// for a large one.
 #[inline]
 pub(crate) fn rodrigues<T: Scalar>(a: [T; 3], angle: T) -> M3<T> {
-    let (sin, cos) = angle.sin_cos();
+    // From the half angle: sin ϑ = 2sc, 1 − cos ϑ = 2s² and
+    // cos ϑ = (c − s)(c + s), each to a few ulps relative, with no
+    // division and no branch on the way to the elements.
+    let (s, c) = (angle * lit(0.5)).sin_cos();
     let one = T::one();
-    let versine = if cos > T::zero() {
-        sin * sin / (one + cos)
-    } else {
-        one - cos
-    };
+    let two = one + one;
+    let sin = two * s * c;
+    let versine = two * s * s;
+    let cos = (c - s) * (c + s);
     let [a1, a2, a3] = a;
     let squares = [a1 * a1, a2 * a2, a3 * a3];
     let diagonal = |i: usize| {
