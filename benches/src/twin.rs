@@ -332,6 +332,17 @@ fn axis_and_angle_rescaled<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
 
 /// `quaternion_kernel::from_matrix`.
 pub fn quaternion_from_matrix<T: Scalar>(columns: &M3<T>) -> Q4<T> {
+    let q = quaternion_from_matrix_either_sign(columns);
+    if q[0] < T::zero() {
+        q.map(|c| -c)
+    } else {
+        q
+    }
+}
+
+/// `quaternion_kernel::from_matrix_either_sign`.
+#[inline]
+fn quaternion_from_matrix_either_sign<T: Scalar>(columns: &M3<T>) -> Q4<T> {
     let m = |i: usize, j: usize| columns[j][i];
     let one = T::one();
     let trace = m(0, 0) + m(1, 1) + m(2, 2);
@@ -365,8 +376,7 @@ pub fn quaternion_from_matrix<T: Scalar>(columns: &M3<T>) -> Q4<T> {
         ]
     };
     let norm = norm4(&column);
-    let sign = if column[0] < T::zero() { -one } else { one };
-    column.map(|c| sign * c / norm)
+    column.map(|c| c / norm)
 }
 
 fn norm4<T: Scalar>(q: &Q4<T>) -> T {
@@ -406,7 +416,7 @@ pub fn canonical<T: Scalar>(q: Q4<T>) -> Q4<T> {
 
 /// `EulerParameters::from_transform`.
 pub fn euler_from_transform<T: Scalar>(e: Cols<T>) -> Q4<T> {
-    canonical(quaternion_from_matrix(&e.0))
+    canonical(quaternion_from_matrix_either_sign(&e.0))
 }
 
 /// `EulerParameters::to_transform`.

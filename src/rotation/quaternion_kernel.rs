@@ -17,6 +17,17 @@ use crate::{AxisAngleError, Column, EulerParameters, EulerParametersError, Norma
 /// 31(2), 2008) does, so the result has unit norm even when the matrix has
 /// drifted a little from orthonormal.
 pub(crate) fn from_matrix<T: Scalar>(columns: &M3<T>) -> [T; 4] {
+    let q = from_matrix_either_sign(columns);
+    if q[0] < T::zero() {
+        q.map(|c| -c)
+    } else {
+        q
+    }
+}
+
+/// [`from_matrix`] up to the sign (4.7): the chosen column normalised.
+#[inline]
+fn from_matrix_either_sign<T: Scalar>(columns: &M3<T>) -> [T; 4] {
     // E_{i+1, j+1}, read from the column storage of the tagged matrices.
     let m = |i: usize, j: usize| columns[j][i];
     let one = T::one();
@@ -52,8 +63,7 @@ pub(crate) fn from_matrix<T: Scalar>(columns: &M3<T>) -> [T; 4] {
         ]
     };
     let norm = norm4(&column);
-    let sign = if column[0] < T::zero() { -one } else { one };
-    column.map(|c| sign * c / norm)
+    column.map(|c| c / norm)
 }
 
 /// The Euclidean norm of four elements; none of them is zero-scaled here
@@ -141,9 +151,10 @@ pub(crate) fn from_axis_angle<T: Scalar>(axis: [T; 3], angle: T) -> Result<[T; 4
     Ok(canonical([cos, sin * a1, sin * a2, sin * a3]))
 }
 
-/// [`from_matrix`], then [`canonical`].
+/// [`from_matrix`] in the canonical sign: one choice of sign, not the
+/// q0 ≥ 0 of `from_matrix` and then [`canonical`]'s (the same bits).
 pub(crate) fn from_matrix_canonical<T: Scalar>(m: &M3<T>) -> [T; 4] {
-    canonical(from_matrix(m))
+    canonical(from_matrix_either_sign(m))
 }
 
 /// The canonical sign (4.7): q0 > 0, or for a half turn the first non-zero
