@@ -144,11 +144,10 @@ fn right_multiply_by_exp<S, R, T: Scalar>(
     e: Transform<S, R, T>,
     u: Column<R, T>,
 ) -> Transform<S, R, T> {
-    let step = crate::rotation::exponential::exp(u.to_array());
-    Transform::from_data(mat3::transposed(polar_step(&mat3::mul(
-        &mat3::transposed(e.columns),
-        &step,
-    ))))
+    // On the stored columns throughout: (E·S)ᵀ = Sᵀ·Eᵀ, and the polar step
+    // commutes with the transpose, ½(M + M⁻ᵀ)ᵀ = ½(Mᵀ + (Mᵀ)⁻ᵀ).
+    let step = mat3::transposed(crate::rotation::exponential::exp(u.to_array()));
+    Transform::from_data(polar_step(&mat3::mul(&step, &e.columns)))
 }
 
 /// dexp⁻¹ for the right-trivialised equation Ė = E ω̃: with E(τ) = E_n e^{ũ(τ)},

@@ -614,8 +614,8 @@ pub fn exponential_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> 
 
 #[inline(always)]
 fn right_multiply_by_exp<T: Scalar>(e: Cols<T>, u: V3<T>) -> Cols<T> {
-    let step = exp(u);
-    from_rows(polar_step(&mul(&to_rows(e), &step)))
+    let step = transpose(&exp(u));
+    Cols(polar_step(&mul(&step, &e.0)))
 }
 
 #[inline]
