@@ -91,7 +91,17 @@ fn check() -> ExitCode {
                 .zip(&v)
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0_f64, f64::max);
-            let good = v.len() == reference.len() && diff < 1e-12;
+            // The twin is the same arithmetic: it must give the same bits,
+            // or a kernel changed in src/ was not changed in src/twin.rs.
+            let same_bits = v.len() == reference.len()
+                && v.iter()
+                    .zip(&reference)
+                    .all(|(a, b)| a.to_bits() == b.to_bits());
+            let good = if imp == "twin" {
+                same_bits
+            } else {
+                v.len() == reference.len() && diff < 1e-12
+            };
             ok &= good;
             println!(
                 "{op:18} {imp:9} max |Δ| = {diff:.1e} {}",
