@@ -302,7 +302,11 @@ macro_rules! ops {
                 }
 
                 fn check() -> Vec<f64> {
-                    $crate::ToPlain::to_plain(&single(&Fixed::new(), &gen(0)))
+                    // Every one of the N inputs of the batch, one after another.
+                    let d = Fixed::new();
+                    (0..N)
+                        .flat_map(|i| $crate::ToPlain::to_plain(&single(&d, &gen(i))))
+                        .collect()
                 }
 
                 fn kernels() -> [usize; 3] {
