@@ -69,8 +69,8 @@ pub struct Entry {
     pub op: &'static str,
     /// Operations counted per call of each form: 1, N, N.
     pub prepare: [fn() -> Runner; 3],
-    /// The result of `single` on the first input, as plain numbers
-    /// (row-major matrices, scalar-first quaternions with q0 ≥ 0).
+    /// The results of `single` on each of the N inputs, as plain numbers
+    /// (matrices by rows, scalar-first quaternions with q0 ≥ 0).
     pub check: fn() -> Vec<f64>,
     /// The addresses of the three kernels: two kernels at one address are
     /// one machine code (rustc merges identical functions), which is how a
