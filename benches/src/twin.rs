@@ -214,6 +214,7 @@ pub enum NormalizeError {
 }
 
 /// `Column::try_normalize`.
+#[inline]
 pub fn try_normalize<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeError> {
     let n2 = norm_squared(a);
     if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
