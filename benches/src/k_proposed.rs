@@ -16,8 +16,8 @@ use crate::twin::{self, Cols, M3, Q4, V3};
 /// comparisons instead of up to five, as glam chooses it (E33 ≤ 0 means
 /// q1² + q2² ≥ q0² + q3², then E11 ≥ E22 picks q1 or q2; otherwise
 /// E11 ≥ −E22 picks q0 or q3: the chosen 4q_i² is at least 1, not always
-/// the largest), the column still normalised as a whole (Markley), and the
-/// sign and the normalisation one multiplication by ±1/‖column‖.
+/// the largest), the column still normalised as a whole (Markley), the
+/// sign left to `canonical`.
 #[inline]
 pub fn quaternion_from_matrix<T: Scalar>(columns: &M3<T>) -> Q4<T> {
     let m = |i: usize, j: usize| columns[j][i];
@@ -54,9 +54,8 @@ pub fn quaternion_from_matrix<T: Scalar>(columns: &M3<T>) -> Q4<T> {
         ]
     };
     let [c0, c1, c2, c3] = column;
-    let k = one / (c0 * c0 + c1 * c1 + c2 * c2 + c3 * c3).sqrt();
-    let k = if c0 < T::zero() { -k } else { k };
-    column.map(|c| c * k)
+    let norm = (c0 * c0 + c1 * c1 + c2 * c2 + c3 * c3).sqrt();
+    column.map(|c| c / norm)
 }
 
 /// `EulerParameters::from_transform` with the `quaternion_from_matrix`
