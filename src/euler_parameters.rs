@@ -324,7 +324,10 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// # Errors
     /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::Zero`].
     pub fn normalize(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
-        normalized(q).map(Self::from_array_unchecked)
+        match normalized(q) {
+            Ok(q) => Ok(Self::from_array_unchecked(q)),
+            Err(e) => Err(e),
+        }
     }
 
     /// The identity, (1, 0̄): E^s_r = I.
@@ -367,7 +370,10 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// # Ok::<(), hassenpflug::rotation::AxisAngleError>(())
     /// ```
     pub fn from_rotation_vector(rotation_vector: Column<S, T>) -> Result<Self, AxisAngleError> {
-        from_rotation_vector(rotation_vector.to_array()).map(Self::from_array_unchecked)
+        match from_rotation_vector(rotation_vector.to_array()) {
+            Ok(q) => Ok(Self::from_array_unchecked(q)),
+            Err(e) => Err(e),
+        }
     }
 
     /// The parameters of E^s_r by the largest-parameter selection of
