@@ -8,6 +8,7 @@ use core::ops::Mul;
 
 use crate::frame::Tags;
 use crate::kinematics::AngularVelocity;
+use crate::mat3;
 use crate::rotation::quaternion_kernel;
 use crate::scalar::lit;
 use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform};
@@ -212,18 +213,11 @@ impl<S, R, T> EulerParametersRate<S, R, T> {
 
 use quaternion_kernel::dot4;
 
-/// Whether a sum of squares is a normal number well inside the range, so
-/// that dividing by its square root loses nothing: the fast paths' test.
-#[inline]
-fn well_scaled<T: Scalar>(squares: T) -> bool {
-    squares > T::min_positive_value() / T::epsilon() && squares <= T::max_value()
-}
-
 /// q / ‖q‖: directly when q·q is well scaled, else rescaled by max |q_i|.
 #[inline]
 fn normalized<T: Scalar>(q: [T; 4]) -> Result<[T; 4], EulerParametersError<T>> {
     let n2 = dot4(&q, &q);
-    if well_scaled(n2) {
+    if mat3::well_scaled(n2) {
         let norm = n2.sqrt();
         return Ok(q.map(|x| x / norm));
     }
@@ -250,7 +244,7 @@ fn from_rotation_vector<T: Scalar>(u: [T; 3]) -> Result<[T; 4], AxisAngleError> 
     // Both ways meet in (cos ϑ/2, sin(ϑ/2)/ϑ), two scalars in registers,
     // not in two finished arrays, which would meet in memory.
     let n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    let (cos, k) = if well_scaled(n2) {
+    let (cos, k) = if mat3::well_scaled(n2) {
         let angle = n2.sqrt();
         let (sin, cos) = (angle * lit(0.5)).sin_cos();
         (cos, sin / angle)
@@ -272,7 +266,7 @@ fn half_angle_parameters<T: Scalar>(u: [T; 3], cos: T, k: T) -> [T; 4] {
 /// not finite.
 #[cold]
 fn half_angle_rescaled<T: Scalar>(u: [T; 3]) -> Result<(T, T), AxisAngleError> {
-    let angle = Column::<(), T>::from_array(u).norm();
+    let angle = mat3::norm(&u);
     if !angle.is_finite() {
         return Err(AxisAngleError::NonFiniteRotationVector);
     }

@@ -153,13 +153,21 @@ fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
     m * dot(&scaled, &scaled).sqrt()
 }
 
+/// Whether a sum of squares is a normal number well inside the range, so
+/// that dividing by its square root loses nothing: the test of every fast
+/// path that normalises (`try_normalize`, `exp`, the Euler parameters').
+#[inline]
+pub(crate) fn well_scaled<T: Scalar>(squares: T) -> bool {
+    squares > T::min_positive_value() / T::epsilon() && squares <= T::max_value()
+}
+
 /// [`Column::try_normalize`](crate::Column::try_normalize): the usual
 /// case, c² a normal number well inside the range, as c / √(c²), which
 /// loses nothing; anything else rescaled first.
 #[inline]
 pub(crate) fn try_normalize<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> {
     let n2 = dot(&c, &c);
-    if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
+    if well_scaled(n2) {
         return Ok(crate::impls::vector::div(c, n2.sqrt()));
     }
     try_normalize_rescaled(c)

@@ -213,11 +213,17 @@ pub enum NormalizeError {
     NotFinite,
 }
 
+/// `mat3::well_scaled`.
+#[inline]
+fn well_scaled<T: Scalar>(squares: T) -> bool {
+    squares > T::min_positive_value() / T::epsilon() && squares <= T::max_value()
+}
+
 /// `Column::try_normalize`.
 #[inline]
 pub fn try_normalize<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeError> {
     let n2 = norm_squared(a);
-    if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
+    if well_scaled(n2) {
         return Ok(col_div(a, n2.sqrt()));
     }
     try_normalize_rescaled(a)
@@ -313,7 +319,7 @@ pub fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
 #[inline]
 fn axis_and_angle<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
     let n2 = dot(&u, &u);
-    if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
+    if well_scaled(n2) {
         let angle = n2.sqrt();
         return (u.map(|x| x / angle), angle);
     }
@@ -500,10 +506,6 @@ pub enum EulerParametersError<T> {
     NotFinite { index: usize },
     NotUnit { deviation: T, tolerance: T },
     Zero,
-}
-
-fn well_scaled<T: Scalar>(squares: T) -> bool {
-    squares > T::min_positive_value() / T::epsilon() && squares <= T::max_value()
 }
 
 /// `EulerParameters::normalize` (`normalized`).

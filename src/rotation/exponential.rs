@@ -94,7 +94,7 @@ pub(crate) fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
 #[inline]
 fn axis_and_angle<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
     let n2 = mat3::dot(&u, &u);
-    if n2 > T::min_positive_value() / T::epsilon() && n2 <= T::max_value() {
+    if mat3::well_scaled(n2) {
         let angle = n2.sqrt();
         return (u.map(|x| x / angle), angle);
     }
@@ -105,9 +105,8 @@ fn axis_and_angle<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
 /// exactly; NaN or infinite elements as NaN, whose matrix is all NaN.
 #[cold]
 fn axis_and_angle_rescaled<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
-    let u = Column::<(), T>::from_array(u);
-    match u.try_normalize() {
-        Ok(axis) => (axis.to_array(), u.norm()),
+    match mat3::try_normalize(u) {
+        Ok(axis) => (axis, mat3::norm(&u)),
         Err(crate::NormalizeError::Zero) => ([T::one(), T::zero(), T::zero()], T::zero()),
         Err(crate::NormalizeError::NotFinite) => ([T::nan(); 3], T::nan()),
     }

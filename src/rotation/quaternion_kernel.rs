@@ -4,7 +4,7 @@
 use crate::impls::vector;
 use crate::mat3::{self, M3, V3};
 use crate::scalar::{lit, Scalar};
-use crate::{AxisAngleError, Column, EulerParameters, EulerParametersError, NormalizeError};
+use crate::{AxisAngleError, EulerParameters, EulerParametersError, NormalizeError};
 
 /// The unit quaternion [q0, q1, q2, q3] of a rotation matrix given by its
 /// columns (`columns[j][i]` = E_{i+1, j+1}), with q0 ≥ 0.
@@ -140,14 +140,12 @@ pub(crate) fn from_axis_angle<T: Scalar>(axis: [T; 3], angle: T) -> Result<[T; 4
     if !angle.is_finite() {
         return Err(AxisAngleError::NonFiniteAngle);
     }
-    let a = Column::<(), T>::from_array(axis)
-        .try_normalize()
-        .map_err(|e| match e {
-            NormalizeError::Zero => AxisAngleError::ZeroAxis,
-            NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
-        })?;
+    let a = mat3::try_normalize(axis).map_err(|e| match e {
+        NormalizeError::Zero => AxisAngleError::ZeroAxis,
+        NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
+    })?;
     let (sin, cos) = (angle * lit(0.5)).sin_cos();
-    let [a1, a2, a3] = a.to_array();
+    let [a1, a2, a3] = a;
     Ok(canonical([cos, sin * a1, sin * a2, sin * a3]))
 }
 
