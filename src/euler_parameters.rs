@@ -370,13 +370,14 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
         }
     }
 
-    /// The parameters of E^s_r by the largest-parameter selection of
-    /// (4.8)–(4.11) (Shepperd's method), the chosen column normalised as
-    /// Markley (2008) does; canonical.
+    /// The parameters of E^s_r by the parameter selection of (4.8)–(4.11),
+    /// the chosen column normalised as Markley (2008) does; canonical.
     ///
     /// (4.11) is garbled in the text conversion; the four columns used are
-    /// 4q_i·(q0, q1, q2, q3) from (4.8) and (4.9), for the largest of
-    /// 4q0² = 1 + E11 + E22 + E33, 4q1² = 1 + E11 − E22 − E33, and so on.
+    /// 4q_i·(q0, q1, q2, q3) from (4.8) and (4.9), for an i whose
+    /// 4q_i² (4q0² = 1 + E11 + E22 + E33, 4q1² = 1 + E11 − E22 − E33, and
+    /// so on) is at least 1. Two comparisons of the diagonal find one (Day
+    /// 2015), where the largest of the four would take three.
     /// Every component is within 3 ε of the exact parameters of a rotation
     /// (`tests/euler_parameters.rs`).
     #[must_use]

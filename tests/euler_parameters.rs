@@ -560,6 +560,70 @@ fn exact_cases_at_0_half_pi_and_pi() {
     );
 }
 
+/// (4.8)–(4.11): each of the four columns is taken where the two
+/// comparisons of the diagonal send it (E33 ≤ 0 and E11 ≥ E22: q1;
+/// E33 ≤ 0 and E11 < E22: q2; E33 > 0 and E11 + E22 ≥ 0: q0; E33 > 0 and
+/// E11 + E22 < 0: q3), on both sides of each boundary, and gives the exact
+/// parameters within 2 ε, in the canonical sign, with unit norm within 2 ε
+/// even from a drifted matrix.
+#[test]
+fn from_transform_takes_each_of_the_four_columns() {
+    let column_of = |m: [[f64; 3]; 3]| match (m[2][2] <= 0.0, m[0][0] >= m[1][1]) {
+        (true, true) => 1,
+        (true, false) => 2,
+        (false, _) if m[0][0] + m[1][1] >= 0.0 => 0,
+        (false, _) => 3,
+    };
+    let unit = |q: [f64; 4]| q.map(|x| x / norm4(q));
+    // q0 < 0 in the columns of q1, q2, q3, so the sign is turned there.
+    let cases: [([f64; 4], usize); 6] = [
+        (unit([0.9, 0.3, -0.3, 0.1]), 0),
+        (unit([-0.1, 0.9, 0.3, -0.2]), 1),
+        (unit([-0.1, 0.3, 0.9, 0.2]), 2),
+        (unit([-0.1, -0.2, 0.3, 0.9]), 3),
+        // q1 the largest, yet the column of q0 (4q0² ≥ 1 suffices).
+        (unit([0.55, 0.69, 0.0, 0.47]), 0),
+        (unit([0.0, 0.3, -0.4, 0.2]), 2),
+    ];
+    for (q, column) in cases {
+        let m = matrix_by_4_3(Params::from_array_unchecked(q));
+        assert_eq!(column_of(m), column, "{q:?}");
+        let expected = Params::from_array_unchecked(q).canonical().to_array();
+        let got = Params::from_transform(Transform::from_rows_unchecked(m)).to_array();
+        assert!(is_canonical(got), "{q:?}: {got:?}");
+        assert!(max_diff4(got, expected) <= 2.0 * EPS, "{q:?}: {got:?}");
+        // Drifted by 10⁻⁶ (every element scaled): still unit.
+        let drifted = m.map(|r| r.map(|x| x * (1.0 + 1e-6)));
+        let q_drifted = Params::from_transform(Transform::from_rows_unchecked(drifted)).to_array();
+        assert!((norm4(q_drifted) - 1.0).abs() <= 2.0 * EPS, "{q:?}");
+        assert!(max_diff4(q_drifted, expected) <= 1e-6, "{q:?}");
+    }
+    // The boundaries, exactly: a quarter turn about ē_1 has E33 = 0 (the
+    // column of q1), about ē_3 E11 + E22 = 0 (the column of q0).
+    let h = FRAC_1_SQRT_2;
+    let about_e1 = [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]];
+    let about_e3 = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    for (m, column, expected) in [
+        (about_e1, 1, [h, h, 0.0, 0.0]),
+        (about_e3, 0, [h, 0.0, 0.0, h]),
+    ] {
+        assert_eq!(column_of(m), column);
+        let got = Params::from_transform(Transform::from_rows_unchecked(m)).to_array();
+        assert!(max_diff4(got, expected) <= EPS, "{got:?}");
+    }
+    // Half turns about the base vectors: q0 = 0 in the columns of q1, q2, q3.
+    for (i, column) in [(0, 1), (1, 2), (2, 3)] {
+        let mut direction = [0.0; 3];
+        direction[i] = 1.0;
+        let m = exact_half_turn(direction);
+        assert_eq!(column_of(m), column);
+        let mut expected = [0.0; 4];
+        expected[i + 1] = 1.0;
+        let got = Params::from_transform(Transform::from_rows_unchecked(m)).to_array();
+        assert_eq!(got, expected);
+    }
+}
+
 #[test]
 fn half_turns_about_mixed_sign_axes_are_canonical() {
     for direction in reference::MIXED_SIGN_DIRECTIONS {

@@ -5,64 +5,13 @@
 //! double-double reference. (The earlier proposals, a fast path for
 //! `try_normalize`, Rodrigues with one `sin_cos` of the half angle, exp
 //! with one norm, `EulerParameters::from_rotation_vector`, E·ω̃ as cross
-//! products and the polar step with one division, are in the library now.)
+//! products, the polar step with one division and the two-comparison pivot
+//! of `from_transform`, are in the library now.)
 
 use hassenpflug::Scalar;
 
 use crate::plain;
-use crate::twin::{self, Cols, M3, Q4, V3};
-
-/// `quaternion_kernel::from_matrix` with the pivot chosen by two
-/// comparisons instead of up to five, as glam chooses it (E33 ≤ 0 means
-/// q1² + q2² ≥ q0² + q3², then E11 ≥ E22 picks q1 or q2; otherwise
-/// E11 ≥ −E22 picks q0 or q3: the chosen 4q_i² is at least 1, not always
-/// the largest), the column still normalised as a whole (Markley), the
-/// sign left to `canonical`.
-#[inline]
-pub fn quaternion_from_matrix<T: Scalar>(columns: &M3<T>) -> Q4<T> {
-    let m = |i: usize, j: usize| columns[j][i];
-    let one = T::one();
-    let column = if m(2, 2) <= T::zero() {
-        if m(0, 0) >= m(1, 1) {
-            [
-                m(2, 1) - m(1, 2),
-                one + m(0, 0) - m(1, 1) - m(2, 2),
-                m(0, 1) + m(1, 0),
-                m(0, 2) + m(2, 0),
-            ]
-        } else {
-            [
-                m(0, 2) - m(2, 0),
-                m(0, 1) + m(1, 0),
-                one - m(0, 0) + m(1, 1) - m(2, 2),
-                m(1, 2) + m(2, 1),
-            ]
-        }
-    } else if m(0, 0) >= -m(1, 1) {
-        [
-            one + m(0, 0) + m(1, 1) + m(2, 2),
-            m(2, 1) - m(1, 2),
-            m(0, 2) - m(2, 0),
-            m(1, 0) - m(0, 1),
-        ]
-    } else {
-        [
-            m(1, 0) - m(0, 1),
-            m(0, 2) + m(2, 0),
-            m(1, 2) + m(2, 1),
-            one - m(0, 0) - m(1, 1) + m(2, 2),
-        ]
-    };
-    let [c0, c1, c2, c3] = column;
-    let norm = (c0 * c0 + c1 * c1 + c2 * c2 + c3 * c3).sqrt();
-    column.map(|c| c / norm)
-}
-
-/// `EulerParameters::from_transform` with the `quaternion_from_matrix`
-/// above.
-pub fn euler_from_transform<T: Scalar>(e: Cols<T>) -> Q4<T> {
-    twin::canonical(quaternion_from_matrix(&e.0))
-}
+use crate::twin::{self, Cols, M3, V3};
 
 /// `axis_angle::rodrigues` with one form for every diagonal element,
 /// cos ϑ + (1 − cos ϑ) aᵢ², instead of a choice of two by the size of aᵢ:
@@ -109,16 +58,7 @@ fn bump_v(c: V3, z: f64) -> V3 {
     c.map(|x| x + z)
 }
 
-#[inline(always)]
-fn bump_m(m: Cols, z: f64) -> Cols {
-    Cols(m.0.map(|r| r.map(|x| x + z)))
-}
-
 crate::ops! { "proposed";
-    mat_to_quat: Cols => Q4,
-        gen |i| twin::from_rows(plain::rot(i)),
-        |d, p| euler_from_transform(*p),
-        fb |o, p| bump_m(p, o[0] * 0.0);
     rodrigues: (V3, f64) => Cols,
         gen |i| (plain::v3(i), plain::angle(i)),
         |d, p| from_axis_angle(p.0, p.1).unwrap_or_else(|_| Cols(twin::identity())),

@@ -580,12 +580,6 @@ fn accuracy(n: usize) {
             std::f64::consts::PI * rng.signed()
         };
         let axis = rng.v3();
-        let rot = t::from_axis_angle(axis, angle).unwrap_or(t::Cols(t::identity()));
-        note(
-            "mat_to_quat",
-            p::euler_from_transform(rot).to_vec(),
-            t::euler_from_transform(rot).to_vec(),
-        );
         note(
             "rodrigues",
             p::from_axis_angle(axis, angle).unwrap().to_plain(),

@@ -339,55 +339,65 @@ fn axis_and_angle_rescaled<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
 
 /// `quaternion_kernel::from_matrix`.
 pub fn quaternion_from_matrix<T: Scalar>(columns: &M3<T>) -> Q4<T> {
-    let q = quaternion_from_matrix_either_sign(columns);
-    if q[0] < T::zero() {
-        q.map(|c| -c)
-    } else {
-        q
-    }
+    quaternion_from_matrix_signed(
+        columns,
+        |q| {
+            if q[0] < T::zero() {
+                q.map(|c| -c)
+            } else {
+                q
+            }
+        },
+    )
 }
 
-/// `quaternion_kernel::from_matrix_either_sign`.
-#[inline]
-fn quaternion_from_matrix_either_sign<T: Scalar>(columns: &M3<T>) -> Q4<T> {
+/// `quaternion_kernel::from_matrix_signed`.
+#[inline(always)]
+fn quaternion_from_matrix_signed<T: Scalar>(
+    columns: &M3<T>,
+    sign: impl Fn(Q4<T>) -> Q4<T>,
+) -> Q4<T> {
     let m = |i: usize, j: usize| columns[j][i];
     let one = T::one();
-    let trace = m(0, 0) + m(1, 1) + m(2, 2);
-    let column = if trace >= m(0, 0) && trace >= m(1, 1) && trace >= m(2, 2) {
-        [
-            one + trace,
+    let column = if m(2, 2) <= T::zero() {
+        if m(0, 0) >= m(1, 1) {
+            [
+                m(2, 1) - m(1, 2),
+                one + m(0, 0) - m(1, 1) - m(2, 2),
+                m(0, 1) + m(1, 0),
+                m(0, 2) + m(2, 0),
+            ]
+        } else {
+            [
+                m(0, 2) - m(2, 0),
+                m(0, 1) + m(1, 0),
+                one - m(0, 0) + m(1, 1) - m(2, 2),
+                m(1, 2) + m(2, 1),
+            ]
+        }
+    } else if m(0, 0) + m(1, 1) >= T::zero() {
+        return unit4([
+            one + (m(0, 0) + m(1, 1)) + m(2, 2),
             m(2, 1) - m(1, 2),
             m(0, 2) - m(2, 0),
             m(1, 0) - m(0, 1),
-        ]
-    } else if m(0, 0) >= m(1, 1) && m(0, 0) >= m(2, 2) {
-        [
-            m(2, 1) - m(1, 2),
-            one + m(0, 0) + m(0, 0) - trace,
-            m(0, 1) + m(1, 0),
-            m(0, 2) + m(2, 0),
-        ]
-    } else if m(1, 1) >= m(2, 2) {
-        [
-            m(0, 2) - m(2, 0),
-            m(0, 1) + m(1, 0),
-            one + m(1, 1) + m(1, 1) - trace,
-            m(1, 2) + m(2, 1),
-        ]
+        ]);
     } else {
         [
             m(1, 0) - m(0, 1),
             m(0, 2) + m(2, 0),
             m(1, 2) + m(2, 1),
-            one + m(2, 2) + m(2, 2) - trace,
+            one - m(0, 0) - m(1, 1) + m(2, 2),
         ]
     };
-    let norm = norm4(&column);
-    column.map(|c| c / norm)
+    sign(unit4(column))
 }
 
-fn norm4<T: Scalar>(q: &Q4<T>) -> T {
-    (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt()
+/// `quaternion_kernel::unit`.
+#[inline(always)]
+fn unit4<T: Scalar>(c: Q4<T>) -> Q4<T> {
+    let norm = ((c[0] * c[0] + c[1] * c[1]) + (c[2] * c[2] + c[3] * c[3])).sqrt();
+    c.map(|x| x / norm)
 }
 
 /// `quaternion_kernel::to_matrix`.
@@ -414,6 +424,13 @@ fn dot4<T: Scalar>(a: &Q4<T>, b: &Q4<T>) -> T {
 
 /// `EulerParameters::canonical`.
 pub fn canonical<T: Scalar>(q: Q4<T>) -> Q4<T> {
+    // One comparison of q0 decides the usual case.
+    if q[0] > T::zero() {
+        return q;
+    }
+    if q[0] < T::zero() {
+        return q.map(|c| -c);
+    }
     let leading = q.iter().copied().find(|x| *x != T::zero());
     match leading {
         Some(x) if x < T::zero() => q.map(|c| -c),
@@ -423,7 +440,7 @@ pub fn canonical<T: Scalar>(q: Q4<T>) -> Q4<T> {
 
 /// `EulerParameters::from_transform`.
 pub fn euler_from_transform<T: Scalar>(e: Cols<T>) -> Q4<T> {
-    canonical(quaternion_from_matrix_either_sign(&e.0))
+    quaternion_from_matrix_signed(&e.0, canonical)
 }
 
 /// `EulerParameters::to_transform`.

@@ -17,7 +17,7 @@ const EPS: f64 = f64::EPSILON;
 fn alternative_kernels_against_the_current_ones() {
     let cases = cases(200_000, 0x5EED);
     let (mut rod_now, mut rod_new) = (0.0_f64, 0.0_f64);
-    let (mut q_now, mut q_new) = (0.0_f64, 0.0_f64);
+    let mut q_now = 0.0_f64;
     let (mut rod_glam, mut rod_na, mut q_glam, mut q_na) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
     for (axis, angle) in cases {
         let exact = reference::rodrigues(axis, angle);
@@ -38,7 +38,6 @@ fn alternative_kernels_against_the_current_ones() {
             max_abs_diff_vec(&q, &q_exact).min(max_abs_diff_vec(&minus, &q_exact))
         };
         q_now = q_now.max(nearer(t::euler_from_transform(t::from_rows(rows))));
-        q_new = q_new.max(nearer(p::euler_from_transform(t::from_rows(rows))));
         // The peers, on the same inputs (rows of the f64 matrices).
         let g = glam::DMat3::from_axis_angle(glam::DVec3::from(axis).normalize(), angle);
         let g_rows = g.transpose().to_cols_array_2d();
@@ -59,32 +58,26 @@ fn alternative_kernels_against_the_current_ones() {
     }
     println!("| kernel | current | alternative | glam | nalgebra |");
     println!("|---|---:|---:|---:|---:|");
+    let e = |x: f64| format!("{:.2} ε", x / EPS);
     for (name, now, new, g, n) in [
         (
             "Rodrigues (from_axis_angle)",
             rod_now,
-            rod_new,
+            e(rod_new),
             rod_glam,
             rod_na,
         ),
         (
             "E → Euler parameters (from_transform)",
             q_now,
-            q_new,
+            "– (adopted)".to_string(),
             q_glam,
             q_na,
         ),
     ] {
-        let e = |x: f64| x / EPS;
-        println!(
-            "| {name} | {:.2} ε | {:.2} ε | {:.2} ε | {:.2} ε |",
-            e(now),
-            e(new),
-            e(g),
-            e(n)
-        );
+        println!("| {name} | {} | {new} | {} | {} |", e(now), e(g), e(n));
     }
     // The library documents 4 ε and 3 ε for these.
     assert!(rod_now <= 4.0 * EPS && rod_new <= 4.0 * EPS);
-    assert!(q_now <= 3.0 * EPS && q_new <= 3.0 * EPS);
+    assert!(q_now <= 3.0 * EPS);
 }

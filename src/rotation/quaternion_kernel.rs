@@ -9,67 +9,80 @@ use crate::{AxisAngleError, EulerParameters, EulerParametersError, NormalizeErro
 /// The unit quaternion [q0, q1, q2, q3] of a rotation matrix given by its
 /// columns (`columns[j][i]` = E_{i+1, j+1}), with q0 ≥ 0.
 ///
-/// The largest-parameter selection of (4.8)–(4.11) (Shepperd 1978,
-/// "Quaternion from rotation matrix", J. Guidance and Control 1(3)): of
-/// 4q0², 4q1², 4q2², 4q3² the largest picks the column of (4.8)–(4.9) to
-/// use, and that column is normalised as a whole, as Markley ("Unit
-/// quaternion from rotation matrix", J. Guidance, Control, and Dynamics
-/// 31(2), 2008) does, so the result has unit norm even when the matrix has
-/// drifted a little from orthonormal.
+/// The parameter selection of (4.8)–(4.11): one of the four columns of
+/// (4.8)–(4.9), 4q_i·[q0, q1, q2, q3], is used, and its diagonal entry
+/// 4q_i² must be large. The paper takes the largest of the four (Shepperd
+/// 1978, "Quaternion from rotation matrix", J. Guidance and Control 1(3)),
+/// which costs three comparisons; here two comparisons of the diagonal pick
+/// a column whose 4q_i² is at least 1 (Day 2015, "Converting a rotation
+/// matrix to a quaternion", Insomniac Games), and so q_i² ≥ 1/4, the bound
+/// the largest also has. The column is normalised as a whole, as Markley
+/// ("Unit quaternion from rotation matrix", J. Guidance, Control, and
+/// Dynamics 31(2), 2008) does, so the result has unit norm even when the
+/// matrix has drifted a little from orthonormal.
 pub(crate) fn from_matrix<T: Scalar>(columns: &M3<T>) -> [T; 4] {
-    let q = from_matrix_either_sign(columns);
-    if q[0] < T::zero() {
-        q.map(|c| -c)
-    } else {
-        q
-    }
+    from_matrix_signed(
+        columns,
+        |q| {
+            if q[0] < T::zero() {
+                q.map(|c| -c)
+            } else {
+                q
+            }
+        },
+    )
 }
 
-/// [`from_matrix`] up to the sign (4.7): the chosen column normalised.
-#[inline]
-fn from_matrix_either_sign<T: Scalar>(columns: &M3<T>) -> [T; 4] {
+/// [`from_matrix`] with `sign` choosing the sign of the result (4.7). The
+/// column of 4q0² is chosen when E_33 > 0 and E_11 + E_22 ≥ 0, so that
+/// 4q0² = 1 + E_11 + E_22 + E_33 > 1: it comes out with q0 > 0, which both
+/// sign rules keep, and only the other three columns are passed to `sign`.
+#[inline(always)]
+fn from_matrix_signed<T: Scalar>(columns: &M3<T>, sign: impl Fn([T; 4]) -> [T; 4]) -> [T; 4] {
     // E_{i+1, j+1}, read from the column storage of the tagged matrices.
     let m = |i: usize, j: usize| columns[j][i];
     let one = T::one();
-    let trace = m(0, 0) + m(1, 1) + m(2, 2);
-    // Each column is 4·q_i·[q0, q1, q2, q3] for the chosen i.
-    let column = if trace >= m(0, 0) && trace >= m(1, 1) && trace >= m(2, 2) {
-        [
-            one + trace,
+    let column = if m(2, 2) <= T::zero() {
+        if m(0, 0) >= m(1, 1) {
+            [
+                m(2, 1) - m(1, 2),
+                one + m(0, 0) - m(1, 1) - m(2, 2),
+                m(0, 1) + m(1, 0),
+                m(0, 2) + m(2, 0),
+            ]
+        } else {
+            [
+                m(0, 2) - m(2, 0),
+                m(0, 1) + m(1, 0),
+                one - m(0, 0) + m(1, 1) - m(2, 2),
+                m(1, 2) + m(2, 1),
+            ]
+        }
+    } else if m(0, 0) + m(1, 1) >= T::zero() {
+        return unit([
+            one + (m(0, 0) + m(1, 1)) + m(2, 2),
             m(2, 1) - m(1, 2),
             m(0, 2) - m(2, 0),
             m(1, 0) - m(0, 1),
-        ]
-    } else if m(0, 0) >= m(1, 1) && m(0, 0) >= m(2, 2) {
-        [
-            m(2, 1) - m(1, 2),
-            one + m(0, 0) + m(0, 0) - trace,
-            m(0, 1) + m(1, 0),
-            m(0, 2) + m(2, 0),
-        ]
-    } else if m(1, 1) >= m(2, 2) {
-        [
-            m(0, 2) - m(2, 0),
-            m(0, 1) + m(1, 0),
-            one + m(1, 1) + m(1, 1) - trace,
-            m(1, 2) + m(2, 1),
-        ]
+        ]);
     } else {
         [
             m(1, 0) - m(0, 1),
             m(0, 2) + m(2, 0),
             m(1, 2) + m(2, 1),
-            one + m(2, 2) + m(2, 2) - trace,
+            one - m(0, 0) - m(1, 1) + m(2, 2),
         ]
     };
-    let norm = norm4(&column);
-    column.map(|c| c / norm)
+    sign(unit(column))
 }
 
-/// The Euclidean norm of four elements; none of them is zero-scaled here
-/// because the chosen column's diagonal entry is at least 1.
-fn norm4<T: Scalar>(q: &[T; 4]) -> T {
-    (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt()
+/// The chosen column over its Euclidean norm. No element is zero-scaled:
+/// the column's diagonal entry is at least 1. The squares are summed in
+/// pairs, (c0² + c1²) + (c2² + c3²), which the compiler does two at a time.
+#[inline(always)]
+fn unit<T: Scalar>(c: [T; 4]) -> [T; 4] {
+    let norm = ((c[0] * c[0] + c[1] * c[1]) + (c[2] * c[2] + c[3] * c[3])).sqrt();
+    c.map(|x| x / norm)
 }
 
 /// The rotation matrix of a unit quaternion (4.3)/(4.5), for section 4:
@@ -152,13 +165,20 @@ pub(crate) fn from_axis_angle<T: Scalar>(axis: [T; 3], angle: T) -> Result<[T; 4
 /// [`from_matrix`] in the canonical sign: one choice of sign, not the
 /// q0 ≥ 0 of `from_matrix` and then [`canonical`]'s (the same bits).
 pub(crate) fn from_matrix_canonical<T: Scalar>(m: &M3<T>) -> [T; 4] {
-    canonical(from_matrix_either_sign(m))
+    from_matrix_signed(m, canonical)
 }
 
 /// The canonical sign (4.7): q0 > 0, or for a half turn the first non-zero
 /// of q1, q2, q3 positive.
 #[inline]
 pub(crate) fn canonical<T: Scalar>(q: [T; 4]) -> [T; 4] {
+    // One comparison of q0 decides the usual case.
+    if q[0] > T::zero() {
+        return q;
+    }
+    if q[0] < T::zero() {
+        return q.map(|c| -c);
+    }
     let leading = q.iter().copied().find(|x| *x != T::zero());
     match leading {
         Some(x) if x < T::zero() => q.map(|c| -c),
