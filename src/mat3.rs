@@ -158,7 +158,9 @@ fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
 /// path that normalises (`try_normalize`, `exp`, the Euler parameters').
 #[inline]
 pub(crate) fn well_scaled<T: Scalar>(squares: T) -> bool {
-    squares > T::min_positive_value() / T::epsilon() && squares <= T::max_value()
+    // `!(x > max)` rather than `x <= max`: the first test has already failed
+    // NaN, and this form compares with the constant in memory.
+    squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value())
 }
 
 /// [`Column::try_normalize`](crate::Column::try_normalize): the usual

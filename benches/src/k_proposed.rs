@@ -50,6 +50,24 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, twin
     }
 }
 
+/// `attitude::exponential_step` with glam's test in exp: ϑ = √(ū·ū) and
+/// ϑ > 0, one comparison, instead of `well_scaled` and a rescaling path.
+/// It saves 10 instructions, and loses every ū whose ū·ū underflows or
+/// overflows: exp(10⁻³⁰⁰ ē_1) would be I, not exact, and a ū near
+/// f64::MAX all NaN.
+pub fn exponential_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
+    let w = omega(t + h * (T::one() / (T::one() + T::one())));
+    let u = twin::col_scale(w, h);
+    let angle = twin::dot(&u, &u).sqrt();
+    let m = if angle > T::zero() {
+        twin::rodrigues(u.map(|x| x / angle), angle)
+    } else {
+        twin::identity()
+    };
+    let step = twin::transpose(&m);
+    Cols(twin::polar_step(&twin::mul(&step, &e.0)))
+}
+
 /// The data every input of an operation shares (the twin's).
 pub type Fixed = crate::k_twin::Fixed;
 
@@ -59,6 +77,10 @@ fn bump_v(c: V3, z: f64) -> V3 {
 }
 
 crate::ops! { "proposed";
+    exponential_step: (Cols, f64) => Cols,
+        gen |i| (twin::from_rows(plain::rot(i)), plain::T + plain::DT * i as f64),
+        |d, p| exponential_step(p.0, p.1, d.dt, plain::omega),
+        fb |o, p| (o, p.1 + 0.001);
     rodrigues: (V3, f64) => Cols,
         gen |i| (plain::v3(i), plain::angle(i)),
         |d, p| from_axis_angle(p.0, p.1).unwrap_or_else(|_| Cols(twin::identity())),

@@ -216,7 +216,9 @@ pub enum NormalizeError {
 /// `mat3::well_scaled`.
 #[inline]
 fn well_scaled<T: Scalar>(squares: T) -> bool {
-    squares > T::min_positive_value() / T::epsilon() && squares <= T::max_value()
+    // `!(x > max)` rather than `x <= max`: the first test has already failed
+    // NaN, and this form compares with the constant in memory.
+    squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value())
 }
 
 /// `Column::try_normalize`.
@@ -286,13 +288,19 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
     let cos = (c - s) * (c + s);
     let [a1, a2, a3] = a;
     let squares = [a1 * a1, a2 * a2, a3 * a3];
-    let diagonal = |i: usize| {
-        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-        if squares[i] < lit(0.5) {
-            cos + versine * squares[i]
-        } else {
-            one - versine * (squares[j] + squares[k])
-        }
+    // For ϑ ≤ π/2 both terms of cos ϑ + (1 − cos ϑ) aᵢ² are ≥ 0, so that
+    // form cancels nothing for any aᵢ: one test of cos ϑ instead of three.
+    let diagonal = if cos >= T::zero() {
+        squares.map(|x| cos + versine * x)
+    } else {
+        core::array::from_fn(|i| {
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            if squares[i] < lit(0.5) {
+                cos + versine * squares[i]
+            } else {
+                one - versine * (squares[j] + squares[k])
+            }
+        })
     };
     let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
     let (v12, v13, v23) = (
@@ -301,9 +309,9 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
         versine * (a2 * a3),
     );
     [
-        [diagonal(0), v12 - s3, v13 + s2],
-        [v12 + s3, diagonal(1), v23 - s1],
-        [v13 - s2, v23 + s1, diagonal(2)],
+        [diagonal[0], v12 - s3, v13 + s2],
+        [v12 + s3, diagonal[1], v23 - s1],
+        [v13 - s2, v23 + s1, diagonal[2]],
     ]
 }
 
@@ -323,11 +331,12 @@ fn axis_and_angle<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
         let angle = n2.sqrt();
         return (u.map(|x| x / angle), angle);
     }
-    axis_and_angle_rescaled(u)
+    axis_and_angle_rescaled(u[0], u[1], u[2])
 }
 
 #[cold]
-fn axis_and_angle_rescaled<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
+fn axis_and_angle_rescaled<T: Scalar>(u1: T, u2: T, u3: T) -> (V3<T>, T) {
+    let u = [u1, u2, u3];
     match try_normalize(u) {
         Ok(axis) => (axis, norm(u)),
         Err(NormalizeError::Zero) => ([T::one(), T::zero(), T::zero()], T::zero()),
@@ -598,7 +607,7 @@ pub fn direct_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>
 }
 
 #[inline]
-fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
+pub fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
     let inverse_det = T::one() / det(m);
     let inverse_t = map_m(cofactor(m), |c| c * inverse_det);
     zip_m(*m, inverse_t, |a, b| lit::<T>(0.5) * (a + b))

@@ -182,13 +182,19 @@ pub(crate) fn rodrigues<T: Scalar>(a: [T; 3], angle: T) -> M3<T> {
     let cos = (c - s) * (c + s);
     let [a1, a2, a3] = a;
     let squares = [a1 * a1, a2 * a2, a3 * a3];
-    let diagonal = |i: usize| {
-        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-        if squares[i] < lit(0.5) {
-            cos + versine * squares[i]
-        } else {
-            one - versine * (squares[j] + squares[k])
-        }
+    // For ϑ ≤ π/2 both terms of cos ϑ + (1 − cos ϑ) aᵢ² are ≥ 0, so that
+    // form cancels nothing for any aᵢ: one test of cos ϑ instead of three.
+    let diagonal = if cos >= T::zero() {
+        squares.map(|x| cos + versine * x)
+    } else {
+        core::array::from_fn(|i| {
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            if squares[i] < lit(0.5) {
+                cos + versine * squares[i]
+            } else {
+                one - versine * (squares[j] + squares[k])
+            }
+        })
     };
     let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
     let (v12, v13, v23) = (
@@ -197,8 +203,8 @@ pub(crate) fn rodrigues<T: Scalar>(a: [T; 3], angle: T) -> M3<T> {
         versine * (a2 * a3),
     );
     [
-        [diagonal(0), v12 - s3, v13 + s2],
-        [v12 + s3, diagonal(1), v23 - s1],
-        [v13 - s2, v23 + s1, diagonal(2)],
+        [diagonal[0], v12 - s3, v13 + s2],
+        [v12 + s3, diagonal[1], v23 - s1],
+        [v13 - s2, v23 + s1, diagonal[2]],
     ]
 }

@@ -98,13 +98,14 @@ fn axis_and_angle<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
         let angle = n2.sqrt();
         return (u.map(|x| x / angle), angle);
     }
-    axis_and_angle_rescaled(u)
+    axis_and_angle_rescaled(u[0], u[1], u[2])
 }
 
 /// The rest: the zero vector as (ē_1, 0), whose Rodrigues matrix is I
 /// exactly; NaN or infinite elements as NaN, whose matrix is all NaN.
 #[cold]
-fn axis_and_angle_rescaled<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
+fn axis_and_angle_rescaled<T: Scalar>(u1: T, u2: T, u3: T) -> (V3<T>, T) {
+    let u = [u1, u2, u3];
     match mat3::try_normalize(u) {
         Ok(axis) => (axis, mat3::norm(&u)),
         Err(crate::NormalizeError::Zero) => ([T::one(), T::zero(), T::zero()], T::zero()),
