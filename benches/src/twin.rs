@@ -288,9 +288,11 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
     let cos = (c - s) * (c + s);
     let [a1, a2, a3] = a;
     let squares = [a1 * a1, a2 * a2, a3 * a3];
-    // For ϑ ≤ π/2 both terms of cos ϑ + (1 − cos ϑ) aᵢ² are ≥ 0, so that
-    // form cancels nothing for any aᵢ: one test of cos ϑ instead of three.
-    let diagonal = if cos >= T::zero() {
+    // For ϑ ≤ π/2 (1 − cos ϑ ≤ 1) both terms of cos ϑ + (1 − cos ϑ) aᵢ² are
+    // ≥ 0, so that form cancels nothing for any aᵢ: one test instead of
+    // three. (Written `!(v > 1)`, it compares with 1 in memory; a NaN takes
+    // either form to NaN.)
+    let diagonal = if !(versine > one) {
         squares.map(|x| cos + versine * x)
     } else {
         core::array::from_fn(|i| {
