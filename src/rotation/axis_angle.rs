@@ -167,7 +167,8 @@ pub(crate) fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>,
 /// Each element is formed so that no large product is subtracted from a
 /// number of similar size: sin ϑ, the versine 1 − cos ϑ and cos ϑ come from
 /// one `sin_cos` of ϑ/2, each free of cancellation, and a diagonal element
-/// is cos ϑ + (1 − cos ϑ) aᵢ² for a small aᵢ and 1 − (1 − cos ϑ)(aⱼ² + aₖ²)
+/// is cos ϑ + (1 − cos ϑ) aᵢ², which for ϑ ≤ π/2 adds two numbers ≥ 0; past
+/// π/2 that form is kept for a small aᵢ and 1 − (1 − cos ϑ)(aⱼ² + aₖ²) taken
 /// for a large one.
 #[inline]
 pub(crate) fn rodrigues<T: Scalar>(a: [T; 3], angle: T) -> M3<T> {
