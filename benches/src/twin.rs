@@ -218,7 +218,9 @@ pub enum NormalizeError {
 fn well_scaled<T: Scalar>(squares: T) -> bool {
     // `!(x > max)` rather than `x <= max`: the first test has already failed
     // NaN, and this form compares with the constant in memory.
-    squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value())
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let in_range = squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value());
+    in_range
 }
 
 /// `Column::try_normalize`.
@@ -292,6 +294,7 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
     // ≥ 0, so that form cancels nothing for any aᵢ: one test instead of
     // three. (Written `!(v > 1)`, it compares with 1 in memory; a NaN takes
     // either form to NaN.)
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     let diagonal = if !(versine > one) {
         squares.map(|x| cos + versine * x)
     } else {

@@ -187,6 +187,7 @@ pub(crate) fn rodrigues<T: Scalar>(a: [T; 3], angle: T) -> M3<T> {
     // ≥ 0, so that form cancels nothing for any aᵢ: one test instead of
     // three. (Written `!(v > 1)`, it compares with 1 in memory; a NaN takes
     // either form to NaN.)
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     let diagonal = if !(versine > one) {
         squares.map(|x| cos + versine * x)
     } else {
