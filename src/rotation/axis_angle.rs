@@ -108,9 +108,10 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// This takes the Euler parameters by the parameter selection of
     /// (4.8)–(4.11) (a column whose 4q_i² is at least 1), which uses the
     /// skew part (2.11) away from π and the symmetric part (the eigenvector
-    /// of eigenvalue 1, (2.12)) near it, and then ϑ = 2 atan2(‖q̄‖, q0). The angle is within 8 ε relative of the
-    /// exact one everywhere, tiny angles and π included; at exactly π the
-    /// axis is right up to its sign, which no matrix can tell.
+    /// of eigenvalue 1, (2.12)) near it, and then ϑ = 2 atan2(‖q̄‖, q0). The
+    /// angle is within 8 ε relative of the exact one everywhere, tiny angles
+    /// and π included; at exactly π the axis is right up to its sign, which
+    /// no matrix can tell.
     ///
     /// For the identity the angle is 0 and the axis is ē_1.
     ///
