@@ -157,12 +157,11 @@ fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
 /// that dividing by its square root loses nothing: the test of every fast
 /// path that normalises (`try_normalize`, `exp`, the Euler parameters').
 #[inline]
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub(crate) fn well_scaled<T: Scalar>(squares: T) -> bool {
     // `!(x > max)` rather than `x <= max`: the first test has already failed
     // NaN, and this form compares with the constant in memory.
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    let in_range = squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value());
-    in_range
+    squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value())
 }
 
 /// [`Column::try_normalize`](crate::Column::try_normalize): the usual

@@ -215,12 +215,11 @@ pub enum NormalizeError {
 
 /// `mat3::well_scaled`.
 #[inline]
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 fn well_scaled<T: Scalar>(squares: T) -> bool {
     // `!(x > max)` rather than `x <= max`: the first test has already failed
     // NaN, and this form compares with the constant in memory.
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    let in_range = squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value());
-    in_range
+    squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value())
 }
 
 /// `Column::try_normalize`.
