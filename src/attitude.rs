@@ -86,8 +86,12 @@ pub fn direct_step<S, R, T: Scalar>(
 /// M⁻ᵀ = cofactor(M) · (1 / det M): one division, not nine.
 #[inline]
 fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
-    let inverse_det = T::one() / mat3::det(m);
-    let inverse_t = mat3::map_m(mat3::cofactor(m), |c| c * inverse_det);
+    let c = mat3::cofactor(m);
+    // det M expanded along the second column, Σᵢ Mᵢ₂ Cᵢ₂, on the cofactors
+    // at hand: any row or column would do; this one vectorises best.
+    let det = m[0][1] * c[0][1] + m[1][1] * c[1][1] + m[2][1] * c[2][1];
+    let inverse_det = T::one() / det;
+    let inverse_t = mat3::map_m(c, |c| c * inverse_det);
     mat3::zip_m(*m, inverse_t, |a, b| lit::<T>(0.5) * (a + b))
 }
 

@@ -612,8 +612,12 @@ pub fn direct_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>
 
 #[inline]
 pub fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
-    let inverse_det = T::one() / det(m);
-    let inverse_t = map_m(cofactor(m), |c| c * inverse_det);
+    let c = cofactor(m);
+    // det M expanded along the second column, Σᵢ Mᵢ₂ Cᵢ₂, on the cofactors
+    // at hand: any row or column would do; this one vectorises best.
+    let det = m[0][1] * c[0][1] + m[1][1] * c[1][1] + m[2][1] * c[2][1];
+    let inverse_det = T::one() / det;
+    let inverse_t = map_m(c, |c| c * inverse_det);
     zip_m(*m, inverse_t, |a, b| lit::<T>(0.5) * (a + b))
 }
 
