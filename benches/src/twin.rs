@@ -322,29 +322,24 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
 // ---- src/rotation/exponential.rs ------------------------------------------
 
 /// `Rotation::exp` (`exponential::exp`).
-#[inline]
+#[inline(always)]
 pub fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
-    let (axis, angle) = axis_and_angle(u);
-    rodrigues(axis, angle)
-}
-
-#[inline]
-fn axis_and_angle<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
     let n2 = dot(&u, &u);
     if well_scaled(n2) {
         let angle = n2.sqrt();
-        return (u.map(|x| x / angle), angle);
+        return rodrigues(u.map(|x| x / angle), angle);
     }
-    axis_and_angle_rescaled(u[0], u[1], u[2])
+    exp_rescaled(u[0], u[1], u[2])
 }
 
 #[cold]
-fn axis_and_angle_rescaled<T: Scalar>(u1: T, u2: T, u3: T) -> (V3<T>, T) {
+#[inline(never)]
+fn exp_rescaled<T: Scalar>(u1: T, u2: T, u3: T) -> M3<T> {
     let u = [u1, u2, u3];
     match try_normalize(u) {
-        Ok(axis) => (axis, norm(u)),
-        Err(NormalizeError::Zero) => ([T::one(), T::zero(), T::zero()], T::zero()),
-        Err(NormalizeError::NotFinite) => ([T::nan(); 3], T::nan()),
+        Ok(axis) => rodrigues(axis, norm(u)),
+        Err(NormalizeError::Zero) => identity(),
+        Err(NormalizeError::NotFinite) => [[T::nan(); 3]; 3],
     }
 }
 

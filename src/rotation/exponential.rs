@@ -79,36 +79,30 @@ impl<S, T: Scalar> Rotation<S, T> {
 ///
 /// The usual case, ū² a normal number well inside the range, takes the
 /// norm once and divides by it; anything else (zero, tiny, huge, NaN,
-/// infinite) goes the rescaling way of `try_normalize` and `norm`. Both
-/// ways end in the one call of `rodrigues`: had each its own, the two
-/// matrices would meet in memory, and reading the fast one back through
-/// wider loads than wrote it stalls store forwarding (measured: an
-/// exponential step took 65 ns instead of 37).
-#[inline]
+/// infinite) goes the rescaling way of `try_normalize` and `norm`, in a
+/// cold function that returns the whole matrix. Joining the two ways at
+/// the matrix, not at (ā, ϑ) before one call of `rodrigues`, measured
+/// 33.5 ns a step instead of 37.3 and two instructions fewer
+/// (`benches/README.md`).
+#[inline(always)]
 pub(crate) fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
-    let (axis, angle) = axis_and_angle(u);
-    rodrigues(axis, angle)
-}
-
-/// (ū / ‖ū‖, ‖ū‖), with the fast path of [`exp`].
-#[inline]
-fn axis_and_angle<T: Scalar>(u: V3<T>) -> (V3<T>, T) {
     let n2 = mat3::dot(&u, &u);
     if mat3::well_scaled(n2) {
         let angle = n2.sqrt();
-        return (u.map(|x| x / angle), angle);
+        return rodrigues(u.map(|x| x / angle), angle);
     }
-    axis_and_angle_rescaled(u[0], u[1], u[2])
+    exp_rescaled(u[0], u[1], u[2])
 }
 
-/// The rest: the zero vector as (ē_1, 0), whose Rodrigues matrix is I
-/// exactly; NaN or infinite elements as NaN, whose matrix is all NaN.
+/// The rest: the zero vector gives I exactly; NaN or infinite elements
+/// give a matrix of NaN.
 #[cold]
-fn axis_and_angle_rescaled<T: Scalar>(u1: T, u2: T, u3: T) -> (V3<T>, T) {
+#[inline(never)]
+fn exp_rescaled<T: Scalar>(u1: T, u2: T, u3: T) -> M3<T> {
     let u = [u1, u2, u3];
     match mat3::try_normalize(u) {
-        Ok(axis) => (axis, mat3::norm(&u)),
-        Err(crate::NormalizeError::Zero) => ([T::one(), T::zero(), T::zero()], T::zero()),
-        Err(crate::NormalizeError::NotFinite) => ([T::nan(); 3], T::nan()),
+        Ok(axis) => rodrigues(axis, mat3::norm(&u)),
+        Err(crate::NormalizeError::Zero) => mat3::identity(),
+        Err(crate::NormalizeError::NotFinite) => [[T::nan(); 3]; 3],
     }
 }
