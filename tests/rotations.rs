@@ -407,6 +407,70 @@ fn bad_input_is_an_error() {
     assert!(Rotation::from_axis_angle(Column::<S>::new(0.0, 0.0, 1e-310), 1.0).is_ok());
 }
 
+/// Every way through `exp` off its fast path (ū·ū zero, subnormal, below
+/// or above the bounds of the fast path, overflowing, NaN, infinite), and
+/// both sides of the lower bound: each the exact answer, not a stand-in.
+#[test]
+fn exp_is_exact_off_its_fast_path() {
+    // Tiny vectors: e^{ũ} = I + ũ to the last bit (ϑ²/2 is below ε), on
+    // both sides of the fast path's lower bound ū·ū = MIN_POSITIVE / ε.
+    let lower = (f64::MIN_POSITIVE / EPS).sqrt();
+    let e3_rows = |t: f64| [[1.0, -t, 0.0], [t, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    for t in [
+        f64::MIN_POSITIVE,
+        1e-300,
+        lower * (1.0 - EPS),
+        lower,
+        lower * (1.0 + EPS),
+        1e-100,
+    ] {
+        let rows = Rotation::<S>::exp(Column::new(0.0, 0.0, t)).to_rows();
+        assert_eq!(rows, e3_rows(t), "{t:e}");
+        let rows = Rotation::<S>::exp(Column::new(t, 0.0, 0.0)).to_rows();
+        assert_eq!(
+            rows,
+            [[1.0, 0.0, 0.0], [0.0, 1.0, -t], [0.0, t, 1.0]],
+            "{t:e}"
+        );
+    }
+    // A subnormal ϑ: ϑ/2 rounds to the subnormal grid, so sin ϑ is within
+    // one step of it, 2⁻¹⁰⁷⁴ (the documented bound is 4 ε per element).
+    let step = f64::from_bits(1);
+    for t in [step, 3.0 * step, 1e-310] {
+        let rows = Rotation::<S>::exp(Column::new(0.0, 0.0, t)).to_rows();
+        let e = e3_rows(t);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((rows[i][j] - e[i][j]).abs() <= step, "{t:e}: {rows:?}");
+            }
+        }
+    }
+    // Huge vectors, whose ū·ū overflows: the rotation about ū/‖ū‖ through
+    // ‖ū‖, the same bits as from_axis_angle, which rescales alike.
+    for u in [
+        Column::<S>::new(1e300, 1e300, 0.0),
+        Column::new(-1e200, 3e200, 2e200),
+        Column::new(f64::MAX, 0.0, 0.0),
+    ] {
+        let r = Rotation::exp(u);
+        assert_eq!(r, Rotation::from_axis_angle(u, u.norm()).unwrap(), "{u:?}");
+        assert!(r.to_rows().iter().flatten().all(|x| x.is_finite()));
+    }
+    // Not finite: a matrix of NaN, every element.
+    for u in [
+        Column::<S>::new(f64::NAN, 0.0, 0.0),
+        Column::new(0.0, f64::INFINITY, 0.0),
+        Column::new(1.0, 1.0, f64::NEG_INFINITY),
+    ] {
+        let rows = Rotation::exp(u).to_rows();
+        assert!(rows.iter().flatten().all(|x| x.is_nan()), "{u:?}: {rows:?}");
+    }
+    assert_eq!(
+        Rotation::<S>::exp(Column::zero()).to_rows(),
+        Rotation::<S>::identity().to_rows()
+    );
+}
+
 #[test]
 fn rotations_about_the_coordinate_axes_match_from_axis_angle() {
     for t in [-3.0, -0.5, 0.0, 1e-9, 0.7, 2.0, PI] {

@@ -52,9 +52,10 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, twin
 
 /// `attitude::exponential_step` with glam's test in exp: ϑ = √(ū·ū) and
 /// ϑ > 0, one comparison, instead of `well_scaled` and a rescaling path.
-/// It saves 10 instructions, and loses every ū whose ū·ū underflows or
-/// overflows: exp(10⁻³⁰⁰ ē_1) would be I, not exact, and a ū near
-/// f64::MAX all NaN.
+/// Since the rescaling path is a function of its own it saves no
+/// instructions (283 both) and about 1 ns, and it loses every ū whose ū·ū
+/// underflows or overflows: exp(10⁻³⁰⁰ ē_1) would be I, not exact, and a
+/// ū near f64::MAX all NaN.
 pub fn exponential_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
     let w = omega(t + h * (T::one() / (T::one() + T::one())));
     let u = twin::col_scale(w, h);

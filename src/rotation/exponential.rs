@@ -11,9 +11,10 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// the rotation through ϑ = ‖ϑā‖ about ā.
     ///
     /// Closed form, exact down to tiny and zero angles: the zero vector gives
-    /// the identity, a vector of length 10⁻³⁰⁰ gives I + ϑã to the last bit,
-    /// and nothing divides 0 by 0 or loses digits to 1 − cos ϑ. Every element
-    /// is within 4 ε of the exact rotation.
+    /// the identity, a vector of length 10⁻³⁰⁰ gives I + ϑã to the last bit
+    /// (a subnormal length to within 2⁻¹⁰⁷⁴, where ϑ/2 rounds), and nothing
+    /// divides 0 by 0 or loses digits to 1 − cos ϑ. Every element is within
+    /// 4 ε of the exact rotation.
     ///
     /// A vector with a NaN or infinite element gives a matrix of NaN; use
     /// [`try_exp`](Self::try_exp) for an error instead.
