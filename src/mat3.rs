@@ -153,15 +153,26 @@ fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
     m * dot(&scaled, &scaled).sqrt()
 }
 
-/// Whether a sum of squares is a normal number well inside the range, so
-/// that dividing by its square root loses nothing: the test of every fast
-/// path that normalises (`try_normalize`, `exp`, the Euler parameters').
+/// The sum of squares, if it is a number well inside the range,
+/// MIN_POSITIVE / ε < x ≤ MAX, so that dividing by its square root loses
+/// nothing: the test of every fast path that normalises (`try_normalize`,
+/// `exp`, the Euler parameters'). Where FMA is built in, one fused
+/// multiply-add and one comparison; elsewhere two comparisons.
 #[inline]
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
-pub(crate) fn well_scaled<T: Scalar>(squares: T) -> bool {
-    // `!(x > max)` rather than `x <= max`: the first test has already failed
-    // NaN, and this form compares with the constant in memory.
-    squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value())
+pub(crate) fn well_scaled<T: Scalar>(squares: T) -> Option<T> {
+    let lower = T::min_positive_value() / T::epsilon();
+    if cfg!(all(feature = "std", target_feature = "fma")) {
+        // x − 2⁻⁶⁰x, fused, rounds to x for every finite x ≥ 0 and is NaN
+        // for x = ∞ or NaN: both ends in one comparison, and the callers
+        // go on with the result, so that it may take the register of x.
+        let checked = squares.mul_add(crate::scalar::lit(-8.673_617_379_884_035e-19), squares);
+        (checked > lower).then_some(checked)
+    } else {
+        // `!(x > max)` rather than `x <= max`: the first test has already
+        // failed NaN, and this form compares with the constant in memory.
+        (squares > lower && !(squares > T::max_value())).then_some(squares)
+    }
 }
 
 /// [`Column::try_normalize`](crate::Column::try_normalize): the usual
@@ -170,7 +181,7 @@ pub(crate) fn well_scaled<T: Scalar>(squares: T) -> bool {
 #[inline]
 pub(crate) fn try_normalize<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> {
     let n2 = dot(&c, &c);
-    if well_scaled(n2) {
+    if let Some(n2) = well_scaled(n2) {
         return Ok(crate::impls::vector::div(c, n2.sqrt()));
     }
     try_normalize_rescaled(c)
@@ -296,4 +307,41 @@ pub(crate) fn exp_series<T: Scalar>(rotation_vector: &V3<T>, terms: u32) -> M3<T
 #[inline]
 pub(crate) fn first_order<T: Scalar>(rotation_vector: &V3<T>) -> M3<T> {
     crate::impls::matrix::add(identity(), tilde(rotation_vector))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::well_scaled;
+
+    /// The fused test (built for FMA targets) and the two comparisons
+    /// (elsewhere) agree with the definition, lower < x ≤ MAX, at each end
+    /// and beyond it, and pass x on unchanged.
+    fn agrees_with_the_definition<T: crate::Scalar + core::fmt::Display>() {
+        let lower = T::min_positive_value() / T::epsilon();
+        let (max, eps) = (T::max_value(), T::epsilon());
+        let one = T::one();
+        let cases = [
+            T::zero(),
+            T::min_positive_value() * eps,
+            T::min_positive_value(),
+            lower * (one - eps),
+            lower,
+            lower * (one + eps),
+            one,
+            max * (one - eps),
+            max,
+            T::infinity(),
+            T::nan(),
+        ];
+        for x in cases {
+            let expected = x > lower && x <= max;
+            assert_eq!(well_scaled(x), expected.then_some(x), "{x}");
+        }
+    }
+
+    #[test]
+    fn well_scaled_agrees_with_the_definition() {
+        agrees_with_the_definition::<f64>();
+        agrees_with_the_definition::<f32>();
+    }
 }
