@@ -217,7 +217,7 @@ use quaternion_kernel::dot4;
 #[inline]
 fn normalized<T: Scalar>(q: [T; 4]) -> Result<[T; 4], EulerParametersError<T>> {
     let n2 = dot4(&q, &q);
-    if let Some(n2) = mat3::well_scaled(n2) {
+    if mat3::well_scaled(n2) {
         let norm = n2.sqrt();
         return Ok(q.map(|x| x / norm));
     }
@@ -244,7 +244,7 @@ fn from_rotation_vector<T: Scalar>(u: [T; 3]) -> Result<[T; 4], AxisAngleError> 
     // Both ways meet in (cos ϑ/2, sin(ϑ/2)/ϑ), two scalars in registers,
     // not in two finished arrays, which would meet in memory.
     let n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    let (cos, k) = if let Some(n2) = mat3::well_scaled(n2) {
+    let (cos, k) = if mat3::well_scaled(n2) {
         let angle = n2.sqrt();
         let (sin, cos) = (angle * lit(0.5)).sin_cos();
         (cos, sin / angle)

@@ -153,26 +153,15 @@ fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
     m * dot(&scaled, &scaled).sqrt()
 }
 
-/// The sum of squares, if it is a number well inside the range,
-/// MIN_POSITIVE / ε < x ≤ MAX, so that dividing by its square root loses
-/// nothing: the test of every fast path that normalises (`try_normalize`,
-/// `exp`, the Euler parameters'). Where FMA is built in, one fused
-/// multiply-add and one comparison; elsewhere two comparisons.
+/// Whether a sum of squares is a normal number well inside the range, so
+/// that dividing by its square root loses nothing: the test of every fast
+/// path that normalises (`try_normalize`, `exp`, the Euler parameters').
 #[inline]
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
-pub(crate) fn well_scaled<T: Scalar>(squares: T) -> Option<T> {
-    let lower = T::min_positive_value() / T::epsilon();
-    if cfg!(all(feature = "std", target_feature = "fma")) {
-        // x − 2⁻⁶⁰x, fused, rounds to x for every finite x ≥ 0 and is NaN
-        // for x = ∞ or NaN: both ends in one comparison, and the callers
-        // go on with the result, so that it may take the register of x.
-        let checked = squares.mul_add(crate::scalar::lit(-8.673_617_379_884_035e-19), squares);
-        (checked > lower).then_some(checked)
-    } else {
-        // `!(x > max)` rather than `x <= max`: the first test has already
-        // failed NaN, and this form compares with the constant in memory.
-        (squares > lower && !(squares > T::max_value())).then_some(squares)
-    }
+pub(crate) fn well_scaled<T: Scalar>(squares: T) -> bool {
+    // `!(x > max)` rather than `x <= max`: the first test has already failed
+    // NaN, and this form compares with the constant in memory.
+    squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value())
 }
 
 /// [`Column::try_normalize`](crate::Column::try_normalize): the usual
@@ -181,7 +170,7 @@ pub(crate) fn well_scaled<T: Scalar>(squares: T) -> Option<T> {
 #[inline]
 pub(crate) fn try_normalize<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> {
     let n2 = dot(&c, &c);
-    if let Some(n2) = well_scaled(n2) {
+    if well_scaled(n2) {
         return Ok(crate::impls::vector::div(c, n2.sqrt()));
     }
     try_normalize_rescaled(c)
@@ -313,9 +302,8 @@ pub(crate) fn first_order<T: Scalar>(rotation_vector: &V3<T>) -> M3<T> {
 mod tests {
     use super::well_scaled;
 
-    /// The fused test (built for FMA targets) and the two comparisons
-    /// (elsewhere) agree with the definition, lower < x ≤ MAX, at each end
-    /// and beyond it, and pass x on unchanged.
+    /// The two comparisons agree with the definition, lower < x ≤ MAX, at
+    /// each end and beyond it, ∞ and NaN included.
     fn agrees_with_the_definition<T: crate::Scalar + core::fmt::Display>() {
         let lower = T::min_positive_value() / T::epsilon();
         let (max, eps) = (T::max_value(), T::epsilon());
@@ -334,8 +322,7 @@ mod tests {
             T::nan(),
         ];
         for x in cases {
-            let expected = x > lower && x <= max;
-            assert_eq!(well_scaled(x), expected.then_some(x), "{x}");
+            assert_eq!(well_scaled(x), x > lower && x <= max, "{x}");
         }
     }
 

@@ -216,26 +216,17 @@ pub enum NormalizeError {
 /// `mat3::well_scaled`.
 #[inline]
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
-fn well_scaled<T: Scalar>(squares: T) -> Option<T> {
-    let lower = T::min_positive_value() / T::epsilon();
-    if cfg!(target_feature = "fma") {
-        // x − 2⁻⁶⁰x, fused, rounds to x for every finite x ≥ 0 and is NaN
-        // for x = ∞ or NaN: both ends in one comparison, and the callers
-        // go on with the result, so that it may take the register of x.
-        let checked = squares.mul_add(lit(-8.673_617_379_884_035e-19), squares);
-        (checked > lower).then_some(checked)
-    } else {
-        // `!(x > max)` rather than `x <= max`: the first test has already
-        // failed NaN, and this form compares with the constant in memory.
-        (squares > lower && !(squares > T::max_value())).then_some(squares)
-    }
+fn well_scaled<T: Scalar>(squares: T) -> bool {
+    // `!(x > max)` rather than `x <= max`: the first test has already failed
+    // NaN, and this form compares with the constant in memory.
+    squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value())
 }
 
 /// `Column::try_normalize`.
 #[inline]
 pub fn try_normalize<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeError> {
     let n2 = norm_squared(a);
-    if let Some(n2) = well_scaled(n2) {
+    if well_scaled(n2) {
         return Ok(col_div(a, n2.sqrt()));
     }
     try_normalize_rescaled(a)
@@ -334,7 +325,7 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
 #[inline(always)]
 pub fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
     let n2 = dot(&u, &u);
-    if let Some(n2) = well_scaled(n2) {
+    if well_scaled(n2) {
         let angle = n2.sqrt();
         return rodrigues(u.map(|x| x / angle), angle);
     }
@@ -483,7 +474,7 @@ pub fn euler_from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Q4<T>, 
 #[inline]
 pub fn euler_from_rotation_vector<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleError> {
     let n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    let (cos, k) = if let Some(n2) = well_scaled(n2) {
+    let (cos, k) = if well_scaled(n2) {
         let angle = n2.sqrt();
         let (sin, cos) = (angle * lit(0.5)).sin_cos();
         (cos, sin / angle)
@@ -546,7 +537,7 @@ pub enum EulerParametersError<T> {
 #[inline]
 pub fn euler_normalize<T: Scalar>(q: Q4<T>) -> Result<Q4<T>, EulerParametersError<T>> {
     let n2 = dot4(&q, &q);
-    if let Some(n2) = well_scaled(n2) {
+    if well_scaled(n2) {
         let norm = n2.sqrt();
         return Ok(q.map(|x| x / norm));
     }

@@ -88,7 +88,7 @@ impl<S, T: Scalar> Rotation<S, T> {
 #[inline(always)]
 pub(crate) fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
     let n2 = mat3::dot(&u, &u);
-    if let Some(n2) = mat3::well_scaled(n2) {
+    if mat3::well_scaled(n2) {
         let angle = n2.sqrt();
         return rodrigues(u.map(|x| x / angle), angle);
     }
