@@ -130,11 +130,11 @@ pub(crate) fn outer<T: Scalar>(x: &V3<T>, u: &V3<T>) -> M3<T> {
 }
 
 /// The norm ‖x̄‖ of [`Column::norm`](crate::Column::norm): √(x²) when x² is
-/// finite and normal, else rescaled first.
+/// [`well_scaled`], else rescaled first.
 #[inline]
 pub(crate) fn norm<T: Scalar>(c: &V3<T>) -> T {
     let n2 = dot(c, c);
-    if n2.is_finite() && n2 > T::min_positive_value() / T::epsilon() {
+    if well_scaled(n2) {
         return n2.sqrt();
     }
     norm_rescaled(c)

@@ -188,7 +188,7 @@ pub fn norm_squared<T: Scalar>(a: V3<T>) -> T {
 #[inline]
 pub fn norm<T: Scalar>(a: V3<T>) -> T {
     let n2 = norm_squared(a);
-    if n2.is_finite() && n2 > T::min_positive_value() / T::epsilon() {
+    if well_scaled(n2) {
         return n2.sqrt();
     }
     norm_rescaled(a)
