@@ -179,6 +179,10 @@ crate::ops! { "glam";
         gen |i| q(plain::quat(i)),
         |d, p| d.q_sr * *p,
         fb |o, p| o;
+    quat_compose_left: DQuat => DQuat,
+        gen |i| q(plain::quat(i)),
+        |d, p| *p * d.q_sr,
+        fb |o, p| o;
     quat_to_mat: DQuat => DMat3,
         gen |i| q(plain::quat(i)),
         |d, p| DMat3::from_quat(*p),

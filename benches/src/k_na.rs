@@ -184,6 +184,10 @@ crate::ops! { "nalgebra";
         gen |i| q(plain::quat(i)),
         |d, p| d.q_sr * p,
         fb |o, p| o;
+    quat_compose_left: UnitQuaternion<f64> => UnitQuaternion<f64>,
+        gen |i| q(plain::quat(i)),
+        |d, p| p * d.q_sr,
+        fb |o, p| o;
     quat_to_mat: UnitQuaternion<f64> => Rotation3<f64>,
         gen |i| q(plain::quat(i)),
         |d, p| p.to_rotation_matrix(),

@@ -119,6 +119,10 @@ crate::ops! { "ours";
         gen |i| ep(plain::quat(i)),
         |d, p| d.q_sr * *p,
         fb |o, p| EulerParameters::from_array_unchecked(o.to_array());
+    quat_compose_left: EulerParameters<S, S> => EulerParameters<S, R>,
+        gen |i| ep(plain::quat(i)),
+        |d, p| *p * d.q_sr,
+        fb |o, p| EulerParameters::from_array_unchecked(o.to_array());
     quat_to_mat: EulerParameters<S, R> => Transform<S, R>,
         gen |i| ep(plain::quat(i)),
         |d, p| p.to_transform(),

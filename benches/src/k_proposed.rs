@@ -11,7 +11,7 @@
 use hassenpflug::Scalar;
 
 use crate::plain;
-use crate::twin::{self, Cols, M3, V3};
+use crate::twin::{self, Cols, M3, Q4, V3};
 
 /// `axis_angle::rodrigues` with one form for every diagonal element,
 /// cos ϑ + (1 − cos ϑ) aᵢ², instead of a choice of two by the size of aᵢ:
@@ -89,4 +89,29 @@ crate::ops! { "proposed";
             let z = o.0[0][0] * 0.0;
             (bump_v(p.0, z), p.1 + z)
         };
+    quat_compose: Q4 => Q4,
+        gen |i| plain::quat(i),
+        |d, p| hamilton(d.q_sr, *p),
+        fb |o, p| o;
+    quat_compose_left: Q4 => Q4,
+        gen |i| plain::quat(i),
+        |d, p| hamilton(*p, d.q_sr),
+        fb |o, p| o;
+}
+
+/// `euler_mul` summed by the elements of a, a0 ⊗ … first, as the paper
+/// writes the product and as the library did until 2026-12-15: 24
+/// instructions against 25, but a chain of products on the right operand
+/// 7.3 ns against 4.9: its 4-wide form crosses the 128-bit lanes of b on
+/// the critical path.
+#[inline]
+pub fn hamilton<T: Scalar>(a: Q4<T>, b: Q4<T>) -> Q4<T> {
+    let [a0, a1, a2, a3] = a;
+    let [b0, b1, b2, b3] = b;
+    [
+        a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
+        a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+        a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+        a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+    ]
 }

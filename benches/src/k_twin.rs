@@ -86,6 +86,10 @@ crate::ops! { "twin";
         gen |i| plain::quat(i),
         |d, p| twin::euler_mul(d.q_sr, *p),
         fb |o, p| o;
+    quat_compose_left: Q4 => Q4,
+        gen |i| plain::quat(i),
+        |d, p| twin::euler_mul(*p, d.q_sr),
+        fb |o, p| o;
     quat_to_mat: Q4 => Cols,
         gen |i| plain::quat(i),
         |d, p| twin::euler_to_transform(*p),

@@ -518,10 +518,10 @@ pub fn euler_mul<T: Scalar>(a: Q4<T>, b: Q4<T>) -> Q4<T> {
     let [a0, a1, a2, a3] = a;
     let [b0, b1, b2, b3] = b;
     [
-        a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
-        a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
-        a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
-        a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+        b0 * a0 - b1 * a1 - b3 * a3 - b2 * a2,
+        b0 * a1 + b1 * a0 + b3 * a2 - b2 * a3,
+        b0 * a2 + b1 * a3 - b3 * a1 + b2 * a0,
+        b0 * a3 - b1 * a2 + b3 * a0 + b2 * a1,
     ]
 }
 

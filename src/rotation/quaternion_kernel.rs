@@ -193,16 +193,19 @@ pub(crate) fn conjugate<T: Scalar>(q: &[T; 4]) -> [T; 4] {
     [q0, -q1, -q2, -q3]
 }
 
-/// The Hamilton product a ⊗ b.
+/// The Hamilton product a ⊗ b, each element summed over the elements of b
+/// in the order b0, b1, b3, b2: of the orders measured, the one whose
+/// vector code keeps a chain of products short whichever operand the chain
+/// runs through (benches/README.md, "What changed", item 15).
 #[inline]
 pub(crate) fn hamilton<T: Scalar>(a: &[T; 4], b: &[T; 4]) -> [T; 4] {
     let [a0, a1, a2, a3] = *a;
     let [b0, b1, b2, b3] = *b;
     [
-        a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
-        a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
-        a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
-        a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+        b0 * a0 - b1 * a1 - b3 * a3 - b2 * a2,
+        b0 * a1 + b1 * a0 + b3 * a2 - b2 * a3,
+        b0 * a2 + b1 * a3 - b3 * a1 + b2 * a0,
+        b0 * a3 - b1 * a2 + b3 * a0 + b2 * a1,
     ]
 }
 
