@@ -100,10 +100,11 @@ pub fn direct_step(e: DMat3, t: f64, h: f64, omega: impl Fn(f64) -> DVec3) -> DM
     polar_step(e + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
 }
 
-/// `attitude::euler_parameters_rk4_step` in glam: q̇ = ½ q ⊗ (0, ω̄^r).
+/// `attitude::euler_parameters_rk4_step` in glam: q̇ = q ⊗ (0, ½ω̄^r), the
+/// halving done to ω̄ as the library does it.
 pub fn quat_rk4_step(q: DQuat, t: f64, h: f64, omega: impl Fn(f64) -> DVec3) -> DQuat {
-    let (w0, w_mid, w1) = (omega(t), omega(t + h * 0.5), omega(t + h));
-    let f = |q: DQuat, w: DVec3| q * DQuat::from_xyzw(w.x, w.y, w.z, 0.0) * 0.5;
+    let (w0, w_mid, w1) = (omega(t) * 0.5, omega(t + h * 0.5) * 0.5, omega(t + h) * 0.5);
+    let f = |q: DQuat, w: DVec3| q * DQuat::from_xyzw(w.x, w.y, w.z, 0.0);
     let k1 = f(q, w0);
     let k2 = f(q + k1 * (h * 0.5), w_mid);
     let k3 = f(q + k2 * (h * 0.5), w_mid);

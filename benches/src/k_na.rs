@@ -95,16 +95,17 @@ pub fn direct_step(
     polar_step(e + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
 }
 
-/// `attitude::euler_parameters_rk4_step` in nalgebra: q̇ = ½ q ⊗ (0, ω̄^r).
+/// `attitude::euler_parameters_rk4_step` in nalgebra: q̇ = q ⊗ (0, ½ω̄^r),
+/// the halving done to ω̄ as the library does it.
 pub fn quat_rk4_step(
     q: UnitQuaternion<f64>,
     t: f64,
     h: f64,
     omega: impl Fn(f64) -> Vector3<f64>,
 ) -> UnitQuaternion<f64> {
-    let (w0, w_mid, w1) = (omega(t), omega(t + h * 0.5), omega(t + h));
+    let (w0, w_mid, w1) = (omega(t) * 0.5, omega(t + h * 0.5) * 0.5, omega(t + h) * 0.5);
     let y = q.into_inner();
-    let f = |q: Quaternion<f64>, w: Vector3<f64>| q * Quaternion::from_imag(w) * 0.5;
+    let f = |q: Quaternion<f64>, w: Vector3<f64>| q * Quaternion::from_imag(w);
     let k1 = f(y, w0);
     let k2 = f(y + k1 * (h * 0.5), w_mid);
     let k3 = f(y + k2 * (h * 0.5), w_mid);

@@ -566,11 +566,10 @@ pub fn euler_derivative_from_body<T: Scalar>(q: Q4<T>, omega: V3<T>) -> Q4<T> {
 /// `EulerParameters::rate`.
 fn euler_rate<T: Scalar>(q: Q4<T>, w: V3<T>, sign: T) -> Q4<T> {
     let [q0, q1, q2, q3] = q;
-    let half = lit::<T>(0.5);
+    let h = col_scale(w, lit::<T>(0.5));
     let qv = [q1, q2, q3];
-    let vector = col_add(col_scale(w, q0), col_scale(col_cross(w, qv), sign));
-    let [v1, v2, v3] = vector;
-    [-col_dot(w, qv) * half, v1 * half, v2 * half, v3 * half]
+    let [v1, v2, v3] = col_add(col_scale(h, q0), col_scale(col_cross(h, qv), sign));
+    [-col_dot(h, qv), v1, v2, v3]
 }
 
 // ---- src/attitude.rs --------------------------------------------------------

@@ -270,17 +270,18 @@ pub(crate) fn slerp<T: Scalar>(a: &[T; 4], b: &[T; 4], t: T) -> [T; 4] {
     }
 }
 
-/// q̇ = ½ [0, −ω̲; ω̄, sign · ω̃] · q (4.13).
+/// q̇ = ½ [0, −ω̲; ω̄, sign · ω̃] · q (4.13), as [−h̲·q̄, q0 h̄ + sign · h̄ × q̄]
+/// with h̄ = ½ω̄: the halving, exact above the subnormal range, is done to
+/// ω̄, which an integrator's stages share, and not to each rate.
 pub(crate) fn rate<T: Scalar>(q: &[T; 4], w: &V3<T>, sign: T) -> [T; 4] {
     let [q0, q1, q2, q3] = *q;
-    let half = lit::<T>(0.5);
+    let h = vector::scale(*w, lit::<T>(0.5));
     let v = [q1, q2, q3];
-    let vector = vector::add(
-        vector::scale(*w, q0),
-        vector::scale(mat3::cross(w, &v), sign),
+    let [v1, v2, v3] = vector::add(
+        vector::scale(h, q0),
+        vector::scale(mat3::cross(&h, &v), sign),
     );
-    let [v1, v2, v3] = vector;
-    [-mat3::dot(w, &v) * half, v1 * half, v2 * half, v3 * half]
+    [-mat3::dot(&h, &v), v1, v2, v3]
 }
 
 /// The unit axis and the angle ϑ ∈ [0, π] of a rotation matrix given by its
