@@ -189,5 +189,6 @@ mod book {
         Frames = "5-frames.md";
         FrameErrors = "frame-errors.md";
         Translation = "translation.md";
+        Performance = "performance.md";
     }
 }
