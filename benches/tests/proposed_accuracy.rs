@@ -81,3 +81,63 @@ fn alternative_kernels_against_the_current_ones() {
     assert!(rod_now <= 4.0 * EPS && rod_new <= 4.0 * EPS);
     assert!(q_now <= 3.0 * EPS);
 }
+
+/// The Hamilton product a ⊗ b of two unit quaternions, each element a sum
+/// of four products: the element error against the exact product of the
+/// same f64 inputs (each product exact in double-double, the sums rounded
+/// once at the end), for the library's order (b0, b1, b3, b2), the order it
+/// had before (a0, a1, a2, a3, the proposed column) and the peers.
+#[test]
+fn hamilton_product_orders() {
+    use common::double_double::Dd;
+    let qs: Vec<[f64; 4]> = cases(100_000, 0xC0FFEE)
+        .into_iter()
+        .map(|(axis, angle)| reference::vec_to_f64(&reference::quaternion(axis, angle)))
+        .collect();
+    let exact = |a: [f64; 4], b: [f64; 4]| -> [f64; 4] {
+        // (sign, index of a, index of b) of each term, by element.
+        const TERMS: [[(f64, usize, usize); 4]; 4] = [
+            [(1.0, 0, 0), (-1.0, 1, 1), (-1.0, 2, 2), (-1.0, 3, 3)],
+            [(1.0, 0, 1), (1.0, 1, 0), (1.0, 2, 3), (-1.0, 3, 2)],
+            [(1.0, 0, 2), (-1.0, 1, 3), (1.0, 2, 0), (1.0, 3, 1)],
+            [(1.0, 0, 3), (1.0, 1, 2), (-1.0, 2, 1), (1.0, 3, 0)],
+        ];
+        TERMS.map(|terms| {
+            terms
+                .iter()
+                .fold(Dd::new(0.0, 0.0), |sum, &(sign, i, j)| {
+                    sum + Dd::from_prod(sign * a[i], b[j])
+                })
+                .to_f64()
+        })
+    };
+    let err = |q: [f64; 4], r: [f64; 4]| {
+        q.iter()
+            .zip(&r)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    let (mut now, mut before, mut g, mut n) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+    for pair in qs.windows(2) {
+        let (a, b) = (pair[0], pair[1]);
+        let r = exact(a, b);
+        now = now.max(err(t::euler_mul(a, b), r));
+        before = before.max(err(p::hamilton(a, b), r));
+        let gq = glam::DQuat::from_xyzw(a[1], a[2], a[3], a[0])
+            * glam::DQuat::from_xyzw(b[1], b[2], b[3], b[0]);
+        g = g.max(err([gq.w, gq.x, gq.y, gq.z], r));
+        let nq = nalgebra::Quaternion::new(a[0], a[1], a[2], a[3])
+            * nalgebra::Quaternion::new(b[0], b[1], b[2], b[3]);
+        n = n.max(err([nq.w, nq.i, nq.j, nq.k], r));
+    }
+    let e = |x: f64| format!("{:.2} ε", x / EPS);
+    println!(
+        "| Hamilton product a ⊗ b | {} | {} (before) | {} | {} |",
+        e(now),
+        e(before),
+        e(g),
+        e(n)
+    );
+    // Four products, each within ½ ulp of a number ≤ 1, and three sums.
+    assert!(now <= 2.0 * EPS && before <= 2.0 * EPS);
+}
