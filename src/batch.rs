@@ -1,6 +1,7 @@
 //! Batches: one transformation or rotation applied to many columns at once,
 //! x̄^s_i = E^s_r · x̄^r_i (1.13) and x̄_{R,i}^s = R̄ · x̄^s_i (1.19) for
-//! i = 1 … n.
+//! i = 1 … n, and many columns brought to unit length at once
+//! ([`Column::try_normalize_slice`]).
 //!
 //! Two layouts:
 //!
@@ -52,7 +53,7 @@ use core::marker::PhantomData;
 
 use crate::frame::Tags;
 use crate::mat3;
-use crate::{Column, EulerParameters, Rotation, Scalar, Transform};
+use crate::{Column, EulerParameters, NormalizeError, Rotation, Scalar, Transform};
 
 /// Panics with the two lengths unless they are equal, as
 /// `copy_from_slice` does.
@@ -198,6 +199,116 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     #[track_caller]
     pub fn rotate_slice(&self, input: &[Column<R, T>], output: &mut [Column<S, T>]) {
         self.to_transform().apply_to_slice(input, output);
+    }
+}
+
+impl<A, T: Scalar> Column<A, T> {
+    /// The unit column x̄_i / ‖x̄_i‖ of every column of `input`, written to
+    /// the same place in `output`. A column that
+    /// [`try_normalize`](Column::try_normalize) accepts gets the same bits
+    /// as from it. A column that it refuses (zero, or with a NaN or
+    /// infinite element) is copied unchanged, and the error names the
+    /// first one and counts them, so nothing is lost.
+    ///
+    /// It works in two passes. The first divides every column by its norm
+    /// in a loop without branches, which the compiler vectorises, and
+    /// notes in one flag whether every sum of squares was well inside the
+    /// range. Only if one was not does a second pass redo those columns
+    /// the way `try_normalize` does, rescaling. A loop of `try_normalize`
+    /// does not vectorise, because of that branch: this is about 1.5 times
+    /// faster (`benches/README.md`).
+    ///
+    /// ```
+    /// use hassenpflug::{batch::NormalizeSliceError, Column, NormalizeError};
+    /// hassenpflug::frame! { pub S; }
+    /// let x = [
+    ///     Column::<S>::new(3.0, 4.0, 0.0),
+    ///     Column::zero(),
+    ///     Column::new(0.0, 1e-300, 0.0),
+    /// ];
+    /// let mut unit = [Column::zero(); 3];
+    /// let result = Column::try_normalize_slice(&x, &mut unit);
+    /// assert_eq!(
+    ///     result,
+    ///     Err(NormalizeSliceError { index: 1, error: NormalizeError::Zero, refused: 1 })
+    /// );
+    /// assert_eq!(unit[0].to_array(), [0.6, 0.8, 0.0]);
+    /// assert_eq!(unit[1], x[1]);
+    /// assert_eq!(unit[2].to_array(), [0.0, 1.0, 0.0]);
+    /// ```
+    ///
+    /// # Errors
+    /// [`NormalizeSliceError`] if any column cannot be normalised; every
+    /// other column is normalised all the same.
+    ///
+    /// # Panics
+    /// If the two slices differ in length.
+    #[track_caller]
+    pub fn try_normalize_slice(
+        input: &[Self],
+        output: &mut [Self],
+    ) -> Result<(), NormalizeSliceError> {
+        same_length(input.len(), output.len());
+        let mut all_well_scaled = true;
+        for (x, y) in input.iter().zip(output.iter_mut()) {
+            let n2 = mat3::dot(&x.components, &x.components);
+            all_well_scaled &= mat3::well_scaled_branch_free(n2);
+            *y = Self::from_array(crate::impls::vector::div(x.components, n2.sqrt()));
+        }
+        if all_well_scaled {
+            return Ok(());
+        }
+        let mut refused: Option<NormalizeSliceError> = None;
+        for (index, (x, y)) in input.iter().zip(output.iter_mut()).enumerate() {
+            if mat3::well_scaled(mat3::dot(&x.components, &x.components)) {
+                continue;
+            }
+            match x.try_normalize() {
+                Ok(unit) => *y = unit,
+                Err(error) => {
+                    *y = *x;
+                    refused
+                        .get_or_insert(NormalizeSliceError {
+                            index,
+                            error,
+                            refused: 0,
+                        })
+                        .refused += 1;
+                }
+            }
+        }
+        refused.map_or(Ok(()), Err)
+    }
+}
+
+/// Why [`Column::try_normalize_slice`] could not normalise every column.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct NormalizeSliceError {
+    /// The first column that could not be normalised.
+    pub index: usize,
+    /// Why not.
+    pub error: NormalizeError,
+    /// How many columns could not be normalised, the first included. Each
+    /// of them was copied to the output unchanged.
+    pub refused: usize,
+}
+
+impl fmt::Display for NormalizeSliceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "column {} of the batch: {} ({} column{} not normalised)",
+            self.index,
+            self.error,
+            self.refused,
+            if self.refused == 1 { "" } else { "s" }
+        )
+    }
+}
+
+impl core::error::Error for NormalizeSliceError {
+    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
+        Some(&self.error)
     }
 }
 

@@ -164,6 +164,15 @@ pub(crate) fn well_scaled<T: Scalar>(squares: T) -> bool {
     squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value())
 }
 
+/// [`well_scaled`] with both comparisons always made and joined by `&`, not
+/// `&&`: no branch, so that a loop of it vectorises (the first pass of
+/// [`Column::try_normalize_slice`](crate::Column::try_normalize_slice)).
+#[inline]
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+pub(crate) fn well_scaled_branch_free<T: Scalar>(squares: T) -> bool {
+    (squares > T::min_positive_value() / T::epsilon()) & !(squares > T::max_value())
+}
+
 /// [`Column::try_normalize`](crate::Column::try_normalize): the usual
 /// case, c² a normal number well inside the range, as c / √(c²), which
 /// loses nothing; anything else rescaled first.
@@ -300,10 +309,10 @@ pub(crate) fn first_order<T: Scalar>(rotation_vector: &V3<T>) -> M3<T> {
 
 #[cfg(test)]
 mod tests {
-    use super::well_scaled;
+    use super::{well_scaled, well_scaled_branch_free};
 
-    /// The two comparisons agree with the definition, lower < x ≤ MAX, at
-    /// each end and beyond it, ∞ and NaN included.
+    /// The two comparisons, joined either way, agree with the definition,
+    /// lower < x ≤ MAX, at each end and beyond it, ∞ and NaN included.
     fn agrees_with_the_definition<T: crate::Scalar + core::fmt::Display>() {
         let lower = T::min_positive_value() / T::epsilon();
         let (max, eps) = (T::max_value(), T::epsilon());
@@ -323,6 +332,7 @@ mod tests {
         ];
         for x in cases {
             assert_eq!(well_scaled(x), x > lower && x <= max, "{x}");
+            assert_eq!(well_scaled_branch_free(x), well_scaled(x), "{x}");
         }
     }
 

@@ -641,3 +641,114 @@ fn approx_comparisons() {
     assert_relative_eq!(m, n + Tensor::identity() * 1e-13, epsilon = 1e-12);
     assert!(!relative_eq!(m, n + Tensor::identity() * 1e-6));
 }
+
+// ---------------------------------------------------------------------------
+// Many columns normalised at once
+// ---------------------------------------------------------------------------
+
+/// Columns of every kind `try_normalize` meets: ordinary ones (the strategy
+/// above), and ones its rescaling way takes or refuses: tiny, subnormal,
+/// huge (x² overflows), zero, NaN and infinite.
+fn any_column() -> impl Strategy<Value = Column<S>> {
+    prop_oneof![
+        6 => column::<S>(),
+        1 => column::<S>().prop_map(|x| x * 1e-300),
+        1 => column::<S>().prop_map(|x| x * 1e300),
+        1 => Just(Column::new(0.0, f64::from_bits(3), -0.0)),
+        1 => Just(Column::zero()),
+        1 => (0..3usize, prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)])
+            .prop_map(|(i, bad)| {
+                let mut c = [0.5, -2.0, 1.0];
+                c[i] = bad;
+                Column::from_array(c)
+            }),
+    ]
+}
+
+/// The same bits, component by component (NaN included).
+fn same_bits(a: Column<S>, b: Column<S>) -> bool {
+    a.to_array()
+        .iter()
+        .zip(b.to_array())
+        .all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// Every column as `try_normalize` gives it, bit for bit; a refused
+    /// column copied unchanged; the error naming the first refused column,
+    /// why, and how many were refused.
+    #[test]
+    fn try_normalize_slice_is_try_normalize_per_column(x in prop::collection::vec(any_column(), 0..40)) {
+        let mut out = vec![Column::<S>::new(7.0, 7.0, 7.0); x.len()];
+        let result = Column::try_normalize_slice(&x, &mut out);
+        for (x, y) in x.iter().zip(&out) {
+            let want = x.try_normalize().unwrap_or(*x);
+            prop_assert!(same_bits(*y, want), "{x:?}: {y:?}, not {want:?}");
+        }
+        let refused: Vec<(usize, NormalizeError)> = x
+            .iter()
+            .enumerate()
+            .filter_map(|(i, x)| x.try_normalize().err().map(|e| (i, e)))
+            .collect();
+        match refused.first() {
+            None => prop_assert_eq!(result, Ok(())),
+            Some(&(index, error)) => prop_assert_eq!(
+                result,
+                Err(hassenpflug::batch::NormalizeSliceError { index, error, refused: refused.len() })
+            ),
+        }
+    }
+}
+
+#[test]
+fn try_normalize_slice_cases() {
+    use hassenpflug::batch::NormalizeSliceError;
+    // Well scaled throughout: the first pass alone.
+    let x: Vec<Column<S>> = (1..=64)
+        .map(|i| Column::new(i as f64, 1.0 - i as f64, 0.25 * i as f64))
+        .collect();
+    let mut out = vec![Column::zero(); x.len()];
+    assert_eq!(Column::try_normalize_slice(&x, &mut out), Ok(()));
+    assert!(x
+        .iter()
+        .zip(&out)
+        .all(|(x, y)| *y == x.try_normalize().unwrap()));
+    // An empty batch.
+    assert_eq!(Column::<S>::try_normalize_slice(&[], &mut []), Ok(()));
+    // A tiny column, a huge one and two refused: the others still done.
+    let x = [
+        Column::<S>::new(0.0, 3e-300, 4e-300),
+        Column::new(f64::NAN, 0.0, 0.0),
+        Column::new(1e200, 1e200, 0.0),
+        Column::zero(),
+    ];
+    let mut out = [Column::new(9.0, 9.0, 9.0); 4];
+    let err = Column::try_normalize_slice(&x, &mut out).unwrap_err();
+    assert_eq!(
+        err,
+        NormalizeSliceError {
+            index: 1,
+            error: NormalizeError::NotFinite,
+            refused: 2
+        }
+    );
+    assert_eq!(out[0].to_array(), [0.0, 0.6, 0.8]);
+    assert!(out[1].to_array()[0].is_nan());
+    assert_eq!(out[2], x[2].try_normalize().unwrap());
+    assert_eq!(out[3], Column::zero());
+    assert_eq!(
+        err.to_string(),
+        "column 1 of the batch: cannot normalise a column with a NaN or infinite element (2 columns not normalised)"
+    );
+    let source = std::error::Error::source(&err).expect("the column's error");
+    assert_eq!(source.to_string(), NormalizeError::NotFinite.to_string());
+}
+
+#[test]
+#[should_panic(expected = "batch: 2 input columns but room for 3 results")]
+fn try_normalize_slice_lengths_must_match() {
+    let mut out = [Column::<S>::zero(); 3];
+    let _ = Column::try_normalize_slice(&[Column::zero(); 2], &mut out);
+}

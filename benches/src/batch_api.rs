@@ -180,3 +180,89 @@ pub fn agrees() -> bool {
     ours_soa(&e, &Columns::from_columns(&x), &mut out);
     (0..N).all(|i| slice[i] == e * x[i] && out.column(i) == e * x[i])
 }
+
+/// `Column::try_normalize_slice` on N columns.
+#[inline(never)]
+pub fn ours_normalize_slice(x: &[Column<R>; N], out: &mut [Column<R>; N]) {
+    // Every input is well scaled: the second pass does not run.
+    let _ = Column::try_normalize_slice(x, out);
+}
+
+/// The twin's `try_normalize_slice` on N columns.
+#[inline(never)]
+pub fn twin_normalize_slice(x: &[[f64; 3]; N], out: &mut [[f64; 3]; N]) {
+    let _ = crate::twin::try_normalize_slice(x, out);
+}
+
+fn prepare_ours_normalize() -> Runner {
+    let mut pair = Pair::boxed(columns(), [Column::<R>::zero(); N]);
+    Box::new(move |iters| {
+        let pair = &mut *pair;
+        for _ in 0..iters {
+            ours_normalize_slice(black_box(&pair.input), black_box(&mut pair.output));
+        }
+    })
+}
+
+fn prepare_twin_normalize() -> Runner {
+    let mut pair = Pair::boxed(core::array::from_fn::<_, N, _>(plain::v3), [[0.0; 3]; N]);
+    Box::new(move |iters| {
+        let pair = &mut *pair;
+        for _ in 0..iters {
+            twin_normalize_slice(black_box(&pair.input), black_box(&mut pair.output));
+        }
+    })
+}
+
+/// The variants of N checked normalisations: the loops of one
+/// `try_normalize` at a time (the `batch` forms of `normalize`) and
+/// `Column::try_normalize_slice` with its twin.
+pub const NORMALIZE_VARIANTS: &[(&str, fn() -> Runner)] = &[
+    (
+        "ours: loop of try_normalize",
+        crate::k_ours::normalize::ENTRY.prepare[1],
+    ),
+    ("ours: Column::try_normalize_slice", prepare_ours_normalize),
+    ("twin: loop", crate::k_twin::normalize::ENTRY.prepare[1]),
+    ("twin: try_normalize_slice", prepare_twin_normalize),
+    (
+        "glam: loop of try_normalize",
+        crate::k_glam::normalize::ENTRY.prepare[1],
+    ),
+    (
+        "nalgebra: loop of try_normalize(0.0)",
+        crate::k_na::normalize::ENTRY.prepare[1],
+    ),
+];
+
+/// A check that `Column::try_normalize_slice` and its twin give the bits of
+/// `try_normalize`, on well-scaled columns and on every kind of column the
+/// rescaling way takes.
+#[must_use]
+pub fn normalize_slice_agrees() -> bool {
+    let mut x: Vec<[f64; 3]> = (0..N).map(plain::v3).collect();
+    x.extend([
+        [0.0, 0.0, 0.0],
+        [1e-300, 0.0, -1e-300],
+        [1e200, 1e200, 0.0],
+        [f64::NAN, 1.0, 0.0],
+        [f64::INFINITY, 0.0, 0.0],
+        [3.0, 4.0, 0.0],
+    ]);
+    let mut twin_out = vec![[0.0; 3]; x.len()];
+    let twin = crate::twin::try_normalize_slice(&x, &mut twin_out);
+    let columns: Vec<Column<R>> = x.iter().map(|c| Column::from_array(*c)).collect();
+    let mut ours_out = vec![Column::<R>::zero(); x.len()];
+    let ours = Column::try_normalize_slice(&columns, &mut ours_out);
+    let first_bad = x
+        .iter()
+        .position(|c| crate::twin::try_normalize(*c).is_err());
+    let bits =
+        |a: &[f64; 3], b: &[f64; 3]| a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits());
+    ours.err().map(|e| e.index) == first_bad
+        && twin.err().map(|e| e.0) == first_bad
+        && x.iter().zip(&twin_out).zip(&ours_out).all(|((c, t), o)| {
+            let want = crate::twin::try_normalize(*c).unwrap_or(*c);
+            bits(&want, t) && bits(&want, &o.to_array())
+        })
+}

@@ -52,13 +52,17 @@ fn main() -> ExitCode {
             batch(arg(1).and_then(|r| r.parse().ok()).unwrap_or(51));
             ExitCode::SUCCESS
         }
+        Some("normalize-batch") => {
+            normalize_batch(arg(1).and_then(|r| r.parse().ok()).unwrap_or(51));
+            ExitCode::SUCCESS
+        }
         _ => usage(),
     }
 }
 
 fn usage() -> ExitCode {
     eprintln!(
-        "usage: hassenpflug-benches check | count [K] [--skip KERNEL,..] | report FILE [--guard] | wall [ROUNDS] [FILTER] | batch [ROUNDS] | accuracy [N]"
+        "usage: hassenpflug-benches check | count [K] [--skip KERNEL,..] | report FILE [--guard] | wall [ROUNDS] [FILTER] | batch [ROUNDS] | normalize-batch [ROUNDS] | accuracy [N]"
     );
     ExitCode::from(2)
 }
@@ -111,7 +115,9 @@ fn check() -> ExitCode {
     }
     let batch_ok = batch_api::agrees();
     println!("batch API gives the bits of e * x: {batch_ok}");
-    if ok && batch_ok {
+    let normalize_ok = batch_api::normalize_slice_agrees();
+    println!("two-pass normalisation gives the bits of try_normalize: {normalize_ok}");
+    if ok && batch_ok && normalize_ok {
         ExitCode::SUCCESS
     } else {
         ExitCode::FAILURE
@@ -130,7 +136,10 @@ fn count(k: u64, skip: &[String]) {
             }
         }
     }
-    for (_, prepare) in batch_api::VARIANTS {
+    for (_, prepare) in batch_api::VARIANTS
+        .iter()
+        .chain(batch_api::NORMALIZE_VARIANTS)
+    {
         prepare()(k);
     }
 }
@@ -345,6 +354,49 @@ fn report(file: &str, guard: bool) -> ExitCode {
             fmt_count(per_op(&profile, function, N as u64))
         );
     }
+    println!("\n#### Instructions per column in a batch of {N} checked normalisations\n");
+    println!("| variant | instructions per column |");
+    println!("|---|---:|");
+    for (function, name) in [
+        ("k_ours::normalize::batch", "ours: loop of try_normalize"),
+        (
+            "batch_api::ours_normalize_slice",
+            "ours: Column::try_normalize_slice",
+        ),
+        ("k_twin::normalize::batch", "twin: loop"),
+        (
+            "batch_api::twin_normalize_slice",
+            "twin: try_normalize_slice",
+        ),
+        ("k_glam::normalize::batch", "glam: loop of try_normalize"),
+        (
+            "k_na::normalize::batch",
+            "nalgebra: loop of try_normalize(0.0)",
+        ),
+    ] {
+        println!(
+            "| {name} | {} |",
+            fmt_count(per_op(&profile, function, N as u64))
+        );
+    }
+    // The batch API against its untagged twin, as the kernels above (2 %
+    // for loops).
+    for (tagged, untagged) in [
+        ("batch_api::ours_slice", "k_twin::mat_vec::batch"),
+        ("batch_api::ours_soa", "batch_api::twin_soa"),
+        (
+            "batch_api::ours_normalize_slice",
+            "batch_api::twin_normalize_slice",
+        ),
+    ] {
+        match (per_call(&profile, tagged), per_call(&profile, untagged)) {
+            (Some(o), Some(t)) if o > t + 0.5 + 0.02 * t => failures.push(format!(
+                "{tagged}: tagged {o:.0} > untagged {untagged} {t:.0} instructions per call"
+            )),
+            (Some(_), Some(_)) => {}
+            _ => missing += 1,
+        }
+    }
     if guard {
         if missing > 0 {
             eprintln!(
@@ -527,6 +579,33 @@ fn batch(rounds: usize) {
             glam / ns,
             100.0 * limit / cycles
         );
+    }
+}
+
+/// Throughput of N checked normalisations, interleaved as `batch`.
+fn normalize_batch(rounds: usize) {
+    let variants = batch_api::NORMALIZE_VARIANTS;
+    let mut runners: Vec<Runner> = variants.iter().map(|(_, p)| p()).collect();
+    let iters: Vec<u64> = runners.iter_mut().map(|r| calibrate(r, 3e5)).collect();
+    let mut samples = vec![Vec::new(); runners.len()];
+    let mut ghz_samples = Vec::new();
+    for round in 0..rounds {
+        for k in 0..runners.len() {
+            let j = (k + round) % runners.len();
+            let start = Instant::now();
+            runners[j](iters[j]);
+            samples[j].push(start.elapsed().as_nanos() as f64 / (iters[j] * N as u64) as f64);
+        }
+        ghz_samples.push(1.0 / ns_per_cycle());
+    }
+    let ghz = median(&mut ghz_samples);
+    let medians: Vec<f64> = samples.iter_mut().map(|s| median(s)).collect();
+    let ours = medians[0];
+    println!("{N} checked normalisations per batch, L1-resident; median of {rounds} interleaved rounds; core clock {ghz:.2} GHz");
+    println!("\n| variant | ns per column | cycles per column | throughput vs ours |");
+    println!("|---|---:|---:|---:|");
+    for ((name, _), ns) in variants.iter().zip(&medians) {
+        println!("| {name} | {ns:.3} | {:.2} | {:.2}× |", ns * ghz, ours / ns);
     }
 }
 

@@ -222,6 +222,44 @@ fn well_scaled<T: Scalar>(squares: T) -> bool {
     squares > T::min_positive_value() / T::epsilon() && !(squares > T::max_value())
 }
 
+/// `mat3::well_scaled_branch_free`.
+#[inline]
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+fn well_scaled_branch_free<T: Scalar>(squares: T) -> bool {
+    (squares > T::min_positive_value() / T::epsilon()) & !(squares > T::max_value())
+}
+
+/// `Column::try_normalize_slice`: `Err((index, error, refused))`.
+pub fn try_normalize_slice<T: Scalar>(
+    input: &[V3<T>],
+    output: &mut [V3<T>],
+) -> Result<(), (usize, NormalizeError, usize)> {
+    assert_eq!(input.len(), output.len());
+    let mut all_well_scaled = true;
+    for (x, y) in input.iter().zip(output.iter_mut()) {
+        let n2 = dot(x, x);
+        all_well_scaled &= well_scaled_branch_free(n2);
+        *y = col_div(*x, n2.sqrt());
+    }
+    if all_well_scaled {
+        return Ok(());
+    }
+    let mut refused: Option<(usize, NormalizeError, usize)> = None;
+    for (index, (x, y)) in input.iter().zip(output.iter_mut()).enumerate() {
+        if well_scaled(dot(x, x)) {
+            continue;
+        }
+        match try_normalize(*x) {
+            Ok(unit) => *y = unit,
+            Err(error) => {
+                *y = *x;
+                refused.get_or_insert((index, error, 0)).2 += 1;
+            }
+        }
+    }
+    refused.map_or(Ok(()), Err)
+}
+
 /// `Column::try_normalize`.
 #[inline]
 pub fn try_normalize<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeError> {
