@@ -9,6 +9,9 @@ use hassenpflug::{Column, Transform};
 use crate::k_ours::{R, S};
 use crate::{plain, Pair, Runner, N};
 
+/// A named batch: what it is, and how to prepare its runner.
+pub type Variant = (&'static str, fn() -> Runner);
+
 /// `Transform::apply_to_slice` on N columns (array of structures).
 #[inline(never)]
 pub fn ours_slice(e: &Transform<S, R>, x: &[Column<R>; N], out: &mut [Column<S>; N]) {
@@ -149,7 +152,7 @@ fn prepare_twin_soa_fma() -> Runner {
 /// The batch variants of N E·x̄: a name and a runner of one batch per
 /// iteration. The loops of `e * x` one at a time are the `batch` forms of
 /// `mat_vec` in each implementation.
-pub const VARIANTS: &[(&str, fn() -> Runner)] = &[
+pub const VARIANTS: &[Variant] = &[
     (
         "ours: loop of e * x",
         crate::k_ours::mat_vec::ENTRY.prepare[1],
@@ -217,7 +220,7 @@ fn prepare_twin_normalize() -> Runner {
 /// The variants of N checked normalisations: the loops of one
 /// `try_normalize` at a time (the `batch` forms of `normalize`) and
 /// `Column::try_normalize_slice` with its twin.
-pub const NORMALIZE_VARIANTS: &[(&str, fn() -> Runner)] = &[
+pub const NORMALIZE_VARIANTS: &[Variant] = &[
     (
         "ours: loop of try_normalize",
         crate::k_ours::normalize::ENTRY.prepare[1],

@@ -544,9 +544,11 @@ fn wall(rounds: usize, filter: &str) {
     }
 }
 
-/// Throughput of N = 256 E·x̄ per batch, every variant interleaved.
-fn batch(rounds: usize) {
-    let mut runners: Vec<Runner> = batch_api::VARIANTS.iter().map(|(_, p)| p()).collect();
+/// The core clock in GHz and the median ns per operation (N per call) of
+/// each variant, over `rounds` rounds that run one sample of every variant
+/// each, in an order that rotates every round.
+fn interleaved(variants: &[batch_api::Variant], rounds: usize) -> (f64, Vec<f64>) {
+    let mut runners: Vec<Runner> = variants.iter().map(|(_, p)| p()).collect();
     let iters: Vec<u64> = runners.iter_mut().map(|r| calibrate(r, 3e5)).collect();
     let mut samples = vec![Vec::new(); runners.len()];
     let mut ghz_samples = Vec::new();
@@ -560,7 +562,12 @@ fn batch(rounds: usize) {
         ghz_samples.push(1.0 / ns_per_cycle());
     }
     let ghz = median(&mut ghz_samples);
-    let medians: Vec<f64> = samples.iter_mut().map(|s| median(s)).collect();
+    (ghz, samples.iter_mut().map(|s| median(s)).collect())
+}
+
+/// Throughput of N = 256 E·x̄ per batch, every variant interleaved.
+fn batch(rounds: usize) {
+    let (ghz, medians) = interleaved(batch_api::VARIANTS, rounds);
     let glam = medians[batch_api::VARIANTS
         .iter()
         .position(|(n, _)| n.starts_with("glam"))
@@ -585,21 +592,7 @@ fn batch(rounds: usize) {
 /// Throughput of N checked normalisations, interleaved as `batch`.
 fn normalize_batch(rounds: usize) {
     let variants = batch_api::NORMALIZE_VARIANTS;
-    let mut runners: Vec<Runner> = variants.iter().map(|(_, p)| p()).collect();
-    let iters: Vec<u64> = runners.iter_mut().map(|r| calibrate(r, 3e5)).collect();
-    let mut samples = vec![Vec::new(); runners.len()];
-    let mut ghz_samples = Vec::new();
-    for round in 0..rounds {
-        for k in 0..runners.len() {
-            let j = (k + round) % runners.len();
-            let start = Instant::now();
-            runners[j](iters[j]);
-            samples[j].push(start.elapsed().as_nanos() as f64 / (iters[j] * N as u64) as f64);
-        }
-        ghz_samples.push(1.0 / ns_per_cycle());
-    }
-    let ghz = median(&mut ghz_samples);
-    let medians: Vec<f64> = samples.iter_mut().map(|s| median(s)).collect();
+    let (ghz, medians) = interleaved(variants, rounds);
     let ours = medians[0];
     println!("{N} checked normalisations per batch, L1-resident; median of {rounds} interleaved rounds; core clock {ghz:.2} GHz");
     println!("\n| variant | ns per column | cycles per column | throughput vs ours |");
