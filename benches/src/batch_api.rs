@@ -68,84 +68,56 @@ fn soa() -> [[f64; N]; 3] {
     core::array::from_fn(|k| core::array::from_fn(|i| plain::v3(i)[k]))
 }
 
-fn prepare_slice() -> Runner {
-    let e = e();
-    let mut pair = Pair::boxed(columns(), [Column::<S>::zero(); N]);
+/// A runner of `kernel` on one input and one output, laid out as every
+/// batch here is (`Pair`), both through `black_box` on every call.
+fn runner<I: 'static, O: 'static>(
+    input: I,
+    output: O,
+    kernel: impl Fn(&I, &mut O) + 'static,
+) -> Runner {
+    let mut pair = Pair::boxed(input, output);
     Box::new(move |iters| {
         let pair = &mut *pair;
         for _ in 0..iters {
-            ours_slice(
-                black_box(&e),
-                black_box(&pair.input),
-                black_box(&mut pair.output),
-            );
+            kernel(black_box(&pair.input), black_box(&mut pair.output));
         }
+    })
+}
+
+fn prepare_slice() -> Runner {
+    let e = e();
+    runner(columns(), [Column::<S>::zero(); N], move |x, out| {
+        ours_slice(black_box(&e), x, out);
     })
 }
 
 fn prepare_soa() -> Runner {
     let e = e();
-    let mut pair = Pair::boxed(
-        Columns::<R, N>::from_columns(&columns()),
-        Columns::<S, N>::zero(),
-    );
-    Box::new(move |iters| {
-        let pair = &mut *pair;
-        for _ in 0..iters {
-            ours_soa(
-                black_box(&e),
-                black_box(&pair.input),
-                black_box(&mut pair.output),
-            );
-        }
+    let x = Columns::<R, N>::from_columns(&columns());
+    runner(x, Columns::<S, N>::zero(), move |x, out| {
+        ours_soa(black_box(&e), x, out);
     })
 }
 
 fn prepare_soa_fused() -> Runner {
     let e = e();
-    let mut pair = Pair::boxed(
-        Columns::<R, N>::from_columns(&columns()),
-        Columns::<S, N>::zero(),
-    );
-    Box::new(move |iters| {
-        let pair = &mut *pair;
-        for _ in 0..iters {
-            ours_soa_fused(
-                black_box(&e),
-                black_box(&pair.input),
-                black_box(&mut pair.output),
-            );
-        }
+    let x = Columns::<R, N>::from_columns(&columns());
+    runner(x, Columns::<S, N>::zero(), move |x, out| {
+        ours_soa_fused(black_box(&e), x, out);
     })
 }
 
 fn prepare_twin_soa() -> Runner {
     let m = plain::e(0);
-    let mut pair = Pair::boxed(soa(), [[0.0; N]; 3]);
-    Box::new(move |iters| {
-        let pair = &mut *pair;
-        for _ in 0..iters {
-            twin_soa(
-                black_box(&m),
-                black_box(&pair.input),
-                black_box(&mut pair.output),
-            );
-        }
+    runner(soa(), [[0.0; N]; 3], move |x, out| {
+        twin_soa(black_box(&m), x, out)
     })
 }
 
 fn prepare_twin_soa_fma() -> Runner {
     let m = plain::e(0);
-    let mut pair = Pair::boxed(soa(), [[0.0; N]; 3]);
-    Box::new(move |iters| {
-        let pair = &mut *pair;
-        for _ in 0..iters {
-            twin_soa_fma(
-                black_box(&m),
-                black_box(&pair.input),
-                black_box(&mut pair.output),
-            );
-        }
+    runner(soa(), [[0.0; N]; 3], move |x, out| {
+        twin_soa_fma(black_box(&m), x, out);
     })
 }
 
@@ -198,23 +170,12 @@ pub fn twin_normalize_slice(x: &[[f64; 3]; N], out: &mut [[f64; 3]; N]) {
 }
 
 fn prepare_ours_normalize() -> Runner {
-    let mut pair = Pair::boxed(columns(), [Column::<R>::zero(); N]);
-    Box::new(move |iters| {
-        let pair = &mut *pair;
-        for _ in 0..iters {
-            ours_normalize_slice(black_box(&pair.input), black_box(&mut pair.output));
-        }
-    })
+    runner(columns(), [Column::<R>::zero(); N], ours_normalize_slice)
 }
 
 fn prepare_twin_normalize() -> Runner {
-    let mut pair = Pair::boxed(core::array::from_fn::<_, N, _>(plain::v3), [[0.0; 3]; N]);
-    Box::new(move |iters| {
-        let pair = &mut *pair;
-        for _ in 0..iters {
-            twin_normalize_slice(black_box(&pair.input), black_box(&mut pair.output));
-        }
-    })
+    let x = core::array::from_fn::<_, N, _>(plain::v3);
+    runner(x, [[0.0; 3]; N], twin_normalize_slice)
 }
 
 /// The variants of N checked normalisations: the loops of one
