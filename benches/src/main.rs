@@ -299,13 +299,7 @@ fn report(file: &str, guard: bool) -> ExitCode {
                 (Some(o), Some(t)) => {
                     let calls = Entry::ops_per_call(f) as f64;
                     let (o_call, t_call) = (o * calls, t * calls);
-                    // The single form must not cost one instruction more.
-                    // In the loops of the batch and chain forms, LLVM's
-                    // register allocation and scheduling of the same code
-                    // differ by up to a percent either way (a spill here,
-                    // a zero materialised there): 2 % is allowed there.
-                    let allowed = if f == 0 { 0.5 } else { 0.5 + 0.02 * t_call };
-                    if o_call > t_call + allowed {
+                    if o_call > t_call + allowance(f != 0, t_call) {
                         failures.push(format!(
                             "{op} ({form}): tagged {o_call:.0} > untagged {t_call:.0} instructions per call"
                         ));
@@ -329,56 +323,50 @@ fn report(file: &str, guard: bool) -> ExitCode {
             );
         }
     }
-    println!("\n#### Instructions per E·x̄ in a batch of {N}\n");
-    println!("| variant | instructions per E·x̄ |");
-    println!("|---|---:|");
-    for (function, name) in [
-        ("k_ours::mat_vec::batch", "ours: loop of e * x"),
-        ("batch_api::ours_slice", "ours: apply_to_slice"),
-        ("batch_api::ours_soa", "ours: apply_to_columns (SoA)"),
-        (
-            "batch_api::ours_soa_fused",
-            "ours: apply_to_columns_fused (SoA, FMA)",
-        ),
-        ("k_twin::mat_vec::batch", "twin: loop"),
-        ("batch_api::twin_soa", "twin: SoA"),
-        ("batch_api::twin_soa_fma", "twin: SoA, mul_add"),
-        ("k_glam::mat_vec::batch", "glam: loop of DMat3 * DVec3"),
-        (
-            "k_na::mat_vec::batch",
-            "nalgebra: loop of Rotation3 * Vector3",
-        ),
-    ] {
-        println!(
-            "| {name} | {} |",
-            fmt_count(per_op(&profile, function, N as u64))
-        );
-    }
-    println!("\n#### Instructions per column in a batch of {N} checked normalisations\n");
-    println!("| variant | instructions per column |");
-    println!("|---|---:|");
-    for (function, name) in [
-        ("k_ours::normalize::batch", "ours: loop of try_normalize"),
-        (
-            "batch_api::ours_normalize_slice",
-            "ours: Column::try_normalize_slice",
-        ),
-        ("k_twin::normalize::batch", "twin: loop"),
-        (
-            "batch_api::twin_normalize_slice",
-            "twin: try_normalize_slice",
-        ),
-        ("k_glam::normalize::batch", "glam: loop of try_normalize"),
-        (
-            "k_na::normalize::batch",
-            "nalgebra: loop of try_normalize(0.0)",
-        ),
-    ] {
-        println!(
-            "| {name} | {} |",
-            fmt_count(per_op(&profile, function, N as u64))
-        );
-    }
+    print_batch_table(
+        &profile,
+        &format!("E·x̄ in a batch of {N}"),
+        "E·x̄",
+        &[
+            ("k_ours::mat_vec::batch", "ours: loop of e * x"),
+            ("batch_api::ours_slice", "ours: apply_to_slice"),
+            ("batch_api::ours_soa", "ours: apply_to_columns (SoA)"),
+            (
+                "batch_api::ours_soa_fused",
+                "ours: apply_to_columns_fused (SoA, FMA)",
+            ),
+            ("k_twin::mat_vec::batch", "twin: loop"),
+            ("batch_api::twin_soa", "twin: SoA"),
+            ("batch_api::twin_soa_fma", "twin: SoA, mul_add"),
+            ("k_glam::mat_vec::batch", "glam: loop of DMat3 * DVec3"),
+            (
+                "k_na::mat_vec::batch",
+                "nalgebra: loop of Rotation3 * Vector3",
+            ),
+        ],
+    );
+    print_batch_table(
+        &profile,
+        &format!("column in a batch of {N} checked normalisations"),
+        "column",
+        &[
+            ("k_ours::normalize::batch", "ours: loop of try_normalize"),
+            (
+                "batch_api::ours_normalize_slice",
+                "ours: Column::try_normalize_slice",
+            ),
+            ("k_twin::normalize::batch", "twin: loop"),
+            (
+                "batch_api::twin_normalize_slice",
+                "twin: try_normalize_slice",
+            ),
+            ("k_glam::normalize::batch", "glam: loop of try_normalize"),
+            (
+                "k_na::normalize::batch",
+                "nalgebra: loop of try_normalize(0.0)",
+            ),
+        ],
+    );
     // The batch API against its untagged twin, as the kernels above (2 %
     // for loops).
     for (tagged, untagged) in [
@@ -390,7 +378,7 @@ fn report(file: &str, guard: bool) -> ExitCode {
         ),
     ] {
         match (per_call(&profile, tagged), per_call(&profile, untagged)) {
-            (Some(o), Some(t)) if o > t + 0.5 + 0.02 * t => failures.push(format!(
+            (Some(o), Some(t)) if o > t + allowance(true, t) => failures.push(format!(
                 "{tagged}: tagged {o:.0} > untagged {untagged} {t:.0} instructions per call"
             )),
             (Some(_), Some(_)) => {}
@@ -541,6 +529,33 @@ fn wall(rounds: usize, filter: &str) {
                 ns(proposed),
             );
         }
+    }
+}
+
+/// How many instructions per call a tagged kernel may cost above its
+/// twin's `untagged`. A single call must not cost one instruction more. In
+/// loops, LLVM's register allocation and scheduling of the same code differ
+/// by up to a percent either way (a spill here, a zero materialised
+/// there): 2 % is allowed there.
+fn allowance(in_a_loop: bool, untagged: f64) -> f64 {
+    if in_a_loop {
+        0.5 + 0.02 * untagged
+    } else {
+        0.5
+    }
+}
+
+/// One table of instructions per `unit` (N per call) for the batch API's
+/// variants: `(function, name)` rows.
+fn print_batch_table(profile: &Profile, title: &str, unit: &str, rows: &[(&str, &str)]) {
+    println!("\n#### Instructions per {title}\n");
+    println!("| variant | instructions per {unit} |");
+    println!("|---|---:|");
+    for (function, name) in rows {
+        println!(
+            "| {name} | {} |",
+            fmt_count(per_op(profile, function, N as u64))
+        );
     }
 }
 
