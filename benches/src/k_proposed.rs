@@ -70,6 +70,52 @@ pub fn exponential_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> 
 }
 
 /// The data every input of an operation shares (the twin's).
+/// `EulerParameters::from_transform` without branches: all four columns
+/// 4q_i·q̄ of (4.8)–(4.9) are formed from the six sums and differences of
+/// the off-diagonal elements and the four diagonal combinations, the pivot
+/// of the same two comparisons chooses one by selects, and the canonical
+/// sign (4.7) is a select too. The same bits as the library's (the same
+/// operations on the chosen column); more instructions, since every column
+/// is built, and no branch for a random matrix to mispredict.
+pub fn from_transform_branch_free<T: Scalar>(e: Cols<T>) -> Q4<T> {
+    let m = |i: usize, j: usize| e.0[j][i];
+    let one = T::one();
+    let zero = T::zero();
+    let (m00, m11, m22) = (m(0, 0), m(1, 1), m(2, 2));
+    let (d1, d2, d3) = (m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1));
+    let (s1, s2, s3) = (m(1, 2) + m(2, 1), m(0, 2) + m(2, 0), m(0, 1) + m(1, 0));
+    let t0 = one + (m00 + m11) + m22;
+    let t1 = one + m00 - m11 - m22;
+    let t2 = one - m00 + m11 - m22;
+    let t3 = one - m00 - m11 + m22;
+    let (low, a, b) = (m22 <= zero, m00 >= m11, m00 + m11 >= zero);
+    let pick = |c1: T, c2: T, c0: T, c3: T| {
+        if low {
+            if a {
+                c1
+            } else {
+                c2
+            }
+        } else if b {
+            c0
+        } else {
+            c3
+        }
+    };
+    let c = [
+        pick(d1, d2, t0, d3),
+        pick(t1, s3, d1, s2),
+        pick(s3, t2, d2, s1),
+        pick(s2, s1, d3, t3),
+    ];
+    let norm = ((c[0] * c[0] + c[1] * c[1]) + (c[2] * c[2] + c[3] * c[3])).sqrt();
+    let q = c.map(|x| x / norm);
+    let nonzero = |x: T, otherwise: T| if x != zero { x } else { otherwise };
+    let leading = nonzero(q[0], nonzero(q[1], nonzero(q[2], q[3])));
+    let negate = leading < zero;
+    q.map(|x| if negate { -x } else { x })
+}
+
 pub type Fixed = crate::k_twin::Fixed;
 
 #[inline(always)]
@@ -89,6 +135,10 @@ crate::ops! { "proposed";
             let z = o.0[0][0] * 0.0;
             (bump_v(p.0, z), p.1 + z)
         };
+    mat_to_quat: Cols => Q4,
+        gen |i| twin::from_rows(plain::rot(i)),
+        |d, p| from_transform_branch_free(*p),
+        fb |o, p| Cols(p.0.map(|r| r.map(|x| x + o[0] * 0.0)));
     quat_compose: Q4 => Q4,
         gen |i| plain::quat(i),
         |d, p| hamilton(d.q_sr, *p),

@@ -141,3 +141,60 @@ fn hamilton_product_orders() {
     // Four products, each within ½ ulp of a number ≤ 1, and three sums.
     assert!(now <= 2.0 * EPS && before <= 2.0 * EPS);
 }
+
+/// `from_transform_branch_free` (the proposed mat_to_quat) claims the bits
+/// of the library's `from_transform`: checked on rotations over the
+/// reference's cases, on half turns (q0 = 0, where the canonical sign looks
+/// past q0), on matrices on each boundary of the pivot, on arbitrary
+/// matrices that are not rotations, and on NaN, infinite and zero elements.
+#[test]
+fn branch_free_from_transform_has_the_same_bits() {
+    let bits = |q: [f64; 4]| q.map(f64::to_bits);
+    let same = |rows: [[f64; 3]; 3]| {
+        let e = t::from_rows(rows);
+        assert_eq!(
+            bits(p::from_transform_branch_free(e)),
+            bits(t::euler_from_transform(e)),
+            "rows {rows:?}"
+        );
+    };
+    for (axis, angle) in cases(50_000, 0xB175) {
+        same(reference::mat_to_f64(&reference::rodrigues(axis, angle)));
+        // The half turn about the same axis: E = 2āāᵀ − I.
+        let n = axis.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let a = axis.map(|x| x / n);
+        same(core::array::from_fn(|i| {
+            core::array::from_fn(|j| 2.0 * a[i] * a[j] - f64::from(u8::from(i == j)))
+        }));
+    }
+    // Arbitrary matrices, elements in [-2, 2] and on the pivot's
+    // boundaries (E33 = 0, E11 = E22, E11 + E22 = 0), by a fixed LCG.
+    let mut state = 0x2545_F491_4F6C_DD1D_u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1);
+        (state >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+    };
+    for k in 0..100_000 {
+        let mut rows: [[f64; 3]; 3] = core::array::from_fn(|_| core::array::from_fn(|_| next()));
+        match k % 4 {
+            1 => rows[2][2] = 0.0,
+            2 => rows[1][1] = rows[0][0],
+            3 => rows[1][1] = -rows[0][0],
+            _ => {}
+        }
+        same(rows);
+    }
+    for special in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0, -0.0, 1e300] {
+        for i in 0..9 {
+            let mut rows = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+            rows[i / 3][i % 3] = special;
+            same(rows);
+            let mut half = [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]];
+            half[i / 3][i % 3] = special;
+            same(half);
+        }
+        same([[special; 3]; 3]);
+    }
+}
