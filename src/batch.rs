@@ -184,6 +184,18 @@ impl<S, T: Scalar> Rotation<S, T> {
     ) {
         soa_mul_vec(&crate::mat3::transposed(self.columns), input, output);
     }
+
+    /// As [`apply_to_columns`](Self::apply_to_columns), by fused
+    /// multiply-adds where the build has them, as
+    /// [`Transform::apply_to_columns_fused`]: not the bits of `self * x`.
+    #[inline]
+    pub fn apply_to_columns_fused<const N: usize>(
+        &self,
+        input: &Columns<S, N, T>,
+        output: &mut Columns<S, N, T>,
+    ) {
+        soa_mul_vec_fused(&crate::mat3::transposed(self.columns), input, output);
+    }
 }
 
 impl<S, R, T: Scalar> EulerParameters<S, R, T> {
@@ -565,7 +577,13 @@ mod tests {
         let xs = Columns::<S, 37>::from_columns(&x.map(Column::retag));
         let mut rotated = Columns::zero();
         r.apply_to_columns(&xs, &mut rotated);
-        assert_eq!(rotated.column(5), r * xs.column(5));
+        assert_eq!(rotated.to_columns(), xs.to_columns().map(|x| r * x));
+
+        // R̄ = E^s_r as a rotation of base s: the same matrix, so the same
+        // fused bits as the transformation's.
+        let mut rotated_fused = Columns::<S, 37>::zero();
+        r.apply_to_columns_fused(&xs, &mut rotated_fused);
+        assert_eq!(rotated_fused, fused);
     }
 
     #[test]
