@@ -54,8 +54,11 @@ pub enum RotationMatrixError<T> {
         /// The largest |det E − 1| accepted.
         tolerance: T,
     },
-    /// `orthonormalize` was given a matrix with determinant ≤ 0 (relative to
-    /// its size): a singular matrix or a reflection, with no rotation near it.
+    /// `orthonormalize` was given a matrix whose determinant is not
+    /// positive beyond its own rounding error: a reflection (det < 0), or a
+    /// matrix so nearly singular that rounding decides its orientation
+    /// (or, relative to its largest element, below the smallest normal
+    /// number).
     Degenerate {
         /// det M.
         determinant: T,
@@ -88,7 +91,7 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for RotationMatrixError<T> {
             Self::Degenerate { determinant } => write!(
                 f,
                 "cannot orthonormalize: determinant {determinant:e} is not positive \
-                 (singular or a reflection)"
+                 beyond its rounding error (a reflection, or too nearly singular)"
             ),
         }
     }
@@ -139,17 +142,31 @@ pub(crate) fn check<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<(), RotationMa
 /// polar decomposition — with applications", SIAM J. Sci. Stat. Comput. 7).
 pub(crate) fn nearest_rotation<T: Scalar>(m: &M3<T>) -> Result<M3<T>, RotationMatrixError<T>> {
     check_finite(m)?;
-    let size = mat3::frobenius(m);
-    let determinant = mat3::det(m);
-    // Scale-free: det / ‖m‖³ is at most 3^(-3/2) and is ≈ ε for a matrix
-    // that is singular to working precision.
-    if not_within(T::epsilon(), determinant / (size * size * size)) {
-        return Err(RotationMatrixError::Degenerate { determinant });
+    // The polar factor does not depend on the scale: divided by its largest
+    // element, no product below overflows or underflows for a finite m.
+    let largest = m.iter().flatten().fold(T::zero(), |a, x| a.max(x.abs()));
+    if largest == T::zero() {
+        return Err(RotationMatrixError::Degenerate {
+            determinant: T::zero(),
+        });
+    }
+    let scaled = mat3::map_m(*m, |x| x / largest);
+    let determinant = mat3::det(&scaled);
+    if !clearly_positive(&scaled, determinant) {
+        return Err(RotationMatrixError::Degenerate {
+            determinant: mat3::det(m),
+        });
     }
     let half: T = lit(0.5);
-    let mut q = mat3::map_m(*m, |x| x / size);
+    let mut q = scaled;
     let mut scaling = true;
     for _ in 0..64 {
+        if scaling {
+            // γ·q below does not depend on q's scale; this keeps det q in
+            // range when q is far from orthonormal (diag(1, 1, 10⁻³⁰⁰)).
+            let largest = q.iter().flatten().fold(T::zero(), |a, x| a.max(x.abs()));
+            q = mat3::map_m(q, |x| x / largest);
+        }
         let det = mat3::det(&q);
         let inverse_t = mat3::map_m(mat3::cofactor(&q), |c| c / det);
         let gamma = if scaling {
@@ -174,6 +191,23 @@ pub(crate) fn nearest_rotation<T: Scalar>(m: &M3<T>) -> Result<M3<T>, RotationMa
     }
     check(&q, default_tolerance())?;
     Ok(q)
+}
+
+/// Whether det m (`determinant`, as computed) is positive beyond its own
+/// rounding error. The determinant m₁ · (m₂ × m₃) is a sum of six products
+/// of three elements; each is rounded a few times, so the computed sum is
+/// within about 5u = 2.5 ε of the exact one times the sum of the products'
+/// magnitudes (Higham 2002, "Accuracy and Stability of Numerical
+/// Algorithms", 3.1). Below 8 ε times that sum the sign is noise: the matrix
+/// is so nearly singular that rounding decides its orientation. `m` has
+/// largest element 1, so a determinant of at least the smallest normal
+/// number keeps the iteration's inverse finite.
+fn clearly_positive<T: Scalar>(m: &M3<T>, determinant: T) -> bool {
+    let a = mat3::map_m(*m, T::abs);
+    let magnitude = a[0][0] * (a[1][1] * a[2][2] + a[1][2] * a[2][1])
+        + a[0][1] * (a[1][2] * a[2][0] + a[1][0] * a[2][2])
+        + a[0][2] * (a[1][0] * a[2][1] + a[1][1] * a[2][0]);
+    determinant > lit::<T>(8.0) * T::epsilon() * magnitude && determinant >= T::min_positive_value()
 }
 
 /// True when `x > limit` or either is NaN: a NaN never passes a check.
@@ -262,14 +296,18 @@ macro_rules! rotation_matrix_api {
             ///
             /// The orthogonal factor Q of the polar decomposition M = Q·H
             /// (Newton's iteration with Higham's scaling), which minimises
-            /// ‖Q − M‖ in the Frobenius norm. Any finite matrix of positive
-            /// determinant is accepted, however far from orthonormal; the
-            /// result passes `try_from_rows`.
+            /// ‖Q − M‖ in the Frobenius norm. Any finite matrix whose
+            /// determinant is positive beyond its rounding error is accepted,
+            /// however far from orthonormal and at any scale
+            /// (10³⁰⁰ · E as well as diag(1, 1, 10⁻²⁰)); the result passes
+            /// `try_from_rows`.
             ///
             /// # Errors
             /// [`NotFinite`](crate::RotationMatrixError::NotFinite) for a NaN
             /// or infinite element, [`Degenerate`](crate::RotationMatrixError::Degenerate)
-            /// for a singular matrix or a reflection.
+            /// for a reflection or a matrix too nearly singular to have an
+            /// orientation (det M within 8 ε of zero relative to the
+            /// magnitudes of its six products).
             pub fn orthonormalize(
                 rows: [[T; 3]; 3],
             ) -> Result<Self, $crate::RotationMatrixError<T>> {

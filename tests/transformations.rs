@@ -984,18 +984,74 @@ fn orthonormalize_diagonal_gives_identity() {
     }
 }
 
+fn scaled(m: Rows, k: f64) -> Rows {
+    m.map(|row| row.map(|x| x * k))
+}
+
+/// The polar factor does not depend on the scale, nor on how unequal the
+/// singular values are, as long as det M is positive beyond its rounding:
+/// k·E for k from the smallest subnormal to the largest finite number, and
+/// diag(1, 1, d) or diag(d, 1, 1) for any normal d > 0 (below 10¹⁵⁴: above,
+/// the two small singular values' product, relative to the largest,
+/// underflows), come back as E.
+#[test]
+fn orthonormalize_at_any_scale_and_conditioning() {
+    let q = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    for k in [
+        5e-324,
+        1e-310,
+        f64::MIN_POSITIVE,
+        1e-200,
+        1e-108,
+        1e103,
+        1e200,
+        f64::MAX,
+    ] {
+        let o = Transform::<S, R>::orthonormalize(scaled(q, k)).unwrap();
+        assert_eq!(o.to_rows(), q, "{k}");
+        let o = Rotation::<S>::orthonormalize(scaled(IDENTITY, k)).unwrap();
+        assert_eq!(o.to_rows(), IDENTITY, "{k}");
+    }
+    for d in [1e8, 1e16, 1e150, 1e-16, 1e-20, 1e-300, f64::MIN_POSITIVE] {
+        for i in 0..3 {
+            let mut m = IDENTITY;
+            m[i][i] = d;
+            let o = Transform::<S, R>::orthonormalize(m).unwrap();
+            assert!(
+                distance(o.to_rows(), IDENTITY) <= 2.0 * EPS,
+                "{d} at {i}: {:?}",
+                o.to_rows()
+            );
+        }
+    }
+    // A rotation with one row stretched by 10⁸: the polar factor is not the
+    // rotation (the stretch is not symmetric about it), but it is a rotation,
+    // and diag(1e8, 1, 1)·Q gives Q back.
+    let stretched = mul([[1e8, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], q);
+    let o = Transform::<S, R>::orthonormalize(stretched).unwrap();
+    assert!(distance(o.to_rows(), q) <= 2.0 * EPS, "{:?}", o.to_rows());
+    assert!(o.orthonormality_error() <= 2.0 * EPS);
+}
+
 #[test]
 fn orthonormalize_rejects_degenerate_matrices() {
     let singular = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]];
     let rank_one = [[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [-1.0, -2.0, -3.0]];
-    let nearly_singular = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-20]];
     let reflection = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+    // Singular in exact arithmetic; det rounds to +1.7e-17, a sign that is
+    // noise next to the magnitudes of the six products (about 0.5).
+    let singular_in_rounding = [[0.1, 0.2, 0.3], [0.4, 0.5, 0.6], [0.7, 0.8, 0.9]];
     for (m, det) in [
         (singular, 0.0),
         (rank_one, 0.0),
-        (nearly_singular, 1e-20),
         (reflection, -1.0),
         ([[0.0; 3]; 3], 0.0),
+        (singular_in_rounding, 1.734723475976807e-17),
+        (scaled(reflection, 1e300), -f64::INFINITY),
+        (scaled(singular_in_rounding, 1e-200), 0.0),
+        // Relative to its largest element det is 10⁻⁶⁰⁰: no orientation in
+        // range, and the error gives det M as computed.
+        ([[1e300, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 1e300),
     ] {
         assert_eq!(
             Transform::<S, R>::orthonormalize(m),
