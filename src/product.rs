@@ -6,7 +6,8 @@
 //! | `Row<A>` | `Column<A>` | scalar | (1.5b) |
 //! | `Column<A>` | `Row<B>` | `Tensor<A, B>` | (1.6) |
 //! | `Tensor<A, B>`, `Transform<A, B>` | `Column<B>` | `Column<A>` | (1.13) |
-//! | `Row<A>` | `Tensor<A, B>`, `Transform<A, B>`, `Rotation<A>` | `Row<B>` | |
+//! | `Row<A>` | `Tensor<A, B>`, `Transform<A, B>` | `Row<B>` | |
+//! | `Row<A>` | `Rotation<A>` | `Row<A>` | |
 //! | `Tensor<A, B>` | `Tensor<B, C>` | `Tensor<A, C>` | |
 //! | `Transform<A, B>` | `Transform<B, C>` | `Transform<A, C>` | (2.17) |
 //! | `Transform`, `Rotation` | `Tensor`, either side | `Tensor` with the outer indices | change of base |

@@ -128,7 +128,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
         Tensor::from_data(self.columns)
     }
 
-    /// E^s_r = R̄ (1.21), (2.5): the transformation to base r from base s,
+    /// E^s_r = R̄ (1.21), (2.5): the transformation from base r to base s,
     /// where r is s turned by the rotation R̄ = R^s_s.
     ///
     /// Active and passive coincide in numbers, not in meaning: `R̄` moves

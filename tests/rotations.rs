@@ -514,7 +514,7 @@ fn f32_rotations() {
 mod accuracy {
     //! Every element of `from_axis_angle` and `exp` within 4 ε of the exact
     //! rotation; the angle of `axis_angle` and the vector of `log` within 8 ε
-    //! relative, over 10⁴ mixed cases and every special angle.
+    //! relative, over 12,963 mixed cases and every special angle.
 
     use super::common::double_double::Dd;
     use super::common::reference::{self, Case};

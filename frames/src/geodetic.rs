@@ -188,10 +188,12 @@ impl Geodetic {
     /// Accuracy, measured against mpmath at 60 digits on 1261 points
     /// (`frames/tests/geodetic_reference.rs`: the poles, the equator, the
     /// antimeridian, the polar axis, random points; heights from −10 km to
-    /// 10⁷ m): the height is correctly rounded (within 0.93 nm of the exact
-    /// value at 10⁷ m, where half a unit in its last place is 0.93 nm), the
-    /// latitude within 1.9 × 10⁻¹⁶ rad (1.2 units in its last place; the
-    /// `f64` atan2 rounds it), the longitude within a unit in its last place.
+    /// 10⁷ m): the height is within 0.93 nm of the exact value up to 10⁷ m
+    /// (half a unit in the last place of 10⁷ m), and correctly rounded at
+    /// 1197 of the 1261 points, the others less than 10⁻²⁵ m further from
+    /// exact than the correctly rounded value; the latitude within
+    /// 1.9 × 10⁻¹⁶ rad (1.2 units in its last place; the `f64` atan2 rounds
+    /// it), the longitude within a unit in its last place.
     ///
     /// Points within about 43 km of the centre, inside the evolute of the
     /// meridian ellipse, have more than one normal through them; the one to

@@ -21,8 +21,9 @@
 //!   [`Optical::FROM_FLU`], [`Frd::FROM_OPTICAL`], [`Optical::FROM_FRD`];
 //! - the local level at a point: [`Geodetic::ecef_from_ned`],
 //!   [`Geodetic::ecef_from_enu`] and their transposes;
-//! - [`Geodetic`] ↔ ECEF on the WGS 84 ellipsoid: the height correctly
-//!   rounded (within 0.93 nm up to 10⁷ m), the latitude within about a unit
+//! - [`Geodetic`] ↔ ECEF on the WGS 84 ellipsoid: the height within 0.93 nm
+//!   up to 10⁷ m (correctly rounded at 1197 of 1261 reference points, the
+//!   others less than 10⁻²⁵ m further off), the latitude within about a unit
 //!   in its last place;
 //! - the Earth's rotation: [`earth::EARTH_ROTATION`], the angular velocity of
 //!   ECEF relative to ECI, and [`earth::eci_from_ecef`] at an Earth rotation

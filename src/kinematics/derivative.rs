@@ -25,9 +25,9 @@ pub struct TimeStep<T = f64>(pub T);
 /// components **expressed in base A**: (d^N x̄^w/dt^N) turned into base a.
 ///
 /// d/dt of the components x̄^r is ẋ^r, "taken in r, expressed in r":
-/// `Derivative<R, R, U1>`. Turned into base s by E^s_r it is E^s_r · ẋ^r,
-/// "taken in r, expressed in s": `Derivative<S, R, U1>`, which is **not**
-/// ẋ^s, the derivative taken in s (`Derivative<S, S, U1>`). The two differ by
+/// `Derivative<R, R, Order1>`. Turned into base s by E^s_r it is E^s_r · ẋ^r,
+/// "taken in r, expressed in s": `Derivative<S, R, Order1>`, which is **not**
+/// ẋ^s, the derivative taken in s (`Derivative<S, S, Order1>`). The two differ by
 /// the rotation of r relative to s, and only the transport theorem (3.12),
 /// [`Derivative::transport`], turns one into the other.
 ///

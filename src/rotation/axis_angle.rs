@@ -106,12 +106,15 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// (2.10) and (2.11) alone fail where the paper warns: arccos of the
     /// trace loses half the digits near 0 and π, and 2 sin ϑ ā vanishes at π.
     /// This takes the Euler parameters by the parameter selection of
-    /// (4.8)–(4.11) (a column whose 4q_i² is at least 1), which uses the
-    /// skew part (2.11) away from π and the symmetric part (the eigenvector
-    /// of eigenvalue 1, (2.12)) near it, and then ϑ = 2 atan2(‖q̄‖, q0). The
-    /// angle is within 8 ε relative of the exact one everywhere, tiny angles
-    /// and π included; at exactly π the axis is right up to its sign, which
-    /// no matrix can tell.
+    /// (4.8)–(4.11) (a column whose 4q_i² is at least 1, found by Day's two
+    /// comparisons), and then ϑ = 2 atan2(‖q̄‖, q0). The q0 column, the skew
+    /// part (2.11), is chosen when E33 > 0 and E11 + E22 ≥ 0: for every angle
+    /// below 90°, for some axes up to 120°, for none from 120° on. Otherwise
+    /// a column of the symmetric part (the eigenvector of eigenvalue 1,
+    /// (2.12)) is used: possibly beyond 90° (100° about ē_1 takes the q1
+    /// column), always from 120° on. The angle is within 8 ε relative of the
+    /// exact one everywhere, tiny angles and π included; at exactly π the
+    /// axis is right up to its sign, which no matrix can tell.
     ///
     /// For the identity the angle is 0 and the axis is ē_1.
     ///
@@ -167,15 +170,18 @@ pub(crate) fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>,
 ///
 /// Each element is formed so that no large product is subtracted from a
 /// number of similar size: sin ϑ, the versine 1 − cos ϑ and cos ϑ come from
-/// one `sin_cos` of ϑ/2, each free of cancellation, and a diagonal element
+/// one `sin_cos` of ϑ/2, the first two to a few ulps relative and cos ϑ to
+/// within 1.25 ε absolute (c − s or c + s cancels near ϑ = ±π/2, so not
+/// relative; the element bound is absolute), and a diagonal element
 /// is cos ϑ + (1 − cos ϑ) aᵢ², which for ϑ ≤ π/2 adds two numbers ≥ 0; past
 /// π/2 that form is kept for a small aᵢ and 1 − (1 − cos ϑ)(aⱼ² + aₖ²) taken
 /// for a large one.
 #[inline]
 pub(crate) fn rodrigues<T: Scalar>(a: [T; 3], angle: T) -> M3<T> {
-    // From the half angle: sin ϑ = 2sc, 1 − cos ϑ = 2s² and
-    // cos ϑ = (c − s)(c + s), each to a few ulps relative, with no
-    // division and no branch on the way to the elements.
+    // From the half angle: sin ϑ = 2sc, 1 − cos ϑ = 2s² (a few ulps
+    // relative) and cos ϑ = (c − s)(c + s) (within 1.25 ε absolute; a factor
+    // cancels near ±π/2), with no division and no branch on the way to the
+    // elements.
     let (s, c) = (angle * lit(0.5)).sin_cos();
     let one = T::one();
     let two = one + one;
