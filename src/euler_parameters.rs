@@ -28,11 +28,13 @@ use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform
 /// nalgebra's storage are scalar last, `[x, y, z, w]`: use
 /// [`to_xyzw`](Self::to_xyzw) and [`try_from_xyzw`](Self::try_from_xyzw).
 ///
-/// **Sign.** (q0, q̄) and (−q0, −q̄) give the same E^s_r (4.7). Every
-/// constructor here returns the canonical one: q0 > 0, or, for a half turn
-/// (q0 = 0), the first non-zero of q1, q2, q3 positive. Products and
-/// `try_from_array` keep the sign you give them; [`canonical`](Self::canonical)
-/// restores it.
+/// **Sign.** (q0, q̄) and (−q0, −q̄) give the same E^s_r (4.7). The
+/// constructors from a rotation (`identity`, `from_axis_angle`,
+/// `from_rotation_vector`, `from_transform`) return the canonical one:
+/// q0 > 0, or, for a half turn (q0 = 0), the first non-zero of q1, q2, q3
+/// positive. `try_from_array`, `try_from_xyzw` and `normalize` keep the sign
+/// you give them, and a product the sign it comes out with;
+/// [`canonical`](Self::canonical) restores it.
 ///
 /// ```
 /// use hassenpflug::{Column, EulerParameters, Transform};
@@ -215,6 +217,17 @@ use quaternion_kernel::dot4;
 
 /// q / ‖q‖: directly when q·q is well scaled, else rescaled by max |q_i|.
 #[inline]
+/// `q`, checked finite and within the tolerance of unit, divided by its
+/// norm if q0² + q̲·q̄ is more than 4 ε from 1: the norm every
+/// `EulerParameters` built by a checked constructor keeps.
+fn nearly_unit<T: Scalar>(q: [T; 4]) -> [T; 4] {
+    if (dot4(&q, &q) - T::one()).abs() <= lit::<T>(4.0) * T::epsilon() {
+        return q;
+    }
+    let norm = dot4(&q, &q).sqrt();
+    q.map(|x| x / norm)
+}
+
 fn normalized<T: Scalar>(q: [T; 4]) -> Result<[T; 4], EulerParametersError<T>> {
     let n2 = dot4(&q, &q);
     if mat3::well_scaled(n2) {
@@ -288,32 +301,39 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     }
 
     /// The parameters `[q0, q1, q2, q3]` (scalar first), if they are finite
-    /// and of unit norm within [`tolerance`](Self::tolerance) (4.6). The sign
-    /// is kept as given.
+    /// and of unit norm within [`tolerance`](Self::tolerance) (4.6). Within
+    /// 4 ε of unit (parameters this crate made, a few products of them)
+    /// they are kept bit for bit; farther, they are divided by their norm,
+    /// since at 128 ε from unit their E^s_r (4.3) would be about four times
+    /// as far from orthonormal, outside
+    /// [`Transform::try_from_rows`](crate::Transform::try_from_rows)'
+    /// tolerance. The sign is kept as given.
     ///
     /// # Errors
     /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::NotUnit`].
     pub fn try_from_array(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::check_unit(&q) {
-            Ok(()) => Ok(Self::from_array_unchecked(q)),
+            Ok(()) => Ok(Self::from_array_unchecked(nearly_unit(q))),
             Err(e) => Err(e),
         }
     }
 
-    /// As [`try_from_array`](Self::try_from_array), from the scalar-last
-    /// order `[q1, q2, q3, q0]` (`[x, y, z, w]`).
+    /// As [`try_from_array`](Self::try_from_array) (normalised as it is), from
+    /// the scalar-last order `[q1, q2, q3, q0]` (`[x, y, z, w]`).
     ///
     /// # Errors
     /// As `try_from_array`; `index` counts in the order given.
     pub fn try_from_xyzw(xyzw: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::from_xyzw(xyzw) {
-            Ok(q) => Ok(Self::from_array_unchecked(q)),
+            Ok(q) => Ok(Self::from_array_unchecked(nearly_unit(q))),
             Err(e) => Err(e),
         }
     }
 
     /// The unit quaternion along `[q0, q1, q2, q3]`, of any non-zero length:
-    /// the repair for parameters that drifted off (4.6).
+    /// the repair for parameters that drifted off (4.6). The sign is kept,
+    /// so that an integration that renormalises each step does not jump
+    /// between q and −q.
     ///
     /// # Errors
     /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::Zero`].
@@ -322,6 +342,13 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
             Ok(q) => Ok(Self::from_array_unchecked(q)),
             Err(e) => Err(e),
         }
+    }
+
+    /// True when every component is finite: false only for parameters made
+    /// from NaN or infinite input (an attitude step given a NaN ω̄, say).
+    #[must_use]
+    pub fn is_finite(self) -> bool {
+        self.q.iter().all(|x| x.is_finite())
     }
 
     /// The identity, (1, 0̄): E^s_r = I.
@@ -450,7 +477,9 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
 
     /// The geodesic from `self` (t = 0) to `other` (t = 1), turning at a
     /// constant rate about a fixed axis: spherical linear interpolation of
-    /// the parameters along the shorter arc (Shoemake 1985).
+    /// the parameters along the shorter arc (Shoemake 1985). A NaN or
+    /// infinite t gives NaN parameters, as [`Rotation::slerp`] gives a NaN
+    /// matrix.
     #[must_use]
     pub fn slerp(self, other: Self, t: T) -> Self {
         Self::from_array_unchecked(quaternion_kernel::slerp(&self.q, &other.q, t))

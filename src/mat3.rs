@@ -202,9 +202,30 @@ fn try_normalize_rescaled<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> 
 }
 
 /// The inverse of [`Tensor::try_inverse`](crate::Tensor::try_inverse): the
-/// transposed cofactors over the determinant, `None` if the determinant is
-/// zero or not finite or an element of the inverse is not finite.
+/// transposed cofactors over the determinant. Where that overflows or
+/// underflows (10¹¹⁰ · I: det = 10³³⁰), the same for m scaled to a largest
+/// element of 1, m⁻¹ = (m/k)⁻¹/k. `None` if m has a NaN or infinite
+/// element, if det(m/k) is zero (m is singular, or so nearly that its
+/// determinant underflows), or if an element of the inverse is beyond the
+/// range.
 pub(crate) fn try_inverse<T: Scalar>(m: &M3<T>) -> Option<M3<T>> {
+    if let Some(inverse) = plain_inverse(m) {
+        return Some(inverse);
+    }
+    if !crate::impls::matrix::is_finite(m) {
+        return None;
+    }
+    let k = m.iter().flatten().fold(T::zero(), |a, x| a.max(x.abs()));
+    if k == T::zero() {
+        return None;
+    }
+    let inverse = map_m(plain_inverse(&map_m(*m, |x| x / k))?, |x| x / k);
+    crate::impls::matrix::is_finite(&inverse).then_some(inverse)
+}
+
+/// adj(m) / det m, if det m is a finite non-zero number and every element
+/// of the result is finite.
+fn plain_inverse<T: Scalar>(m: &M3<T>) -> Option<M3<T>> {
     let det = det(m);
     if det == T::zero() || !det.is_finite() {
         return None;

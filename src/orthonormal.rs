@@ -142,30 +142,37 @@ pub(crate) fn check<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<(), RotationMa
 /// polar decomposition — with applications", SIAM J. Sci. Stat. Comput. 7).
 pub(crate) fn nearest_rotation<T: Scalar>(m: &M3<T>) -> Result<M3<T>, RotationMatrixError<T>> {
     check_finite(m)?;
-    // The polar factor does not depend on the scale: divided by its largest
-    // element, no product below overflows or underflows for a finite m.
-    let largest = m.iter().flatten().fold(T::zero(), |a, x| a.max(x.abs()));
+    let largest = largest_element(m);
     if largest == T::zero() {
         return Err(RotationMatrixError::Degenerate {
             determinant: T::zero(),
         });
     }
-    let scaled = mat3::map_m(*m, |x| x / largest);
-    let determinant = mat3::det(&scaled);
-    if !clearly_positive(&scaled, determinant) {
+    // The polar factor does not depend on the scale. Far out of range,
+    // divided by its largest element, so that no product below overflows or
+    // underflows; in range, as it is, and so bit for bit as before.
+    let start = if in_range(largest) {
+        *m
+    } else {
+        mat3::map_m(*m, |x| x / largest)
+    };
+    if !clearly_positive(&start) {
         return Err(RotationMatrixError::Degenerate {
             determinant: mat3::det(m),
         });
     }
+    let size = mat3::frobenius(&start);
     let half: T = lit(0.5);
-    let mut q = scaled;
+    let mut q = mat3::map_m(start, |x| x / size);
     let mut scaling = true;
     for _ in 0..64 {
         if scaling {
             // γ·q below does not depend on q's scale; this keeps det q in
             // range when q is far from orthonormal (diag(1, 1, 10⁻³⁰⁰)).
-            let largest = q.iter().flatten().fold(T::zero(), |a, x| a.max(x.abs()));
-            q = mat3::map_m(q, |x| x / largest);
+            let largest = largest_element(&q);
+            if !in_range(largest) {
+                q = mat3::map_m(q, |x| x / largest);
+            }
         }
         let det = mat3::det(&q);
         let inverse_t = mat3::map_m(mat3::cofactor(&q), |c| c / det);
@@ -193,21 +200,37 @@ pub(crate) fn nearest_rotation<T: Scalar>(m: &M3<T>) -> Result<M3<T>, RotationMa
     Ok(q)
 }
 
-/// Whether det m (`determinant`, as computed) is positive beyond its own
-/// rounding error. The determinant m₁ · (m₂ × m₃) is a sum of six products
-/// of three elements; each is rounded a few times, so the computed sum is
-/// within about 5u = 2.5 ε of the exact one times the sum of the products'
-/// magnitudes (Higham 2002, "Accuracy and Stability of Numerical
-/// Algorithms", 3.1). Below 8 ε times that sum the sign is noise: the matrix
-/// is so nearly singular that rounding decides its orientation. `m` has
-/// largest element 1, so a determinant of at least the smallest normal
-/// number keeps the iteration's inverse finite.
-fn clearly_positive<T: Scalar>(m: &M3<T>, determinant: T) -> bool {
+/// max |m_ij|.
+fn largest_element<T: Scalar>(m: &M3<T>) -> T {
+    m.iter().flatten().fold(T::zero(), |a, x| a.max(x.abs()))
+}
+
+/// Whether a product of three elements of at most `largest` stays well
+/// inside the range: largest³ neither overflows nor comes near the
+/// subnormals.
+fn in_range<T: Scalar>(largest: T) -> bool {
+    let sixteen: T = lit(16.0);
+    largest < T::max_value().cbrt() / sixteen && largest > T::min_positive_value().cbrt() * sixteen
+}
+
+/// Whether det m is positive beyond its own rounding error. The
+/// determinant m₁ · (m₂ × m₃) is a sum of six products of three elements;
+/// each is rounded a few times, so the computed sum is within about
+/// 5u = 2.5 ε of the exact one times the sum of the products' magnitudes
+/// (Higham 2002, "Accuracy and Stability of Numerical Algorithms", 3.1).
+/// Below 8 ε times that sum the sign is noise: the matrix is so nearly
+/// singular that rounding decides its orientation. Relative to its largest
+/// element L, det m must also be at least the smallest normal number
+/// (det m ≥ MIN_POSITIVE · L³), which keeps the iteration's inverse finite.
+fn clearly_positive<T: Scalar>(m: &M3<T>) -> bool {
+    let determinant = mat3::det(m);
     let a = mat3::map_m(*m, T::abs);
     let magnitude = a[0][0] * (a[1][1] * a[2][2] + a[1][2] * a[2][1])
         + a[0][1] * (a[1][2] * a[2][0] + a[1][0] * a[2][2])
         + a[0][2] * (a[1][0] * a[2][1] + a[1][1] * a[2][0]);
-    determinant > lit::<T>(8.0) * T::epsilon() * magnitude && determinant >= T::min_positive_value()
+    let largest = largest_element(m);
+    determinant > lit::<T>(8.0) * T::epsilon() * magnitude
+        && determinant >= T::min_positive_value() * largest * largest * largest
 }
 
 /// True when `x > limit` or either is NaN: a NaN never passes a check.
@@ -315,6 +338,14 @@ macro_rules! rotation_matrix_api {
                     Ok(rows) => Ok(Self::from_rows_unchecked(rows)),
                     Err(e) => Err(e),
                 }
+            }
+
+            /// True when every element is finite: false only for a matrix
+            /// built from NaN or infinite input (an attitude step given a
+            /// NaN ω̄, say), never for one that passed a check.
+            #[must_use]
+            pub fn is_finite(self) -> bool {
+                $crate::impls::matrix::is_finite(&self.columns)
             }
 
             /// max |(E·Eᵀ − I)_ij|: how far the matrix has drifted from

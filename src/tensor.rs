@@ -117,8 +117,12 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
         mat3::det(&mat3::transposed(self.columns))
     }
 
-    /// The inverse [X^a_b]⁻¹, a tensor from base a to base b, or `None` if
-    /// the determinant is zero or not finite.
+    /// The inverse [X^a_b]⁻¹, a tensor from base a to base b, at any scale
+    /// (10⁻¹¹⁰ · I gives 10¹¹⁰ · I). `None` if an element is NaN or
+    /// infinite, if the tensor is singular (its determinant, relative to
+    /// its largest element, is zero), or if the inverse is beyond the range.
+    /// A nearly singular tensor gets an inverse with huge elements: compare
+    /// the determinant with the elements' size first if that matters.
     #[must_use]
     pub fn try_inverse(self) -> Option<Tensor<B, A, T>> {
         // A match, not `Option::map`: that would be instantiated for every

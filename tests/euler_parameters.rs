@@ -472,6 +472,19 @@ proptest! {
         prop_assert!((p.angle() - p.to_rotation().angle()).abs() <= 8.0 * EPS * p.angle().max(1.0));
     }
 
+    /// Whatever `try_from_array` accepts (up to 128 ε from unit, here scaled
+    /// by 1 + kε for k up to ±60), its E^s_r passes `try_from_rows`, and the
+    /// sign is kept.
+    #[test]
+    fn accepted_parameters_give_a_rotation(q in params(), k in -60.0..60.0f64) {
+        let scaled = q.to_array().map(|x| x * (1.0 + k * EPS));
+        let p = Params::try_from_array(scaled).unwrap();
+        prop_assert!(Transform::<S, R>::try_from_rows(p.to_transform().to_rows()).is_ok());
+        // 4 ε from unit kept as given is about 16 ε in E, plus rounding.
+        prop_assert!(p.to_transform().orthonormality_error() <= 24.0 * EPS);
+        prop_assert!(p.to_array().iter().zip(&scaled).all(|(a, b)| a * b >= 0.0));
+    }
+
     /// The scalar-last order `[x, y, z, w]` round trips exactly.
     #[test]
     fn xyzw_round_trips(q in params()) {
@@ -704,16 +717,49 @@ fn try_from_array_checks_finite_and_unit() {
         Err(EulerParametersError::NotUnit { deviation, .. }) => assert_eq!(deviation, -0.75),
         other => panic!("{other:?}"),
     }
-    // Within the tolerance (128 ε on q0² + q̲·q̄ − 1) is accepted as given.
+    // Within the tolerance (128 ε on q0² + q̲·q̄ − 1) is accepted; within
+    // 4 ε kept bit for bit, farther divided by the norm, sign kept, so
+    // that E(q) passes Transform's check.
+    let near = 1.0 + EPS; // q0² − 1 = 2 ε
+    assert_eq!(
+        Params::try_from_array([near, 0.0, 0.0, 0.0])
+            .unwrap()
+            .to_array(),
+        [near, 0.0, 0.0, 0.0]
+    );
     let inside = 1.0 + 50.0 * EPS; // q0² − 1 ≈ 100 ε
     assert_eq!(
         Params::try_from_array([inside, 0.0, 0.0, 0.0])
             .unwrap()
             .to_array(),
-        [inside, 0.0, 0.0, 0.0]
+        [1.0, 0.0, 0.0, 0.0]
+    );
+    assert_eq!(
+        Params::try_from_array([-inside, 0.0, 0.0, 0.0])
+            .unwrap()
+            .to_array(),
+        [-1.0, 0.0, 0.0, 0.0]
     );
     let h = FRAC_1_SQRT_2 * (1.0 - 60.0 * EPS); // 2h² − 1 ≈ −120 ε
-    assert!(Params::try_from_array([h, 0.0, -h, 0.0]).is_ok());
+    let q = Params::try_from_array([h, 0.0, -h, 0.0]).unwrap();
+    assert!((q.to_array().iter().map(|x| x * x).sum::<f64>() - 1.0).abs() <= 2.0 * EPS);
+    // The review's case: a half turn 127 ε from unit, whose E(q) was 504 ε
+    // from orthonormal when kept as given.
+    for q in [
+        [0.0, (1.0 + 127.0 * EPS).sqrt(), 0.0, 0.0],
+        [0.0, 0.6, (0.64 - 120.0 * EPS).sqrt(), 0.0],
+    ] {
+        let p = Params::try_from_array(q).unwrap();
+        let e = p.to_transform();
+        assert!(
+            e.orthonormality_error() <= 8.0 * EPS,
+            "{} ε",
+            e.orthonormality_error() / EPS
+        );
+        assert!(Transform::<S, R>::try_from_rows(e.to_rows()).is_ok());
+        let [x, y, z, w] = p.to_xyzw();
+        assert_eq!(Params::try_from_xyzw([x, y, z, w]).unwrap(), p);
+    }
     let outside = 1.0 + 70.0 * EPS; // ≈ 140 ε
     assert!(matches!(
         Params::try_from_array([outside, 0.0, 0.0, 0.0]),
@@ -903,4 +949,30 @@ mod accuracy {
         rotation_vector.check("from_rotation_vector, max component error", 3.0, CASES);
         assert!(near_pi > CASES / 10 && tiny > CASES / 4);
     }
+}
+
+/// A NaN or infinite t has no point on the geodesic: NaN parameters, as
+/// `Rotation::slerp` gives a NaN matrix, never one of the ends.
+#[test]
+fn slerp_with_a_nan_or_infinite_t_is_nan() {
+    let a = Params::identity();
+    let b = Params::from_axis_angle(Column::e3(), 1.0).unwrap();
+    for t in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for (p, q) in [(a, b), (a, a), (b, a)] {
+            let m = p.slerp(q, t);
+            assert!(
+                m.to_array().iter().all(|x| x.is_nan()),
+                "{t}: {:?}",
+                m.to_array()
+            );
+            assert!(!m.is_finite());
+            let r = p.to_rotation().slerp(q.to_rotation(), t);
+            assert!(
+                r.to_rows().iter().flatten().all(|x| x.is_nan()),
+                "{t}: {:?}",
+                r.to_rows()
+            );
+        }
+    }
+    assert_eq!(a.slerp(b, 0.0), a);
 }

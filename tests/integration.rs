@@ -433,3 +433,87 @@ fn drift_over_ten_thousand_steps() {
         }
     }
 }
+
+/// A step so long that one Newton step cannot repair RK4's matrix: with
+/// this ω̄, which grows by half over the step, one Newton step left 833 ε
+/// at ‖ω̄‖Δt = 0.1, and with a constant ω̄ 1.1·10⁻⁸ at 0.5 and 4·10⁴ at 10,
+/// before the iteration was run to convergence in those cases.
+/// `direct_step` now returns a rotation within 4 ε at every length. The
+/// Euler parameters' step is renormalised whatever the length.
+#[test]
+fn every_step_length_gives_a_rotation() {
+    for angle_per_step in [1e-3, 0.1, 0.3, 0.5, 1.0, 3.0, 10.0, 100.0] {
+        for axis in [[0.0, 0.0, 1.0], [0.6, -0.48, 0.64]] {
+            let w = Column::<R>::from_array(axis) * angle_per_step;
+            let omega = |t: f64| {
+                // varying too, so that the stages see three different ω̄
+                AngularVelocity::<R, S, R>::from_column(w * (1.0 + 0.5 * t))
+            };
+            let e = direct_step(Transform::<S, R>::identity(), 0.0, TimeStep(1.0), omega);
+            assert!(
+                e.orthonormality_error() <= 4.0 * EPS,
+                "ω̄Δt = {angle_per_step}: {} ε",
+                e.orthonormality_error() / EPS
+            );
+            assert!((e.determinant() - 1.0).abs() <= 4.0 * EPS);
+            assert!(Transform::<S, R>::try_from_rows(e.to_rows()).is_ok());
+            let q = euler_parameters_rk4_step(
+                EulerParameters::<S, R>::identity(),
+                0.0,
+                TimeStep(1.0),
+                omega,
+            );
+            let n = q.to_array().iter().map(|x| x * x).sum::<f64>();
+            assert!(
+                (n - 1.0).abs() <= 4.0 * EPS,
+                "ω̄Δt = {angle_per_step}: |q|² = {n}"
+            );
+        }
+    }
+}
+
+/// NaN or infinite ω̄, or Δt, gives NaN from every step, never the
+/// attitude it was given (which would look like a body at rest). A finite
+/// ω̄ whose RK4 update overflows (10³⁰⁰ rad/s) gives NaN from the two RK4
+/// steps and from RKMK4 (whose dexp⁻¹ overflows), and a rotation from the
+/// exponential step, whose exp takes any finite rotation vector.
+#[test]
+fn bad_input_gives_nan_not_a_frozen_attitude() {
+    let e0 = Transform::<S, R>::identity();
+    let q0 = EulerParameters::<S, R>::identity();
+    let nan_w = |_: f64| AngularVelocity::<R, S, R>::new(f64::NAN, 0.0, 0.0);
+    let inf_w = |_: f64| AngularVelocity::<R, S, R>::new(f64::INFINITY, 0.0, 0.0);
+    let huge_w = |_: f64| AngularVelocity::<R, S, R>::new(1e300, 1e300, 0.0);
+    let ok_w = |_: f64| AngularVelocity::<R, S, R>::new(0.1, 0.2, 0.3);
+    let all_nan = |a: &[f64]| a.iter().all(|x| x.is_nan());
+    for (omega, dt) in [
+        (&nan_w as &dyn Fn(f64) -> AngularVelocity<R, S, R>, 0.1),
+        (&inf_w, 0.1),
+        (&huge_w, 0.1),
+        (&ok_w, f64::NAN),
+        (&ok_w, f64::INFINITY),
+    ] {
+        let q = euler_parameters_rk4_step(q0, 0.0, TimeStep(dt), omega);
+        assert!(all_nan(&q.to_array()), "{:?}", q.to_array());
+        assert!(!q.is_finite());
+        let e = direct_step(e0, 0.0, TimeStep(dt), omega);
+        assert!(!e.is_finite(), "{:?}", e.to_rows());
+        let finite_input = dt.is_finite() && omega(0.0).to_array().iter().all(|w| w.is_finite());
+        let exponential = exponential_step(e0, 0.0, TimeStep(dt), omega);
+        let rkmk4 = rkmk4_step(e0, 0.0, TimeStep(dt), omega);
+        if finite_input {
+            // exp(Δt ω̃) is a rotation for any finite rotation vector;
+            // RKMK4's dexp⁻¹ overflows, and gives NaN, not a wrong rotation.
+            assert!(
+                exponential.orthonormality_error() <= 4.0 * EPS,
+                "{:?}",
+                exponential.to_rows()
+            );
+        } else {
+            assert!(!exponential.is_finite(), "{:?}", exponential.to_rows());
+        }
+        assert!(!rkmk4.is_finite(), "{:?}", rkmk4.to_rows());
+    }
+    assert!(euler_parameters_rk4_step(q0, 0.0, TimeStep(0.1), ok_w).is_finite());
+    assert!(direct_step(e0, 0.0, TimeStep(0.1), ok_w).is_finite());
+}

@@ -1462,3 +1462,45 @@ fn display_names_the_bases() {
         "E\u{307}^s_r = [[-2.0, 0.0, 0.5], [0.0, -2.0, 0.0], [0.0, 0.5, 0.0]]"
     );
 }
+
+/// An axis rate near the largest finite numbers: ā·ȧ overflowed and the
+/// motion held NaN. Now its part across ā is formed on ȧ scaled down and
+/// scaled back: finite, ⟂ ā, and exact here (ȧ ∥ ā leaves nothing; ȧ ⟂ ā
+/// is kept). A rate whose part across ā itself overflows is refused.
+#[test]
+fn huge_axis_rates_stay_finite_or_are_refused() {
+    let big = 1.5e308;
+    let along = AxisAngleMotion::<S, R>::new(
+        Column::new(1.0, 1.0, 1.0),
+        1.0,
+        Velocity::of_components(Column::new(big, big, big)),
+        0.0,
+    )
+    .unwrap();
+    let rate = along.axis_rate().to_column();
+    assert!(rate.is_finite(), "{rate:?}");
+    assert!(rate.norm() <= 8.0 * f64::EPSILON * big, "{rate:?}");
+    assert!(along.body_angular_velocity().to_column().is_finite());
+
+    let across = AxisAngleMotion::<S, R>::new(
+        Column::e3(),
+        1.0,
+        Velocity::of_components(Column::new(big, -big, 0.0)),
+        0.0,
+    )
+    .unwrap();
+    assert_eq!(across.axis_rate().to_column().to_array(), [big, -big, 0.0]);
+
+    // (MAX, MAX, −MAX) with ā = (1, 1, 1)/√3: its part across ā is
+    // MAX·(2/3, 2/3, −4/3), beyond the range.
+    let m = f64::MAX;
+    assert_eq!(
+        AxisAngleMotion::<S, R>::new(
+            Column::new(1.0, 1.0, 1.0),
+            1.0,
+            Velocity::of_components(Column::new(m, m, -m)),
+            0.0
+        ),
+        Err(AxisAngleError::NonFiniteRate)
+    );
+}

@@ -600,6 +600,21 @@ proptest! {
         );
     }
 
+    /// The general inverse at any scale: k·E for a rotation E and k = 10^p,
+    /// p from −300 to 300, has the inverse Eᵀ/k, to the same 5 ε + 2η
+    /// relative (the scaled way divides by k twice more: 2 ε). Before, the
+    /// determinant k³ over- or underflowed beyond |p| ≈ 102 and gave `None`.
+    fn try_inverse_at_any_scale(e in transform::<S, R>(), p in -300i32..=300) {
+        let k = 10f64.powi(p);
+        let scaled = Tensor::<S, R>::from_rows(e.to_rows().map(|r| r.map(|x| x * k)));
+        let inverse = scaled.try_inverse().unwrap();
+        let back = inverse.to_rows().map(|r| r.map(|x| x * k));
+        prop_assert_within!(
+            distance(back, e.transpose().to_rows()), 7.0 * EPS + 2.0 * eta(e),
+            "Tensor::try_inverse(k E) = Eᵀ / k"
+        );
+    }
+
     /// (1.13): x̄^r = E^r_s·x̄^s and back, x̄^s = E^s_r·x̄^r.
     ///
     /// Eᵀ(E x) = x + (EᵀE − I) x: the second term ≤ √3 η|x|. Each product
@@ -1031,6 +1046,42 @@ fn orthonormalize_at_any_scale_and_conditioning() {
     let o = Transform::<S, R>::orthonormalize(stretched).unwrap();
     assert!(distance(o.to_rows(), q) <= 2.0 * EPS, "{:?}", o.to_rows());
     assert!(o.orthonormality_error() <= 2.0 * EPS);
+}
+
+/// `try_inverse`: exact cases, and `None` for what has no inverse.
+#[test]
+fn try_inverse_exact_cases_and_refusals() {
+    let t = |rows: Rows| Tensor::<S, R>::from_rows(rows);
+    let diag = |a: f64, b: f64, c: f64| [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]];
+    assert_eq!(
+        t(diag(2.0, 4.0, 8.0)).try_inverse().unwrap().to_rows(),
+        diag(0.5, 0.25, 0.125)
+    );
+    for k in [1e-110, 1e110, 1e-300, 1e300, f64::MIN_POSITIVE] {
+        assert_eq!(
+            t(diag(k, k, k)).try_inverse().unwrap().to_rows(),
+            diag(1.0 / k, 1.0 / k, 1.0 / k),
+            "{k}"
+        );
+    }
+    // diag(1, 1, 10³⁰⁰)⁻¹ = diag(1, 1, 10⁻³⁰⁰); diag(1e-300, 1, 1) has an
+    // inverse element of 10³⁰⁰.
+    assert_eq!(
+        t(diag(1.0, 1.0, 1e300)).try_inverse().unwrap().to_rows(),
+        diag(1.0, 1.0, 1e-300)
+    );
+    assert_eq!(
+        t(diag(1e-300, 1.0, 1.0)).try_inverse().unwrap().to_rows(),
+        diag(1.0 / 1e-300, 1.0, 1.0)
+    );
+    // No inverse: singular, zero, NaN, infinite, or an inverse beyond the range.
+    assert!(t([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]])
+        .try_inverse()
+        .is_none());
+    assert!(t([[0.0; 3]; 3]).try_inverse().is_none());
+    assert!(t(diag(f64::NAN, 1.0, 1.0)).try_inverse().is_none());
+    assert!(t(diag(f64::INFINITY, 1.0, 1.0)).try_inverse().is_none());
+    assert!(t(diag(5e-324, 1.0, 1.0)).try_inverse().is_none());
 }
 
 #[test]

@@ -639,18 +639,47 @@ pub fn direct_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>
             y[i][j] + sixth * (k1[i][j] + (k2[i][j] + k3[i][j]) * lit(2.0) + k4[i][j])
         })
     });
-    from_rows(polar_step(&next))
+    let inverse_t = inverse_transpose(&next);
+    let polished = newton_average(&next, &inverse_t);
+    if (det(&polished) - T::one()).abs() <= lit::<T>(8.0) * T::epsilon() {
+        return from_rows(polished);
+    }
+    far_from_the_rotations(polished)
+}
+
+/// `attitude::far_from_the_rotations`, through the library's
+/// `orthonormalize` (the same iteration; never reached by the benchmarks).
+#[cold]
+#[inline(never)]
+fn far_from_the_rotations<T: Scalar>(polished: M3<T>) -> Cols<T> {
+    from_rows(
+        match hassenpflug::Transform::<(), (), T>::orthonormalize(polished) {
+            Ok(q) => q.to_rows(),
+            Err(_) => [[T::nan(); 3]; 3],
+        },
+    )
 }
 
 #[inline]
 pub fn polar_step<T: Scalar>(m: &M3<T>) -> M3<T> {
+    newton_average(m, &inverse_transpose(m))
+}
+
+/// `attitude::inverse_transpose`.
+#[inline(always)]
+fn inverse_transpose<T: Scalar>(m: &M3<T>) -> M3<T> {
     let c = cofactor(m);
     // det M expanded along the second column, Σᵢ Mᵢ₂ Cᵢ₂, on the cofactors
     // at hand: any row or column would do; this one vectorises best.
     let det = m[0][1] * c[0][1] + m[1][1] * c[1][1] + m[2][1] * c[2][1];
     let inverse_det = T::one() / det;
-    let inverse_t = map_m(c, |c| c * inverse_det);
-    zip_m(*m, inverse_t, |a, b| lit::<T>(0.5) * (a + b))
+    map_m(c, |c| c * inverse_det)
+}
+
+/// `attitude::newton_average`.
+#[inline(always)]
+fn newton_average<T: Scalar>(m: &M3<T>, inverse_t: &M3<T>) -> M3<T> {
+    zip_m(*m, *inverse_t, |a, b| lit::<T>(0.5) * (a + b))
 }
 
 /// `attitude::euler_parameters_rk4_step`.
@@ -672,7 +701,10 @@ pub fn euler_parameters_rk4_step<T: Scalar>(
     let sixth = h / lit(6.0);
     let next: Q4<T> =
         core::array::from_fn(|i| y[i] + sixth * (k1[i] + (k2[i] + k3[i]) * lit(2.0) + k4[i]));
-    euler_normalize(next).unwrap_or(q)
+    match euler_normalize(next) {
+        Ok(q) => q,
+        Err(_) => [T::nan(); 4],
+    }
 }
 
 /// `attitude::exponential_step`.

@@ -96,6 +96,15 @@ macro_rules! three_base_vector {
             pub fn to_column(self) -> Column<E, T> {
                 Column::from_array(self.components)
             }
+
+            #[doc = concat!("The ", $what, " with the elements of a column in base e: the")]
+            /// converse of [`to_column`](Self::to_column), the explicit way in
+            /// that names which bases turn.
+            #[must_use]
+            #[inline]
+            pub fn from_column(column: Column<E, T>) -> Self {
+                Self::from_array(column.to_array())
+            }
         }
 
         impl<R, S, E, T: Scalar> $ty<R, S, E, T> {

@@ -149,6 +149,13 @@ pub fn axis_rate_tensor_spatial<S, T: Scalar>(
     Ok((-tilde - tilde * tilde * cot) * lit::<T>(0.5))
 }
 
+/// ȧ − ā(ā · ȧ) for a unit ā, twice: the first pass leaves ε·|ȧ| along ā,
+/// the second removes it.
+fn perpendicular_part<S, T: Scalar>(rate: Column<S, T>, axis: Column<S, T>) -> Column<S, T> {
+    let once = rate - axis * axis.dot(rate);
+    once - axis * axis.dot(once)
+}
+
 impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     /// The motion with axis ā (normalised), angle ϑ, axis rate ȧ and angle
     /// rate ϑ̇.
@@ -158,7 +165,8 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     ///
     /// # Errors
     /// A zero or non-finite axis, a non-finite angle, or a non-finite rate
-    /// ([`AxisAngleError::NonFiniteRate`]).
+    /// ([`AxisAngleError::NonFiniteRate`], also for an axis rate whose part
+    /// across ā overflows).
     pub fn new(
         axis: Column<S, T>,
         angle: T,
@@ -170,9 +178,19 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
         if !angle_rate.is_finite() || !rate.is_finite() {
             return Err(AxisAngleError::NonFiniteRate);
         }
-        // Twice: the first pass leaves ε·|ȧ| along ā, the second removes it.
-        let once = rate - axis * axis.dot(rate);
-        let perpendicular = once - axis * axis.dot(once);
+        let mut perpendicular = perpendicular_part(rate, axis);
+        if !perpendicular.is_finite() {
+            // ā·ȧ overflowed (ȧ near the largest finite numbers): the same
+            // on ȧ scaled to a largest element of 1, scaled back.
+            let scale = rate
+                .to_array()
+                .iter()
+                .fold(T::zero(), |m, x| m.max(x.abs()));
+            perpendicular = perpendicular_part(rate / scale, axis) * scale;
+            if !perpendicular.is_finite() {
+                return Err(AxisAngleError::NonFiniteRate);
+            }
+        }
         Ok(Self {
             axis,
             angle,

@@ -20,7 +20,9 @@ pub enum AxisAngleError {
     /// An element of the rotation vector is NaN or infinite, or its norm,
     /// the angle, is beyond the range of the scalar.
     NonFiniteRotationVector,
-    /// The rate of the angle or of the axis is NaN or infinite.
+    /// The rate of the angle or of the axis is NaN or infinite, or (from an
+    /// angular velocity, (3.18)–(3.20)) comes out beyond the range of the
+    /// scalar.
     NonFiniteRate,
 }
 
@@ -33,7 +35,9 @@ impl fmt::Display for AxisAngleError {
             Self::NonFiniteRotationVector => {
                 "the rotation vector has a NaN or infinite element or an infinite norm"
             }
-            Self::NonFiniteRate => "the rate of the angle or of the axis is NaN or infinite",
+            Self::NonFiniteRate => {
+                "the rate of the angle or of the axis is NaN or infinite, or beyond the range"
+            }
         })
     }
 }

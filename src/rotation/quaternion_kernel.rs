@@ -240,6 +240,9 @@ pub(crate) fn angle_to<T: Scalar>(a: &[T; 4], b: &[T; 4]) -> T {
 /// [`EulerParameters::slerp`](crate::EulerParameters::slerp): the geodesic
 /// from `a` (t = 0) to `b` (t = 1).
 pub(crate) fn slerp<T: Scalar>(a: &[T; 4], b: &[T; 4], t: T) -> [T; 4] {
+    if !t.is_finite() {
+        return [T::nan(); 4];
+    }
     let mut end = *b;
     if dot4(a, b) < T::zero() {
         end = end.map(|x| -x);
@@ -266,7 +269,9 @@ pub(crate) fn slerp<T: Scalar>(a: &[T; 4], b: &[T; 4], t: T) -> [T; 4] {
     let q: [T; 4] = core::array::from_fn(|i| w0 * a[i] + w1 * end[i]);
     match EulerParameters::<(), (), T>::normalize(q) {
         Ok(unit) => unit.to_array(),
-        Err(_) => *a,
+        // The weighted sum cancelled to zero (t far outside [0, 1]): no
+        // answer to give, and NaN says so.
+        Err(_) => [T::nan(); 4],
     }
 }
 
