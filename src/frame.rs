@@ -8,7 +8,35 @@
 ///
 /// A base is a plain, uninhabited type: it carries no data and costs nothing at
 /// run time. Declare one with [`frame!`](crate::frame!) rather than by hand.
-pub trait Frame: 'static {
+///
+/// The supertraits are the ones `frame!` derives. They let code generic over
+/// a base use what a struct derives: `#[derive(Clone, Copy, Debug,
+/// PartialEq)] struct State<F> { x: Column<F> }` is `Clone`, `Debug` and
+/// `PartialEq` for every `F: Frame`, because the derives ask those traits of
+/// `F`.
+///
+/// ```
+/// use hassenpflug::{Column, Frame};
+/// #[derive(Clone, Copy, Debug, PartialEq)]
+/// struct State<F> {
+///     x: Column<F>,
+/// }
+/// fn same<F: Frame>(a: &State<F>) -> bool {
+///     a.clone() == *a && !format!("{a:?}").is_empty()
+/// }
+/// hassenpflug::frame! { pub S; }
+/// assert!(same(&State::<S> { x: Column::e1() }));
+/// ```
+pub trait Frame:
+    Copy
+    + core::fmt::Debug
+    + Eq
+    + Ord
+    + core::hash::Hash
+    + Send
+    + Sync
+    + 'static
+{
     /// The base's symbol, used when printing in the notation: `"s"` prints
     /// as the index of x̄^s and E^s_r.
     const NAME: &'static str;
