@@ -53,6 +53,11 @@
 #![deny(missing_docs)]
 #![warn(clippy::must_use_candidate)]
 
+/// The README's example, run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
+
 pub mod body;
 mod dd;
 pub mod earth;
