@@ -115,6 +115,10 @@
 //!
 //! `std` (default) or `libm`: one of them supplies the floating-point
 //! functions, and `--no-default-features --features libm` builds for `no_std`.
+//! The two libraries' `sin`, `cos`, `atan2` and the like differ in the last
+//! bit here and there, so a result can differ between the two builds by an
+//! ulp or two; every documented bound holds in both (CI runs the numerical
+//! tests in each). With both features, `std` is used.
 
 #![no_std]
 #![forbid(unsafe_code)]
