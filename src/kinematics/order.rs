@@ -25,10 +25,29 @@ pub trait Counted {
     type Order: Order;
 }
 
-/// The order one above `N`: the derivative of an `N`-th derivative.
+/// The order one above `N`: the derivative of an `N`-th derivative, for a
+/// concrete `N` (`Raised<Order1>` is `Order2`).
+///
+/// In code generic over the order, write `N: Raise` and `N::Up` instead:
+/// the alias's own bounds are typenum arithmetic, which a generic signature
+/// would have to spell out.
+///
+/// ```
+/// use hassenpflug::kinematics::{Derivative, Raise, TimeStep};
+/// fn rate<S, N: Raise>(d: Derivative<S, S, N>, dt: TimeStep) -> Derivative<S, S, N::Up> {
+///     d / dt
+/// }
+/// # hassenpflug::frame! { pub S; }
+/// # use hassenpflug::kinematics::{Order1, Order2};
+/// let v = hassenpflug::kinematics::Velocity::<S, S>::of_components(hassenpflug::Column::e1());
+/// let a: Derivative<S, S, Order2> = rate::<S, Order1>(v, TimeStep(0.5));
+/// assert_eq!(a.to_column().to_array(), [2.0, 0.0, 0.0]);
+/// ```
 pub type Raised<N> = <Add1<<N as Order>::Count> as Counted>::Order;
 
-/// The order one below `N`: an `N`-th derivative times a time step.
+/// The order one below `N`: an `N`-th derivative times a time step, for a
+/// concrete `N`; in generic code, `N: Lower` and `N::Down` (as
+/// [`Raised`]).
 pub type Lowered<N> = <Sub1<<N as Order>::Count> as Counted>::Order;
 
 /// An order that can be raised by one (all but the highest).
