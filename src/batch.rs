@@ -294,7 +294,7 @@ impl<A, T: Scalar> Column<A, T> {
 }
 
 /// Why [`Column::try_normalize_slice`] could not normalise every column.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct NormalizeSliceError {
     /// The first column that could not be normalised.
     pub index: usize,

@@ -28,14 +28,7 @@
 /// assert!(same(&State::<S> { x: Column::e1() }));
 /// ```
 pub trait Frame:
-    Copy
-    + core::fmt::Debug
-    + Eq
-    + Ord
-    + core::hash::Hash
-    + Send
-    + Sync
-    + 'static
+    Copy + core::fmt::Debug + Eq + Ord + core::hash::Hash + Send + Sync + 'static
 {
     /// The base's symbol, used when printing in the notation: `"s"` prints
     /// as the index of x̄^s and E^s_r.

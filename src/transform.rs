@@ -165,3 +165,11 @@ impl<S: Frame, R: Frame, T: fmt::Display> Notation for Transform<S, R, T> {
         write_latex_columns(f, &self.columns)
     }
 }
+
+impl<S, R, T: Scalar> Default for Transform<S, R, T> {
+    /// E^s_r = I, as [`Rotation`](crate::Rotation) and
+    /// [`EulerParameters`](crate::EulerParameters) default to the identity.
+    fn default() -> Self {
+        Self::identity()
+    }
+}

@@ -73,7 +73,7 @@ display_by_notation!(Column<A>);
 display_by_notation!(Row<A>);
 
 /// Why a column could not be normalised to unit length.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum NormalizeError {
     /// Every element is zero: the column has no direction.
     Zero,

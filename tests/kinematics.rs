@@ -1504,3 +1504,32 @@ fn huge_axis_rates_stay_finite_or_are_refused() {
         Err(AxisAngleError::NonFiniteRate)
     );
 }
+
+/// The axis-rate error names its cause as `source`, and the fieldless
+/// errors can key a set.
+#[test]
+fn axis_rate_error_source_and_hashable_errors() {
+    use std::error::Error as _;
+    let e: AxisRateError<f64> = AxisRateError::AxisAngle(AxisAngleError::ZeroAxis);
+    let source = e.source().expect("a source");
+    assert_eq!(
+        source.downcast_ref::<AxisAngleError>(),
+        Some(&AxisAngleError::ZeroAxis)
+    );
+    assert!(AxisRateError::<f64>::NonFiniteAngularVelocity
+        .source()
+        .is_none());
+    let set: std::collections::HashSet<AxisAngleError> = [
+        AxisAngleError::ZeroAxis,
+        AxisAngleError::ZeroAxis,
+        AxisAngleError::NonFiniteRate,
+    ]
+    .into();
+    assert_eq!(set.len(), 2);
+    let normalize: std::collections::HashSet<hassenpflug::NormalizeError> = [
+        hassenpflug::NormalizeError::Zero,
+        hassenpflug::NormalizeError::NotFinite,
+    ]
+    .into();
+    assert_eq!(normalize.len(), 2);
+}

@@ -1144,3 +1144,9 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn transform_defaults_to_the_identity() {
+    assert_eq!(Transform::<S, R>::default(), Transform::identity());
+    assert_eq!(Transform::<S, R>::default().to_rows(), IDENTITY);
+}

@@ -53,7 +53,14 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for AxisRateError<T> {
     }
 }
 
-impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for AxisRateError<T> {}
+impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for AxisRateError<T> {
+    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
+        match self {
+            Self::AxisAngle(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
 /// A rotation E^s_r = R̄(ϑ, ā) (2.3) with the rates of its angle and axis:
 /// the state of the kinematic equations (3.16)–(3.20).

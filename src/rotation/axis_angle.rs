@@ -9,7 +9,7 @@ use crate::scalar::lit;
 use crate::{Column, NormalizeError, Rotation, Scalar};
 
 /// Why an axis and an angle (or a rotation vector) do not make a rotation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum AxisAngleError {
     /// The axis is the zero column: it has no direction.
     ZeroAxis,
