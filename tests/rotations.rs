@@ -624,3 +624,18 @@ mod accuracy {
         assert!(axes > CASES / 2);
     }
 }
+
+/// A finite rotation vector whose length overflows: exp gives NaN, as its
+/// docs say, and try_exp refuses it; one of length f64::MAX along an axis is
+/// a rotation (about ē_1 here, so the first row stays (1, 0, 0)).
+#[test]
+fn exp_of_a_vector_whose_length_overflows() {
+    let m = f64::MAX;
+    let r = Rotation::<S>::exp(Column::new(m, m, m));
+    assert!(r.to_rows().iter().flatten().all(|x| x.is_nan()));
+    assert!(!r.is_finite());
+    assert!(Rotation::<S>::try_exp(Column::new(m, m, m)).is_err());
+    let about_e1 = Rotation::<S>::exp(Column::new(m, 0.0, 0.0));
+    assert_eq!(about_e1.to_rows()[0], [1.0, 0.0, 0.0]);
+    assert!(about_e1.orthonormality_error() <= 4.0 * EPS);
+}

@@ -119,7 +119,7 @@ pub const EARTH_ROTATION: AngularVelocity<Ecef, Eci, Ecef> =
 ///
 /// UT1 differs from UTC by less than 0.9 s (IERS Bulletin A gives
 /// UT1 − UTC); using UTC instead turns the Earth by up to 6.6 × 10⁻⁵ rad,
-/// 400 m at the equator.
+/// 400 m at the equator. A NaN or infinite time gives NaN.
 ///
 /// ```
 /// use hassenpflug_frames::earth::rotation_angle;
@@ -145,7 +145,8 @@ pub fn rotation_angle(ut1_days: f64) -> f64 {
 /// ```
 ///
 /// (the IERS R₃(−θ)). See [`Eci`] for what it approximates; θ comes from
-/// [`rotation_angle`].
+/// [`rotation_angle`]. A NaN or infinite θ gives a NaN matrix
+/// ([`Transform::is_finite`] is false).
 #[must_use]
 pub fn eci_from_ecef(theta: f64) -> Transform<Eci, Ecef> {
     let (s, c) = Float::sin_cos(theta);

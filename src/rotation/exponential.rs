@@ -16,8 +16,9 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// divides 0 by 0 or loses digits to 1 − cos ϑ. Every element is within
     /// 4 ε of the exact rotation.
     ///
-    /// A vector with a NaN or infinite element gives a matrix of NaN; use
-    /// [`try_exp`](Self::try_exp) for an error instead.
+    /// A vector with a NaN or infinite element, or one whose length ϑ
+    /// overflows (elements near the largest finite number), gives a matrix
+    /// of NaN; use [`try_exp`](Self::try_exp) for an error instead.
     ///
     /// ```
     /// use hassenpflug::{Column, Rotation};
