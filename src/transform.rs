@@ -167,7 +167,7 @@ impl<S: Frame, R: Frame, T: fmt::Display> Notation for Transform<S, R, T> {
 }
 
 impl<S, R, T: Scalar> Default for Transform<S, R, T> {
-    /// E^s_r = I, as [`Rotation`](crate::Rotation) and
+    /// E^s_r = I, as [`Rotation`] and
     /// [`EulerParameters`](crate::EulerParameters) default to the identity.
     fn default() -> Self {
         Self::identity()
