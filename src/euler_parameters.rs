@@ -60,6 +60,7 @@ pub struct EulerParametersRate<S, R, T = f64> {
 
 /// Why an array is not a set of Euler parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum EulerParametersError<T> {
     /// Component `index` (0 for q0) is NaN or infinite.
     NotFinite {

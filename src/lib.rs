@@ -110,6 +110,11 @@
 //!   ([`TOLERANCE_IN_EPSILON`]).
 //! - **Escape hatches** are named: `retag` changes tags without arithmetic,
 //!   `from_rows_unchecked` skips the rotation check.
+//! - **Bad input** gives an error value, never a panic (the documented
+//!   exceptions are indexing out of range and slices of unequal length);
+//!   the infallible numerical functions give NaN for NaN input, and
+//!   `is_finite` tells. The error enums are `#[non_exhaustive]`: match them
+//!   with a `_` arm, so that a later release may add a case.
 //!
 //! ## Features
 //!

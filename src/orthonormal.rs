@@ -30,6 +30,7 @@ pub fn default_tolerance<T: Scalar>() -> T {
 
 /// Why a matrix is not a transformation E^s_r (or a rotation R̄).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum RotationMatrixError<T> {
     /// The element in `row`, `column` (from 0) is NaN or infinite.
     NotFinite {

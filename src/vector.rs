@@ -74,6 +74,7 @@ display_by_notation!(Row<A>);
 
 /// Why a column could not be normalised to unit length.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum NormalizeError {
     /// Every element is zero: the column has no direction.
     Zero,

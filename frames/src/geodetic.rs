@@ -59,6 +59,7 @@ pub struct Geodetic {
 
 /// Why coordinates do not make a [`Geodetic`] point.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum GeodeticError {
     /// The latitude (radians) is NaN or |φ| > π/2.
     Latitude(f64),

@@ -22,6 +22,7 @@ pub fn axis_rate_threshold<T: Scalar>() -> T {
 
 /// Why (3.20) cannot give the rate of the axis.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum AxisRateError<T> {
     /// The angle is within the singularity of (3.20) at ϑ = 0, ±2π:
     /// |sin(ϑ/2)| is below [`axis_rate_threshold`].

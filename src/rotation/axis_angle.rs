@@ -10,6 +10,7 @@ use crate::{Column, NormalizeError, Rotation, Scalar};
 
 /// Why an axis and an angle (or a rotation vector) do not make a rotation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum AxisAngleError {
     /// The axis is the zero column: it has no direction.
     ZeroAxis,
