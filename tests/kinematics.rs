@@ -1533,3 +1533,12 @@ fn axis_rate_error_source_and_hashable_errors() {
     .into();
     assert_eq!(normalize.len(), 2);
 }
+
+#[test]
+fn is_finite_on_rates() {
+    assert!(AngularVelocity::<R, S, R>::new(1.0, 2.0, 3.0).is_finite());
+    assert!(!AngularVelocity::<R, S, R>::new(1.0, f64::NAN, 3.0).is_finite());
+    assert!(!AngularAcceleration::<R, S, R>::new(f64::INFINITY, 0.0, 0.0).is_finite());
+    assert!(Velocity::<S, S>::of_components(Column::e1()).is_finite());
+    assert!(!Velocity::<S, S>::of_components(Column::new(0.0, 0.0, f64::NAN)).is_finite());
+}

@@ -119,6 +119,12 @@ macro_rules! three_base_vector {
             pub fn norm(self) -> T {
                 crate::mat3::norm(&self.components)
             }
+
+            /// True when every element is finite.
+            #[must_use]
+            pub fn is_finite(self) -> bool {
+                self.components.iter().all(|x| x.is_finite())
+            }
         }
 
         /// E^f_e · ω̄^e = ω̄^f: the same vector expressed in another base.

@@ -125,6 +125,12 @@ impl<A, W, N, T: Scalar> Derivative<A, W, N, T> {
     pub fn norm(self) -> T {
         crate::mat3::norm(&self.components)
     }
+
+    /// True when every element is finite.
+    #[must_use]
+    pub fn is_finite(self) -> bool {
+        self.components.iter().all(|x| x.is_finite())
+    }
 }
 
 impl<A, N, T: Scalar> Derivative<A, A, N, T> {
