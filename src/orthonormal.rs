@@ -304,6 +304,12 @@ macro_rules! rotation_matrix_api {
             /// As `try_from_rows`, with your own `tolerance` on
             /// max |(E·Eᵀ − I)_ij| (and twice it on |det E − 1|).
             ///
+            /// The tolerance is yours to choose well: a NaN one accepts
+            /// nothing (every matrix is `NotOrthonormal`), and one of 1 or
+            /// more accepts matrices that are no rotation (a reflection has
+            /// |det E − 1| = 2). Rounding needs a few ε, text with n
+            /// significant digits about 10⁻ⁿ.
+            ///
             /// # Errors
             /// As `try_from_rows`.
             pub fn try_from_rows_within(
