@@ -1150,3 +1150,16 @@ fn transform_defaults_to_the_identity() {
     assert_eq!(Transform::<S, R>::default(), Transform::identity());
     assert_eq!(Transform::<S, R>::default().to_rows(), IDENTITY);
 }
+
+/// A NaN tolerance accepts nothing, and a tolerance of 1 accepts a
+/// reflection, as `try_from_rows_within` warns.
+#[test]
+fn try_from_rows_within_takes_the_tolerance_at_its_word() {
+    assert!(matches!(
+        Transform::<S, R>::try_from_rows_within(IDENTITY, f64::NAN),
+        Err(RotationMatrixError::NotOrthonormal { .. })
+    ));
+    let reflection = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+    assert!(Transform::<S, R>::try_from_rows_within(reflection, 1.0).is_ok());
+    assert!(Transform::<S, R>::try_from_rows(reflection).is_err());
+}
