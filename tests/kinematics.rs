@@ -1542,3 +1542,26 @@ fn is_finite_on_rates() {
     assert!(Velocity::<S, S>::of_components(Column::e1()).is_finite());
     assert!(!Velocity::<S, S>::of_components(Column::new(0.0, 0.0, f64::NAN)).is_finite());
 }
+
+/// Two samples of one ω_rs: `lerp` between them and a scalar division, with
+/// the bases kept (`+` chains subscripts, so it cannot average them).
+#[test]
+fn samples_of_one_angular_velocity_interpolate() {
+    let w0 = AngularVelocity::<R, S, R>::new(1.0, 2.0, -4.0);
+    let w1 = AngularVelocity::<R, S, R>::new(3.0, -2.0, 0.0);
+    assert_eq!(w0.lerp(w1, 0.0), w0);
+    assert_eq!(w0.lerp(w1, 1.0), w1);
+    let mid: AngularVelocity<R, S, R> = w0.lerp(w1, 0.5);
+    assert_eq!(mid.to_array(), [2.0, 0.0, -2.0]);
+    assert_eq!((w1 / 2.0).to_array(), [1.5, -1.0, 0.0]);
+    // The ends exactly, even where a + t(b − a) would miss: 1e16 and 1.
+    let (big, one) = (
+        AngularVelocity::<R, S, R>::new(1e16, 0.0, 0.0),
+        AngularVelocity::<R, S, R>::new(1.0, 0.0, 0.0),
+    );
+    assert_eq!(big.lerp(one, 1.0), one);
+    assert_eq!(big.lerp(one, 0.0), big);
+    let a = AngularAcceleration::<R, S, R>::new(2.0, 4.0, 6.0);
+    assert_eq!(a.lerp(a * 3.0, 0.25).to_array(), [3.0, 6.0, 9.0]);
+    assert_eq!((a / 4.0).to_array(), [0.5, 1.0, 1.5]);
+}

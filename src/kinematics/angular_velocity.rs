@@ -153,6 +153,29 @@ macro_rules! three_base_vector {
                 Self::from_array(crate::impls::vector::scale(self.components, k))
             }
         }
+
+        /// Each element divided by a scalar, with the same bases.
+        impl<R, S, E, T: Scalar> core::ops::Div<T> for $ty<R, S, E, T> {
+            type Output = Self;
+            #[inline]
+            fn div(self, k: T) -> Self {
+                Self::from_array(crate::impls::vector::div(self.components, k))
+            }
+        }
+
+        impl<R, S, E, T: Scalar> $ty<R, S, E, T> {
+            #[doc = concat!("(1 − t) · self + t · other: the ", $what, " of the same bases")]
+            /// between two samples, at t = 0 `self` and at t = 1 `other`
+            /// (`+` chains the subscripts, ω_qr + ω_rs = ω_qs, so it cannot
+            /// average two samples of one ω_rs).
+            #[must_use]
+            pub fn lerp(self, other: Self, t: T) -> Self {
+                let (a, b) = (self.components, other.components);
+                // Not a + t(b − a), which can miss b at t = 1.
+                let s = T::one() - t;
+                Self::from_array(core::array::from_fn(|i| s * a[i] + t * b[i]))
+            }
+        }
     };
 }
 
