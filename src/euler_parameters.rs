@@ -222,10 +222,11 @@ use quaternion_kernel::dot4;
 /// norm if q0² + q̲·q̄ is more than 4 ε from 1: the norm every
 /// `EulerParameters` built by a checked constructor keeps.
 fn nearly_unit<T: Scalar>(q: [T; 4]) -> [T; 4] {
-    if (dot4(&q, &q) - T::one()).abs() <= lit::<T>(4.0) * T::epsilon() {
+    let n2 = dot4(&q, &q);
+    if (n2 - T::one()).abs() <= lit::<T>(4.0) * T::epsilon() {
         return q;
     }
-    let norm = dot4(&q, &q).sqrt();
+    let norm = n2.sqrt();
     q.map(|x| x / norm)
 }
 
@@ -243,7 +244,7 @@ fn normalized_rescaled<T: Scalar>(q: [T; 4]) -> Result<[T; 4], EulerParametersEr
     if let Some(index) = q.iter().position(|x| !x.is_finite()) {
         return Err(EulerParametersError::NotFinite { index });
     }
-    let scale = q.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+    let scale = mat3::largest_abs(&q);
     if scale == T::zero() {
         return Err(EulerParametersError::Zero);
     }

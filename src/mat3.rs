@@ -100,12 +100,15 @@ pub(crate) fn cofactor<T: Scalar>(m: &M3<T>) -> M3<T> {
     ]
 }
 
+/// max |xᵢ|: the scale by which the rescaling paths divide.
+#[inline]
+pub(crate) fn largest_abs<'a, T: Scalar + 'a>(xs: impl IntoIterator<Item = &'a T>) -> T {
+    xs.into_iter().fold(T::zero(), |m, x| m.max(x.abs()))
+}
+
 /// The Frobenius norm, computed without overflow for finite entries.
 pub(crate) fn frobenius<T: Scalar>(m: &M3<T>) -> T {
-    let scale = m
-        .iter()
-        .flatten()
-        .fold(T::zero(), |acc, x| acc.max(x.abs()));
+    let scale = largest_abs(m.iter().flatten());
     if scale == T::zero() || !scale.is_finite() {
         return scale;
     }
@@ -145,7 +148,7 @@ fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
     if c.iter().any(|x| x.is_nan()) {
         return T::nan();
     }
-    let m = c.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+    let m = largest_abs(c);
     if m == T::zero() || m.is_infinite() {
         return m;
     }
@@ -193,7 +196,7 @@ fn try_normalize_rescaled<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> 
     if !crate::impls::vector::is_finite(&c) {
         return Err(NormalizeError::NotFinite);
     }
-    let m = c.iter().fold(T::zero(), |m, x| m.max(x.abs()));
+    let m = largest_abs(&c);
     if m == T::zero() {
         return Err(NormalizeError::Zero);
     }
@@ -215,7 +218,7 @@ pub(crate) fn try_inverse<T: Scalar>(m: &M3<T>) -> Option<M3<T>> {
     if !crate::impls::matrix::is_finite(m) {
         return None;
     }
-    let k = m.iter().flatten().fold(T::zero(), |a, x| a.max(x.abs()));
+    let k = largest_abs(m.iter().flatten());
     if k == T::zero() {
         return None;
     }

@@ -143,7 +143,7 @@ pub(crate) fn check<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<(), RotationMa
 /// polar decomposition — with applications", SIAM J. Sci. Stat. Comput. 7).
 pub(crate) fn nearest_rotation<T: Scalar>(m: &M3<T>) -> Result<M3<T>, RotationMatrixError<T>> {
     check_finite(m)?;
-    let largest = largest_element(m);
+    let largest = mat3::largest_abs(m.iter().flatten());
     if largest == T::zero() {
         return Err(RotationMatrixError::Degenerate {
             determinant: T::zero(),
@@ -170,7 +170,7 @@ pub(crate) fn nearest_rotation<T: Scalar>(m: &M3<T>) -> Result<M3<T>, RotationMa
         if scaling {
             // γ·q below does not depend on q's scale; this keeps det q in
             // range when q is far from orthonormal (diag(1, 1, 10⁻³⁰⁰)).
-            let largest = largest_element(&q);
+            let largest = mat3::largest_abs(q.iter().flatten());
             if !in_range(largest) {
                 q = mat3::map_m(q, |x| x / largest);
             }
@@ -201,11 +201,6 @@ pub(crate) fn nearest_rotation<T: Scalar>(m: &M3<T>) -> Result<M3<T>, RotationMa
     Ok(q)
 }
 
-/// max |m_ij|.
-fn largest_element<T: Scalar>(m: &M3<T>) -> T {
-    m.iter().flatten().fold(T::zero(), |a, x| a.max(x.abs()))
-}
-
 /// Whether a product of three elements of at most `largest` stays well
 /// inside the range: largest³ neither overflows nor comes near the
 /// subnormals.
@@ -229,7 +224,7 @@ fn clearly_positive<T: Scalar>(m: &M3<T>) -> bool {
     let magnitude = a[0][0] * (a[1][1] * a[2][2] + a[1][2] * a[2][1])
         + a[0][1] * (a[1][2] * a[2][0] + a[1][0] * a[2][2])
         + a[0][2] * (a[1][0] * a[2][1] + a[1][1] * a[2][0]);
-    let largest = largest_element(m);
+    let largest = mat3::largest_abs(m.iter().flatten());
     determinant > lit::<T>(8.0) * T::epsilon() * magnitude
         && determinant >= T::min_positive_value() * largest * largest * largest
 }

@@ -190,10 +190,7 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
         if !perpendicular.is_finite() {
             // ā·ȧ overflowed (ȧ near the largest finite numbers): the same
             // on ȧ scaled to a largest element of 1, scaled back.
-            let scale = rate
-                .to_array()
-                .iter()
-                .fold(T::zero(), |m, x| m.max(x.abs()));
+            let scale = crate::mat3::largest_abs(rate.as_array());
             perpendicular = perpendicular_part(rate / scale, axis) * scale;
             if !perpendicular.is_finite() {
                 return Err(AxisAngleError::NonFiniteRate);
