@@ -6,13 +6,13 @@
 //! Two layouts:
 //!
 //! - **Slices of columns** (`&[Column<R>]`, an array of structures): what a
-//!   program already holds. [`Transform::apply_to_slice`] and the others
+//!   program already holds. [`Transform::apply_to_slice`](crate::Transform::apply_to_slice) and the others
 //!   below give, element for element, the same bits as `e * x` in a loop.
 //! - **[`Columns<A, N>`]**, a structure of arrays: the N first elements in
 //!   one array, the second in another, the third in a third, so that the
 //!   compiler turns each row of E^s_r · x̄^r into whole-register
 //!   multiply-adds, four columns at a time with AVX2 for `f64`.
-//!   [`Transform::apply_to_columns`] is the fast path for large batches of
+//!   [`Transform::apply_to_columns`](crate::Transform::apply_to_columns) is the fast path for large batches of
 //!   one transformation; `benches/README.md` has the figures.
 //!
 //! ```
@@ -49,247 +49,48 @@
 //! ```
 
 use core::fmt;
-use core::marker::PhantomData;
 
 use crate::frame::Tags;
-use crate::mat3;
-use crate::{Column, EulerParameters, NormalizeError, Rotation, Scalar, Transform};
+use crate::impls::{tagged, Data};
+use crate::kernel::batch::Soa;
+use crate::kernel::matrix::{self, M3};
+use crate::{Column, NormalizeError, Scalar};
+#[cfg(test)]
+use crate::{EulerParameters, Transform};
 
 /// Panics with the two lengths unless they are equal, as
 /// `copy_from_slice` does.
 #[inline]
 #[track_caller]
-fn same_length(input: usize, output: usize) {
+pub(crate) fn same_length(input: usize, output: usize) {
     assert!(
         input == output,
         "batch: {input} input columns but room for {output} results"
     );
 }
 
-/// `m · x` for every column of a slice, by the crate's own kernel
-/// (the arithmetic of `*`, in the same order): the shared body of the
-/// slice functions below.
+/// `M · x̄` for every column of a slice, by the kernel of `*` (the same
+/// arithmetic in the same order): the shared body of the slice methods.
 #[inline(always)]
-fn mul_vec_slice<A, B, T: Scalar>(
-    columns: &[[T; 3]; 3],
+pub(crate) fn mul_vec_slice<A, B, T: Scalar>(
+    m: &M3<T>,
     input: &[Column<A, T>],
     output: &mut [Column<B, T>],
 ) {
     for (x, y) in input.iter().zip(output.iter_mut()) {
-        *y = Column::from_array(mat3::vec_mul(x.as_array(), columns));
+        *y = Column::from_data(matrix::mul_vec(m, &x.components));
     }
 }
 
-/// Eᵀ · x̄ for every column, E given by its columns: the dot products of x̄
-/// with the columns.
+/// `Mᵀ · x̄` for every column: the dot products of x̄ with M's columns.
 #[inline(always)]
-fn transpose_mul_vec_slice<A, B, T: Scalar>(
-    columns: &[[T; 3]; 3],
+pub(crate) fn transpose_mul_vec_slice<A, B, T: Scalar>(
+    m: &M3<T>,
     input: &[Column<A, T>],
     output: &mut [Column<B, T>],
 ) {
     for (x, y) in input.iter().zip(output.iter_mut()) {
-        *y = Column::from_array(mat3::mul_vec(columns, x.as_array()));
-    }
-}
-
-impl<S, R, T: Scalar> Transform<S, R, T> {
-    /// x̄^s_i = E^s_r · x̄^r_i (1.13) for every column of `input`, written to
-    /// the same place in `output`. Each result has the same bits as
-    /// `self * input[i]`.
-    ///
-    /// # Panics
-    /// If the two slices differ in length.
-    #[inline]
-    #[track_caller]
-    pub fn apply_to_slice(&self, input: &[Column<R, T>], output: &mut [Column<S, T>]) {
-        same_length(input.len(), output.len());
-        mul_vec_slice(&self.columns, input, output);
-    }
-
-    /// x̄^r_i = E^r_s · x̄^s_i = [E^s_r]ᵀ · x̄^s_i (1.15) for every column of
-    /// `input`: the inverse transformation, without forming it first. Each
-    /// result has the same bits as `self.transpose() * input[i]`.
-    ///
-    /// # Panics
-    /// If the two slices differ in length.
-    #[inline]
-    #[track_caller]
-    pub fn transpose_apply_to_slice(&self, input: &[Column<S, T>], output: &mut [Column<R, T>]) {
-        same_length(input.len(), output.len());
-        transpose_mul_vec_slice(&self.columns, input, output);
-    }
-
-    /// x̄^s_i = E^s_r · x̄^r_i (1.13) for the N columns of a structure of
-    /// arrays: the form that the compiler vectorises, four `f64` columns
-    /// per AVX2 instruction. Each result has the same bits as
-    /// `self * input.column(i)`.
-    #[inline]
-    pub fn apply_to_columns<const N: usize>(
-        &self,
-        input: &Columns<R, N, T>,
-        output: &mut Columns<S, N, T>,
-    ) {
-        soa_mul_vec(&crate::mat3::transposed(self.columns), input, output);
-    }
-
-    /// As [`apply_to_columns`](Self::apply_to_columns), with each row's
-    /// dot product formed by fused multiply-adds, E_i1 x1 + E_i2 x2 + E_i3 x3
-    /// rounded twice instead of five times, where the build has them
-    /// (`std` and the `fma` target feature, for example
-    /// `-C target-cpu=x86-64-v3`): about a quarter faster, and at least as
-    /// accurate, but not the bits of `self * x`. Without FMA it is
-    /// `apply_to_columns`.
-    #[inline]
-    pub fn apply_to_columns_fused<const N: usize>(
-        &self,
-        input: &Columns<R, N, T>,
-        output: &mut Columns<S, N, T>,
-    ) {
-        soa_mul_vec_fused(&crate::mat3::transposed(self.columns), input, output);
-    }
-}
-
-impl<S, T: Scalar> Rotation<S, T> {
-    /// x̄_{R,i}^s = R̄ · x̄^s_i (1.19) for every column of `input`, written to
-    /// the same place in `output`. Each result has the same bits as
-    /// `self * input[i]`.
-    ///
-    /// # Panics
-    /// If the two slices differ in length.
-    #[inline]
-    #[track_caller]
-    pub fn apply_to_slice(&self, input: &[Column<S, T>], output: &mut [Column<S, T>]) {
-        same_length(input.len(), output.len());
-        mul_vec_slice(&self.columns, input, output);
-    }
-
-    /// x̄^s_i ← R̄ · x̄^s_i (1.19): every column of the slice rotated where
-    /// it lies.
-    #[inline]
-    pub fn apply_in_place(&self, columns: &mut [Column<S, T>]) {
-        let m = &self.columns;
-        for x in columns {
-            *x = Column::from_array(mat3::vec_mul(x.as_array(), m));
-        }
-    }
-
-    /// x̄_{R,i}^s = R̄ · x̄^s_i (1.19) for the N columns of a structure of
-    /// arrays, as [`Transform::apply_to_columns`].
-    #[inline]
-    pub fn apply_to_columns<const N: usize>(
-        &self,
-        input: &Columns<S, N, T>,
-        output: &mut Columns<S, N, T>,
-    ) {
-        soa_mul_vec(&crate::mat3::transposed(self.columns), input, output);
-    }
-
-    /// As [`apply_to_columns`](Self::apply_to_columns), by fused
-    /// multiply-adds where the build has them, as
-    /// [`Transform::apply_to_columns_fused`]: not the bits of `self * x`.
-    #[inline]
-    pub fn apply_to_columns_fused<const N: usize>(
-        &self,
-        input: &Columns<S, N, T>,
-        output: &mut Columns<S, N, T>,
-    ) {
-        soa_mul_vec_fused(&crate::mat3::transposed(self.columns), input, output);
-    }
-}
-
-impl<S, R, T: Scalar> EulerParameters<S, R, T> {
-    /// x̄^s_i = E^s_r · x̄^r_i for every column of `input`, with E^s_r formed
-    /// once from the parameters by (4.3) and then applied as a matrix: 15
-    /// flops per column instead of the 30 of [`rotate`](Self::rotate).
-    /// The results agree with `self.rotate(input[i])` to a few ε, not bit
-    /// for bit.
-    ///
-    /// # Panics
-    /// If the two slices differ in length.
-    #[inline]
-    #[track_caller]
-    pub fn rotate_slice(&self, input: &[Column<R, T>], output: &mut [Column<S, T>]) {
-        self.to_transform().apply_to_slice(input, output);
-    }
-}
-
-impl<A, T: Scalar> Column<A, T> {
-    /// The unit column x̄_i / ‖x̄_i‖ of every column of `input`, written to
-    /// the same place in `output`. A column that
-    /// [`try_normalize`](Column::try_normalize) accepts gets the same bits
-    /// as from it. A column that it refuses (zero, or with a NaN or
-    /// infinite element) is copied unchanged, and the error names the
-    /// first one and counts them, so nothing is lost.
-    ///
-    /// It works in two passes. The first divides every column by its norm
-    /// in a loop without branches, which the compiler vectorises, and
-    /// notes in one flag whether every sum of squares was well inside the
-    /// range. Only if one was not does a second pass redo those columns
-    /// the way `try_normalize` does, rescaling. A loop of `try_normalize`
-    /// does not vectorise, because of that branch: this is about 1.5 times
-    /// faster (`benches/README.md`).
-    ///
-    /// ```
-    /// use hassenpflug::{batch::NormalizeSliceError, Column, NormalizeError};
-    /// hassenpflug::frame! { pub S; }
-    /// let x = [
-    ///     Column::<S>::new(3.0, 4.0, 0.0),
-    ///     Column::zero(),
-    ///     Column::new(0.0, 1e-300, 0.0),
-    /// ];
-    /// let mut unit = [Column::zero(); 3];
-    /// let result = Column::try_normalize_slice(&x, &mut unit);
-    /// assert_eq!(
-    ///     result,
-    ///     Err(NormalizeSliceError { index: 1, error: NormalizeError::Zero, refused: 1 })
-    /// );
-    /// assert_eq!(unit[0].to_array(), [0.6, 0.8, 0.0]);
-    /// assert_eq!(unit[1], x[1]);
-    /// assert_eq!(unit[2].to_array(), [0.0, 1.0, 0.0]);
-    /// ```
-    ///
-    /// # Errors
-    /// [`NormalizeSliceError`] if any column cannot be normalised; every
-    /// other column is normalised all the same.
-    ///
-    /// # Panics
-    /// If the two slices differ in length.
-    #[track_caller]
-    pub fn try_normalize_slice(
-        input: &[Self],
-        output: &mut [Self],
-    ) -> Result<(), NormalizeSliceError> {
-        same_length(input.len(), output.len());
-        let mut all_well_scaled = true;
-        for (x, y) in input.iter().zip(output.iter_mut()) {
-            let n2 = mat3::dot(&x.components, &x.components);
-            all_well_scaled &= mat3::well_scaled_branch_free(n2);
-            *y = Self::from_array(crate::impls::vector::div(x.components, n2.sqrt()));
-        }
-        if all_well_scaled {
-            return Ok(());
-        }
-        let mut refused: Option<NormalizeSliceError> = None;
-        for (index, (x, y)) in input.iter().zip(output.iter_mut()).enumerate() {
-            if mat3::well_scaled(mat3::dot(&x.components, &x.components)) {
-                continue;
-            }
-            match x.try_normalize() {
-                Ok(unit) => *y = unit,
-                Err(error) => {
-                    *y = *x;
-                    refused
-                        .get_or_insert(NormalizeSliceError {
-                            index,
-                            error,
-                            refused: 0,
-                        })
-                        .refused += 1;
-                }
-            }
-        }
-        refused.map_or(Ok(()), Err)
+        *y = Column::from_data(matrix::transpose_mul_vec(m, &x.components));
     }
 }
 
@@ -324,54 +125,11 @@ impl core::error::Error for NormalizeSliceError {
     }
 }
 
-/// `m · x` for each of the N columns of a structure of arrays: each
-/// column's three elements are read once and its three results written
-/// once, and each result is the row's dot product in the order of
-/// `mat3::mul_vec`; the loop has no shuffles, so the vectoriser runs it
-/// four columns to an AVX2 register.
-#[inline(always)]
-fn soa_mul_vec<A, B, const N: usize, T: Scalar>(
-    m: &[[T; 3]; 3],
-    input: &Columns<A, N, T>,
-    output: &mut Columns<B, N, T>,
-) {
-    let (x, y, z) = (&input.x, &input.y, &input.z);
-    let (ox, oy, oz) = (&mut output.x, &mut output.y, &mut output.z);
-    let row = |r: &[T; 3], i: usize| r[0] * x[i] + r[1] * y[i] + r[2] * z[i];
-    for i in 0..N {
-        ox[i] = row(&m[0], i);
-        oy[i] = row(&m[1], i);
-        oz[i] = row(&m[2], i);
-    }
-}
-
-/// As `soa_mul_vec`, by fused multiply-adds where the build has them.
-#[inline(always)]
-fn soa_mul_vec_fused<A, B, const N: usize, T: Scalar>(
-    m: &[[T; 3]; 3],
-    input: &Columns<A, N, T>,
-    output: &mut Columns<B, N, T>,
-) {
-    #[cfg(all(feature = "std", target_feature = "fma"))]
-    {
-        let (x, y, z) = (&input.x, &input.y, &input.z);
-        let (ox, oy, oz) = (&mut output.x, &mut output.y, &mut output.z);
-        let row = |r: &[T; 3], i: usize| r[2].mul_add(z[i], r[1].mul_add(y[i], r[0] * x[i]));
-        for i in 0..N {
-            ox[i] = row(&m[0], i);
-            oy[i] = row(&m[1], i);
-            oz[i] = row(&m[2], i);
-        }
-    }
-    #[cfg(not(all(feature = "std", target_feature = "fma")))]
-    soa_mul_vec(m, input, output);
-}
-
 /// N columns x̄^a_1 … x̄^a_N of one base a, stored as a structure of arrays:
 /// the first elements of all N columns in one array, the second in another,
 /// the third in a third.
 ///
-/// The layout that lets [`Transform::apply_to_columns`] run at the speed of
+/// The layout that lets [`Transform::apply_to_columns`](crate::Transform::apply_to_columns) run at the speed of
 /// the floating-point units. It is `3 · N · size_of::<T>()` bytes (rounded
 /// up to 64), held by value: for large N put it in a `Box`, or process a
 /// long stream in chunks of a few hundred columns, which also keeps it in
@@ -380,37 +138,17 @@ fn soa_mul_vec_fused<A, B, const N: usize, T: Scalar>(
 /// loop of 256 columns measured 16 % slower.
 #[repr(C, align(64))]
 pub struct Columns<A, const N: usize, T = f64> {
-    x: [T; N],
-    y: [T; N],
-    z: [T; N],
-    base: Tags<A>,
+    pub(crate) data: Soa<T, N>,
+    tags: Tags<A>,
 }
 
-impl<A, const N: usize, T: Copy> Clone for Columns<A, N, T> {
-    #[inline]
-    fn clone(&self) -> Self {
-        *self
+impl<T: fmt::Debug, const N: usize> Data<T> for Soa<T, N> {
+    fn fmt_data(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self, f)
     }
 }
 
-impl<A, const N: usize, T: Copy> Copy for Columns<A, N, T> {}
-
-impl<A, const N: usize, T: PartialEq> PartialEq for Columns<A, N, T> {
-    fn eq(&self, other: &Self) -> bool {
-        self.x == other.x && self.y == other.y && self.z == other.z
-    }
-}
-
-impl<A, const N: usize, T: fmt::Debug> fmt::Debug for Columns<A, N, T> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "Columns<{}, {N}>", crate::frame::short_type_name::<A>())?;
-        f.debug_struct("")
-            .field("x", &self.x)
-            .field("y", &self.y)
-            .field("z", &self.z)
-            .finish()
-    }
-}
+tagged!(@generic Columns [A, const N: usize] [A, N], data: Soa<T, N>);
 
 impl<A, const N: usize, T> Columns<A, N, T> {
     /// The columns whose first, second and third elements are `x`, `y` and
@@ -418,47 +156,42 @@ impl<A, const N: usize, T> Columns<A, N, T> {
     #[must_use]
     #[inline]
     pub const fn from_arrays(x: [T; N], y: [T; N], z: [T; N]) -> Self {
-        Self {
-            x,
-            y,
-            z,
-            base: PhantomData,
-        }
+        Self::from_data(Soa { x, y, z })
     }
 
     /// The first elements of the N columns.
     #[must_use]
     #[inline]
     pub const fn x(&self) -> &[T; N] {
-        &self.x
+        &self.data.x
     }
 
     /// The second elements of the N columns.
     #[must_use]
     #[inline]
     pub const fn y(&self) -> &[T; N] {
-        &self.y
+        &self.data.y
     }
 
     /// The third elements of the N columns.
     #[must_use]
     #[inline]
     pub const fn z(&self) -> &[T; N] {
-        &self.z
+        &self.data.z
     }
 
     /// The three arrays `(x, y, z)`, to fill or change in place; the base
     /// stays a.
     #[inline]
     pub fn arrays_mut(&mut self) -> (&mut [T; N], &mut [T; N], &mut [T; N]) {
-        (&mut self.x, &mut self.y, &mut self.z)
+        (&mut self.data.x, &mut self.data.y, &mut self.data.z)
     }
 
     /// The three arrays `(x, y, z)`, by value.
     #[must_use]
     #[inline]
     pub fn into_arrays(self) -> ([T; N], [T; N], [T; N]) {
-        (self.x, self.y, self.z)
+        (self.data.x, self.data.y, self.data.z)
     }
 }
 
@@ -495,7 +228,7 @@ impl<A, const N: usize, T: Scalar> Columns<A, N, T> {
     #[must_use]
     #[inline]
     pub fn column(&self, i: usize) -> Column<A, T> {
-        Column::new(self.x[i], self.y[i], self.z[i])
+        Column::new(self.data.x[i], self.data.y[i], self.data.z[i])
     }
 
     /// Puts `column` in place `i` (from 0).
@@ -505,7 +238,7 @@ impl<A, const N: usize, T: Scalar> Columns<A, N, T> {
     #[inline]
     pub fn set_column(&mut self, i: usize, column: Column<A, T>) {
         let [x, y, z] = column.to_array();
-        (self.x[i], self.y[i], self.z[i]) = (x, y, z);
+        (self.data.x[i], self.data.y[i], self.data.z[i]) = (x, y, z);
     }
 }
 

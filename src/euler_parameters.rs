@@ -4,13 +4,11 @@
 //! same two bases and composing the same way.
 
 use core::fmt;
-use core::ops::Mul;
 
 use crate::frame::Tags;
+use crate::impls::tagged;
+use crate::kernel::quaternion::{self as quaternion_kernel, QuaternionFault};
 use crate::kinematics::AngularVelocity;
-use crate::mat3;
-use crate::rotation::quaternion_kernel;
-use crate::scalar::lit;
 use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform};
 
 /// The Euler parameters (q0, q̄) of the transformation E^s_r (4.2):
@@ -49,13 +47,13 @@ use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform
 /// ```
 pub struct EulerParameters<S, R, T = f64> {
     pub(crate) q: [T; 4],
-    pub(crate) bases: Tags<(S, R)>,
+    pub(crate) tags: Tags<(S, R)>,
 }
 
 /// The rate q̇ = (q̇0, q̇̄) of Euler parameters (4.13).
 pub struct EulerParametersRate<S, R, T = f64> {
     q: [T; 4],
-    bases: Tags<(S, R)>,
+    tags: Tags<(S, R)>,
 }
 
 /// Why an array is not a set of Euler parameters.
@@ -98,72 +96,26 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for EulerParametersError<T> {
 
 impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for EulerParametersError<T> {}
 
+impl<T> From<QuaternionFault<T>> for EulerParametersError<T> {
+    #[inline]
+    fn from(fault: QuaternionFault<T>) -> Self {
+        match fault {
+            QuaternionFault::NotFinite { index } => Self::NotFinite { index },
+            QuaternionFault::NotUnit {
+                deviation,
+                tolerance,
+            } => Self::NotUnit {
+                deviation,
+                tolerance,
+            },
+            QuaternionFault::Zero => Self::Zero,
+        }
+    }
+}
+
+/// The scalar-first and scalar-last views of four components.
 macro_rules! four_components {
     ($ty:ident) => {
-        impl<S, R, T: Copy> Clone for $ty<S, R, T> {
-            fn clone(&self) -> Self {
-                *self
-            }
-        }
-
-        impl<S, R, T: Copy> Copy for $ty<S, R, T> {}
-
-        impl<S, R, T: PartialEq> PartialEq for $ty<S, R, T> {
-            fn eq(&self, other: &Self) -> bool {
-                self.q == other.q
-            }
-        }
-
-        impl<S, R, T: fmt::Debug> fmt::Debug for $ty<S, R, T> {
-            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                let (s, r) = (
-                    crate::frame::short_type_name::<S>(),
-                    crate::frame::short_type_name::<R>(),
-                );
-                write!(f, "{}<{s}, {r}>", stringify!($ty))?;
-                f.write_str("(")?;
-                core::fmt::Debug::fmt(&self.q, f)?;
-                f.write_str(")")
-            }
-        }
-
-        impl<S, R, T> approx::AbsDiffEq for $ty<S, R, T>
-        where
-            T: Scalar + approx::AbsDiffEq<Epsilon = T>,
-        {
-            type Epsilon = T;
-            fn default_epsilon() -> T {
-                T::default_epsilon()
-            }
-            fn abs_diff_eq(&self, other: &Self, epsilon: T) -> bool {
-                crate::impls::elements::abs_diff_eq(&self.q, &other.q, epsilon)
-            }
-        }
-
-        impl<S, R, T> approx::RelativeEq for $ty<S, R, T>
-        where
-            T: Scalar + approx::RelativeEq<Epsilon = T>,
-        {
-            fn default_max_relative() -> T {
-                T::default_max_relative()
-            }
-            fn relative_eq(&self, other: &Self, epsilon: T, max_relative: T) -> bool {
-                crate::impls::elements::relative_eq(&self.q, &other.q, epsilon, max_relative)
-            }
-        }
-
-        impl<S, R, T> approx::UlpsEq for $ty<S, R, T>
-        where
-            T: Scalar + approx::UlpsEq<Epsilon = T>,
-        {
-            fn default_max_ulps() -> u32 {
-                T::default_max_ulps()
-            }
-            fn ulps_eq(&self, other: &Self, epsilon: T, max_ulps: u32) -> bool {
-                crate::impls::elements::ulps_eq(&self.q, &other.q, epsilon, max_ulps)
-            }
-        }
-
         impl<S, R, T> $ty<S, R, T> {
             /// The components `[q0, q1, q2, q3]`, scalar first.
             #[must_use]
@@ -184,6 +136,8 @@ macro_rules! four_components {
     };
 }
 
+tagged!(EulerParameters<S, R>, q: [T; 4]);
+tagged!(EulerParametersRate<S, R>, q: [T; 4]);
 four_components!(EulerParameters);
 four_components!(EulerParametersRate);
 
@@ -195,10 +149,7 @@ impl<S, R, T> EulerParameters<S, R, T> {
     #[must_use]
     #[inline]
     pub const fn from_array_unchecked(q: [T; 4]) -> Self {
-        Self {
-            q,
-            bases: core::marker::PhantomData,
-        }
+        Self::from_data(q)
     }
 }
 
@@ -207,91 +158,8 @@ impl<S, R, T> EulerParametersRate<S, R, T> {
     #[must_use]
     #[inline]
     pub const fn from_array(q: [T; 4]) -> Self {
-        Self {
-            q,
-            bases: core::marker::PhantomData,
-        }
+        Self::from_data(q)
     }
-}
-
-use quaternion_kernel::dot4;
-
-/// q / ‖q‖: directly when q·q is well scaled, else rescaled by max |q_i|.
-#[inline]
-/// `q`, checked finite and within the tolerance of unit, divided by its
-/// norm if q0² + q̲·q̄ is more than 4 ε from 1: the norm every
-/// `EulerParameters` built by a checked constructor keeps.
-fn nearly_unit<T: Scalar>(q: [T; 4]) -> [T; 4] {
-    let n2 = dot4(&q, &q);
-    if (n2 - T::one()).abs() <= lit::<T>(4.0) * T::epsilon() {
-        return q;
-    }
-    let norm = n2.sqrt();
-    q.map(|x| x / norm)
-}
-
-fn normalized<T: Scalar>(q: [T; 4]) -> Result<[T; 4], EulerParametersError<T>> {
-    let n2 = dot4(&q, &q);
-    if mat3::well_scaled(n2) {
-        let norm = n2.sqrt();
-        return Ok(q.map(|x| x / norm));
-    }
-    normalized_rescaled(q)
-}
-
-#[cold]
-fn normalized_rescaled<T: Scalar>(q: [T; 4]) -> Result<[T; 4], EulerParametersError<T>> {
-    if let Some(index) = q.iter().position(|x| !x.is_finite()) {
-        return Err(EulerParametersError::NotFinite { index });
-    }
-    let scale = mat3::largest_abs(&q);
-    if scale == T::zero() {
-        return Err(EulerParametersError::Zero);
-    }
-    let scaled = q.map(|x| x / scale);
-    let norm = dot4(&scaled, &scaled).sqrt();
-    Ok(scaled.map(|x| x / norm))
-}
-
-/// (cos(ϑ/2), (sin(ϑ/2) / ϑ) ū) with ϑ = ‖ū‖, canonical.
-#[inline]
-fn from_rotation_vector<T: Scalar>(u: [T; 3]) -> Result<[T; 4], AxisAngleError> {
-    // Both ways meet in (cos ϑ/2, sin(ϑ/2)/ϑ), two scalars in registers,
-    // not in two finished arrays, which would meet in memory.
-    let n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    let (cos, k) = if mat3::well_scaled(n2) {
-        let angle = n2.sqrt();
-        let (sin, cos) = (angle * lit(0.5)).sin_cos();
-        (cos, sin / angle)
-    } else {
-        half_angle_rescaled(u)?
-    };
-    Ok(half_angle_parameters(u, cos, k))
-}
-
-/// [cos, k ū], negated when cos < 0 (ϑ > π) so that q0 ≥ 0. cos(ϑ/2) is
-/// never exactly zero for a finite ϑ, so q0 alone decides the sign.
-#[inline]
-fn half_angle_parameters<T: Scalar>(u: [T; 3], cos: T, k: T) -> [T; 4] {
-    let k = if cos < T::zero() { -k } else { k };
-    [cos.abs(), k * u[0], k * u[1], k * u[2]]
-}
-
-/// (cos ϑ/2, sin(ϑ/2)/ϑ) for a rotation vector that is zero, tiny, huge or
-/// not finite.
-#[cold]
-fn half_angle_rescaled<T: Scalar>(u: [T; 3]) -> Result<(T, T), AxisAngleError> {
-    let angle = mat3::norm(&u);
-    if !angle.is_finite() {
-        return Err(AxisAngleError::NonFiniteRotationVector);
-    }
-    if angle < T::epsilon().sqrt() {
-        // sin(ϑ/2)/ϑ = ½ (1 − ϑ²/24 + …) is ½ to the last bit here, and ϑ/2
-        // itself could lose the last bit of a subnormal ϑ.
-        return Ok((T::one(), lit(0.5)));
-    }
-    let (sin, cos) = (angle * lit(0.5)).sin_cos();
-    Ok((cos, sin / angle))
 }
 
 impl<S, R, T: Scalar> EulerParameters<S, R, T> {
@@ -299,7 +167,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// |q0² + q̲·q̄ − 1|: [`TOLERANCE_IN_EPSILON`](crate::TOLERANCE_IN_EPSILON) · ε.
     #[must_use]
     pub fn tolerance() -> T {
-        crate::orthonormal::default_tolerance()
+        crate::kernel::orthonormal::default_tolerance()
     }
 
     /// The parameters `[q0, q1, q2, q3]` (scalar first), if they are finite
@@ -315,8 +183,8 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::NotUnit`].
     pub fn try_from_array(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::check_unit(&q) {
-            Ok(()) => Ok(Self::from_array_unchecked(nearly_unit(q))),
-            Err(e) => Err(e),
+            Ok(()) => Ok(Self::from_data(quaternion_kernel::nearly_unit(q))),
+            Err(e) => Err(e.into()),
         }
     }
 
@@ -327,8 +195,8 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// As `try_from_array`; `index` counts in the order given.
     pub fn try_from_xyzw(xyzw: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::from_xyzw(xyzw) {
-            Ok(q) => Ok(Self::from_array_unchecked(nearly_unit(q))),
-            Err(e) => Err(e),
+            Ok(q) => Ok(Self::from_data(quaternion_kernel::nearly_unit(q))),
+            Err(e) => Err(e.into()),
         }
     }
 
@@ -340,9 +208,9 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// # Errors
     /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::Zero`].
     pub fn normalize(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
-        match normalized(q) {
-            Ok(q) => Ok(Self::from_array_unchecked(q)),
-            Err(e) => Err(e),
+        match quaternion_kernel::normalize(q) {
+            Ok(q) => Ok(Self::from_data(q)),
+            Err(e) => Err(e.into()),
         }
     }
 
@@ -366,9 +234,9 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// As [`Rotation::from_axis_angle`]: a zero or non-finite axis, a
     /// non-finite angle.
     pub fn from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
-        match quaternion_kernel::from_axis_angle(axis.to_array(), angle) {
-            Ok(q) => Ok(Self::from_array_unchecked(q)),
-            Err(e) => Err(e),
+        match quaternion_kernel::from_axis_angle(axis.components, angle) {
+            Ok(q) => Ok(Self::from_data(q)),
+            Err(e) => Err(e.into()),
         }
     }
 
@@ -393,9 +261,9 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// # Ok::<(), hassenpflug::rotation::AxisAngleError>(())
     /// ```
     pub fn from_rotation_vector(rotation_vector: Column<S, T>) -> Result<Self, AxisAngleError> {
-        match from_rotation_vector(rotation_vector.to_array()) {
-            Ok(q) => Ok(Self::from_array_unchecked(q)),
-            Err(e) => Err(e),
+        match quaternion_kernel::from_rotation_vector(rotation_vector.components) {
+            Ok(q) => Ok(Self::from_data(q)),
+            Err(e) => Err(e.into()),
         }
     }
 
@@ -411,17 +279,14 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// (`tests/euler_parameters.rs`).
     #[must_use]
     pub fn from_transform(e: Transform<S, R, T>) -> Self {
-        Self {
-            q: quaternion_kernel::from_matrix_canonical(&e.columns),
-            bases: core::marker::PhantomData,
-        }
+        Self::from_data(quaternion_kernel::from_matrix_canonical(&e.columns))
     }
 
     /// E^s_r = I + 2q0 q̃ + 2 q̃·q̃ (4.3), in element form (4.5). Every
     /// element is within 4 ε of exact for unit parameters.
     #[must_use]
     pub fn to_transform(self) -> Transform<S, R, T> {
-        Transform::from_rows_unchecked(quaternion_kernel::to_matrix(&self.q))
+        Transform::from_data(quaternion_kernel::to_matrix(&self.q))
     }
 
     /// The rotation R̄ = E^s_r (1.21) in base s, as [`Transform::to_rotation`].
@@ -453,10 +318,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// parameters directly (the columns of (4.3) applied without the matrix).
     #[must_use]
     pub fn rotate(self, x: Column<R, T>) -> Column<S, T> {
-        Column {
-            components: quaternion_kernel::rotate(&self.q, &x.components),
-            base: core::marker::PhantomData,
-        }
+        Column::from_data(quaternion_kernel::rotate(&self.q, &x.components))
     }
 
     /// q0² + q̲·q̄ − 1: how far the parameters have drifted from (4.6).
@@ -509,7 +371,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
 
     /// (4.13) with `sign` on the ω̃ term: −1 for ω̄^r, +1 for ω̄^s.
     fn rate(self, w: [T; 3], sign: T) -> EulerParametersRate<S, R, T> {
-        EulerParametersRate::from_array(quaternion_kernel::rate(&self.q, &w, sign))
+        EulerParametersRate::from_data(quaternion_kernel::rate(&self.q, &w, sign))
     }
 
     /// [q0 q̲] · [q̇0; q̇̄] (4.14): zero for a rate that keeps (4.6).
@@ -519,13 +381,20 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     }
 }
 
-/// q_sr ⊗ q_rq = q_sq: the Hamilton product, so that
-/// E(q_sr ⊗ q_rq) = E^s_r · E^r_q.
-impl<S, R, Q, T: Scalar> Mul<EulerParameters<R, Q, T>> for EulerParameters<S, R, T> {
-    type Output = EulerParameters<S, Q, T>;
+/// Batches, as [`crate::batch`] describes.
+impl<S, R, T: Scalar> EulerParameters<S, R, T> {
+    /// x̄^s_i = E^s_r · x̄^r_i for every column of `input`, with E^s_r formed
+    /// once from the parameters by (4.3) and then applied as a matrix: 15
+    /// flops per column instead of the 30 of [`rotate`](Self::rotate).
+    /// The results agree with `self.rotate(input[i])` to a few ε, not bit
+    /// for bit.
+    ///
+    /// # Panics
+    /// If the two slices differ in length.
     #[inline]
-    fn mul(self, other: EulerParameters<R, Q, T>) -> Self::Output {
-        EulerParameters::from_array_unchecked(quaternion_kernel::hamilton(&self.q, &other.q))
+    #[track_caller]
+    pub fn rotate_slice(&self, input: &[Column<R, T>], output: &mut [Column<S, T>]) {
+        self.to_transform().apply_to_slice(input, output);
     }
 }
 

@@ -72,37 +72,54 @@ macro_rules! frame {
     };
 }
 
-/// A base's type name for `Debug` output, each path shortened to its last
-/// segment: `Ned<Airfield>`, not `my_crate::Ned<my_crate::Airfield>`.
-pub(crate) struct ShortTypeName<A: ?Sized>(core::marker::PhantomData<fn() -> *const A>);
-
-/// The short name of `A`'s type, as [`ShortTypeName`].
-pub(crate) fn short_type_name<A: ?Sized>() -> ShortTypeName<A> {
-    ShortTypeName(core::marker::PhantomData)
+/// Writes each identifier path of a type's name without its leading
+/// modules, keeping the punctuation of generic arguments as it is.
+fn write_short(f: &mut core::fmt::Formatter<'_>, full: &str) -> core::fmt::Result {
+    let mut rest = full;
+    while !rest.is_empty() {
+        let end = rest
+            .find(['<', '>', ',', ' ', '(', ')', '[', ']', ';', '&'])
+            .unwrap_or(rest.len());
+        let (path, tail) = rest.split_at(end);
+        f.write_str(path.rsplit("::").next().unwrap_or(path))?;
+        let mut chars = tail.chars();
+        if let Some(c) = chars.next() {
+            write!(f, "{c}")?;
+        }
+        rest = chars.as_str();
+    }
+    Ok(())
 }
 
-impl<A: ?Sized> core::fmt::Display for ShortTypeName<A> {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        let full = core::any::type_name::<A>();
-        // Write each identifier path without its leading modules; keep the
-        // punctuation of generic arguments as it is.
-        let mut rest = full;
-        while !rest.is_empty() {
-            let end = rest
-                .find(|c: char| {
-                    matches!(c, '<' | '>' | ',' | ' ' | '(' | ')' | '[' | ']' | ';' | '&')
-                })
-                .unwrap_or(rest.len());
-            let (path, tail) = rest.split_at(end);
-            f.write_str(path.rsplit("::").next().unwrap_or(path))?;
-            let mut chars = tail.chars();
-            if let Some(c) = chars.next() {
-                write!(f, "{c}")?;
-            }
-            rest = chars.as_str();
+/// Writes a tagged type's short name without its scalar, each path
+/// shortened to its last segment: `Column<S>` for `Column<S, f64>` and
+/// `Column<S, f32>`, `Ned<Airfield>` for `my_crate::Ned<my_crate::Airfield>`,
+/// `Columns<S, 64>`. The `Debug` of every tagged type starts so.
+pub(crate) fn write_type_without_scalar<X: ?Sized, T: ?Sized>(
+    f: &mut core::fmt::Formatter<'_>,
+) -> core::fmt::Result {
+    let full = core::any::type_name::<X>();
+    let scalar = core::any::type_name::<T>();
+    let mut depth = 0usize;
+    let mut last_comma = None;
+    for (i, c) in full.char_indices() {
+        match c {
+            '<' | '(' | '[' => depth += 1,
+            '>' | ')' | ']' => depth = depth.saturating_sub(1),
+            ',' if depth == 1 => last_comma = Some(i),
+            _ => {}
         }
-        Ok(())
     }
+    // The scalar is the last argument, unless rustc left it out as the
+    // default.
+    if let Some(i) = last_comma {
+        let last = full[i + 1..full.len() - 1].trim();
+        if last == scalar {
+            write_short(f, &full[..i])?;
+            return f.write_str(">");
+        }
+    }
+    write_short(f, full)
 }
 
 /// The phantom field of a tagged type. `fn() -> X` keeps the tags from

@@ -1,166 +1,58 @@
-//! The traits every tagged type shares, written once.
+//! The traits every tagged type shares, written once: [`tagged!`] gives a
+//! type `Clone`, `Copy`, `PartialEq`, `Debug`, the `approx` comparisons and
+//! `from_data`; [`vector_space!`] gives one whose values add and scale its
+//! sums, multiples, `Default` and `Sum`.
 //!
-//! Tags are phantom type parameters, so `Clone`, `Copy`, `PartialEq`, `Debug`
-//! and the `approx` comparisons are implemented by hand: a derive would demand
-//! the same traits of the bases, which are uninhabited marker types.
+//! Tags are phantom type parameters, so none of this is derived: a derive
+//! would demand the same traits of the bases. Each impl is a one-line
+//! wrapper of a function generic over the scalar alone, so that a new tag
+//! instantiates nothing beneath it.
 
-/// Element-wise kernels for a column's `[T; 3]`, generic over the scalar
-/// only: the tagged impls call them, so that a new tag instantiates a
-/// one-line wrapper and nothing beneath it (no closure of a tag-generic body,
-/// which would be a new type, and a new `map`, for every tag).
-pub(crate) mod vector {
-    /// `Debug` of the components.
-    pub(crate) fn debug<T: core::fmt::Debug>(
-        a: &[T; 3],
-        f: &mut core::fmt::Formatter<'_>,
-    ) -> core::fmt::Result {
-        core::fmt::Debug::fmt(a, f)
-    }
+use core::fmt;
 
-    use crate::mat3::V3;
-    use crate::Scalar;
+use crate::kernel::{matrix, vector};
 
-    /// `a + b`
-    #[inline]
-    pub(crate) fn add<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
-        crate::mat3::zip(a, b, |a, b| a + b)
-    }
+/// The plain data, over the scalar `T`, that a tagged type holds: `[T; 3]`, `[T; 4]`, a matrix by
+/// columns, or a kernel state.
+pub(crate) trait Data<T> {
+    /// `Debug` of the data as it is read: a matrix by rows.
+    fn fmt_data(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result;
+}
 
-    /// `a − b`
-    #[inline]
-    pub(crate) fn sub<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
-        crate::mat3::zip(a, b, |a, b| a - b)
-    }
+/// Data that is a list of scalars, for the element-wise `approx`
+/// comparisons.
+pub(crate) trait Elements<T> {
+    /// The elements in storage order.
+    fn elements(&self) -> &[T];
+}
 
-    /// `−a`
-    #[inline]
-    pub(crate) fn neg<T: Scalar>(a: V3<T>) -> V3<T> {
-        a.map(|a| -a)
-    }
-
-    /// `a · k`
-    #[inline]
-    pub(crate) fn scale<T: Scalar>(a: V3<T>, k: T) -> V3<T> {
-        a.map(|x| x * k)
-    }
-
-    /// `a / k`
-    #[inline]
-    pub(crate) fn div<T: Scalar>(a: V3<T>, k: T) -> V3<T> {
-        a.map(|a| a / k)
-    }
-
-    #[inline]
-    pub(crate) fn filled<T: Copy>(x: T) -> V3<T> {
-        [x; 3]
-    }
-
-    /// True when every element is finite.
-    #[inline]
-    pub(crate) fn is_finite<T: Scalar>(a: &V3<T>) -> bool {
-        a.iter().all(|x| x.is_finite())
-    }
-
-    pub(crate) fn abs_diff_eq<T>(a: &V3<T>, b: &V3<T>, epsilon: T) -> bool
-    where
-        T: approx::AbsDiffEq<Epsilon = T> + Copy,
-    {
-        super::elements::abs_diff_eq(a, b, epsilon)
-    }
-
-    pub(crate) fn relative_eq<T>(a: &V3<T>, b: &V3<T>, epsilon: T, max_relative: T) -> bool
-    where
-        T: approx::RelativeEq<Epsilon = T> + Copy,
-    {
-        super::elements::relative_eq(a, b, epsilon, max_relative)
-    }
-
-    pub(crate) fn ulps_eq<T>(a: &V3<T>, b: &V3<T>, epsilon: T, max_ulps: u32) -> bool
-    where
-        T: approx::UlpsEq<Epsilon = T> + Copy,
-    {
-        super::elements::ulps_eq(a, b, epsilon, max_ulps)
+impl<T: fmt::Debug, const N: usize> Data<T> for [T; N] {
+    fn fmt_data(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self, f)
     }
 }
 
-/// Element-wise kernels for a matrix's `[[T; 3]; 3]`, as [`vector`]'s.
-pub(crate) mod matrix {
-    /// `Debug` of a matrix stored by columns: its rows, as they are read.
-    pub(crate) fn debug<T: core::fmt::Debug>(
-        columns: &[[T; 3]; 3],
-        f: &mut core::fmt::Formatter<'_>,
-    ) -> core::fmt::Result {
-        core::fmt::Debug::fmt(&crate::notation::rows_of(columns), f)
-    }
-
-    use crate::mat3::M3;
-    use crate::Scalar;
-
-    /// `a + b`
+impl<T, const N: usize> Elements<T> for [T; N] {
     #[inline]
-    pub(crate) fn add<T: Scalar>(a: M3<T>, b: M3<T>) -> M3<T> {
-        crate::mat3::zip_m(a, b, |a, b| a + b)
-    }
-
-    /// `a − b`
-    #[inline]
-    pub(crate) fn sub<T: Scalar>(a: M3<T>, b: M3<T>) -> M3<T> {
-        crate::mat3::zip_m(a, b, |a, b| a - b)
-    }
-
-    /// `−a`
-    #[inline]
-    pub(crate) fn neg<T: Scalar>(a: M3<T>) -> M3<T> {
-        crate::mat3::map_m(a, |a| -a)
-    }
-
-    /// `a · k`
-    #[inline]
-    pub(crate) fn scale<T: Scalar>(a: M3<T>, k: T) -> M3<T> {
-        a.map(|row| row.map(|x| x * k))
-    }
-
-    /// `a / k`
-    #[inline]
-    pub(crate) fn div<T: Scalar>(a: M3<T>, k: T) -> M3<T> {
-        crate::mat3::map_m(a, |a| a / k)
-    }
-
-    #[inline]
-    pub(crate) fn filled<T: Copy>(x: T) -> M3<T> {
-        [[x; 3]; 3]
-    }
-
-    /// True when every element is finite.
-    #[inline]
-    pub(crate) fn is_finite<T: Scalar>(a: &M3<T>) -> bool {
-        a.iter().flatten().all(|x| x.is_finite())
-    }
-
-    pub(crate) fn abs_diff_eq<T>(a: &M3<T>, b: &M3<T>, epsilon: T) -> bool
-    where
-        T: approx::AbsDiffEq<Epsilon = T> + Copy,
-    {
-        super::elements::abs_diff_eq(a.as_flattened(), b.as_flattened(), epsilon)
-    }
-
-    pub(crate) fn relative_eq<T>(a: &M3<T>, b: &M3<T>, epsilon: T, max_relative: T) -> bool
-    where
-        T: approx::RelativeEq<Epsilon = T> + Copy,
-    {
-        super::elements::relative_eq(a.as_flattened(), b.as_flattened(), epsilon, max_relative)
-    }
-
-    pub(crate) fn ulps_eq<T>(a: &M3<T>, b: &M3<T>, epsilon: T, max_ulps: u32) -> bool
-    where
-        T: approx::UlpsEq<Epsilon = T> + Copy,
-    {
-        super::elements::ulps_eq(a.as_flattened(), b.as_flattened(), epsilon, max_ulps)
+    fn elements(&self) -> &[T] {
+        self
     }
 }
 
-/// The `approx` comparisons element by element, on slices of any length:
-/// the kernels behind every tagged type's `approx` impls.
+impl<T: fmt::Debug> Data<T> for matrix::M3<T> {
+    fn fmt_data(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(&crate::notation::rows_of(self), f)
+    }
+}
+
+impl<T> Elements<T> for matrix::M3<T> {
+    #[inline]
+    fn elements(&self) -> &[T] {
+        self.as_flattened()
+    }
+}
+
+/// The `approx` comparisons element by element, on slices of any length.
 pub(crate) mod elements {
     pub(crate) fn abs_diff_eq<T>(a: &[T], b: &[T], epsilon: T) -> bool
     where
@@ -188,41 +80,79 @@ pub(crate) mod elements {
     }
 }
 
-/// `Clone`, `Copy`, `PartialEq`, `Debug` and the `approx` traits for a tagged
-/// type `$ty<tags.., T>` whose data is the field `$field`.
-macro_rules! tagged_common {
-    ($ty:ident < $($tag:ident),+ >, $field:ident, $kind:ident) => {
-        impl<$($tag,)+ T: Copy> Clone for $ty<$($tag,)+ T> {
-            #[inline]
-            fn clone(&self) -> Self {
-                *self
-            }
-        }
+/// The element-wise arithmetic of a tagged type's data: [`vector_space!`]
+/// calls it.
+pub(crate) trait Linear<T>: Copy {
+    fn add(self, other: Self) -> Self;
+    fn sub(self, other: Self) -> Self;
+    fn neg(self) -> Self;
+    fn scale(self, k: T) -> Self;
+    fn div(self, k: T) -> Self;
+    fn zero() -> Self;
+}
 
-        impl<$($tag,)+ T: Copy> Copy for $ty<$($tag,)+ T> {}
+impl<T: crate::Scalar> Linear<T> for vector::V3<T> {
+    #[inline]
+    fn add(self, other: Self) -> Self {
+        vector::add(self, other)
+    }
+    #[inline]
+    fn sub(self, other: Self) -> Self {
+        vector::sub(self, other)
+    }
+    #[inline]
+    fn neg(self) -> Self {
+        vector::neg(self)
+    }
+    #[inline]
+    fn scale(self, k: T) -> Self {
+        vector::scale(self, k)
+    }
+    #[inline]
+    fn div(self, k: T) -> Self {
+        vector::div(self, k)
+    }
+    #[inline]
+    fn zero() -> Self {
+        vector::filled(T::zero())
+    }
+}
 
-        impl<$($tag,)+ T: PartialEq> PartialEq for $ty<$($tag,)+ T> {
-            #[inline]
-            fn eq(&self, other: &Self) -> bool {
-                self.$field == other.$field
-            }
-        }
+impl<T: crate::Scalar> Linear<T> for matrix::M3<T> {
+    #[inline]
+    fn add(self, other: Self) -> Self {
+        matrix::add(self, other)
+    }
+    #[inline]
+    fn sub(self, other: Self) -> Self {
+        matrix::sub(self, other)
+    }
+    #[inline]
+    fn neg(self) -> Self {
+        matrix::neg(self)
+    }
+    #[inline]
+    fn scale(self, k: T) -> Self {
+        matrix::scale(self, k)
+    }
+    #[inline]
+    fn div(self, k: T) -> Self {
+        matrix::div(self, k)
+    }
+    #[inline]
+    fn zero() -> Self {
+        matrix::filled(T::zero())
+    }
+}
 
-        impl<$($tag,)+ T: core::fmt::Debug> core::fmt::Debug for $ty<$($tag,)+ T> {
-            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-                write!(f, "{}<", stringify!($ty))?;
-                let mut separator = "";
-                $(
-                    write!(f, "{separator}{}", $crate::frame::short_type_name::<$tag>())?;
-                    separator = ", ";
-                )+
-                let _ = separator;
-                f.write_str(">")?;
-                f.write_str("(")?;
-                $crate::impls::$kind::debug(&self.$field, f)?;
-                f.write_str(")")
-            }
-        }
+/// `Clone`, `Copy`, `PartialEq`, `Debug`, `from_data` and (unless
+/// `@no_approx`) the `approx` traits for a tagged type `$ty<tags.., T>`
+/// whose data is the field `$field` and whose tags are the field `tags`.
+/// `Debug` prints the type as written, without the scalar, then the data:
+/// `Column<S>([1.0, 2.0, 3.0])`.
+macro_rules! tagged {
+    ($ty:ident < $($tag:ident),+ >, $field:ident : $data:ty) => {
+        $crate::impls::tagged!(@no_approx $ty < $($tag),+ >, $field : $data);
 
         impl<$($tag,)+ T> approx::AbsDiffEq for $ty<$($tag,)+ T>
         where
@@ -233,7 +163,11 @@ macro_rules! tagged_common {
                 T::default_epsilon()
             }
             fn abs_diff_eq(&self, other: &Self, epsilon: T) -> bool {
-                $crate::impls::$kind::abs_diff_eq(&self.$field, &other.$field, epsilon)
+                $crate::impls::elements::abs_diff_eq(
+                    $crate::impls::Elements::<T>::elements(&self.$field),
+                    $crate::impls::Elements::<T>::elements(&other.$field),
+                    epsilon,
+                )
             }
         }
 
@@ -245,7 +179,12 @@ macro_rules! tagged_common {
                 T::default_max_relative()
             }
             fn relative_eq(&self, other: &Self, epsilon: T, max_relative: T) -> bool {
-                $crate::impls::$kind::relative_eq(&self.$field, &other.$field, epsilon, max_relative)
+                $crate::impls::elements::relative_eq(
+                    $crate::impls::Elements::<T>::elements(&self.$field),
+                    $crate::impls::Elements::<T>::elements(&other.$field),
+                    epsilon,
+                    max_relative,
+                )
             }
         }
 
@@ -257,26 +196,71 @@ macro_rules! tagged_common {
                 T::default_max_ulps()
             }
             fn ulps_eq(&self, other: &Self, epsilon: T, max_ulps: u32) -> bool {
-                $crate::impls::$kind::ulps_eq(&self.$field, &other.$field, epsilon, max_ulps)
+                $crate::impls::elements::ulps_eq(
+                    $crate::impls::Elements::<T>::elements(&self.$field),
+                    $crate::impls::Elements::<T>::elements(&other.$field),
+                    epsilon,
+                    max_ulps,
+                )
+            }
+        }
+    };
+    (@no_approx $ty:ident < $($tag:ident),+ >, $field:ident : $data:ty) => {
+        $crate::impls::tagged!(@generic $ty [$($tag),+] [$($tag),+], $field : $data);
+    };
+    // `[impl generics] [type arguments]`, for a type with a const parameter.
+    (@generic $ty:ident [$($gen:tt)*] [$($arg:tt)*], $field:ident : $data:ty) => {
+        impl<$($gen)*, T> $ty<$($arg)*, T> {
+            /// The value with this data, taken on trust.
+            #[inline]
+            #[allow(dead_code)]
+            pub(crate) const fn from_data($field: $data) -> Self {
+                Self {
+                    $field,
+                    tags: core::marker::PhantomData,
+                }
+            }
+        }
+
+        impl<$($gen)*, T: Copy> Clone for $ty<$($arg)*, T> {
+            #[inline]
+            fn clone(&self) -> Self {
+                *self
+            }
+        }
+
+        impl<$($gen)*, T: Copy> Copy for $ty<$($arg)*, T> {}
+
+        impl<$($gen)*, T: PartialEq> PartialEq for $ty<$($arg)*, T> {
+            #[inline]
+            fn eq(&self, other: &Self) -> bool {
+                self.$field == other.$field
+            }
+        }
+
+        impl<$($gen)*, T: core::fmt::Debug> core::fmt::Debug for $ty<$($arg)*, T> {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                $crate::frame::write_type_without_scalar::<Self, T>(f)?;
+                f.write_str("(")?;
+                $crate::impls::Data::<T>::fmt_data(&self.$field, f)?;
+                f.write_str(")")
             }
         }
     };
 }
 
-/// Sums, differences, negation and scalar multiples within one base, for a
-/// tagged type built by `Self::from_data`. (`x * k` is written out in
-/// `product.rs`, so that rustc quotes a readable impl when a product fails.)
+/// Sums, differences, negation, scalar multiples and quotients,
+/// `Default` (zero) and `Sum` within one set of bases, for a tagged type
+/// made by [`tagged!`] whose data is [`Linear`]. `@no_sums` leaves out `+`
+/// and `-` (not `+=`, `-=` and `Sum`), for a type that writes them out so
+/// that rustc quotes a readable impl when they fail.
 macro_rules! vector_space {
-    ($ty:ident < $($tag:ident),+ >, $field:ident, $kind:ident) => {
-        $crate::impls::vector_space!(@sums $ty < $($tag),+ >, $field, $kind);
-        $crate::impls::vector_space!(@rest $ty < $($tag),+ >, $field, $kind);
-    };
-    (@sums $ty:ident < $($tag:ident),+ >, $field:ident, $kind:ident) => {
+    ($ty:ident < $($tag:ident),+ >, $field:ident) => {
         impl<$($tag,)+ T: $crate::Scalar> core::ops::Add for $ty<$($tag,)+ T> {
             type Output = Self;
             #[inline]
             fn add(self, rhs: Self) -> Self {
-                Self::from_data($crate::impls::$kind::add(self.$field, rhs.$field))
+                Self::from_data($crate::impls::Linear::add(self.$field, rhs.$field))
             }
         }
 
@@ -284,53 +268,24 @@ macro_rules! vector_space {
             type Output = Self;
             #[inline]
             fn sub(self, rhs: Self) -> Self {
-                Self::from_data($crate::impls::$kind::sub(self.$field, rhs.$field))
+                Self::from_data($crate::impls::Linear::sub(self.$field, rhs.$field))
             }
         }
 
+        $crate::impls::vector_space!(@no_sums $ty < $($tag),+ >, $field);
     };
-    (@rest $ty:ident < $($tag:ident),+ >, $field:ident, $kind:ident) => {
-        impl<$($tag,)+ T: $crate::Scalar> core::ops::Neg for $ty<$($tag,)+ T> {
-            type Output = Self;
-            #[inline]
-            fn neg(self) -> Self {
-                Self::from_data($crate::impls::$kind::neg(self.$field))
-            }
-        }
-
-        impl<$($tag,)+ T: $crate::Scalar> core::ops::Div<T> for $ty<$($tag,)+ T> {
-            type Output = Self;
-            #[inline]
-            fn div(self, k: T) -> Self {
-                Self::from_data($crate::impls::$kind::div(self.$field, k))
-            }
-        }
-
+    (@no_sums $ty:ident < $($tag:ident),+ >, $field:ident) => {
         impl<$($tag,)+ T: $crate::Scalar> core::ops::AddAssign for $ty<$($tag,)+ T> {
             #[inline]
             fn add_assign(&mut self, rhs: Self) {
-                self.$field = $crate::impls::$kind::add(self.$field, rhs.$field);
+                self.$field = $crate::impls::Linear::add(self.$field, rhs.$field);
             }
         }
 
         impl<$($tag,)+ T: $crate::Scalar> core::ops::SubAssign for $ty<$($tag,)+ T> {
             #[inline]
             fn sub_assign(&mut self, rhs: Self) {
-                self.$field = $crate::impls::$kind::sub(self.$field, rhs.$field);
-            }
-        }
-
-        impl<$($tag,)+ T: $crate::Scalar> core::ops::MulAssign<T> for $ty<$($tag,)+ T> {
-            #[inline]
-            fn mul_assign(&mut self, k: T) {
-                self.$field = $crate::impls::$kind::scale(self.$field, k);
-            }
-        }
-
-        impl<$($tag,)+ T: $crate::Scalar> core::ops::DivAssign<T> for $ty<$($tag,)+ T> {
-            #[inline]
-            fn div_assign(&mut self, k: T) {
-                self.$field = $crate::impls::$kind::div(self.$field, k);
+                self.$field = $crate::impls::Linear::sub(self.$field, rhs.$field);
             }
         }
 
@@ -338,18 +293,48 @@ macro_rules! vector_space {
             fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
                 // A loop, not `fold` with a closure: a closure here would be
                 // a new type, and a new `fold`, for every tag.
-                let mut sum = $crate::impls::$kind::filled(T::zero());
+                let mut sum = <_ as $crate::impls::Linear<T>>::zero();
                 for x in iter {
-                    sum = $crate::impls::$kind::add(sum, x.$field);
+                    sum = $crate::impls::Linear::add(sum, x.$field);
                 }
                 Self::from_data(sum)
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::Neg for $ty<$($tag,)+ T> {
+            type Output = Self;
+            #[inline]
+            fn neg(self) -> Self {
+                Self::from_data($crate::impls::Linear::neg(self.$field))
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::Div<T> for $ty<$($tag,)+ T> {
+            type Output = Self;
+            #[inline]
+            fn div(self, k: T) -> Self {
+                Self::from_data($crate::impls::Linear::div(self.$field, k))
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::MulAssign<T> for $ty<$($tag,)+ T> {
+            #[inline]
+            fn mul_assign(&mut self, k: T) {
+                self.$field = $crate::impls::Linear::scale(self.$field, k);
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> core::ops::DivAssign<T> for $ty<$($tag,)+ T> {
+            #[inline]
+            fn div_assign(&mut self, k: T) {
+                self.$field = $crate::impls::Linear::div(self.$field, k);
             }
         }
 
         impl<$($tag,)+ T: $crate::Scalar> Default for $ty<$($tag,)+ T> {
             /// The zero quantity.
             fn default() -> Self {
-                Self::from_data($crate::impls::$kind::filled(T::zero()))
+                Self::from_data(<_ as $crate::impls::Linear<T>>::zero())
             }
         }
 
@@ -371,4 +356,4 @@ macro_rules! left_scalar_mul {
     };
 }
 
-pub(crate) use {left_scalar_mul, tagged_common, vector_space};
+pub(crate) use {left_scalar_mul, tagged, vector_space};

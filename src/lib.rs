@@ -69,20 +69,9 @@
 //! this code.
 //!
 //! `*` is the notation's `·`, defined exactly where the indices contract:
-//!
-//! | left | right | result | equation |
-//! |---|---|---|---|
-//! | `Row<A>` | `Column<A>` | scalar | (1.5b) |
-//! | `Column<A>` | `Row<B>` | `Tensor<A, B>` | (1.6) |
-//! | `Tensor<A, B>`, `Transform<A, B>` | `Column<B>` | `Column<A>` | (1.13) |
-//! | `Row<A>` | `Tensor<A, B>`, `Transform<A, B>` | `Row<B>` | |
-//! | `Tensor<A, B>` | `Tensor<B, C>` | `Tensor<A, C>` | |
-//! | `Transform<A, B>` | `Transform<B, C>` | `Transform<A, C>` | (2.17) |
-//! | `Transform<A, B>` | `Tensor<B, C>` | `Tensor<A, C>` | change of base |
-//! | `Tensor<A, B>` | `Transform<B, C>` | `Tensor<A, C>` | change of base |
-//! | `Rotation<A>` | `Column<A>` | `Column<A>` | (1.19) |
-//! | `Rotation<A>` | `Rotation<A>` | `Rotation<A>` | (2.16) |
-//! | `Rotation<A>`, `Row<A>`, `Tensor` | each other, where the bases meet | as the indices say | |
+//! `E^s_r · x̄^r` is a `Column<S>`, `E^s_r · E^r_q` a `Transform<S, Q>`, and
+//! `E^s_r · x̄^s` does not compile. Every product, kinematic ones included,
+//! is in one table: [`product`].
 //!
 //! ## Conventions
 //!
@@ -143,11 +132,15 @@ pub mod batch;
 pub mod euler_parameters;
 pub mod frame;
 mod impls;
+#[cfg(feature = "internals")]
+#[doc(hidden)]
+pub mod kernel;
+#[cfg(not(feature = "internals"))]
+mod kernel;
 pub mod kinematics;
-mod mat3;
 pub mod notation;
 pub mod orthonormal;
-mod product;
+pub mod product;
 pub mod rotation;
 pub mod scalar;
 pub mod tensor;

@@ -4,8 +4,8 @@
 
 use core::fmt;
 
-use crate::mat3::{self, M3};
-use crate::scalar::{lit, Scalar};
+use crate::kernel::orthonormal::MatrixFault;
+use crate::scalar::Scalar;
 
 /// The default tolerance of [`Transform::try_from_rows`](crate::Transform::try_from_rows)
 /// and [`Rotation::try_from_rows`](crate::Rotation::try_from_rows), in
@@ -20,12 +20,12 @@ use crate::scalar::{lit, Scalar};
 /// product of 50 rotations measured 46 ε and of 200 rotations 112 ε
 /// (`tests/transformations.rs`). Longer chains, and a matrix read from
 /// six-decimal text, want [`orthonormalize`](crate::Transform::orthonormalize).
-pub const TOLERANCE_IN_EPSILON: u32 = 128;
+pub const TOLERANCE_IN_EPSILON: u32 = crate::kernel::orthonormal::TOLERANCE_IN_EPSILON;
 
 /// The default tolerance [`TOLERANCE_IN_EPSILON`] · ε in the scalar type `T`.
 #[must_use]
 pub fn default_tolerance<T: Scalar>() -> T {
-    lit::<T>(f64::from(TOLERANCE_IN_EPSILON)) * T::epsilon()
+    crate::kernel::orthonormal::default_tolerance()
 }
 
 /// Why a matrix is not a transformation E^s_r (or a rotation R̄).
@@ -100,150 +100,28 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for RotationMatrixError<T> {
 
 impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for RotationMatrixError<T> {}
 
-/// max |(M·Mᵀ − I)_ij|: how far the rows of `m` are from orthonormal.
-pub(crate) fn orthonormality_error<T: Scalar>(m: &M3<T>) -> T {
-    let gram = mat3::mul(m, &mat3::transpose(m));
-    let identity = mat3::identity::<T>();
-    let mut worst = T::zero();
-    for i in 0..3 {
-        for j in 0..3 {
-            let d = (gram[i][j] - identity[i][j]).abs();
-            if not_within(d, worst) {
-                worst = d;
-            }
+impl<T> From<MatrixFault<T>> for RotationMatrixError<T> {
+    #[inline]
+    fn from(fault: MatrixFault<T>) -> Self {
+        match fault {
+            MatrixFault::NotFinite { row, column } => Self::NotFinite { row, column },
+            MatrixFault::NotOrthonormal {
+                deviation,
+                tolerance,
+            } => Self::NotOrthonormal {
+                deviation,
+                tolerance,
+            },
+            MatrixFault::NotProper {
+                determinant,
+                tolerance,
+            } => Self::NotProper {
+                determinant,
+                tolerance,
+            },
+            MatrixFault::Degenerate { determinant } => Self::Degenerate { determinant },
         }
     }
-    worst
-}
-
-/// Checks that `m` is a rotation matrix within `tolerance`.
-pub(crate) fn check<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<(), RotationMatrixError<T>> {
-    check_finite(m)?;
-    let deviation = orthonormality_error(m);
-    if not_within(deviation, tolerance) {
-        return Err(RotationMatrixError::NotOrthonormal {
-            deviation,
-            tolerance,
-        });
-    }
-    let determinant = mat3::det(m);
-    let det_tolerance = tolerance + tolerance;
-    if not_within((determinant - T::one()).abs(), det_tolerance) {
-        return Err(RotationMatrixError::NotProper {
-            determinant,
-            tolerance: det_tolerance,
-        });
-    }
-    Ok(())
-}
-
-/// The rotation nearest to `m` in the Frobenius norm: the orthogonal factor
-/// of the polar decomposition m = Q·H, by Newton's iteration
-/// Q ← ½(γQ + γ⁻¹Q⁻ᵀ) with Higham's scaling γ (Higham 1986, "Computing the
-/// polar decomposition — with applications", SIAM J. Sci. Stat. Comput. 7).
-pub(crate) fn nearest_rotation<T: Scalar>(m: &M3<T>) -> Result<M3<T>, RotationMatrixError<T>> {
-    check_finite(m)?;
-    let largest = mat3::largest_abs(m.iter().flatten());
-    if largest == T::zero() {
-        return Err(RotationMatrixError::Degenerate {
-            determinant: T::zero(),
-        });
-    }
-    // The polar factor does not depend on the scale. Far out of range,
-    // divided by its largest element, so that no product below overflows or
-    // underflows; in range, as it is, and so bit for bit as before.
-    let start = if in_range(largest) {
-        *m
-    } else {
-        mat3::map_m(*m, |x| x / largest)
-    };
-    if !clearly_positive(&start) {
-        return Err(RotationMatrixError::Degenerate {
-            determinant: mat3::det(m),
-        });
-    }
-    let size = mat3::frobenius(&start);
-    let half: T = lit(0.5);
-    let mut q = mat3::map_m(start, |x| x / size);
-    let mut scaling = true;
-    for _ in 0..64 {
-        if scaling {
-            // γ·q below does not depend on q's scale; this keeps det q in
-            // range when q is far from orthonormal (diag(1, 1, 10⁻³⁰⁰)).
-            let largest = mat3::largest_abs(q.iter().flatten());
-            if !in_range(largest) {
-                q = mat3::map_m(q, |x| x / largest);
-            }
-        }
-        let det = mat3::det(&q);
-        let inverse_t = mat3::map_m(mat3::cofactor(&q), |c| c / det);
-        let gamma = if scaling {
-            (mat3::frobenius(&inverse_t) / mat3::frobenius(&q)).sqrt()
-        } else {
-            T::one()
-        };
-        let next = mat3::zip_m(q, inverse_t, |a, b| half * (gamma * a + b / gamma));
-        let step = mat3::frobenius(&mat3::zip_m(next, q, |a, b| a - b));
-        q = next;
-        if step < lit(1e-2) {
-            scaling = false;
-        }
-        // Quadratic convergence: a step this small means the next is at the
-        // rounding level, so one more iteration finishes.
-        if step <= T::epsilon().sqrt() * lit(1e-2) {
-            let det = mat3::det(&q);
-            let inverse_t = mat3::map_m(mat3::cofactor(&q), |c| c / det);
-            q = mat3::zip_m(q, inverse_t, |a, b| half * (a + b));
-            break;
-        }
-    }
-    check(&q, default_tolerance())?;
-    Ok(q)
-}
-
-/// Whether a product of three elements of at most `largest` stays well
-/// inside the range: largest³ neither overflows nor comes near the
-/// subnormals.
-fn in_range<T: Scalar>(largest: T) -> bool {
-    let sixteen: T = lit(16.0);
-    largest < T::max_value().cbrt() / sixteen && largest > T::min_positive_value().cbrt() * sixteen
-}
-
-/// Whether det m is positive beyond its own rounding error. The
-/// determinant m₁ · (m₂ × m₃) is a sum of six products of three elements;
-/// each is rounded a few times, so the computed sum is within about
-/// 5u = 2.5 ε of the exact one times the sum of the products' magnitudes
-/// (Higham 2002, "Accuracy and Stability of Numerical Algorithms", 3.1).
-/// Below 8 ε times that sum the sign is noise: the matrix is so nearly
-/// singular that rounding decides its orientation. Relative to its largest
-/// element L, det m must also be at least the smallest normal number
-/// (det m ≥ MIN_POSITIVE · L³), which keeps the iteration's inverse finite.
-fn clearly_positive<T: Scalar>(m: &M3<T>) -> bool {
-    let determinant = mat3::det(m);
-    let a = mat3::map_m(*m, T::abs);
-    let magnitude = a[0][0] * (a[1][1] * a[2][2] + a[1][2] * a[2][1])
-        + a[0][1] * (a[1][2] * a[2][0] + a[1][0] * a[2][2])
-        + a[0][2] * (a[1][0] * a[2][1] + a[1][1] * a[2][0]);
-    let largest = mat3::largest_abs(m.iter().flatten());
-    determinant > lit::<T>(8.0) * T::epsilon() * magnitude
-        && determinant >= T::min_positive_value() * largest * largest * largest
-}
-
-/// True when `x > limit` or either is NaN: a NaN never passes a check.
-fn not_within<T: PartialOrd>(x: T, limit: T) -> bool {
-    !matches!(
-        x.partial_cmp(&limit),
-        Some(core::cmp::Ordering::Less | core::cmp::Ordering::Equal)
-    )
-}
-
-fn check_finite<T: Scalar>(m: &M3<T>) -> Result<(), RotationMatrixError<T>> {
-    for (row, r) in m.iter().enumerate() {
-        if let Some(column) = r.iter().position(|x| !x.is_finite()) {
-            return Err(RotationMatrixError::NotFinite { row, column });
-        }
-    }
-    Ok(())
 }
 
 /// The checked and unchecked constructors, and the accessors, shared by
@@ -260,23 +138,14 @@ macro_rules! rotation_matrix_api {
             #[must_use]
             #[inline]
             pub const fn from_rows_unchecked(rows: [[T; 3]; 3]) -> Self {
-                Self::from_data($crate::mat3::transposed(rows))
-            }
-
-            /// The matrix with the given stored columns, taken on trust.
-            #[inline]
-            pub(crate) const fn from_data(columns: [[T; 3]; 3]) -> Self {
-                Self {
-                    columns,
-                    bases: core::marker::PhantomData,
-                }
+                Self::from_data($crate::kernel::matrix::from_rows(rows))
             }
 
             /// The rows `[[E11, E12, E13], [E21, ..], [E31, ..]]`.
             #[must_use]
             #[inline]
             pub fn to_rows(self) -> [[T; 3]; 3] {
-                $crate::mat3::transposed(self.columns)
+                $crate::kernel::matrix::to_rows(self.columns)
             }
         }
 
@@ -311,9 +180,12 @@ macro_rules! rotation_matrix_api {
                 rows: [[T; 3]; 3],
                 tolerance: T,
             ) -> Result<Self, $crate::RotationMatrixError<T>> {
-                match $crate::orthonormal::check(&rows, tolerance) {
+                match $crate::kernel::orthonormal::check(
+                    &$crate::kernel::matrix::from_rows(rows),
+                    tolerance,
+                ) {
                     Ok(()) => Ok(Self::from_rows_unchecked(rows)),
-                    Err(e) => Err(e),
+                    Err(e) => Err(e.into()),
                 }
             }
 
@@ -336,9 +208,12 @@ macro_rules! rotation_matrix_api {
             pub fn orthonormalize(
                 rows: [[T; 3]; 3],
             ) -> Result<Self, $crate::RotationMatrixError<T>> {
-                match $crate::orthonormal::nearest_rotation(&rows) {
-                    Ok(rows) => Ok(Self::from_rows_unchecked(rows)),
-                    Err(e) => Err(e),
+                match $crate::kernel::orthonormal::nearest_rotation(
+                    &$crate::kernel::matrix::from_rows(rows),
+                    $crate::orthonormal::default_tolerance(),
+                ) {
+                    Ok(columns) => Ok(Self::from_data(columns)),
+                    Err(e) => Err(e.into()),
                 }
             }
 
@@ -347,21 +222,21 @@ macro_rules! rotation_matrix_api {
             /// NaN ω̄, say), never for one that passed a check.
             #[must_use]
             pub fn is_finite(self) -> bool {
-                $crate::impls::matrix::is_finite(&self.columns)
+                $crate::kernel::matrix::is_finite(&self.columns)
             }
 
             /// max |(E·Eᵀ − I)_ij|: how far the matrix has drifted from
             /// orthonormal (0 up to rounding for an exact rotation).
             #[must_use]
             pub fn orthonormality_error(self) -> T {
-                $crate::orthonormal::orthonormality_error(&$crate::mat3::transposed(self.columns))
+                $crate::kernel::orthonormal::orthonormality_error(&self.columns)
             }
 
             /// The determinant (+1 up to rounding).
             #[must_use]
             #[inline]
             pub fn determinant(self) -> T {
-                $crate::mat3::det(&$crate::mat3::transposed(self.columns))
+                $crate::kernel::matrix::det(&self.columns)
             }
         }
 

@@ -2,11 +2,10 @@
 //! inertia tensors, and the mixed-base tensors of section 3.
 
 use core::fmt;
-use core::marker::PhantomData;
 use core::ops::Index;
 
-use crate::impls::{matrix, tagged_common, vector_space};
-use crate::mat3::{self, M3};
+use crate::impls::{tagged, vector_space};
+use crate::kernel::matrix::{self, M3};
 use crate::notation::{display_by_notation, write_columns_as_rows, Notation};
 use crate::notation::{write_latex_columns, write_latex_lower, write_latex_upper};
 use crate::{Column, Frame, Row, Scalar};
@@ -30,11 +29,11 @@ use crate::{Column, Frame, Row, Scalar};
 pub struct Tensor<A, B, T = f64> {
     /// The columns: `columns[j][i]` is X_{i+1, j+1}.
     pub(crate) columns: M3<T>,
-    pub(crate) bases: crate::frame::Tags<(A, B)>,
+    pub(crate) tags: crate::frame::Tags<(A, B)>,
 }
 
-tagged_common!(Tensor<A, B>, columns, matrix);
-vector_space!(Tensor<A, B>, columns, matrix);
+tagged!(Tensor<A, B>, columns: M3<T>);
+vector_space!(Tensor<A, B>, columns);
 display_by_notation!(Tensor<A, B>);
 
 impl<A, B, T: Copy> Tensor<A, B, T> {
@@ -42,23 +41,14 @@ impl<A, B, T: Copy> Tensor<A, B, T> {
     #[must_use]
     #[inline]
     pub const fn from_rows(rows: [[T; 3]; 3]) -> Self {
-        Self::from_data(mat3::transposed(rows))
-    }
-
-    /// The tensor with the given stored columns.
-    #[inline]
-    pub(crate) const fn from_data(columns: [[T; 3]; 3]) -> Self {
-        Self {
-            columns,
-            bases: PhantomData,
-        }
+        Self::from_data(matrix::from_rows(rows))
     }
 
     /// The rows `[[X11, X12, X13], [X21, ..], [X31, ..]]`.
     #[must_use]
     #[inline]
     pub fn to_rows(self) -> [[T; 3]; 3] {
-        mat3::transposed(self.columns)
+        matrix::to_rows(self.columns)
     }
 
     /// The same elements tagged X^c_d: an explicit escape hatch, as for
@@ -74,7 +64,7 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     /// The zero tensor.
     #[must_use]
     pub fn zero() -> Self {
-        Self::from_rows([[T::zero(); 3]; 3])
+        Self::from_data(matrix::filled(T::zero()))
     }
 
     /// The tensor whose columns are x̄_1^a, x̄_2^a, x̄_3^a.
@@ -90,7 +80,7 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     /// If `j > 2`, like slice indexing.
     #[must_use]
     pub fn column(self, j: usize) -> Column<A, T> {
-        Column::from_array(self.columns[j])
+        Column::from_data(self.columns[j])
     }
 
     /// Row `i` (0, 1 or 2), a row in base b.
@@ -99,22 +89,21 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     /// If `i > 2`, like slice indexing.
     #[must_use]
     pub fn row(self, i: usize) -> Row<B, T> {
-        let c = self.columns;
-        Row::new(c[0][i], c[1][i], c[2][i])
+        Row::from_data(matrix::row(&self.columns, i))
     }
 
     /// The transpose [X^a_b]ᵀ = X^b_a: the indices swap.
     #[must_use]
     #[inline]
     pub fn transpose(self) -> Tensor<B, A, T> {
-        Tensor::from_data(mat3::transpose(&self.columns))
+        Tensor::from_data(matrix::transpose(self.columns))
     }
 
     /// The determinant.
     #[must_use]
     #[inline]
     pub fn determinant(self) -> T {
-        mat3::det(&mat3::transposed(self.columns))
+        matrix::det(&self.columns)
     }
 
     /// The inverse [X^a_b]⁻¹, a tensor from base a to base b, at any scale
@@ -128,8 +117,8 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
         // A match, not `Option::map`: that would be instantiated for every
         // pair of tags.
         #[allow(clippy::manual_map)]
-        match mat3::try_inverse(&mat3::transposed(self.columns)) {
-            Some(inverse) => Some(Tensor::from_rows(inverse)),
+        match matrix::try_inverse(&self.columns) {
+            Some(inverse) => Some(Tensor::from_data(inverse)),
             None => None,
         }
     }
@@ -146,45 +135,38 @@ impl<A, T: Scalar> Tensor<A, A, T> {
     #[must_use]
     #[inline]
     pub fn identity() -> Self {
-        Self::from_data(mat3::identity())
+        Self::from_data(matrix::identity())
     }
 
     /// The trace X11 + X22 + X33.
     #[must_use]
     pub fn trace(self) -> T {
-        mat3::trace(&mat3::transposed(self.columns))
+        matrix::trace(&self.columns)
     }
 
     /// The power Xⁿ (X⁰ = I), by repeated squaring.
     #[must_use]
     pub fn powi(self, n: u32) -> Self {
-        Self::from_data(mat3::transposed(mat3::powi(
-            &mat3::transposed(self.columns),
-            n,
-        )))
+        Self::from_data(matrix::powi(&self.columns, n))
     }
 
     /// The symmetric part ½(X + Xᵀ).
     #[must_use]
     pub fn symmetric_part(self) -> Self {
-        Self::from_data(mat3::transposed(mat3::symmetric_part(&mat3::transposed(
-            self.columns,
-        ))))
+        Self::from_data(matrix::symmetric_part(&self.columns))
     }
 
     /// The skew-symmetric part ½(X − Xᵀ).
     #[must_use]
     pub fn skew_part(self) -> Self {
-        Self::from_data(mat3::transposed(mat3::skew_part(&mat3::transposed(
-            self.columns,
-        ))))
+        Self::from_data(matrix::skew_part(&self.columns))
     }
 
     /// The axial column x̄ of the skew-symmetric part: the inverse of
     /// [`Column::tilde`], so that `x.tilde().axial() == x`.
     #[must_use]
     pub fn axial(self) -> Column<A, T> {
-        Column::from_array(mat3::axial(&mat3::transposed(self.columns)))
+        Column::from_data(matrix::axial(&self.columns))
     }
 }
 

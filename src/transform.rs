@@ -2,8 +2,10 @@
 
 use core::fmt;
 
-use crate::impls::tagged_common;
-use crate::mat3::{self, M3};
+use crate::batch::Columns;
+use crate::impls::tagged;
+use crate::kernel::matrix::{self, M3};
+use crate::kinematics::{AngularVelocity, Order1, TensorRate};
 use crate::notation::{display_by_notation, write_columns_as_rows, Notation};
 use crate::notation::{write_latex_columns, write_latex_lower, write_latex_upper};
 use crate::orthonormal::rotation_matrix_api;
@@ -47,10 +49,10 @@ use crate::{Column, Frame, Rotation, RotationMatrixError, Row, Scalar, Tensor};
 pub struct Transform<S, R, T = f64> {
     /// The columns: `columns[j][i]` is E_{i+1, j+1}; column j is ē_{r,j+1}^s.
     pub(crate) columns: M3<T>,
-    pub(crate) bases: crate::frame::Tags<(S, R)>,
+    pub(crate) tags: crate::frame::Tags<(S, R)>,
 }
 
-tagged_common!(Transform<S, R>, columns, matrix);
+tagged!(Transform<S, R>, columns: M3<T>);
 display_by_notation!(Transform<S, R>);
 rotation_matrix_api!(Transform<S, R>, "E^s_r");
 
@@ -69,7 +71,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[must_use]
     #[inline]
     pub fn identity() -> Self {
-        Self::from_data(mat3::identity())
+        Self::from_data(matrix::identity())
     }
 
     /// E^s_r = [ē_{r1}^s ē_{r2}^s ē_{r3}^s] (1.14): the transformation whose
@@ -79,7 +81,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     /// As [`try_from_rows`](Self::try_from_rows).
     pub fn try_from_columns(columns: [Column<S, T>; 3]) -> Result<Self, RotationMatrixError<T>> {
         let [x1, x2, x3] = columns;
-        Self::try_from_rows(mat3::transposed([
+        Self::try_from_rows(matrix::to_rows([
             x1.components,
             x2.components,
             x3.components,
@@ -90,7 +92,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[must_use]
     #[inline]
     pub fn transpose(self) -> Transform<R, S, T> {
-        Transform::from_data(mat3::transpose(&self.columns))
+        Transform::from_data(matrix::transpose(self.columns))
     }
 
     /// The inverse [E^s_r]⁻¹ = [E^s_r]ᵀ = E^r_s (1.15).
@@ -107,7 +109,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     /// If `j > 2`.
     #[must_use]
     pub fn column(self, j: usize) -> Column<S, T> {
-        Column::from_array(self.columns[j])
+        Column::from_data(self.columns[j])
     }
 
     /// Row `i` (0, 1 or 2): the unit vector e̲_r^{s,i+1} of base s,
@@ -117,8 +119,7 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     /// If `i > 2`.
     #[must_use]
     pub fn row(self, i: usize) -> Row<R, T> {
-        let c = self.columns;
-        Row::new(c[0][i], c[1][i], c[2][i])
+        Row::from_data(matrix::row(&self.columns, i))
     }
 
     /// The same numbers as a general tensor X^s_r, which adds and scales.
@@ -146,6 +147,108 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     #[inline]
     pub fn to_rotation(self) -> Rotation<S, T> {
         Rotation::from_data(self.columns)
+    }
+}
+
+/// The derivative of a transformation, (3.9), (3.10), (3.13).
+impl<S, R, T: Scalar> Transform<S, R, T> {
+    /// Ė^s_r = ω̃^s_s · E^s_r (3.9), from ω̄^s, the angular velocity of r
+    /// relative to s expressed in s.
+    #[must_use]
+    pub fn derivative_from_spatial(
+        self,
+        omega: AngularVelocity<R, S, S, T>,
+    ) -> TensorRate<S, R, Order1, T> {
+        omega.tilde() * self
+    }
+
+    /// Ė^s_r = E^s_r · ω̃^r_r (3.10), from ω̄^r, the angular velocity of r
+    /// relative to s expressed in r.
+    #[must_use]
+    pub fn derivative_from_body(
+        self,
+        omega: AngularVelocity<R, S, R, T>,
+    ) -> TensorRate<S, R, Order1, T> {
+        self * omega.tilde()
+    }
+
+    /// ω̄^r from ω̃^r_r = E^r_s · Ė^s_r (3.13): the angular velocity of r
+    /// relative to s, in r. Only the skew-symmetric part of the product is
+    /// used, so a rate with a little rounding in it still gives the nearest ω.
+    #[must_use]
+    pub fn body_angular_velocity(
+        self,
+        rate: TensorRate<S, R, Order1, T>,
+    ) -> AngularVelocity<R, S, R, T> {
+        AngularVelocity::from_data((self.transpose() * rate).axial().components)
+    }
+
+    /// ω̄^s from ω̃^s_s = Ė^s_r · E^r_s (3.13): the angular velocity of r
+    /// relative to s, in s.
+    #[must_use]
+    pub fn spatial_angular_velocity(
+        self,
+        rate: TensorRate<S, R, Order1, T>,
+    ) -> AngularVelocity<R, S, S, T> {
+        AngularVelocity::from_data((rate * self.transpose()).axial().components)
+    }
+}
+
+/// Batches, as [`crate::batch`] describes.
+impl<S, R, T: Scalar> Transform<S, R, T> {
+    /// x̄^s_i = E^s_r · x̄^r_i (1.13) for every column of `input`, written to
+    /// the same place in `output`. Each result has the same bits as
+    /// `self * input[i]`.
+    ///
+    /// # Panics
+    /// If the two slices differ in length.
+    #[inline]
+    #[track_caller]
+    pub fn apply_to_slice(&self, input: &[Column<R, T>], output: &mut [Column<S, T>]) {
+        crate::batch::same_length(input.len(), output.len());
+        crate::batch::mul_vec_slice(&self.columns, input, output);
+    }
+
+    /// x̄^r_i = E^r_s · x̄^s_i = [E^s_r]ᵀ · x̄^s_i (1.15) for every column of
+    /// `input`: the inverse transformation, without forming it first. Each
+    /// result has the same bits as `self.transpose() * input[i]`.
+    ///
+    /// # Panics
+    /// If the two slices differ in length.
+    #[inline]
+    #[track_caller]
+    pub fn transpose_apply_to_slice(&self, input: &[Column<S, T>], output: &mut [Column<R, T>]) {
+        crate::batch::same_length(input.len(), output.len());
+        crate::batch::transpose_mul_vec_slice(&self.columns, input, output);
+    }
+
+    /// x̄^s_i = E^s_r · x̄^r_i (1.13) for the N columns of a structure of
+    /// arrays: the form that the compiler vectorises, four `f64` columns
+    /// per AVX2 instruction. Each result has the same bits as
+    /// `self * input.column(i)`.
+    #[inline]
+    pub fn apply_to_columns<const N: usize>(
+        &self,
+        input: &Columns<R, N, T>,
+        output: &mut Columns<S, N, T>,
+    ) {
+        crate::kernel::batch::mul_vec(&self.columns, &input.data, &mut output.data);
+    }
+
+    /// As [`apply_to_columns`](Self::apply_to_columns), with each row's
+    /// dot product formed by fused multiply-adds, E_i1 x1 + E_i2 x2 + E_i3 x3
+    /// rounded twice instead of five times, where the build has them
+    /// (`std` and the `fma` target feature, for example
+    /// `-C target-cpu=x86-64-v3`): about a quarter faster, and at least as
+    /// accurate, but not the bits of `self * x`. Without FMA it is
+    /// `apply_to_columns`.
+    #[inline]
+    pub fn apply_to_columns_fused<const N: usize>(
+        &self,
+        input: &Columns<R, N, T>,
+        output: &mut Columns<S, N, T>,
+    ) {
+        crate::kernel::batch::mul_vec_fused(&self.columns, &input.data, &mut output.data);
     }
 }
 

@@ -1,11 +1,12 @@
 //! Columns x̄^a and rows x̲_a: section 1.1 of the paper, (1.2)–(1.9).
 
 use core::fmt;
-use core::marker::PhantomData;
 use core::ops::Index;
 
-use crate::impls::{tagged_common, vector, vector_space};
-use crate::mat3::{self, V3};
+use crate::batch::NormalizeSliceError;
+use crate::impls::{tagged, vector_space};
+use crate::kernel::matrix;
+use crate::kernel::vector::{self, NormalizeFault, V3};
 use crate::notation::{
     display_by_notation, split_first_char, write_list, Notation, OVERBAR, UNDERBAR,
 };
@@ -30,18 +31,18 @@ use crate::{Frame, Scalar, Tensor};
 /// ```
 pub struct Column<A, T = f64> {
     pub(crate) components: V3<T>,
-    pub(crate) base: crate::frame::Tags<A>,
+    pub(crate) tags: crate::frame::Tags<A>,
 }
 
 /// A row vector x̲_a = [x̄^a]ᵀ (1.3): the same elements, laid out as a row.
 pub struct Row<A, T = f64> {
     pub(crate) components: V3<T>,
-    pub(crate) base: crate::frame::Tags<A>,
+    pub(crate) tags: crate::frame::Tags<A>,
 }
 
-tagged_common!(Column<A>, components, vector);
-tagged_common!(Row<A>, components, vector);
-vector_space!(@rest Column<A>, components, vector);
+tagged!(Column<A>, components: [T; 3]);
+tagged!(Row<A>, components: [T; 3]);
+vector_space!(@no_sums Column<A>, components);
 
 // Written out rather than generated, so that rustc quotes a readable impl when
 // columns of different bases are added.
@@ -50,10 +51,7 @@ impl<A, T: Scalar> core::ops::Add<Column<A, T>> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn add(self, u: Column<A, T>) -> Column<A, T> {
-        Column {
-            components: vector::add(self.components, u.components),
-            base: PhantomData,
-        }
+        Column::from_data(vector::add(self.components, u.components))
     }
 }
 
@@ -62,13 +60,10 @@ impl<A, T: Scalar> core::ops::Sub<Column<A, T>> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn sub(self, u: Column<A, T>) -> Column<A, T> {
-        Column {
-            components: vector::sub(self.components, u.components),
-            base: PhantomData,
-        }
+        Column::from_data(vector::sub(self.components, u.components))
     }
 }
-vector_space!(Row<A>, components, vector);
+vector_space!(Row<A>, components);
 display_by_notation!(Column<A>);
 display_by_notation!(Row<A>);
 
@@ -93,6 +88,16 @@ impl fmt::Display for NormalizeError {
 
 impl core::error::Error for NormalizeError {}
 
+impl From<NormalizeFault> for NormalizeError {
+    #[inline]
+    fn from(fault: NormalizeFault) -> Self {
+        match fault {
+            NormalizeFault::Zero => Self::Zero,
+            NormalizeFault::NotFinite => Self::NotFinite,
+        }
+    }
+}
+
 macro_rules! components_api {
     ($ty:ident, $what:literal) => {
         impl<A, T> $ty<A, T> {
@@ -100,28 +105,14 @@ macro_rules! components_api {
             #[must_use]
             #[inline]
             pub const fn new(x1: T, x2: T, x3: T) -> Self {
-                Self {
-                    components: [x1, x2, x3],
-                    base: PhantomData,
-                }
+                Self::from_data([x1, x2, x3])
             }
 
             #[doc = concat!("The ", $what, " with the given elements in base a.")]
             #[must_use]
             #[inline]
             pub const fn from_array(components: [T; 3]) -> Self {
-                Self {
-                    components,
-                    base: PhantomData,
-                }
-            }
-
-            #[inline]
-            pub(crate) const fn from_data(components: [T; 3]) -> Self {
-                Self {
-                    components,
-                    base: PhantomData,
-                }
+                Self::from_data(components)
             }
 
             /// The elements `[x1, x2, x3]`.
@@ -208,14 +199,14 @@ impl<A, T: Scalar> Column<A, T> {
     #[must_use]
     #[inline]
     pub fn dot(self, other: Self) -> T {
-        mat3::dot(&self.components, &other.components)
+        vector::dot(&self.components, &other.components)
     }
 
     /// The squared norm x² = x̲ · x̄ (1.4b), without the square root.
     #[must_use]
     #[inline]
     pub fn norm_squared(self) -> T {
-        mat3::dot(&self.components, &self.components)
+        vector::dot(&self.components, &self.components)
     }
 
     /// The norm ‖x̄‖ = √(x̲ · x̄) (1.4b).
@@ -226,7 +217,7 @@ impl<A, T: Scalar> Column<A, T> {
     #[must_use]
     #[inline]
     pub fn norm(self) -> T {
-        mat3::norm(&self.components)
+        vector::norm(&self.components)
     }
 
     /// The unit column x̄ / ‖x̄‖ in the same base.
@@ -244,9 +235,9 @@ impl<A, T: Scalar> Column<A, T> {
     /// assert_eq!(Column::<S>::zero().try_normalize(), Err(NormalizeError::Zero));
     /// ```
     pub fn try_normalize(self) -> Result<Self, NormalizeError> {
-        match mat3::try_normalize(self.components) {
-            Ok(unit) => Ok(Self::from_array(unit)),
-            Err(e) => Err(e),
+        match vector::try_normalize(self.components) {
+            Ok(unit) => Ok(Self::from_data(unit)),
+            Err(e) => Err(e.into()),
         }
     }
 
@@ -254,7 +245,7 @@ impl<A, T: Scalar> Column<A, T> {
     #[must_use]
     #[inline]
     pub fn cross(self, other: Self) -> Self {
-        Self::from_array(mat3::cross(&self.components, &other.components))
+        Self::from_array(vector::cross(&self.components, &other.components))
     }
 
     /// The cross-product tensor x̃ (1.8), with x̃ · ū = x̄ × ū.
@@ -268,14 +259,94 @@ impl<A, T: Scalar> Column<A, T> {
     #[must_use]
     #[inline]
     pub fn tilde(self) -> Tensor<A, A, T> {
-        Tensor::from_rows(mat3::tilde(&self.components))
+        Tensor::from_data(matrix::tilde(&self.components))
     }
 
     /// The dyad x̄ ∘ ū = x̄ · u̲ (1.6), a tensor from base b to base a.
     #[must_use]
     #[inline]
     pub fn dyad<B>(self, u: Column<B, T>) -> Tensor<A, B, T> {
-        Tensor::from_rows(mat3::outer(&self.components, &u.components))
+        Tensor::from_data(matrix::outer(&self.components, &u.components))
+    }
+}
+
+/// Batches, as [`crate::batch`] describes.
+impl<A, T: Scalar> Column<A, T> {
+    /// The unit column x̄_i / ‖x̄_i‖ of every column of `input`, written to
+    /// the same place in `output`. A column that
+    /// [`try_normalize`](Column::try_normalize) accepts gets the same bits
+    /// as from it. A column that it refuses (zero, or with a NaN or
+    /// infinite element) is copied unchanged, and the error names the
+    /// first one and counts them, so nothing is lost.
+    ///
+    /// It works in two passes. The first divides every column by its norm
+    /// in a loop without branches, which the compiler vectorises, and
+    /// notes in one flag whether every sum of squares was well inside the
+    /// range. Only if one was not does a second pass redo those columns
+    /// the way `try_normalize` does, rescaling. A loop of `try_normalize`
+    /// does not vectorise, because of that branch: this is about 1.5 times
+    /// faster (`benches/README.md`).
+    ///
+    /// ```
+    /// use hassenpflug::{batch::NormalizeSliceError, Column, NormalizeError};
+    /// hassenpflug::frame! { pub S; }
+    /// let x = [
+    ///     Column::<S>::new(3.0, 4.0, 0.0),
+    ///     Column::zero(),
+    ///     Column::new(0.0, 1e-300, 0.0),
+    /// ];
+    /// let mut unit = [Column::zero(); 3];
+    /// let result = Column::try_normalize_slice(&x, &mut unit);
+    /// assert_eq!(
+    ///     result,
+    ///     Err(NormalizeSliceError { index: 1, error: NormalizeError::Zero, refused: 1 })
+    /// );
+    /// assert_eq!(unit[0].to_array(), [0.6, 0.8, 0.0]);
+    /// assert_eq!(unit[1], x[1]);
+    /// assert_eq!(unit[2].to_array(), [0.0, 1.0, 0.0]);
+    /// ```
+    ///
+    /// # Errors
+    /// [`NormalizeSliceError`] if any column cannot be normalised; every
+    /// other column is normalised all the same.
+    ///
+    /// # Panics
+    /// If the two slices differ in length.
+    #[track_caller]
+    pub fn try_normalize_slice(
+        input: &[Self],
+        output: &mut [Self],
+    ) -> Result<(), NormalizeSliceError> {
+        crate::batch::same_length(input.len(), output.len());
+        let mut all_well_scaled = true;
+        for (x, y) in input.iter().zip(output.iter_mut()) {
+            let (unit, well_scaled) = vector::normalize_unchecked(x.components);
+            all_well_scaled &= well_scaled;
+            *y = Self::from_data(unit);
+        }
+        if all_well_scaled {
+            return Ok(());
+        }
+        let mut refused: Option<NormalizeSliceError> = None;
+        for (index, (x, y)) in input.iter().zip(output.iter_mut()).enumerate() {
+            if vector::well_scaled(vector::dot(&x.components, &x.components)) {
+                continue;
+            }
+            match x.try_normalize() {
+                Ok(unit) => *y = unit,
+                Err(error) => {
+                    *y = *x;
+                    refused
+                        .get_or_insert(NormalizeSliceError {
+                            index,
+                            error,
+                            refused: 0,
+                        })
+                        .refused += 1;
+                }
+            }
+        }
+        refused.map_or(Ok(()), Err)
     }
 }
 

@@ -2,18 +2,18 @@
 //! bases that give them meaning.
 
 use core::fmt;
-use core::marker::PhantomData;
-use core::ops::{Add, Mul, Neg, Sub};
+use core::ops::{Add, Neg, Sub};
 
 use super::Order1;
 
 use super::{TensorRate, TimeStep};
-use crate::impls::tagged_common;
+use crate::impls::tagged;
+use crate::kernel::{matrix, vector};
 use crate::notation::{
     display_by_notation, write_latex_base, write_latex_column, write_latex_upper, write_list,
     Notation, OVERBAR,
 };
-use crate::{Column, Frame, Scalar, Transform};
+use crate::{Column, Frame, Scalar};
 
 /// The angular velocity ω̄ of base r **relative to** base s, with its
 /// components **expressed in** base e: ω̄^r or ω̄^s of the paper (3.16), for
@@ -44,8 +44,8 @@ use crate::{Column, Frame, Scalar, Transform};
 /// # let _ = (w_sq, in_r);
 /// ```
 pub struct AngularVelocity<R, S, E, T = f64> {
-    components: [T; 3],
-    bases: crate::frame::Tags<(R, S, E)>,
+    pub(crate) components: [T; 3],
+    pub(crate) tags: crate::frame::Tags<(R, S, E)>,
 }
 
 /// The angular acceleration ω̇ of base r relative to base s, expressed in e.
@@ -53,12 +53,12 @@ pub struct AngularVelocity<R, S, E, T = f64> {
 /// The derivative of ω_rs is the same taken in r or in s (ω × ω = 0), so
 /// where e is r or s it is the derivative of the components ω̄^e.
 pub struct AngularAcceleration<R, S, E, T = f64> {
-    components: [T; 3],
-    bases: crate::frame::Tags<(R, S, E)>,
+    pub(crate) components: [T; 3],
+    pub(crate) tags: crate::frame::Tags<(R, S, E)>,
 }
 
-tagged_common!(AngularVelocity<R, S, E>, components, vector);
-tagged_common!(AngularAcceleration<R, S, E>, components, vector);
+tagged!(AngularVelocity<R, S, E>, components: [T; 3]);
+tagged!(AngularAcceleration<R, S, E>, components: [T; 3]);
 display_by_notation!(AngularVelocity<R, S, E>);
 display_by_notation!(AngularAcceleration<R, S, E>);
 
@@ -76,10 +76,7 @@ macro_rules! three_base_vector {
             #[must_use]
             #[inline]
             pub const fn from_array(components: [T; 3]) -> Self {
-                Self {
-                    components,
-                    bases: PhantomData,
-                }
+                Self::from_data(components)
             }
 
             /// The elements `[w1, w2, w3]`.
@@ -94,7 +91,7 @@ macro_rules! three_base_vector {
             #[must_use]
             #[inline]
             pub fn to_column(self) -> Column<E, T> {
-                Column::from_array(self.components)
+                Column::from_data(self.components)
             }
 
             #[doc = concat!("The ", $what, " with the elements of a column in base e: the")]
@@ -103,7 +100,7 @@ macro_rules! three_base_vector {
             #[must_use]
             #[inline]
             pub fn from_column(column: Column<E, T>) -> Self {
-                Self::from_array(column.to_array())
+                Self::from_data(column.components)
             }
         }
 
@@ -111,28 +108,19 @@ macro_rules! three_base_vector {
             #[doc = concat!("The zero ", $what, ".")]
             #[must_use]
             pub fn zero() -> Self {
-                Self::from_array([T::zero(); 3])
+                Self::from_data(vector::filled(T::zero()))
             }
 
             /// The magnitude.
             #[must_use]
             pub fn norm(self) -> T {
-                crate::mat3::norm(&self.components)
+                vector::norm(&self.components)
             }
 
             /// True when every element is finite.
             #[must_use]
             pub fn is_finite(self) -> bool {
-                self.components.iter().all(|x| x.is_finite())
-            }
-        }
-
-        /// E^f_e · ω̄^e = ω̄^f: the same vector expressed in another base.
-        impl<A, B, P, Q, T: Scalar> Mul<$ty<P, Q, B, T>> for Transform<A, B, T> {
-            type Output = $ty<P, Q, A, T>;
-            #[inline]
-            fn mul(self, w: $ty<P, Q, B, T>) -> Self::Output {
-                $ty::from_array(crate::mat3::vec_mul(&w.components, &self.columns))
+                vector::is_finite(&self.components)
             }
         }
 
@@ -141,25 +129,7 @@ macro_rules! three_base_vector {
             type Output = $ty<S, R, E, T>;
             #[inline]
             fn neg(self) -> Self::Output {
-                $ty::from_array(crate::impls::vector::neg(self.components))
-            }
-        }
-
-        /// A scalar multiple, with the same bases.
-        impl<R, S, E, T: Scalar> Mul<T> for $ty<R, S, E, T> {
-            type Output = Self;
-            #[inline]
-            fn mul(self, k: T) -> Self {
-                Self::from_array(crate::impls::vector::scale(self.components, k))
-            }
-        }
-
-        /// Each element divided by a scalar, with the same bases.
-        impl<R, S, E, T: Scalar> core::ops::Div<T> for $ty<R, S, E, T> {
-            type Output = Self;
-            #[inline]
-            fn div(self, k: T) -> Self {
-                Self::from_array(crate::impls::vector::div(self.components, k))
+                $ty::from_data(vector::neg(self.components))
             }
         }
 
@@ -170,10 +140,7 @@ macro_rules! three_base_vector {
             /// average two samples of one ω_rs).
             #[must_use]
             pub fn lerp(self, other: Self, t: T) -> Self {
-                let (a, b) = (self.components, other.components);
-                // Not a + t(b − a), which can miss b at t = 1.
-                let s = T::one() - t;
-                Self::from_array(core::array::from_fn(|i| s * a[i] + t * b[i]))
+                Self::from_data(vector::lerp(self.components, other.components, t))
             }
         }
     };
@@ -187,7 +154,7 @@ impl<Q, R, S, E, T: Scalar> Add<AngularVelocity<R, S, E, T>> for AngularVelocity
     type Output = AngularVelocity<Q, S, E, T>;
     #[inline]
     fn add(self, w_rs: AngularVelocity<R, S, E, T>) -> Self::Output {
-        AngularVelocity::from_array(crate::impls::vector::add(self.components, w_rs.components))
+        AngularVelocity::from_data(vector::add(self.components, w_rs.components))
     }
 }
 
@@ -196,7 +163,7 @@ impl<Q, R, S, E, T: Scalar> Sub<AngularVelocity<R, S, E, T>> for AngularVelocity
     type Output = AngularVelocity<Q, R, E, T>;
     #[inline]
     fn sub(self, w_rs: AngularVelocity<R, S, E, T>) -> Self::Output {
-        AngularVelocity::from_array(crate::impls::vector::sub(self.components, w_rs.components))
+        AngularVelocity::from_data(vector::sub(self.components, w_rs.components))
     }
 }
 
@@ -205,23 +172,13 @@ impl<R, S, E, T: Scalar> AngularVelocity<R, S, E, T> {
     /// a tensor of rate order 1.
     #[must_use]
     pub fn tilde(self) -> TensorRate<E, E, Order1, T> {
-        TensorRate::from_rows(crate::mat3::tilde(&self.components))
+        TensorRate::from_data(matrix::tilde(&self.components))
     }
 
     /// ω̄ × x̄ (3.7): the velocity of a vector x̄ fixed in r, seen from s.
     #[must_use]
     pub fn cross(self, x: Column<E, T>) -> Column<E, T> {
-        Column::from_array(crate::mat3::cross(&self.components, x.as_array()))
-    }
-}
-
-/// ω̄ · Δt = Δϑ̄ (3.2), (3.8): the rotation vector of base r relative to s
-/// over a step short enough for ω to be constant, in base e.
-impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularVelocity<R, S, E, T> {
-    type Output = Column<E, T>;
-    #[inline]
-    fn mul(self, dt: TimeStep<T>) -> Column<E, T> {
-        Column::from_array(crate::impls::vector::scale(self.components, dt.0))
+        Column::from_data(vector::cross(&self.components, &x.components))
     }
 }
 
@@ -231,7 +188,7 @@ impl<R, S, E, T: Scalar> Add for AngularAcceleration<R, S, E, T> {
     type Output = Self;
     #[inline]
     fn add(self, other: Self) -> Self {
-        Self::from_array(crate::impls::vector::add(self.components, other.components))
+        Self::from_data(vector::add(self.components, other.components))
     }
 }
 
@@ -240,16 +197,7 @@ impl<R, S, E, T: Scalar> Sub for AngularAcceleration<R, S, E, T> {
     type Output = Self;
     #[inline]
     fn sub(self, other: Self) -> Self {
-        Self::from_array(crate::impls::vector::sub(self.components, other.components))
-    }
-}
-
-/// ω̇ · Δt = Δω: the change of angular velocity over the step.
-impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularAcceleration<R, S, E, T> {
-    type Output = AngularVelocity<R, S, E, T>;
-    #[inline]
-    fn mul(self, dt: TimeStep<T>) -> Self::Output {
-        AngularVelocity::from_array(crate::impls::vector::scale(self.components, dt.0))
+        Self::from_data(vector::sub(self.components, other.components))
     }
 }
 
@@ -262,10 +210,7 @@ impl<R, S, T: Scalar> AngularAcceleration<R, S, R, T> {
         after: AngularVelocity<R, S, R, T>,
         dt: TimeStep<T>,
     ) -> Self {
-        Self::from_array(crate::impls::vector::div(
-            crate::impls::vector::sub(after.components, before.components),
-            dt.0,
-        ))
+        Self::from_data(difference_quotient(before.components, after.components, dt))
     }
 }
 
@@ -278,11 +223,14 @@ impl<R, S, T: Scalar> AngularAcceleration<R, S, S, T> {
         after: AngularVelocity<R, S, S, T>,
         dt: TimeStep<T>,
     ) -> Self {
-        Self::from_array(crate::impls::vector::div(
-            crate::impls::vector::sub(after.components, before.components),
-            dt.0,
-        ))
+        Self::from_data(difference_quotient(before.components, after.components, dt))
     }
+}
+
+/// (after − before) / Δt.
+#[inline]
+fn difference_quotient<T: Scalar>(before: [T; 3], after: [T; 3], dt: TimeStep<T>) -> [T; 3] {
+    vector::div(vector::sub(after, before), dt.0)
 }
 
 impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularVelocity<R, S, E, T> {

@@ -5,8 +5,10 @@ use core::fmt;
 use super::Order1;
 
 use super::{AngularVelocity, Derivative};
-use crate::scalar::lit;
-use crate::{AxisAngleError, Column, NormalizeError, Scalar, Tensor, Transform};
+use crate::impls::{tagged, Data};
+use crate::kernel::kinematics::{self, AxisAngleState, AxisRateFault};
+use crate::kernel::rotation;
+use crate::{AxisAngleError, Column, Scalar, Tensor, Transform};
 
 /// The threshold of (3.20): [`AxisAngleMotion::from_body`] and the K tensors
 /// refuse an angle with |sin(ϑ/2)| below √ε (1.5 × 10⁻⁸ for `f64`).
@@ -17,7 +19,7 @@ use crate::{AxisAngleError, Column, NormalizeError, Scalar, Tensor, Transform};
 /// are gone, and ȧ, which grows like 1/ϑ, is meaningless beyond that.
 #[must_use]
 pub fn axis_rate_threshold<T: Scalar>() -> T {
-    T::epsilon().sqrt()
+    kinematics::axis_rate_threshold()
 }
 
 /// Why (3.20) cannot give the rate of the axis.
@@ -54,6 +56,17 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for AxisRateError<T> {
     }
 }
 
+impl<T> From<AxisRateFault<T>> for AxisRateError<T> {
+    #[inline]
+    fn from(fault: AxisRateFault<T>) -> Self {
+        match fault {
+            AxisRateFault::Singular { angle, threshold } => Self::Singular { angle, threshold },
+            AxisRateFault::AxisAngle(e) => Self::AxisAngle(e.into()),
+            AxisRateFault::NonFiniteAngularVelocity => Self::NonFiniteAngularVelocity,
+        }
+    }
+}
+
 impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for AxisRateError<T> {
     fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
         match self {
@@ -70,60 +83,17 @@ impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for AxisRa
 /// after (2.5)); it is kept as a `Column<S>` and its rate as ȧ, the
 /// derivative of those components.
 pub struct AxisAngleMotion<S, R, T = f64> {
-    axis: Column<S, T>,
-    angle: T,
-    axis_rate: Derivative<S, S, Order1, T>,
-    angle_rate: T,
-    turning: crate::frame::Tags<R>,
+    state: AxisAngleState<T>,
+    tags: crate::frame::Tags<(S, R)>,
 }
 
-impl<S, R, T: Copy> Clone for AxisAngleMotion<S, R, T> {
-    fn clone(&self) -> Self {
-        *self
+impl<T: fmt::Debug> Data<T> for AxisAngleState<T> {
+    fn fmt_data(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self, f)
     }
 }
 
-impl<S, R, T: Copy> Copy for AxisAngleMotion<S, R, T> {}
-
-impl<S, R, T: PartialEq> PartialEq for AxisAngleMotion<S, R, T> {
-    fn eq(&self, other: &Self) -> bool {
-        self.axis == other.axis
-            && self.angle == other.angle
-            && self.axis_rate == other.axis_rate
-            && self.angle_rate == other.angle_rate
-    }
-}
-
-impl<S, R, T: fmt::Debug> fmt::Debug for AxisAngleMotion<S, R, T> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("AxisAngleMotion")
-            .field("axis", &self.axis)
-            .field("angle", &self.angle)
-            .field("axis_rate", &self.axis_rate)
-            .field("angle_rate", &self.angle_rate)
-            .finish()
-    }
-}
-
-fn unit_axis<S, T: Scalar>(axis: Column<S, T>, angle: T) -> Result<Column<S, T>, AxisAngleError> {
-    if !angle.is_finite() {
-        return Err(AxisAngleError::NonFiniteAngle);
-    }
-    axis.try_normalize().map_err(|e| match e {
-        NormalizeError::Zero => AxisAngleError::ZeroAxis,
-        NormalizeError::NotFinite => AxisAngleError::NonFiniteAxis,
-    })
-}
-
-/// cot(ϑ/2), or the singularity error.
-fn half_cot<T: Scalar>(angle: T) -> Result<T, AxisRateError<T>> {
-    let (sin, cos) = (angle * lit(0.5)).sin_cos();
-    let threshold = axis_rate_threshold::<T>();
-    if sin.abs() < threshold {
-        return Err(AxisRateError::Singular { angle, threshold });
-    }
-    Ok(cos / sin)
-}
+tagged!(@no_approx AxisAngleMotion<S, R>, state: AxisAngleState<T>);
 
 /// K_r = ½[ã − cot(ϑ/2) ã·ã] (3.20): ȧ = K_r · ω̄^r, a mixed-base tensor from
 /// base r to the axis's components.
@@ -136,10 +106,10 @@ pub fn axis_rate_tensor_body<S, R, T: Scalar>(
     axis: Column<S, T>,
     angle: T,
 ) -> Result<Tensor<S, R, T>, AxisRateError<T>> {
-    let a = unit_axis(axis, angle).map_err(AxisRateError::AxisAngle)?;
-    let cot = half_cot(angle)?;
-    let tilde = a.tilde();
-    Ok(((tilde - tilde * tilde * cot) * lit::<T>(0.5)).retag())
+    match kinematics::axis_rate_tensor(axis.components, angle, T::one()) {
+        Ok(k) => Ok(Tensor::from_data(k)),
+        Err(e) => Err(e.into()),
+    }
 }
 
 /// K_s = ½[−ã − cot(ϑ/2) ã·ã] (3.20): ȧ = K_s · ω̄^s. With K_r it satisfies
@@ -151,17 +121,10 @@ pub fn axis_rate_tensor_spatial<S, T: Scalar>(
     axis: Column<S, T>,
     angle: T,
 ) -> Result<Tensor<S, S, T>, AxisRateError<T>> {
-    let a = unit_axis(axis, angle).map_err(AxisRateError::AxisAngle)?;
-    let cot = half_cot(angle)?;
-    let tilde = a.tilde();
-    Ok((-tilde - tilde * tilde * cot) * lit::<T>(0.5))
-}
-
-/// ȧ − ā(ā · ȧ) for a unit ā, twice: the first pass leaves ε·|ȧ| along ā,
-/// the second removes it.
-fn perpendicular_part<S, T: Scalar>(rate: Column<S, T>, axis: Column<S, T>) -> Column<S, T> {
-    let once = rate - axis * axis.dot(rate);
-    once - axis * axis.dot(once)
+    match kinematics::axis_rate_tensor(axis.components, angle, -T::one()) {
+        Ok(k) => Ok(Tensor::from_data(k)),
+        Err(e) => Err(e.into()),
+    }
 }
 
 impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
@@ -181,28 +144,11 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
         axis_rate: Derivative<S, S, Order1, T>,
         angle_rate: T,
     ) -> Result<Self, AxisAngleError> {
-        let axis = unit_axis(axis, angle)?;
-        let rate = axis_rate.to_column();
-        if !angle_rate.is_finite() || !rate.is_finite() {
-            return Err(AxisAngleError::NonFiniteRate);
+        match kinematics::axis_angle_state(axis.components, angle, axis_rate.components, angle_rate)
+        {
+            Ok(state) => Ok(Self::from_data(state)),
+            Err(e) => Err(e.into()),
         }
-        let mut perpendicular = perpendicular_part(rate, axis);
-        if !perpendicular.is_finite() {
-            // ā·ȧ overflowed (ȧ near the largest finite numbers): the same
-            // on ȧ scaled to a largest element of 1, scaled back.
-            let scale = crate::mat3::largest_abs(rate.as_array());
-            perpendicular = perpendicular_part(rate / scale, axis) * scale;
-            if !perpendicular.is_finite() {
-                return Err(AxisAngleError::NonFiniteRate);
-            }
-        }
-        Ok(Self {
-            axis,
-            angle,
-            axis_rate: Derivative::of_components(perpendicular),
-            angle_rate,
-            turning: core::marker::PhantomData,
-        })
     }
 
     /// The motion at (ā, ϑ) with angular velocity ω̄^r: ϑ̇ = a̲ · ω̄^r (3.18)
@@ -216,15 +162,7 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
         angle: T,
         omega: AngularVelocity<R, S, R, T>,
     ) -> Result<Self, AxisRateError<T>> {
-        let w = omega.to_column();
-        if !w.is_finite() {
-            return Err(AxisRateError::NonFiniteAngularVelocity);
-        }
-        let k = axis_rate_tensor_body::<S, R, T>(axis, angle)?;
-        let a = unit_axis(axis, angle).map_err(AxisRateError::AxisAngle)?;
-        let angle_rate = a.dot(w.retag());
-        Self::new(a, angle, Derivative::of_components(k * w), angle_rate)
-            .map_err(AxisRateError::AxisAngle)
+        Self::from_omega(axis, angle, omega.components, T::one())
     }
 
     /// The motion at (ā, ϑ) with angular velocity ω̄^s: ϑ̇ = a̲ · ω̄^s (3.18)
@@ -237,79 +175,70 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
         angle: T,
         omega: AngularVelocity<R, S, S, T>,
     ) -> Result<Self, AxisRateError<T>> {
-        let w = omega.to_column();
-        if !w.is_finite() {
-            return Err(AxisRateError::NonFiniteAngularVelocity);
+        Self::from_omega(axis, angle, omega.components, -T::one())
+    }
+
+    /// (3.18) and (3.20) with K_r (`sign` +1, ω̄ in r) or K_s (−1, ω̄ in s).
+    fn from_omega(
+        axis: Column<S, T>,
+        angle: T,
+        omega: [T; 3],
+        sign: T,
+    ) -> Result<Self, AxisRateError<T>> {
+        match kinematics::axis_angle_state_from_omega(axis.components, angle, omega, sign) {
+            Ok(state) => Ok(Self::from_data(state)),
+            Err(e) => Err(e.into()),
         }
-        let k = axis_rate_tensor_spatial(axis, angle)?;
-        let a = unit_axis(axis, angle).map_err(AxisRateError::AxisAngle)?;
-        Self::new(a, angle, Derivative::of_components(k * w), a.dot(w))
-            .map_err(AxisRateError::AxisAngle)
     }
 
     /// The unit axis ā.
     #[must_use]
     pub fn axis(self) -> Column<S, T> {
-        self.axis
+        Column::from_data(self.state.axis)
     }
 
     /// The angle ϑ.
     #[must_use]
     pub fn angle(self) -> T {
-        self.angle
+        self.state.angle
     }
 
     /// The unit axis in the turning base, ā^r: the same components as ā^s
     /// (the note after (2.5)), for products with columns in r such as (3.18).
     #[must_use]
     pub fn axis_in_turning_base(self) -> Column<R, T> {
-        self.axis.retag()
+        Column::from_data(self.state.axis)
     }
 
     /// The rate of the axis ȧ, perpendicular to ā.
     #[must_use]
     pub fn axis_rate(self) -> Derivative<S, S, Order1, T> {
-        self.axis_rate
+        Derivative::from_data(self.state.axis_rate)
     }
 
     /// The rate of the angle ϑ̇.
     #[must_use]
     pub fn angle_rate(self) -> T {
-        self.angle_rate
+        self.state.angle_rate
     }
 
     /// E^s_r = R̄(ϑ, ā) (2.3), (2.5).
     #[must_use]
     pub fn transform(self) -> Transform<S, R, T> {
-        Transform::from_rows_unchecked(crate::rotation::axis_angle::rodrigues(
-            self.axis.to_array(),
-            self.angle,
-        ))
-    }
-
-    /// The two parts of (3.16) shared by ω̄^r and ω̄^s: ϑ̇ā + sin ϑ ȧ, and
-    /// 2 sin²(ϑ/2) ã·ȧ.
-    fn parts(self) -> (Column<S, T>, Column<S, T>) {
-        let rate = self.axis_rate.to_column();
-        let half_sin = (self.angle * lit(0.5)).sin();
-        let common = self.axis * self.angle_rate + rate * self.angle.sin();
-        let turning = self.axis.cross(rate) * (lit::<T>(2.0) * half_sin * half_sin);
-        (common, turning)
+        Transform::from_data(rotation::rodrigues(self.state.axis, self.state.angle))
     }
 
     /// ω̄^r = ϑ̇ā + sin ϑ ȧ − 2 sin²(ϑ/2) ã·ȧ (3.16): the angular velocity of
     /// r relative to s, in r.
     #[must_use]
     pub fn body_angular_velocity(self) -> AngularVelocity<R, S, R, T> {
-        let (common, turning) = self.parts();
-        AngularVelocity::from_array((common - turning).to_array())
+        AngularVelocity::from_data(kinematics::angular_velocity(&self.state, -T::one()))
     }
 
     /// ω̄^s = ϑ̇ā + sin ϑ ȧ + 2 sin²(ϑ/2) ã·ȧ (3.16): the angular velocity of
     /// r relative to s, in s.
     #[must_use]
     pub fn spatial_angular_velocity(self) -> AngularVelocity<R, S, S, T> {
-        let (common, turning) = self.parts();
-        AngularVelocity::from_array((common + turning).to_array())
+        AngularVelocity::from_data(kinematics::angular_velocity(&self.state, T::one()))
     }
 }

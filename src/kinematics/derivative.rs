@@ -1,16 +1,16 @@
 //! Time derivatives that know the base they were taken in, and their order.
 
 use core::fmt;
-use core::marker::PhantomData;
-use core::ops::{Add, Div, Mul};
 
-use super::order::{Lower, Order, Order0, Order1, Order2, Raise};
+use super::order::{Order, Order1, Order2};
 
-use crate::impls::{tagged_common, vector_space};
+use super::{AngularAcceleration, AngularVelocity};
+use crate::impls::{tagged, vector_space};
+use crate::kernel::{kinematics, matrix, vector};
 use crate::notation::{
     write_latex_column, write_latex_lower, write_latex_upper, write_list, Notation, OVERBAR,
 };
-use crate::{Column, Frame, Rotation, Scalar, Tensor, Transform};
+use crate::{Column, Frame, Scalar, Tensor};
 
 /// A time step Δt: multiplying a derivative by it lowers the derivative's
 /// order by one, dividing raises it.
@@ -47,8 +47,8 @@ pub struct TimeStep<T = f64>(pub T);
 /// assert_eq!(apparent * TimeStep(0.5) + x0, x1);              // x̄^r + ẋ^r Δt
 /// ```
 pub struct Derivative<A, W, N, T = f64> {
-    components: [T; 3],
-    tags: crate::frame::Tags<(A, W, N)>,
+    pub(crate) components: [T; 3],
+    pub(crate) tags: crate::frame::Tags<(A, W, N)>,
 }
 
 /// A velocity: the first derivative taken in base W, expressed in base A.
@@ -57,8 +57,8 @@ pub type Velocity<A, W, T = f64> = Derivative<A, W, Order1, T>;
 /// An acceleration: the second derivative taken in base W, expressed in base A.
 pub type Acceleration<A, W, T = f64> = Derivative<A, W, Order2, T>;
 
-tagged_common!(Derivative<A, W, N>, components, vector);
-vector_space!(Derivative<A, W, N>, components, vector);
+tagged!(Derivative<A, W, N>, components: [T; 3]);
+vector_space!(Derivative<A, W, N>, components);
 
 impl<A, W, N, T> Derivative<A, W, N, T> {
     /// The derivative with the given elements.
@@ -72,15 +72,7 @@ impl<A, W, N, T> Derivative<A, W, N, T> {
     #[must_use]
     #[inline]
     pub const fn from_array(components: [T; 3]) -> Self {
-        Self {
-            components,
-            tags: PhantomData,
-        }
-    }
-
-    #[inline]
-    pub(crate) const fn from_data(components: [T; 3]) -> Self {
-        Self::from_array(components)
+        Self::from_data(components)
     }
 
     /// The elements `[x1, x2, x3]`.
@@ -102,14 +94,14 @@ impl<A, W, N, T> Derivative<A, W, N, T> {
     #[must_use]
     #[inline]
     pub fn to_column(self) -> Column<A, T> {
-        Column::from_array(self.components)
+        Column::from_data(self.components)
     }
 
     /// The same elements with other tags: an explicit escape hatch.
     #[must_use]
     #[inline]
     pub fn retag<B, V, M>(self) -> Derivative<B, V, M, T> {
-        Derivative::from_array(self.components)
+        Derivative::from_data(self.components)
     }
 }
 
@@ -117,19 +109,19 @@ impl<A, W, N, T: Scalar> Derivative<A, W, N, T> {
     /// The zero derivative.
     #[must_use]
     pub fn zero() -> Self {
-        Self::from_array([T::zero(); 3])
+        Self::from_data(vector::filled(T::zero()))
     }
 
     /// The norm, as [`Column::norm`].
     #[must_use]
     pub fn norm(self) -> T {
-        crate::mat3::norm(&self.components)
+        vector::norm(&self.components)
     }
 
     /// True when every element is finite.
     #[must_use]
     pub fn is_finite(self) -> bool {
-        self.components.iter().all(|x| x.is_finite())
+        vector::is_finite(&self.components)
     }
 }
 
@@ -139,73 +131,73 @@ impl<A, N, T: Scalar> Derivative<A, A, N, T> {
     #[must_use]
     #[inline]
     pub fn of_components(column: Column<A, T>) -> Self {
-        Self::from_array(column.to_array())
+        Self::from_data(column.components)
     }
 }
 
-/// (d^N x/dt^N) · Δt = d^(N−1) x/dt^(N−1) over the step: the order drops.
-impl<A, W, N: Lower, T: Scalar> Mul<TimeStep<T>> for Derivative<A, W, N, T> {
-    type Output = Derivative<A, W, N::Down, T>;
-    #[inline]
-    fn mul(self, dt: TimeStep<T>) -> Self::Output {
-        Derivative::from_array(crate::impls::vector::scale(self.components, dt.0))
+/// The transport theorem (3.12), once and twice.
+impl<E, R, T: Scalar> Derivative<E, R, Order1, T> {
+    /// The transport theorem (3.12): the velocity taken in base s from the
+    /// velocity taken in base r,
+    ///
+    /// d/dt|_s x⃗ = d/dt|_r x⃗ + ω⃗_rs × x⃗,
+    ///
+    /// with every vector expressed in one base e. With e = r it is the
+    /// bracket of (3.12), ẋ^r + ω̃^r_r · x̄^r, and `E^s_r *` the result is ẋ^s.
+    ///
+    /// <div class="math">
+    /// \dot{\overline{x}}^{s} = \underline{\overline{E}}^{s}_{r}\cdot\left[\dot{\overline{x}}^{r} + \underline{\overline{\tilde{\omega}}}^{r}_{r}\cdot\overline{x}^{r}\right]
+    /// </div>
+    ///
+    /// ```
+    /// use hassenpflug::{Column, Transform};
+    /// use hassenpflug::kinematics::{AngularVelocity, Velocity};
+    /// hassenpflug::frame! { pub S = "s"; pub R = "r"; }
+    /// // A point at rest on a table that turns at 2 rad/s about ē_3.
+    /// let x_r = Column::<R>::new(1.0, 0.0, 0.0);
+    /// let apparent = Velocity::<R, R>::zero();
+    /// let w = AngularVelocity::<R, S, R>::new(0.0, 0.0, 2.0);
+    /// let e_sr = Transform::<S, R>::identity();
+    /// let absolute: Velocity<S, S> = e_sr * apparent.transport(x_r, w); // ẋ^s (3.12)
+    /// assert_eq!(absolute.to_array(), [0.0, 2.0, 0.0]);
+    /// ```
+    #[must_use]
+    pub fn transport<S>(
+        self,
+        position: Column<E, T>,
+        omega: AngularVelocity<R, S, E, T>,
+    ) -> Derivative<E, S, Order1, T> {
+        Derivative::from_data(kinematics::transport_velocity(
+            self.components,
+            &position.components,
+            &omega.components,
+        ))
     }
 }
 
-/// (d^N x/dt^N) / Δt: a finite difference of derivatives; the order rises.
-impl<A, W, N: Raise, T: Scalar> Div<TimeStep<T>> for Derivative<A, W, N, T> {
-    type Output = Derivative<A, W, N::Up, T>;
-    #[inline]
-    fn div(self, dt: TimeStep<T>) -> Self::Output {
-        Derivative::from_array(crate::impls::vector::div(self.components, dt.0))
-    }
-}
-
-/// Δx̄^a / Δt: the finite difference of a column's components in base a is a
-/// velocity taken in a.
-impl<A, T: Scalar> Div<TimeStep<T>> for Column<A, T> {
-    type Output = Derivative<A, A, Order1, T>;
-    #[inline]
-    fn div(self, dt: TimeStep<T>) -> Self::Output {
-        Derivative::from_array(crate::impls::vector::div(self.to_array(), dt.0))
-    }
-}
-
-/// x̄^a + Δx̄^a: a column advanced by a displacement taken in its own base
-/// (for example ẋ^a · Δt).
-impl<A, T: Scalar> Add<Derivative<A, A, Order0, T>> for Column<A, T> {
-    type Output = Column<A, T>;
-    #[inline]
-    fn add(self, step: Derivative<A, A, Order0, T>) -> Column<A, T> {
-        Column::from_array(crate::impls::vector::add(self.to_array(), step.components))
-    }
-}
-
-/// Δx̄^a + x̄^a, as above.
-impl<A, T: Scalar> Add<Column<A, T>> for Derivative<A, A, Order0, T> {
-    type Output = Column<A, T>;
-    #[inline]
-    fn add(self, x: Column<A, T>) -> Column<A, T> {
-        Column::from_array(crate::impls::vector::add(self.components, x.to_array()))
-    }
-}
-
-/// E^s_a · (d^N x/dt^N, expressed in a) = the same derivative expressed in
-/// s: the base it was taken in does not change.
-impl<A, B, W, N, T: Scalar> Mul<Derivative<B, W, N, T>> for Transform<A, B, T> {
-    type Output = Derivative<A, W, N, T>;
-    #[inline]
-    fn mul(self, d: Derivative<B, W, N, T>) -> Self::Output {
-        Derivative::from_array(crate::mat3::vec_mul(&d.components, &self.columns))
-    }
-}
-
-/// R̄ · (a derivative in base a): the vector turned within a.
-impl<A, W, N, T: Scalar> Mul<Derivative<A, W, N, T>> for Rotation<A, T> {
-    type Output = Derivative<A, W, N, T>;
-    #[inline]
-    fn mul(self, d: Derivative<A, W, N, T>) -> Self::Output {
-        Derivative::from_array(crate::mat3::vec_mul(&d.components, &self.columns))
+impl<E, R, T: Scalar> Derivative<E, R, Order2, T> {
+    /// The transport theorem applied twice: the acceleration taken in base s
+    /// from the motion taken in base r,
+    ///
+    /// d²x⃗/dt²|_s = d²x⃗/dt²|_r + 2 ω⃗ × dx⃗/dt|_r + ω⃗̇ × x⃗ + ω⃗ × (ω⃗ × x⃗),
+    ///
+    /// with ω⃗ = ω⃗_rs, and every vector expressed in one base e: the apparent
+    /// acceleration plus the Coriolis, Euler and centripetal terms.
+    #[must_use]
+    pub fn transport<S>(
+        self,
+        position: Column<E, T>,
+        velocity: Derivative<E, R, Order1, T>,
+        omega: AngularVelocity<R, S, E, T>,
+        omega_dot: AngularAcceleration<R, S, E, T>,
+    ) -> Derivative<E, S, Order2, T> {
+        Derivative::from_data(kinematics::transport_acceleration(
+            self.components,
+            &position.components,
+            &velocity.components,
+            &omega.components,
+            &omega_dot.components,
+        ))
     }
 }
 
@@ -272,35 +264,26 @@ impl<A: Frame, W: Frame, N: Order, T: fmt::Display> Notation for Derivative<A, W
 /// `TensorRate<S, S, Order1> * Transform<S, R> = TensorRate<S, R, Order1>`.
 pub struct TensorRate<A, B, N, T = f64> {
     /// The columns, as a [`Tensor`] stores them.
-    columns: [[T; 3]; 3],
-    tags: crate::frame::Tags<(A, B, N)>,
+    pub(crate) columns: [[T; 3]; 3],
+    pub(crate) tags: crate::frame::Tags<(A, B, N)>,
 }
 
-tagged_common!(TensorRate<A, B, N>, columns, matrix);
-vector_space!(TensorRate<A, B, N>, columns, matrix);
+tagged!(TensorRate<A, B, N>, columns: [[T; 3]; 3]);
+vector_space!(TensorRate<A, B, N>, columns);
 
 impl<A, B, N, T: Copy> TensorRate<A, B, N, T> {
     /// The rate tensor with the given rows.
     #[must_use]
     #[inline]
     pub const fn from_rows(rows: [[T; 3]; 3]) -> Self {
-        Self::from_data(crate::mat3::transposed(rows))
-    }
-
-    /// The rate tensor with the given stored columns.
-    #[inline]
-    pub(crate) const fn from_data(columns: [[T; 3]; 3]) -> Self {
-        Self {
-            columns,
-            tags: PhantomData,
-        }
+        Self::from_data(matrix::from_rows(rows))
     }
 
     /// The rows.
     #[must_use]
     #[inline]
     pub fn to_rows(self) -> [[T; 3]; 3] {
-        crate::mat3::transposed(self.columns)
+        matrix::to_rows(self.columns)
     }
 
     /// The same numbers as a plain tensor X^a_b, forgetting the order: an
@@ -316,7 +299,7 @@ impl<A, B, N, T: Scalar> TensorRate<A, B, N, T> {
     /// The transpose, with the indices swapped.
     #[must_use]
     pub fn transpose(self) -> TensorRate<B, A, N, T> {
-        TensorRate::from_data(crate::mat3::transpose(&self.columns))
+        TensorRate::from_data(matrix::transpose(self.columns))
     }
 }
 
@@ -325,34 +308,7 @@ impl<A, N, T: Scalar> TensorRate<A, A, N, T> {
     /// ω̄ from ω̃.
     #[must_use]
     pub fn axial(self) -> Derivative<A, A, N, T> {
-        Derivative::from_array(crate::mat3::axial(&crate::mat3::transposed(self.columns)))
-    }
-}
-
-/// E^a_b · X^b_c (rate N) = X^a_c (rate N).
-impl<A, B, C, N, T: Scalar> Mul<TensorRate<B, C, N, T>> for Transform<A, B, T> {
-    type Output = TensorRate<A, C, N, T>;
-    #[inline]
-    fn mul(self, x: TensorRate<B, C, N, T>) -> Self::Output {
-        TensorRate::from_data(crate::mat3::mul(&x.columns, &self.columns))
-    }
-}
-
-/// X^a_b (rate N) · E^b_c = X^a_c (rate N).
-impl<A, B, C, N, T: Scalar> Mul<Transform<B, C, T>> for TensorRate<A, B, N, T> {
-    type Output = TensorRate<A, C, N, T>;
-    #[inline]
-    fn mul(self, e: Transform<B, C, T>) -> Self::Output {
-        TensorRate::from_data(crate::mat3::mul(&e.columns, &self.columns))
-    }
-}
-
-/// X (rate N) · Δt: the change over the step, of order N − 1.
-impl<A, B, N: Lower, T: Scalar> Mul<TimeStep<T>> for TensorRate<A, B, N, T> {
-    type Output = TensorRate<A, B, N::Down, T>;
-    #[inline]
-    fn mul(self, dt: TimeStep<T>) -> Self::Output {
-        TensorRate::from_data(crate::impls::matrix::scale(self.columns, dt.0))
+        Derivative::from_data(matrix::axial(&self.columns))
     }
 }
 
@@ -373,24 +329,6 @@ impl<A: Frame, B: Frame, N, T: fmt::Display> Notation for TensorRate<A, B, N, T>
         write_latex_upper(f, A::NAME)?;
         write_latex_lower(f, B::NAME)?;
         crate::notation::write_latex_columns(f, &self.columns)
-    }
-}
-
-/// A scalar multiple of a derivative: the order stays.
-impl<A, W, N, T: Scalar> Mul<T> for Derivative<A, W, N, T> {
-    type Output = Self;
-    #[inline]
-    fn mul(self, k: T) -> Self {
-        Self::from_array(crate::impls::vector::scale(self.components, k))
-    }
-}
-
-/// A scalar multiple of a rate tensor: the order stays.
-impl<A, B, N, T: Scalar> Mul<T> for TensorRate<A, B, N, T> {
-    type Output = Self;
-    #[inline]
-    fn mul(self, k: T) -> Self {
-        Self::from_data(crate::impls::matrix::scale(self.columns, k))
     }
 }
 

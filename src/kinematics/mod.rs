@@ -22,7 +22,6 @@ mod angular_velocity;
 mod axis_angle_rates;
 mod derivative;
 mod order;
-mod transport;
 
 pub use angular_velocity::{AngularAcceleration, AngularVelocity};
 pub use axis_angle_rates::{

@@ -3,10 +3,9 @@
 
 use core::fmt;
 
-use super::quaternion_kernel;
-use crate::mat3::{self, M3, V3};
-use crate::scalar::lit;
-use crate::{Column, NormalizeError, Rotation, Scalar};
+use crate::kernel::matrix;
+use crate::kernel::rotation::{self, AxisAngleFault};
+use crate::{Column, Rotation, Scalar};
 
 /// Why an axis and an angle (or a rotation vector) do not make a rotation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -45,6 +44,19 @@ impl fmt::Display for AxisAngleError {
 
 impl core::error::Error for AxisAngleError {}
 
+impl From<AxisAngleFault> for AxisAngleError {
+    #[inline]
+    fn from(fault: AxisAngleFault) -> Self {
+        match fault {
+            AxisAngleFault::ZeroAxis => Self::ZeroAxis,
+            AxisAngleFault::NonFiniteAxis => Self::NonFiniteAxis,
+            AxisAngleFault::NonFiniteAngle => Self::NonFiniteAngle,
+            AxisAngleFault::NonFiniteRotationVector => Self::NonFiniteRotationVector,
+            AxisAngleFault::NonFiniteRate => Self::NonFiniteRate,
+        }
+    }
+}
+
 impl<S, T: Scalar> Rotation<S, T> {
     /// The rotation through `angle` about `axis` (2.3), by the Rodrigues
     /// formula R̄ = I + sin ϑ ã + (1 − cos ϑ) ã·ã with ā the unit axis.
@@ -75,9 +87,9 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// ```
     #[inline]
     pub fn from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
-        match from_axis_angle(axis.components, angle) {
+        match rotation::from_axis_angle(axis.components, angle) {
             Ok(columns) => Ok(Self::from_data(columns)),
-            Err(e) => Err(e),
+            Err(e) => Err(e.into()),
         }
     }
 
@@ -86,7 +98,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// A NaN or infinite angle gives a matrix of NaN.
     #[must_use]
     pub fn about_e1(angle: T) -> Self {
-        Self::from_rows_unchecked(crate::mat3::about_e1(angle))
+        Self::from_data(matrix::about_e1(angle))
     }
 
     /// The rotation through `angle` about ē_2 of the base.
@@ -94,7 +106,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// A NaN or infinite angle gives a matrix of NaN.
     #[must_use]
     pub fn about_e2(angle: T) -> Self {
-        Self::from_rows_unchecked(crate::mat3::about_e2(angle))
+        Self::from_data(matrix::about_e2(angle))
     }
 
     /// The rotation through `angle` about ē_3 of the base.
@@ -102,7 +114,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// A NaN or infinite angle gives a matrix of NaN.
     #[must_use]
     pub fn about_e3(angle: T) -> Self {
-        Self::from_rows_unchecked(crate::mat3::about_e3(angle))
+        Self::from_data(matrix::about_e3(angle))
     }
 
     /// The unit axis ā and the angle ϑ ∈ [0, π] of the rotation: the inverse
@@ -136,91 +148,13 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// ```
     #[must_use]
     pub fn axis_angle(self) -> (Column<S, T>, T) {
-        let (axis, angle) = quaternion_kernel::axis_angle(&self.columns);
-        (Column::from_array(axis), angle)
+        let (axis, angle) = rotation::axis_angle(&self.columns);
+        (Column::from_data(axis), angle)
     }
 
     /// The angle ϑ ∈ [0, π] of the rotation, as [`axis_angle`](Self::axis_angle).
     #[must_use]
     pub fn angle(self) -> T {
-        quaternion_kernel::axis_angle(&self.columns).1
+        rotation::axis_angle(&self.columns).1
     }
-}
-
-/// [`Rotation::from_axis_angle`] on plain arrays: the checks, then the
-/// columns of (2.9). Always inlined, so that a caller who matches on the
-/// `Result` gets the matrix without a copy through memory.
-#[inline(always)]
-pub(crate) fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAngleError> {
-    match mat3::try_normalize(axis) {
-        Ok(unit) => {
-            // With a unit axis only a NaN or infinite angle gives a NaN
-            // element (its sine and cosine are NaN, and every element
-            // takes them in): one test of the result instead of one of the
-            // angle before.
-            let rows = rodrigues(unit, angle);
-            if rows[0][0].is_nan() {
-                Err(AxisAngleError::NonFiniteAngle)
-            } else {
-                Ok(mat3::transposed(rows))
-            }
-        }
-        Err(_) if !angle.is_finite() => Err(AxisAngleError::NonFiniteAngle),
-        Err(NormalizeError::Zero) => Err(AxisAngleError::ZeroAxis),
-        Err(NormalizeError::NotFinite) => Err(AxisAngleError::NonFiniteAxis),
-    }
-}
-
-/// (2.9) for a unit axis `a` and a finite angle, on plain rows.
-///
-/// Each element is formed so that no large product is subtracted from a
-/// number of similar size: sin ϑ, the versine 1 − cos ϑ and cos ϑ come from
-/// one `sin_cos` of ϑ/2, the first two to a few ulps relative and cos ϑ to
-/// within 1.25 ε absolute (c − s or c + s cancels near ϑ = ±π/2, so not
-/// relative; the element bound is absolute), and a diagonal element
-/// is cos ϑ + (1 − cos ϑ) aᵢ², which for ϑ ≤ π/2 adds two numbers ≥ 0; past
-/// π/2 that form is kept for a small aᵢ and 1 − (1 − cos ϑ)(aⱼ² + aₖ²) taken
-/// for a large one.
-#[inline]
-pub(crate) fn rodrigues<T: Scalar>(a: [T; 3], angle: T) -> M3<T> {
-    // From the half angle: sin ϑ = 2sc, 1 − cos ϑ = 2s² (a few ulps
-    // relative) and cos ϑ = (c − s)(c + s) (within 1.25 ε absolute; a factor
-    // cancels near ±π/2), with no division and no branch on the way to the
-    // elements.
-    let (s, c) = (angle * lit(0.5)).sin_cos();
-    let one = T::one();
-    let two = one + one;
-    let sin = two * s * c;
-    let versine = two * s * s;
-    let cos = (c - s) * (c + s);
-    let [a1, a2, a3] = a;
-    let squares = [a1 * a1, a2 * a2, a3 * a3];
-    // For ϑ ≤ π/2 (1 − cos ϑ ≤ 1) both terms of cos ϑ + (1 − cos ϑ) aᵢ² are
-    // ≥ 0, so that form cancels nothing for any aᵢ: one test instead of
-    // three. (Written `!(v > 1)`, it compares with 1 in memory; a NaN takes
-    // either form to NaN.)
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    let diagonal = if !(versine > one) {
-        squares.map(|x| cos + versine * x)
-    } else {
-        core::array::from_fn(|i| {
-            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-            if squares[i] < lit(0.5) {
-                cos + versine * squares[i]
-            } else {
-                one - versine * (squares[j] + squares[k])
-            }
-        })
-    };
-    let (s1, s2, s3) = (a1 * sin, a2 * sin, a3 * sin);
-    let (v12, v13, v23) = (
-        versine * (a1 * a2),
-        versine * (a1 * a3),
-        versine * (a2 * a3),
-    );
-    [
-        [diagonal[0], v12 - s3, v13 + s2],
-        [v12 + s3, diagonal[1], v23 - s1],
-        [v13 - s2, v23 + s1, diagonal[2]],
-    ]
 }

@@ -1,9 +1,8 @@
 //! The exponential map R̄ = e^{ϑã} (2.6)–(2.8), its inverse, and
 //! infinitesimal rotations (2.20)–(2.24).
 
-use super::axis_angle::rodrigues;
 use super::AxisAngleError;
-use crate::mat3::{self, M3, V3};
+use crate::kernel::{matrix, rotation};
 use crate::{Column, Rotation, Scalar, Tensor};
 
 impl<S, T: Scalar> Rotation<S, T> {
@@ -29,7 +28,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// ```
     #[must_use]
     pub fn exp(rotation_vector: Column<S, T>) -> Self {
-        Self::from_rows_unchecked(exp(rotation_vector.to_array()))
+        Self::from_data(rotation::exp(rotation_vector.components))
     }
 
     /// As [`exp`](Self::exp), with an error for a NaN or infinite element,
@@ -53,8 +52,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// not specified.
     #[must_use]
     pub fn log(self) -> Column<S, T> {
-        let (axis, angle) = super::quaternion_kernel::axis_angle(&self.columns);
-        Column::from_array(crate::impls::vector::scale(axis, angle))
+        Column::from_data(rotation::log(&self.columns))
     }
 
     /// The series (2.7), I + ϑã + (ϑã)²/2! + … + (ϑã)ⁿ⁻¹/(n − 1)!, summed to
@@ -64,7 +62,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// `exp` for computing.
     #[must_use]
     pub fn exp_series(rotation_vector: Column<S, T>, terms: u32) -> Tensor<S, S, T> {
-        Tensor::from_rows(mat3::exp_series(rotation_vector.as_array(), terms))
+        Tensor::from_data(matrix::exp_series(rotation_vector.as_array(), terms))
     }
 
     /// The first-order rotation ΔR̄ ≈ I + Δϑ ã (2.20) of a small rotation
@@ -73,38 +71,6 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// add and commute (2.22)–(2.24), not a way to build a rotation.
     #[must_use]
     pub fn first_order(rotation_vector: Column<S, T>) -> Tensor<S, S, T> {
-        Tensor::from_rows(mat3::first_order(rotation_vector.as_array()))
-    }
-}
-
-/// e^{ũ} (2.8) on plain rows: ϑ = ‖ū‖ and ā = ū / ϑ, then (2.9).
-///
-/// The usual case, ū² a normal number well inside the range, takes the
-/// norm once and divides by it; anything else (zero, tiny, huge, NaN,
-/// infinite) goes the rescaling way of `try_normalize` and `norm`, in a
-/// cold function that returns the whole matrix. Joining the two ways at
-/// the matrix, not at (ā, ϑ) before one call of `rodrigues`, measured
-/// 33.5 ns a step instead of 37.3 and two instructions fewer
-/// (`benches/README.md`).
-#[inline(always)]
-pub(crate) fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
-    let n2 = mat3::dot(&u, &u);
-    if mat3::well_scaled(n2) {
-        let angle = n2.sqrt();
-        return rodrigues(u.map(|x| x / angle), angle);
-    }
-    exp_rescaled(u[0], u[1], u[2])
-}
-
-/// The rest: the zero vector gives I exactly; NaN or infinite elements
-/// give a matrix of NaN.
-#[cold]
-#[inline(never)]
-fn exp_rescaled<T: Scalar>(u1: T, u2: T, u3: T) -> M3<T> {
-    let u = [u1, u2, u3];
-    match mat3::try_normalize(u) {
-        Ok(axis) => rodrigues(axis, mat3::norm(&u)),
-        Err(crate::NormalizeError::Zero) => mat3::identity(),
-        Err(crate::NormalizeError::NotFinite) => [[T::nan(); 3]; 3],
+        Tensor::from_data(matrix::first_order(rotation_vector.as_array()))
     }
 }

@@ -7,18 +7,18 @@
 pub(crate) mod axis_angle;
 pub(crate) mod exponential;
 mod interpolation;
-pub(crate) mod quaternion_kernel;
 
 pub use axis_angle::AxisAngleError;
 
 use core::fmt;
 
-use crate::impls::tagged_common;
-use crate::mat3::{self, M3};
+use crate::batch::Columns;
+use crate::impls::tagged;
+use crate::kernel::matrix::{self, M3};
 use crate::notation::{display_by_notation, write_columns_as_rows, Notation};
 use crate::notation::{write_latex_columns, write_latex_lower, write_latex_upper};
 use crate::orthonormal::rotation_matrix_api;
-use crate::{Frame, Scalar, Tensor, Transform};
+use crate::{Column, Frame, Scalar, Tensor, Transform};
 
 /// An active rotation R̄ = R^s_s (1.18), expressed in base s: it moves a
 /// vector, x̄_R^s = R̄ · x̄^s (1.19), and leaves the base where it is.
@@ -44,10 +44,10 @@ use crate::{Frame, Scalar, Tensor, Transform};
 pub struct Rotation<S, T = f64> {
     /// The columns: `columns[j][i]` is R_{i+1, j+1}.
     pub(crate) columns: M3<T>,
-    pub(crate) bases: crate::frame::Tags<S>,
+    pub(crate) tags: crate::frame::Tags<S>,
 }
 
-tagged_common!(Rotation<S>, columns, matrix);
+tagged!(Rotation<S>, columns: M3<T>);
 display_by_notation!(Rotation<S>);
 rotation_matrix_api!(Rotation<S>, "R̄ = R^s_s");
 
@@ -56,14 +56,14 @@ impl<S, T: Scalar> Rotation<S, T> {
     #[must_use]
     #[inline]
     pub fn identity() -> Self {
-        Self::from_data(mat3::identity())
+        Self::from_data(matrix::identity())
     }
 
     /// The inverse rotation [R̄]ᵀ = [R̄]⁻¹ (1.22).
     #[must_use]
     #[inline]
     pub fn transpose(self) -> Self {
-        Self::from_data(mat3::transpose(&self.columns))
+        Self::from_data(matrix::transpose(self.columns))
     }
 
     /// The inverse rotation [R̄]⁻¹ = [R̄]ᵀ (1.22).
@@ -83,10 +83,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// The rotation expressed in base r: R^r_r = E^r_s · R^s_s · E^s_r (1.20).
     #[must_use]
     pub fn expressed_in<R>(self, e_rs: Transform<R, S, T>) -> Rotation<R, T> {
-        Rotation::from_data(mat3::transposed(mat3::change_base(
-            &mat3::transposed(e_rs.columns),
-            &mat3::transposed(self.columns),
-        )))
+        Rotation::from_data(matrix::change_base(&e_rs.columns, &self.columns))
     }
 
     /// R^r_r = R^s_s (1.20): the same rotation, tagged with the base r that it
@@ -96,6 +93,55 @@ impl<S, T: Scalar> Rotation<S, T> {
     #[inline]
     pub fn in_rotated_base<R>(self) -> Rotation<R, T> {
         Rotation::from_data(self.columns)
+    }
+}
+
+/// Batches, as [`crate::batch`] describes.
+impl<S, T: Scalar> Rotation<S, T> {
+    /// x̄_{R,i}^s = R̄ · x̄^s_i (1.19) for every column of `input`, written to
+    /// the same place in `output`. Each result has the same bits as
+    /// `self * input[i]`.
+    ///
+    /// # Panics
+    /// If the two slices differ in length.
+    #[inline]
+    #[track_caller]
+    pub fn apply_to_slice(&self, input: &[Column<S, T>], output: &mut [Column<S, T>]) {
+        crate::batch::same_length(input.len(), output.len());
+        crate::batch::mul_vec_slice(&self.columns, input, output);
+    }
+
+    /// x̄^s_i ← R̄ · x̄^s_i (1.19): every column of the slice rotated where
+    /// it lies.
+    #[inline]
+    pub fn apply_in_place(&self, columns: &mut [Column<S, T>]) {
+        let m = &self.columns;
+        for x in columns {
+            *x = Column::from_data(crate::kernel::matrix::mul_vec(m, &x.components));
+        }
+    }
+
+    /// x̄_{R,i}^s = R̄ · x̄^s_i (1.19) for the N columns of a structure of
+    /// arrays, as [`Transform::apply_to_columns`].
+    #[inline]
+    pub fn apply_to_columns<const N: usize>(
+        &self,
+        input: &Columns<S, N, T>,
+        output: &mut Columns<S, N, T>,
+    ) {
+        crate::kernel::batch::mul_vec(&self.columns, &input.data, &mut output.data);
+    }
+
+    /// As [`apply_to_columns`](Self::apply_to_columns), by fused
+    /// multiply-adds where the build has them, as
+    /// [`Transform::apply_to_columns_fused`]: not the bits of `self * x`.
+    #[inline]
+    pub fn apply_to_columns_fused<const N: usize>(
+        &self,
+        input: &Columns<S, N, T>,
+        output: &mut Columns<S, N, T>,
+    ) {
+        crate::kernel::batch::mul_vec_fused(&self.columns, &input.data, &mut output.data);
     }
 }
 

@@ -1,36 +1,18 @@
-//! The product table: `*` is the notation's `·`, defined exactly where the
-//! adjacent indices contract, with the result type the notation gives.
-//!
-//! | left | right | result | equation |
-//! |---|---|---|---|
-//! | `Row<A>` | `Column<A>` | scalar | (1.5b) |
-//! | `Column<A>` | `Row<B>` | `Tensor<A, B>` | (1.6) |
-//! | `Tensor<A, B>`, `Transform<A, B>` | `Column<B>` | `Column<A>` | (1.13) |
-//! | `Row<A>` | `Tensor<A, B>`, `Transform<A, B>` | `Row<B>` | |
-//! | `Row<A>` | `Rotation<A>` | `Row<A>` | |
-//! | `Tensor<A, B>` | `Tensor<B, C>` | `Tensor<A, C>` | |
-//! | `Transform<A, B>` | `Transform<B, C>` | `Transform<A, C>` | (2.17) |
-//! | `Transform`, `Rotation` | `Tensor`, either side | `Tensor` with the outer indices | change of base |
-//! | `Rotation<A>` | `Column<A>`, `Rotation<A>` | `Column<A>`, `Rotation<A>` | (1.19), (2.16) |
-//!
-//! Every other pairing is a compile error that names both types.
+//! The products of sections 1, 2 and 4: columns, rows, tensors,
+//! transformations, rotations and Euler parameters. The table is in
+//! [`super`].
 
-use core::marker::PhantomData;
 use core::ops::Mul;
 
-use crate::impls::{matrix, vector};
-use crate::mat3;
-use crate::{Column, Rotation, Row, Scalar, Tensor, Transform};
+use crate::kernel::{matrix, quaternion, vector};
+use crate::{Column, EulerParameters, Rotation, Row, Scalar, Tensor, Transform};
 
 /// x̄^a · k: a scalar multiple, in the same base.
 impl<A, T: Scalar> Mul<T> for Column<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn mul(self, k: T) -> Column<A, T> {
-        Column {
-            components: vector::scale(self.components, k),
-            base: PhantomData,
-        }
+        Column::from_data(vector::scale(self.components, k))
     }
 }
 
@@ -39,10 +21,7 @@ impl<A, T: Scalar> Mul<T> for Row<A, T> {
     type Output = Row<A, T>;
     #[inline]
     fn mul(self, k: T) -> Row<A, T> {
-        Row {
-            components: vector::scale(self.components, k),
-            base: PhantomData,
-        }
+        Row::from_data(vector::scale(self.components, k))
     }
 }
 
@@ -51,10 +30,7 @@ impl<A, B, T: Scalar> Mul<T> for Tensor<A, B, T> {
     type Output = Tensor<A, B, T>;
     #[inline]
     fn mul(self, k: T) -> Tensor<A, B, T> {
-        Tensor {
-            columns: matrix::scale(self.columns, k),
-            bases: PhantomData,
-        }
+        Tensor::from_data(matrix::scale(self.columns, k))
     }
 }
 
@@ -63,7 +39,7 @@ impl<A, T: Scalar> Mul<Column<A, T>> for Row<A, T> {
     type Output = T;
     #[inline]
     fn mul(self, u: Column<A, T>) -> T {
-        mat3::dot(&self.components, &u.components)
+        vector::dot(&self.components, &u.components)
     }
 }
 
@@ -72,10 +48,7 @@ impl<A, B, T: Scalar> Mul<Row<B, T>> for Column<A, T> {
     type Output = Tensor<A, B, T>;
     #[inline]
     fn mul(self, u: Row<B, T>) -> Tensor<A, B, T> {
-        Tensor {
-            columns: mat3::outer(&u.components, &self.components),
-            bases: PhantomData,
-        }
+        Tensor::from_data(matrix::outer(&self.components, &u.components))
     }
 }
 
@@ -84,10 +57,7 @@ impl<A, B, T: Scalar> Mul<Column<B, T>> for Tensor<A, B, T> {
     type Output = Column<A, T>;
     #[inline]
     fn mul(self, x: Column<B, T>) -> Column<A, T> {
-        Column {
-            components: mat3::vec_mul(&x.components, &self.columns),
-            base: PhantomData,
-        }
+        Column::from_data(matrix::mul_vec(&self.columns, &x.components))
     }
 }
 
@@ -96,10 +66,7 @@ impl<A, B, T: Scalar> Mul<Tensor<A, B, T>> for Row<A, T> {
     type Output = Row<B, T>;
     #[inline]
     fn mul(self, m: Tensor<A, B, T>) -> Row<B, T> {
-        Row {
-            components: mat3::mul_vec(&m.columns, &self.components),
-            base: PhantomData,
-        }
+        Row::from_data(matrix::transpose_mul_vec(&m.columns, &self.components))
     }
 }
 
@@ -108,10 +75,7 @@ impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Tensor<A, B, T> {
     type Output = Tensor<A, C, T>;
     #[inline]
     fn mul(self, other: Tensor<B, C, T>) -> Tensor<A, C, T> {
-        Tensor {
-            columns: mat3::mul(&other.columns, &self.columns),
-            bases: PhantomData,
-        }
+        Tensor::from_data(matrix::mul(&self.columns, &other.columns))
     }
 }
 
@@ -120,10 +84,7 @@ impl<A, B, T: Scalar> Mul<Column<B, T>> for Transform<A, B, T> {
     type Output = Column<A, T>;
     #[inline]
     fn mul(self, x: Column<B, T>) -> Column<A, T> {
-        Column {
-            components: mat3::vec_mul(&x.components, &self.columns),
-            base: PhantomData,
-        }
+        Column::from_data(matrix::mul_vec(&self.columns, &x.components))
     }
 }
 
@@ -132,22 +93,16 @@ impl<A, B, T: Scalar> Mul<Transform<A, B, T>> for Row<A, T> {
     type Output = Row<B, T>;
     #[inline]
     fn mul(self, e: Transform<A, B, T>) -> Row<B, T> {
-        Row {
-            components: mat3::mul_vec(&e.columns, &self.components),
-            base: PhantomData,
-        }
+        Row::from_data(matrix::transpose_mul_vec(&e.columns, &self.components))
     }
 }
 
-/// E^s_r · E^r_q = E^s_q (2.17).
+/// E^s_r · E^r_q = E^s_q: (1.13) applied twice.
 impl<A, B, C, T: Scalar> Mul<Transform<B, C, T>> for Transform<A, B, T> {
     type Output = Transform<A, C, T>;
     #[inline]
     fn mul(self, e: Transform<B, C, T>) -> Transform<A, C, T> {
-        Transform {
-            columns: mat3::mul(&e.columns, &self.columns),
-            bases: PhantomData,
-        }
+        Transform::from_data(matrix::mul(&self.columns, &e.columns))
     }
 }
 
@@ -156,10 +111,7 @@ impl<A, B, C, T: Scalar> Mul<Tensor<B, C, T>> for Transform<A, B, T> {
     type Output = Tensor<A, C, T>;
     #[inline]
     fn mul(self, x: Tensor<B, C, T>) -> Tensor<A, C, T> {
-        Tensor {
-            columns: mat3::mul(&x.columns, &self.columns),
-            bases: PhantomData,
-        }
+        Tensor::from_data(matrix::mul(&self.columns, &x.columns))
     }
 }
 
@@ -168,10 +120,7 @@ impl<A, B, C, T: Scalar> Mul<Transform<B, C, T>> for Tensor<A, B, T> {
     type Output = Tensor<A, C, T>;
     #[inline]
     fn mul(self, e: Transform<B, C, T>) -> Tensor<A, C, T> {
-        Tensor {
-            columns: mat3::mul(&e.columns, &self.columns),
-            bases: PhantomData,
-        }
+        Tensor::from_data(matrix::mul(&self.columns, &e.columns))
     }
 }
 
@@ -180,22 +129,16 @@ impl<A, T: Scalar> Mul<Column<A, T>> for Rotation<A, T> {
     type Output = Column<A, T>;
     #[inline]
     fn mul(self, x: Column<A, T>) -> Column<A, T> {
-        Column {
-            components: mat3::vec_mul(&x.components, &self.columns),
-            base: PhantomData,
-        }
+        Column::from_data(matrix::mul_vec(&self.columns, &x.components))
     }
 }
 
-/// R̄₂ · R̄₁ (2.16): first R̄₁, then R̄₂.
+/// R̄₂ · R̄₁ (2.16), (2.17): first R̄₁, then R̄₂.
 impl<A, T: Scalar> Mul<Rotation<A, T>> for Rotation<A, T> {
     type Output = Self;
     #[inline]
     fn mul(self, first: Self) -> Self {
-        Self {
-            columns: mat3::mul(&first.columns, &self.columns),
-            bases: PhantomData,
-        }
+        Self::from_data(matrix::mul(&self.columns, &first.columns))
     }
 }
 
@@ -204,10 +147,7 @@ impl<A, T: Scalar> Mul<Rotation<A, T>> for Row<A, T> {
     type Output = Row<A, T>;
     #[inline]
     fn mul(self, r: Rotation<A, T>) -> Row<A, T> {
-        Row {
-            components: mat3::mul_vec(&r.columns, &self.components),
-            base: PhantomData,
-        }
+        Row::from_data(matrix::transpose_mul_vec(&r.columns, &self.components))
     }
 }
 
@@ -216,10 +156,7 @@ impl<A, B, T: Scalar> Mul<Tensor<A, B, T>> for Rotation<A, T> {
     type Output = Tensor<A, B, T>;
     #[inline]
     fn mul(self, x: Tensor<A, B, T>) -> Tensor<A, B, T> {
-        Tensor {
-            columns: mat3::mul(&x.columns, &self.columns),
-            bases: PhantomData,
-        }
+        Tensor::from_data(matrix::mul(&self.columns, &x.columns))
     }
 }
 
@@ -228,9 +165,16 @@ impl<A, B, T: Scalar> Mul<Rotation<B, T>> for Tensor<A, B, T> {
     type Output = Tensor<A, B, T>;
     #[inline]
     fn mul(self, r: Rotation<B, T>) -> Tensor<A, B, T> {
-        Tensor {
-            columns: mat3::mul(&r.columns, &self.columns),
-            bases: PhantomData,
-        }
+        Tensor::from_data(matrix::mul(&self.columns, &r.columns))
+    }
+}
+
+/// q_sr ⊗ q_rq = q_sq: the Hamilton product, so that
+/// E(q_sr ⊗ q_rq) = E^s_r · E^r_q.
+impl<S, R, Q, T: Scalar> Mul<EulerParameters<R, Q, T>> for EulerParameters<S, R, T> {
+    type Output = EulerParameters<S, Q, T>;
+    #[inline]
+    fn mul(self, other: EulerParameters<R, Q, T>) -> Self::Output {
+        EulerParameters::from_data(quaternion::hamilton(&self.q, &other.q))
     }
 }
