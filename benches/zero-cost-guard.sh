@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The zero-cost guard for CI: the instruction counts (under valgrind, so
 # the same on every run) of every tagged kernel against its untagged twin
-# (src/twin.rs, the library's kernels copied onto plain arrays). Fails if a
+# (src/k_twin.rs: the library's own kernels, `hassenpflug::kernel`, called on
+# plain arrays with no tags). Fails if a
 # tagged kernel costs more: exactly, in the single form; beyond 2 % in the
 # loops of the batch and chain forms, where LLVM's register allocation of
 # the same code wanders by about a percent either way.

@@ -65,7 +65,7 @@ impl Coning {
     }
 
     /// ω̄^r(t): the angular velocity of r relative to s, in r.
-    fn omega(self, t: f64) -> AngularVelocity<R, S, R> {
+    fn omega(self, t: f64) -> AngularVelocity<R, R, S> {
         AngularVelocity::from_array(
             (Rotation::<R>::about_e3(self.rate * t) * self.cone * self.rate).to_array(),
         )

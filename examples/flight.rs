@@ -47,7 +47,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let xdot_ned = Velocity::<Ned<Airfield>, Ned<Airfield>>::new(49.497, 49.497, 3.668);
     // The airfield does not turn relative to the Earth: (3.12) with ω = 0
     // makes it the velocity taken in ECEF, with the same numbers.
-    let fixed = AngularVelocity::<Ned<Airfield>, Ecef, Ned<Airfield>>::zero();
+    let fixed = AngularVelocity::<Ned<Airfield>, Ned<Airfield>, Ecef>::zero();
     let v_ned: Velocity<Ned<Airfield>, Ecef> = xdot_ned.transport(r_ned, fixed);
     // E^ecef_ned: the same velocity, expressed in ECEF.
     let v_ecef: Velocity<Ecef, Ecef> = e_ecef_ned * v_ned;

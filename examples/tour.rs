@@ -132,21 +132,21 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
 
     heading("3.1 Angular velocity");
     let e_sr = Transform::<S, R>::from_rotation(Rotation::about_e3(0.5));
-    let w_r = AngularVelocity::<R, S, R>::new(0.0, 0.0, 2.0);
+    let w_r = AngularVelocity::<R, R, S>::new(0.0, 0.0, 2.0);
     show("3.8, ω of r relative to s, in r", w_r);
     show("ω̄^s = E^s_r · ω̄^r", e_sr * w_r);
     show("3.6, ω̃^r_r", w_r.tilde().named("ω̃"));
     show(
         "3.10, Ė^s_r = E^s_r · ω̃^r_r",
-        e_sr.derivative_from_body(w_r).named("Ė"),
+        e_sr.derivative_from_turning(w_r).named("Ė"),
     );
     show(
         "3.9, Ė^s_r = ω̃^s_s · E^s_r",
-        e_sr.derivative_from_spatial(e_sr * w_r).named("Ė"),
+        e_sr.derivative_from_reference(e_sr * w_r).named("Ė"),
     );
     show(
         "3.13, ω̄^r from E^r_s · Ė^s_r",
-        e_sr.body_angular_velocity(e_sr.derivative_from_body(w_r)),
+        e_sr.angular_velocity_in_turning(e_sr.derivative_from_turning(w_r)),
     );
 
     heading("3.2 Rotation kinematics");
@@ -161,18 +161,23 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
 
     let axis = Column::<S>::new(0.0, 0.6, 0.8);
     let motion = AxisAngleMotion::<S, R>::new(axis, 1.2, Derivative::new(1.0, 0.0, 0.0), 0.5)?;
-    show("3.16, ω̄^r from ϑ, ϑ̇, ā, ȧ", motion.body_angular_velocity());
-    show("3.16, ω̄^s", motion.spatial_angular_velocity());
-    let w = motion.body_angular_velocity().norm();
+    show(
+        "3.16, ω̄^r from ϑ, ϑ̇, ā, ȧ",
+        motion.angular_velocity_in_turning(),
+    );
+    show("3.16, ω̄^s", motion.angular_velocity_in_reference());
+    let w = motion.angular_velocity_in_turning().norm();
     let (theta, rate) = (motion.angle(), motion.axis_rate().norm());
     let rhs = (0.5_f64.powi(2) + 4.0 * (theta / 2.0).sin().powi(2) * rate * rate).sqrt();
     println!(
         "|ω| = {w:.6}, √(ϑ̇² + 4 sin²(ϑ/2) ȧ²) = {rhs:.6}  (3.17, with the square the text loses)"
     );
-    let back = AxisAngleMotion::from_body(axis, 1.2, motion.body_angular_velocity())?;
+    let back = AxisAngleMotion::from_turning(axis, 1.2, motion.angular_velocity_in_turning())?;
     println!("ϑ̇ = a̲ · ω̄^r = {:.6}  (3.18)", back.angle_rate());
     show("3.20, ȧ = K_r · ω̄^r", back.axis_rate().named("a"));
-    if let Err(e) = AxisAngleMotion::<S, R>::from_body(axis, 0.0, motion.body_angular_velocity()) {
+    if let Err(e) =
+        AxisAngleMotion::<S, R>::from_turning(axis, 0.0, motion.angular_velocity_in_turning())
+    {
         println!("at ϑ = 0: {e}  (3.20)");
     }
     Ok(())
@@ -184,7 +189,7 @@ fn section_4() -> Result<(), Box<dyn std::error::Error>> {
     use hassenpflug::EulerParameters;
 
     heading("4.1 General");
-    let spin = |t: f64| AngularVelocity::<R, S, R>::new(0.3 * t.cos(), 0.0, 1.0);
+    let spin = |t: f64| AngularVelocity::<R, R, S>::new(0.3 * t.cos(), 0.0, 1.0);
     let (mut e, dt) = (Transform::<S, R>::identity(), TimeStep(0.01));
     for i in 0..100 {
         e = rkmk4_step(e, f64::from(i) * 0.01, dt, spin);
@@ -205,8 +210,8 @@ fn section_4() -> Result<(), Box<dyn std::error::Error>> {
         EulerParameters::from_transform(q.to_transform())
     );
     println!("q0² + q̲·q̄ − 1 = {:.1e}  (4.6)", q.norm_error());
-    let w_r = AngularVelocity::<R, S, R>::new(0.0, 0.0, 1.0);
-    let rate = q.derivative_from_body(w_r);
+    let w_r = AngularVelocity::<R, R, S>::new(0.0, 0.0, 1.0);
+    let rate = q.derivative_from_turning(w_r);
     println!("q̇ = {:.4?}  (4.13)", rate.to_array());
     println!("[q0 q̲] · q̇ = {:.1e}  (4.14)", q.constraint_rate(rate));
     let mut p = EulerParameters::<S, R>::identity();

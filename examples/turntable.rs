@@ -52,8 +52,8 @@ fn x_s(t: f64) -> Column<S> {
 fn main() {
     // ω̄^r: the angular velocity of r relative to s, expressed in r. Ω is
     // constant, so the angular acceleration is zero.
-    let w = AngularVelocity::<R, S, R>::new(0.0, 0.0, OMEGA);
-    let w_dot = AngularAcceleration::<R, S, R>::zero();
+    let w = AngularVelocity::<R, R, S>::new(0.0, 0.0, OMEGA);
+    let w_dot = AngularAcceleration::<R, R, S>::zero();
     println!("Turntable: Ω = {OMEGA} rad/s about ē_3; bead at x̄^r = (r0 + A sin νt, 0, 0)");
     println!(
         "  r0 = {R0}, A = {AMP}, ν = {NU} rad/s\n  {:.4}\n",

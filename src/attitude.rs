@@ -44,11 +44,15 @@ pub fn direct_step<S, R, T: Scalar>(
     e: Transform<S, R, T>,
     t: T,
     dt: TimeStep<T>,
-    omega: impl Fn(T) -> AngularVelocity<R, S, R, T>,
+    omega: impl Fn(T) -> AngularVelocity<R, R, S, T>,
 ) -> Transform<S, R, T> {
-    Transform::from_data(kernel::direct_step(&e.columns, t, dt.0, |t| {
-        omega(t).components
-    }))
+    kernel::direct_step(
+        &e.columns,
+        t,
+        dt.0,
+        |t| omega(t).components,
+        Transform::from_data,
+    )
 }
 
 /// One step of the Euler parameters' equation (4.13),
@@ -62,7 +66,7 @@ pub fn euler_parameters_rk4_step<S, R, T: Scalar>(
     q: EulerParameters<S, R, T>,
     t: T,
     dt: TimeStep<T>,
-    omega: impl Fn(T) -> AngularVelocity<R, S, R, T>,
+    omega: impl Fn(T) -> AngularVelocity<R, R, S, T>,
 ) -> EulerParameters<S, R, T> {
     EulerParameters::from_data(kernel::euler_parameters_rk4_step(&q.q, t, dt.0, |t| {
         omega(t).components
@@ -77,7 +81,7 @@ pub fn exponential_step<S, R, T: Scalar>(
     e: Transform<S, R, T>,
     t: T,
     dt: TimeStep<T>,
-    omega: impl Fn(T) -> AngularVelocity<R, S, R, T>,
+    omega: impl Fn(T) -> AngularVelocity<R, R, S, T>,
 ) -> Transform<S, R, T> {
     Transform::from_data(kernel::exponential_step(&e.columns, t, dt.0, |t| {
         omega(t).components
@@ -95,7 +99,7 @@ pub fn rkmk4_step<S, R, T: Scalar>(
     e: Transform<S, R, T>,
     t: T,
     dt: TimeStep<T>,
-    omega: impl Fn(T) -> AngularVelocity<R, S, R, T>,
+    omega: impl Fn(T) -> AngularVelocity<R, R, S, T>,
 ) -> Transform<S, R, T> {
     Transform::from_data(kernel::rkmk4_step(&e.columns, t, dt.0, |t| {
         omega(t).components

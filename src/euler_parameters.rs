@@ -352,9 +352,9 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// q̇ = ½ [0, −ω̲_r; ω̄^r, −ω̃^r_r] · q (4.13), from the angular velocity
     /// of r relative to s in r.
     #[must_use]
-    pub fn derivative_from_body(
+    pub fn derivative_from_turning(
         self,
-        omega: AngularVelocity<R, S, R, T>,
+        omega: AngularVelocity<R, R, S, T>,
     ) -> EulerParametersRate<S, R, T> {
         self.rate(omega.to_array(), -T::one())
     }
@@ -362,9 +362,9 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// q̇ = ½ [0, −ω̲_s; ω̄^s, +ω̃^s_s] · q (4.13), from the angular velocity
     /// of r relative to s in s.
     #[must_use]
-    pub fn derivative_from_spatial(
+    pub fn derivative_from_reference(
         self,
-        omega: AngularVelocity<R, S, S, T>,
+        omega: AngularVelocity<S, R, S, T>,
     ) -> EulerParametersRate<S, R, T> {
         self.rate(omega.to_array(), T::one())
     }

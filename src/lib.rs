@@ -58,7 +58,7 @@
 //! | E^s_r (1.13) | [`Transform<S, R>`] | maps `Column<R>` to `Column<S>`; orthonormal, det +1 |
 //! | R̄ = R^s_s (1.18) | [`Rotation<S>`] | moves vectors within base s |
 //! | ẋ^r, E^s_r·ẋ^r, ẋ^s (3.5), (3.12) | [`Velocity<R, R>`](kinematics::Velocity), `Velocity<S, R>`, `Velocity<S, S>` | a derivative taken in one base, expressed in another |
-//! | ω̄^r, ω̄^s (3.6), (3.16) | [`AngularVelocity<R, S, R>`](kinematics::AngularVelocity), `AngularVelocity<R, S, S>` | ω of r relative to s |
+//! | ω̄^r, ω̄^s (3.6), (3.16) | [`AngularVelocity<R, R, S>`](kinematics::AngularVelocity), `AngularVelocity<S, R, S>` | ω of r relative to s |
 //! | Ė^s_r, ω̃^r_r, ω̃^s_s (3.9)–(3.13) | [`TensorRate<S, R, Order1>`](kinematics::TensorRate), `TensorRate<R, R, Order1>`, `TensorRate<S, S, Order1>` | tensors of rate order 1 |
 //! | (q0, q̄) (4.2) | [`EulerParameters<S, R>`] | the unit quaternion of E^s_r |
 //!

@@ -155,9 +155,9 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     /// Ė^s_r = ω̃^s_s · E^s_r (3.9), from ω̄^s, the angular velocity of r
     /// relative to s expressed in s.
     #[must_use]
-    pub fn derivative_from_spatial(
+    pub fn derivative_from_reference(
         self,
-        omega: AngularVelocity<R, S, S, T>,
+        omega: AngularVelocity<S, R, S, T>,
     ) -> TensorRate<S, R, Order1, T> {
         omega.tilde() * self
     }
@@ -165,9 +165,9 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     /// Ė^s_r = E^s_r · ω̃^r_r (3.10), from ω̄^r, the angular velocity of r
     /// relative to s expressed in r.
     #[must_use]
-    pub fn derivative_from_body(
+    pub fn derivative_from_turning(
         self,
-        omega: AngularVelocity<R, S, R, T>,
+        omega: AngularVelocity<R, R, S, T>,
     ) -> TensorRate<S, R, Order1, T> {
         self * omega.tilde()
     }
@@ -176,20 +176,20 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
     /// relative to s, in r. Only the skew-symmetric part of the product is
     /// used, so a rate with a little rounding in it still gives the nearest ω.
     #[must_use]
-    pub fn body_angular_velocity(
+    pub fn angular_velocity_in_turning(
         self,
         rate: TensorRate<S, R, Order1, T>,
-    ) -> AngularVelocity<R, S, R, T> {
+    ) -> AngularVelocity<R, R, S, T> {
         AngularVelocity::from_data((self.transpose() * rate).axial().components)
     }
 
     /// ω̄^s from ω̃^s_s = Ė^s_r · E^r_s (3.13): the angular velocity of r
     /// relative to s, in s.
     #[must_use]
-    pub fn spatial_angular_velocity(
+    pub fn angular_velocity_in_reference(
         self,
         rate: TensorRate<S, R, Order1, T>,
-    ) -> AngularVelocity<R, S, S, T> {
+    ) -> AngularVelocity<S, R, S, T> {
         AngularVelocity::from_data((rate * self.transpose()).axial().components)
     }
 }

@@ -237,7 +237,8 @@ impl<A, T: Scalar> Column<A, T> {
     pub fn try_normalize(self) -> Result<Self, NormalizeError> {
         match vector::try_normalize(self.components) {
             Ok(unit) => Ok(Self::from_data(unit)),
-            Err(e) => Err(e.into()),
+            Err(NormalizeFault::Zero) => Err(NormalizeError::Zero),
+            Err(NormalizeFault::NotFinite) => Err(NormalizeError::NotFinite),
         }
     }
 
@@ -318,35 +319,19 @@ impl<A, T: Scalar> Column<A, T> {
         output: &mut [Self],
     ) -> Result<(), NormalizeSliceError> {
         crate::batch::same_length(input.len(), output.len());
-        let mut all_well_scaled = true;
-        for (x, y) in input.iter().zip(output.iter_mut()) {
-            let (unit, well_scaled) = vector::normalize_unchecked(x.components);
-            all_well_scaled &= well_scaled;
-            *y = Self::from_data(unit);
+        match crate::kernel::batch::try_normalize_slice(
+            input,
+            output,
+            |x| x.components,
+            Self::from_data,
+        ) {
+            Ok(()) => Ok(()),
+            Err(f) => Err(NormalizeSliceError {
+                index: f.index,
+                error: f.fault.into(),
+                refused: f.refused,
+            }),
         }
-        if all_well_scaled {
-            return Ok(());
-        }
-        let mut refused: Option<NormalizeSliceError> = None;
-        for (index, (x, y)) in input.iter().zip(output.iter_mut()).enumerate() {
-            if vector::well_scaled(vector::dot(&x.components, &x.components)) {
-                continue;
-            }
-            match x.try_normalize() {
-                Ok(unit) => *y = unit,
-                Err(error) => {
-                    *y = *x;
-                    refused
-                        .get_or_insert(NormalizeSliceError {
-                            index,
-                            error,
-                            refused: 0,
-                        })
-                        .refused += 1;
-                }
-            }
-        }
-        refused.map_or(Ok(()), Err)
     }
 }
 

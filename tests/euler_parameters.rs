@@ -97,7 +97,7 @@ fn column_r() -> impl Strategy<Value = Column<R>> {
 }
 
 /// ω̄^r, the angular velocity of r relative to s in r.
-fn omega_r() -> impl Strategy<Value = AngularVelocity<R, S, R>> {
+fn omega_r() -> impl Strategy<Value = AngularVelocity<R, R, S>> {
     prop::array::uniform3(-10.0..10.0_f64).prop_map(AngularVelocity::from_array)
 }
 
@@ -327,10 +327,10 @@ proptest! {
     /// and each matches the matrix of (4.13) as printed (to 2 ε |ω|;
     /// measured 0.77 ε).
     #[test]
-    fn rate_from_body_and_spatial_agree_4_13(q in params(), w in omega_r()) {
-        let w_s: AngularVelocity<R, S, S> = q.to_transform() * w;
-        let body = q.derivative_from_body(w).to_array();
-        let spatial = q.derivative_from_spatial(w_s).to_array();
+    fn rate_from_turning_and_reference_agree_4_13(q in params(), w in omega_r()) {
+        let w_s: AngularVelocity<S, R, S> = q.to_transform() * w;
+        let body = q.derivative_from_turning(w).to_array();
+        let spatial = q.derivative_from_reference(w_s).to_array();
         let size = w.norm();
         let d = max_diff4(body, spatial);
         prop_assert!(d <= 6.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
@@ -347,7 +347,7 @@ proptest! {
     /// q·q̇ = 0 (4.14). To 16 ε |ω| (measured: 4.3 ε).
     #[test]
     fn rate_of_the_parameters_is_the_rate_of_the_matrix(q in params(), w in omega_r()) {
-        let rate = q.derivative_from_body(w).to_array();
+        let rate = q.derivative_from_turning(w).to_array();
         let size = w.norm();
         let h = 1.0 / size.max(1.0);
         let at = |k: f64| {
@@ -357,7 +357,7 @@ proptest! {
         let (plus, minus) = (at(1.0), at(-1.0));
         let difference: [[f64; 3]; 3] =
             core::array::from_fn(|i| core::array::from_fn(|j| (plus[i][j] - minus[i][j]) / (2.0 * h)));
-        let expected = q.to_transform().derivative_from_body(w).to_rows();
+        let expected = q.to_transform().derivative_from_turning(w).to_rows();
         let d = max_diff_rows(difference, expected);
         prop_assert!(d <= 16.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
     }
@@ -366,10 +366,10 @@ proptest! {
     /// (measured: 0.55 ε).
     #[test]
     fn the_rate_keeps_the_constraint_4_14(q in params(), w in omega_r()) {
-        let w_s: AngularVelocity<R, S, S> = q.to_transform() * w;
+        let w_s: AngularVelocity<S, R, S> = q.to_transform() * w;
         let size = w.norm();
-        let body = q.constraint_rate(q.derivative_from_body(w));
-        let spatial = q.constraint_rate(q.derivative_from_spatial(w_s));
+        let body = q.constraint_rate(q.derivative_from_turning(w));
+        let spatial = q.constraint_rate(q.derivative_from_reference(w_s));
         prop_assert!(body.abs() <= 2.0 * EPS * size, "{} ε|ω|", body / (EPS * size));
         prop_assert!(spatial.abs() <= 2.0 * EPS * size, "{} ε|ω|", spatial / (EPS * size));
     }
@@ -413,13 +413,13 @@ proptest! {
         let (r1, r2) = theta_rate(t);
         let unit_a = a.try_normalize().unwrap() * r1;
         let unit_b = b.try_normalize().unwrap() * r2;
-        let w_qs_q = AngularVelocity::<Q, S, Q>::from_array(unit_a.to_array());
-        let w_rq_r = AngularVelocity::<R, Q, R>::from_array(unit_b.to_array());
-        let w_rq_q = AngularVelocity::<R, Q, Q>::from_array(unit_b.to_array());
-        let w_qs_s = AngularVelocity::<Q, S, S>::from_array(unit_a.to_array());
-        let body: AngularVelocity<R, S, R> = w_rq_r + q_qr.to_transform().transpose() * w_qs_q;
-        let spatial: AngularVelocity<R, S, S> = q_sq.to_transform() * w_rq_q + w_qs_s;
-        for rate in [q.derivative_from_body(body), q.derivative_from_spatial(spatial)] {
+        let w_qs_q = AngularVelocity::<Q, Q, S>::from_array(unit_a.to_array());
+        let w_rq_r = AngularVelocity::<R, R, Q>::from_array(unit_b.to_array());
+        let w_rq_q = AngularVelocity::<Q, R, Q>::from_array(unit_b.to_array());
+        let w_qs_s = AngularVelocity::<S, Q, S>::from_array(unit_a.to_array());
+        let body: AngularVelocity<R, R, S> = w_rq_r + q_qr.to_transform().transpose() * w_qs_q;
+        let spatial: AngularVelocity<S, R, S> = q_sq.to_transform() * w_rq_q + w_qs_s;
+        for rate in [q.derivative_from_turning(body), q.derivative_from_reference(spatial)] {
             let d = max_diff4(rate.to_array(), difference);
             prop_assert!(d <= 1e-9, "{:e}", d);
         }
@@ -564,11 +564,11 @@ fn exact_cases_at_0_half_pi_and_pi() {
     let e_minus = Transform::from_rows_unchecked(exact_half_turn([0.0, 0.0, -1.0]));
     assert_eq!(Params::from_transform(e_minus), from_matrix);
     // The rate at a half turn: q̇0 = −½ ω̲·q̄ is the whole turning rate.
-    let w = AngularVelocity::<R, S, R>::new(0.0, 0.0, 2.0);
-    let rate = from_matrix.derivative_from_body(w).to_array();
+    let w = AngularVelocity::<R, R, S>::new(0.0, 0.0, 2.0);
+    let rate = from_matrix.derivative_from_turning(w).to_array();
     assert_eq!(rate, [-1.0, 0.0, 0.0, 0.0]);
     assert_eq!(
-        from_matrix.constraint_rate(from_matrix.derivative_from_body(w)),
+        from_matrix.constraint_rate(from_matrix.derivative_from_turning(w)),
         0.0
     );
 }
@@ -842,8 +842,8 @@ fn from_rotation_vector_exact_cases() {
 /// The rate type's plain accessors.
 #[test]
 fn rate_components() {
-    let w = AngularVelocity::<R, S, R>::new(1.0, 0.0, 0.0);
-    let rate = Params::identity().derivative_from_body(w);
+    let w = AngularVelocity::<R, R, S>::new(1.0, 0.0, 0.0);
+    let rate = Params::identity().derivative_from_turning(w);
     assert_eq!(rate.to_array(), [0.0, 0.5, 0.0, 0.0]);
     assert_eq!(rate.to_xyzw(), [0.5, 0.0, 0.0, 0.0]);
 }

@@ -27,7 +27,7 @@ hassenpflug::frame! {
 const EPS: f64 = f64::EPSILON;
 
 /// ω̄^r: the angular velocity of r relative to s, in r.
-type Omega = AngularVelocity<R, S, R>;
+type Omega = AngularVelocity<R, R, S>;
 
 /// A motion with a closed-form attitude.
 trait Motion {
@@ -223,10 +223,10 @@ fn the_exact_solutions_have_the_stated_angular_velocity() {
                 constant.omega(t),
             ),
         ] {
-            let body = e.body_angular_velocity(TensorRate::from_rows(rate));
+            let body = e.angular_velocity_in_turning(TensorRate::from_rows(rate));
             worst = worst.max((body.to_column() - w.to_column()).norm());
-            let spatial = e.spatial_angular_velocity(TensorRate::from_rows(rate));
-            let w_s: AngularVelocity<R, S, S> = e * w;
+            let spatial = e.angular_velocity_in_reference(TensorRate::from_rows(rate));
+            let w_s: AngularVelocity<S, R, S> = e * w;
             worst = worst.max((spatial.to_column() - w_s.to_column()).norm());
         }
     }
@@ -447,7 +447,7 @@ fn every_step_length_gives_a_rotation() {
             let w = Column::<R>::from_array(axis) * angle_per_step;
             let omega = |t: f64| {
                 // varying too, so that the stages see three different ω̄
-                AngularVelocity::<R, S, R>::from_column(w * (1.0 + 0.5 * t))
+                AngularVelocity::<R, R, S>::from_column(w * (1.0 + 0.5 * t))
             };
             let e = direct_step(Transform::<S, R>::identity(), 0.0, TimeStep(1.0), omega);
             assert!(
@@ -481,13 +481,13 @@ fn every_step_length_gives_a_rotation() {
 fn bad_input_gives_nan_not_a_frozen_attitude() {
     let e0 = Transform::<S, R>::identity();
     let q0 = EulerParameters::<S, R>::identity();
-    let nan_w = |_: f64| AngularVelocity::<R, S, R>::new(f64::NAN, 0.0, 0.0);
-    let inf_w = |_: f64| AngularVelocity::<R, S, R>::new(f64::INFINITY, 0.0, 0.0);
-    let huge_w = |_: f64| AngularVelocity::<R, S, R>::new(1e300, 1e300, 0.0);
-    let ok_w = |_: f64| AngularVelocity::<R, S, R>::new(0.1, 0.2, 0.3);
+    let nan_w = |_: f64| AngularVelocity::<R, R, S>::new(f64::NAN, 0.0, 0.0);
+    let inf_w = |_: f64| AngularVelocity::<R, R, S>::new(f64::INFINITY, 0.0, 0.0);
+    let huge_w = |_: f64| AngularVelocity::<R, R, S>::new(1e300, 1e300, 0.0);
+    let ok_w = |_: f64| AngularVelocity::<R, R, S>::new(0.1, 0.2, 0.3);
     let all_nan = |a: &[f64]| a.iter().all(|x| x.is_nan());
     for (omega, dt) in [
-        (&nan_w as &dyn Fn(f64) -> AngularVelocity<R, S, R>, 0.1),
+        (&nan_w as &dyn Fn(f64) -> AngularVelocity<R, R, S>, 0.1),
         (&inf_w, 0.1),
         (&huge_w, 0.1),
         (&ok_w, f64::NAN),

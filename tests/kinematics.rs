@@ -26,7 +26,7 @@ use std::cell::Cell;
 use std::fmt::Debug;
 
 use hassenpflug::kinematics::{
-    axis_rate_tensor_body, axis_rate_tensor_spatial, axis_rate_threshold, Acceleration,
+    axis_rate_tensor_reference, axis_rate_tensor_turning, axis_rate_threshold, Acceleration,
     AngularAcceleration, AngularVelocity, AxisAngleMotion, AxisRateError, Derivative, Order0,
     Order1, TensorRate, TimeStep, Velocity,
 };
@@ -266,13 +266,13 @@ fn motion(t: f64) -> AxisAngleMotion<S, R> {
 }
 
 /// ω̄^r(t) by (3.16).
-fn omega_r(t: f64) -> AngularVelocity<R, S, R> {
-    motion(t).body_angular_velocity()
+fn omega_r(t: f64) -> AngularVelocity<R, R, S> {
+    motion(t).angular_velocity_in_turning()
 }
 
 /// ω̄^s(t) by (3.16).
-fn omega_s(t: f64) -> AngularVelocity<R, S, S> {
-    motion(t).spatial_angular_velocity()
+fn omega_s(t: f64) -> AngularVelocity<S, R, S> {
+    motion(t).angular_velocity_in_reference()
 }
 
 /// d/dt of (3.16), analytic:
@@ -290,7 +290,7 @@ fn omega_dot(t: f64, body: bool) -> Column<S> {
         + a.cross(add) * (sign * 2.0 * half * half)
 }
 
-fn omega_r_dot(t: f64) -> AngularAcceleration<R, S, R> {
+fn omega_r_dot(t: f64) -> AngularAcceleration<R, R, S> {
     AngularAcceleration::from_array(omega_dot(t, true).to_array())
 }
 
@@ -420,8 +420,8 @@ fn transformation_rate_matches_finite_differences() {
         let w = w_r.norm();
         // ω̃ · E: each element a 3-term sum of |ω| · 1 with a few roundings.
         let product = 8.0 * EPS * w;
-        let from_s = e.derivative_from_spatial(w_s);
-        let from_r = e.derivative_from_body(w_r);
+        let from_s = e.derivative_from_reference(w_s);
+        let from_r = e.derivative_from_turning(w_r);
         worst_e.check(
             &format!("(3.9) at t = {t}"),
             max_abs(flat(from_s.to_rows()), flat(rate_fd.to_rows())),
@@ -434,8 +434,8 @@ fn transformation_rate_matches_finite_differences() {
         );
         // (3.13): Eᵀ·Ė has elements with error ≤ 3 bound_e (three terms, E's
         // elements ≤ 1); the axial column averages two of them.
-        let body: AngularVelocity<R, S, R> = e.body_angular_velocity(rate_fd);
-        let spatial: AngularVelocity<R, S, S> = e.spatial_angular_velocity(rate_fd);
+        let body: AngularVelocity<R, R, S> = e.angular_velocity_in_turning(rate_fd);
+        let spatial: AngularVelocity<S, R, S> = e.angular_velocity_in_reference(rate_fd);
         let tolerance = 3.0 * bound_e + 16.0 * EPS * w;
         worst_w.check(
             &format!("ω^r at t = {t}"),
@@ -464,13 +464,16 @@ fn transformation_rate_matches_finite_differences() {
         // The round trip through the library alone: (3.10) then (3.13).
         worst_w.check(
             "(3.13) of (3.10)",
-            max_abs(e.body_angular_velocity(from_r).to_array(), w_r.to_array()),
+            max_abs(
+                e.angular_velocity_in_turning(from_r).to_array(),
+                w_r.to_array(),
+            ),
             16.0 * EPS * w,
         );
         worst_w.check(
             "(3.13) of (3.9)",
             max_abs(
-                e.spatial_angular_velocity(from_s).to_array(),
+                e.angular_velocity_in_reference(from_s).to_array(),
                 w_s.to_array(),
             ),
             16.0 * EPS * w,
@@ -487,7 +490,10 @@ fn axis_angle_rates_along_the_motion() {
         let m = motion(t);
         let e = e_sr(t);
         let (a, ad, th, thd) = (axis(t), axis_dot(t), theta(t), theta_dot(t));
-        let (w_r, w_s) = (m.body_angular_velocity(), m.spatial_angular_velocity());
+        let (w_r, w_s) = (
+            m.angular_velocity_in_turning(),
+            m.angular_velocity_in_reference(),
+        );
         let w = w_r.norm();
         // The motion's transformation is E(t).
         worst.check(
@@ -496,7 +502,7 @@ fn axis_angle_rates_along_the_motion() {
             2.0 * DELTA_E,
         );
         // E^s_r · ω̄^r = ω̄^s.
-        let turned: AngularVelocity<R, S, S> = e * w_r;
+        let turned: AngularVelocity<S, R, S> = e * w_r;
         worst.check(
             "E^s_r·ω^r = ω^s",
             max_abs(turned.to_array(), w_s.to_array()),
@@ -528,8 +534,8 @@ fn axis_angle_rates_along_the_motion() {
         );
         // (3.18): ϑ̇ = a̲·ω̄^r = a̲·ω̄^s, from (3.16) and from (E, Ė_fd).
         let rate_fd = TensorRate::<S, R, Order1>::from_rows(unflat(d1(&e_flat, t)));
-        let w_r_fd = e.body_angular_velocity(rate_fd);
-        let w_s_fd = e.spatial_angular_velocity(rate_fd);
+        let w_r_fd = e.angular_velocity_in_turning(rate_fd);
+        let w_s_fd = e.angular_velocity_in_reference(rate_fd);
         worst.check(
             "(3.18) a·ω^r",
             (a.dot(w_r.to_column().retag()) - thd).abs(),
@@ -550,30 +556,30 @@ fn axis_angle_rates_along_the_motion() {
             (a.dot(w_s_fd.to_column()) - thd).abs(),
             3.0 * (3.0 * bound_e) + 8.0 * EPS * w,
         );
-        // (3.20) via from_body / from_spatial recovers ȧ and ϑ̇. K has
+        // (3.20) via from_turning / from_reference recovers ȧ and ϑ̇. K has
         // elements ≤ ½(1 + |cot(ϑ/2)|), so an error Δω in ω gives at most
         // 3 · ½(1 + |cot|) · 2 Δω in ȧ (ã and ã·ã have elements ≤ 1).
         let cot = 1.0 / (0.5 * th).tan();
         let k_gain = 3.0 * (1.0 + cot.abs());
         for (what, recovered, delta_w) in [
             (
-                "from_body",
-                AxisAngleMotion::from_body(a, th, w_r),
+                "from_turning",
+                AxisAngleMotion::from_turning(a, th, w_r),
                 16.0 * EPS * w,
             ),
             (
-                "from_spatial",
-                AxisAngleMotion::from_spatial(a, th, w_s),
+                "from_reference",
+                AxisAngleMotion::from_reference(a, th, w_s),
                 16.0 * EPS * w,
             ),
             (
-                "from_body (fd)",
-                AxisAngleMotion::from_body(a, th, w_r_fd),
+                "from_turning (fd)",
+                AxisAngleMotion::from_turning(a, th, w_r_fd),
                 3.0 * bound_e,
             ),
             (
-                "from_spatial (fd)",
-                AxisAngleMotion::from_spatial(a, th, w_s_fd),
+                "from_reference (fd)",
+                AxisAngleMotion::from_reference(a, th, w_s_fd),
                 3.0 * bound_e,
             ),
         ] {
@@ -590,8 +596,8 @@ fn axis_angle_rates_along_the_motion() {
             );
         }
         // ȧ = K_r·ω̄^r = K_s·ω̄^s with the tensors themselves.
-        let k_r: Tensor<S, R> = axis_rate_tensor_body(a, th).unwrap();
-        let k_s: Tensor<S, S> = axis_rate_tensor_spatial(a, th).unwrap();
+        let k_r: Tensor<S, R> = axis_rate_tensor_turning(a, th).unwrap();
+        let k_s: Tensor<S, S> = axis_rate_tensor_reference(a, th).unwrap();
         worst.check(
             "(3.20) K_r·ω^r",
             max_abs((k_r * w_r.to_column()).to_array(), ad.to_array()),
@@ -657,7 +663,7 @@ fn transport_theorem_matches_finite_differences() {
             bound_v + 8.0 * EPS * size_v,
         );
         // (3.12) in the paper's own form, E·[ẋ^r + E^r_s·Ė^s_r·x̄^r].
-        let rate = e.derivative_from_body(w_r);
+        let rate = e.derivative_from_turning(w_r);
         let bracket = x_r_dot(t) + ((e.transpose() * rate).to_tensor() * position);
         worst_v.check(
             "(3.12) with E^r_s·Ė^s_r",
@@ -674,7 +680,7 @@ fn transport_theorem_matches_finite_differences() {
             max_abs(absolute.to_array(), fd_a),
             bound_a + 8.0 * EPS * size_a,
         );
-        let w_s_dot: AngularAcceleration<R, S, S> = e * w_r_dot;
+        let w_s_dot: AngularAcceleration<S, R, S> = e * w_r_dot;
         let absolute_s: Acceleration<S, S> =
             (e * apparent_acceleration).transport(e * position, e * apparent, w_s, w_s_dot);
         worst_a.check(
@@ -685,7 +691,7 @@ fn transport_theorem_matches_finite_differences() {
     }
 }
 
-/// ω̇ by `from_difference_in_turning_base` / `..._in_reference_base`, made
+/// ω̇ by `from_difference_in_turning` / `..._in_reference_base`, made
 /// 4th order by differencing the combinations 8ω(t ± h) − ω(t ± 2h) over
 /// 12h, against the analytic ω̇; ω̇^s = E^s_r·ω̇^r ("the same taken in r or
 /// in s"); and the acceleration transport with the finite-difference ω̇.
@@ -701,41 +707,38 @@ fn angular_acceleration_by_differences() {
     let combine = |a: [f64; 3], b: [f64; 3]| from_fn(|i| 8.0 * a[i] - b[i]);
     for t in TIMES {
         let h = H1;
-        let before = AngularVelocity::<R, S, R>::from_array(combine(
+        let before = AngularVelocity::<R, R, S>::from_array(combine(
             omega_r(t - h).to_array(),
             omega_r(t - 2.0 * h).to_array(),
         ));
-        let after = AngularVelocity::<R, S, R>::from_array(combine(
+        let after = AngularVelocity::<R, R, S>::from_array(combine(
             omega_r(t + h).to_array(),
             omega_r(t + 2.0 * h).to_array(),
         ));
         let w_r_dot =
-            AngularAcceleration::from_difference_in_turning_base(before, after, TimeStep(12.0 * h));
+            AngularAcceleration::from_difference_in_turning(before, after, TimeStep(12.0 * h));
         worst.check(
             &format!("ω̇^r at t = {t}"),
             max_abs(w_r_dot.to_array(), omega_dot(t, true).to_array()),
             bound_r,
         );
-        let before = AngularVelocity::<R, S, S>::from_array(combine(
+        let before = AngularVelocity::<S, R, S>::from_array(combine(
             omega_s(t - h).to_array(),
             omega_s(t - 2.0 * h).to_array(),
         ));
-        let after = AngularVelocity::<R, S, S>::from_array(combine(
+        let after = AngularVelocity::<S, R, S>::from_array(combine(
             omega_s(t + h).to_array(),
             omega_s(t + 2.0 * h).to_array(),
         ));
-        let w_s_dot = AngularAcceleration::from_difference_in_reference_base(
-            before,
-            after,
-            TimeStep(12.0 * h),
-        );
+        let w_s_dot =
+            AngularAcceleration::from_difference_in_reference(before, after, TimeStep(12.0 * h));
         worst.check(
             &format!("ω̇^s at t = {t}"),
             max_abs(w_s_dot.to_array(), omega_dot(t, false).to_array()),
             bound_s,
         );
         // d/dt ω̄^s = Ė ω̄^r + E ω̇^r = E (ω̃^r ω̄^r + ω̇^r) = E ω̇^r.
-        let turned: AngularAcceleration<R, S, S> = e_sr(t) * w_r_dot;
+        let turned: AngularAcceleration<S, R, S> = e_sr(t) * w_r_dot;
         worst.check(
             "ω̇^s = E·ω̇^r",
             max_abs(turned.to_array(), w_s_dot.to_array()),
@@ -875,8 +878,8 @@ fn norm_of_angular_velocity_3_17() {
             let expected = m.angle_rate().powi(2)
                 + 4.0 * half * half * m.axis_rate().to_column().norm_squared();
             let scale = omega_scale(m, raw).powi(2);
-            let body = m.body_angular_velocity().to_column().norm_squared();
-            let spatial = m.spatial_angular_velocity().to_column().norm_squared();
+            let body = m.angular_velocity_in_turning().to_column().norm_squared();
+            let spatial = m.angular_velocity_in_reference().to_column().norm_squared();
             Ok(
                 within("ω^r", (body - expected).abs(), scale, 16.0)?.max(within(
                     "ω^s",
@@ -898,8 +901,10 @@ fn angle_rate_3_18() {
         |(m, raw)| {
             let a = m.axis();
             let scale = omega_scale(m, raw);
-            let body = a.retag::<R>().dot(m.body_angular_velocity().to_column());
-            let spatial = a.dot(m.spatial_angular_velocity().to_column());
+            let body = a
+                .retag::<R>()
+                .dot(m.angular_velocity_in_turning().to_column());
+            let spatial = a.dot(m.angular_velocity_in_reference().to_column());
             Ok(
                 within("a·ω^r", (body - m.angle_rate()).abs(), scale, 8.0)?.max(within(
                     "a·ω^s",
@@ -921,8 +926,8 @@ fn axial_part_3_19() {
         |(m, raw)| {
             let a = m.axis();
             let scale = omega_scale(m, raw);
-            let w_r = m.body_angular_velocity().to_column();
-            let w_s = m.spatial_angular_velocity().to_column();
+            let w_r = m.angular_velocity_in_turning().to_column();
+            let w_s = m.angular_velocity_in_reference().to_column();
             let a_r = a.retag::<R>();
             let lhs_r = a_r * m.angle_rate();
             let rhs_r = w_r + a_r.tilde() * a_r.tilde() * w_r;
@@ -953,8 +958,8 @@ fn mixed_base_tensors_3_21() {
         |(a, angle)| {
             let e: Transform<S, R> =
                 Transform::from_rotation(Rotation::from_axis_angle(a, angle).unwrap());
-            let k_r: Tensor<S, R> = axis_rate_tensor_body(a, angle).unwrap();
-            let k_s: Tensor<S, S> = axis_rate_tensor_spatial(a, angle).unwrap();
+            let k_r: Tensor<S, R> = axis_rate_tensor_turning(a, angle).unwrap();
+            let k_s: Tensor<S, S> = axis_rate_tensor_reference(a, angle).unwrap();
             let product: Tensor<S, R> = k_s * e;
             let scale = 1.0 + (1.0 / (0.5 * angle).tan()).abs();
             within(
@@ -994,8 +999,8 @@ fn unit_axis_identities_3_14() {
     );
 }
 
-/// `from_body` ∘ `body_angular_velocity` and `from_spatial` ∘
-/// `spatial_angular_velocity` give back ȧ and ϑ̇: ȧ to
+/// `from_turning` ∘ `angular_velocity_in_turning` and `from_reference` ∘
+/// `angular_velocity_in_reference` give back ȧ and ϑ̇: ȧ to
 /// ε (1 + |cot(ϑ/2)|)(|ϑ̇| + 2|ȧ| + |ȧ₀|), which grows like 1/ϑ near the
 /// singularity, as the conditioning of (3.20) does.
 #[test]
@@ -1009,10 +1014,14 @@ fn from_body_round_trip() {
             let cot = 1.0 / (0.5 * m.angle()).tan();
             let scale = (1.0 + cot.abs()) * omega_scale(m, raw);
             let body =
-                AxisAngleMotion::from_body(m.axis(), m.angle(), m.body_angular_velocity()).unwrap();
-            let spatial =
-                AxisAngleMotion::from_spatial(m.axis(), m.angle(), m.spatial_angular_velocity())
+                AxisAngleMotion::from_turning(m.axis(), m.angle(), m.angular_velocity_in_turning())
                     .unwrap();
+            let spatial = AxisAngleMotion::from_reference(
+                m.axis(),
+                m.angle(),
+                m.angular_velocity_in_reference(),
+            )
+            .unwrap();
             let mut worst = 0.0_f64;
             for back in [body, spatial] {
                 worst = worst.max(within(
@@ -1079,19 +1088,19 @@ fn composition_of_angular_velocities() {
             let delta = (64.0 + 4.0 * big_w * t.abs()) * EPS;
             let bound = 3.0 * d1_bound(delta, big_w.powi(5)) + 16.0 * EPS * big_w;
 
-            let omega_rs = AngularVelocity::<R, S, S>::from_array(w_rs.to_array());
-            let omega_qr = AngularVelocity::<Q, R, R>::from_array(w_qr.to_array());
-            // ω_qr expressed in s, then the chain: AngularVelocity<Q, R, S> +
-            // AngularVelocity<R, S, S> = AngularVelocity<Q, S, S>.
-            let sum: AngularVelocity<Q, S, S> = e_sr(t) * omega_qr + omega_rs;
-            let measured: AngularVelocity<Q, S, S> = e_sq.spatial_angular_velocity(rate);
+            let omega_rs = AngularVelocity::<S, R, S>::from_array(w_rs.to_array());
+            let omega_qr = AngularVelocity::<R, Q, R>::from_array(w_qr.to_array());
+            // ω_qr expressed in s, then the chain: AngularVelocity<S, Q, R> +
+            // AngularVelocity<S, R, S> = AngularVelocity<S, Q, S>.
+            let sum: AngularVelocity<S, Q, S> = e_sr(t) * omega_qr + omega_rs;
+            let measured: AngularVelocity<S, Q, S> = e_sq.angular_velocity_in_reference(rate);
             let error_s = max_abs(measured.to_array(), sum.to_array());
             // The same in base q.
-            let sum_q: AngularVelocity<Q, S, Q> = e_sq.transpose() * sum;
-            let measured_q: AngularVelocity<Q, S, Q> = e_sq.body_angular_velocity(rate);
+            let sum_q: AngularVelocity<Q, Q, S> = e_sq.transpose() * sum;
+            let measured_q: AngularVelocity<Q, Q, S> = e_sq.angular_velocity_in_turning(rate);
             let error_q = max_abs(measured_q.to_array(), sum_q.to_array());
             // And the difference: ω_qs − ω_rs = ω_qr.
-            let difference: AngularVelocity<Q, R, S> = measured - omega_rs;
+            let difference: AngularVelocity<S, Q, R> = measured - omega_rs;
             let error_d = max_abs(
                 (e_sr(t).transpose() * difference).to_array(),
                 w_qr.to_array(),
@@ -1116,12 +1125,13 @@ fn negation_swaps_the_bases() {
         motion_strategy(any_angle()),
         |(m, raw)| {
             let e = m.transform();
-            let w_r = m.body_angular_velocity();
-            let rate: TensorRate<S, R, Order1> = e.derivative_from_body(w_r);
-            let w_sr: AngularVelocity<S, R, R> =
-                e.transpose().spatial_angular_velocity(rate.transpose());
-            let minus: AngularVelocity<S, R, R> = -e.body_angular_velocity(rate);
-            let zero: AngularVelocity<S, S, R> = w_sr + w_r;
+            let w_r = m.angular_velocity_in_turning();
+            let rate: TensorRate<S, R, Order1> = e.derivative_from_turning(w_r);
+            let w_sr: AngularVelocity<R, S, R> = e
+                .transpose()
+                .angular_velocity_in_reference(rate.transpose());
+            let minus: AngularVelocity<R, S, R> = -e.angular_velocity_in_turning(rate);
+            let zero: AngularVelocity<R, S, S> = w_sr + w_r;
             prop_assert_eq!((-(-w_r)).to_array(), w_r.to_array());
             let scale = omega_scale(m, raw);
             let measured = within("ω_sr + ω_rs", max_norm(zero.to_array()), scale, 16.0)?;
@@ -1144,10 +1154,13 @@ fn change_of_expressed_base() {
         motion_strategy(any_angle()),
         |(m, raw)| {
             let e = m.transform();
-            let (w_r, w_s) = (m.body_angular_velocity(), m.spatial_angular_velocity());
+            let (w_r, w_s) = (
+                m.angular_velocity_in_turning(),
+                m.angular_velocity_in_reference(),
+            );
             let scale = omega_scale(m, raw);
-            let to_s: AngularVelocity<R, S, S> = e * w_r;
-            let to_r: AngularVelocity<R, S, R> = e.transpose() * w_s;
+            let to_s: AngularVelocity<S, R, S> = e * w_r;
+            let to_r: AngularVelocity<R, R, S> = e.transpose() * w_s;
             Ok(within(
                 "E·ω^r",
                 max_abs(to_s.to_array(), w_s.to_array()),
@@ -1250,8 +1263,8 @@ fn documented_threshold_is_sqrt_epsilon() {
 #[test]
 fn singular_angles_are_refused() {
     let axis = Column::<S>::new(0.3, -0.4, 0.5);
-    let w_r = AngularVelocity::<R, S, R>::new(0.1, -0.2, 0.3);
-    let w_s = AngularVelocity::<R, S, S>::new(-0.3, 0.2, 0.1);
+    let w_r = AngularVelocity::<R, R, S>::new(0.1, -0.2, 0.3);
+    let w_s = AngularVelocity::<S, R, S>::new(-0.3, 0.2, 0.1);
     let threshold = axis_rate_threshold::<f64>();
     let just_below = 2.0 * (0.5 * threshold).asin();
     for angle in [
@@ -1270,27 +1283,27 @@ fn singular_angles_are_refused() {
     ] {
         assert!((0.5 * angle).sin().abs() < threshold);
         assert_singular(
-            "from_body",
-            AxisAngleMotion::<S, R>::from_body(axis, angle, w_r),
+            "from_turning",
+            AxisAngleMotion::<S, R>::from_turning(axis, angle, w_r),
             angle,
         );
         assert_singular(
-            "from_spatial",
-            AxisAngleMotion::<S, R>::from_spatial(axis, angle, w_s),
+            "from_reference",
+            AxisAngleMotion::<S, R>::from_reference(axis, angle, w_s),
             angle,
         );
         assert_singular(
             "K_r",
-            axis_rate_tensor_body::<S, R, f64>(axis, angle),
+            axis_rate_tensor_turning::<S, R, f64>(axis, angle),
             angle,
         );
         assert_singular(
             "K_s",
-            axis_rate_tensor_spatial::<S, f64>(axis, angle),
+            axis_rate_tensor_reference::<S, f64>(axis, angle),
             angle,
         );
     }
-    let message = axis_rate_tensor_spatial::<S, f64>(axis, 0.0)
+    let message = axis_rate_tensor_reference::<S, f64>(axis, 0.0)
         .unwrap_err()
         .to_string();
     assert!(message.contains("(3.20) is singular"), "{message}");
@@ -1301,8 +1314,8 @@ fn singular_angles_are_refused() {
 #[test]
 fn just_above_the_threshold_is_finite() {
     let axis = Column::<S>::new(0.3, -0.4, 0.5);
-    let w_r = AngularVelocity::<R, S, R>::new(0.1, -0.2, 0.3);
-    let w_s = AngularVelocity::<R, S, S>::new(-0.3, 0.2, 0.1);
+    let w_r = AngularVelocity::<R, R, S>::new(0.1, -0.2, 0.3);
+    let w_s = AngularVelocity::<S, R, S>::new(-0.3, 0.2, 0.1);
     let threshold = axis_rate_threshold::<f64>();
     for factor in [2.0, 1.0 + 1e-6] {
         let offset = 2.0 * (factor * threshold).asin();
@@ -1324,20 +1337,20 @@ fn just_above_the_threshold_is_finite() {
             if factor == 2.0 {
                 assert!((half_sin / (2.0 * threshold) - 1.0).abs() < 1e-7);
             }
-            let body = AxisAngleMotion::<S, R>::from_body(axis, angle, w_r).unwrap();
-            let spatial = AxisAngleMotion::<S, R>::from_spatial(axis, angle, w_s).unwrap();
+            let body = AxisAngleMotion::<S, R>::from_turning(axis, angle, w_r).unwrap();
+            let spatial = AxisAngleMotion::<S, R>::from_reference(axis, angle, w_s).unwrap();
             for m in [body, spatial] {
                 assert!(finite(&m.axis_rate().to_array()) && m.angle_rate().is_finite());
-                assert!(finite(&m.body_angular_velocity().to_array()));
+                assert!(finite(&m.angular_velocity_in_turning().to_array()));
             }
-            let k_r = axis_rate_tensor_body::<S, R, f64>(axis, angle).unwrap();
-            let k_s = axis_rate_tensor_spatial::<S, f64>(axis, angle).unwrap();
+            let k_r = axis_rate_tensor_turning::<S, R, f64>(axis, angle).unwrap();
+            let k_s = axis_rate_tensor_reference::<S, f64>(axis, angle).unwrap();
             assert!(finite(&flat(k_r.to_rows())) && finite(&flat(k_s.to_rows())));
             let largest = max_norm(flat(k_r.to_rows()));
             let cot = 1.0 / (0.5 * angle).tan();
             assert!(largest <= 0.5 * (1.0 + cot.abs()) && largest > 0.1 * cot.abs());
             // Near the singularity ȧ = K_r·ω still satisfies (3.16) back.
-            let back = body.body_angular_velocity();
+            let back = body.angular_velocity_in_turning();
             let scale = (1.0 + cot.abs()) * w_r.norm();
             let error = max_abs(back.to_array(), w_r.to_array());
             assert!(error <= 32.0 * EPS * scale, "ϑ = {angle}: {error:e}");
@@ -1348,8 +1361,8 @@ fn just_above_the_threshold_is_finite() {
 #[test]
 fn bad_axis_or_angle_is_an_axis_angle_error() {
     let axis = Column::<S>::new(0.3, -0.4, 0.5);
-    let w_r = AngularVelocity::<R, S, R>::new(0.1, -0.2, 0.3);
-    let w_s = AngularVelocity::<R, S, S>::new(-0.3, 0.2, 0.1);
+    let w_r = AngularVelocity::<R, R, S>::new(0.1, -0.2, 0.3);
+    let w_s = AngularVelocity::<S, R, S>::new(-0.3, 0.2, 0.1);
     let zero = Column::<S>::zero();
     let nan_axis = Column::<S>::new(f64::NAN, 0.0, 1.0);
     let cases = [
@@ -1363,19 +1376,19 @@ fn bad_axis_or_angle_is_an_axis_angle_error() {
     for (a, angle, expected) in cases {
         let want = Err(AxisRateError::AxisAngle(expected));
         assert_eq!(
-            AxisAngleMotion::<S, R>::from_body(a, angle, w_r).map(|_| ()),
+            AxisAngleMotion::<S, R>::from_turning(a, angle, w_r).map(|_| ()),
             want
         );
         assert_eq!(
-            AxisAngleMotion::<S, R>::from_spatial(a, angle, w_s).map(|_| ()),
+            AxisAngleMotion::<S, R>::from_reference(a, angle, w_s).map(|_| ()),
             want
         );
         assert_eq!(
-            axis_rate_tensor_body::<S, R, f64>(a, angle).map(|_| ()),
+            axis_rate_tensor_turning::<S, R, f64>(a, angle).map(|_| ()),
             want
         );
         assert_eq!(
-            axis_rate_tensor_spatial::<S, f64>(a, angle).map(|_| ()),
+            axis_rate_tensor_reference::<S, f64>(a, angle).map(|_| ()),
             want
         );
         assert_eq!(
@@ -1385,14 +1398,14 @@ fn bad_axis_or_angle_is_an_axis_angle_error() {
     }
     // A NaN angular velocity gives an error that says so, never a motion
     // with NaN in it; so does a NaN rate given to `new`.
-    let nan_w = AngularVelocity::<R, S, R>::new(f64::NAN, 0.0, 0.0);
+    let nan_w = AngularVelocity::<R, R, S>::new(f64::NAN, 0.0, 0.0);
     assert_eq!(
-        AxisAngleMotion::<S, R>::from_body(axis, 1.0, nan_w).map(|_| ()),
+        AxisAngleMotion::<S, R>::from_turning(axis, 1.0, nan_w).map(|_| ()),
         Err(AxisRateError::NonFiniteAngularVelocity)
     );
-    let nan_w = AngularVelocity::<R, S, S>::new(0.0, f64::INFINITY, 0.0);
+    let nan_w = AngularVelocity::<S, R, S>::new(0.0, f64::INFINITY, 0.0);
     assert_eq!(
-        AxisAngleMotion::<S, R>::from_spatial(axis, 1.0, nan_w).map(|_| ()),
+        AxisAngleMotion::<S, R>::from_reference(axis, 1.0, nan_w).map(|_| ()),
         Err(AxisRateError::NonFiniteAngularVelocity)
     );
     assert_eq!(
@@ -1422,7 +1435,7 @@ fn display_names_the_bases() {
         "x\u{307}\u{304}^s (taken in r) = [-2, 1, 3]"
     );
     let absolute: Velocity<S, S> =
-        turned.transport(Column::zero(), AngularVelocity::<R, S, S>::zero());
+        turned.transport(Column::zero(), AngularVelocity::<S, R, S>::zero());
     assert_eq!(format!("{absolute}"), "x\u{307}\u{304}^s = [-2, 1, 3]");
     let acceleration = Acceleration::<R, R>::new(0.5, 0.0, -1.0);
     assert_eq!(
@@ -1443,16 +1456,16 @@ fn display_names_the_bases() {
         "v\u{307}\u{304}^r = [1, 2, 3]"
     );
 
-    let w = AngularVelocity::<R, S, R>::new(0.5, 0.0, 2.0);
+    let w = AngularVelocity::<R, R, S>::new(0.5, 0.0, 2.0);
     assert_eq!(format!("{w}"), "ω\u{304}_rs^r = [0.5, 0, 2]");
     assert_eq!(format!("{}", quarter * w), "ω\u{304}_rs^s = [0, 0.5, 2]");
     assert_eq!(format!("{}", -w), "ω\u{304}_sr^r = [-0.5, -0, -2]");
-    let w_dot = AngularAcceleration::<R, S, R>::new(0.0, 1.0, 0.0);
+    let w_dot = AngularAcceleration::<R, R, S>::new(0.0, 1.0, 0.0);
     assert_eq!(format!("{w_dot}"), "ω\u{307}\u{304}_rs^r = [0, 1, 0]");
 
     // A rate tensor prints under the symbol it is given, as given; by
     // default as Ẋ (U+1E8A).
-    let rate: TensorRate<S, R, Order1> = quarter.derivative_from_body(w);
+    let rate: TensorRate<S, R, Order1> = quarter.derivative_from_turning(w);
     assert_eq!(
         format!("{rate:.1}"),
         "\u{1e8a}^s_r = [[-2.0, 0.0, 0.5], [0.0, -2.0, 0.0], [0.0, 0.5, 0.0]]"
@@ -1480,7 +1493,7 @@ fn huge_axis_rates_stay_finite_or_are_refused() {
     let rate = along.axis_rate().to_column();
     assert!(rate.is_finite(), "{rate:?}");
     assert!(rate.norm() <= 8.0 * f64::EPSILON * big, "{rate:?}");
-    assert!(along.body_angular_velocity().to_column().is_finite());
+    assert!(along.angular_velocity_in_turning().to_column().is_finite());
 
     let across = AxisAngleMotion::<S, R>::new(
         Column::e3(),
@@ -1536,9 +1549,9 @@ fn axis_rate_error_source_and_hashable_errors() {
 
 #[test]
 fn is_finite_on_rates() {
-    assert!(AngularVelocity::<R, S, R>::new(1.0, 2.0, 3.0).is_finite());
-    assert!(!AngularVelocity::<R, S, R>::new(1.0, f64::NAN, 3.0).is_finite());
-    assert!(!AngularAcceleration::<R, S, R>::new(f64::INFINITY, 0.0, 0.0).is_finite());
+    assert!(AngularVelocity::<R, R, S>::new(1.0, 2.0, 3.0).is_finite());
+    assert!(!AngularVelocity::<R, R, S>::new(1.0, f64::NAN, 3.0).is_finite());
+    assert!(!AngularAcceleration::<R, R, S>::new(f64::INFINITY, 0.0, 0.0).is_finite());
     assert!(Velocity::<S, S>::of_components(Column::e1()).is_finite());
     assert!(!Velocity::<S, S>::of_components(Column::new(0.0, 0.0, f64::NAN)).is_finite());
 }
@@ -1547,21 +1560,21 @@ fn is_finite_on_rates() {
 /// the bases kept (`+` chains subscripts, so it cannot average them).
 #[test]
 fn samples_of_one_angular_velocity_interpolate() {
-    let w0 = AngularVelocity::<R, S, R>::new(1.0, 2.0, -4.0);
-    let w1 = AngularVelocity::<R, S, R>::new(3.0, -2.0, 0.0);
+    let w0 = AngularVelocity::<R, R, S>::new(1.0, 2.0, -4.0);
+    let w1 = AngularVelocity::<R, R, S>::new(3.0, -2.0, 0.0);
     assert_eq!(w0.lerp(w1, 0.0), w0);
     assert_eq!(w0.lerp(w1, 1.0), w1);
-    let mid: AngularVelocity<R, S, R> = w0.lerp(w1, 0.5);
+    let mid: AngularVelocity<R, R, S> = w0.lerp(w1, 0.5);
     assert_eq!(mid.to_array(), [2.0, 0.0, -2.0]);
     assert_eq!((w1 / 2.0).to_array(), [1.5, -1.0, 0.0]);
     // The ends exactly, even where a + t(b − a) would miss: 1e16 and 1.
     let (big, one) = (
-        AngularVelocity::<R, S, R>::new(1e16, 0.0, 0.0),
-        AngularVelocity::<R, S, R>::new(1.0, 0.0, 0.0),
+        AngularVelocity::<R, R, S>::new(1e16, 0.0, 0.0),
+        AngularVelocity::<R, R, S>::new(1.0, 0.0, 0.0),
     );
     assert_eq!(big.lerp(one, 1.0), one);
     assert_eq!(big.lerp(one, 0.0), big);
-    let a = AngularAcceleration::<R, S, R>::new(2.0, 4.0, 6.0);
+    let a = AngularAcceleration::<R, R, S>::new(2.0, 4.0, 6.0);
     assert_eq!(a.lerp(a * 3.0, 0.25).to_array(), [3.0, 6.0, 9.0]);
     assert_eq!((a / 4.0).to_array(), [0.5, 1.0, 1.5]);
 }

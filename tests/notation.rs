@@ -100,13 +100,13 @@ fn kinematic_quantities() {
         .to_string()
         .starts_with(r"\overline{x}^{(3)}^{s}"));
 
-    let w = AngularVelocity::<R, S, R>::new(0.0, 0.0, 2.0);
+    let w = AngularVelocity::<R, R, S>::new(0.0, 0.0, 2.0);
     assert_eq!(w.to_string(), "\u{3c9}\u{304}_rs^r = [0, 0, 2]");
     assert_eq!(
         w.latex().to_string(),
         r"\overline{\omega}_{rs}^{r} = \begin{bmatrix} 0 \\ 0 \\ 2 \end{bmatrix}"
     );
-    let dw = AngularAcceleration::<R, S, S>::new(0.0, 0.0, 2.0);
+    let dw = AngularAcceleration::<S, R, S>::new(0.0, 0.0, 2.0);
     assert_eq!(dw.to_string(), "\u{3c9}\u{307}\u{304}_rs^s = [0, 0, 2]");
     assert!(dw
         .latex()

@@ -4,6 +4,7 @@
 use core::hint::black_box;
 
 use hassenpflug::batch::Columns;
+use hassenpflug::kernel::batch::Soa;
 use hassenpflug::{Column, Transform};
 
 use crate::k_ours::{R, S};
@@ -33,27 +34,15 @@ pub fn ours_soa_fused(e: &Transform<S, R>, x: &Columns<R, N>, out: &mut Columns<
 
 /// Plain arrays, structure of arrays: the untagged twin of `ours_soa`.
 #[inline(never)]
-pub fn twin_soa(m: &[[f64; 3]; 3], x: &[[f64; N]; 3], out: &mut [[f64; N]; 3]) {
-    let row = |r: &[f64; 3], i: usize| r[0] * x[0][i] + r[1] * x[1][i] + r[2] * x[2][i];
-    for i in 0..N {
-        out[0][i] = row(&m[0], i);
-        out[1][i] = row(&m[1], i);
-        out[2][i] = row(&m[2], i);
-    }
+pub fn twin_soa(m: &[[f64; 3]; 3], x: &Soa<f64, N>, out: &mut Soa<f64, N>) {
+    hassenpflug::kernel::batch::mul_vec(m, x, out);
 }
 
-/// As `twin_soa` with fused multiply-adds (`f64::mul_add`): a measured
-/// alternative, not what the library does (the results would differ from
-/// `e * x` in the last bit, and without the `fma` target feature
-/// `mul_add` is a slow library call).
+/// As `twin_soa`, by the kernel's fused multiply-adds (the twin of
+/// `ours_soa_fused`).
 #[inline(never)]
-pub fn twin_soa_fma(m: &[[f64; 3]; 3], x: &[[f64; N]; 3], out: &mut [[f64; N]; 3]) {
-    let row = |r: &[f64; 3], i: usize| r[2].mul_add(x[2][i], r[1].mul_add(x[1][i], r[0] * x[0][i]));
-    for i in 0..N {
-        out[0][i] = row(&m[0], i);
-        out[1][i] = row(&m[1], i);
-        out[2][i] = row(&m[2], i);
-    }
+pub fn twin_soa_fma(m: &[[f64; 3]; 3], x: &Soa<f64, N>, out: &mut Soa<f64, N>) {
+    hassenpflug::kernel::batch::mul_vec_fused(m, x, out);
 }
 
 fn e() -> Transform<S, R> {
@@ -64,8 +53,21 @@ fn columns() -> [Column<R>; N] {
     core::array::from_fn(|i| Column::from_array(plain::v3(i)))
 }
 
-fn soa() -> [[f64; N]; 3] {
-    core::array::from_fn(|k| core::array::from_fn(|i| plain::v3(i)[k]))
+fn soa() -> Soa<f64, N> {
+    let element = |k: usize| core::array::from_fn(|i| plain::v3(i)[k]);
+    Soa {
+        x: element(0),
+        y: element(1),
+        z: element(2),
+    }
+}
+
+fn zero_soa() -> Soa<f64, N> {
+    Soa {
+        x: [0.0; N],
+        y: [0.0; N],
+        z: [0.0; N],
+    }
 }
 
 /// A runner of `kernel` on one input and one output, laid out as every
@@ -108,15 +110,15 @@ fn prepare_soa_fused() -> Runner {
 }
 
 fn prepare_twin_soa() -> Runner {
-    let m = plain::e(0);
-    runner(soa(), [[0.0; N]; 3], move |x, out| {
+    let m = hassenpflug::kernel::matrix::from_rows(plain::e(0));
+    runner(soa(), zero_soa(), move |x, out| {
         twin_soa(black_box(&m), x, out)
     })
 }
 
 fn prepare_twin_soa_fma() -> Runner {
-    let m = plain::e(0);
-    runner(soa(), [[0.0; N]; 3], move |x, out| {
+    let m = hassenpflug::kernel::matrix::from_rows(plain::e(0));
+    runner(soa(), zero_soa(), move |x, out| {
         twin_soa_fma(black_box(&m), x, out);
     })
 }
@@ -166,7 +168,7 @@ pub fn ours_normalize_slice(x: &[Column<R>; N], out: &mut [Column<R>; N]) {
 /// The twin's `try_normalize_slice` on N columns.
 #[inline(never)]
 pub fn twin_normalize_slice(x: &[[f64; 3]; N], out: &mut [[f64; 3]; N]) {
-    let _ = crate::twin::try_normalize_slice(x, out);
+    let _ = crate::k_twin::try_normalize_slice(x, out);
 }
 
 fn prepare_ours_normalize() -> Runner {
@@ -214,19 +216,19 @@ pub fn normalize_slice_agrees() -> bool {
         [3.0, 4.0, 0.0],
     ]);
     let mut twin_out = vec![[0.0; 3]; x.len()];
-    let twin = crate::twin::try_normalize_slice(&x, &mut twin_out);
+    let twin = crate::k_twin::try_normalize_slice(&x, &mut twin_out);
     let columns: Vec<Column<R>> = x.iter().map(|c| Column::from_array(*c)).collect();
     let mut ours_out = vec![Column::<R>::zero(); x.len()];
     let ours = Column::try_normalize_slice(&columns, &mut ours_out);
     let first_bad = x
         .iter()
-        .position(|c| crate::twin::try_normalize(*c).is_err());
+        .position(|c| crate::k_twin::try_normalize(*c).is_err());
     let bits =
         |a: &[f64; 3], b: &[f64; 3]| a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits());
     ours.err().map(|e| e.index) == first_bad
         && twin.err().map(|e| e.0) == first_bad
         && x.iter().zip(&twin_out).zip(&ours_out).all(|((c, t), o)| {
-            let want = crate::twin::try_normalize(*c).unwrap_or(*c);
+            let want = crate::k_twin::try_normalize(*c).unwrap_or(*c);
             bits(&want, t) && bits(&want, &o.to_array())
         })
 }

@@ -65,7 +65,7 @@ fn ep<X, Y>(q: [f64; 4]) -> EulerParameters<X, Y> {
 
 /// ω̄^r of r relative to s, in r.
 #[inline(always)]
-fn omega(t: f64) -> AngularVelocity<R, S, R> {
+fn omega(t: f64) -> AngularVelocity<R, R, S> {
     AngularVelocity::from_array(plain::omega(t))
 }
 

@@ -1,5 +1,5 @@
 //! Alternatives to kernels of `src/`, measured and not adopted: each is the
-//! twin's ([`crate::twin`]) with one change, named in its comment.
+//! twin's ([`crate::k_twin`], the library's kernel) with one change, named in its comment.
 //! `benches/README.md` gives what each would gain in instructions, and
 //! `tests/proposed_accuracy.rs` what it would cost in accuracy, against the
 //! double-double reference. (The earlier proposals, a fast path for
@@ -10,8 +10,10 @@
 
 use hassenpflug::Scalar;
 
+use crate::k_twin::{self as twin, Cols, M3, Q4, V3};
 use crate::plain;
-use crate::twin::{self, Cols, M3, Q4, V3};
+use hassenpflug::kernel::rotation::AxisAngleFault;
+use hassenpflug::kernel::{matrix, orthonormal, rotation, vector};
 
 /// `axis_angle::rodrigues` with one form for every diagonal element,
 /// cos ϑ + (1 − cos ϑ) aᵢ², instead of a choice of two by the size of aᵢ:
@@ -39,14 +41,13 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
 
 /// `Rotation::from_axis_angle` with the `rodrigues` above.
 #[inline(always)]
-pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, twin::AxisAngleError> {
+pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleFault> {
     if !angle.is_finite() {
-        return Err(twin::AxisAngleError::NonFiniteAngle);
+        return Err(AxisAngleFault::NonFiniteAngle);
     }
     match twin::try_normalize(axis) {
         Ok(unit) => Ok(twin::from_rows(rodrigues(unit, angle))),
-        Err(twin::NormalizeError::Zero) => Err(twin::AxisAngleError::ZeroAxis),
-        Err(twin::NormalizeError::NotFinite) => Err(twin::AxisAngleError::NonFiniteAxis),
+        Err(e) => Err(e.into()),
     }
 }
 
@@ -58,15 +59,14 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, twin
 /// ū near f64::MAX all NaN.
 pub fn exponential_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
     let w = omega(t + h * (T::one() / (T::one() + T::one())));
-    let u = twin::col_scale(w, h);
-    let angle = twin::dot(&u, &u).sqrt();
-    let m = if angle > T::zero() {
-        twin::rodrigues(u.map(|x| x / angle), angle)
+    let u = vector::scale(w, h);
+    let angle = vector::dot(&u, &u).sqrt();
+    let step = if angle > T::zero() {
+        rotation::rodrigues(u.map(|x| x / angle), angle)
     } else {
-        twin::identity()
+        matrix::identity()
     };
-    let step = twin::transpose(&m);
-    Cols(twin::polar_step(&twin::mul(&step, &e.0)))
+    Cols(orthonormal::polar_step(&matrix::mul(&e.0, &step)))
 }
 
 /// The data every input of an operation shares (the twin's).
@@ -130,7 +130,7 @@ crate::ops! { "proposed";
         fb |o, p| (o, p.1 + 0.001);
     rodrigues: (V3, f64) => Cols,
         gen |i| (plain::v3(i), plain::angle(i)),
-        |d, p| from_axis_angle(p.0, p.1).unwrap_or_else(|_| Cols(twin::identity())),
+        |d, p| from_axis_angle(p.0, p.1).unwrap_or_else(|_| Cols(matrix::identity())),
         fb |o, p| {
             let z = o.0[0][0] * 0.0;
             (bump_v(p.0, z), p.1 + z)

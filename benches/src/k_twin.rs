@@ -1,7 +1,154 @@
-//! The untagged twin ([`crate::twin`]): the same kernels on plain arrays.
+//! The untagged twin: the library's own kernels (`hassenpflug::kernel`,
+//! behind the `internals` feature) called on plain `[T; 3]`, `[[T; 3]; 3]`
+//! by columns and `[T; 4]`, with no frame tags. The tagged library calls
+//! the same functions, so the zero-cost guard measures what the tags cost
+//! and nothing else; there is no copy to keep in step.
+
+use hassenpflug::kernel::rotation::AxisAngleFault;
+use hassenpflug::kernel::vector::NormalizeFault;
+use hassenpflug::kernel::{attitude, batch, matrix, quaternion, rotation, vector};
+use hassenpflug::Scalar;
 
 use crate::plain;
-use crate::twin::{self, Cols, Q4, V3};
+
+pub type V3<T = f64> = [T; 3];
+pub type M3<T = f64> = [[T; 3]; 3];
+pub type Q4<T = f64> = [T; 4];
+
+/// A `Transform` or `Rotation` without its tags: the matrix by its
+/// columns, `Cols(c)` with `c[j][i]` = E_{i+1, j+1}, as the library stores it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cols<T = f64>(pub M3<T>);
+
+/// `from_rows_unchecked`.
+#[inline]
+pub fn from_rows<T: Scalar>(rows: M3<T>) -> Cols<T> {
+    Cols(matrix::from_rows(rows))
+}
+
+/// `to_rows`.
+#[inline]
+pub fn to_rows<T: Scalar>(e: Cols<T>) -> M3<T> {
+    matrix::to_rows(e.0)
+}
+
+/// `x̲ · ū`, by value as the API takes it.
+#[inline]
+pub fn col_dot<T: Scalar>(a: V3<T>, b: V3<T>) -> T {
+    vector::dot(&a, &b)
+}
+
+/// `x̄ × ū`.
+#[inline]
+pub fn col_cross<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
+    vector::cross(&a, &b)
+}
+
+/// `Column::try_normalize`.
+#[inline]
+pub fn try_normalize<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeFault> {
+    vector::try_normalize(a)
+}
+
+/// `Column::try_normalize_slice` on plain arrays: the index of the first
+/// refused column and the count.
+///
+/// # Errors
+/// As `Column::try_normalize_slice`.
+pub fn try_normalize_slice<T: Scalar>(
+    input: &[V3<T>],
+    output: &mut [V3<T>],
+) -> Result<(), (usize, usize)> {
+    batch::try_normalize_slice(input, output, |x| *x, |x| x).map_err(|f| (f.index, f.refused))
+}
+
+/// `E · x̄`.
+#[inline]
+pub fn tr_mul_col<T: Scalar>(e: Cols<T>, x: V3<T>) -> V3<T> {
+    matrix::mul_vec(&e.0, &x)
+}
+
+/// `E · E`.
+#[inline]
+pub fn tr_mul_tr<T: Scalar>(a: Cols<T>, b: Cols<T>) -> Cols<T> {
+    Cols(matrix::mul(&a.0, &b.0))
+}
+
+/// `Eᵀ`.
+#[inline]
+pub fn tr_transpose<T: Scalar>(e: Cols<T>) -> Cols<T> {
+    Cols(matrix::transpose(e.0))
+}
+
+/// `Rotation::from_axis_angle`.
+///
+/// # Errors
+/// As `Rotation::from_axis_angle`.
+#[inline(always)]
+pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleFault> {
+    match rotation::from_axis_angle(axis, angle) {
+        Ok(m) => Ok(Cols(m)),
+        Err(e) => Err(e),
+    }
+}
+
+/// `EulerParameters::rotate`.
+#[inline]
+pub fn euler_rotate<T: Scalar>(q: Q4<T>, x: V3<T>) -> V3<T> {
+    quaternion::rotate(&q, &x)
+}
+
+/// `q ⊗ p`.
+#[inline]
+pub fn euler_mul<T: Scalar>(a: Q4<T>, b: Q4<T>) -> Q4<T> {
+    quaternion::hamilton(&a, &b)
+}
+
+/// `EulerParameters::to_transform`.
+#[inline]
+pub fn euler_to_transform<T: Scalar>(q: Q4<T>) -> Cols<T> {
+    Cols(quaternion::to_matrix(&q))
+}
+
+/// `EulerParameters::from_transform`.
+#[inline]
+pub fn euler_from_transform<T: Scalar>(e: Cols<T>) -> Q4<T> {
+    quaternion::from_matrix_canonical(&e.0)
+}
+
+/// `EulerParameters::from_rotation_vector`.
+///
+/// # Errors
+/// As `EulerParameters::from_rotation_vector`.
+#[inline]
+pub fn euler_from_rotation_vector<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleFault> {
+    quaternion::from_rotation_vector(u)
+}
+
+/// `attitude::direct_step`.
+pub fn direct_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
+    attitude::direct_step(&e.0, t, h, omega, Cols)
+}
+
+/// `attitude::euler_parameters_rk4_step`.
+pub fn euler_parameters_rk4_step<T: Scalar>(
+    q: Q4<T>,
+    t: T,
+    h: T,
+    omega: impl Fn(T) -> V3<T>,
+) -> Q4<T> {
+    attitude::euler_parameters_rk4_step(&q, t, h, omega)
+}
+
+/// `attitude::exponential_step`.
+pub fn exponential_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
+    Cols(attitude::exponential_step(&e.0, t, h, omega))
+}
+
+/// `attitude::rkmk4_step`.
+pub fn rkmk4_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
+    Cols(attitude::rkmk4_step(&e.0, t, h, omega))
+}
 
 /// The data every input of an operation shares.
 pub struct Fixed {
@@ -20,10 +167,10 @@ impl Fixed {
     pub fn new() -> Self {
         Self {
             b: plain::b(),
-            e_sr: twin::from_rows(plain::e(0)),
-            e_sa: twin::from_rows(plain::e(1)),
-            e_ab: twin::from_rows(plain::e(2)),
-            e_br: twin::from_rows(plain::e(3)),
+            e_sr: from_rows(plain::e(0)),
+            e_sa: from_rows(plain::e(1)),
+            e_ab: from_rows(plain::e(2)),
+            e_br: from_rows(plain::e(3)),
             q_sr: plain::q(),
             t: plain::T,
             dt: plain::DT,
@@ -56,77 +203,77 @@ fn bump_q(q: Q4, z: f64) -> Q4 {
 crate::ops! { "twin";
     dot: V3 => f64,
         gen |i| plain::v3(i),
-        |d, p| twin::col_dot(*p, d.b),
+        |d, p| col_dot(*p, d.b),
         fb |o, p| bump_v(p, o * 0.0);
     cross: V3 => V3,
         gen |i| plain::v3(i),
-        |d, p| twin::col_cross(*p, d.b),
+        |d, p| col_cross(*p, d.b),
         fb |o, p| o;
     normalize: V3 => V3,
         gen |i| plain::v3(i),
-        |d, p| twin::try_normalize(*p).unwrap_or_else(|_| *p),
+        |d, p| try_normalize(*p).unwrap_or_else(|_| *p),
         fb |o, p| o;
     mat_vec: V3 => V3,
         gen |i| plain::v3(i),
-        |d, p| twin::tr_mul_col(d.e_sr, *p),
+        |d, p| tr_mul_col(d.e_sr, *p),
         fb |o, p| o;
     mat_t_vec: V3 => V3,
         gen |i| plain::v3(i),
-        |d, p| twin::tr_mul_col(twin::tr_transpose(d.e_sr), *p),
+        |d, p| tr_mul_col(tr_transpose(d.e_sr), *p),
         fb |o, p| o;
     mat_mat: Cols => Cols,
-        gen |i| twin::from_rows(plain::rot(i)),
-        |d, p| twin::tr_mul_tr(d.e_sr, *p),
+        gen |i| from_rows(plain::rot(i)),
+        |d, p| tr_mul_tr(d.e_sr, *p),
         fb |o, p| o;
     quat_rotate: V3 => V3,
         gen |i| plain::v3(i),
-        |d, p| twin::euler_rotate(d.q_sr, *p),
+        |d, p| euler_rotate(d.q_sr, *p),
         fb |o, p| o;
     quat_compose: Q4 => Q4,
         gen |i| plain::quat(i),
-        |d, p| twin::euler_mul(d.q_sr, *p),
+        |d, p| euler_mul(d.q_sr, *p),
         fb |o, p| o;
     quat_compose_left: Q4 => Q4,
         gen |i| plain::quat(i),
-        |d, p| twin::euler_mul(*p, d.q_sr),
+        |d, p| euler_mul(*p, d.q_sr),
         fb |o, p| o;
     quat_to_mat: Q4 => Cols,
         gen |i| plain::quat(i),
-        |d, p| twin::euler_to_transform(*p),
+        |d, p| euler_to_transform(*p),
         fb |o, p| bump_q(p, o.0[0][0] * 0.0);
     mat_to_quat: Cols => Q4,
-        gen |i| twin::from_rows(plain::rot(i)),
-        |d, p| twin::euler_from_transform(*p),
+        gen |i| from_rows(plain::rot(i)),
+        |d, p| euler_from_transform(*p),
         fb |o, p| bump_m(p, o[0] * 0.0);
     rodrigues: (V3, f64) => Cols,
         gen |i| (plain::v3(i), plain::angle(i)),
-        |d, p| twin::from_axis_angle(p.0, p.1).unwrap_or_else(|_| Cols(twin::identity())),
+        |d, p| from_axis_angle(p.0, p.1).unwrap_or_else(|_| Cols(matrix::identity())),
         fb |o, p| {
             let z = o.0[0][0] * 0.0;
             (bump_v(p.0, z), p.1 + z)
         };
     rotvec_to_quat: V3 => Q4,
         gen |i| plain::v3(i),
-        |d, p| twin::euler_from_rotation_vector(*p).unwrap_or_else(|_| [1.0, 0.0, 0.0, 0.0]),
+        |d, p| euler_from_rotation_vector(*p).unwrap_or_else(|_| [1.0, 0.0, 0.0, 0.0]),
         fb |o, p| bump_v(p, o[0] * 0.0);
     direct_step: (Cols, f64) => Cols,
-        gen |i| (twin::from_rows(plain::rot(i)), plain::T + plain::DT * i as f64),
-        |d, p| twin::direct_step(p.0, p.1, d.dt, plain::omega),
+        gen |i| (from_rows(plain::rot(i)), plain::T + plain::DT * i as f64),
+        |d, p| direct_step(p.0, p.1, d.dt, plain::omega),
         fb |o, p| (o, p.1 + 0.001);
     quat_rk4_step: (Q4, f64) => Q4,
         gen |i| (plain::quat(i), plain::T + plain::DT * i as f64),
-        |d, p| twin::euler_parameters_rk4_step(p.0, p.1, d.dt, plain::omega),
+        |d, p| euler_parameters_rk4_step(p.0, p.1, d.dt, plain::omega),
         fb |o, p| (o, p.1 + 0.001);
     exponential_step: (Cols, f64) => Cols,
-        gen |i| (twin::from_rows(plain::rot(i)), plain::T + plain::DT * i as f64),
-        |d, p| twin::exponential_step(p.0, p.1, d.dt, plain::omega),
+        gen |i| (from_rows(plain::rot(i)), plain::T + plain::DT * i as f64),
+        |d, p| exponential_step(p.0, p.1, d.dt, plain::omega),
         fb |o, p| (o, p.1 + 0.001);
     rkmk4_step: (Cols, f64) => Cols,
-        gen |i| (twin::from_rows(plain::rot(i)), plain::T + plain::DT * i as f64),
-        |d, p| twin::rkmk4_step(p.0, p.1, d.dt, plain::omega),
+        gen |i| (from_rows(plain::rot(i)), plain::T + plain::DT * i as f64),
+        |d, p| rkmk4_step(p.0, p.1, d.dt, plain::omega),
         fb |o, p| (o, p.1 + 0.001);
     chain3: V3 => V3,
         gen |i| plain::v3(i),
-        |d, p| twin::tr_mul_col(d.e_sa, twin::tr_mul_col(d.e_ab, twin::tr_mul_col(d.e_br, *p))),
+        |d, p| tr_mul_col(d.e_sa, tr_mul_col(d.e_ab, tr_mul_col(d.e_br, *p))),
         fb |o, p| o;
 }

@@ -20,7 +20,6 @@ pub mod k_ours;
 pub mod k_proposed;
 pub mod k_twin;
 pub mod plain;
-pub mod twin;
 
 /// The size of a batch and the length of a chain.
 pub const N: usize = 256;
@@ -133,9 +132,9 @@ impl ToPlain for [[f64; 3]; 3] {
         self.iter().flatten().copied().collect()
     }
 }
-impl ToPlain for crate::twin::Cols {
+impl ToPlain for crate::k_twin::Cols {
     fn to_plain(&self) -> Vec<f64> {
-        crate::twin::to_rows(*self).to_plain()
+        crate::k_twin::to_rows(*self).to_plain()
     }
 }
 impl ToPlain for [f64; 4] {

@@ -96,7 +96,7 @@ fn check() -> ExitCode {
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0_f64, f64::max);
             // The twin is the same arithmetic: it must give the same bits,
-            // or a kernel changed in src/ was not changed in src/twin.rs.
+            // or the tagged wrapper does something the kernel does not.
             let same_bits = v.len() == reference.len()
                 && v.iter()
                     .zip(&reference)
@@ -650,7 +650,7 @@ fn compare(a: &[f64], b: &[f64]) -> (f64, bool) {
 }
 
 fn accuracy(n: usize) {
-    use hassenpflug_benches::{k_proposed as p, twin as t, ToPlain};
+    use hassenpflug_benches::{k_proposed as p, k_twin as t, ToPlain};
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
     let mut rows: BTreeMap<&str, (f64, usize)> = BTreeMap::new();
     let mut note = |name: &'static str, a: Vec<f64>, b: Vec<f64>| {

@@ -9,7 +9,7 @@
 mod common;
 
 use common::reference::{self, cases, max_abs_diff_mat, max_abs_diff_vec};
-use hassenpflug_benches::{k_proposed as p, twin as t};
+use hassenpflug_benches::{k_proposed as p, k_twin as t};
 
 const EPS: f64 = f64::EPSILON;
 

@@ -105,7 +105,7 @@ pub mod wgs84 {
 /// let v: Velocity<Ecef, Eci> = Velocity::<Ecef, Ecef>::zero().transport(x, EARTH_ROTATION);
 /// assert!((v.to_array()[1] - 465.101).abs() < 1e-3);
 /// ```
-pub const EARTH_ROTATION: AngularVelocity<Ecef, Eci, Ecef> =
+pub const EARTH_ROTATION: AngularVelocity<Ecef, Ecef, Eci> =
     AngularVelocity::new(0.0, 0.0, wgs84::ANGULAR_VELOCITY);
 
 /// The Earth rotation angle θ (radians, in [0, 2π)) from UT1 days since

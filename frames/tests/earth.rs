@@ -70,12 +70,12 @@ fn earth_rotation_is_the_rate_of_eci_from_ecef() {
     let t = 1_000.0;
     let h = 1.0;
     let e = |t: f64| earth::eci_from_ecef(w * t);
-    let rate = e(t).derivative_from_body(EARTH_ROTATION).to_tensor();
+    let rate = e(t).derivative_from_turning(EARTH_ROTATION).to_tensor();
     let fd = (e(t + h).to_tensor() - e(t - h).to_tensor()) * (1.0 / (2.0 * h));
     assert!(max_difference(rate, fd) < 1e-13, "{rate} vs {fd}");
     // And back: (3.13) recovers ω.
-    let back: AngularVelocity<Ecef, Eci, Ecef> =
-        e(t).body_angular_velocity(e(t).derivative_from_body(EARTH_ROTATION));
+    let back: AngularVelocity<Ecef, Ecef, Eci> =
+        e(t).angular_velocity_in_turning(e(t).derivative_from_turning(EARTH_ROTATION));
     assert!(
         (back.to_column() - EARTH_ROTATION.to_column()).norm()
             < 4.0 * f64::EPSILON * wgs84::ANGULAR_VELOCITY

@@ -34,8 +34,19 @@ fn matrix_rate<T: Scalar>(rows: &M3<T>, w: &V3<T>) -> M3<T> {
 /// (given and returned by columns), then one Newton step of the polar
 /// decomposition, E ← ½(E + E⁻ᵀ), and the iteration to convergence when
 /// the determinant shows that one step was not enough.
+///
+/// `wrap` makes the caller's value of the result's columns on each of the
+/// two ways out, so that neither result is merged with the other through
+/// memory (a copy of the matrix, 12 instructions of a step).
+#[inline]
 #[must_use]
-pub fn direct_step<T: Scalar>(e: &M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> M3<T> {
+pub fn direct_step<T: Scalar, X>(
+    e: &M3<T>,
+    t: T,
+    h: T,
+    omega: impl Fn(T) -> V3<T>,
+    wrap: impl Fn(M3<T>) -> X,
+) -> X {
     let half = lit::<T>(0.5);
     let [w0, w_mid, w1] = samples(&omega, t, h);
     let y = matrix::to_rows(*e);
@@ -56,13 +67,13 @@ pub fn direct_step<T: Scalar>(e: &M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>)
     // values sᵢ = ½(σᵢ + 1/σᵢ) are all ≥ 1: so |det − 1| ≥ max sᵢ − 1, and
     // det within 8 ε of 1 bounds max |E·Eᵀ − I| ≤ s²_max − 1 by about 16 ε.
     // A reflection (det ≤ −1) fails the test too.
-    if (matrix::det(&matrix::from_rows(polished)) - T::one()).abs() <= lit::<T>(8.0) * T::epsilon()
-    {
+    let det = vector::dot(&polished[0], &vector::cross(&polished[1], &polished[2]));
+    if (det - T::one()).abs() <= lit::<T>(8.0) * T::epsilon() {
         // Returned from here, not merged with the other way's matrix: the
-        // fast path's result never goes through memory.
-        return matrix::from_rows(polished);
+        // fast path's result never goes through memory (see `wrap`).
+        return wrap(matrix::from_rows(polished));
     }
-    far_from_the_rotations(polished)
+    far_from_the_rotations(polished, wrap)
 }
 
 /// The nearest rotation to RK4's matrix (given by rows) when one Newton
@@ -70,15 +81,19 @@ pub fn direct_step<T: Scalar>(e: &M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>)
 /// Newton iterate has the same polar factor). NaN where there is none.
 #[cold]
 #[inline(never)]
-fn far_from_the_rotations<T: Scalar>(polished_rows: M3<T>) -> M3<T> {
-    match orthonormal::nearest_rotation(&matrix::from_rows(polished_rows), default_tolerance()) {
-        Ok(q) => q,
-        Err(_) => [[T::nan(); 3]; 3],
-    }
+fn far_from_the_rotations<T: Scalar, X>(polished_rows: M3<T>, wrap: impl Fn(M3<T>) -> X) -> X {
+    wrap(
+        match orthonormal::nearest_rotation(&matrix::from_rows(polished_rows), default_tolerance())
+        {
+            Ok(q) => q,
+            Err(_) => [[T::nan(); 3]; 3],
+        },
+    )
 }
 
 /// One step of (4.13) with ω̄ in the turning base by classical RK4, then
 /// renormalised to (4.6), keeping the sign; NaN if that fails.
+#[inline]
 #[must_use]
 pub fn euler_parameters_rk4_step<T: Scalar>(
     q: &Q4<T>,
@@ -105,6 +120,7 @@ pub fn euler_parameters_rk4_step<T: Scalar>(
 }
 
 /// E_{n+1} = E_n · e^{Δt ω̃(t + Δt/2)}.
+#[inline]
 #[must_use]
 pub fn exponential_step<T: Scalar>(e: &M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> M3<T> {
     let w = omega(t + h * lit(0.5));
@@ -130,6 +146,7 @@ fn dexp_inverse<T: Scalar>(u: &V3<T>, w: &V3<T>) -> V3<T> {
 
 /// One step of the Runge–Kutta–Munthe-Kaas method of order 4 (Munthe-Kaas
 /// 1998, "Runge–Kutta methods on Lie groups", BIT 38) on Ė = E ω̃.
+#[inline]
 #[must_use]
 pub fn rkmk4_step<T: Scalar>(e: &M3<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> M3<T> {
     let half = lit::<T>(0.5);

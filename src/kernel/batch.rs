@@ -4,6 +4,7 @@
 
 use super::matrix::{self, M3};
 use super::scalar::Scalar;
+use super::vector::{self, NormalizeFault, V3};
 
 /// N columns by their elements: column i is `[x[i], y[i], z[i]]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -57,4 +58,65 @@ pub fn mul_vec_fused<T: Scalar, const N: usize>(
     }
     #[cfg(not(all(feature = "std", target_feature = "fma")))]
     mul_vec(m, input, output);
+}
+
+/// The first column that [`try_normalize_slice`] could not normalise, why,
+/// and how many it could not.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct NormalizeSliceFault {
+    /// The first refused column.
+    pub index: usize,
+    /// Why.
+    pub fault: NormalizeFault,
+    /// How many were refused.
+    pub refused: usize,
+}
+
+/// x̄_i / ‖x̄_i‖ for every column of a slice, in two passes: the first
+/// divides every column by √(x²) without a branch, which vectorises, and
+/// notes whether every x² was well scaled; only if one was not does the
+/// second redo those columns as [`vector::try_normalize`] does. A refused
+/// column is copied unchanged. `get` and `put` read and write a column of
+/// the caller's element type, so that a slice of tagged columns and one of
+/// plain arrays share this one body.
+///
+/// # Errors
+/// The first refused column and the count.
+#[inline(always)]
+pub fn try_normalize_slice<X: Copy, T: Scalar>(
+    input: &[X],
+    output: &mut [X],
+    get: impl Fn(&X) -> V3<T>,
+    put: impl Fn(V3<T>) -> X,
+) -> Result<(), NormalizeSliceFault> {
+    let mut all_well_scaled = true;
+    for (x, y) in input.iter().zip(output.iter_mut()) {
+        let (unit, well_scaled) = vector::normalize_unchecked(get(x));
+        all_well_scaled &= well_scaled;
+        *y = put(unit);
+    }
+    if all_well_scaled {
+        return Ok(());
+    }
+    let mut refused: Option<NormalizeSliceFault> = None;
+    for (index, (x, y)) in input.iter().zip(output.iter_mut()).enumerate() {
+        let c = get(x);
+        if vector::well_scaled(vector::dot(&c, &c)) {
+            continue;
+        }
+        match vector::try_normalize(c) {
+            Ok(unit) => *y = put(unit),
+            Err(fault) => {
+                *y = *x;
+                refused
+                    .get_or_insert(NormalizeSliceFault {
+                        index,
+                        fault,
+                        refused: 0,
+                    })
+                    .refused += 1;
+            }
+        }
+    }
+    refused.map_or(Ok(()), Err)
 }

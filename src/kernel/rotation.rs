@@ -64,11 +64,11 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAn
             // element (its sine and cosine are NaN, and every element
             // takes them in): one test of the result instead of one of the
             // angle before.
-            let m = rodrigues(unit, angle);
-            if m[0][0].is_nan() {
+            let rows = rodrigues_rows(unit, angle);
+            if rows[0][0].is_nan() {
                 Err(AxisAngleFault::NonFiniteAngle)
             } else {
-                Ok(m)
+                Ok(matrix::from_rows(rows))
             }
         }
         Err(_) if !angle.is_finite() => Err(AxisAngleFault::NonFiniteAngle),
@@ -89,6 +89,16 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAn
 #[inline]
 #[must_use]
 pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
+    matrix::from_rows(rodrigues_rows(a, angle))
+}
+
+/// [`rodrigues`] by rows, as the paper prints (2.9). The functions here
+/// work on these rows and change to columns at the end: that order of the
+/// same operations is the one the compiler vectorises best (two steps of
+/// the exponential map measured 283 instructions so, 300 with columns
+/// formed first; `benches/README.md`).
+#[inline]
+fn rodrigues_rows<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
     // From the half angle: sin ϑ = 2sc, 1 − cos ϑ = 2s² (a few ulps
     // relative) and cos ϑ = (c − s)(c + s) (within 1.25 ε absolute; a factor
     // cancels near ±π/2), with no division and no branch on the way to the
@@ -125,9 +135,9 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
         versine * (a2 * a3),
     );
     [
-        [diagonal[0], v12 + s3, v13 - s2],
-        [v12 - s3, diagonal[1], v23 + s1],
-        [v13 + s2, v23 - s1, diagonal[2]],
+        [diagonal[0], v12 - s3, v13 + s2],
+        [v12 + s3, diagonal[1], v23 - s1],
+        [v13 - s2, v23 + s1, diagonal[2]],
     ]
 }
 
@@ -143,20 +153,26 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
 #[inline(always)]
 #[must_use]
 pub fn exp<T: Scalar>(u: V3<T>) -> M3<T> {
+    matrix::from_rows(exp_rows(u))
+}
+
+/// [`exp`] by rows.
+#[inline(always)]
+fn exp_rows<T: Scalar>(u: V3<T>) -> M3<T> {
     let n2 = vector::dot(&u, &u);
     if vector::well_scaled(n2) {
         let angle = n2.sqrt();
-        return rodrigues(u.map(|x| x / angle), angle);
+        return rodrigues_rows(u.map(|x| x / angle), angle);
     }
-    exp_rescaled(u[0], u[1], u[2])
+    exp_rescaled_rows(u[0], u[1], u[2])
 }
 
 #[cold]
 #[inline(never)]
-fn exp_rescaled<T: Scalar>(u1: T, u2: T, u3: T) -> M3<T> {
+fn exp_rescaled_rows<T: Scalar>(u1: T, u2: T, u3: T) -> M3<T> {
     let u = [u1, u2, u3];
     match vector::try_normalize(u) {
-        Ok(axis) => rodrigues(axis, vector::norm(&u)),
+        Ok(axis) => rodrigues_rows(axis, vector::norm(&u)),
         Err(NormalizeFault::Zero) => matrix::identity(),
         Err(NormalizeFault::NotFinite) => [[T::nan(); 3]; 3],
     }

@@ -27,23 +27,23 @@ use crate::{Column, Frame, Scalar};
 ///   `E^s_r · ω̄^r = ω̄^s`;
 /// - negation swaps the turning and reference bases, −ω_rs = ω_sr;
 /// - angular velocities add only when they chain and share a base,
-///   ω_qs = ω_qr + ω_rs (`AngularVelocity<Q, R, E> + AngularVelocity<R, S, E>`);
+///   ω_qs = ω_qr + ω_rs (`AngularVelocity<E, Q, R> + AngularVelocity<E, R, S>`);
 /// - ω̃ (3.6) is a [`TensorRate`] of order 1 in base e.
 ///
 /// ```
 /// use hassenpflug::Transform;
 /// use hassenpflug::kinematics::AngularVelocity;
 /// hassenpflug::frame! { pub S = "s"; pub R = "r"; pub Q = "q"; }
-/// let w_qr = AngularVelocity::<Q, R, S>::new(0.0, 0.0, 1.0); // q turns in r
-/// let w_rs = AngularVelocity::<R, S, S>::new(0.5, 0.0, 0.0); // r turns in s
-/// let w_qs: AngularVelocity<Q, S, S> = w_qr + w_rs;
+/// let w_qr = AngularVelocity::<S, Q, R>::new(0.0, 0.0, 1.0); // q turns in r
+/// let w_rs = AngularVelocity::<S, R, S>::new(0.5, 0.0, 0.0); // r turns in s
+/// let w_qs: AngularVelocity<S, Q, S> = w_qr + w_rs;
 /// assert_eq!(w_qs.to_array(), [0.5, 0.0, 1.0]);
-/// let w_sq: AngularVelocity<S, Q, S> = -w_qs;
+/// let w_sq: AngularVelocity<S, S, Q> = -w_qs;
 /// let e_rs = Transform::<R, S>::identity();
-/// let in_r: AngularVelocity<Q, S, R> = e_rs * w_qs;
+/// let in_r: AngularVelocity<R, Q, S> = e_rs * w_qs;
 /// # let _ = (w_sq, in_r);
 /// ```
-pub struct AngularVelocity<R, S, E, T = f64> {
+pub struct AngularVelocity<E, R, S, T = f64> {
     pub(crate) components: [T; 3],
     pub(crate) tags: crate::frame::Tags<(R, S, E)>,
 }
@@ -52,19 +52,19 @@ pub struct AngularVelocity<R, S, E, T = f64> {
 ///
 /// The derivative of ω_rs is the same taken in r or in s (ω × ω = 0), so
 /// where e is r or s it is the derivative of the components ω̄^e.
-pub struct AngularAcceleration<R, S, E, T = f64> {
+pub struct AngularAcceleration<E, R, S, T = f64> {
     pub(crate) components: [T; 3],
     pub(crate) tags: crate::frame::Tags<(R, S, E)>,
 }
 
-tagged!(AngularVelocity<R, S, E>, components: [T; 3]);
-tagged!(AngularAcceleration<R, S, E>, components: [T; 3]);
-display_by_notation!(AngularVelocity<R, S, E>);
-display_by_notation!(AngularAcceleration<R, S, E>);
+tagged!(AngularVelocity<E, R, S>, components: [T; 3]);
+tagged!(AngularAcceleration<E, R, S>, components: [T; 3]);
+display_by_notation!(AngularVelocity<E, R, S>);
+display_by_notation!(AngularAcceleration<E, R, S>);
 
 macro_rules! three_base_vector {
     ($ty:ident, $what:literal) => {
-        impl<R, S, E, T> $ty<R, S, E, T> {
+        impl<E, R, S, T> $ty<E, R, S, T> {
             #[doc = concat!("The ", $what, " with elements `w1`, `w2`, `w3` in base e.")]
             #[must_use]
             #[inline]
@@ -104,7 +104,7 @@ macro_rules! three_base_vector {
             }
         }
 
-        impl<R, S, E, T: Scalar> $ty<R, S, E, T> {
+        impl<E, R, S, T: Scalar> $ty<E, R, S, T> {
             #[doc = concat!("The zero ", $what, ".")]
             #[must_use]
             pub fn zero() -> Self {
@@ -125,15 +125,15 @@ macro_rules! three_base_vector {
         }
 
         /// −ω_rs = ω_sr: the reference and the turning base swap.
-        impl<R, S, E, T: Scalar> Neg for $ty<R, S, E, T> {
-            type Output = $ty<S, R, E, T>;
+        impl<E, R, S, T: Scalar> Neg for $ty<E, R, S, T> {
+            type Output = $ty<E, S, R, T>;
             #[inline]
             fn neg(self) -> Self::Output {
                 $ty::from_data(vector::neg(self.components))
             }
         }
 
-        impl<R, S, E, T: Scalar> $ty<R, S, E, T> {
+        impl<E, R, S, T: Scalar> $ty<E, R, S, T> {
             #[doc = concat!("(1 − t) · self + t · other: the ", $what, " of the same bases")]
             /// between two samples, at t = 0 `self` and at t = 1 `other`
             /// (`+` chains the subscripts, ω_qr + ω_rs = ω_qs, so it cannot
@@ -150,24 +150,24 @@ three_base_vector!(AngularVelocity, "angular velocity");
 three_base_vector!(AngularAcceleration, "angular acceleration");
 
 /// ω_qr + ω_rs = ω_qs: angular velocities chain like the subscripts.
-impl<Q, R, S, E, T: Scalar> Add<AngularVelocity<R, S, E, T>> for AngularVelocity<Q, R, E, T> {
-    type Output = AngularVelocity<Q, S, E, T>;
+impl<E, Q, R, S, T: Scalar> Add<AngularVelocity<E, R, S, T>> for AngularVelocity<E, Q, R, T> {
+    type Output = AngularVelocity<E, Q, S, T>;
     #[inline]
-    fn add(self, w_rs: AngularVelocity<R, S, E, T>) -> Self::Output {
+    fn add(self, w_rs: AngularVelocity<E, R, S, T>) -> Self::Output {
         AngularVelocity::from_data(vector::add(self.components, w_rs.components))
     }
 }
 
 /// ω_qs − ω_rs = ω_qr.
-impl<Q, R, S, E, T: Scalar> Sub<AngularVelocity<R, S, E, T>> for AngularVelocity<Q, S, E, T> {
-    type Output = AngularVelocity<Q, R, E, T>;
+impl<E, Q, R, S, T: Scalar> Sub<AngularVelocity<E, R, S, T>> for AngularVelocity<E, Q, S, T> {
+    type Output = AngularVelocity<E, Q, R, T>;
     #[inline]
-    fn sub(self, w_rs: AngularVelocity<R, S, E, T>) -> Self::Output {
+    fn sub(self, w_rs: AngularVelocity<E, R, S, T>) -> Self::Output {
         AngularVelocity::from_data(vector::sub(self.components, w_rs.components))
     }
 }
 
-impl<R, S, E, T: Scalar> AngularVelocity<R, S, E, T> {
+impl<E, R, S, T: Scalar> AngularVelocity<E, R, S, T> {
     /// The cross-product tensor ω̃^e_e (3.6), with ω̃ · x̄ = ω̄ × x̄ (3.7):
     /// a tensor of rate order 1.
     #[must_use]
@@ -184,7 +184,7 @@ impl<R, S, E, T: Scalar> AngularVelocity<R, S, E, T> {
 
 /// Angular accelerations of the same bases add: they are derivatives of the
 /// same ω_rs, so sums are what finite-difference formulas need.
-impl<R, S, E, T: Scalar> Add for AngularAcceleration<R, S, E, T> {
+impl<E, R, S, T: Scalar> Add for AngularAcceleration<E, R, S, T> {
     type Output = Self;
     #[inline]
     fn add(self, other: Self) -> Self {
@@ -193,7 +193,7 @@ impl<R, S, E, T: Scalar> Add for AngularAcceleration<R, S, E, T> {
 }
 
 /// The difference of two angular accelerations of the same bases.
-impl<R, S, E, T: Scalar> Sub for AngularAcceleration<R, S, E, T> {
+impl<E, R, S, T: Scalar> Sub for AngularAcceleration<E, R, S, T> {
     type Output = Self;
     #[inline]
     fn sub(self, other: Self) -> Self {
@@ -201,26 +201,26 @@ impl<R, S, E, T: Scalar> Sub for AngularAcceleration<R, S, E, T> {
     }
 }
 
-impl<R, S, T: Scalar> AngularAcceleration<R, S, R, T> {
+impl<R, S, T: Scalar> AngularAcceleration<R, R, S, T> {
     /// (ω̄^r(t + Δt) − ω̄^r(t)) / Δt: a finite difference of the components in
     /// the turning base r, of second order at the midpoint t + Δt/2.
     #[must_use]
-    pub fn from_difference_in_turning_base(
-        before: AngularVelocity<R, S, R, T>,
-        after: AngularVelocity<R, S, R, T>,
+    pub fn from_difference_in_turning(
+        before: AngularVelocity<R, R, S, T>,
+        after: AngularVelocity<R, R, S, T>,
         dt: TimeStep<T>,
     ) -> Self {
         Self::from_data(difference_quotient(before.components, after.components, dt))
     }
 }
 
-impl<R, S, T: Scalar> AngularAcceleration<R, S, S, T> {
+impl<R, S, T: Scalar> AngularAcceleration<S, R, S, T> {
     /// (ω̄^s(t + Δt) − ω̄^s(t)) / Δt: a finite difference of the components in
     /// the reference base s, of second order at the midpoint t + Δt/2.
     #[must_use]
-    pub fn from_difference_in_reference_base(
-        before: AngularVelocity<R, S, S, T>,
-        after: AngularVelocity<R, S, S, T>,
+    pub fn from_difference_in_reference(
+        before: AngularVelocity<S, R, S, T>,
+        after: AngularVelocity<S, R, S, T>,
         dt: TimeStep<T>,
     ) -> Self {
         Self::from_data(difference_quotient(before.components, after.components, dt))
@@ -233,7 +233,7 @@ fn difference_quotient<T: Scalar>(before: [T; 3], after: [T; 3], dt: TimeStep<T>
     vector::div(vector::sub(after, before), dt.0)
 }
 
-impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularVelocity<R, S, E, T> {
+impl<E: Frame, R: Frame, S: Frame, T: fmt::Display> Notation for AngularVelocity<E, R, S, T> {
     const SYMBOL: &'static str = "ω";
     /// `ω̄_rs^e = [..]`: ω of r relative to s, in base e.
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -248,7 +248,7 @@ impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularVelocity
     }
 }
 
-impl<R: Frame, S: Frame, E: Frame, T: fmt::Display> Notation for AngularAcceleration<R, S, E, T> {
+impl<E: Frame, R: Frame, S: Frame, T: fmt::Display> Notation for AngularAcceleration<E, R, S, T> {
     const SYMBOL: &'static str = "ω";
     /// `ω̇_rs^e = [..]`.
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {

@@ -10,7 +10,7 @@ use crate::kernel::kinematics::{self, AxisAngleState, AxisRateFault};
 use crate::kernel::rotation;
 use crate::{AxisAngleError, Column, Scalar, Tensor, Transform};
 
-/// The threshold of (3.20): [`AxisAngleMotion::from_body`] and the K tensors
+/// The threshold of (3.20): [`AxisAngleMotion::from_turning`] and the K tensors
 /// refuse an angle with |sin(ϑ/2)| below √ε (1.5 × 10⁻⁸ for `f64`).
 ///
 /// (3.20) has cot(ϑ/2) in it, which is infinite at ϑ = 0, ±2π. Close to
@@ -102,7 +102,7 @@ tagged!(@no_approx AxisAngleMotion<S, R>, state: AxisAngleState<T>);
 /// [`AxisRateError::Singular`] near ϑ = 0, ±2π (see
 /// [`axis_rate_threshold`]); [`AxisRateError::AxisAngle`] for a zero or
 /// non-finite axis or angle.
-pub fn axis_rate_tensor_body<S, R, T: Scalar>(
+pub fn axis_rate_tensor_turning<S, R, T: Scalar>(
     axis: Column<S, T>,
     angle: T,
 ) -> Result<Tensor<S, R, T>, AxisRateError<T>> {
@@ -116,8 +116,8 @@ pub fn axis_rate_tensor_body<S, R, T: Scalar>(
 /// K_r = K_s · E^s_r (3.21).
 ///
 /// # Errors
-/// As [`axis_rate_tensor_body`].
-pub fn axis_rate_tensor_spatial<S, T: Scalar>(
+/// As [`axis_rate_tensor_turning`].
+pub fn axis_rate_tensor_reference<S, T: Scalar>(
     axis: Column<S, T>,
     angle: T,
 ) -> Result<Tensor<S, S, T>, AxisRateError<T>> {
@@ -157,10 +157,10 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     /// # Errors
     /// [`AxisRateError::Singular`] near ϑ = 0, ±2π, where (3.20) is
     /// singular; [`AxisRateError::AxisAngle`] for bad input.
-    pub fn from_body(
+    pub fn from_turning(
         axis: Column<S, T>,
         angle: T,
-        omega: AngularVelocity<R, S, R, T>,
+        omega: AngularVelocity<R, R, S, T>,
     ) -> Result<Self, AxisRateError<T>> {
         Self::from_omega(axis, angle, omega.components, T::one())
     }
@@ -169,11 +169,11 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     /// and ȧ = K_s · ω̄^s (3.20).
     ///
     /// # Errors
-    /// As [`from_body`](Self::from_body).
-    pub fn from_spatial(
+    /// As [`from_turning`](Self::from_turning).
+    pub fn from_reference(
         axis: Column<S, T>,
         angle: T,
-        omega: AngularVelocity<R, S, S, T>,
+        omega: AngularVelocity<S, R, S, T>,
     ) -> Result<Self, AxisRateError<T>> {
         Self::from_omega(axis, angle, omega.components, -T::one())
     }
@@ -206,7 +206,7 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     /// The unit axis in the turning base, ā^r: the same components as ā^s
     /// (the note after (2.5)), for products with columns in r such as (3.18).
     #[must_use]
-    pub fn axis_in_turning_base(self) -> Column<R, T> {
+    pub fn axis_in_turning(self) -> Column<R, T> {
         Column::from_data(self.state.axis)
     }
 
@@ -231,14 +231,14 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     /// ω̄^r = ϑ̇ā + sin ϑ ȧ − 2 sin²(ϑ/2) ã·ȧ (3.16): the angular velocity of
     /// r relative to s, in r.
     #[must_use]
-    pub fn body_angular_velocity(self) -> AngularVelocity<R, S, R, T> {
+    pub fn angular_velocity_in_turning(self) -> AngularVelocity<R, R, S, T> {
         AngularVelocity::from_data(kinematics::angular_velocity(&self.state, -T::one()))
     }
 
     /// ω̄^s = ϑ̇ā + sin ϑ ȧ + 2 sin²(ϑ/2) ã·ȧ (3.16): the angular velocity of
     /// r relative to s, in s.
     #[must_use]
-    pub fn spatial_angular_velocity(self) -> AngularVelocity<R, S, S, T> {
+    pub fn angular_velocity_in_reference(self) -> AngularVelocity<S, R, S, T> {
         AngularVelocity::from_data(kinematics::angular_velocity(&self.state, T::one()))
     }
 }

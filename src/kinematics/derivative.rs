@@ -156,7 +156,7 @@ impl<E, R, T: Scalar> Derivative<E, R, Order1, T> {
     /// // A point at rest on a table that turns at 2 rad/s about ē_3.
     /// let x_r = Column::<R>::new(1.0, 0.0, 0.0);
     /// let apparent = Velocity::<R, R>::zero();
-    /// let w = AngularVelocity::<R, S, R>::new(0.0, 0.0, 2.0);
+    /// let w = AngularVelocity::<R, R, S>::new(0.0, 0.0, 2.0);
     /// let e_sr = Transform::<S, R>::identity();
     /// let absolute: Velocity<S, S> = e_sr * apparent.transport(x_r, w); // ẋ^s (3.12)
     /// assert_eq!(absolute.to_array(), [0.0, 2.0, 0.0]);
@@ -165,7 +165,7 @@ impl<E, R, T: Scalar> Derivative<E, R, Order1, T> {
     pub fn transport<S>(
         self,
         position: Column<E, T>,
-        omega: AngularVelocity<R, S, E, T>,
+        omega: AngularVelocity<E, R, S, T>,
     ) -> Derivative<E, S, Order1, T> {
         Derivative::from_data(kinematics::transport_velocity(
             self.components,
@@ -188,8 +188,8 @@ impl<E, R, T: Scalar> Derivative<E, R, Order2, T> {
         self,
         position: Column<E, T>,
         velocity: Derivative<E, R, Order1, T>,
-        omega: AngularVelocity<R, S, E, T>,
-        omega_dot: AngularAcceleration<R, S, E, T>,
+        omega: AngularVelocity<E, R, S, T>,
+        omega_dot: AngularAcceleration<E, R, S, T>,
     ) -> Derivative<E, S, Order2, T> {
         Derivative::from_data(kinematics::transport_acceleration(
             self.components,

@@ -11,7 +11,7 @@
 //!   do not add; a [`TimeStep`] lowers the order (v · Δt is a displacement)
 //!   and raises it when it divides. The order is a marker type, [`Order1`]
 //!   for a velocity, with [`typenum`] arithmetic behind it.
-//! - **Which base turns relative to which.** [`AngularVelocity<R, S, E>`] is
+//! - **Which base turns relative to which.** [`AngularVelocity<E, R, S>`] is
 //!   ω of r relative to s, in base e; ω_qs = ω_qr + ω_rs only when the bases
 //!   chain.
 //!
@@ -25,7 +25,7 @@ mod order;
 
 pub use angular_velocity::{AngularAcceleration, AngularVelocity};
 pub use axis_angle_rates::{
-    axis_rate_tensor_body, axis_rate_tensor_spatial, axis_rate_threshold, AxisAngleMotion,
+    axis_rate_tensor_reference, axis_rate_tensor_turning, axis_rate_threshold, AxisAngleMotion,
     AxisRateError,
 };
 pub use derivative::{Acceleration, Derivative, TensorRate, TimeStep, Velocity};

@@ -126,16 +126,16 @@ impl<A, B, N: Lower, T: Scalar> Mul<TimeStep<T>> for TensorRate<A, B, N, T> {
 macro_rules! three_base_products {
     ($ty:ident) => {
         /// E^f_e · ω̄^e = ω̄^f: the same vector expressed in another base.
-        impl<A, B, P, Q, T: Scalar> Mul<$ty<P, Q, B, T>> for Transform<A, B, T> {
-            type Output = $ty<P, Q, A, T>;
+        impl<A, B, P, Q, T: Scalar> Mul<$ty<B, P, Q, T>> for Transform<A, B, T> {
+            type Output = $ty<A, P, Q, T>;
             #[inline]
-            fn mul(self, w: $ty<P, Q, B, T>) -> Self::Output {
+            fn mul(self, w: $ty<B, P, Q, T>) -> Self::Output {
                 $ty::from_data(matrix::mul_vec(&self.columns, &w.components))
             }
         }
 
         /// A scalar multiple, with the same bases.
-        impl<R, S, E, T: Scalar> Mul<T> for $ty<R, S, E, T> {
+        impl<E, R, S, T: Scalar> Mul<T> for $ty<E, R, S, T> {
             type Output = Self;
             #[inline]
             fn mul(self, k: T) -> Self {
@@ -144,7 +144,7 @@ macro_rules! three_base_products {
         }
 
         /// Each element divided by a scalar, with the same bases.
-        impl<R, S, E, T: Scalar> Div<T> for $ty<R, S, E, T> {
+        impl<E, R, S, T: Scalar> Div<T> for $ty<E, R, S, T> {
             type Output = Self;
             #[inline]
             fn div(self, k: T) -> Self {
@@ -159,7 +159,7 @@ three_base_products!(AngularAcceleration);
 
 /// ω̄ · Δt = Δϑ̄ (3.2), (3.8): the rotation vector of base r relative to s
 /// over a step short enough for ω to be constant, in base e.
-impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularVelocity<R, S, E, T> {
+impl<E, R, S, T: Scalar> Mul<TimeStep<T>> for AngularVelocity<E, R, S, T> {
     type Output = Column<E, T>;
     #[inline]
     fn mul(self, dt: TimeStep<T>) -> Column<E, T> {
@@ -168,8 +168,8 @@ impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularVelocity<R, S, E, T> {
 }
 
 /// ω̇ · Δt = Δω: the change of angular velocity over the step.
-impl<R, S, E, T: Scalar> Mul<TimeStep<T>> for AngularAcceleration<R, S, E, T> {
-    type Output = AngularVelocity<R, S, E, T>;
+impl<E, R, S, T: Scalar> Mul<TimeStep<T>> for AngularAcceleration<E, R, S, T> {
+    type Output = AngularVelocity<E, R, S, T>;
     #[inline]
     fn mul(self, dt: TimeStep<T>) -> Self::Output {
         AngularVelocity::from_data(vector::scale(self.components, dt.0))

@@ -39,12 +39,12 @@
 //! | `Transform<A, B>` | `TensorRate<B, C, N>` | `TensorRate<A, C, N>` | Ė^s_r = E^s_r · ω̃^r_r (3.10) |
 //! | `TensorRate<A, B, N>` | `Transform<B, C>` | `TensorRate<A, C, N>` | Ė^s_r = ω̃^s_s · E^s_r (3.9) |
 //! | `TensorRate<A, B, N>` | `TimeStep` | `TensorRate<A, B, N − 1>` | Ė Δt |
-//! | `Transform<A, B>` | `AngularVelocity<R, S, B>` | `AngularVelocity<R, S, A>` | E^s_r · ω̄^r = ω̄^s (3.16) |
-//! | `AngularVelocity<R, S, E>` | `T`, `/ T` | `AngularVelocity<R, S, E>` | ω̄ k, ω̄ / k |
-//! | `AngularVelocity<R, S, E>` | `TimeStep` | `Column<E>` | ω̄ Δt = Δϑ̄ (3.2), (3.8) |
-//! | `Transform<A, B>` | `AngularAcceleration<R, S, B>` | `AngularAcceleration<R, S, A>` | E^s_r · ω̄̇^r |
-//! | `AngularAcceleration<R, S, E>` | `T`, `/ T` | `AngularAcceleration<R, S, E>` | ω̄̇ k, ω̄̇ / k |
-//! | `AngularAcceleration<R, S, E>` | `TimeStep` | `AngularVelocity<R, S, E>` | ω̄̇ Δt = Δω̄ |
+//! | `Transform<A, B>` | `AngularVelocity<B, R, S>` | `AngularVelocity<A, R, S>` | E^s_r · ω̄^r = ω̄^s (3.16) |
+//! | `AngularVelocity<E, R, S>` | `T`, `/ T` | `AngularVelocity<E, R, S>` | ω̄ k, ω̄ / k |
+//! | `AngularVelocity<E, R, S>` | `TimeStep` | `Column<E>` | ω̄ Δt = Δϑ̄ (3.2), (3.8) |
+//! | `Transform<A, B>` | `AngularAcceleration<B, R, S>` | `AngularAcceleration<A, R, S>` | E^s_r · ω̄̇^r |
+//! | `AngularAcceleration<E, R, S>` | `T`, `/ T` | `AngularAcceleration<E, R, S>` | ω̄̇ k, ω̄̇ / k |
+//! | `AngularAcceleration<E, R, S>` | `TimeStep` | `AngularVelocity<E, R, S>` | ω̄̇ Δt = Δω̄ |
 //!
 //! Sums and differences within one set of bases, negation and `k * x` for
 //! `f32` and `f64` are in the types' own files; so are the sums of angular

@@ -8,7 +8,7 @@ hassenpflug::frame! {
 }
 
 fn main() {
-    let w_qr_in_s = AngularVelocity::<Q, R, S>::new(0.0, 0.0, 1.0);
-    let w_rs_in_r = AngularVelocity::<R, S, R>::new(0.5, 0.0, 0.0);
+    let w_qr_in_s = AngularVelocity::<S, Q, R>::new(0.0, 0.0, 1.0);
+    let w_rs_in_r = AngularVelocity::<R, R, S>::new(0.5, 0.0, 0.0);
     let _w = w_qr_in_s + w_rs_in_r;
 }

@@ -8,7 +8,7 @@ hassenpflug::frame! {
 }
 
 fn main() {
-    let w_qr = AngularVelocity::<Q, R, S>::new(0.0, 0.0, 1.0);
-    let w_qs = AngularVelocity::<Q, S, S>::new(0.5, 0.0, 0.0);
+    let w_qr = AngularVelocity::<S, Q, R>::new(0.0, 0.0, 1.0);
+    let w_qs = AngularVelocity::<S, Q, S>::new(0.5, 0.0, 0.0);
     let _w = w_qr + w_qs;
 }

@@ -10,6 +10,6 @@ hassenpflug::frame! {
 fn main() {
     let x_r = Column::<R>::new(1.0, 0.0, 0.0);
     let xdot_r = Velocity::<R, R>::zero();
-    let w_sr = AngularVelocity::<S, R, R>::new(0.0, 0.0, 2.0);
+    let w_sr = AngularVelocity::<R, S, R>::new(0.0, 0.0, 2.0);
     let _v: Velocity<R, S> = xdot_r.transport(x_r, w_sr);
 }

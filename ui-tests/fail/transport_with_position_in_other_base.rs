@@ -10,6 +10,6 @@ hassenpflug::frame! {
 fn main() {
     let x_s = Column::<S>::new(1.0, 0.0, 0.0);
     let xdot_r = Velocity::<R, R>::zero();
-    let w_r = AngularVelocity::<R, S, R>::new(0.0, 0.0, 2.0);
+    let w_r = AngularVelocity::<R, R, S>::new(0.0, 0.0, 2.0);
     let _v = xdot_r.transport(x_s, w_r);
 }

@@ -27,7 +27,7 @@ fn x_s(t: f64) -> Column<S> {
 fn main() {
     let t = 0.4;
     let h = 1e-4;
-    let w_r = AngularVelocity::<R, S, R>::new(0.0, 0.0, RATE);
+    let w_r = AngularVelocity::<R, R, S>::new(0.0, 0.0, RATE);
     let apparent = Velocity::<R, R>::new(0.5, 0.0, 0.0); // ẋ^r
 
     // (3.12): the bracket is the velocity taken in s, expressed in r.
@@ -41,7 +41,7 @@ fn main() {
 
     // The acceleration version: apparent, Coriolis and centripetal terms.
     let a_r = Acceleration::<R, R>::zero();
-    let wdot_r = AngularAcceleration::<R, S, R>::zero();
+    let wdot_r = AngularAcceleration::<R, R, S>::zero();
     let a_s: Acceleration<S, S> = e_sr(t) * a_r.transport(x_r(t), apparent, w_r, wdot_r);
     let fd2 = (x_s(t + h) - x_s(t) * 2.0 + x_s(t - h))
         .to_array()

@@ -1,20 +1,18 @@
 //! The thin-wrapper design, for comparison with the library in the
 //! compile-time stress: the same tagged types and operations as far as the
 //! stress files use them, each method one call of a kernel generic over the
-//! scalar only (`benches/src/twin.rs`, the library's kernels untagged), so
+//! scalar only (the library's own kernel, `hassenpflug::kernel`), so
 //! that a new pair of tags instantiates only these one-line wrappers and
 //! nothing beneath them.
 
 #![allow(dead_code)]
 
-#[path = "../../src/twin.rs"]
-#[allow(clippy::all)]
-mod twin;
+use hassenpflug::kernel::{matrix, quaternion, vector};
 
 use core::marker::PhantomData;
 
 pub struct Column<A>([f64; 3], PhantomData<fn() -> A>);
-pub struct Transform<A, B>(twin::Cols, PhantomData<fn() -> (A, B)>);
+pub struct Transform<A, B>([[f64; 3]; 3], PhantomData<fn() -> (A, B)>);
 pub struct EulerParameters<A, B>([f64; 4], PhantomData<fn() -> (A, B)>);
 
 impl<A> Clone for Column<A> {
@@ -46,37 +44,37 @@ impl<A> Column<A> {
     }
     #[inline]
     pub fn norm(self) -> f64 {
-        twin::norm(self.0)
+        vector::norm(&self.0)
     }
 }
 
 impl<A, B> Transform<A, B> {
     #[inline]
     pub fn from_rows_unchecked(m: [[f64; 3]; 3]) -> Self {
-        Self(twin::from_rows(m), PhantomData)
+        Self(matrix::from_rows(m), PhantomData)
     }
     #[inline]
     pub fn identity() -> Self {
-        Self(twin::Cols(twin::identity()), PhantomData)
+        Self(matrix::identity(), PhantomData)
     }
     #[inline]
     pub fn transpose(self) -> Transform<B, A> {
-        Transform(twin::tr_transpose(self.0), PhantomData)
+        Transform(matrix::transpose(self.0), PhantomData)
     }
     #[inline]
     pub fn determinant(self) -> f64 {
-        twin::det(&twin::to_rows(self.0))
+        matrix::det(&self.0)
     }
 }
 
 impl<A, B> EulerParameters<A, B> {
     #[inline]
     pub fn from_transform(e: Transform<A, B>) -> Self {
-        Self(twin::euler_from_transform(e.0), PhantomData)
+        Self(quaternion::from_matrix_canonical(&e.0), PhantomData)
     }
     #[inline]
     pub fn rotate(self, x: Column<B>) -> Column<A> {
-        Column(twin::euler_rotate(self.0, x.0), PhantomData)
+        Column(quaternion::rotate(&self.0, &x.0), PhantomData)
     }
 }
 
@@ -84,7 +82,7 @@ impl<A, B> core::ops::Mul<Column<B>> for Transform<A, B> {
     type Output = Column<A>;
     #[inline]
     fn mul(self, x: Column<B>) -> Column<A> {
-        Column(twin::tr_mul_col(self.0, x.0), PhantomData)
+        Column(matrix::mul_vec(&self.0, &x.0), PhantomData)
     }
 }
 
@@ -92,7 +90,7 @@ impl<A, B, C> core::ops::Mul<Transform<B, C>> for Transform<A, B> {
     type Output = Transform<A, C>;
     #[inline]
     fn mul(self, e: Transform<B, C>) -> Transform<A, C> {
-        Transform(twin::tr_mul_tr(self.0, e.0), PhantomData)
+        Transform(matrix::mul(&self.0, &e.0), PhantomData)
     }
 }
 
@@ -100,7 +98,7 @@ impl<A> core::ops::Add for Column<A> {
     type Output = Self;
     #[inline]
     fn add(self, o: Self) -> Self {
-        Self(twin::col_add(self.0, o.0), PhantomData)
+        Self(vector::add(self.0, o.0), PhantomData)
     }
 }
 
@@ -108,10 +106,7 @@ impl<A> core::ops::Sub for Column<A> {
     type Output = Self;
     #[inline]
     fn sub(self, o: Self) -> Self {
-        Self(
-            twin::col_add(self.0, twin::col_scale(o.0, -1.0)),
-            PhantomData,
-        )
+        Self(vector::sub(self.0, o.0), PhantomData)
     }
 }
 
@@ -119,6 +114,6 @@ impl<A> core::ops::Mul<f64> for Column<A> {
     type Output = Self;
     #[inline]
     fn mul(self, k: f64) -> Self {
-        Self(twin::col_scale(self.0, k), PhantomData)
+        Self(vector::scale(self.0, k), PhantomData)
     }
 }

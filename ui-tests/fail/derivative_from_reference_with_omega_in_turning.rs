@@ -9,6 +9,6 @@ hassenpflug::frame! {
 
 fn main() {
     let e_sr = Transform::<S, R>::identity();
-    let w_r = AngularVelocity::<R, S, R>::new(0.0, 0.0, 1.0);
-    let _e_dot = e_sr.derivative_from_spatial(w_r);
+    let w_r = AngularVelocity::<R, R, S>::new(0.0, 0.0, 1.0);
+    let _e_dot = e_sr.derivative_from_reference(w_r);
 }
