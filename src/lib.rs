@@ -75,9 +75,22 @@
 //!
 //! ## Conventions
 //!
-//! - **Index order follows the notation**: the upper index first.
+//! - **One order of base parameters**: the base a quantity is expressed in
+//!   comes first, as the upper index does in the notation, and the other
+//!   bases follow in the order the notation reads them. `Column<A>` is x̄^a;
 //!   `Transform<S, R>` is E^s_r and maps `Column<R>` to `Column<S>`;
-//!   `Tensor<A, B>` is X^a_b.
+//!   `Tensor<A, B>` is X^a_b; `Derivative<A, W, N>` is expressed in a and
+//!   taken in w; `AngularVelocity<E, R, S>` is ω of r relative to s,
+//!   expressed in e (ω̄^r is `AngularVelocity<R, R, S>`, ω̄^s
+//!   `AngularVelocity<S, R, S>`); `EulerParameters<S, R>` are those of
+//!   E^s_r.
+//! - **One vocabulary** for the bases of a motion: of "r relative to s", r
+//!   is the *turning* base and s the *reference* base (the body and the
+//!   space of the robotics literature). A method whose name ends in
+//!   `_turning` or `_reference` takes or gives ω̄ expressed in that base:
+//!   [`Transform::derivative_from_turning`] is Ė^s_r = E^s_r ω̃^r_r (3.10),
+//!   [`Transform::derivative_from_reference`] is Ė^s_r = ω̃^s_s E^s_r (3.9).
+//!   A derivative is *taken in* one base and *expressed in* another.
 //! - **Right-handed Cartesian bases**, orthonormal; transformations and
 //!   rotations have determinant +1.
 //! - **Active versus passive**: a [`Rotation`] moves a vector within one base;
@@ -104,6 +117,25 @@
 //!   the infallible numerical functions give NaN for NaN input, and
 //!   `is_finite` tells. The error enums are `#[non_exhaustive]`: match them
 //!   with a `_` arm, so that a later release may add a case.
+//!
+//! ## What the types cannot check
+//!
+//! The compiler checks that bases chain; it cannot check that they are the
+//! bases you mean. It takes your word that
+//!
+//! - the numbers you give `Column::<S>::new` are components in s (a sensor
+//!   reading in its own axes is a column of the sensor's base);
+//! - two bases declared by [`frame!`] are different physical bases, and one
+//!   base is one: two types for the same base need a transformation of
+//!   identity between them, one type for two bases hides every mix-up;
+//! - a matrix given to `from_rows_unchecked`, parameters given to
+//!   `from_array_unchecked`, and anything re-tagged by `retag`, are what
+//!   their new types say;
+//! - angles are in radians and every [`TimeStep`](kinematics::TimeStep)
+//!   and rate in one unit of time;
+//! - ω̄ is that of the bases its type names: an angular velocity read from
+//!   a gyroscope is ω of the body relative to inertial space, in the body,
+//!   `AngularVelocity<B, B, I>`, whatever base you integrate in.
 //!
 //! ## Features
 //!

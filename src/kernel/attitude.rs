@@ -37,7 +37,7 @@ fn matrix_rate<T: Scalar>(rows: &M3<T>, w: &V3<T>) -> M3<T> {
 ///
 /// `wrap` makes the caller's value of the result's columns on each of the
 /// two ways out, so that neither result is merged with the other through
-/// memory (a copy of the matrix, 12 instructions of a step).
+/// memory (`benches/README.md`, "What changed", item 19).
 #[inline]
 #[must_use]
 pub fn direct_step<T: Scalar, X>(

@@ -93,10 +93,9 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
 }
 
 /// [`rodrigues`] by rows, as the paper prints (2.9). The functions here
-/// work on these rows and change to columns at the end: that order of the
-/// same operations is the one the compiler vectorises best (two steps of
-/// the exponential map measured 283 instructions so, 300 with columns
-/// formed first; `benches/README.md`).
+/// work on these rows and change to columns at the end: the compiler
+/// vectorises that order of the same operations best
+/// (`benches/README.md`, "What changed", item 19).
 #[inline]
 fn rodrigues_rows<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
     // From the half angle: sin ϑ = 2sc, 1 − cos ϑ = 2s² (a few ulps
