@@ -124,7 +124,10 @@ fn every_file_imports_only_its_own_layer_or_the_layers_above() {
             }
         }
     }
-    assert!(checked > 100, "only {checked} paths found: the parser is broken");
+    assert!(
+        checked > 100,
+        "only {checked} paths found: the parser is broken"
+    );
     assert!(
         violations.is_empty(),
         "imports that run up the layers: {violations:?}"
@@ -142,7 +145,10 @@ fn the_kernel_names_nothing_outside_itself() {
         for head in crate_paths(&text) {
             assert_eq!(head, "kernel", "{path:?} names crate::{head}");
         }
-        assert!(!text.contains("super::super"), "{path:?} climbs out of the kernel");
+        assert!(
+            !text.contains("super::super"),
+            "{path:?} climbs out of the kernel"
+        );
     }
 }
 

@@ -18,6 +18,7 @@ use proptest::prelude::*;
 
 use common::double_double::Dd;
 use common::reference;
+use common::strategies::{angle, axis, euler_parameters, omega};
 
 hassenpflug::frame! {
     pub S = "s";
@@ -63,42 +64,8 @@ fn is_canonical(q: [f64; 4]) -> bool {
         .is_some_and(|x| x > 0.0)
 }
 
-fn axis() -> impl Strategy<Value = Column<S>> {
-    prop::array::uniform3(-1.0..1.0_f64)
-        .prop_filter("non-zero", |a| a.iter().map(|x| x * x).sum::<f64>() > 1e-6)
-        .prop_map(Column::from_array)
-}
-
-fn angle() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        -10.0..10.0_f64,
-        (0.0..PI),
-        (-16..-1_i32).prop_map(|k| PI - 10f64.powi(k)),
-        (-300..0_i32).prop_map(|k| 10f64.powi(k)),
-        Just(0.0),
-        Just(FRAC_PI_2),
-        Just(PI),
-    ]
-}
-
-/// Canonical parameters of E^s_r, from (4.2).
-fn params() -> impl Strategy<Value = Params> {
-    (axis(), angle()).prop_map(|(a, t)| Params::from_axis_angle(a, t).expect("valid input"))
-}
-
-/// Parameters of E^r_q.
-fn params_rq() -> impl Strategy<Value = EulerParameters<R, Q>> {
-    (axis(), angle())
-        .prop_map(|(a, t)| EulerParameters::from_axis_angle(a.retag(), t).expect("valid input"))
-}
-
 fn column_r() -> impl Strategy<Value = Column<R>> {
     prop::array::uniform3(-10.0..10.0_f64).prop_map(Column::from_array)
-}
-
-/// ω̄^r, the angular velocity of r relative to s in r.
-fn omega_r() -> impl Strategy<Value = AngularVelocity<R, R, S>> {
-    prop::array::uniform3(-10.0..10.0_f64).prop_map(AngularVelocity::from_array)
 }
 
 /// (4.3) written with the crate's tensors: I + 2 q0 q̃ + 2 q̃·q̃.
@@ -148,7 +115,7 @@ proptest! {
     /// few ε of exact (accuracy below): their difference within 12 ε
     /// (measured: 6 ε).
     #[test]
-    fn from_axis_angle_is_4_2(a in axis(), t in angle()) {
+    fn from_axis_angle_is_4_2(a in axis::<S>(), t in angle()) {
         let q = Params::from_axis_angle(a, t).unwrap();
         let unit = a.try_normalize().unwrap().to_array();
         let (s, c) = (0.5 * t).sin_cos();
@@ -168,7 +135,7 @@ proptest! {
     /// within 2 ε, measured 1 ε), and the same rotation as Rotation::exp
     /// (within 12 ε, as above).
     #[test]
-    fn from_rotation_vector_is_4_2_of_the_norm(a in axis(), t in -15.0..15.0_f64) {
+    fn from_rotation_vector_is_4_2_of_the_norm(a in axis::<S>(), t in -15.0..15.0_f64) {
         let u = a * t;
         let q = Params::from_rotation_vector(u).unwrap();
         let via_axis = Params::from_axis_angle(u, u.norm()).unwrap();
@@ -184,7 +151,7 @@ proptest! {
     /// I + 2 q0 q̃ + 2 q̃·q̃, with the crate's tensors: to 4 ε (measured: 0,
     /// the two round the same products).
     #[test]
-    fn element_form_4_5_is_4_3(q in params()) {
+    fn element_form_4_5_is_4_3(q in euler_parameters::<S, R>()) {
         let d = max_diff_rows(q.to_transform().to_rows(), matrix_by_4_3(q));
         prop_assert!(d <= 4.0 * EPS, "{} ε", d / EPS);
     }
@@ -192,7 +159,7 @@ proptest! {
     /// (4.4): E^r_s = E^s_r(q0, −q̄) = (E^s_r)ᵀ. (4.5) forms each pair of
     /// transposed elements from the same products, so the match is exact.
     #[test]
-    fn conjugate_is_the_transpose_4_4(q in params()) {
+    fn conjugate_is_the_transpose_4_4(q in euler_parameters::<S, R>()) {
         let e_rs: Transform<R, S> = q.conjugate().to_transform();
         prop_assert_eq!(e_rs.to_rows(), q.to_transform().transpose().to_rows());
         prop_assert_eq!(q.inverse(), q.conjugate());
@@ -209,9 +176,9 @@ proptest! {
     /// scale from 10⁻³⁰⁰ to 10³⁰⁰.
     #[test]
     fn every_constructor_is_unit_4_6(
-        a in axis(),
+        a in axis::<S>(),
         t in angle(),
-        p in params(),
+        p in euler_parameters::<S, R>(),
         raw in prop::array::uniform4(-1.0..1.0_f64),
         scale in -300..300_i32,
         f in 0.0..1.0_f64,
@@ -250,7 +217,7 @@ proptest! {
     /// exactly (every term of (4.5) is a product of two parameters); the
     /// angle between q and −q is 0 to rounding (measured: 0.7 ε).
     #[test]
-    fn the_sign_does_not_matter_4_7(q in params(), x in column_r()) {
+    fn the_sign_does_not_matter_4_7(q in euler_parameters::<S, R>(), x in column_r()) {
         let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
         prop_assert_eq!(minus.to_transform().to_rows(), q.to_transform().to_rows());
         prop_assert_eq!(minus.rotate(x).to_array(), q.rotate(x).to_array());
@@ -263,7 +230,7 @@ proptest! {
     /// and rotating by the product is rotating by each, to 16 ε |x̄|
     /// (measured: 9 ε).
     #[test]
-    fn product_is_composition(q_sr in params(), q_rq in params_rq(), x in prop::array::uniform3(-10.0..10.0_f64)) {
+    fn product_is_composition(q_sr in euler_parameters::<S, R>(), q_rq in euler_parameters::<R, Q>(), x in prop::array::uniform3(-10.0..10.0_f64)) {
         let q_sq: EulerParameters<S, Q> = q_sr * q_rq;
         let e_sq: Transform<S, Q> = q_sr.to_transform() * q_rq.to_transform();
         let d = max_diff_rows(q_sq.to_transform().to_rows(), e_sq.to_rows());
@@ -276,7 +243,7 @@ proptest! {
     /// `rotate` is E^s_r · x̄^r without the matrix, to 8 ε |x̄| (measured:
     /// 4 ε).
     #[test]
-    fn rotate_is_the_matrix_product(q in params(), x in column_r()) {
+    fn rotate_is_the_matrix_product(q in euler_parameters::<S, R>(), x in column_r()) {
         let d = (q.rotate(x) - q.to_transform() * x).norm();
         prop_assert!(d <= 8.0 * EPS * x.norm(), "{} ε", d / (EPS * x.norm()));
     }
@@ -286,7 +253,7 @@ proptest! {
     /// to within ε) the sign of q0 is not determined by the matrix: compare
     /// up to sign there.
     #[test]
-    fn from_transform_inverts_to_transform(q in params()) {
+    fn from_transform_inverts_to_transform(q in euler_parameters::<S, R>()) {
         let back = Params::from_transform(q.to_transform());
         prop_assert!(is_canonical(back.to_array()));
         let d = if q.to_array()[0] > 4.0 * EPS {
@@ -305,7 +272,7 @@ proptest! {
     /// axis is within 3 ε of ±ā (measured: 1.04 ε) and the matrix within
     /// 8 ε of the half turn (measured: 4.5 ε).
     #[test]
-    fn constructors_return_the_canonical_form(a in axis(), t in -20.0..20.0_f64) {
+    fn constructors_return_the_canonical_form(a in axis::<S>(), t in -20.0..20.0_f64) {
         let q = Params::from_axis_angle(a, t).unwrap();
         prop_assert!(q.to_array()[0] > 0.0, "{:?}", q);
         let m = exact_half_turn(a.to_array());
@@ -327,7 +294,7 @@ proptest! {
     /// and each matches the matrix of (4.13) as printed (to 2 ε |ω|;
     /// measured 0.77 ε).
     #[test]
-    fn rate_from_turning_and_reference_agree_4_13(q in params(), w in omega_r()) {
+    fn rate_from_turning_and_reference_agree_4_13(q in euler_parameters::<S, R>(), w in omega::<R, R, S>()) {
         let w_s: AngularVelocity<S, R, S> = q.to_transform() * w;
         let body = q.derivative_from_turning(w).to_array();
         let spatial = q.derivative_from_reference(w_s).to_array();
@@ -346,7 +313,7 @@ proptest! {
     /// diagonal, 1 − 2(q_j² + q_k²), differentiates as (4.3)'s because
     /// q·q̇ = 0 (4.14). To 16 ε |ω| (measured: 4.3 ε).
     #[test]
-    fn rate_of_the_parameters_is_the_rate_of_the_matrix(q in params(), w in omega_r()) {
+    fn rate_of_the_parameters_is_the_rate_of_the_matrix(q in euler_parameters::<S, R>(), w in omega::<R, R, S>()) {
         let rate = q.derivative_from_turning(w).to_array();
         let size = w.norm();
         let h = 1.0 / size.max(1.0);
@@ -365,7 +332,7 @@ proptest! {
     /// (4.14): q·q̇ = 0 for the rate (4.13) of either form, to 2 ε |ω|
     /// (measured: 0.55 ε).
     #[test]
-    fn the_rate_keeps_the_constraint_4_14(q in params(), w in omega_r()) {
+    fn the_rate_keeps_the_constraint_4_14(q in euler_parameters::<S, R>(), w in omega::<R, R, S>()) {
         let w_s: AngularVelocity<S, R, S> = q.to_transform() * w;
         let size = w.norm();
         let body = q.constraint_rate(q.derivative_from_turning(w));
@@ -384,8 +351,8 @@ proptest! {
     /// 10⁻⁹ (measured over 10⁵ cases: 6.6·10⁻¹¹).
     #[test]
     fn rate_matches_a_finite_difference_of_a_known_motion(
-        a in axis(),
-        b in axis(),
+        a in axis::<S>(),
+        b in axis::<S>(),
         c in prop::array::uniform4(-2.0..2.0_f64),
         t in -2.0..2.0_f64,
     ) {
@@ -431,7 +398,7 @@ proptest! {
     /// the shorter arc whatever the sign of `other`, and the same path as
     /// `Rotation::slerp` (to 16 ε rad; measured 6.4 ε).
     #[test]
-    fn slerp_is_the_geodesic(p in params(), q in params(), t in 0.0..1.0_f64) {
+    fn slerp_is_the_geodesic(p in euler_parameters::<S, R>(), q in euler_parameters::<S, R>(), t in 0.0..1.0_f64) {
         let start = p.slerp(q, 0.0);
         prop_assert!(max_diff4(start.to_array(), p.to_array()) <= 4.0 * EPS);
         let end = p.slerp(q, 1.0);
@@ -462,7 +429,7 @@ proptest! {
     /// (`Rotation::angle_to`, to 16 ε; measured 7 ε); `angle` is the
     /// matrix's angle (to 8 ε relative above 1 rad; measured 3.3 ε).
     #[test]
-    fn angle_to_is_the_rotation_angle_between(p in params(), q in params()) {
+    fn angle_to_is_the_rotation_angle_between(p in euler_parameters::<S, R>(), q in euler_parameters::<S, R>()) {
         let a = p.angle_to(q);
         prop_assert!((0.0..=PI).contains(&a));
         prop_assert!((a - q.angle_to(p)).abs() <= 8.0 * EPS);
@@ -476,7 +443,7 @@ proptest! {
     /// by 1 + kε for k up to ±60), its E^s_r passes `try_from_rows`, and the
     /// sign is kept.
     #[test]
-    fn accepted_parameters_give_a_rotation(q in params(), k in -60.0..60.0f64) {
+    fn accepted_parameters_give_a_rotation(q in euler_parameters::<S, R>(), k in -60.0..60.0f64) {
         let scaled = q.to_array().map(|x| x * (1.0 + k * EPS));
         let p = Params::try_from_array(scaled).unwrap();
         prop_assert!(Transform::<S, R>::try_from_rows(p.to_transform().to_rows()).is_ok());
@@ -487,7 +454,7 @@ proptest! {
 
     /// The scalar-last order `[x, y, z, w]` round trips exactly.
     #[test]
-    fn xyzw_round_trips(q in params()) {
+    fn xyzw_round_trips(q in euler_parameters::<S, R>()) {
         let [q0, q1, q2, q3] = q.to_array();
         prop_assert_eq!(q.to_xyzw(), [q1, q2, q3, q0]);
         prop_assert_eq!(Params::try_from_xyzw(q.to_xyzw()).unwrap(), q);

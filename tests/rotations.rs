@@ -10,6 +10,7 @@ mod common;
 use core::f64::consts::{FRAC_PI_2, PI};
 
 use approx::assert_abs_diff_eq;
+use common::strategies::{angle, axis, rotation_by_axis_angle};
 use hassenpflug::{AxisAngleError, Column, Rotation, Tensor, Transform};
 use proptest::prelude::*;
 
@@ -31,27 +32,6 @@ fn max_diff(a: Rotation<S>, b: Rotation<S>) -> f64 {
     largest(a.to_tensor() - b.to_tensor())
 }
 
-fn axis() -> impl Strategy<Value = Column<S>> {
-    prop::array::uniform3(-1.0..1.0_f64)
-        .prop_filter("non-zero", |a| a.iter().map(|x| x * x).sum::<f64>() > 1e-6)
-        .prop_map(Column::from_array)
-}
-
-fn angle() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        -10.0..10.0_f64,
-        (0.0..PI),
-        (-16..-1_i32).prop_map(|k| PI - 10f64.powi(k)),
-        (-300..0_i32).prop_map(|k| 10f64.powi(k)),
-        Just(0.0),
-        Just(PI),
-    ]
-}
-
-fn rotation() -> impl Strategy<Value = Rotation<S>> {
-    (axis(), angle()).prop_map(|(a, t)| Rotation::from_axis_angle(a, t).expect("valid input"))
-}
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
@@ -59,7 +39,7 @@ proptest! {
     /// Elements within 4 ε of exact give |E·Eᵀ − I| up to about 12 ε (the
     /// worst of 10⁶ random cases near π measured 11.5 ε), so 16 ε.
     #[test]
-    fn constructed_rotations_are_rotations(r in rotation(), v in prop::array::uniform3(-4.0..4.0_f64)) {
+    fn constructed_rotations_are_rotations(r in rotation_by_axis_angle::<S>(), v in prop::array::uniform3(-4.0..4.0_f64)) {
         for m in [r, Rotation::exp(Column::from_array(v))] {
             prop_assert!(m.orthonormality_error() <= 16.0 * EPS, "{}", m.orthonormality_error() / EPS);
             prop_assert!((m.determinant() - 1.0).abs() <= 16.0 * EPS);
@@ -69,7 +49,7 @@ proptest! {
 
     /// (2.3) against (2.1): R̄·x̄ = x̄ + sin ϑ (ā × x̄) + (1 − cos ϑ) ā × (ā × x̄).
     #[test]
-    fn rodrigues_matches_the_vector_form(a in axis(), t in -10.0..10.0_f64, x in prop::array::uniform3(-1.0..1.0_f64)) {
+    fn rodrigues_matches_the_vector_form(a in axis::<S>(), t in -10.0..10.0_f64, x in prop::array::uniform3(-1.0..1.0_f64)) {
         let x = Column::<S>::from_array(x);
         let unit = a.try_normalize().unwrap();
         let expected = x + unit.cross(x) * t.sin() + unit.cross(unit.cross(x)) * (1.0 - t.cos());
@@ -79,7 +59,7 @@ proptest! {
 
     /// (2.4): the transpose is the rotation through −ϑ, and the inverse.
     #[test]
-    fn transpose_is_the_opposite_angle(a in axis(), t in angle()) {
+    fn transpose_is_the_opposite_angle(a in axis::<S>(), t in angle()) {
         let r = Rotation::from_axis_angle(a, t).unwrap();
         let back = Rotation::from_axis_angle(a, -t).unwrap();
         prop_assert!(max_diff(r.transpose(), back) <= 2.0 * EPS);
@@ -88,7 +68,7 @@ proptest! {
 
     /// The axis is unchanged by the rotation: R̄ · ā = ā (2.12).
     #[test]
-    fn the_axis_is_the_eigenvector_of_eigenvalue_one(r in rotation()) {
+    fn the_axis_is_the_eigenvector_of_eigenvalue_one(r in rotation_by_axis_angle::<S>()) {
         let (a, _) = r.axis_angle();
         prop_assert!((r * a - a).norm() <= 8.0 * EPS, "{}", (r * a - a).norm() / EPS);
         prop_assert!((a.norm() - 1.0).abs() <= 2.0 * EPS);
@@ -96,14 +76,14 @@ proptest! {
 
     /// exp∘log is the identity on rotations.
     #[test]
-    fn exp_of_log(r in rotation()) {
+    fn exp_of_log(r in rotation_by_axis_angle::<S>()) {
         let again = Rotation::exp(r.log());
         prop_assert!(max_diff(again, r) <= 8.0 * EPS, "{}", max_diff(again, r) / EPS);
     }
 
     /// log∘exp is the identity on rotation vectors of length below π.
     #[test]
-    fn log_of_exp(a in axis(), t in 0.0..(PI - 1e-6)) {
+    fn log_of_exp(a in axis::<S>(), t in 0.0..(PI - 1e-6)) {
         let v = a.try_normalize().unwrap() * t;
         let back = Rotation::exp(v).log();
         prop_assert!((back - v).norm() <= 8.0 * EPS * v.norm(), "{}", (back - v).norm() / (EPS * v.norm()));
@@ -111,7 +91,7 @@ proptest! {
 
     /// axis_angle inverts from_axis_angle, for angles in [0, π].
     #[test]
-    fn axis_angle_inverts_from_axis_angle(a in axis(), t in 1e-300..PI) {
+    fn axis_angle_inverts_from_axis_angle(a in axis::<S>(), t in 1e-300..PI) {
         let unit = a.try_normalize().unwrap();
         let (b, u) = Rotation::from_axis_angle(unit, t).unwrap().axis_angle();
         prop_assert!((u - t).abs() <= 8.0 * EPS * t, "angle {t}: {}", (u - t).abs() / (EPS * t));
@@ -126,7 +106,7 @@ proptest! {
     /// (2.16): composition is the product of the matrices, applied right to
     /// left, and associative.
     #[test]
-    fn composition_is_the_matrix_product(r1 in rotation(), r2 in rotation(), r3 in rotation(), x in prop::array::uniform3(-1.0..1.0_f64)) {
+    fn composition_is_the_matrix_product(r1 in rotation_by_axis_angle::<S>(), r2 in rotation_by_axis_angle::<S>(), r3 in rotation_by_axis_angle::<S>(), x in prop::array::uniform3(-1.0..1.0_f64)) {
         let x = Column::<S>::from_array(x);
         let product = r2.to_tensor() * r1.to_tensor();
         prop_assert_eq!((r2 * r1).to_rows(), product.to_rows());
@@ -138,7 +118,7 @@ proptest! {
 
     /// (2.19): about parallel axes, rotations add.
     #[test]
-    fn rotations_about_parallel_axes_add(a in axis(), t1 in -3.0..3.0_f64, t2 in -3.0..3.0_f64) {
+    fn rotations_about_parallel_axes_add(a in axis::<S>(), t1 in -3.0..3.0_f64, t2 in -3.0..3.0_f64) {
         let unit = a.try_normalize().unwrap();
         let product = Rotation::exp(unit * t2) * Rotation::exp(unit * t1);
         let sum = Rotation::exp(unit * (t1 + t2));
@@ -151,7 +131,7 @@ proptest! {
     /// nor add. For ϑ₁ā₁ and ϑ₂ā₂ the commutator's size is about
     /// ϑ₁ϑ₂ |ā₁ × ā₂|, so the test asks for a tenth of that.
     #[test]
-    fn rotations_about_different_axes_neither_commute_nor_add(a1 in axis(), a2 in axis(), t1 in 0.1..1.0_f64, t2 in 0.1..1.0_f64) {
+    fn rotations_about_different_axes_neither_commute_nor_add(a1 in axis::<S>(), a2 in axis::<S>(), t1 in 0.1..1.0_f64, t2 in 0.1..1.0_f64) {
         let (u1, u2) = (a1.try_normalize().unwrap(), a2.try_normalize().unwrap());
         let sine = u1.cross(u2).norm();
         prop_assume!(sine > 0.1);
@@ -164,7 +144,7 @@ proptest! {
     /// The angle between two rotations is a metric: symmetric, zero on the
     /// diagonal, and the triangle inequality holds.
     #[test]
-    fn angle_to_is_a_metric(a in rotation(), b in rotation(), c in rotation()) {
+    fn angle_to_is_a_metric(a in rotation_by_axis_angle::<S>(), b in rotation_by_axis_angle::<S>(), c in rotation_by_axis_angle::<S>()) {
         prop_assert!(a.angle_to(a) <= 8.0 * EPS);
         prop_assert!((a.angle_to(b) - b.angle_to(a)).abs() <= 16.0 * EPS);
         prop_assert!(a.angle_to(c) <= a.angle_to(b) + b.angle_to(c) + 32.0 * EPS);
@@ -174,7 +154,7 @@ proptest! {
     /// slerp starts and ends at its ends, moves at a constant rate and stays
     /// on the rotation group.
     #[test]
-    fn slerp_is_the_geodesic(a in rotation(), b in rotation(), t in 0.0..1.0_f64) {
+    fn slerp_is_the_geodesic(a in rotation_by_axis_angle::<S>(), b in rotation_by_axis_angle::<S>(), t in 0.0..1.0_f64) {
         let total = a.angle_to(b);
         prop_assume!(total < PI - 1e-3);
         let m = a.slerp(b, t);
@@ -188,7 +168,7 @@ proptest! {
     /// (2.20): the first-order rotation differs from the exact one by
     /// ½Δϑ² in its largest element (the ã² term), to within Δϑ³.
     #[test]
-    fn first_order_error_is_second_order(a in axis(), k in 2..6_i32) {
+    fn first_order_error_is_second_order(a in axis::<S>(), k in 2..6_i32) {
         let unit = a.try_normalize().unwrap();
         let dt = 10f64.powi(-k);
         let error = largest(Rotation::exp(unit * dt).to_tensor() - Rotation::first_order(unit * dt));

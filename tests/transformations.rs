@@ -10,6 +10,9 @@
 
 use std::cell::RefCell;
 
+mod common;
+
+use common::strategies::{column, quaternion_rows, rotation, rotation_rows, transform, wide};
 use hassenpflug::{Column, Rotation, RotationMatrixError, Tensor, Transform, TOLERANCE_IN_EPSILON};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -48,52 +51,6 @@ fn config() -> ProptestConfig {
 // Random rotations
 // ---------------------------------------------------------------------------
 
-/// The rows of the rotation by the unit quaternion q/|q|, q = (w, x, y, z):
-/// the standard formula, a proper rotation.
-fn quaternion_rows(q: [f64; 4]) -> Rows {
-    let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
-    let [w, x, y, z] = q.map(|c| c / n);
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - z * w),
-            2.0 * (x * z + y * w),
-        ],
-        [
-            2.0 * (x * y + z * w),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - x * w),
-        ],
-        [
-            2.0 * (x * z - y * w),
-            2.0 * (y * z + x * w),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
-
-/// A random quaternion, not too short to normalise accurately.
-fn quaternion() -> impl Strategy<Value = [f64; 4]> {
-    prop::array::uniform4(-1.0..=1.0f64).prop_filter("|q| < 0.1", |q| {
-        q.iter().map(|c| c * c).sum::<f64>() >= 0.01
-    })
-}
-
-/// The rows of a random rotation.
-fn rotation_rows() -> impl Strategy<Value = Rows> {
-    quaternion().prop_map(quaternion_rows)
-}
-
-/// A random transformation E^a_b.
-fn transform<A: 'static, B: 'static>() -> impl Strategy<Value = Transform<A, B>> {
-    rotation_rows().prop_map(|rows| Transform::try_from_rows(rows).expect("a rotation"))
-}
-
-/// A random rotation R̄ in base a.
-fn rotation<A: 'static>() -> impl Strategy<Value = Rotation<A>> {
-    rotation_rows().prop_map(|rows| Rotation::try_from_rows(rows).expect("a rotation"))
-}
-
 /// The rows of a small rotation, by an angle θ in [1e-5, 0.5] about a random
 /// axis: the quaternion (cos θ/2, sin θ/2 · a).
 fn small_rotation_rows() -> impl Strategy<Value = Rows> {
@@ -106,22 +63,6 @@ fn small_rotation_rows() -> impl Strategy<Value = Rows> {
             Some(quaternion_rows([half.cos(), x, y, z]))
         },
     )
-}
-
-/// A mantissa in [-1, 1] times 10^[-8, 8].
-fn wide() -> impl Strategy<Value = f64> {
-    (-1.0..=1.0f64, -8..=8i32).prop_map(|(m, e)| m * 10f64.powi(e))
-}
-
-/// A column of base a: O(1), or a common scale 10^[-8, 8], or each element
-/// in its own decade.
-fn column<A: 'static>() -> impl Strategy<Value = Column<A>> {
-    prop_oneof![
-        prop::array::uniform3(-1.0..=1.0f64).prop_map(Column::from_array),
-        (prop::array::uniform3(-1.0..=1.0f64), -8..=8i32)
-            .prop_map(|(m, e)| Column::from_array(m.map(|x| x * 10f64.powi(e)))),
-        prop::array::uniform3(wide()).prop_map(Column::from_array),
-    ]
 }
 
 /// A general tensor X^a_b: O(1) elements, or each in its own decade.

@@ -14,6 +14,9 @@
 use core::mem::size_of;
 
 use approx::{assert_relative_eq, assert_ulps_eq, relative_eq, ulps_eq};
+mod common;
+
+use common::strategies::{column, unit_column, wide};
 use hassenpflug::{Column, NormalizeError, Rotation, Row, Tensor, Transform};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -42,27 +45,6 @@ fn config() -> ProptestConfig {
 // ---------------------------------------------------------------------------
 // Strategies and helpers
 // ---------------------------------------------------------------------------
-
-/// A mantissa in [-1, 1] times 10^e, e in [-8, 8].
-fn wide() -> impl Strategy<Value = f64> {
-    (-1.0..=1.0f64, -8..=8i32).prop_map(|(m, e)| m * 10f64.powi(e))
-}
-
-/// Columns of base `A`: O(1); three elements of one common scale
-/// 10^[-8, 8]; and each element in its own decade.
-fn column<A: 'static>() -> impl Strategy<Value = Column<A>> {
-    prop_oneof![
-        prop::array::uniform3(-1.0..=1.0f64).prop_map(Column::from_array),
-        (prop::array::uniform3(-1.0..=1.0f64), -8..=8i32)
-            .prop_map(|(m, e)| Column::from_array(m.map(|x| x * 10f64.powi(e)))),
-        prop::array::uniform3(wide()).prop_map(Column::from_array),
-    ]
-}
-
-/// A unit column: any column of [`column`] that is not zero, normalised.
-fn unit_column() -> impl Strategy<Value = Column<S>> {
-    column::<S>().prop_filter_map("zero column", |x| x.try_normalize().ok())
-}
 
 /// max |aᵢ − bᵢ|.
 fn distance<A>(a: Column<A>, b: Column<A>) -> f64 {
@@ -185,7 +167,7 @@ proptest! {
     /// |x² − 1| ≤ 2 ε, which x̃^m carries about m/2 times. k = 4m
     /// (observed ≤ 1.3 m).
     #[test]
-    fn unit_tilde_powers(a in unit_column()) {
+    fn unit_tilde_powers(a in unit_column::<S>()) {
         let (t, t2) = (a.tilde(), a.tilde().powi(2));
         for n in 1..=6u32 {
             let sign = if n % 2 == 1 { 1.0 } else { -1.0 };

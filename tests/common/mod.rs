@@ -7,5 +7,7 @@
 //! Both are validated against mpmath by `tests/reference_check.rs`.
 
 pub mod double_double;
+pub mod finite_difference;
 pub mod reference;
+pub mod strategies;
 pub mod worst;
