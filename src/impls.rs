@@ -356,4 +356,66 @@ macro_rules! left_scalar_mul {
     };
 }
 
-pub(crate) use {left_scalar_mul, tagged, vector_space};
+/// The constructors and accessors of a tagged type of three elements in
+/// the base of its first tag: `new`, `from_array`, `to_array`, `as_array`,
+/// `zero`, `is_finite`, and indexing `x[i]`.
+macro_rules! three_elements {
+    ($ty:ident < $($tag:ident),+ >, $what:literal) => {
+        impl<$($tag,)+ T> $ty<$($tag,)+ T> {
+            #[doc = concat!("The ", $what, " with the elements `x1`, `x2`, `x3`.")]
+            #[must_use]
+            #[inline]
+            pub const fn new(x1: T, x2: T, x3: T) -> Self {
+                Self::from_data([x1, x2, x3])
+            }
+
+            #[doc = concat!("The ", $what, " with the given elements `[x1, x2, x3]`.")]
+            #[must_use]
+            #[inline]
+            pub const fn from_array(components: [T; 3]) -> Self {
+                Self::from_data(components)
+            }
+
+            /// The elements `[x1, x2, x3]`.
+            #[must_use]
+            #[inline]
+            pub fn to_array(self) -> [T; 3] {
+                self.components
+            }
+
+            /// The elements, borrowed.
+            #[must_use]
+            #[inline]
+            pub const fn as_array(&self) -> &[T; 3] {
+                &self.components
+            }
+        }
+
+        impl<$($tag,)+ T: $crate::Scalar> $ty<$($tag,)+ T> {
+            #[doc = concat!("The zero ", $what, ".")]
+            #[must_use]
+            #[inline]
+            pub fn zero() -> Self {
+                Self::from_data($crate::kernel::vector::filled(T::zero()))
+            }
+
+            /// True when every element is finite (not NaN, not infinite).
+            #[must_use]
+            #[inline]
+            pub fn is_finite(self) -> bool {
+                $crate::kernel::vector::is_finite(&self.components)
+            }
+        }
+
+        impl<$($tag,)+ T> core::ops::Index<usize> for $ty<$($tag,)+ T> {
+            type Output = T;
+            /// The element `x_{i+1}`: index 0, 1, 2 for x1, x2, x3.
+            #[inline]
+            fn index(&self, i: usize) -> &T {
+                &self.components[i]
+            }
+        }
+    };
+}
+
+pub(crate) use {left_scalar_mul, tagged, three_elements, vector_space};

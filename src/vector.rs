@@ -1,10 +1,9 @@
 //! Columns x̄^a and rows x̲_a: section 1.1 of the paper, (1.2)–(1.9).
 
 use core::fmt;
-use core::ops::Index;
 
 use crate::batch::NormalizeSliceError;
-use crate::impls::{tagged, vector_space};
+use crate::impls::{tagged, three_elements, vector_space};
 use crate::kernel::matrix;
 use crate::kernel::vector::{self, NormalizeFault, V3};
 use crate::notation::{
@@ -98,76 +97,27 @@ impl From<NormalizeFault> for NormalizeError {
     }
 }
 
-macro_rules! components_api {
-    ($ty:ident, $what:literal) => {
+three_elements!(Column<A>, "column x̄^a");
+three_elements!(Row<A>, "row x̲_a");
+
+/// The escape hatch of a column and a row.
+macro_rules! retag {
+    ($ty:ident) => {
         impl<A, T> $ty<A, T> {
-            #[doc = concat!("The ", $what, " with elements `x1`, `x2`, `x3` in base a.")]
-            #[must_use]
-            #[inline]
-            pub const fn new(x1: T, x2: T, x3: T) -> Self {
-                Self::from_data([x1, x2, x3])
-            }
-
-            #[doc = concat!("The ", $what, " with the given elements in base a.")]
-            #[must_use]
-            #[inline]
-            pub const fn from_array(components: [T; 3]) -> Self {
-                Self::from_data(components)
-            }
-
-            /// The elements `[x1, x2, x3]`.
-            #[must_use]
-            #[inline]
-            pub fn to_array(self) -> [T; 3] {
-                self.components
-            }
-
-            /// The elements, borrowed.
-            #[must_use]
-            #[inline]
-            pub const fn as_array(&self) -> &[T; 3] {
-                &self.components
-            }
-
             /// The same elements tagged with base `B`: an explicit escape hatch
             /// for when you know better than the types (for example, (1.19)'s
             /// x̄^s = x̄_R^r). Prefer a transformation wherever one exists.
             #[must_use]
             #[inline]
             pub fn retag<B>(self) -> $ty<B, T> {
-                $ty::from_array(self.components)
-            }
-        }
-
-        impl<A, T: Scalar> $ty<A, T> {
-            /// The zero vector.
-            #[must_use]
-            #[inline]
-            pub fn zero() -> Self {
-                Self::from_array([T::zero(); 3])
-            }
-
-            /// True when every element is finite (not NaN, not infinite).
-            #[must_use]
-            #[inline]
-            pub fn is_finite(self) -> bool {
-                vector::is_finite(&self.components)
-            }
-        }
-
-        impl<A, T> Index<usize> for $ty<A, T> {
-            type Output = T;
-            /// The element `x_{i+1}`: index 0, 1, 2 for x1, x2, x3.
-            #[inline]
-            fn index(&self, i: usize) -> &T {
-                &self.components[i]
+                $ty::from_data(self.components)
             }
         }
     };
 }
 
-components_api!(Column, "column x̄^a");
-components_api!(Row, "row x̲_a");
+retag!(Column);
+retag!(Row);
 
 impl<A, T: Scalar> Column<A, T> {
     /// The unit column ē_1 = [1 0 0]ᵀ along the base's first axis.

@@ -7,7 +7,7 @@ use core::ops::{Add, Neg, Sub};
 use super::Order1;
 
 use super::{TensorRate, TimeStep};
-use crate::impls::tagged;
+use crate::impls::{tagged, three_elements};
 use crate::kernel::{matrix, vector};
 use crate::notation::{
     display_by_notation, write_latex_base, write_latex_column, write_latex_upper, write_list,
@@ -65,27 +65,6 @@ display_by_notation!(AngularAcceleration<E, R, S>);
 macro_rules! three_base_vector {
     ($ty:ident, $what:literal) => {
         impl<E, R, S, T> $ty<E, R, S, T> {
-            #[doc = concat!("The ", $what, " with elements `w1`, `w2`, `w3` in base e.")]
-            #[must_use]
-            #[inline]
-            pub const fn new(w1: T, w2: T, w3: T) -> Self {
-                Self::from_array([w1, w2, w3])
-            }
-
-            #[doc = concat!("The ", $what, " with the given elements in base e.")]
-            #[must_use]
-            #[inline]
-            pub const fn from_array(components: [T; 3]) -> Self {
-                Self::from_data(components)
-            }
-
-            /// The elements `[w1, w2, w3]`.
-            #[must_use]
-            #[inline]
-            pub fn to_array(self) -> [T; 3] {
-                self.components
-            }
-
             /// The elements as a plain column in base e: an explicit escape
             /// hatch that forgets which bases turn.
             #[must_use]
@@ -105,22 +84,10 @@ macro_rules! three_base_vector {
         }
 
         impl<E, R, S, T: Scalar> $ty<E, R, S, T> {
-            #[doc = concat!("The zero ", $what, ".")]
-            #[must_use]
-            pub fn zero() -> Self {
-                Self::from_data(vector::filled(T::zero()))
-            }
-
             /// The magnitude.
             #[must_use]
             pub fn norm(self) -> T {
                 vector::norm(&self.components)
-            }
-
-            /// True when every element is finite.
-            #[must_use]
-            pub fn is_finite(self) -> bool {
-                vector::is_finite(&self.components)
             }
         }
 
@@ -146,6 +113,8 @@ macro_rules! three_base_vector {
     };
 }
 
+three_elements!(AngularVelocity<E, R, S>, "angular velocity");
+three_elements!(AngularAcceleration<E, R, S>, "angular acceleration");
 three_base_vector!(AngularVelocity, "angular velocity");
 three_base_vector!(AngularAcceleration, "angular acceleration");
 

@@ -5,7 +5,7 @@ use core::fmt;
 use super::order::{Order, Order1, Order2};
 
 use super::{AngularAcceleration, AngularVelocity};
-use crate::impls::{tagged, vector_space};
+use crate::impls::{tagged, three_elements, vector_space};
 use crate::kernel::{kinematics, matrix, vector};
 use crate::notation::{
     write_latex_column, write_latex_lower, write_latex_upper, write_list, Notation, OVERBAR,
@@ -60,35 +60,9 @@ pub type Acceleration<A, W, T = f64> = Derivative<A, W, Order2, T>;
 tagged!(Derivative<A, W, N>, components: [T; 3]);
 vector_space!(Derivative<A, W, N>, components);
 
+three_elements!(Derivative<A, W, N>, "derivative");
+
 impl<A, W, N, T> Derivative<A, W, N, T> {
-    /// The derivative with the given elements.
-    #[must_use]
-    #[inline]
-    pub const fn new(x1: T, x2: T, x3: T) -> Self {
-        Self::from_array([x1, x2, x3])
-    }
-
-    /// The derivative with the given elements.
-    #[must_use]
-    #[inline]
-    pub const fn from_array(components: [T; 3]) -> Self {
-        Self::from_data(components)
-    }
-
-    /// The elements `[x1, x2, x3]`.
-    #[must_use]
-    #[inline]
-    pub fn to_array(self) -> [T; 3] {
-        self.components
-    }
-
-    /// The elements, borrowed.
-    #[must_use]
-    #[inline]
-    pub const fn as_array(&self) -> &[T; 3] {
-        &self.components
-    }
-
     /// The elements as a plain column in base a, forgetting the base the
     /// derivative was taken in and its order: an explicit escape hatch.
     #[must_use]
@@ -106,22 +80,10 @@ impl<A, W, N, T> Derivative<A, W, N, T> {
 }
 
 impl<A, W, N, T: Scalar> Derivative<A, W, N, T> {
-    /// The zero derivative.
-    #[must_use]
-    pub fn zero() -> Self {
-        Self::from_data(vector::filled(T::zero()))
-    }
-
     /// The norm, as [`Column::norm`].
     #[must_use]
     pub fn norm(self) -> T {
         vector::norm(&self.components)
-    }
-
-    /// True when every element is finite.
-    #[must_use]
-    pub fn is_finite(self) -> bool {
-        vector::is_finite(&self.components)
     }
 }
 
