@@ -38,7 +38,9 @@ use crate::{EulerParameters, Scalar, Transform};
 /// determinant of the result shows, the iteration runs to convergence: the
 /// result is a rotation, max |E·Eᵀ − I| at most about 16 ε by that test
 /// and 4 ε measured at every step length (`tests/integration.rs`). A NaN or
-/// infinite ω̄ or Δt gives a NaN matrix.
+/// infinite ω̄ or Δt gives a NaN matrix, and so may an ω̄ beyond √MAX
+/// (10¹⁵⁴ in `f64`, 1.8 · 10¹⁹ in `f32`), whose products with E overflow
+/// whatever Δt: never a finite matrix that is no rotation.
 #[must_use]
 pub fn direct_step<S, R, T: Scalar>(
     e: Transform<S, R, T>,
@@ -60,7 +62,7 @@ pub fn direct_step<S, R, T: Scalar>(
 /// (4.6), keeping the sign.
 ///
 /// Order 4. A NaN or infinite ω̄ or Δt gives NaN parameters
-/// ([`EulerParameters::is_finite`] is false).
+/// ([`EulerParameters::is_finite`] is false), and so may an ω̄ beyond √MAX.
 #[must_use]
 pub fn euler_parameters_rk4_step<S, R, T: Scalar>(
     q: EulerParameters<S, R, T>,
@@ -75,7 +77,8 @@ pub fn euler_parameters_rk4_step<S, R, T: Scalar>(
 
 /// One step of the exponential map, E_{n+1} = E_n · e^{Δt ω̃^r(t + Δt/2)}:
 /// exact when ω̄^r is constant over the step, and of order 2 (the midpoint
-/// rule on the rotation group) when it varies.
+/// rule on the rotation group) when it varies. As [`direct_step`], NaN for
+/// a NaN or infinite ω̄ or Δt, or an ω̄Δt whose length overflows.
 #[must_use]
 pub fn exponential_step<S, R, T: Scalar>(
     e: Transform<S, R, T>,
@@ -93,7 +96,7 @@ pub fn exponential_step<S, R, T: Scalar>(
 /// classical RK4 tableau applied to the rotation vector ū of the step,
 /// E_{n+1} = E_n e^{ũ}, so the attitude is a rotation by construction.
 ///
-/// Order 4 for any smooth ω̄^r(t).
+/// Order 4 for any smooth ω̄^r(t). NaN as [`exponential_step`].
 #[must_use]
 pub fn rkmk4_step<S, R, T: Scalar>(
     e: Transform<S, R, T>,

@@ -244,7 +244,9 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// q0 = cos(ϑ/2), q̄ = (sin(ϑ/2) / ϑ) ū (4.2) with ϑ = ‖ū‖, canonical
     /// (q0 ≥ 0). The same rotation as [`Rotation::exp`], without the matrix;
     /// the zero vector gives the identity and a tiny one (ū/2 to the last
-    /// bit) loses nothing.
+    /// bit) loses nothing. ‖q‖ is within 2 ε of 1 in `f64` and in `f32`
+    /// (measured 1.50 ε in each over 10⁶ rotation vectors of lengths
+    /// 10⁻³⁰ to 10³⁰, `tests/contracts.rs`).
     ///
     /// One norm, one `sin_cos` and one division: cheaper than
     /// `from_axis_angle(ū, ū.norm())`, which normalises ū first.
@@ -343,7 +345,8 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// constant rate about a fixed axis: spherical linear interpolation of
     /// the parameters along the shorter arc (Shoemake 1985). A NaN or
     /// infinite t gives NaN parameters, as [`Rotation::slerp`] gives a NaN
-    /// matrix.
+    /// matrix; so does a t so far outside [0, 1] (beyond about 1/ε) that
+    /// the two weights cancel, where no answer has any digits left.
     #[must_use]
     pub fn slerp(self, other: Self, t: T) -> Self {
         Self::from_array_unchecked(quaternion_kernel::slerp(&self.q, &other.q, t))

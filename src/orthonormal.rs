@@ -195,16 +195,30 @@ macro_rules! rotation_matrix_api {
             /// (Newton's iteration with Higham's scaling), which minimises
             /// ‖Q − M‖ in the Frobenius norm. Any finite matrix whose
             /// determinant is positive beyond its rounding error is accepted,
-            /// however far from orthonormal and at any scale
-            /// (10³⁰⁰ · E as well as diag(1, 1, 10⁻²⁰)); the result passes
-            /// `try_from_rows`.
+            /// however far from orthonormal, at any scale and with the same
+            /// answer at every power-of-two scale (10³⁰⁰ · E as well as
+            /// diag(1, 1, 10⁻²⁰)); the result passes `try_from_rows`. A
+            /// matrix so ill-conditioned that the iteration cannot keep its
+            /// orientation (σ_min/σ_max near ε or below) gets the rotation
+            /// that maximises tr(Qᵀ M) instead, from the quaternion
+            /// eigenvector (Horn 1987; Bar-Itzhack 2000): the same polar
+            /// factor, which always comes out a rotation.
+            ///
+            /// The polar factor of M = U diag(σ₁, σ₂, σ₃) Vᵀ is determined to
+            /// about ε σ₁/(σ₂ + σ₃) (Higham 2008, "Functions of Matrices",
+            /// 8.1): the result is within 8 ε (1 + σ₁/(σ₂ + σ₃)) of it
+            /// (`tests/contracts.rs`, measured at a tenth of that), and a
+            /// direction in which M is well determined (σ₁ ≫ σ₂) is kept to
+            /// a few ε whatever σ₂ and σ₃.
             ///
             /// # Errors
             /// [`NotFinite`](crate::RotationMatrixError::NotFinite) for a NaN
             /// or infinite element, [`Degenerate`](crate::RotationMatrixError::Degenerate)
             /// for a reflection or a matrix too nearly singular to have an
-            /// orientation (det M within 8 ε of zero relative to the
-            /// magnitudes of its six products).
+            /// orientation: det M within 8 ε of zero relative to the
+            /// magnitudes of its six products, or, relative to the cube of
+            /// its largest element, below the smallest normal number. No
+            /// other error.
             pub fn orthonormalize(
                 rows: [[T; 3]; 3],
             ) -> Result<Self, $crate::RotationMatrixError<T>> {

@@ -107,9 +107,13 @@ impl<A, B, T: Scalar> Tensor<A, B, T> {
     }
 
     /// The inverse [X^a_b]⁻¹, a tensor from base a to base b, at any scale
-    /// (10⁻¹¹⁰ · I gives 10¹¹⁰ · I). `None` if an element is NaN or
-    /// infinite, if the tensor is singular (its determinant, relative to
-    /// its largest element, is zero), or if the inverse is beyond the range.
+    /// and for rows of any scales (10⁻¹¹⁰ · I gives 10¹¹⁰ · I,
+    /// diag(10⁻¹⁶⁰, 10⁻¹⁶⁰, 1) gives diag(10¹⁶⁰, 10¹⁶⁰, 1)): adj X / det X
+    /// where its elements are well inside the range, else the inverse of X
+    /// with each row divided by its largest element, X = D·X′ and
+    /// X⁻¹ = X′⁻¹·D⁻¹. `None` if an element is NaN or infinite, if the
+    /// tensor is singular (a row is zero, or det X′ is zero or subnormal),
+    /// or if the inverse is beyond the range.
     /// A nearly singular tensor gets an inverse with huge elements: compare
     /// the determinant with the elements' size first if that matters.
     #[must_use]

@@ -324,9 +324,12 @@ fn closed_form(r: f64, z: f64) -> (f64, f64) {
     let p = (r / A) * (r / A);
     let q = E2M * (z / A) * (z / A);
     let rr = (p + q - E4) / 6.0;
-    if E4 * q == 0.0 && rr <= 0.0 {
+    if E4 * q < f64::MIN_POSITIVE && rr <= 0.0 {
         // In the equatorial plane inside the evolute (k = 0 in the general
-        // formulas): the limit z → 0.
+        // formulas): the limit z → 0. Also for a z so small that e⁴q is
+        // subnormal (|z| below about 10⁻¹⁴⁵ m): the general formulas divide
+        // e⁴q by 2|u| below, which would keep none of its digits, and the
+        // limit is within |z| of the answer.
         let zz = Float::sqrt((E4 - p) / E2M);
         let xx = Float::sqrt(p);
         let hh = Float::hypot(zz, xx);

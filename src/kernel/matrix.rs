@@ -173,32 +173,50 @@ pub fn cofactor<T: Scalar>(m: &M3<T>) -> M3<T> {
     ]
 }
 
-/// M⁻¹ at any scale (10⁻¹¹⁰ · I gives 10¹¹⁰ · I): adj M / det M; where
-/// that overflows or underflows, the same for M scaled to a largest
-/// element of 1, M⁻¹ = (M/k)⁻¹/k. `None` if M has a NaN or infinite
-/// element, if det(M/k) is zero, or if an element of the inverse is beyond
-/// the range.
+/// M⁻¹ at any scale and for rows of any scales. adj M / det M where every
+/// non-zero element is well inside the range (between ∛MIN·16 and
+/// ∛MAX/16, so that no product of two or three of them overflows or
+/// underflows); otherwise, or if that fails, adj M′ / det M′ for M with
+/// each row divided by its largest element, M = D·M′, and then
+/// M⁻¹ = M′⁻¹·D⁻¹: 10⁻¹¹⁰ · I gives 10¹¹⁰ · I, diag(10³⁰⁰, 10³⁰⁰, 10⁻¹⁰)
+/// its inverse, diag(10⁻¹⁶⁰, 10⁻¹⁶⁰, 1) its inverse to the ulp. `None` if
+/// M has a NaN or infinite element, a zero row, if det M′ is zero or
+/// subnormal (M is singular, or so nearly that rounding decides), or if
+/// an element of the inverse is beyond the range.
 #[must_use]
 pub fn try_inverse<T: Scalar>(m: &M3<T>) -> Option<M3<T>> {
-    if let Some(inverse) = plain_inverse(m) {
-        return Some(inverse);
-    }
     if !is_finite(m) {
         return None;
     }
-    let k = largest_abs(m);
-    if k == T::zero() {
+    let (low, high) = (
+        T::min_positive_value().cbrt() * lit(16.0),
+        T::max_value().cbrt() / lit(16.0),
+    );
+    let in_range = m
+        .iter()
+        .flatten()
+        .all(|x| *x == T::zero() || (x.abs() > low && x.abs() < high));
+    if in_range {
+        if let Some(inverse) = plain_inverse(m) {
+            return Some(inverse);
+        }
+    }
+    let scales: V3<T> = core::array::from_fn(|i| vector::largest_abs(&row(m, i)));
+    if scales.iter().any(|&k| k == T::zero()) {
         return None;
     }
-    let inverse = map(plain_inverse(&map(*m, |x| x / k))?, |x| x / k);
+    let equilibrated = m.map(|column| core::array::from_fn(|i| column[i] / scales[i]));
+    let inverse = plain_inverse(&equilibrated)?;
+    // Column j of M′⁻¹ · D⁻¹ is column j of M′⁻¹ over the scale of row j.
+    let inverse: M3<T> = core::array::from_fn(|j| vector::div(inverse[j], scales[j]));
     is_finite(&inverse).then_some(inverse)
 }
 
-/// adj M / det M, if det M is a finite non-zero number and every element
-/// of the result is finite.
+/// adj M / det M, if det M is a finite normal number (a subnormal one has
+/// lost digits) and every element of the result is finite.
 fn plain_inverse<T: Scalar>(m: &M3<T>) -> Option<M3<T>> {
     let det = det(m);
-    if det == T::zero() || !det.is_finite() {
+    if det.abs() < T::min_positive_value() || !det.is_finite() {
         return None;
     }
     let inverse = map(adjugate(m), |c| c / det);

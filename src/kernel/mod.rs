@@ -17,6 +17,7 @@
 
 pub mod attitude;
 pub mod batch;
+pub mod eigen;
 pub mod kinematics;
 pub mod matrix;
 pub mod orthonormal;

@@ -5,7 +5,7 @@
 //! Matrices are stored by columns ([`matrix`](super::matrix)).
 
 use super::matrix::{self, M3};
-use super::scalar::{lit, Scalar};
+use super::scalar::{exponent, lit, times_power_of_two, Scalar};
 
 /// Why a matrix is not a rotation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -119,14 +119,12 @@ pub fn nearest_rotation<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<M3<T>, Mat
             determinant: T::zero(),
         });
     }
-    // The polar factor does not depend on the scale. Far out of range,
-    // divided by its largest element, so that no product below overflows or
-    // underflows; in range, as it is.
-    let start = if in_range(largest) {
-        *m
-    } else {
-        matrix::map(*m, |x| x / largest)
-    };
+    // The polar factor does not depend on the scale: scaled by the power of
+    // two that brings the largest element into [1, 2), exactly, so that no
+    // product below overflows or underflows and the answer is the same at
+    // every scale (the iteration starts from M/‖M‖, the same bits either
+    // way).
+    let start = scaled_by_power_of_two(m, largest);
     if !clearly_positive(&start) {
         return Err(MatrixFault::Degenerate {
             determinant: matrix::det(m),
@@ -167,8 +165,48 @@ pub fn nearest_rotation<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<M3<T>, Mat
             break;
         }
     }
+    if check(&q, tolerance).is_ok() {
+        return Ok(q);
+    }
+    // So ill-conditioned (σ_min/σ_max near ε or below) that the iteration
+    // lost the orientation or overflowed: the rotation that maximises
+    // tr(Qᵀ M), which for det M > 0 is the same polar factor, from the
+    // quaternion eigenvector, which always gives a rotation.
+    let q = maximum_trace_rotation(&start);
     check(&q, tolerance)?;
     Ok(q)
+}
+
+/// The rotation Q that maximises tr(Qᵀ M) = q̲ K q over unit quaternions q,
+/// with K = [[t, −ā^T], [−ā, M + Mᵀ − t I]], t = tr M and
+/// ā = (M₂₃ − M₃₂, M₃₁ − M₁₃, M₁₂ − M₂₁) (Horn 1987, "Closed-form solution of
+/// absolute orientation using unit quaternions", JOSA A 4(4); Bar-Itzhack
+/// 2000, "New method for extracting the quaternion from a rotation
+/// matrix", J. Guidance 23(6)): E(q) for the top eigenvector of K.
+#[must_use]
+pub fn maximum_trace_rotation<T: Scalar>(m: &M3<T>) -> M3<T> {
+    // E_{i+1, j+1}, read from the column storage.
+    let e = |i: usize, j: usize| m[j][i];
+    let t = e(0, 0) + e(1, 1) + e(2, 2);
+    let a = [e(1, 2) - e(2, 1), e(2, 0) - e(0, 2), e(0, 1) - e(1, 0)];
+    let k: super::eigen::K4<T> = core::array::from_fn(|i| {
+        core::array::from_fn(|j| match (i, j) {
+            (0, 0) => t,
+            (0, j) => -a[j - 1],
+            (i, 0) => -a[i - 1],
+            (i, j) => {
+                let s = e(i - 1, j - 1) + e(j - 1, i - 1);
+                if i == j {
+                    s - t
+                } else {
+                    s
+                }
+            }
+        })
+    });
+    let q = super::eigen::top_eigenvector(&k);
+    let norm = super::quaternion::dot4(&q, &q).sqrt();
+    super::quaternion::to_matrix(&q.map(|x| x / norm))
 }
 
 /// One Newton step towards the orthogonal polar factor, ½(M + M⁻ᵀ): it
@@ -198,6 +236,14 @@ pub fn inverse_transpose<T: Scalar>(m: &M3<T>) -> M3<T> {
 #[must_use]
 pub fn newton_average<T: Scalar>(m: &M3<T>, inverse_t: &M3<T>) -> M3<T> {
     matrix::zip(*m, *inverse_t, |a, b| lit::<T>(0.5) * (a + b))
+}
+
+/// M · 2⁻ᵏ with 2ᵏ ≤ `largest` < 2ᵏ⁺¹: exact, since only exponents change
+/// (an element below 2⁻¹⁰²² of the largest may round, which no polar
+/// factor notices).
+fn scaled_by_power_of_two<T: Scalar>(m: &M3<T>, largest: T) -> M3<T> {
+    let k = exponent(largest);
+    matrix::map(*m, |x| times_power_of_two(x, -k))
 }
 
 /// Whether a product of three elements of at most `largest` stays well
@@ -255,4 +301,46 @@ pub const TOLERANCE_IN_EPSILON: u32 = 128;
 #[must_use]
 pub fn default_tolerance<T: Scalar>() -> T {
     lit::<T>(f64::from(TOLERANCE_IN_EPSILON)) * T::epsilon()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::quaternion;
+
+    /// For M = Q · H with H symmetric positive definite, the maximum-trace
+    /// rotation is Q, the polar factor: checked against Q itself on
+    /// rotations times diagonal and full H.
+    #[test]
+    fn maximum_trace_rotation_is_the_polar_factor() {
+        let mut seed = 1u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for _ in 0..2000 {
+            let q = [next(), next(), next(), next()];
+            let n = quaternion::dot4(&q, &q).sqrt();
+            let rotation = quaternion::to_matrix(&q.map(|x| x / n));
+            let g: M3<f64> = core::array::from_fn(|_| core::array::from_fn(|_| next()));
+            // H = GᵀG + I/2: symmetric positive definite.
+            let h = matrix::add(
+                matrix::mul(&matrix::transpose(g), &g),
+                matrix::scale(matrix::identity(), 0.5),
+            );
+            let m = matrix::mul(&rotation, &h);
+            let found = maximum_trace_rotation(&m);
+            let worst = (0..9).fold(0.0f64, |w, k| {
+                w.max((found[k / 3][k % 3] - rotation[k / 3][k % 3]).abs())
+            });
+            assert!(worst <= 64.0 * f64::EPSILON, "{worst:e}");
+            let newton = nearest_rotation(&m, default_tolerance()).unwrap();
+            let apart = (0..9).fold(0.0f64, |w, k| {
+                w.max((found[k / 3][k % 3] - newton[k / 3][k % 3]).abs())
+            });
+            assert!(apart <= 64.0 * f64::EPSILON, "{apart:e}");
+        }
+    }
 }

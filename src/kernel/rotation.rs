@@ -178,18 +178,22 @@ fn exp_rescaled_rows<T: Scalar>(u1: T, u2: T, u3: T) -> M3<T> {
 }
 
 /// The unit axis and the angle ϑ ∈ [0, π] of a rotation matrix, from its
-/// Euler parameters ([`quaternion::from_matrix`]): ϑ = 2 atan2(‖q̄‖, q0).
-/// ē_1 and 0 for the identity.
+/// Euler parameters ([`quaternion::from_matrix`]): ϑ = 2 atan2(‖q̄‖, q0),
+/// ā = q̄ / ‖q̄‖ normalised as [`vector::try_normalize`] does, so that it is
+/// a unit column even where q̄ is subnormal (ϑ below 10⁻³⁰⁷ in `f64`).
+/// ē_1 and 0 for the identity; NaN for a matrix with a NaN or infinite
+/// element.
 #[must_use]
 pub fn axis_angle<T: Scalar>(m: &M3<T>) -> (V3<T>, T) {
     let [q0, q1, q2, q3] = quaternion::from_matrix(m);
     let vector = [q1, q2, q3];
     let half_sin = vector::norm(&vector);
-    if half_sin == T::zero() {
-        return ([T::one(), T::zero(), T::zero()], T::zero());
-    }
     let angle = lit::<T>(2.0) * half_sin.atan2(q0);
-    (vector::div(vector, half_sin), angle)
+    match vector::try_normalize(vector) {
+        Ok(axis) => (axis, angle),
+        Err(NormalizeFault::Zero) => ([T::one(), T::zero(), T::zero()], T::zero()),
+        Err(NormalizeFault::NotFinite) => ([T::nan(); 3], T::nan()),
+    }
 }
 
 /// The rotation vector ϑā, ϑ ∈ [0, π]: the inverse of [`exp`].

@@ -20,3 +20,22 @@ impl<T: Float + FloatConst + Debug + 'static> Scalar for T {}
 pub fn lit<T: Scalar>(x: f64) -> T {
     T::from(x).unwrap_or_else(T::nan)
 }
+
+/// The k with 2ᵏ ≤ |x| < 2ᵏ⁺¹, for a finite non-zero x (subnormals
+/// included).
+#[inline]
+#[must_use]
+pub fn exponent<T: Scalar>(x: T) -> i32 {
+    let (mantissa, exponent, _) = x.integer_decode();
+    let bits = 64 - i32::try_from(mantissa.leading_zeros()).unwrap_or(0);
+    i32::from(exponent) + bits - 1
+}
+
+/// x · 2ᵏ, exact unless the result leaves the normal range: two factors,
+/// each in range for every k between two finite numbers' exponents.
+#[inline]
+#[must_use]
+pub fn times_power_of_two<T: Scalar>(x: T, k: i32) -> T {
+    let two = T::one() + T::one();
+    x * two.powi(k / 2) * two.powi(k - k / 2)
+}

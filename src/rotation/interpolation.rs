@@ -18,7 +18,8 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// Values of `t` outside [0, 1] extrapolate along the same geodesic.
     ///
     /// When the two rotations are a half turn apart there are two shortest
-    /// paths; which is taken is not specified.
+    /// paths; which is taken is not specified. A NaN or infinite t gives a
+    /// NaN matrix, and so does a t whose product with the log overflows.
     #[must_use]
     pub fn slerp(self, other: Self, t: T) -> Self {
         Self::from_data(rotation::slerp(&self.columns, &other.columns, t))

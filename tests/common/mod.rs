@@ -2,10 +2,14 @@
 //!
 //! - [`double_double`]: the `Dd` double-double type (~32 digits).
 //! - [`reference`]: high-precision reference rotations (Rodrigues, exp map,
-//!   quaternions) computed in `Dd`, and deterministic case generators.
-//!
-//! Both are validated against mpmath by `tests/reference_check.rs`.
+//!   quaternions) computed in `Dd`, and deterministic case generators,
+//!   validated against mpmath by `tests/reference_check.rs`.
+//! - [`strategies`]: the proptest strategies the test files share.
+//! - [`finite_difference`]: derivatives with error bounds.
+//! - [`contracts`]: the documented contracts of the fallible entry points,
+//!   shared by the fuzz targets and `tests/contracts.rs`.
 
+pub mod contracts;
 pub mod double_double;
 pub mod finite_difference;
 pub mod reference;

@@ -1,0 +1,885 @@
+//! The documented contracts of the public fallible constructors and
+//! conversions, as functions that panic on a violation: the fuzz targets
+//! (`fuzz/fuzz_targets/*.rs`, libFuzzer on nightly) and the stable tests
+//! (`tests/contracts.rs`: a deterministic sweep of special values and the
+//! committed corpus) call the same ones.
+//!
+//! Each family takes bytes, decodes them into inputs of `f64` and of `f32`
+//! ([`Bytes`]: raw bit patterns, special values, and structured inputs
+//! near the acceptance boundaries), and checks every entry point of the
+//! family on them: no panic, an `Ok` value finite and within its stated
+//! bound, an error among the documented ones and only when its condition
+//! holds, round trips where documented.
+
+#![allow(dead_code)]
+// A contract that a NaN must fail is written `!(x <= limit)`: the negation
+// is the point.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use core::fmt::{Debug, Display, LowerExp};
+
+use hassenpflug::kinematics::{
+    axis_rate_tensor_reference, axis_rate_tensor_turning, axis_rate_threshold, AngularVelocity,
+    AxisAngleMotion, AxisRateError, Derivative, TimeStep,
+};
+use hassenpflug::{
+    attitude, AxisAngleError, Column, EulerParameters, EulerParametersError, NormalizeError,
+    Rotation, RotationMatrixError, Scalar, Tensor, Transform,
+};
+
+hassenpflug::frame! { S = "s"; R = "r"; }
+
+/// The scalars the contracts run for.
+pub trait Real: Scalar + Debug + Display + LowerExp {
+    /// Bits of this type from the next bytes.
+    fn raw(b: &mut Bytes) -> Self;
+}
+
+impl Real for f64 {
+    fn raw(b: &mut Bytes) -> Self {
+        f64::from_bits(b.u64())
+    }
+}
+
+impl Real for f32 {
+    fn raw(b: &mut Bytes) -> Self {
+        f32::from_bits(b.u64() as u32)
+    }
+}
+
+/// Special values of every kind, for any slot.
+pub const SPECIAL: [f64; 24] = [
+    0.0,
+    -0.0,
+    1.0,
+    -1.0,
+    0.5,
+    2.0,
+    1e-320,
+    -1e-320,
+    5e-324,
+    1e-160,
+    1e160,
+    1e-300,
+    1e300,
+    f64::MAX,
+    -f64::MAX,
+    f64::MIN_POSITIVE,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::NAN,
+    f64::EPSILON,
+    core::f64::consts::PI,
+    core::f64::consts::FRAC_PI_2,
+    1e-45,
+    3.4e38,
+];
+
+/// A cursor over the fuzzer's bytes; past the end it reads zeros.
+pub struct Bytes<'a> {
+    data: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Bytes<'a> {
+    pub fn new(data: &'a [u8]) -> Self {
+        Self { data, at: 0 }
+    }
+
+    pub fn u8(&mut self) -> u8 {
+        let x = self.data.get(self.at).copied().unwrap_or(0);
+        self.at += 1;
+        x
+    }
+
+    pub fn u64(&mut self) -> u64 {
+        (0..8).fold(0, |acc, _| (acc << 8) | u64::from(self.u8()))
+    }
+
+    /// A number in [−1, 1] from two bytes.
+    pub fn unit(&mut self) -> f64 {
+        let x = u16::from(self.u8()) << 8 | u16::from(self.u8());
+        f64::from(x) / 32767.5 - 1.0
+    }
+
+    /// One scalar, by a mode byte: raw bits, a special value, a number of
+    /// order one, or one scaled by a power of ten.
+    pub fn scalar<T: Real>(&mut self) -> T {
+        let mode = self.u8();
+        match mode % 4 {
+            0 => T::raw(self),
+            1 => lit(SPECIAL[usize::from(self.u8()) % SPECIAL.len()]),
+            2 => lit(4.0 * self.unit()),
+            _ => {
+                let e = i32::from(self.u8() % 64) * 10 - 320;
+                lit(self.unit() * 10f64.powi(e))
+            }
+        }
+    }
+
+    pub fn column<T: Real>(&mut self) -> [T; 3] {
+        [self.scalar(), self.scalar(), self.scalar()]
+    }
+
+    /// A rotation's rows from a quaternion of four bytes pairs.
+    pub fn rotation_rows(&mut self) -> [[f64; 3]; 3] {
+        let q = [self.unit(), self.unit(), self.unit(), self.unit() + 1e-3];
+        let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let [w, x, y, z] = q.map(|c| c / n);
+        [
+            [
+                1.0 - 2.0 * (y * y + z * z),
+                2.0 * (x * y - w * z),
+                2.0 * (x * z + w * y),
+            ],
+            [
+                2.0 * (x * y + w * z),
+                1.0 - 2.0 * (x * x + z * z),
+                2.0 * (y * z - w * x),
+            ],
+            [
+                2.0 * (x * z - w * y),
+                2.0 * (y * z + w * x),
+                1.0 - 2.0 * (x * x + y * y),
+            ],
+        ]
+    }
+
+    /// A matrix, by a mode byte: raw or special elements; a rotation with
+    /// each element moved by up to a few hundred ε; R₁ · diag · R₂ with
+    /// singular values of any scales (near rank 2 and rank 1 included);
+    /// a rotation near 0 or π; each scaled by a power of two.
+    pub fn matrix<T: Real>(&mut self) -> [[T; 3]; 3] {
+        let mode = self.u8() % 6;
+        let rows: [[T; 3]; 3] = match mode {
+            0 => [self.column(), self.column(), self.column()],
+            1 => {
+                let r = self.rotation_rows();
+                let k = f64::from(self.u8()) - 128.0;
+                let eps = lit::<T>(1.0).epsilon_f64();
+                let m = r.map(|row| row.map(|x| x + k * eps * self.unit()));
+                m.map(|row| row.map(lit))
+            }
+            2 => {
+                let (a, b) = (self.rotation_rows(), self.rotation_rows());
+                let sigma: [f64; 3] = core::array::from_fn(|_| {
+                    let e = -i32::from(self.u8() % 40);
+                    let sign = if self.u8().is_multiple_of(8) {
+                        -1.0
+                    } else {
+                        1.0
+                    };
+                    sign * (1.0 + self.unit() * 0.5) * 10f64.powi(e)
+                });
+                let m: [[f64; 3]; 3] = core::array::from_fn(|i| {
+                    core::array::from_fn(|j| (0..3).map(|k| a[i][k] * sigma[k] * b[k][j]).sum())
+                });
+                m.map(|row| row.map(lit))
+            }
+            3 => {
+                let axis = [self.unit(), self.unit(), self.unit() + 1e-3];
+                let small = 10f64.powi(-i32::from(self.u8() % 200));
+                let angle = if self.u8().is_multiple_of(2) {
+                    small
+                } else {
+                    core::f64::consts::PI - small
+                };
+                match Rotation::<S>::from_axis_angle(Column::from_array(axis), angle) {
+                    Ok(r) => r.to_rows().map(|row| row.map(lit)),
+                    Err(_) => [[T::zero(); 3]; 3],
+                }
+            }
+            4 => {
+                let r = self.rotation_rows();
+                let i = usize::from(self.u8() % 9);
+                let mut m = r.map(|row| row.map(lit::<T>));
+                m[i / 3][i % 3] = self.scalar();
+                m
+            }
+            _ => {
+                let d = [self.scalar::<T>(), self.scalar(), self.scalar()];
+                let o = T::zero();
+                [[d[0], o, o], [o, d[1], o], [o, o, d[2]]]
+            }
+        };
+        let power = i32::from(self.u8() % 16) * 40 - 300;
+        if self.u8().is_multiple_of(2) {
+            rows
+        } else {
+            let two = T::one() + T::one();
+            rows.map(|row| row.map(|x| x * two.powi(power / 2) * two.powi(power - power / 2)))
+        }
+    }
+}
+
+/// An `f64` in `T`.
+pub fn lit<T: Real>(x: f64) -> T {
+    T::from(x).unwrap_or_else(T::nan)
+}
+
+trait Eps {
+    fn epsilon_f64(self) -> f64;
+}
+
+impl<T: Real> Eps for T {
+    fn epsilon_f64(self) -> f64 {
+        T::epsilon().to_f64().unwrap_or(f64::NAN)
+    }
+}
+
+fn eps<T: Real>() -> f64 {
+    T::epsilon().to_f64().unwrap()
+}
+
+fn f<T: Real>(x: T) -> f64 {
+    x.to_f64().unwrap_or(f64::NAN)
+}
+
+fn all_finite<T: Real>(xs: &[T]) -> bool {
+    xs.iter().all(|x| x.is_finite())
+}
+
+/// The first element, by rows, that is not finite.
+fn first_not_finite<T: Real>(rows: &[[T; 3]; 3]) -> Option<(usize, usize)> {
+    (0..9)
+        .map(|k| (k / 3, k % 3))
+        .find(|&(i, j)| !rows[i][j].is_finite())
+}
+
+/// Whether the rows pass the rotation check with the default tolerance,
+/// measured here independently, in `f64`.
+pub fn is_rotation<T: Real>(rows: &[[T; 3]; 3], slack: f64) -> bool {
+    let m = rows.map(|row| row.map(f));
+    if !m.iter().flatten().all(|x| x.is_finite()) {
+        return false;
+    }
+    // The check rounds in T: a few ε beyond the tolerance, measured here
+    // exactly, still passes it.
+    let tol = 128.0 * eps::<T>() * slack + 8.0 * eps::<T>();
+    let gram_ok = (0..3).all(|i| {
+        (0..3).all(|j| {
+            let g: f64 = (0..3).map(|k| m[i][k] * m[j][k]).sum();
+            (g - if i == j { 1.0 } else { 0.0 }).abs() <= tol
+        })
+    });
+    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    gram_ok && (det - 1.0).abs() <= 2.0 * tol
+}
+
+/// `try_from_rows`, `try_from_columns` and `orthonormalize` of `Transform`
+/// and `Rotation`, and the axis and angle of every matrix they accept.
+pub fn rotation_matrix(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    rotation_matrix_for::<f64>(b.matrix());
+    rotation_matrix_for::<f32>(b.matrix());
+}
+
+pub fn rotation_matrix_for<T: Real>(rows: [[T; 3]; 3]) {
+    let checked = Transform::<S, R, T>::try_from_rows(rows);
+    assert_eq!(
+        checked.map(Transform::to_rows),
+        Rotation::<S, T>::try_from_rows(rows).map(Rotation::to_rows)
+    );
+    let columns = core::array::from_fn(|j| Column::<S, T>::from_array(rows.map(|r| r[j])));
+    assert_eq!(
+        checked.map(Transform::to_rows),
+        Transform::<S, R, T>::try_from_columns(columns).map(Transform::to_rows)
+    );
+    match checked {
+        Ok(e) => {
+            assert_eq!(e.to_rows(), rows, "round trip");
+            assert!(is_rotation(&rows, 1.0 + 1e-9), "accepted {rows:?}");
+            axis_angle_of_rotation(e.to_rotation());
+        }
+        Err(RotationMatrixError::NotFinite { row, column }) => {
+            assert_eq!(first_not_finite(&rows), Some((row, column)));
+        }
+        Err(RotationMatrixError::NotOrthonormal {
+            deviation,
+            tolerance,
+        }) => {
+            assert!(first_not_finite(&rows).is_none());
+            assert!(!(deviation <= tolerance), "{deviation:e} ≤ {tolerance:e}");
+        }
+        Err(RotationMatrixError::NotProper {
+            determinant,
+            tolerance,
+        }) => {
+            assert!(first_not_finite(&rows).is_none());
+            assert!(!((determinant - T::one()).abs() <= tolerance));
+        }
+        Err(e) => panic!("try_from_rows: an undocumented error {e:?} for {rows:?}"),
+    }
+    match Transform::<S, R, T>::orthonormalize(rows) {
+        Ok(q) => {
+            assert!(
+                Transform::<S, R, T>::try_from_rows(q.to_rows()).is_ok(),
+                "orthonormalize gave {:?} for {rows:?}",
+                q.to_rows()
+            );
+            assert!(
+                clearly_positive_by_a_margin(&rows, 0.25).unwrap_or(true),
+                "{rows:?}"
+            );
+        }
+        Err(RotationMatrixError::NotFinite { row, column }) => {
+            assert_eq!(first_not_finite(&rows), Some((row, column)), "{rows:?}");
+        }
+        Err(RotationMatrixError::Degenerate { .. }) => {
+            assert!(first_not_finite(&rows).is_none());
+            assert!(
+                !clearly_positive_by_a_margin(&rows, 4.0).unwrap_or(false),
+                "orthonormalize refused {rows:?}, whose determinant is clearly positive"
+            );
+        }
+        Err(e) => panic!("orthonormalize: an undocumented error {e:?} for {rows:?}"),
+    }
+}
+
+/// det M against `8 ε · factor` times the magnitude of its six products,
+/// on M scaled by a power of two (exact) to a largest element in [1, 2),
+/// in `f64`, or `None` for a non-finite matrix. With `factor` < 1 it is
+/// what any acceptance must satisfy; with `factor` > 1 what any refusal
+/// must not.
+fn clearly_positive_by_a_margin<T: Real>(rows: &[[T; 3]; 3], factor: f64) -> Option<bool> {
+    let m = rows.map(|row| row.map(f));
+    if !m.iter().flatten().all(|x| x.is_finite()) {
+        return None;
+    }
+    let largest = m.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+    if largest == 0.0 {
+        return Some(false);
+    }
+    let k = largest.log2().floor() as i32;
+    let m = m.map(|row| row.map(|x| x * 2f64.powi(-k / 2) * 2f64.powi(-k + k / 2)));
+    let a = m.map(|row| row.map(f64::abs));
+    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    let magnitude = a[0][0] * (a[1][1] * a[2][2] + a[1][2] * a[2][1])
+        + a[0][1] * (a[1][2] * a[2][0] + a[1][0] * a[2][2])
+        + a[0][2] * (a[1][0] * a[2][1] + a[1][1] * a[2][0]);
+    let largest = m.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+    let floor = f(T::min_positive_value()) * factor * largest.powi(3);
+    let own_rounding = 4.0 * f64::EPSILON * magnitude * if factor > 1.0 { 1.0 } else { -1.0 };
+    Some(det > 8.0 * eps::<T>() * factor * magnitude + own_rounding && det > floor)
+}
+
+/// The axis and angle of an accepted rotation: a unit axis, an angle in
+/// [0, π], and exp of the log the same rotation.
+fn axis_angle_of_rotation<T: Real>(r: Rotation<S, T>) {
+    let (axis, angle) = r.axis_angle();
+    assert!(
+        (f(axis.norm_squared()) - 1.0).abs() <= 8.0 * eps::<T>(),
+        "axis {:?} of {:?} is not unit",
+        axis.to_array(),
+        r.to_rows()
+    );
+    assert!(angle >= T::zero() && angle <= T::PI(), "angle {angle}");
+    assert_eq!(f(r.angle()), f(angle));
+    let back = Rotation::<S, T>::exp(r.log());
+    assert!(is_rotation(&back.to_rows(), 1.0));
+}
+
+/// The constructors of Euler parameters from four numbers, from an axis
+/// and an angle, from a rotation vector and from a matrix.
+pub fn euler_parameters(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    euler_parameters_for::<f64>(&mut b);
+    euler_parameters_for::<f32>(&mut b);
+}
+
+fn quaternion<T: Real>(b: &mut Bytes) -> [T; 4] {
+    match b.u8() % 3 {
+        0 => [b.scalar(), b.scalar(), b.scalar(), b.scalar()],
+        1 => {
+            // Near unit: a unit quaternion times 1 + k ε.
+            let q = [b.unit(), b.unit(), b.unit(), b.unit() + 1e-3];
+            let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let k = f64::from(b.u8()) - 128.0;
+            q.map(|x| lit(x / n * (1.0 + k * eps::<T>())))
+        }
+        _ => {
+            let q = [b.unit(), b.unit(), b.unit(), b.unit()];
+            let e = i32::from(b.u8() % 64) * 10 - 320;
+            q.map(|x| lit(x * 10f64.powi(e)))
+        }
+    }
+}
+
+fn euler_parameters_for<T: Real>(b: &mut Bytes) {
+    let q: [T; 4] = quaternion(b);
+    let tolerance = f(EulerParameters::<S, R, T>::tolerance());
+    let square = q.iter().map(|&x| f(x) * f(x)).sum::<f64>();
+    match EulerParameters::<S, R, T>::try_from_array(q) {
+        Ok(p) => {
+            assert!((square - 1.0).abs() <= tolerance + 4.0 * eps::<T>());
+            unit_parameters(p, q);
+        }
+        Err(EulerParametersError::NotFinite { index }) => {
+            assert_eq!(q.iter().position(|x| !x.is_finite()), Some(index));
+        }
+        Err(EulerParametersError::NotUnit { deviation, .. }) => {
+            assert!(all_finite(&q));
+            assert!(!(f(deviation).abs() <= tolerance));
+        }
+        Err(e) => panic!("try_from_array: undocumented {e:?}"),
+    }
+    let [w, x, y, z] = q;
+    let xyzw = [x, y, z, w];
+    match (
+        EulerParameters::<S, R, T>::try_from_xyzw(xyzw),
+        EulerParameters::<S, R, T>::try_from_array(q),
+    ) {
+        (Ok(a), Ok(b)) => assert_eq!(a.to_array(), b.to_array()),
+        (Err(EulerParametersError::NotFinite { index }), Err(_)) => {
+            assert_eq!(xyzw.iter().position(|v| !v.is_finite()), Some(index));
+        }
+        (Err(a), Err(b)) => assert_eq!(a, b),
+        (a, b) => panic!("try_from_xyzw {a:?} against try_from_array {b:?}"),
+    }
+    match EulerParameters::<S, R, T>::normalize(q) {
+        Ok(p) => unit_parameters(p, q),
+        Err(EulerParametersError::NotFinite { index }) => {
+            assert!(!q[index].is_finite());
+        }
+        Err(EulerParametersError::Zero) => assert!(q.iter().all(|x| *x == T::zero())),
+        Err(e) => panic!("normalize: undocumented {e:?}"),
+    }
+    let (axis, angle) = (b.column::<T>(), b.scalar::<T>());
+    let from_rotation = Rotation::<S, T>::from_axis_angle(Column::from_array(axis), angle);
+    let from_parameters =
+        EulerParameters::<S, R, T>::from_axis_angle(Column::from_array(axis), angle);
+    match (from_rotation, from_parameters) {
+        (Ok(r), Ok(p)) => {
+            assert!(is_rotation(&r.to_rows(), 1.0));
+            assert!(p.to_array()[0] >= T::zero());
+            unit_parameters(p, p.to_array());
+        }
+        (Err(e), Err(g)) => {
+            assert_eq!(e, g);
+            let axis_ok = all_finite(&axis) && axis.iter().any(|x| *x != T::zero());
+            match e {
+                AxisAngleError::NonFiniteAngle => assert!(!angle.is_finite()),
+                AxisAngleError::ZeroAxis => {
+                    assert!(angle.is_finite() && axis.iter().all(|x| *x == T::zero()))
+                }
+                AxisAngleError::NonFiniteAxis => {
+                    assert!(angle.is_finite() && !all_finite(&axis))
+                }
+                e => panic!("from_axis_angle: undocumented {e:?}"),
+            }
+            assert!(!(axis_ok && angle.is_finite()));
+        }
+        (r, p) => panic!("from_axis_angle: {r:?} against {p:?}"),
+    }
+    let u = b.column::<T>();
+    let norm_finite = Column::<S, T>::from_array(u).norm().is_finite();
+    match EulerParameters::<S, R, T>::from_rotation_vector(Column::from_array(u)) {
+        Ok(p) => {
+            assert!(norm_finite);
+            assert!(p.to_array()[0] >= T::zero());
+            unit_parameters(p, p.to_array());
+        }
+        Err(AxisAngleError::NonFiniteRotationVector) => assert!(!norm_finite),
+        Err(e) => panic!("from_rotation_vector: undocumented {e:?}"),
+    }
+    match Rotation::<S, T>::try_exp(Column::from_array(u)) {
+        Ok(r) => {
+            assert!(norm_finite);
+            assert!(is_rotation(&r.to_rows(), 1.0), "exp {u:?}");
+        }
+        Err(AxisAngleError::NonFiniteRotationVector) => {
+            assert!(!norm_finite);
+            assert!(!Rotation::<S, T>::exp(Column::from_array(u)).is_finite());
+        }
+        Err(e) => panic!("try_exp: undocumented {e:?}"),
+    }
+    let rows = b.matrix::<T>();
+    if let Ok(e) = Transform::<S, R, T>::try_from_rows(rows) {
+        let p = EulerParameters::from_transform(e);
+        unit_parameters(p, p.to_array());
+    }
+}
+
+/// Parameters that a checked constructor gave: finite, unit within 4 ε,
+/// the sign of `given`, and an E(q) that passes the rotation check.
+fn unit_parameters<T: Real>(p: EulerParameters<S, R, T>, given: [T; 4]) {
+    let q = p.to_array();
+    assert!(all_finite(&q), "{q:?}");
+    assert!(
+        f(p.norm_error()).abs() <= 4.0 * eps::<T>(),
+        "|q|² − 1 = {:e}",
+        p.norm_error()
+    );
+    for (a, g) in q.iter().zip(given) {
+        assert!(
+            !(*a * g < T::zero()),
+            "the sign of {given:?} not kept: {q:?}"
+        );
+    }
+    assert!(
+        Transform::<S, R, T>::try_from_rows(p.to_transform().to_rows()).is_ok(),
+        "E(q) of {q:?} is not a rotation"
+    );
+}
+
+/// `Column::try_normalize`, `norm` and `try_normalize_slice`.
+pub fn normalize(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    normalize_for::<f64>(&mut b);
+    normalize_for::<f32>(&mut b);
+}
+
+fn normalize_for<T: Real>(b: &mut Bytes) {
+    let columns: [[T; 3]; 4] = core::array::from_fn(|_| b.column());
+    for c in columns {
+        let x = Column::<S, T>::from_array(c);
+        let reference = {
+            let m = c.iter().fold(0.0f64, |a, v| a.max(f(*v).abs()));
+            if m == 0.0 || !m.is_finite() {
+                m
+            } else {
+                m * c.iter().map(|v| (f(*v) / m).powi(2)).sum::<f64>().sqrt()
+            }
+        };
+        let norm = f(x.norm());
+        if all_finite(&c) && reference.is_finite() && reference <= f(T::max_value()) {
+            assert!(
+                (norm - reference).abs()
+                    <= 2.0 * eps::<T>() * reference + f(T::min_positive_value()) * 4.0,
+                "norm of {c:?}: {norm:e}, not {reference:e}"
+            );
+        }
+        match x.try_normalize() {
+            Ok(u) => {
+                assert!(all_finite(&u.to_array()));
+                assert!(
+                    (f(u.norm()) - 1.0).abs() <= 2.0 * eps::<T>(),
+                    "{:?}",
+                    u.to_array()
+                );
+                for (a, g) in u.to_array().iter().zip(c) {
+                    assert!(!(*a * g < T::zero()));
+                }
+            }
+            Err(NormalizeError::Zero) => assert!(c.iter().all(|v| *v == T::zero())),
+            Err(NormalizeError::NotFinite) => assert!(!all_finite(&c)),
+            Err(e) => panic!("try_normalize: undocumented {e:?}"),
+        }
+    }
+    let input = columns.map(Column::<S, T>::from_array);
+    let mut output = [Column::<S, T>::zero(); 4];
+    let result = Column::try_normalize_slice(&input, &mut output);
+    let one_by_one = input.map(|x| x.try_normalize());
+    for (i, (o, single)) in output.iter().zip(one_by_one).enumerate() {
+        match single {
+            Ok(u) => assert_eq!(o.to_array().map(f), u.to_array().map(f)),
+            Err(_) => assert_eq!(
+                o.to_array().map(|v| f(v).to_bits()),
+                input[i].to_array().map(|v| f(v).to_bits())
+            ),
+        }
+    }
+    match result {
+        Ok(()) => assert!(one_by_one.iter().all(Result::is_ok)),
+        Err(e) => {
+            assert_eq!(Some(e.index), one_by_one.iter().position(Result::is_err));
+            assert_eq!(e.refused, one_by_one.iter().filter(|r| r.is_err()).count());
+        }
+    }
+}
+
+/// `Tensor::try_inverse`.
+pub fn inverse(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    inverse_for::<f64>(b.matrix());
+    inverse_for::<f32>(b.matrix());
+}
+
+pub fn inverse_for<T: Real>(rows: [[T; 3]; 3]) {
+    let x = Tensor::<S, R, T>::from_rows(rows);
+    match x.try_inverse() {
+        Some(inverse) => {
+            assert!(inverse.is_finite(), "{rows:?}");
+            assert!(all_finite(rows.as_flattened()));
+            // A diagonal matrix's inverse is the reciprocals, within the four
+            // roundings of adj/det.
+            let off_diagonal = (0..9)
+                .filter(|k| k % 4 != 0)
+                .all(|k| rows[k / 3][k % 3] == T::zero());
+            if off_diagonal {
+                let inv = inverse.to_rows();
+                for i in 0..3 {
+                    let want = 1.0 / f(rows[i][i]);
+                    let got = f(inv[i][i]);
+                    // A subnormal result has absolute spacing MIN_POSITIVE·ε.
+                    let spacing = f(T::min_positive_value()) * eps::<T>();
+                    assert!(
+                        (got - want).abs() <= 2.0 * eps::<T>() * want.abs() + 2.0 * spacing,
+                        "1/{} gave {got:e}, not {want:e}",
+                        rows[i][i]
+                    );
+                }
+            }
+        }
+        None => {
+            // Refused: a non-finite element, a zero row, a singular matrix,
+            // or an inverse beyond the range.
+            let m = rows.map(|r| r.map(f));
+            if m.iter().flatten().all(|v| v.is_finite())
+                && m.iter().all(|r| r.iter().any(|v| *v != 0.0))
+            {
+                let scaled = m.map(|r| {
+                    let k = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+                    r.map(|v| v / k)
+                });
+                let det = scaled[0][0]
+                    * (scaled[1][1] * scaled[2][2] - scaled[1][2] * scaled[2][1])
+                    - scaled[0][1] * (scaled[1][0] * scaled[2][2] - scaled[1][2] * scaled[2][0])
+                    + scaled[0][2] * (scaled[1][0] * scaled[2][1] - scaled[1][1] * scaled[2][0]);
+                // Far from singular and well in range: it had to be given.
+                let in_range = m
+                    .iter()
+                    .flatten()
+                    .all(|v| *v == 0.0 || (v.abs() > 1e-30 && v.abs() < 1e30));
+                assert!(
+                    !(det.abs() > 1e-3 && in_range),
+                    "try_inverse refused {rows:?}, det of the equilibrated rows {det:e}"
+                );
+            }
+        }
+    }
+}
+
+/// `AxisAngleMotion::new`, `from_turning`, `from_reference` and the K
+/// tensors of (3.20).
+pub fn axis_angle_motion(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    axis_angle_motion_for::<f64>(&mut b);
+    axis_angle_motion_for::<f32>(&mut b);
+}
+
+fn axis_angle_motion_for<T: Real>(b: &mut Bytes) {
+    let (axis, angle, rate, angle_rate, w) = (
+        b.column::<T>(),
+        b.scalar::<T>(),
+        b.column::<T>(),
+        b.scalar::<T>(),
+        b.column::<T>(),
+    );
+    let axis_ok = all_finite(&axis) && axis.iter().any(|x| *x != T::zero());
+    match AxisAngleMotion::<S, R, T>::new(
+        Column::from_array(axis),
+        angle,
+        Derivative::from_array(rate),
+        angle_rate,
+    ) {
+        Ok(m) => {
+            assert!(axis_ok && angle.is_finite() && angle_rate.is_finite() && all_finite(&rate));
+            let a = m.axis();
+            assert!((f(a.norm()) - 1.0).abs() <= 2.0 * eps::<T>());
+            let r = m.axis_rate().to_column();
+            assert!(r.is_finite());
+            assert!(
+                f(a.dot(r)).abs()
+                    <= 8.0 * eps::<T>() * f(Column::<S, T>::from_array(rate).norm())
+                        + f(T::min_positive_value()),
+                "ȧ {:?} not ⟂ ā {:?} (from {rate:?}, {axis:?})",
+                r.to_array(),
+                a.to_array()
+            );
+        }
+        Err(AxisAngleError::NonFiniteAngle) => assert!(!angle.is_finite()),
+        Err(AxisAngleError::ZeroAxis) => assert!(axis.iter().all(|x| *x == T::zero())),
+        Err(AxisAngleError::NonFiniteAxis) => assert!(!all_finite(&axis)),
+        Err(AxisAngleError::NonFiniteRate) => {
+            assert!(axis_ok && angle.is_finite());
+        }
+        Err(e) => panic!("AxisAngleMotion::new: undocumented {e:?}"),
+    }
+    let singular = !(f((angle * lit(0.5)).sin()).abs() >= f(axis_rate_threshold::<T>()));
+    let turning = AxisAngleMotion::<S, R, T>::from_turning(
+        Column::from_array(axis),
+        angle,
+        AngularVelocity::from_array(w),
+    );
+    let reference = AxisAngleMotion::<S, R, T>::from_reference(
+        Column::from_array(axis),
+        angle,
+        AngularVelocity::from_array(w),
+    );
+    for m in [turning, reference] {
+        match m {
+            Ok(m) => {
+                assert!(all_finite(&w) && axis_ok && angle.is_finite() && !singular);
+                assert!(m.axis().is_finite() && m.axis_rate().is_finite());
+                assert!(m.angle_rate().is_finite());
+            }
+            Err(AxisRateError::NonFiniteAngularVelocity) => assert!(!all_finite(&w)),
+            Err(AxisRateError::Singular { .. }) => assert!(singular),
+            Err(AxisRateError::AxisAngle(_)) => {
+                assert!(!axis_ok || !angle.is_finite() || all_finite(&w));
+            }
+            Err(e) => panic!("from_turning: undocumented {e:?}"),
+        }
+    }
+    for k in [
+        axis_rate_tensor_turning::<S, R, T>(Column::from_array(axis), angle).map(|t| t.to_rows()),
+        axis_rate_tensor_reference::<S, T>(Column::from_array(axis), angle).map(|t| t.to_rows()),
+    ] {
+        match k {
+            Ok(k) => {
+                assert!(axis_ok && angle.is_finite() && !singular);
+                assert!(all_finite(k.as_flattened()));
+            }
+            Err(AxisRateError::Singular { .. }) => assert!(singular),
+            Err(AxisRateError::AxisAngle(_)) => assert!(!axis_ok || !angle.is_finite()),
+            Err(e) => panic!("axis_rate_tensor: undocumented {e:?}"),
+        }
+    }
+}
+
+/// The four attitude steps, and slerp: a rotation, or NaN for non-finite
+/// or overflowing input; never a finite matrix that is no rotation.
+pub fn attitude(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    attitude_for::<f64>(&mut b);
+    attitude_for::<f32>(&mut b);
+}
+
+fn attitude_for<T: Real>(b: &mut Bytes) {
+    let e = Transform::<S, R, T>::try_from_rows(b.rotation_rows().map(|r| r.map(lit)))
+        .unwrap_or_else(|_| Transform::identity());
+    let (w, t, dt) = (b.column::<T>(), b.scalar::<T>(), b.scalar::<T>());
+    let omega = |_: T| AngularVelocity::<R, R, S, T>::from_array(w);
+    // A step's products overflow for |ω̄| beyond √MAX, whatever Δt.
+    let speed = f(Column::<S, T>::from_array(w).norm());
+    let modest = all_finite(&w)
+        && t.is_finite()
+        && dt.is_finite()
+        && speed <= f(T::max_value()).sqrt()
+        && speed * f(dt).abs() <= 10.0;
+    for next in [
+        attitude::direct_step(e, t, TimeStep(dt), omega),
+        attitude::exponential_step(e, t, TimeStep(dt), omega),
+        attitude::rkmk4_step(e, t, TimeStep(dt), omega),
+    ] {
+        let rows = next.to_rows();
+        if next.is_finite() {
+            assert!(is_rotation(&rows, 1.0), "a step gave {rows:?}");
+        } else {
+            assert!(rows.iter().flatten().all(|x| x.is_nan()), "{rows:?}");
+            assert!(!modest, "a step gave NaN for ω̄ {w:?}, Δt {dt}");
+        }
+    }
+    let q = EulerParameters::from_transform(e);
+    let next = attitude::euler_parameters_rk4_step(q, t, TimeStep(dt), omega);
+    if next.is_finite() {
+        assert!(f(next.norm_error()).abs() <= 4.0 * eps::<T>());
+    } else {
+        assert!(!modest);
+    }
+    let (r0, r1) = (
+        e.to_rotation(),
+        Rotation::<S, T>::try_from_rows(b.rotation_rows().map(|r| r.map(lit)))
+            .unwrap_or_else(|_| Rotation::identity()),
+    );
+    let s = b.scalar::<T>();
+    let between = r0.slerp(r1, s);
+    if between.is_finite() {
+        assert!(is_rotation(&between.to_rows(), 1.0));
+    } else {
+        assert!(!(s.is_finite() && f(s).abs() <= 1e6));
+    }
+    let (q0, q1) = (
+        EulerParameters::from_rotation(r0),
+        EulerParameters::from_rotation(r1),
+    );
+    let between = q0.slerp(q1, s);
+    if between.is_finite() {
+        assert!(f(between.norm_error()).abs() <= 4.0 * eps::<T>());
+    } else {
+        assert!(!(s.is_finite() && f(s).abs() <= 1e6));
+    }
+}
+
+/// Euler parameters from a rotation, as the tests of slerp need them.
+trait FromRotation<T> {
+    fn from_rotation(r: Rotation<S, T>) -> Self;
+}
+
+impl<T: Real> FromRotation<T> for EulerParameters<S, R, T> {
+    fn from_rotation(r: Rotation<S, T>) -> Self {
+        EulerParameters::from_transform(Transform::<S, S, T>::from_rotation(r).retag::<S, R>())
+    }
+}
+
+/// The equatorial radius of WGS 84, metres: the scale at which a geodetic
+/// round trip rounds.
+const EARTH: f64 = 6_378_137.0;
+
+/// `Geodetic::new`, `from_degrees`, `from_ecef` and the round trips.
+pub fn geodetic(data: &[u8]) {
+    use hassenpflug_frames::{Ecef, Geodetic, GeodeticError};
+    let mut b = Bytes::new(data);
+    let (lat, lon, h) = (b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>());
+    match Geodetic::new(lat, lon, h) {
+        Ok(g) => {
+            assert!(lat.abs() <= core::f64::consts::FRAC_PI_2 && lon.is_finite() && h.is_finite());
+            let x = g.to_ecef();
+            if x.is_finite() && h.abs() < 1e9 {
+                let back = Geodetic::from_ecef(x).expect("a finite ECEF position");
+                let again = back.to_ecef();
+                // (N + h) cos φ rounds at the scale of the Earth's radius.
+                let scale = EARTH + x.norm();
+                assert!(
+                    (again - x).norm() <= 8.0 * f64::EPSILON * scale,
+                    "{lat}, {lon}, {h}: {:?} came back as {:?}",
+                    x.to_array(),
+                    again.to_array()
+                );
+            }
+        }
+        Err(GeodeticError::Latitude(x)) => assert!(!(x.abs() <= core::f64::consts::FRAC_PI_2)),
+        Err(GeodeticError::Longitude(x)) => assert!(!x.is_finite()),
+        Err(GeodeticError::Height(x)) => assert!(!x.is_finite()),
+        Err(e) => panic!("Geodetic::new: undocumented {e:?}"),
+    }
+    let x = b.column::<f64>();
+    match Geodetic::from_ecef(Column::<Ecef>::from_array(x)) {
+        Ok(g) => {
+            assert!(all_finite(&x));
+            let back = g.to_ecef();
+            let d = Column::<Ecef>::from_array(x).norm();
+            if d < 1e9 && d > 1e-300 {
+                assert!(
+                    (back - Column::from_array(x)).norm() <= 8.0 * f64::EPSILON * (EARTH + d),
+                    "{x:?} came back as {:?}",
+                    back.to_array()
+                );
+            }
+        }
+        Err(GeodeticError::EcefNotFinite { index }) => {
+            assert_eq!(x.iter().position(|v| !v.is_finite()), Some(index));
+        }
+        Err(GeodeticError::Height(_)) => assert!(Column::<Ecef>::from_array(x).norm() > 1e300),
+        Err(e) => panic!("Geodetic::from_ecef: undocumented {e:?}"),
+    }
+}
+
+/// A family's name and its check of one input.
+pub type Family = (&'static str, fn(&[u8]));
+
+/// Every family by name, for the corpus replay and the fuzz targets.
+pub const FAMILIES: [Family; 7] = [
+    ("rotation_matrix", rotation_matrix),
+    ("euler_parameters", euler_parameters),
+    ("normalize", normalize),
+    ("inverse", inverse),
+    ("axis_angle_motion", axis_angle_motion),
+    ("attitude", attitude),
+    ("geodetic", geodetic),
+];

@@ -1,0 +1,316 @@
+//! The documented contracts of every fallible entry point
+//! (`tests/common/contracts.rs`), on stable: a deterministic sweep of
+//! special values in every slot (sampled, since the products are too big
+//! to enumerate), the eight reproducers of the bad-input campaign, and a
+//! replay of the committed fuzz corpus (`tests/data/corpus/<family>/`),
+//! so that every input the fuzzers kept is checked by CI.
+
+mod common;
+
+use common::contracts::{self, lit, Real, FAMILIES, SPECIAL};
+
+/// splitmix64: the sweep's deterministic choices.
+struct Mix(u64);
+
+impl Mix {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    fn special<T: Real>(&mut self) -> T {
+        lit(SPECIAL[(self.next() % SPECIAL.len() as u64) as usize])
+    }
+}
+
+/// Matrices whose nine elements are special values, and rotations with
+/// one, two or three elements replaced by one.
+fn special_matrices<T: Real>(n: usize, seed: u64) -> Vec<[[T; 3]; 3]> {
+    let mut mix = Mix(seed);
+    let rotation: [[T; 3]; 3] = [
+        [lit(0.36), lit(0.48), lit(-0.8)],
+        [lit(-0.8), lit(0.6), lit(0.0)],
+        [lit(0.48), lit(0.64), lit(0.6)],
+    ];
+    (0..n)
+        .map(|k| {
+            if k % 2 == 0 {
+                core::array::from_fn(|_| core::array::from_fn(|_| mix.special()))
+            } else {
+                let mut m = rotation;
+                for _ in 0..=(k / 2) % 3 {
+                    let i = (mix.next() % 9) as usize;
+                    m[i / 3][i % 3] = mix.special();
+                }
+                m
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn special_values_in_every_slot_of_a_matrix() {
+    for m in special_matrices::<f64>(40_000, 1) {
+        contracts::rotation_matrix_for(m);
+        contracts::inverse_for(m);
+    }
+    for m in special_matrices::<f32>(40_000, 2) {
+        contracts::rotation_matrix_for(m);
+        contracts::inverse_for(m);
+    }
+}
+
+/// Bytes that make the decoders pick special values in every slot: a mode
+/// byte of 1 (special) before each index.
+fn special_bytes(mix: &mut Mix, len: usize) -> Vec<u8> {
+    (0..len)
+        .map(|i| {
+            if i % 2 == 0 {
+                if mix.next().is_multiple_of(5) {
+                    (mix.next() % 256) as u8
+                } else {
+                    1
+                }
+            } else {
+                (mix.next() % 256) as u8
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn special_values_in_every_family() {
+    let mut mix = Mix(3);
+    for (name, family) in FAMILIES {
+        for _ in 0..20_000 {
+            let bytes = special_bytes(&mut mix, 160);
+            if std::panic::catch_unwind(|| family(&bytes)).is_err() {
+                panic!("{name}: contract broken by {bytes:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn random_bytes_in_every_family() {
+    let mut mix = Mix(4);
+    for (name, family) in FAMILIES {
+        for _ in 0..20_000 {
+            let bytes: Vec<u8> = (0..200).map(|_| (mix.next() % 256) as u8).collect();
+            if std::panic::catch_unwind(|| family(&bytes)).is_err() {
+                panic!("{name}: contract broken by {bytes:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_committed_corpus_keeps_every_contract() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/corpus");
+    let mut replayed = 0;
+    for (name, family) in FAMILIES {
+        let Ok(dir) = std::fs::read_dir(root.join(name)) else {
+            continue;
+        };
+        for entry in dir {
+            let path = entry.unwrap().path();
+            let bytes = std::fs::read(&path).unwrap();
+            if std::panic::catch_unwind(|| family(&bytes)).is_err() {
+                panic!("{name}: contract broken by {}", path.display());
+            }
+            replayed += 1;
+        }
+    }
+    println!("replayed {replayed} corpus inputs");
+}
+
+/// The eight results of the bad-input campaign (issue 17) that broke what
+/// the docs promised, each now within its contract.
+mod reproducers {
+    use hassenpflug::{Column, Rotation, RotationMatrixError, Tensor, Transform};
+    use hassenpflug_frames::{Ecef, Geodetic};
+
+    hassenpflug::frame! { S; R; }
+
+    #[test]
+    fn one_a_unit_axis_at_subnormal_angles() {
+        let r = Rotation::<S>::try_from_rows([[1., 1e-320, 1e-320], [0., 1., 0.], [0., 0., 1.]])
+            .unwrap();
+        let (axis, _) = r.axis_angle();
+        assert!(
+            (axis.norm_squared() - 1.0).abs() <= 2.0 * f64::EPSILON,
+            "{axis:?}"
+        );
+        let q =
+            Rotation::<S, f32>::orthonormalize([[1., 1e-45, 1e-45], [0., 1., 0.], [0., 0., 1.]])
+                .unwrap();
+        let (axis, _) = q.axis_angle();
+        assert!(
+            (axis.norm_squared() - 1.0).abs() <= 2.0 * f32::EPSILON,
+            "{axis:?}"
+        );
+    }
+
+    #[test]
+    fn two_and_three_inverses_of_rows_of_any_scales() {
+        let diag = |a: f64, b: f64, c: f64| [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]];
+        let inverse = Tensor::<S, R>::from_rows(diag(1e-160, 1e-160, 1.0)).try_inverse();
+        assert_eq!(inverse.unwrap().to_rows(), diag(1e160, 1e160, 1.0));
+        let inverse = Tensor::<S, R>::from_rows(diag(1e300, 1e300, 1e-10)).try_inverse();
+        assert_eq!(
+            inverse.unwrap().to_rows(),
+            diag(1.0 / 1e300, 1.0 / 1e300, 1e10)
+        );
+    }
+
+    #[test]
+    fn four_and_six_orthonormalize_does_not_depend_on_the_scale() {
+        let diag = |a: f64, b: f64, c: f64| [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]];
+        let unit = Transform::<S, R>::orthonormalize(diag(1.0, 1.0, 1e-30)).unwrap();
+        let small = Transform::<S, R>::orthonormalize(diag(1e-100, 1e-100, 1e-130)).unwrap();
+        assert_eq!(unit, small);
+        assert_eq!(unit, Transform::identity());
+        let f = |a: f32, b: f32, c: f32| [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]];
+        let small = Transform::<S, R, f32>::orthonormalize(f(1e-11, 1e-11, 1e-31)).unwrap();
+        assert_eq!(small, Transform::identity());
+        // Nearly singular f32 matrices of either orientation: the same
+        // answer at every power-of-two scale.
+        for (k, m) in [
+            [[1.0f32, 2.0, 3.0], [2.0, 4.0, 6.000001], [1.0, 0.5, 0.25]],
+            [[1.0, 1.0, 0.0], [1.0, 1.000001, 0.0], [0.0, 0.0, -1e-6]],
+            [[3.0, 1e-7, 2.0], [6.0, 2e-7, 4.0000005], [1.0, 1.0, 1.0]],
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            // The same rotation, or the same refusal (whose determinant, in
+            // f32, underflows at the smaller scales).
+            let kind = |r: Result<Transform<S, R, f32>, RotationMatrixError<f32>>| {
+                r.map(|q| q.to_rows())
+                    .map_err(|e| matches!(e, RotationMatrixError::Degenerate { .. }))
+            };
+            let base = kind(Transform::<S, R, f32>::orthonormalize(m));
+            for e in -120..=120 {
+                let s = 2f32.powi(e / 2) * 2f32.powi(e - e / 2);
+                let scaled = m.map(|r| r.map(|x| x * s));
+                assert_eq!(
+                    kind(Transform::<S, R, f32>::orthonormalize(scaled)),
+                    base,
+                    "matrix {k} at 2^{e}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn five_ill_conditioned_matrices_give_a_rotation() {
+        for m in [
+            [
+                [1e20, 0.0, -1e-20],
+                [1.001e20, 1e-40, -1e-20],
+                [-1e20, -1.0, -1.0],
+            ],
+            [
+                [1e20, 0.0, -1e-10],
+                [1e20 * (1.0 + 1e-9), 1e-20, -1e-10],
+                [-1e20, -1.0, -1.0],
+            ],
+        ] {
+            let q = Transform::<S, R>::orthonormalize(m).unwrap();
+            assert!(Transform::<S, R>::try_from_rows(q.to_rows()).is_ok());
+            // The well-determined direction: the first column, M's own
+            // first column (which dominates M by 10²⁰) normalised.
+            let first = Column::<S>::new(m[0][0], m[1][0], m[2][0])
+                .try_normalize()
+                .unwrap();
+            assert!(
+                (q.column(0) - first).norm() <= 4.0 * f64::EPSILON,
+                "{:?}",
+                q.to_rows()
+            );
+        }
+    }
+
+    /// The polar factor of R₁·diag(1, σ₂, σ₃)·R₂ is R₁·R₂; it is determined
+    /// to about ε/(σ₂ + σ₃) (Higham 2008, "Functions of Matrices", 8.1), and
+    /// orthonormalize keeps within 8 times that.
+    #[test]
+    fn seven_accuracy_within_the_conditioning_of_the_polar_factor() {
+        let r1 = Rotation::<S>::from_axis_angle(Column::new(0.3, -0.5, 0.8), 1.1).unwrap();
+        let r2 = Rotation::<S>::from_axis_angle(Column::new(-0.7, 0.2, 0.4), 2.3).unwrap();
+        let exact = r1 * r2;
+        let mut worst: f64 = 0.0;
+        for e3 in (0..=14).step_by(2) {
+            for e2 in 0..=e3 {
+                let (s2, s3) = (10f64.powi(-e2), 10f64.powi(-e3));
+                let d = Rotation::<S>::from_rows_unchecked([
+                    [1.0, 0.0, 0.0],
+                    [0.0, s2, 0.0],
+                    [0.0, 0.0, s3],
+                ]);
+                let m = (r1 * d * r2).to_rows();
+                let bound = 8.0 * f64::EPSILON * (1.0 + 1.0 / (s2 + s3));
+                match Rotation::<S>::orthonormalize(m) {
+                    Ok(q) => {
+                        let error = q.angle_to(exact);
+                        worst = worst.max(error / bound);
+                        assert!(
+                            error <= bound,
+                            "σ₂ 1e-{e2}, σ₃ 1e-{e3}: {error:e} > {bound:e}"
+                        );
+                    }
+                    // Refused only where det M = σ₂σ₃ is within its rounding.
+                    Err(_) => assert!(s2 * s3 < 1e-14, "σ₂ 1e-{e2}, σ₃ 1e-{e3} refused"),
+                }
+            }
+        }
+        println!("worst error / bound: {worst:.3}");
+    }
+
+    #[test]
+    fn eight_geodetic_latitude_for_a_tiny_z() {
+        let x = Column::<Ecef>::new(20000.0, 0.0, 1.6e-153);
+        let g = Geodetic::from_ecef(x).unwrap();
+        let back = g.to_ecef();
+        assert!(
+            (back - x).norm() <= 8.0 * f64::EPSILON * 6_378_137.0,
+            "{back:?}"
+        );
+        let on_plane = Geodetic::from_ecef(Column::new(20000.0, 0.0, 0.0)).unwrap();
+        assert!((g.latitude() - on_plane.latitude()).abs() <= 1e-15);
+        assert_eq!(g.height(), on_plane.height());
+    }
+}
+
+/// The norm of `EulerParameters::from_rotation_vector` is within 2 ε of 1,
+/// as its docs say, in `f64` and in `f32`, over rotation vectors of
+/// lengths 10⁻³⁰ to 10³⁰.
+#[test]
+fn from_rotation_vector_is_unit_within_two_epsilon() {
+    use hassenpflug::{Column, EulerParameters};
+    hassenpflug::frame! { S; R; }
+    let mut mix = Mix(5);
+    let mut unit = || (mix.next() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+    let (mut worst64, mut worst32) = (0.0f64, 0.0f64);
+    for _ in 0..1_000_000 {
+        let s = 10f64.powf(unit() * 30.0);
+        let u = [unit() * s, unit() * s, unit() * s];
+        let q = EulerParameters::<S, R>::from_rotation_vector(Column::from_array(u)).unwrap();
+        // |q| − 1 from |q|² − 1, which the f64 sum rounds by ε at most.
+        worst64 = worst64.max((q.norm_error() / 2.0).abs() / f64::EPSILON);
+        let v = u.map(|x| x as f32);
+        let q = EulerParameters::<S, R, f32>::from_rotation_vector(Column::from_array(v)).unwrap();
+        let n = q
+            .to_array()
+            .iter()
+            .map(|&x| f64::from(x).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        worst32 = worst32.max((n - 1.0).abs() / f64::from(f32::EPSILON));
+    }
+    println!("max ||q| − 1|: f64 {worst64:.2} ε, f32 {worst32:.2} ε");
+    assert!(worst64 <= 2.0 && worst32 <= 2.0, "{worst64} {worst32}");
+}
