@@ -326,7 +326,7 @@ mod tests {
         let mut y = [Column::<S>::zero(); 16];
         q.rotate_slice(&x, &mut y);
         for (x, y) in x.iter().zip(&y) {
-            assert!((q.rotate(*x) - *y).norm() < 8.0 * f64::EPSILON * x.norm());
+            assert_eq!(q.rotate(*x), *y);
         }
     }
 

@@ -39,7 +39,7 @@ use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform
 /// use core::f64::consts::FRAC_PI_2;
 /// hassenpflug::frame! { pub S = "s"; pub R = "r"; }
 /// let q = EulerParameters::<S, R>::from_axis_angle(Column::e3(), FRAC_PI_2)?;
-/// let x_s = q.rotate(Column::<R>::e1()); // E^s_r · x̄^r, without the matrix
+/// let x_s = q.rotate(Column::<R>::e1()); // E^s_r · x̄^r
 /// assert!((x_s - Column::e2()).norm() < 2.0 * f64::EPSILON);
 /// let e_sr: Transform<S, R> = q.to_transform();
 /// assert!((e_sr * Column::e1() - x_s).norm() < 2.0 * f64::EPSILON);
@@ -284,8 +284,14 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
         Self::from_data(quaternion_kernel::from_matrix_canonical(&e.columns))
     }
 
-    /// E^s_r = I + 2q0 q̃ + 2 q̃·q̃ (4.3), in element form (4.5). Every
-    /// element is within 4 ε of exact for unit parameters.
+    /// E^s_r = I + 2q0 q̃ + 2 q̃·q̃ (4.3) of q/‖q‖, in the homogeneous element
+    /// form of (4.5) over q·q: E_ii = (q0² + q_i² − q_j² − q_k²)/q·q,
+    /// E_ij = 2(q_i q_j ∓ q0 q_k)/q·q. For unit q it is (4.5) as printed;
+    /// for parameters of any norm it is the rotation they stand for, so
+    /// parameters normalised in floating point lose nothing to their last
+    /// bits: every element within 2.5 ε of exact (measured 1.80 ε in `f64`,
+    /// 1.69 ε in `f32`, `tests/accuracy.rs`; SciPy's formulas on the same
+    /// inputs 2.37 ε).
     #[must_use]
     pub fn to_transform(self) -> Transform<S, R, T> {
         Transform::from_data(quaternion_kernel::to_matrix(&self.q))
@@ -316,8 +322,12 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
         Self::from_array_unchecked(quaternion_kernel::canonical(self.q))
     }
 
-    /// E^s_r · x̄^r = x̄^r + 2q0 (q̄ × x̄^r) + 2 q̄ × (q̄ × x̄^r), from the
-    /// parameters directly (the columns of (4.3) applied without the matrix).
+    /// E^s_r · x̄^r: the matrix of [`to_transform`](Self::to_transform)
+    /// applied to x̄^r, each element of the result within 2.5 ε ‖x̄^r‖ of
+    /// exact for parameters of any norm (measured 2.00 ε in `f64`, 2.13 ε
+    /// in `f32`; SciPy's `apply` on the same inputs 2.67 ε). The shorter
+    /// x̄ + 2q0 (q̄ × x̄) + 2 q̄ × (q̄ × x̄) takes q·q = 1 and was within 4 ε
+    /// only (`benches/README.md`, item 20).
     #[must_use]
     pub fn rotate(self, x: Column<R, T>) -> Column<S, T> {
         Column::from_data(quaternion_kernel::rotate(&self.q, &x.components))
@@ -387,10 +397,8 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
 /// Batches, as [`crate::batch`] describes.
 impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// x̄^s_i = E^s_r · x̄^r_i for every column of `input`, with E^s_r formed
-    /// once from the parameters by (4.3) and then applied as a matrix: 15
-    /// flops per column instead of the 30 of [`rotate`](Self::rotate).
-    /// The results agree with `self.rotate(input[i])` to a few ε, not bit
-    /// for bit.
+    /// once from the parameters by (4.3) and then applied as a matrix. Each
+    /// result has the same bits as `self.rotate(input[i])`.
     ///
     /// # Panics
     /// If the two slices differ in length.

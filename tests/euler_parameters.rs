@@ -147,13 +147,14 @@ proptest! {
         prop_assert!(r <= 12.0 * EPS, "{} ε", r / EPS);
     }
 
-    /// (4.5), the element form the crate uses, against (4.3),
-    /// I + 2 q0 q̃ + 2 q̃·q̃, with the crate's tensors: to 4 ε (measured: 0,
-    /// the two round the same products).
+    /// (4.5), the element form the crate uses (homogeneous, over q·q),
+    /// against (4.3), I + 2 q0 q̃ + 2 q̃·q̃, with the crate's tensors (which
+    /// takes q·q = 1): each within a few ε of the exact matrix
+    /// (`tests/accuracy.rs`), so to 6 ε of each other.
     #[test]
     fn element_form_4_5_is_4_3(q in euler_parameters::<S, R>()) {
         let d = max_diff_rows(q.to_transform().to_rows(), matrix_by_4_3(q));
-        prop_assert!(d <= 4.0 * EPS, "{} ε", d / EPS);
+        prop_assert!(d <= 6.0 * EPS, "{} ε", d / EPS);
     }
 
     /// (4.4): E^r_s = E^s_r(q0, −q̄) = (E^s_r)ᵀ. (4.5) forms each pair of
@@ -308,10 +309,10 @@ proptest! {
     }
 
     /// (4.13) against (3.10): the rate of (4.5) along q̇ is Ė^s_r = E^s_r ω̃^r.
-    /// (4.5) is quadratic in q, so the central difference
-    /// [E(q + hq̇) − E(q − hq̇)] / 2h is its derivative exactly, and (4.5)'s
-    /// diagonal, 1 − 2(q_j² + q_k²), differentiates as (4.3)'s because
-    /// q·q̇ = 0 (4.14). To 16 ε |ω| (measured: 4.3 ε).
+    /// `to_transform` is E(q/‖q‖); times q·q it is (4.5)'s homogeneous form,
+    /// quadratic in q, so the central difference
+    /// [(q·q) E(q + hq̇) − (q·q) E(q − hq̇)] / 2h is its derivative exactly,
+    /// which at unit q is Ė because q·q̇ = 0 (4.14). To 16 ε |ω|.
     #[test]
     fn rate_of_the_parameters_is_the_rate_of_the_matrix(q in euler_parameters::<S, R>(), w in omega::<R, R, S>()) {
         let rate = q.derivative_from_turning(w).to_array();
@@ -319,7 +320,8 @@ proptest! {
         let h = 1.0 / size.max(1.0);
         let at = |k: f64| {
             let p: [f64; 4] = core::array::from_fn(|i| q.to_array()[i] + k * h * rate[i]);
-            Params::from_array_unchecked(p).to_transform().to_rows()
+            let square: f64 = p.iter().map(|x| x * x).sum();
+            Params::from_array_unchecked(p).to_transform().to_rows().map(|r| r.map(|x| x * square))
         };
         let (plus, minus) = (at(1.0), at(-1.0));
         let difference: [[f64; 3]; 3] =

@@ -106,22 +106,27 @@ fn unit<T: Scalar>(c: Q4<T>) -> Q4<T> {
     c.map(|x| x / norm)
 }
 
-/// E = I + 2 q0 q̃ + 2 q̃·q̃ (4.3), in the element form (4.5) with the
-/// diagonal 1 − 2(q_j² + q_k²), by columns; the doublings 2q_i formed once
-/// (exact, so the same bits as doubling each product).
+/// E(q/‖q‖) (4.3) in the homogeneous element form of (4.5) over q·q:
+/// E_ii = (q0² + q_i² − q_j² − q_k²)/q·q and E_ij = 2(q_i q_j ∓ q0 q_k)/q·q,
+/// by columns. Exact for parameters of any norm, so that parameters
+/// normalised in floating point (q·q a few ε from 1) lose nothing to it;
+/// for unit q it is (4.5) as the paper prints it. (The other diagonal,
+/// 1 − 2(q_j² + q_k²), equals this only for unit q, and rounds worse.)
+/// The squares are formed once and give q·q too; the doublings 2q_i are
+/// exact.
 #[inline]
 #[must_use]
 pub fn to_matrix<T: Scalar>(q: &Q4<T>) -> M3<T> {
     let [q0, q1, q2, q3] = *q;
-    let one = T::one();
+    let (ww, xx, yy, zz) = (q0 * q0, q1 * q1, q2 * q2, q3 * q3);
+    let c = T::one() / ((ww + xx) + (yy + zz));
     let (d1, d2, d3) = (q1 + q1, q2 + q2, q3 + q3);
-    let (xx, yy, zz) = (q1 * d1, q2 * d2, q3 * d3);
     let (xy, xz, yz) = (q1 * d2, q1 * d3, q2 * d3);
     let (wx, wy, wz) = (q0 * d1, q0 * d2, q0 * d3);
     [
-        [one - (yy + zz), xy + wz, xz - wy],
-        [xy - wz, one - (xx + zz), yz + wx],
-        [xz + wy, yz - wx, one - (xx + yy)],
+        [((ww + xx) - (yy + zz)) * c, (xy + wz) * c, (xz - wy) * c],
+        [(xy - wz) * c, ((ww + yy) - (xx + zz)) * c, (yz + wx) * c],
+        [(xz + wy) * c, (yz - wx) * c, ((ww + zz) - (xx + yy)) * c],
     ]
 }
 
@@ -315,15 +320,14 @@ pub fn hamilton<T: Scalar>(a: &Q4<T>, b: &Q4<T>) -> Q4<T> {
     ]
 }
 
-/// E(q) · x̄ = x̄ + 2q0 (q̄ × x̄) + 2 q̄ × (q̄ × x̄), without the matrix.
+/// E(q/‖q‖) · x̄: [`to_matrix`] applied to x̄, the accurate way for
+/// parameters of any norm (the form x̄ + 2q0 (q̄ × x̄) + 2 q̄ × (q̄ × x̄)
+/// assumes q·q = 1 and costs half; for parameters normalised in `f64` it
+/// was twice as far from the exact rotation, `benches/README.md`).
 #[inline]
 #[must_use]
 pub fn rotate<T: Scalar>(q: &Q4<T>, x: &V3<T>) -> V3<T> {
-    let [q0, q1, q2, q3] = *q;
-    let v = [q1, q2, q3];
-    let two = lit::<T>(2.0);
-    let t = vector::scale(vector::cross(&v, x), two);
-    vector::add(vector::add(*x, vector::scale(t, q0)), vector::cross(&v, &t))
+    super::matrix::mul_vec(&to_matrix(q), x)
 }
 
 /// q0² + q̲·q̄ − 1.

@@ -1,0 +1,372 @@
+//! The accuracy table: every operation's largest error, in multiples of
+//! the scalar's ε, measured against a double-double reference
+//! (`tests/common/reference.rs`, itself checked against mpmath) on random
+//! inputs and on the committed worst cases, for `f64` and `f32` from one
+//! body, each row checked against the bound its docs state. The book's
+//! accuracy page (`docs/src/accuracy.md`) is this table;
+//! `cargo test --release --test accuracy -- --nocapture` prints it.
+//!
+//! Errors are taken against the exact result of the inputs as given: for
+//! Euler parameters, of q/‖q‖ (the rotation they stand for, whatever their
+//! rounding); for a matrix, of its nearest rotation (its polar factor,
+//! computed here in double-double by Newton's iteration).
+
+mod common;
+
+use std::fmt::Write as _;
+
+use common::double_double::Dd;
+use common::reference::{self, DdMat3, DdQuat, SplitMix64};
+use hassenpflug::{Column, EulerParameters, Rotation, Scalar, Transform};
+
+hassenpflug::frame! { S; R; Q; }
+
+/// The scalars measured, with their exact widening to `f64`.
+trait Real: Scalar + core::fmt::Debug {
+    const NAME: &'static str;
+    fn wide(self) -> f64;
+    fn narrow(x: f64) -> Self;
+}
+
+impl Real for f64 {
+    const NAME: &'static str = "f64";
+    fn wide(self) -> f64 {
+        self
+    }
+    fn narrow(x: f64) -> Self {
+        x
+    }
+}
+
+impl Real for f32 {
+    const NAME: &'static str = "f32";
+    fn wide(self) -> f64 {
+        f64::from(self)
+    }
+    fn narrow(x: f64) -> Self {
+        x as f32
+    }
+}
+
+fn eps<T: Real>() -> f64 {
+    T::epsilon().wide()
+}
+
+fn dd<const N: usize, T: Real>(x: [T; N]) -> [Dd; N] {
+    x.map(|v| Dd::from(v.wide()))
+}
+
+/// q / ‖q‖ in double-double.
+fn unit(q: DdQuat) -> DdQuat {
+    let n = (q[0].sqr() + q[1].sqr() + q[2].sqr() + q[3].sqr()).sqrt();
+    q.map(|x| x / n)
+}
+
+/// The Hamilton product a ⊗ b in double-double.
+fn hamilton(a: DdQuat, b: DdQuat) -> DdQuat {
+    let [a0, a1, a2, a3] = a;
+    let [b0, b1, b2, b3] = b;
+    [
+        a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
+        a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+        a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+        a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+    ]
+}
+
+/// The polar factor of `m` in double-double: Newton's iteration
+/// Q ← ½(Q + Q⁻ᵀ), quadratic from a matrix within a few ε of a rotation.
+fn polar(m: [[f64; 3]; 3]) -> DdMat3 {
+    let mut q = m.map(|r| r.map(Dd::from));
+    for _ in 0..4 {
+        let c = |i: usize, j: usize| {
+            let (i1, i2, j1, j2) = ((i + 1) % 3, (i + 2) % 3, (j + 1) % 3, (j + 2) % 3);
+            q[i1][j1] * q[i2][j2] - q[i1][j2] * q[i2][j1]
+        };
+        let det = q[0][0] * c(0, 0) + q[0][1] * c(0, 1) + q[0][2] * c(0, 2);
+        let next: DdMat3 =
+            core::array::from_fn(|i| core::array::from_fn(|j| (q[i][j] + c(i, j) / det) * 0.5));
+        q = next;
+    }
+    q
+}
+
+fn max_diff<const N: usize, T: Real>(got: &[T; N], exact: &[Dd; N]) -> f64 {
+    got.iter()
+        .zip(exact)
+        .map(|(g, e)| (Dd::from(g.wide()) - *e).abs().to_f64())
+        .fold(0.0, f64::max)
+}
+
+fn max_diff_mat<T: Real>(got: &[[T; 3]; 3], exact: &DdMat3) -> f64 {
+    (0..3)
+        .map(|i| max_diff(&got[i], &exact[i]))
+        .fold(0.0, f64::max)
+}
+
+/// A random 4-vector normalised in `T`: Euler parameters as a program has
+/// them, ‖q‖ within a few ε of 1.
+fn parameters<T: Real>(rng: &mut SplitMix64) -> [T; 4] {
+    loop {
+        let q: [T; 4] = core::array::from_fn(|_| T::narrow(rng.uniform(-1.0, 1.0)));
+        if let Ok(p) = EulerParameters::<S, R, T>::normalize(q) {
+            if q.iter().map(|x| x.wide().powi(2)).sum::<f64>() > 0.01 {
+                return p.to_array();
+            }
+        }
+    }
+}
+
+/// SciPy 1.17's `Rotation.as_matrix` on scalar-first parameters, its
+/// formulas re-implemented here (`scipy/spatial/transform/_rotation.pyx`,
+/// `_compute_matrix`, after `from_quat` has divided by the norm): the peer
+/// on the same inputs.
+fn scipy_matrix(q: [f64; 4]) -> [[f64; 3]; 3] {
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    let [w, x, y, z] = q.map(|c| c / n);
+    let (x2, y2, z2, w2) = (x * x, y * y, z * z, w * w);
+    let (xy, zw, xz, yw, yz, xw) = (x * y, z * w, x * z, y * w, y * z, x * w);
+    [
+        [x2 - y2 - z2 + w2, 2.0 * (xy - zw), 2.0 * (xz + yw)],
+        [2.0 * (xy + zw), -x2 + y2 - z2 + w2, 2.0 * (yz - xw)],
+        [2.0 * (xz - yw), 2.0 * (yz + xw), -x2 - y2 + z2 + w2],
+    ]
+}
+
+/// SciPy 1.17's `Rotation.from_matrix` (Markley's method: the largest of
+/// E11, E22, E33 and the trace picks the column), scalar first, its
+/// formulas re-implemented here as [`scipy_matrix`]'s.
+fn scipy_from_matrix(m: [[f64; 3]; 3]) -> [f64; 4] {
+    let trace = m[0][0] + m[1][1] + m[2][2];
+    let decision = [m[0][0], m[1][1], m[2][2], trace];
+    let mut choice = 0;
+    for k in 1..4 {
+        if decision[k] > decision[choice] {
+            choice = k;
+        }
+    }
+    let mut quat = [0.0; 4]; // x, y, z, w
+    if choice != 3 {
+        let (i, j, k) = (choice, (choice + 1) % 3, (choice + 2) % 3);
+        quat[i] = 1.0 - decision[3] + 2.0 * m[i][i];
+        quat[j] = m[j][i] + m[i][j];
+        quat[k] = m[k][i] + m[i][k];
+        quat[3] = m[k][j] - m[j][k];
+    } else {
+        quat[0] = m[2][1] - m[1][2];
+        quat[1] = m[0][2] - m[2][0];
+        quat[2] = m[1][0] - m[0][1];
+        quat[3] = 1.0 + decision[3];
+    }
+    let n = (quat[0] * quat[0] + quat[1] * quat[1] + quat[2] * quat[2] + quat[3] * quat[3]).sqrt();
+    let [x, y, z, w] = quat.map(|c| c / n);
+    [w, x, y, z]
+}
+
+/// SciPy 1.17's `Rotation.apply`: the matrix of [`scipy_matrix`] times x̄.
+fn scipy_apply(q: [f64; 4], x: [f64; 3]) -> [f64; 3] {
+    let m = scipy_matrix(q);
+    core::array::from_fn(|i| m[i][0] * x[0] + m[i][1] * x[1] + m[i][2] * x[2])
+}
+
+/// SciPy 1.17's `Rotation.__mul__`: the Hamilton product of the stored
+/// (normalised) parameters, normalised again.
+fn scipy_compose(q: [f64; 4], p: [f64; 4]) -> [f64; 4] {
+    let unit = |q: [f64; 4]| {
+        let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+        q.map(|c| c / n)
+    };
+    let ([w1, x1, y1, z1], [w2, x2, y2, z2]) = (unit(q), unit(p));
+    // _compose_quat: (w1 v2 + w2 v1 + v1 × v2, w1 w2 − v1 · v2).
+    let v = [
+        w1 * x2 + w2 * x1 + (y1 * z2 - z1 * y2),
+        w1 * y2 + w2 * y1 + (z1 * x2 - x1 * z2),
+        w1 * z2 + w2 * z1 + (x1 * y2 - y1 * x2),
+    ];
+    let w = w1 * w2 - (x1 * x2 + y1 * y2 + z1 * z2);
+    unit([w, v[0], v[1], v[2]])
+}
+
+/// One row of the table: the operation, the largest error measured in ε
+/// for each scalar, and the bound each is checked against.
+struct Row {
+    operation: &'static str,
+    f64: f64,
+    f32: f64,
+    bound: f64,
+    scipy: Option<f64>,
+}
+
+/// The largest error of each measured operation in `T`, in ε of `T`.
+fn measure<T: Real>(cases: usize) -> [f64; 7] {
+    let mut rng = SplitMix64::new(0x5EED_ACC0);
+    let mut worst = [0.0f64; 7];
+    for _ in 0..cases {
+        let q = parameters::<T>(&mut rng);
+        let p = parameters::<T>(&mut rng);
+        let exact_q = unit(dd(q));
+        // 0: E(q) for q normalised in T.
+        let e = EulerParameters::<S, R, T>::from_array_unchecked(q).to_transform();
+        let exact_e = reference::quaternion_to_matrix(exact_q);
+        worst[0] = worst[0].max(max_diff_mat(&e.to_rows(), &exact_e) / eps::<T>());
+        if T::NAME == "f64" {
+            let peer = scipy_matrix(q.map(Real::wide));
+            SCIPY[0].with(|w| w.set(w.get().max(max_diff_mat(&peer, &exact_e) / f64::EPSILON)));
+        }
+        // 1: E(q) · x̄, the error over ‖x̄‖.
+        let x: [T; 3] = core::array::from_fn(|_| T::narrow(rng.uniform(-1.0, 1.0)));
+        let rotated = EulerParameters::<S, R, T>::from_array_unchecked(q)
+            .rotate(Column::from_array(x))
+            .to_array();
+        let xd = dd(x);
+        let exact_x: [Dd; 3] = core::array::from_fn(|i| {
+            exact_e[i][0] * xd[0] + exact_e[i][1] * xd[1] + exact_e[i][2] * xd[2]
+        });
+        let size = x.iter().map(|v| v.wide().powi(2)).sum::<f64>().sqrt();
+        worst[1] = worst[1].max(max_diff(&rotated, &exact_x) / (size * eps::<T>()));
+        if T::NAME == "f64" {
+            let peer = scipy_apply(q.map(Real::wide), x.map(Real::wide));
+            SCIPY[1].with(|w| w.set(w.get().max(max_diff(&peer, &exact_x) / (size * f64::EPSILON))));
+        }
+        // 2: q ⊗ p against the product of the normalised rotations, and
+        // 3: against the exact product of the inputs as given.
+        let product = (EulerParameters::<S, R, T>::from_array_unchecked(q)
+            * EulerParameters::<R, Q, T>::from_array_unchecked(p))
+        .to_array();
+        let exact_product = hamilton(exact_q, unit(dd(p)));
+        worst[2] = worst[2].max(max_diff(&product, &exact_product) / eps::<T>());
+        if T::NAME == "f64" {
+            let peer = scipy_compose(q.map(Real::wide), p.map(Real::wide));
+            SCIPY[2].with(|w| w.set(w.get().max(max_diff(&peer, &exact_product) / f64::EPSILON)));
+        }
+        // 6: the product normalised, as SciPy's is: the difference of the
+        // two rows above is that normalisation.
+        let normalised = EulerParameters::<S, Q, T>::normalize(product).unwrap().to_array();
+        worst[6] = worst[6].max(max_diff(&normalised, &exact_product) / eps::<T>());
+        let exact_of_inputs = hamilton(dd(q), dd(p));
+        worst[3] = worst[3].max(max_diff(&product, &exact_of_inputs) / eps::<T>());
+        // 4: matrix → q → matrix, against the input's polar factor.
+        let rows = e.to_rows();
+        let back = EulerParameters::from_transform(e).to_transform().to_rows();
+        let exact_polar = polar(rows.map(|r| r.map(Real::wide)));
+        worst[4] = worst[4].max(max_diff_mat(&back, &exact_polar) / eps::<T>());
+        if T::NAME == "f64" {
+            let wide = rows.map(|r| r.map(Real::wide));
+            let peer = scipy_matrix(scipy_from_matrix(wide));
+            SCIPY[4].with(|w| w.set(w.get().max(max_diff_mat(&peer, &exact_polar) / f64::EPSILON)));
+        }
+        // 5: R(ā, ϑ) from an axis and an angle in [−π, π].
+        let axis: [T; 3] = core::array::from_fn(|_| T::narrow(rng.uniform(-1.0, 1.0)));
+        let angle = T::narrow(rng.uniform(-std::f64::consts::PI, std::f64::consts::PI));
+        if let Ok(r) = Rotation::<S, T>::from_axis_angle(Column::from_array(axis), angle) {
+            let exact = reference::rodrigues(axis.map(Real::wide), angle.wide());
+            worst[5] = worst[5].max(max_diff_mat(&r.to_rows(), &exact) / eps::<T>());
+        }
+    }
+    worst
+}
+
+/// SciPy's largest error on the same inputs, per row (f64).
+type Worst = std::thread::LocalKey<std::cell::Cell<f64>>;
+
+thread_local! {
+    static SCIPY_0: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
+    static SCIPY_1: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
+    static SCIPY_2: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
+    static SCIPY_4: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
+}
+
+static SCIPY: [&Worst; 5] = [&SCIPY_0, &SCIPY_1, &SCIPY_2, &SCIPY_2, &SCIPY_4];
+
+#[test]
+fn the_accuracy_table() {
+    let cases = if cfg!(debug_assertions) { 20_000 } else { 200_000 };
+    let w64 = measure::<f64>(cases);
+    let w32 = measure::<f32>(cases);
+    let rows = [
+        Row {
+            operation: "E(q), q normalised in the scalar (`to_transform`)",
+            f64: w64[0],
+            f32: w32[0],
+            bound: 2.5,
+            scipy: Some(SCIPY[0].with(|w| w.get())),
+        },
+        Row {
+            operation: "E(q) · x̄, error / ‖x̄‖ (`rotate`)",
+            f64: w64[1],
+            f32: w32[1],
+            bound: 2.5,
+            scipy: Some(SCIPY[1].with(|w| w.get())),
+        },
+        Row {
+            operation: "q ⊗ p, against the product of q/‖q‖ and p/‖p‖",
+            f64: w64[2],
+            f32: w32[2],
+            bound: 2.5,
+            // Not normalised: the exact product of the inputs, whose norm
+            // is theirs; the row below normalises, as SciPy does.
+            scipy: None,
+        },
+        Row {
+            operation: "q ⊗ p normalised after, as SciPy's, against the same",
+            f64: w64[6],
+            f32: w32[6],
+            bound: 1.5,
+            scipy: Some(SCIPY[2].with(|w| w.get())),
+        },
+        Row {
+            operation: "q ⊗ p, against the exact product of q and p",
+            f64: w64[3],
+            f32: w32[3],
+            bound: 1.5,
+            scipy: None,
+        },
+        Row {
+            operation: "matrix → q → matrix, against the polar factor",
+            f64: w64[4],
+            f32: w32[4],
+            bound: 3.0,
+            scipy: Some(SCIPY[4].with(|w| w.get())),
+        },
+        Row {
+            operation: "R̄(ā, ϑ), |ϑ| ≤ π (`Rotation::from_axis_angle`)",
+            f64: w64[5],
+            f32: w32[5],
+            bound: 3.0,
+            scipy: None,
+        },
+    ];
+    let mut table = String::from(
+        "| operation | f64, ε | f32, ε | bound, ε | SciPy's formulas, same inputs, f64, ε |\n|---|---:|---:|---:|---:|\n",
+    );
+    for row in &rows {
+        writeln!(
+            table,
+            "| {} | {:.2} | {:.2} | {:.1} | {} |",
+            row.operation,
+            row.f64,
+            row.f32,
+            row.bound,
+            row.scipy.map_or("–".to_owned(), |x| format!("{x:.2}"))
+        )
+        .unwrap();
+    }
+    println!("{cases} cases each\n\n{table}");
+
+    // At or below the peer on every row it has, on the same inputs.
+    for row in &rows {
+        if let Some(peer) = row.scipy {
+            assert!(row.f64 <= peer, "{}: {} ε against SciPy's {} ε", row.operation, row.f64, peer);
+        }
+    }
+    for row in rows {
+        assert!(
+            row.f64 <= row.bound && row.f32 <= row.bound,
+            "{}: {} ε (f64), {} ε (f32) > {} ε",
+            row.operation,
+            row.f64,
+            row.f32,
+            row.bound
+        );
+    }
+}
