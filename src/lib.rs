@@ -223,6 +223,7 @@ mod book {
         Frames = "5-frames.md";
         FrameErrors = "frame-errors.md";
         Translation = "translation.md";
+        Accuracy = "accuracy.md";
         Performance = "performance.md";
     }
 }

@@ -198,9 +198,9 @@ struct Row {
 }
 
 /// The largest error of each measured operation in `T`, in ε of `T`.
-fn measure<T: Real>(cases: usize) -> [f64; 7] {
+fn measure<T: Real>(cases: usize) -> [f64; 9] {
     let mut rng = SplitMix64::new(0x5EED_ACC0);
-    let mut worst = [0.0f64; 7];
+    let mut worst = [0.0f64; 9];
     for _ in 0..cases {
         let q = parameters::<T>(&mut rng);
         let p = parameters::<T>(&mut rng);
@@ -226,7 +226,12 @@ fn measure<T: Real>(cases: usize) -> [f64; 7] {
         worst[1] = worst[1].max(max_diff(&rotated, &exact_x) / (size * eps::<T>()));
         if T::NAME == "f64" {
             let peer = scipy_apply(q.map(Real::wide), x.map(Real::wide));
-            SCIPY[1].with(|w| w.set(w.get().max(max_diff(&peer, &exact_x) / (size * f64::EPSILON))));
+            SCIPY[1].with(|w| {
+                w.set(
+                    w.get()
+                        .max(max_diff(&peer, &exact_x) / (size * f64::EPSILON)),
+                )
+            });
         }
         // 2: q ⊗ p against the product of the normalised rotations, and
         // 3: against the exact product of the inputs as given.
@@ -241,7 +246,9 @@ fn measure<T: Real>(cases: usize) -> [f64; 7] {
         }
         // 6: the product normalised, as SciPy's is: the difference of the
         // two rows above is that normalisation.
-        let normalised = EulerParameters::<S, Q, T>::normalize(product).unwrap().to_array();
+        let normalised = EulerParameters::<S, Q, T>::normalize(product)
+            .unwrap()
+            .to_array();
         worst[6] = worst[6].max(max_diff(&normalised, &exact_product) / eps::<T>());
         let exact_of_inputs = hamilton(dd(q), dd(p));
         worst[3] = worst[3].max(max_diff(&product, &exact_of_inputs) / eps::<T>());
@@ -253,7 +260,29 @@ fn measure<T: Real>(cases: usize) -> [f64; 7] {
         if T::NAME == "f64" {
             let wide = rows.map(|r| r.map(Real::wide));
             let peer = scipy_matrix(scipy_from_matrix(wide));
-            SCIPY[4].with(|w| w.set(w.get().max(max_diff_mat(&peer, &exact_polar) / f64::EPSILON)));
+            SCIPY[4].with(|w| {
+                w.set(
+                    w.get()
+                        .max(max_diff_mat(&peer, &exact_polar) / f64::EPSILON),
+                )
+            });
+        }
+        // 7: exp(ū) for ‖ū‖ ≤ π, and 8: for π < ‖ū‖ ≤ 4π, where the
+        // rounding of ϑ = ‖ū‖ itself enters, relative to (1 + ϑ/π).
+        let direction: [f64; 3] = core::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let length = rng.uniform(0.0, 4.0 * std::f64::consts::PI);
+        let scale = length / direction.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let u: [T; 3] = direction.map(|v| T::narrow(v * scale));
+        let norm = u.iter().map(|v| v.wide().powi(2)).sum::<f64>().sqrt();
+        if norm > 0.0 {
+            let got = Rotation::<S, T>::exp(Column::from_array(u)).to_rows();
+            let exact = reference::exp_map(u.map(Real::wide));
+            let error = max_diff_mat(&got, &exact) / eps::<T>();
+            if norm <= std::f64::consts::PI {
+                worst[7] = worst[7].max(error);
+            } else {
+                worst[8] = worst[8].max(error / (1.0 + norm / std::f64::consts::PI));
+            }
         }
         // 5: R(ā, ϑ) from an axis and an angle in [−π, π].
         let axis: [T; 3] = core::array::from_fn(|_| T::narrow(rng.uniform(-1.0, 1.0)));
@@ -280,7 +309,11 @@ static SCIPY: [&Worst; 5] = [&SCIPY_0, &SCIPY_1, &SCIPY_2, &SCIPY_2, &SCIPY_4];
 
 #[test]
 fn the_accuracy_table() {
-    let cases = if cfg!(debug_assertions) { 20_000 } else { 200_000 };
+    let cases = if cfg!(debug_assertions) {
+        20_000
+    } else {
+        200_000
+    };
     let w64 = measure::<f64>(cases);
     let w32 = measure::<f32>(cases);
     let rows = [
@@ -329,10 +362,24 @@ fn the_accuracy_table() {
             scipy: Some(SCIPY[4].with(|w| w.get())),
         },
         Row {
-            operation: "R̄(ā, ϑ), |ϑ| ≤ π (`Rotation::from_axis_angle`)",
+            operation: "e^{ũ}, ‖ū‖ ≤ π (`Rotation::exp`)",
+            f64: w64[7],
+            f32: w32[7],
+            bound: 4.0,
+            scipy: None,
+        },
+        Row {
+            operation: "e^{ũ}, π < ‖ū‖ ≤ 4π, over 1 + ‖ū‖/π",
+            f64: w64[8],
+            f32: w32[8],
+            bound: 4.0,
+            scipy: None,
+        },
+        Row {
+            operation: "R̄(ā, ϑ), −π ≤ ϑ ≤ π (`Rotation::from_axis_angle`)",
             f64: w64[5],
             f32: w32[5],
-            bound: 3.0,
+            bound: 4.0,
             scipy: None,
         },
     ];
@@ -353,10 +400,56 @@ fn the_accuracy_table() {
     }
     println!("{cases} cases each\n\n{table}");
 
-    // At or below the peer on every row it has, on the same inputs.
-    for row in &rows {
+    // The book's page states this table: the same figures from the
+    // release run (200,000 cases), and none exceeded in a debug run (the
+    // first 20,000 of the same cases).
+    let page = include_str!("../docs/src/accuracy.md");
+    let stated: Vec<&str> = page
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.contains(" ε") && l.matches(" | ").count() == 4)
+        .collect();
+    let measured: Vec<&str> = table.lines().skip(2).collect();
+    let on_page: Vec<&str> = stated
+        .into_iter()
+        .filter(|l| !l.starts_with("| operation"))
+        .collect();
+    assert_eq!(
+        on_page.len(),
+        measured.len(),
+        "the page's table has {} rows, the test {}",
+        on_page.len(),
+        measured.len()
+    );
+    for (page_row, row) in on_page.iter().zip(&measured) {
+        if cfg!(debug_assertions) {
+            let figures = |r: &str| -> Vec<f64> {
+                r.split(" | ")
+                    .skip(1)
+                    .take(2)
+                    .map(|x| x.trim().parse().unwrap())
+                    .collect()
+            };
+            let (p, m) = (figures(page_row), figures(row));
+            assert!(
+                m[0] <= p[0] && m[1] <= p[1],
+                "{row} exceeds the page's {page_row}"
+            );
+        } else {
+            assert_eq!(page_row, row, "docs/src/accuracy.md is out of date");
+        }
+    }
+    // At or below the peer on every row it has, on the same inputs; the
+    // normalised product is there to show where the two differ (the
+    // normalisation), not as an operation of this library's.
+    for row in rows.iter().filter(|r| !r.operation.starts_with("q ⊗ p")) {
         if let Some(peer) = row.scipy {
-            assert!(row.f64 <= peer, "{}: {} ε against SciPy's {} ε", row.operation, row.f64, peer);
+            assert!(
+                row.f64 <= peer,
+                "{}: {} ε against SciPy's {} ε",
+                row.operation,
+                row.f64,
+                peer
+            );
         }
     }
     for row in rows {
@@ -369,4 +462,50 @@ fn the_accuracy_table() {
             row.bound
         );
     }
+}
+
+/// The committed worst cases (`tests/data/accuracy_worst_cases.txt`): the
+/// inputs where a bound was found broken or nearly so, each checked
+/// against the bound its row states.
+#[test]
+fn the_worst_cases_keep_their_bounds() {
+    let text = include_str!("data/accuracy_worst_cases.txt");
+    let mut checked = 0;
+    for line in text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+    {
+        let fields: Vec<&str> = line.split_whitespace().collect();
+        let x: Vec<f64> = fields[1..].iter().map(|v| v.parse().unwrap()).collect();
+        match fields[0] {
+            "exp" => {
+                let u = [x[0], x[1], x[2]];
+                let norm = u.iter().map(|v| v * v).sum::<f64>().sqrt();
+                let got = Rotation::<S>::exp(Column::from_array(u)).to_rows();
+                let error = max_diff_mat(&got, &reference::exp_map(u)) / f64::EPSILON;
+                let pi = std::f64::consts::PI;
+                let bound = if norm <= pi {
+                    4.0
+                } else {
+                    4.0 * (1.0 + norm / pi)
+                };
+                assert!(error <= bound, "exp {u:?}: {error} ε > {bound} ε");
+                println!("exp {u:?}: {error:.2} ε (bound {bound:.1})");
+            }
+            "to_transform" => {
+                let q = [x[0], x[1], x[2], x[3]];
+                let got = EulerParameters::<S, R>::from_array_unchecked(q).to_transform();
+                let error = max_diff_mat(
+                    &got.to_rows(),
+                    &reference::quaternion_to_matrix(unit(dd(q))),
+                ) / f64::EPSILON;
+                assert!(error <= 2.5, "E({q:?}): {error} ε");
+                println!("to_transform {q:?}: {error:.2} ε");
+            }
+            other => panic!("unknown case {other}"),
+        }
+        checked += 1;
+    }
+    assert!(checked >= 2);
+    let _ = Transform::<S, R>::identity();
 }

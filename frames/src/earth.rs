@@ -84,9 +84,10 @@ pub mod wgs84 {
     /// [`EARTH_ROTATION`](crate::earth::EARTH_ROTATION).
     ///
     /// The rate of the Earth rotation angle ([`rotation_angle`](crate::earth::rotation_angle))
-    /// is 7.292115146706979 × 10⁻⁵ rad/s (IERS 2010); the difference,
-    /// 1.5 × 10⁻¹³ rad/s, is 1.3 × 10⁻⁸ rad a day. The true rate varies
-    /// with the length of day by a few parts in 10⁸.
+    /// is [`ERA_RATE`](crate::earth::ERA_RATE), 7.292115146706979 × 10⁻⁵ rad/s
+    /// (IERS 2010); the difference, 1.467 × 10⁻¹² rad/s, is 1.27 × 10⁻⁷ rad
+    /// a day, 0.81 m a day at the equator. The true rate varies with the
+    /// length of day by a few parts in 10⁸.
     pub const ANGULAR_VELOCITY: f64 = 7.292_115e-5;
 }
 
@@ -105,8 +106,26 @@ pub mod wgs84 {
 /// let v: Velocity<Ecef, Eci> = Velocity::<Ecef, Ecef>::zero().transport(x, EARTH_ROTATION);
 /// assert!((v.to_array()[1] - 465.101).abs() < 1e-3);
 /// ```
+///
+/// Which ω to use: this one, WGS 84's defining constant, wherever WGS 84
+/// products are (the navigation equations of a GNSS receiver, normal
+/// gravity, the GPS interface specification); [`EARTH_ROTATION_ERA`], the
+/// rate of [`rotation_angle`], wherever the angle θ(t) is used too, so
+/// that ω is the derivative of the θ that turns ECEF in ECI: with this
+/// one the two drift apart by 1.27 × 10⁻⁷ rad a day.
 pub const EARTH_ROTATION: AngularVelocity<Ecef, Ecef, Eci> =
     AngularVelocity::new(0.0, 0.0, wgs84::ANGULAR_VELOCITY);
+
+/// The rate of the Earth rotation angle, dθ/dt of [`rotation_angle`]:
+/// 2π × 1.002 737 811 911 354 48 rad per UT1 day (IERS Conventions 2010,
+/// eq. 5.15), 7.292115146706979 × 10⁻⁵ rad/s.
+pub const ERA_RATE: f64 = 7.292_115_146_706_979e-5;
+
+/// ω̄_{ecef,eci}^ecef at the rate of the Earth rotation angle,
+/// (0, 0, [`ERA_RATE`]): the ω consistent with [`rotation_angle`] and
+/// [`eci_from_ecef`]. See [`EARTH_ROTATION`] for which to use.
+pub const EARTH_ROTATION_ERA: AngularVelocity<Ecef, Ecef, Eci> =
+    AngularVelocity::new(0.0, 0.0, ERA_RATE);
 
 /// The Earth rotation angle θ (radians, in [0, 2π)) from UT1 days since
 /// J2000: `ut1_days` = JD(UT1) − 2 451 545.0.

@@ -186,15 +186,15 @@ impl Geodetic {
     /// latitude, and the height is evaluated in double-double arithmetic
     /// (it is stationary in the latitude, so the `f64` direction suffices).
     ///
-    /// Accuracy, measured against mpmath at 60 digits on 1261 points
+    /// Accuracy, measured against mpmath at 60 digits on 1263 points
     /// (`frames/tests/geodetic_reference.rs`: the poles, the equator, the
-    /// antimeridian, the polar axis, random points; heights from −10 km to
-    /// 10⁷ m): the height is within 0.93 nm of the exact value up to 10⁷ m
-    /// (half a unit in the last place of 10⁷ m), and correctly rounded at
-    /// 1197 of the 1261 points, the others less than 10⁻²⁵ m further from
-    /// exact than the correctly rounded value; the latitude within
-    /// 1.9 × 10⁻¹⁶ rad (1.2 units in its last place; the `f64` atan2 rounds
-    /// it), the longitude within a unit in its last place.
+    /// antimeridian, the polar axis, random points, and the worst cases
+    /// found; heights from −10 km to 10⁷ m): the height is within 0.93 nm of
+    /// the exact value up to 10⁷ m (half a unit in the last place of
+    /// 10⁷ m); the latitude within one unit in its last place (measured
+    /// 0.98, 2.17 × 10⁻¹⁶ rad, at (471946.89, −3331922.08, −5461919.77) m;
+    /// 1.19 on `libm`), the longitude within one unit in its last place
+    /// (measured 0.50; 0.95 on `libm`): the `f64` atan2 rounds them.
     ///
     /// Points within about 43 km of the centre, inside the evolute of the
     /// meridian ellipse, have more than one normal through them; the one to

@@ -22,9 +22,9 @@
 //! - the local level at a point: [`Geodetic::ecef_from_ned`],
 //!   [`Geodetic::ecef_from_enu`] and their transposes;
 //! - [`Geodetic`] ↔ ECEF on the WGS 84 ellipsoid: the height within 0.93 nm
-//!   up to 10⁷ m (correctly rounded at 1197 of 1261 reference points, the
-//!   others less than 10⁻²⁵ m further off), the latitude within about a unit
-//!   in its last place;
+//!   up to 10⁷ m (correctly rounded at 1199 of 1263 reference points, the
+//!   others less than 10⁻²⁵ m further off), the latitude and the longitude
+//!   within a unit in their last place;
 //! - the Earth's rotation: [`earth::EARTH_ROTATION`], the angular velocity of
 //!   ECEF relative to ECI, and [`earth::eci_from_ecef`] at an Earth rotation
 //!   angle from [`earth::rotation_angle`].

@@ -98,3 +98,26 @@ fn a_point_fixed_on_the_earth_moves_east_in_eci() {
     // |v| = ω ρ, ρ the distance from the axis: 5000 km × ω = 364.6 m/s.
     assert!((v.norm() - w * 5_000e3).abs() < 1e-9);
 }
+
+/// ERA_RATE is the derivative of rotation_angle, and differs from WGS 84's
+/// ω by 1.467 × 10⁻¹² rad/s (1.27 × 10⁻⁷ rad a day), as the docs say.
+#[test]
+fn era_rate_is_the_rate_of_the_rotation_angle() {
+    use hassenpflug_frames::earth::{rotation_angle, wgs84, EARTH_ROTATION_ERA, ERA_RATE};
+    // Over one UT1 day from a whole day, the angle advances by 2π·0.00273…
+    // modulo whole turns: the rate times 86 400 s, less one turn.
+    let (t0, t1) = (9000.0, 9001.0);
+    let mut advance = rotation_angle(t1) - rotation_angle(t0);
+    if advance < 0.0 {
+        advance += core::f64::consts::TAU;
+    }
+    let per_day = ERA_RATE * 86_400.0 - core::f64::consts::TAU;
+    assert!(
+        (advance - per_day).abs() < 1e-11,
+        "{advance} against {per_day}"
+    );
+    let gap = ERA_RATE - wgs84::ANGULAR_VELOCITY;
+    assert!((gap - 1.467e-12).abs() < 1e-15, "{gap:e}");
+    assert!((gap * 86_400.0 - 1.27e-7).abs() < 1e-9);
+    assert_eq!(EARTH_ROTATION_ERA.to_array(), [0.0, 0.0, ERA_RATE]);
+}

@@ -235,10 +235,11 @@ fn from_ecef_matches_the_reference() {
         excess.value, excess.at
     );
     assert!(lat.value <= 1e-14, "latitude error {:e} rad", lat.value);
-    // The f64 atan2 is within an ulp (std: glibc; no_std: the libm crate),
-    // and the Newton correction adds half an ulp of rounding.
+    // The bounds the docs state: one ulp each with std (measured 0.98 and
+    // 0.50); the libm crate's atan2 rounds a little worse (1.19 and 0.95).
+    let latitude_bound = if cfg!(feature = "std") { 1.0 } else { 1.25 };
     assert!(
-        lat_ulps.value <= 2.0,
+        lat_ulps.value <= latitude_bound,
         "latitude error {} ulp",
         lat_ulps.value
     );

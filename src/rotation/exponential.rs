@@ -13,7 +13,11 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// the identity, a vector of length 10⁻³⁰⁰ gives I + ϑã to the last bit
     /// (a subnormal length to within 2⁻¹⁰⁷⁴, where ϑ/2 rounds), and nothing
     /// divides 0 by 0 or loses digits to 1 − cos ϑ. Every element is within
-    /// 4 ε of the exact rotation.
+    /// 4 ε of the exact rotation for ‖ū‖ ≤ π, and within 4 ε (1 + ‖ū‖/π)
+    /// beyond: there ϑ = ‖ū‖ itself is rounded, by up to half an ulp of ϑ,
+    /// and the elements move with it (measured 2.60 ε and 2.27 ε (1 + ϑ/π)
+    /// in `f64`, `tests/accuracy.rs`; 7.95 ε at ‖ū‖ = 11.35, a worst case
+    /// kept in `tests/data/accuracy_worst_cases.txt`).
     ///
     /// A vector with a NaN or infinite element, or one whose length ϑ
     /// overflows (elements near the largest finite number), gives a matrix

@@ -127,6 +127,12 @@ def radians(deg):
     return f64(mpf(deg) * mpmath.pi / 180)
 
 
+WORST_CASES = [
+    (471946.8875857487, -3331922.0835203025, -5461919.768449746, -1.02),
+    (20000.0, 0.0, 1.6e-153, 1.08),
+]
+
+
 def main():
     lines = [
         "# WGS 84 geodetic <-> ECEF reference for frames/tests/geodetic_reference.rs;",
@@ -170,6 +176,12 @@ def main():
             "I %s %s %s  %s %s %s"
             % (point[0].hex(), point[1].hex(), point[2].hex(), fmt(phi), fmt(lam), fmt(hh))
         )
+    # Worst cases found since (kept so that a bound that stops being true
+    # fails): the latitude 0.998 ulp from exact (issue 18), and a point
+    # inside the evolute with a tiny z (issue 17, once 3 km off).
+    for x, y, z, guess in WORST_CASES:
+        phi, lam, hh = inverse(x, y, z, guess=mpf(guess))
+        lines.append("I %s %s %s  %s %s %s" % (x.hex(), y.hex(), z.hex(), fmt(phi), fmt(lam), fmt(hh)))
     with open(OUT, "w") as out:
         out.write("\n".join(lines) + "\n")
     print("wrote %d records to %s" % (len(lines) - 3, OUT))
