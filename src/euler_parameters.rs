@@ -289,9 +289,9 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// E_ij = 2(q_i q_j ∓ q0 q_k)/q·q. For unit q it is (4.5) as printed;
     /// for parameters of any norm it is the rotation they stand for, so
     /// parameters normalised in floating point lose nothing to their last
-    /// bits: every element within 2.5 ε of exact (measured 1.71 ε in `f64`,
-    /// 1.80 ε in `f32`, `tests/accuracy.rs`; SciPy's formulas on the same
-    /// inputs 2.46 ε).
+    /// bits: every element within 2.5 ε of exact (measured 1.65 ε in `f64`,
+    /// 1.77 ε in `f32`, `tests/accuracy.rs`; SciPy's formulas on the same
+    /// inputs 2.35 ε).
     #[must_use]
     pub fn to_transform(self) -> Transform<S, R, T> {
         Transform::from_data(quaternion_kernel::to_matrix(&self.q))
@@ -323,9 +323,9 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     }
 
     /// E^s_r · x̄^r: the matrix of [`to_transform`](Self::to_transform)
-    /// applied to x̄^r, each element of the result within 2.5 ε ‖x̄^r‖ of
-    /// exact for parameters of any norm (measured 2.10 ε in `f64`, 2.12 ε
-    /// in `f32`; SciPy's `apply` on the same inputs 2.73 ε). The shorter
+    /// applied to x̄^r, each element of the result within 3 ε ‖x̄^r‖ of
+    /// exact for parameters of any norm (measured 2.17 ε in `f64`, 2.23 ε
+    /// in `f32`; SciPy's `apply` on the same inputs 2.79 ε). The shorter
     /// x̄ + 2q0 (q̄ × x̄) + 2 q̄ × (q̄ × x̄) takes q·q = 1 and was within 4 ε
     /// only (`benches/README.md`, item 20).
     #[must_use]

@@ -52,6 +52,21 @@ impl<T> Elements<T> for matrix::M3<T> {
     }
 }
 
+impl<T: fmt::Debug> Data<T> for [[T; 3]; 4] {
+    /// A pose's [E | ō] by columns: printed as its three rows.
+    fn fmt_data(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let rows: [[&T; 4]; 3] = core::array::from_fn(|i| core::array::from_fn(|j| &self[j][i]));
+        fmt::Debug::fmt(&rows, f)
+    }
+}
+
+impl<T> Elements<T> for [[T; 3]; 4] {
+    #[inline]
+    fn elements(&self) -> &[T] {
+        self.as_flattened()
+    }
+}
+
 /// The `approx` comparisons element by element, on slices of any length.
 pub(crate) mod elements {
     pub(crate) fn abs_diff_eq<T>(a: &[T], b: &[T], epsilon: T) -> bool
@@ -358,9 +373,22 @@ macro_rules! left_scalar_mul {
 
 /// The constructors and accessors of a tagged type of three elements in
 /// the base of its first tag: `new`, `from_array`, `to_array`, `as_array`,
-/// `zero`, `is_finite`, and indexing `x[i]`.
+/// `zero` (not with `@no_zero`: a point has an origin instead), `is_finite`,
+/// and indexing `x[i]`.
 macro_rules! three_elements {
     ($ty:ident < $($tag:ident),+ >, $what:literal) => {
+        $crate::impls::three_elements!(@no_zero $ty < $($tag),+ >, $what);
+
+        impl<$($tag,)+ T: $crate::Scalar> $ty<$($tag,)+ T> {
+            #[doc = concat!("The zero ", $what, ".")]
+            #[must_use]
+            #[inline]
+            pub fn zero() -> Self {
+                Self::from_data($crate::kernel::vector::filled(T::zero()))
+            }
+        }
+    };
+    (@no_zero $ty:ident < $($tag:ident),+ >, $what:literal) => {
         impl<$($tag,)+ T> $ty<$($tag,)+ T> {
             #[doc = concat!("The ", $what, " with the elements `x1`, `x2`, `x3`.")]
             #[must_use]
@@ -392,13 +420,6 @@ macro_rules! three_elements {
         }
 
         impl<$($tag,)+ T: $crate::Scalar> $ty<$($tag,)+ T> {
-            #[doc = concat!("The zero ", $what, ".")]
-            #[must_use]
-            #[inline]
-            pub fn zero() -> Self {
-                Self::from_data($crate::kernel::vector::filled(T::zero()))
-            }
-
             /// True when every element is finite (not NaN, not infinite).
             #[must_use]
             #[inline]

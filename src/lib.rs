@@ -61,6 +61,8 @@
 //! | ω̄^r, ω̄^s (3.6), (3.16) | [`AngularVelocity<R, R, S>`](kinematics::AngularVelocity), `AngularVelocity<S, R, S>` | ω of r relative to s |
 //! | Ė^s_r, ω̃^r_r, ω̃^s_s (3.9)–(3.13) | [`TensorRate<S, R, Order1>`](kinematics::TensorRate), `TensorRate<R, R, Order1>`, `TensorRate<S, S, Order1>` | tensors of rate order 1 |
 //! | (q0, q̄) (4.2) | [`EulerParameters<S, R>`] | the unit quaternion of E^s_r |
+//! | r̄^a, a point's position from O_a | [`Point<A>`] | `Point - Point` is a `Column` |
+//! | (E^s_r, r̄^s_{O_r}) | [`Pose<S, R>`] | the placement of frame r in frame s: maps `Point<R>` to `Point<S>` |
 //!
 //! The modules follow the paper: [`vector`], [`tensor`], [`transform`] and
 //! [`rotation`] for sections 1 and 2, [`kinematics`] for section 3,
@@ -172,6 +174,8 @@ mod kernel;
 pub mod kinematics;
 pub mod notation;
 pub mod orthonormal;
+pub mod point;
+pub mod pose;
 pub mod product;
 pub mod rotation;
 pub mod scalar;
@@ -183,6 +187,8 @@ pub use euler_parameters::{EulerParameters, EulerParametersError, EulerParameter
 pub use frame::Frame;
 pub use notation::{Latex, Named, Notation};
 pub use orthonormal::{RotationMatrixError, TOLERANCE_IN_EPSILON};
+pub use point::Point;
+pub use pose::{Pose, PoseError};
 pub use rotation::{AxisAngleError, Rotation};
 pub use scalar::Scalar;
 pub use tensor::Tensor;
@@ -221,6 +227,7 @@ mod book {
         AttitudeGeneral = "4-1-general.md";
         EulerParameters = "4-2-euler-parameters.md";
         Frames = "5-frames.md";
+        PointsAndPoses = "6-points-and-poses.md";
         FrameErrors = "frame-errors.md";
         Translation = "translation.md";
         Accuracy = "accuracy.md";

@@ -161,7 +161,8 @@ impl<A, T: Scalar> Column<A, T> {
 
     /// The norm ‖x̄‖ = √(x̲ · x̄) (1.4b).
     ///
-    /// Correct to a few ulps over the whole range of `T`: elements whose
+    /// Within 1.5 ε relative over the whole range of `T` (measured 1.29 ε
+    /// in `f64`, 1.28 ε in `f32`, `tests/accuracy.rs`): elements whose
     /// squares would overflow or underflow are rescaled first. NaN in, NaN
     /// out; an infinite element gives infinity.
     #[must_use]
@@ -171,6 +172,8 @@ impl<A, T: Scalar> Column<A, T> {
     }
 
     /// The unit column x̄ / ‖x̄‖ in the same base.
+    /// Each element within 2 ε of exact, at any scale (measured 1.07 ε in
+    /// `f64`, 1.15 ε in `f32`, `tests/accuracy.rs`).
     ///
     /// # Errors
     /// [`NormalizeError::NotFinite`] if an element is NaN or infinite,

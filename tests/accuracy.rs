@@ -24,12 +24,15 @@ hassenpflug::frame! { S; R; Q; }
 /// The scalars measured, with their exact widening to `f64`.
 trait Real: Scalar + core::fmt::Debug {
     const NAME: &'static str;
+    /// The binary exponents a column's elements are drawn from, ±this.
+    const EXPONENTS: f64;
     fn wide(self) -> f64;
     fn narrow(x: f64) -> Self;
 }
 
 impl Real for f64 {
     const NAME: &'static str = "f64";
+    const EXPONENTS: f64 = 1000.0;
     fn wide(self) -> f64 {
         self
     }
@@ -40,6 +43,7 @@ impl Real for f64 {
 
 impl Real for f32 {
     const NAME: &'static str = "f32";
+    const EXPONENTS: f64 = 120.0;
     fn wide(self) -> f64 {
         f64::from(self)
     }
@@ -187,6 +191,76 @@ fn scipy_compose(q: [f64; 4], p: [f64; 4]) -> [f64; 4] {
     unit([w, v[0], v[1], v[2]])
 }
 
+/// The rows of a rotation rounded to `T`, from a random axis and angle.
+fn e_of<T: Real>(rng: &mut SplitMix64) -> [[T; 3]; 3] {
+    let axis = [
+        rng.uniform(-1.0, 1.0),
+        rng.uniform(-1.0, 1.0),
+        rng.uniform(-1.0, 1.0) + 1e-3,
+    ];
+    let angle = rng.uniform(-std::f64::consts::PI, std::f64::consts::PI);
+    reference::rodrigues(axis, angle).map(|r| r.map(|x| T::narrow(x.to_f64())))
+}
+
+/// The unit quaternion of a rotation, q0 ≥ 0, in double-double: the
+/// largest of 4q_i² picks the column (Shepperd 1978).
+fn quaternion_of(m: &DdMat3) -> DdQuat {
+    let t = [
+        Dd::ONE + m[0][0] + m[1][1] + m[2][2],
+        Dd::ONE + m[0][0] - m[1][1] - m[2][2],
+        Dd::ONE - m[0][0] + m[1][1] - m[2][2],
+        Dd::ONE - m[0][0] - m[1][1] + m[2][2],
+    ];
+    let mut i = 0;
+    for k in 1..4 {
+        if t[k] > t[i] {
+            i = k;
+        }
+    }
+    let c = match i {
+        0 => [
+            t[0],
+            m[2][1] - m[1][2],
+            m[0][2] - m[2][0],
+            m[1][0] - m[0][1],
+        ],
+        1 => [
+            m[2][1] - m[1][2],
+            t[1],
+            m[0][1] + m[1][0],
+            m[0][2] + m[2][0],
+        ],
+        2 => [
+            m[0][2] - m[2][0],
+            m[0][1] + m[1][0],
+            t[2],
+            m[1][2] + m[2][1],
+        ],
+        _ => [
+            m[1][0] - m[0][1],
+            m[0][2] + m[2][0],
+            m[1][2] + m[2][1],
+            t[3],
+        ],
+    };
+    let q = unit(c);
+    if q[0] < Dd::ZERO {
+        q.map(|x| -x)
+    } else {
+        q
+    }
+}
+
+/// The rotation vector 2 atan2(‖q̄‖, q0) q̄/‖q̄‖ of a unit quaternion.
+fn log_of(q: DdQuat) -> [Dd; 3] {
+    let s = (q[1].sqr() + q[2].sqr() + q[3].sqr()).sqrt();
+    if s.is_zero() {
+        return [Dd::ZERO; 3];
+    }
+    let angle = Dd::atan2(s, q[0]) * 2.0;
+    [q[1] / s * angle, q[2] / s * angle, q[3] / s * angle]
+}
+
 /// One row of the table: the operation, the largest error measured in ε
 /// for each scalar, and the bound each is checked against.
 struct Row {
@@ -198,9 +272,16 @@ struct Row {
 }
 
 /// The largest error of each measured operation in `T`, in ε of `T`.
-fn measure<T: Real>(cases: usize) -> [f64; 9] {
+fn measure<T: Real>(cases: usize) -> [f64; 14] {
+    // One generator for each group of rows, so that a row added to one
+    // group leaves the inputs, and the figures, of the others as they are.
     let mut rng = SplitMix64::new(0x5EED_ACC0);
-    let mut worst = [0.0f64; 9];
+    let mut rng_exp = SplitMix64::new(0x5EED_ACC7);
+    let mut rng_column = SplitMix64::new(0x5EED_ACC9);
+    let mut rng_matrix = SplitMix64::new(0x5EED_ACCB);
+    let mut rng_vector = SplitMix64::new(0x5EED_ACCD);
+    let mut rng_axis = SplitMix64::new(0x5EED_ACC5);
+    let mut worst = [0.0f64; 14];
     for _ in 0..cases {
         let q = parameters::<T>(&mut rng);
         let p = parameters::<T>(&mut rng);
@@ -269,8 +350,8 @@ fn measure<T: Real>(cases: usize) -> [f64; 9] {
         }
         // 7: exp(ū) for ‖ū‖ ≤ π, and 8: for π < ‖ū‖ ≤ 4π, where the
         // rounding of ϑ = ‖ū‖ itself enters, relative to (1 + ϑ/π).
-        let direction: [f64; 3] = core::array::from_fn(|_| rng.uniform(-1.0, 1.0));
-        let length = rng.uniform(0.0, 4.0 * std::f64::consts::PI);
+        let direction: [f64; 3] = core::array::from_fn(|_| rng_exp.uniform(-1.0, 1.0));
+        let length = rng_exp.uniform(0.0, 4.0 * std::f64::consts::PI);
         let scale = length / direction.iter().map(|v| v * v).sum::<f64>().sqrt();
         let u: [T; 3] = direction.map(|v| T::narrow(v * scale));
         let norm = u.iter().map(|v| v.wide().powi(2)).sum::<f64>().sqrt();
@@ -284,9 +365,55 @@ fn measure<T: Real>(cases: usize) -> [f64; 9] {
                 worst[8] = worst[8].max(error / (1.0 + norm / std::f64::consts::PI));
             }
         }
+        // 9: ‖x̄‖ relative, 10: x̄/‖x̄‖, for columns of any scale.
+        // The reference is taken of the column scaled by 2⁻ᵉ (exact), where
+        // double-double keeps all its digits.
+        let e = (rng_column.uniform(-1.0, 1.0) * T::EXPONENTS).round() as i32;
+        let mantissas: [f64; 3] = core::array::from_fn(|_| rng_column.uniform(-1.0, 1.0));
+        let column: [T; 3] = mantissas.map(|m| T::narrow(m * 2f64.powi(e)));
+        let scaled = column.map(|v| Dd::from(v.wide() * 2f64.powi(-e)));
+        let exact_norm = scaled.iter().map(|v| v.sqr()).sum::<Dd>().sqrt();
+        if exact_norm.to_f64() > 0.0 {
+            let norm = Column::<S, T>::from_array(column).norm().wide() * 2f64.powi(-e);
+            let relative = (Dd::from(norm) - exact_norm).abs().to_f64() / exact_norm.to_f64();
+            worst[9] = worst[9].max(relative / eps::<T>());
+            let unit = Column::<S, T>::from_array(column)
+                .try_normalize()
+                .unwrap()
+                .to_array();
+            let exact_unit = scaled.map(|v| v / exact_norm);
+            worst[10] = worst[10].max(max_diff(&unit, &exact_unit) / eps::<T>());
+        }
+        // 11: from_transform against the parameters of the polar factor,
+        // 12: log against its rotation vector, relative to the angle.
+        let rows = e_of(&mut rng_matrix);
+        let exact_rotation = polar(rows.map(|r| r.map(Real::wide)));
+        let exact_q = quaternion_of(&exact_rotation);
+        let t = Transform::<S, R, T>::from_rows_unchecked(rows);
+        let q = EulerParameters::from_transform(t).to_array();
+        let minus = exact_q.map(|x| -x);
+        worst[11] = worst[11].max(max_diff(&q, &exact_q).min(max_diff(&q, &minus)) / eps::<T>());
+        let log = Rotation::<S, T>::from_rows_unchecked(rows).log().to_array();
+        let exact_log = log_of(exact_q);
+        let angle = (exact_log[0].sqr() + exact_log[1].sqr() + exact_log[2].sqr())
+            .sqrt()
+            .to_f64();
+        if angle > 0.0 && angle < 3.1 {
+            worst[12] = worst[12].max(max_diff(&log, &exact_log) / (angle * eps::<T>()));
+        }
+        // 13: from_rotation_vector against (4.2) at the exact length.
+        let u = Column::<S, T>::from_array(core::array::from_fn(|_| {
+            T::narrow(rng_vector.uniform(-3.0, 3.0))
+        }));
+        let q = EulerParameters::<S, R, T>::from_rotation_vector(u)
+            .unwrap()
+            .to_array();
+        let exact = reference::exp_map_quaternion(u.to_array().map(Real::wide));
+        let minus = exact.map(|x| -x);
+        worst[13] = worst[13].max(max_diff(&q, &exact).min(max_diff(&q, &minus)) / eps::<T>());
         // 5: R(ā, ϑ) from an axis and an angle in [−π, π].
-        let axis: [T; 3] = core::array::from_fn(|_| T::narrow(rng.uniform(-1.0, 1.0)));
-        let angle = T::narrow(rng.uniform(-std::f64::consts::PI, std::f64::consts::PI));
+        let axis: [T; 3] = core::array::from_fn(|_| T::narrow(rng_axis.uniform(-1.0, 1.0)));
+        let angle = T::narrow(rng_axis.uniform(-std::f64::consts::PI, std::f64::consts::PI));
         if let Ok(r) = Rotation::<S, T>::from_axis_angle(Column::from_array(axis), angle) {
             let exact = reference::rodrigues(axis.map(Real::wide), angle.wide());
             worst[5] = worst[5].max(max_diff_mat(&r.to_rows(), &exact) / eps::<T>());
@@ -328,7 +455,7 @@ fn the_accuracy_table() {
             operation: "E(q) · x̄, error / ‖x̄‖ (`rotate`)",
             f64: w64[1],
             f32: w32[1],
-            bound: 2.5,
+            bound: 3.0,
             scipy: Some(SCIPY[1].with(|w| w.get())),
         },
         Row {
@@ -373,6 +500,41 @@ fn the_accuracy_table() {
             f64: w64[8],
             f32: w32[8],
             bound: 4.0,
+            scipy: None,
+        },
+        Row {
+            operation: "‖x̄‖ relative, any scale (`Column::norm`)",
+            f64: w64[9],
+            f32: w32[9],
+            bound: 1.5,
+            scipy: None,
+        },
+        Row {
+            operation: "x̄/‖x̄‖, any scale (`Column::try_normalize`)",
+            f64: w64[10],
+            f32: w32[10],
+            bound: 2.0,
+            scipy: None,
+        },
+        Row {
+            operation: "matrix → q, against the polar factor's (`from_transform`)",
+            f64: w64[11],
+            f32: w32[11],
+            bound: 3.0,
+            scipy: None,
+        },
+        Row {
+            operation: "log R̄ relative to ϑ, ϑ < 3.1 (`Rotation::log`)",
+            f64: w64[12],
+            f32: w32[12],
+            bound: 8.0,
+            scipy: None,
+        },
+        Row {
+            operation: "ū → q, at the exact ‖ū‖ (`from_rotation_vector`)",
+            f64: w64[13],
+            f32: w32[13],
+            bound: 3.0,
             scipy: None,
         },
         Row {

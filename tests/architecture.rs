@@ -13,7 +13,7 @@ fn layer_of_module(module: &str) -> Option<usize> {
         "kernel" => 0,
         "frame" | "scalar" | "notation" | "impls" => 1,
         "vector" | "tensor" | "transform" | "rotation" | "euler_parameters" | "kinematics"
-        | "batch" | "orthonormal" => 2,
+        | "batch" | "orthonormal" | "point" | "pose" => 2,
         "product" => 3,
         "attitude" => 4,
         _ => return None,
@@ -32,6 +32,8 @@ fn module_of_root_item(item: &str) -> Option<&'static str> {
         "Scalar" => "scalar",
         "Notation" | "Latex" | "Named" => "notation",
         "RotationMatrixError" | "TOLERANCE_IN_EPSILON" => "orthonormal",
+        "Point" => "point",
+        "Pose" | "PoseError" => "pose",
         _ => return None,
     })
 }

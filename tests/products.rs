@@ -11,7 +11,7 @@ use hassenpflug::kinematics::{
     Acceleration, AngularAcceleration, AngularVelocity, Derivative, Order0, Order1, Order2,
     TensorRate, TimeStep, Velocity,
 };
-use hassenpflug::{Column, EulerParameters, Rotation, Row, Tensor, Transform};
+use hassenpflug::{Column, EulerParameters, Point, Pose, Rotation, Row, Tensor, Transform};
 
 hassenpflug::frame! { A = "a"; B = "b"; C = "c"; P = "p"; Q = "q"; }
 
@@ -141,6 +141,42 @@ fn rows() -> Vec<(&'static str, &'static str, fn())> {
                     assert!((got[i][j] - want[i][j]).abs() <= 8.0 * f64::EPSILON);
                 }
             }
+        }),
+        ("Point<A>", "- Point<A>", || {
+            let r: Column<A> = Point::<A>::from_array(X) - Point::<A>::from_array(Y);
+            assert_eq!(r.to_array(), core::array::from_fn(|i| X[i] - Y[i]));
+        }),
+        ("Point<A>", "± Column<A>", || {
+            let (p, x) = (Point::<A>::from_array(X), Column::<A>::from_array(Y));
+            let (plus, minus, left): (Point<A>, Point<A>, Point<A>) = (p + x, p - x, x + p);
+            let sum: [f64; 3] = core::array::from_fn(|i| X[i] + Y[i]);
+            assert_eq!(plus.to_array(), sum);
+            assert_eq!(left.to_array(), sum);
+            assert_eq!(minus.to_array(), core::array::from_fn(|i| X[i] - Y[i]));
+        }),
+        ("Pose<S, R>", "Point<R>", || {
+            let e = e::<A, B>(1);
+            let pose = Pose::new(e, Point::<A>::from_array(Y));
+            let r: Point<A> = pose * Point::<B>::from_array(X);
+            let m = mat_vec(e.to_rows(), X);
+            assert_eq!(r.to_array(), core::array::from_fn(|i| m[i] + Y[i]));
+        }),
+        ("Pose<S, R>", "Column<R>", || {
+            let e = e::<A, B>(1);
+            let pose = Pose::new(e, Point::<A>::from_array(Y));
+            let r: Column<A> = pose * Column::<B>::from_array(X);
+            assert_eq!(r.to_array(), mat_vec(e.to_rows(), X));
+        }),
+        ("Pose<S, R>", "Pose<R, Q>", || {
+            let (e1, e2) = (e::<A, B>(1), e::<B, C>(2));
+            let (p1, p2) = (
+                Pose::new(e1, Point::from_array(X)),
+                Pose::new(e2, Point::from_array(Y)),
+            );
+            let r: Pose<A, C> = p1 * p2;
+            assert_eq!(r.transform().to_rows(), mat_mat(e1.to_rows(), e2.to_rows()));
+            let m = mat_vec(e1.to_rows(), Y);
+            assert_eq!(r.origin().to_array(), core::array::from_fn(|i| m[i] + X[i]));
         }),
         ("Column<A>", "T", || {
             let r: Column<A> = Column::<A>::from_array(X) * K;

@@ -21,6 +21,7 @@ pub mod eigen;
 pub mod kinematics;
 pub mod matrix;
 pub mod orthonormal;
+pub mod pose;
 pub mod quaternion;
 pub mod rotation;
 pub mod scalar;

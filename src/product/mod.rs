@@ -2,7 +2,7 @@
 //! adjacent indices contract, with the result type the notation gives.
 //! Every product between two types of this crate is here, and nowhere
 //! else: [`algebra`](self) for sections 1, 2 and 4, `kinematics` for
-//! section 3. Every other pairing is a compile error that names both types.
+//! section 3, `pose` for points and poses. Every other pairing is a compile error that names both types.
 //!
 //! `T` is the scalar; `N` a derivative's order, `N − 1` and `N + 1` its
 //! neighbours (`Order0` … `Order4`).
@@ -25,6 +25,11 @@
 //! | `Rotation<A>` | `Tensor<A, B>` | `Tensor<A, B>` | R^s_s · X^s_b |
 //! | `Tensor<A, B>` | `Rotation<B>` | `Tensor<A, B>` | X^a_s · R^s_s |
 //! | `EulerParameters<A, B>` | `EulerParameters<B, C>` | `EulerParameters<A, C>` | q_sr ⊗ q_rq = q_sq, E(q_sr ⊗ q_rq) = E^s_r · E^r_q (4.3) |
+//! | `Point<A>` | `- Point<A>` | `Column<A>` | r̄^a − p̄^a, a displacement |
+//! | `Point<A>` | `± Column<A>` | `Point<A>` | r̄^a ± x̄^a (and `Column<A> + Point<A>`) |
+//! | `Pose<S, R>` | `Point<R>` | `Point<S>` | r̄^s = E^s_r r̄^r + r̄^s_{O_r} |
+//! | `Pose<S, R>` | `Column<R>` | `Column<S>` | x̄^s = E^s_r x̄^r: vectors turn, they do not move |
+//! | `Pose<S, R>` | `Pose<R, Q>` | `Pose<S, Q>` | (E^s_r E^r_q, E^s_r r̄^r_{O_q} + r̄^s_{O_r}) |
 //! | `Column<A>` | `T` | `Column<A>` | x̄^a k |
 //! | `Row<A>` | `T` | `Row<A>` | x̲_a k |
 //! | `Tensor<A, B>` | `T` | `Tensor<A, B>` | X^a_b k |
@@ -55,3 +60,4 @@
 
 mod algebra;
 mod kinematics;
+mod pose;

@@ -15,7 +15,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// divides 0 by 0 or loses digits to 1 − cos ϑ. Every element is within
     /// 4 ε of the exact rotation for ‖ū‖ ≤ π, and within 4 ε (1 + ‖ū‖/π)
     /// beyond: there ϑ = ‖ū‖ itself is rounded, by up to half an ulp of ϑ,
-    /// and the elements move with it (measured 2.60 ε and 2.27 ε (1 + ϑ/π)
+    /// and the elements move with it (measured 2.73 ε and 2.13 ε (1 + ϑ/π)
     /// in `f64`, `tests/accuracy.rs`; 7.95 ε at ‖ū‖ = 11.35, a worst case
     /// kept in `tests/data/accuracy_worst_cases.txt`).
     ///

@@ -123,26 +123,7 @@ impl<'a> Bytes<'a> {
 
     /// A rotation's rows from a quaternion of four bytes pairs.
     pub fn rotation_rows(&mut self) -> [[f64; 3]; 3] {
-        let q = [self.unit(), self.unit(), self.unit(), self.unit() + 1e-3];
-        let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let [w, x, y, z] = q.map(|c| c / n);
-        [
-            [
-                1.0 - 2.0 * (y * y + z * z),
-                2.0 * (x * y - w * z),
-                2.0 * (x * z + w * y),
-            ],
-            [
-                2.0 * (x * y + w * z),
-                1.0 - 2.0 * (x * x + z * z),
-                2.0 * (y * z - w * x),
-            ],
-            [
-                2.0 * (x * z - w * y),
-                2.0 * (y * z + w * x),
-                1.0 - 2.0 * (x * x + y * y),
-            ],
-        ]
+        quaternion_rows([self.unit(), self.unit(), self.unit(), self.unit() + 1e-3])
     }
 
     /// A matrix, by a mode byte: raw or special elements; a rotation with
@@ -210,6 +191,30 @@ impl<'a> Bytes<'a> {
             rows.map(|row| row.map(|x| x * two.powi(power / 2) * two.powi(power - power / 2)))
         }
     }
+}
+
+/// The rows of the rotation by the unit quaternion q/|q|, q = (w, x, y, z),
+/// by the standard formula: a proper rotation.
+pub fn quaternion_rows(q: [f64; 4]) -> [[f64; 3]; 3] {
+    let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
+    let [w, x, y, z] = q.map(|c| c / n);
+    [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ]
 }
 
 /// An `f64` in `T`.

@@ -71,28 +71,7 @@ pub fn quaternion() -> impl Strategy<Value = [f64; 4]> {
     })
 }
 
-/// The rows of the rotation of a unit quaternion, by (4.5) in f64.
-pub fn quaternion_rows(q: [f64; 4]) -> [[f64; 3]; 3] {
-    let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
-    let [w, x, y, z] = q.map(|c| c / n);
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
+pub use super::contracts::quaternion_rows;
 
 /// The rows of a random rotation.
 pub fn rotation_rows() -> impl Strategy<Value = [[f64; 3]; 3]> {
