@@ -188,7 +188,7 @@ pub use frame::Frame;
 pub use notation::{Latex, Named, Notation};
 pub use orthonormal::{RotationMatrixError, TOLERANCE_IN_EPSILON};
 pub use point::Point;
-pub use pose::{Pose, PoseError};
+pub use pose::{Pose, PoseError, RigidMotion};
 pub use rotation::{AxisAngleError, Rotation};
 pub use scalar::Scalar;
 pub use tensor::Tensor;

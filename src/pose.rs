@@ -298,3 +298,123 @@ impl<S: Frame, R: Frame, T: fmt::Display> Notation for Pose<S, R, T> {
         crate::notation::write_latex_matrix(f, &rows)
     }
 }
+
+/// An active rigid motion D = (R̄, t̄) within frame s: it moves a point to
+/// R̄ · r̄^s + t̄ (first the rotation about s's origin, then the
+/// translation) and turns a vector by R̄. It is to [`Pose`] what
+/// [`Rotation`] is to [`Transform`]: where frame r is frame s moved by D
+/// (its axes turned by R̄, its origin taken to t̄), the pose of r in s has
+/// the same numbers, X^s_r = (E^s_r, r̄^s_{O_r}) = (R̄, t̄), and
+/// [`Pose::from_motion`] and [`Pose::to_motion`] are the only, explicit,
+/// bridge.
+///
+/// Motions compose as rotations do, right to left: D₂ · D₁ applies D₁
+/// first, (R̄₂, t̄₂)·(R̄₁, t̄₁) = (R̄₂R̄₁, R̄₂t̄₁ + t̄₂).
+///
+/// ```
+/// use core::f64::consts::FRAC_PI_2;
+/// use hassenpflug::{Column, Point, Pose, Rotation};
+/// use hassenpflug::pose::RigidMotion;
+/// hassenpflug::frame! { pub S = "s"; pub R = "r"; }
+/// let turn = RigidMotion::<S>::from_rotation(Rotation::about_e3(FRAC_PI_2));
+/// let step = RigidMotion::<S>::from_translation(Column::new(1.0, 0.0, 0.0));
+/// let p = Point::<S>::new(1.0, 0.0, 0.0);
+/// // First the turn, then the step: (0, 1, 0) + (1, 0, 0).
+/// assert!(((step * turn) * p - Point::new(1.0, 1.0, 0.0)).norm() < 1e-15);
+/// // The frame r that s becomes under the motion has the same numbers.
+/// let x_sr: Pose<S, R> = Pose::from_motion(step * turn);
+/// assert!((x_sr * Point::<R>::new(1.0, 0.0, 0.0) - (step * turn) * p).norm() < 1e-15);
+/// ```
+pub struct RigidMotion<S, T = f64> {
+    /// [R̄ | t̄] by columns.
+    pub(crate) data: [[T; 3]; 4],
+    pub(crate) tags: crate::frame::Tags<S>,
+}
+
+tagged!(RigidMotion<S>, data: [[T; 3]; 4]);
+
+impl<S, T: Copy> RigidMotion<S, T> {
+    #[inline]
+    pub(crate) fn parts(&self) -> ([[T; 3]; 3], [T; 3]) {
+        let [c0, c1, c2, t] = self.data;
+        ([c0, c1, c2], t)
+    }
+
+    #[inline]
+    pub(crate) fn from_parts(r: [[T; 3]; 3], t: [T; 3]) -> Self {
+        let [c0, c1, c2] = r;
+        Self::from_data([c0, c1, c2, t])
+    }
+}
+
+impl<S, T: Scalar> RigidMotion<S, T> {
+    /// (R̄, t̄): the rotation about s's origin, then the translation.
+    #[must_use]
+    #[inline]
+    pub fn new(rotation: Rotation<S, T>, translation: crate::Column<S, T>) -> Self {
+        Self::from_parts(rotation.columns, translation.components)
+    }
+
+    /// (R̄, 0̄).
+    #[must_use]
+    #[inline]
+    pub fn from_rotation(rotation: Rotation<S, T>) -> Self {
+        Self::from_parts(rotation.columns, vector::filled(T::zero()))
+    }
+
+    /// (I, t̄).
+    #[must_use]
+    #[inline]
+    pub fn from_translation(translation: crate::Column<S, T>) -> Self {
+        Self::from_parts(matrix::identity(), translation.components)
+    }
+
+    /// (I, 0̄): nothing moves.
+    #[must_use]
+    #[inline]
+    pub fn identity() -> Self {
+        Self::from_parts(matrix::identity(), vector::filled(T::zero()))
+    }
+
+    /// R̄.
+    #[must_use]
+    #[inline]
+    pub fn rotation(self) -> Rotation<S, T> {
+        Rotation::from_data(self.parts().0)
+    }
+
+    /// t̄, where the motion takes s's origin.
+    #[must_use]
+    #[inline]
+    pub fn translation(self) -> crate::Column<S, T> {
+        crate::Column::from_data(self.parts().1)
+    }
+
+    /// The motion that undoes this one, (R̄ᵀ, −R̄ᵀ t̄).
+    #[must_use]
+    #[inline]
+    pub fn inverse(self) -> Self {
+        let (r, t) = self.parts();
+        let (r, t) = kernel::inverse(&r, &t);
+        Self::from_parts(r, t)
+    }
+}
+
+impl<S, R, T: Scalar> Pose<S, R, T> {
+    /// X^s_r = (R̄, t̄): the pose of the frame r that frame s becomes under
+    /// the motion D = (R̄, t̄), its axes turned by R̄ and its origin taken to
+    /// t̄. The same numbers, as E^s_r = R̄ (1.21) for rotations.
+    #[must_use]
+    #[inline]
+    pub fn from_motion(motion: RigidMotion<S, T>) -> Self {
+        Self::from_data(motion.data)
+    }
+
+    /// The motion that takes frame s to frame r, the inverse of
+    /// [`from_motion`](Self::from_motion).
+    #[must_use]
+    #[inline]
+    pub fn to_motion(self) -> RigidMotion<S, T> {
+        RigidMotion::from_data(self.data)
+    }
+}

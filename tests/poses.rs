@@ -168,3 +168,31 @@ fn points_and_displacements() {
         "X^s_r = [[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3]]"
     );
 }
+
+/// The active motion and the passive pose have the same numbers where
+/// frame r is frame s moved by the motion: X^s_r r̄^r = D r̄^s for the same
+/// components, and the conversion is the identity on the numbers.
+#[test]
+fn a_motion_and_the_pose_it_makes_have_the_same_numbers() {
+    use hassenpflug::RigidMotion;
+    let turn = RigidMotion::<S>::from_rotation(Rotation::about_e1(0.7));
+    let step = RigidMotion::<S>::from_translation(Column::new(1.0, -2.0, 0.5));
+    let d = step * turn;
+    let x: Pose<S, R> = Pose::from_motion(d);
+    let p = [0.3, 0.4, -1.2];
+    assert_eq!(
+        (x * Point::<R>::from_array(p)).to_array(),
+        (d * Point::<S>::from_array(p)).to_array()
+    );
+    assert_eq!(x.to_motion(), d);
+    assert_eq!(
+        x.to_homogeneous(),
+        Pose::<S, R>::from_motion(d).to_homogeneous()
+    );
+    // Right to left: first the turn about s's origin, then the step.
+    let moved = d * Point::<S>::new(0.0, 1.0, 0.0);
+    let (s, c) = 0.7f64.sin_cos();
+    assert_eq!(moved.to_array(), [1.0, c - 2.0, s + 0.5]);
+    // And undone.
+    assert!((d.inverse() * moved - Point::new(0.0, 1.0, 0.0)).norm() <= 4.0 * EPS);
+}

@@ -11,7 +11,9 @@ use hassenpflug::kinematics::{
     Acceleration, AngularAcceleration, AngularVelocity, Derivative, Order0, Order1, Order2,
     TensorRate, TimeStep, Velocity,
 };
-use hassenpflug::{Column, EulerParameters, Point, Pose, Rotation, Row, Tensor, Transform};
+use hassenpflug::{
+    Column, EulerParameters, Point, Pose, RigidMotion, Rotation, Row, Tensor, Transform,
+};
 
 hassenpflug::frame! { A = "a"; B = "b"; C = "c"; P = "p"; Q = "q"; }
 
@@ -177,6 +179,33 @@ fn rows() -> Vec<(&'static str, &'static str, fn())> {
             assert_eq!(r.transform().to_rows(), mat_mat(e1.to_rows(), e2.to_rows()));
             let m = mat_vec(e1.to_rows(), Y);
             assert_eq!(r.origin().to_array(), core::array::from_fn(|i| m[i] + X[i]));
+        }),
+        ("RigidMotion<S>", "Point<S>", || {
+            let r = e::<A, B>(1).to_rotation();
+            let d = RigidMotion::new(r, Column::<A>::from_array(Y));
+            let p: Point<A> = d * Point::<A>::from_array(X);
+            let m = mat_vec(r.to_rows(), X);
+            assert_eq!(p.to_array(), core::array::from_fn(|i| m[i] + Y[i]));
+        }),
+        ("RigidMotion<S>", "Column<S>", || {
+            let r = e::<A, B>(1).to_rotation();
+            let d = RigidMotion::new(r, Column::<A>::from_array(Y));
+            let x: Column<A> = d * Column::<A>::from_array(X);
+            assert_eq!(x.to_array(), mat_vec(r.to_rows(), X));
+        }),
+        ("RigidMotion<S>", "RigidMotion<S>", || {
+            let (r2, r1) = (e::<A, B>(1).to_rotation(), e::<A, B>(2).to_rotation());
+            let (d2, d1) = (
+                RigidMotion::new(r2, Column::<A>::from_array(X)),
+                RigidMotion::new(r1, Column::<A>::from_array(Y)),
+            );
+            let d: RigidMotion<A> = d2 * d1;
+            assert_eq!(d.rotation().to_rows(), mat_mat(r2.to_rows(), r1.to_rows()));
+            let m = mat_vec(r2.to_rows(), Y);
+            assert_eq!(
+                d.translation().to_array(),
+                core::array::from_fn(|i| m[i] + X[i])
+            );
         }),
         ("Column<A>", "T", || {
             let r: Column<A> = Column::<A>::from_array(X) * K;

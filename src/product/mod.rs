@@ -30,6 +30,9 @@
 //! | `Pose<S, R>` | `Point<R>` | `Point<S>` | r̄^s = E^s_r r̄^r + r̄^s_{O_r} |
 //! | `Pose<S, R>` | `Column<R>` | `Column<S>` | x̄^s = E^s_r x̄^r: vectors turn, they do not move |
 //! | `Pose<S, R>` | `Pose<R, Q>` | `Pose<S, Q>` | (E^s_r E^r_q, E^s_r r̄^r_{O_q} + r̄^s_{O_r}) |
+//! | `RigidMotion<S>` | `Point<S>` | `Point<S>` | R̄ r̄^s + t̄, a point moved within s |
+//! | `RigidMotion<S>` | `Column<S>` | `Column<S>` | R̄ x̄^s |
+//! | `RigidMotion<S>` | `RigidMotion<S>` | `RigidMotion<S>` | D₂ · D₁, first D₁ |
 //! | `Column<A>` | `T` | `Column<A>` | x̄^a k |
 //! | `Row<A>` | `T` | `Row<A>` | x̲_a k |
 //! | `Tensor<A, B>` | `T` | `Tensor<A, B>` | X^a_b k |

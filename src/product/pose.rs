@@ -76,3 +76,36 @@ impl<S, R, Q, T: Scalar> Mul<Pose<R, Q, T>> for Pose<S, R, T> {
         Pose::from_parts(e, o)
     }
 }
+
+/// D · r̄^s = R̄ r̄^s + t̄: a point moved within frame s.
+impl<S, T: Scalar> Mul<Point<S, T>> for crate::pose::RigidMotion<S, T> {
+    type Output = Point<S, T>;
+    #[inline]
+    fn mul(self, p: Point<S, T>) -> Point<S, T> {
+        let (r, t) = self.parts();
+        Point::from_data(kernel::apply(&r, &t, &p.components))
+    }
+}
+
+/// D · x̄^s = R̄ x̄^s: a vector turned, not moved.
+impl<S, T: Scalar> Mul<Column<S, T>> for crate::pose::RigidMotion<S, T> {
+    type Output = Column<S, T>;
+    #[inline]
+    fn mul(self, x: Column<S, T>) -> Column<S, T> {
+        Column::from_data(crate::kernel::matrix::mul_vec(
+            &self.parts().0,
+            &x.components,
+        ))
+    }
+}
+
+/// D₂ · D₁: first D₁, then D₂, (R̄₂R̄₁, R̄₂t̄₁ + t̄₂).
+impl<S, T: Scalar> Mul for crate::pose::RigidMotion<S, T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, first: Self) -> Self {
+        let ((r2, t2), (r1, t1)) = (self.parts(), first.parts());
+        let (r, t) = kernel::compose((&r2, &t2), (&r1, &t1));
+        Self::from_parts(r, t)
+    }
+}

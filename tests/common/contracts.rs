@@ -822,6 +822,80 @@ impl<T: Real> FromRotation<T> for EulerParameters<S, R, T> {
     }
 }
 
+/// `Pose::try_from_homogeneous`, the round trip, and `interpolate`.
+pub fn pose(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    pose_for::<f64>(&mut b);
+    pose_for::<f32>(&mut b);
+}
+
+fn pose_for<T: Real>(b: &mut Bytes) {
+    use hassenpflug::{Point, Pose, PoseError};
+    let block = b.matrix::<T>();
+    let origin = b.column::<T>();
+    let bottom: [T; 4] = match b.u8() % 4 {
+        0 => [b.scalar(), b.scalar(), b.scalar(), b.scalar()],
+        _ => [T::zero(), T::zero(), T::zero(), T::one()],
+    };
+    let rows: [[T; 4]; 4] = core::array::from_fn(|i| {
+        if i == 3 {
+            bottom
+        } else {
+            [block[i][0], block[i][1], block[i][2], origin[i]]
+        }
+    });
+    let first_not_finite = (0..16)
+        .map(|k| (k / 4, k % 4))
+        .find(|&(i, j)| !rows[i][j].is_finite());
+    match Pose::<S, R, T>::try_from_homogeneous(rows) {
+        Ok(x) => {
+            assert_eq!(x.to_homogeneous(), rows, "round trip");
+            assert!(is_rotation(&block, 1.0), "{block:?}");
+            assert!(x.is_finite());
+        }
+        Err(PoseError::NotFinite { row, column }) => {
+            assert_eq!(first_not_finite, Some((row, column)));
+        }
+        Err(PoseError::BottomRow { deviation }) => {
+            assert!(first_not_finite.is_none());
+            let want = [T::zero(), T::zero(), T::zero(), T::one()];
+            let d = bottom
+                .iter()
+                .zip(want)
+                .fold(T::zero(), |d, (x, w)| d.max((*x - w).abs()));
+            assert_eq!(f(deviation), f(d));
+            assert!(deviation > T::zero());
+        }
+        Err(PoseError::Rotation(e)) => {
+            assert!(first_not_finite.is_none());
+            assert_eq!(
+                Transform::<S, R, T>::try_from_rows(block).map(|_| ()),
+                Err(e)
+            );
+        }
+        Err(e) => panic!("try_from_homogeneous: undocumented {e:?}"),
+    }
+    // Interpolation between two poses: exact at the ends, a pose between.
+    let ends: [Pose<S, R, T>; 2] = core::array::from_fn(|_| {
+        let e = Transform::try_from_rows(b.rotation_rows().map(|r| r.map(lit)))
+            .unwrap_or_else(|_| Transform::identity());
+        let o: [T; 3] = core::array::from_fn(|_| lit(4.0 * b.unit()));
+        Pose::new(e, Point::from_array(o))
+    });
+    let t = b.scalar::<T>();
+    assert_eq!(ends[0].interpolate(ends[1], T::zero()), ends[0]);
+    assert_eq!(ends[0].interpolate(ends[1], T::one()), ends[1]);
+    let between = ends[0].interpolate(ends[1], t);
+    if t.is_finite() && f(t).abs() <= 1e6 {
+        assert!(
+            is_rotation(&between.transform().to_rows(), 1.0),
+            "interpolate at {t}: {:?}",
+            between.transform().to_rows()
+        );
+        assert!(between.origin().is_finite());
+    }
+}
+
 /// The equatorial radius of WGS 84, metres: the scale at which a geodetic
 /// round trip rounds.
 const EARTH: f64 = 6_378_137.0;
@@ -879,7 +953,7 @@ pub fn geodetic(data: &[u8]) {
 pub type Family = (&'static str, fn(&[u8]));
 
 /// Every family by name, for the corpus replay and the fuzz targets.
-pub const FAMILIES: [Family; 7] = [
+pub const FAMILIES: [Family; 8] = [
     ("rotation_matrix", rotation_matrix),
     ("euler_parameters", euler_parameters),
     ("normalize", normalize),
@@ -887,4 +961,5 @@ pub const FAMILIES: [Family; 7] = [
     ("axis_angle_motion", axis_angle_motion),
     ("attitude", attitude),
     ("geodetic", geodetic),
+    ("pose", pose),
 ];
