@@ -122,6 +122,14 @@ impl<S, R, T: Copy> Pose<S, R, T> {
         let [c0, c1, c2] = e;
         Self::from_data([c0, c1, c2, origin])
     }
+
+    /// The same numbers as the pose of q in p: an explicit escape hatch,
+    /// as for [`Transform::retag`].
+    #[must_use]
+    #[inline]
+    pub fn retag<P, Q>(self) -> Pose<P, Q, T> {
+        Pose::from_data(self.data)
+    }
 }
 
 impl<S, R, T: Scalar> Pose<S, R, T> {

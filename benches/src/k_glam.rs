@@ -2,7 +2,7 @@
 //! glam has no attitude integrators: they are the library's algorithms
 //! written with glam's operations.
 
-use glam::{DMat3, DQuat, DVec3};
+use glam::{DAffine3, DMat3, DQuat, DVec3};
 
 use crate::plain;
 
@@ -14,6 +14,7 @@ pub struct Fixed {
     pub e_ab: DMat3,
     pub e_br: DMat3,
     pub q_sr: DQuat,
+    pub x_sr: DAffine3,
     pub t: f64,
     pub dt: f64,
 }
@@ -28,6 +29,7 @@ impl Fixed {
             e_ab: m(plain::e(2)),
             e_br: m(plain::e(3)),
             q_sr: q(plain::q()),
+            x_sr: DAffine3::from_mat3_translation(m(plain::e(0)), v(plain::b())),
             t: plain::T,
             dt: plain::DT,
         }
@@ -219,6 +221,18 @@ crate::ops! { "glam";
         gen |i| (m(plain::rot(i)), plain::T + plain::DT * i as f64),
         |d, p| rkmk4_step(p.0, p.1, d.dt, omega),
         fb |o, p| (o, p.1 + 0.001);
+    pose_point: DVec3 => DVec3,
+        gen |i| v(plain::v3(i)),
+        |d, p| d.x_sr.transform_point3(*p),
+        fb |o, p| o;
+    pose_pose: DAffine3 => DAffine3,
+        gen |i| DAffine3::from_mat3_translation(m(plain::rot(i)), v(plain::v3(i))),
+        |d, p| d.x_sr * *p,
+        fb |o, p| o;
+    pose_inverse: DAffine3 => DAffine3,
+        gen |i| DAffine3::from_mat3_translation(m(plain::rot(i)), v(plain::v3(i))),
+        |d, p| p.inverse(),
+        fb |o, p| o;
     chain3: DVec3 => DVec3,
         gen |i| v(plain::v3(i)),
         |d, p| d.e_sa * (d.e_ab * (d.e_br * *p)),

@@ -4,7 +4,9 @@
 //! inline attribute, like the library's), written with nalgebra's
 //! operations, on `Matrix3`.
 
-use nalgebra::{Matrix3, Quaternion, Rotation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{
+    Isometry3, Matrix3, Point3, Quaternion, Rotation3, Translation3, Unit, UnitQuaternion, Vector3,
+};
 
 use crate::plain;
 
@@ -16,6 +18,7 @@ pub struct Fixed {
     pub e_ab: Rotation3<f64>,
     pub e_br: Rotation3<f64>,
     pub q_sr: UnitQuaternion<f64>,
+    pub x_sr: Isometry3<f64>,
     pub t: f64,
     pub dt: f64,
 }
@@ -30,6 +33,7 @@ impl Fixed {
             e_ab: r(plain::e(2)),
             e_br: r(plain::e(3)),
             q_sr: q(plain::q()),
+            x_sr: iso(plain::e(0), plain::b()),
             t: plain::T,
             dt: plain::DT,
         }
@@ -43,6 +47,14 @@ impl Default for Fixed {
 }
 
 /// A column.
+/// An isometry (nalgebra's pose: a unit quaternion and a translation)
+/// from a rotation's rows and an origin.
+#[must_use]
+pub fn iso(r: [[f64; 3]; 3], o: [f64; 3]) -> Isometry3<f64> {
+    let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m(r)));
+    Isometry3::from_parts(Translation3::from(Vector3::from(o)), rotation)
+}
+
 #[must_use]
 pub fn v(a: [f64; 3]) -> Vector3<f64> {
     Vector3::new(a[0], a[1], a[2])
@@ -224,6 +236,18 @@ crate::ops! { "nalgebra";
         gen |i| (m(plain::rot(i)), plain::T + plain::DT * i as f64),
         |d, p| rkmk4_step(p.0, p.1, d.dt, omega),
         fb |o, p| (o, p.1 + 0.001);
+    pose_point: Point3<f64> => Point3<f64>,
+        gen |i| Point3::from(plain::v3(i)),
+        |d, p| d.x_sr * p,
+        fb |o, p| o;
+    pose_pose: Isometry3<f64> => Isometry3<f64>,
+        gen |i| iso(plain::rot(i), plain::v3(i)),
+        |d, p| d.x_sr * p,
+        fb |o, p| o;
+    pose_inverse: Isometry3<f64> => Isometry3<f64>,
+        gen |i| iso(plain::rot(i), plain::v3(i)),
+        |d, p| p.inverse(),
+        fb |o, p| o;
     chain3: Vector3<f64> => Vector3<f64>,
         gen |i| v(plain::v3(i)),
         |d, p| d.e_sa * (d.e_ab * (d.e_br * p)),

@@ -2,7 +2,7 @@
 
 use hassenpflug::attitude;
 use hassenpflug::kinematics::{AngularVelocity, TimeStep};
-use hassenpflug::{Column, EulerParameters, Rotation, Transform};
+use hassenpflug::{Column, EulerParameters, Point, Pose, Rotation, Transform};
 
 use crate::plain;
 
@@ -25,6 +25,7 @@ pub struct Fixed {
     pub e_ab: Transform<A, B>,
     pub e_br: Transform<B, R>,
     pub q_sr: EulerParameters<S, R>,
+    pub x_sr: Pose<S, R>,
     pub t: f64,
     pub dt: f64,
 }
@@ -39,6 +40,7 @@ impl Fixed {
             e_ab: tr(plain::e(2)),
             e_br: tr(plain::e(3)),
             q_sr: ep(plain::q()),
+            x_sr: Pose::new(tr(plain::e(0)), Point::from_array(plain::b())),
             t: plain::T,
             dt: plain::DT,
         }
@@ -158,6 +160,18 @@ crate::ops! { "ours";
         gen |i| (tr(plain::rot(i)), plain::T + plain::DT * i as f64),
         |d, p| attitude::rkmk4_step(p.0, p.1, TimeStep(d.dt), omega),
         fb |o, p| (o, p.1 + 0.001);
+    pose_point: Point<R> => Point<S>,
+        gen |i| Point::from_array(plain::v3(i)),
+        |d, p| d.x_sr * *p,
+        fb |o, p| o.retag();
+    pose_pose: Pose<R, R> => Pose<S, R>,
+        gen |i| Pose::new(tr(plain::rot(i)), Point::from_array(plain::v3(i))),
+        |d, p| d.x_sr * *p,
+        fb |o, p| o.retag();
+    pose_inverse: Pose<S, R> => Pose<R, S>,
+        gen |i| Pose::new(tr(plain::rot(i)), Point::from_array(plain::v3(i))),
+        |d, p| p.inverse(),
+        fb |o, p| o.retag();
     chain3: Column<R> => Column<S>,
         gen |i| col(plain::v3(i)),
         |d, p| d.e_sa * (d.e_ab * (d.e_br * *p)),

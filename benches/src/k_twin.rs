@@ -6,7 +6,7 @@
 
 use hassenpflug::kernel::rotation::AxisAngleFault;
 use hassenpflug::kernel::vector::NormalizeFault;
-use hassenpflug::kernel::{attitude, batch, matrix, quaternion, rotation, vector};
+use hassenpflug::kernel::{attitude, batch, matrix, pose, quaternion, rotation, vector};
 use hassenpflug::Scalar;
 
 use crate::plain;
@@ -19,6 +19,48 @@ pub type Q4<T = f64> = [T; 4];
 /// columns, `Cols(c)` with `c[j][i]` = E_{i+1, j+1}, as the library stores it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cols<T = f64>(pub M3<T>);
+
+/// A `Pose` without its tags, laid out as `Pose` is: E's three columns,
+/// then the origin.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PoseT<T = f64>(pub [V3<T>; 4]);
+
+impl<T: Copy> PoseT<T> {
+    #[inline]
+    fn new(e: M3<T>, origin: V3<T>) -> Self {
+        let [c0, c1, c2] = e;
+        PoseT([c0, c1, c2, origin])
+    }
+
+    #[inline]
+    fn parts(&self) -> (M3<T>, V3<T>) {
+        let [c0, c1, c2, o] = self.0;
+        ([c0, c1, c2], o)
+    }
+}
+
+/// `Pose * Point`.
+#[inline]
+pub fn pose_apply<T: Scalar>(x: PoseT<T>, p: V3<T>) -> V3<T> {
+    let (e, o) = x.parts();
+    pose::apply(&e, &o, &p)
+}
+
+/// `Pose * Pose`.
+#[inline]
+pub fn pose_mul<T: Scalar>(a: PoseT<T>, b: PoseT<T>) -> PoseT<T> {
+    let ((e1, o1), (e2, o2)) = (a.parts(), b.parts());
+    let (e, o) = pose::compose((&e1, &o1), (&e2, &o2));
+    PoseT::new(e, o)
+}
+
+/// `Pose::inverse`.
+#[inline]
+pub fn pose_inverse<T: Scalar>(x: PoseT<T>) -> PoseT<T> {
+    let (e, o) = x.parts();
+    let (e, o) = pose::inverse(&e, &o);
+    PoseT::new(e, o)
+}
 
 /// `from_rows_unchecked`.
 #[inline]
@@ -158,6 +200,7 @@ pub struct Fixed {
     pub e_ab: Cols,
     pub e_br: Cols,
     pub q_sr: Q4,
+    pub x_sr: PoseT,
     pub t: f64,
     pub dt: f64,
 }
@@ -172,6 +215,7 @@ impl Fixed {
             e_ab: from_rows(plain::e(2)),
             e_br: from_rows(plain::e(3)),
             q_sr: plain::q(),
+            x_sr: PoseT::new(matrix::from_rows(plain::e(0)), plain::b()),
             t: plain::T,
             dt: plain::DT,
         }
@@ -272,6 +316,18 @@ crate::ops! { "twin";
         gen |i| (from_rows(plain::rot(i)), plain::T + plain::DT * i as f64),
         |d, p| rkmk4_step(p.0, p.1, d.dt, plain::omega),
         fb |o, p| (o, p.1 + 0.001);
+    pose_point: V3 => V3,
+        gen |i| plain::v3(i),
+        |d, p| pose_apply(d.x_sr, *p),
+        fb |o, p| o;
+    pose_pose: PoseT => PoseT,
+        gen |i| PoseT::new(matrix::from_rows(plain::rot(i)), plain::v3(i)),
+        |d, p| pose_mul(d.x_sr, *p),
+        fb |o, p| o;
+    pose_inverse: PoseT => PoseT,
+        gen |i| PoseT::new(matrix::from_rows(plain::rot(i)), plain::v3(i)),
+        |d, p| pose_inverse(*p),
+        fb |o, p| o;
     chain3: V3 => V3,
         gen |i| plain::v3(i),
         |d, p| tr_mul_col(d.e_sa, tr_mul_col(d.e_ab, tr_mul_col(d.e_br, *p))),

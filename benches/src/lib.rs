@@ -162,6 +162,46 @@ impl<A, B> ToPlain for hassenpflug::EulerParameters<A, B> {
         self.to_array().to_plain()
     }
 }
+impl<A> ToPlain for hassenpflug::Point<A> {
+    fn to_plain(&self) -> Vec<f64> {
+        self.to_array().to_vec()
+    }
+}
+/// A pose as the rows of E then the origin.
+impl<A, B> ToPlain for hassenpflug::Pose<A, B> {
+    fn to_plain(&self) -> Vec<f64> {
+        let mut v = self.transform().to_rows().to_plain();
+        v.extend(self.origin().to_array());
+        v
+    }
+}
+impl ToPlain for crate::k_twin::PoseT {
+    fn to_plain(&self) -> Vec<f64> {
+        let [c0, c1, c2, o] = self.0;
+        let mut v = hassenpflug::kernel::matrix::to_rows([c0, c1, c2]).to_plain();
+        v.extend(o);
+        v
+    }
+}
+impl ToPlain for glam::DAffine3 {
+    fn to_plain(&self) -> Vec<f64> {
+        let mut v = self.matrix3.to_plain();
+        v.extend(self.translation.to_array());
+        v
+    }
+}
+impl ToPlain for nalgebra::Point3<f64> {
+    fn to_plain(&self) -> Vec<f64> {
+        vec![self.x, self.y, self.z]
+    }
+}
+impl ToPlain for nalgebra::Isometry3<f64> {
+    fn to_plain(&self) -> Vec<f64> {
+        let mut v = self.rotation.to_rotation_matrix().to_plain();
+        v.extend([self.translation.x, self.translation.y, self.translation.z]);
+        v
+    }
+}
 impl ToPlain for glam::DVec3 {
     fn to_plain(&self) -> Vec<f64> {
         self.to_array().to_vec()
