@@ -16,7 +16,7 @@ use core::mem::size_of;
 use approx::{assert_relative_eq, assert_ulps_eq, relative_eq, ulps_eq};
 mod common;
 
-use common::strategies::{column, unit_column, wide};
+use common::strategies::{column, wide};
 use hassenpflug::{Column, NormalizeError, Rotation, Row, Tensor, Transform};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -52,18 +52,6 @@ fn distance<A>(a: Column<A>, b: Column<A>) -> f64 {
     (0..3).fold(0.0, |m, i| m.max((a[i] - b[i]).abs()))
 }
 
-/// max |Aᵢⱼ − Bᵢⱼ|.
-fn tensor_distance<A, B>(a: Tensor<A, B>, b: Tensor<A, B>) -> f64 {
-    let (a, b) = (a.to_rows(), b.to_rows());
-    let mut m = 0.0f64;
-    for i in 0..3 {
-        for j in 0..3 {
-            m = m.max((a[i][j] - b[i][j]).abs());
-        }
-    }
-    m
-}
-
 /// Fails the case unless `difference ≤ bound`, and says by how much in
 /// units of `scale` · ε.
 macro_rules! prop_assert_within {
@@ -86,121 +74,129 @@ macro_rules! prop_assert_within {
 // (1.9): the identities of the cross-product tensor
 // ---------------------------------------------------------------------------
 
-proptest! {
-    #![proptest_config(config())]
+// One body for f32 and f64: every bound is in ε of the scalar the test
+// runs in.
+crate::for_f32_and_f64! {
+    use common::scalar::{column_distance, column_of, tensor_distance, unit_column_of, TestScalar};
 
-    /// [x̃]ᵀ = −x̃: exact, since negation is exact and x̃ only moves elements.
-    #[test]
-    fn tilde_is_skew_symmetric(x in column::<S>()) {
-        prop_assert_eq!(x.tilde().transpose(), -x.tilde());
-        prop_assert_eq!(x.tilde().skew_part(), x.tilde());
-        prop_assert_eq!(x.tilde().symmetric_part(), Tensor::zero());
-    }
+    const EPS: f64 = <T as TestScalar>::EPS;
 
-    /// x̃·ū = −ũ·x̄ (x × u = −u × x).
-    ///
-    /// Each element is a two-term difference, so each side is within
-    /// γ₂|x||u| ≈ ε|x||u| of the exact value: k = 2. (In IEEE arithmetic the
-    /// two roundings are in fact mirror images and the sides agree exactly.)
-    #[test]
-    fn tilde_product_anticommutes(x in column::<S>(), u in column::<S>()) {
-        let scale = x.norm() * u.norm();
-        prop_assert_within!(distance(x.tilde() * u, -(u.tilde() * x)), 2.0, scale, "x̃ū = −ũx̄");
-    }
+    proptest! {
+        #![proptest_config(config())]
 
-    /// (x̃ū)~ = x̃ũ − ũx̃: the tilde of x × u is the commutator.
-    ///
-    /// Left: each element of x × u within γ₂|x||u| ≈ ε|x||u|. Right: each
-    /// element of x̃ũ is a 3-term dot product of a row of x̃ and a column of
-    /// ũ (norms ≤ |x|, |u|), within γ₃|x||u| ≈ 1.5 ε|x||u|; two of them and
-    /// the subtraction (≤ ε|x||u|) give 4 ε|x||u|. Total k = 5; allow 6.
-    #[test]
-    fn tilde_of_cross_is_commutator(x in column::<S>(), u in column::<S>()) {
-        let scale = x.norm() * u.norm();
-        let lhs = x.cross(u).tilde();
-        let rhs = x.tilde() * u.tilde() - u.tilde() * x.tilde();
-        prop_assert_within!(tensor_distance(lhs, rhs), 6.0, scale, "(x̃ū)~ = x̃ũ − ũx̃");
-    }
-
-    /// (x̄ + ū)~ = x̃ + ũ: exact, both sides round the same sums ±(xᵢ + uᵢ).
-    #[test]
-    fn tilde_is_additive(x in column::<S>(), u in column::<S>()) {
-        prop_assert_eq!((x + u).tilde(), x.tilde() + u.tilde());
-        prop_assert_eq!((x - u).tilde(), x.tilde() - u.tilde());
-    }
-
-    /// x̃² = x̄·x̲ − x²I.
-    ///
-    /// Left: 3-term dot products of vectors of norm ≤ |x|: γ₃|x|² = 1.5 ε|x|².
-    /// Right: xᵢxⱼ rounds by ε/2·|x|², x² by γ₃|x|², and the subtraction by
-    /// ≤ ε|x|²: 3 ε|x|². Total k = 4.5; allow 6.
-    #[test]
-    fn tilde_squared(x in column::<S>()) {
-        let scale = x.norm_squared();
-        let lhs = x.tilde() * x.tilde();
-        let rhs = x * x.transpose() - Tensor::identity() * x.norm_squared();
-        prop_assert_within!(tensor_distance(lhs, rhs), 6.0, scale, "x̃² = x̄x̲ − x²I");
-        prop_assert_within!(tensor_distance(x.tilde().powi(2), rhs), 6.0, scale, "powi(2)");
-    }
-
-    /// x̃³ = −x²x̃.
-    ///
-    /// Left: two 3×3 products; each adds γ₃ times |x̃||x̃||x̃|, whose elements
-    /// are ≤ ‖|x̃|‖₂³ ≤ (√2|x|)³ (‖|x̃|‖_F = √2|x|): 2·1.5·2.83 ≈ 8.5 ε|x|³.
-    /// Right: x² within γ₃, the product within ε/2: 2 ε|x|³. Total k ≈ 10.5;
-    /// allow 12 (observed ≤ 2).
-    #[test]
-    fn tilde_cubed(x in column::<S>()) {
-        let scale = x.norm_squared() * x.norm();
-        let rhs = x.tilde() * -x.norm_squared();
-        let lhs = x.tilde() * x.tilde() * x.tilde();
-        prop_assert_within!(tensor_distance(lhs, rhs), 12.0, scale, "x̃³ = −x²x̃");
-        prop_assert_within!(tensor_distance(x.tilde().powi(3), rhs), 12.0, scale, "powi(3)");
-    }
-
-    /// For a unit x̄: x̃^{2n} = (−1)^{n−1} x̃² and x̃^{2n−1} = (−1)^{n−1} x̃,
-    /// n = 1..6 (the Errata: these powers hold for a unit vector).
-    ///
-    /// ‖x̃‖₂ = |x| = 1, so the powers neither grow nor shrink and the
-    /// rounding error of x̃^m grows linearly with m: each of the products of
-    /// `powi` adds at most a few ε, and a normalised column has
-    /// |x² − 1| ≤ 2 ε, which x̃^m carries about m/2 times. k = 4m
-    /// (observed ≤ 1.3 m).
-    #[test]
-    fn unit_tilde_powers(a in unit_column::<S>()) {
-        let (t, t2) = (a.tilde(), a.tilde().powi(2));
-        for n in 1..=6u32 {
-            let sign = if n % 2 == 1 { 1.0 } else { -1.0 };
-            let (even, odd) = (2 * n, 2 * n - 1);
-            prop_assert_within!(
-                tensor_distance(t.powi(even), t2 * sign), 4.0 * f64::from(even), 1.0,
-                "x̃^{2n} = (−1)^{n−1} x̃²"
-            );
-            prop_assert_within!(
-                tensor_distance(t.powi(odd), t * sign), 4.0 * f64::from(odd), 1.0,
-                "x̃^{2n−1} = (−1)^{n−1} x̃"
-            );
+        /// [x̃]ᵀ = −x̃: exact, since negation is exact and x̃ only moves elements.
+        #[test]
+        fn tilde_is_skew_symmetric(x in column_of::<S, T>()) {
+            prop_assert_eq!(x.tilde().transpose(), -x.tilde());
+            prop_assert_eq!(x.tilde().skew_part(), x.tilde());
+            prop_assert_eq!(x.tilde().symmetric_part(), Tensor::zero());
         }
-    }
 
-    /// Without the unit length the powers carry the factor (−x²)^{n−1}:
-    /// x̃^{2n−1} = (−x²)^{n−1} x̃ and x̃^{2n} = (−x²)^{n−1} x̃². The errors are
-    /// relative to |x|^m; the same linear growth, plus (n−1) roundings of
-    /// x² (γ₃ each) in the factor: k = 6m.
-    #[test]
-    fn tilde_powers(x in column::<S>()) {
-        let (t, t2, x2) = (x.tilde(), x.tilde().powi(2), x.norm_squared());
-        for n in 1..=6u32 {
-            let factor = (-x2).powi(n as i32 - 1);
-            let (even, odd) = (2 * n, 2 * n - 1);
-            prop_assert_within!(
-                tensor_distance(t.powi(even), t2 * factor), 6.0 * f64::from(even),
-                x.norm().powi(even as i32), "x̃^{2n} = (−x²)^{n−1} x̃²"
-            );
-            prop_assert_within!(
-                tensor_distance(t.powi(odd), t * factor), 6.0 * f64::from(odd),
-                x.norm().powi(odd as i32), "x̃^{2n−1} = (−x²)^{n−1} x̃"
-            );
+        /// x̃·ū = −ũ·x̄ (x × u = −u × x).
+        ///
+        /// Each element is a two-term difference, so each side is within
+        /// γ₂|x||u| ≈ ε|x||u| of the exact value: k = 2. (In IEEE arithmetic the
+        /// two roundings are in fact mirror images and the sides agree exactly.)
+        #[test]
+        fn tilde_product_anticommutes(x in column_of::<S, T>(), u in column_of::<S, T>()) {
+            let scale = x.norm().f64() * u.norm().f64();
+            prop_assert_within!(column_distance(x.tilde() * u, -(u.tilde() * x)), 2.0, scale, "x̃ū = −ũx̄");
+        }
+
+        /// (x̃ū)~ = x̃ũ − ũx̃: the tilde of x × u is the commutator.
+        ///
+        /// Left: each element of x × u within γ₂|x||u| ≈ ε|x||u|. Right: each
+        /// element of x̃ũ is a 3-term dot product of a row of x̃ and a column of
+        /// ũ (norms ≤ |x|, |u|), within γ₃|x||u| ≈ 1.5 ε|x||u|; two of them and
+        /// the subtraction (≤ ε|x||u|) give 4 ε|x||u|. Total k = 5; allow 6.
+        #[test]
+        fn tilde_of_cross_is_commutator(x in column_of::<S, T>(), u in column_of::<S, T>()) {
+            let scale = x.norm().f64() * u.norm().f64();
+            let lhs = x.cross(u).tilde();
+            let rhs = x.tilde() * u.tilde() - u.tilde() * x.tilde();
+            prop_assert_within!(tensor_distance(lhs, rhs), 6.0, scale, "(x̃ū)~ = x̃ũ − ũx̃");
+        }
+
+        /// (x̄ + ū)~ = x̃ + ũ: exact, both sides round the same sums ±(xᵢ + uᵢ).
+        #[test]
+        fn tilde_is_additive(x in column_of::<S, T>(), u in column_of::<S, T>()) {
+            prop_assert_eq!((x + u).tilde(), x.tilde() + u.tilde());
+            prop_assert_eq!((x - u).tilde(), x.tilde() - u.tilde());
+        }
+
+        /// x̃² = x̄·x̲ − x²I.
+        ///
+        /// Left: 3-term dot products of vectors of norm ≤ |x|: γ₃|x|² = 1.5 ε|x|².
+        /// Right: xᵢxⱼ rounds by ε/2·|x|², x² by γ₃|x|², and the subtraction by
+        /// ≤ ε|x|²: 3 ε|x|². Total k = 4.5; allow 6.
+        #[test]
+        fn tilde_squared(x in column_of::<S, T>()) {
+            let scale = x.norm_squared().f64();
+            let lhs = x.tilde() * x.tilde();
+            let rhs = x * x.transpose() - Tensor::identity() * x.norm_squared();
+            prop_assert_within!(tensor_distance(lhs, rhs), 6.0, scale, "x̃² = x̄x̲ − x²I");
+            prop_assert_within!(tensor_distance(x.tilde().powi(2), rhs), 6.0, scale, "powi(2)");
+        }
+
+        /// x̃³ = −x²x̃.
+        ///
+        /// Left: two 3×3 products; each adds γ₃ times |x̃||x̃||x̃|, whose elements
+        /// are ≤ ‖|x̃|‖₂³ ≤ (√2|x|)³ (‖|x̃|‖_F = √2|x|): 2·1.5·2.83 ≈ 8.5 ε|x|³.
+        /// Right: x² within γ₃, the product within ε/2: 2 ε|x|³. Total k ≈ 10.5;
+        /// allow 12 (observed ≤ 2).
+        #[test]
+        fn tilde_cubed(x in column_of::<S, T>()) {
+            let scale = x.norm_squared().f64() * x.norm().f64();
+            let rhs = x.tilde() * -x.norm_squared();
+            let lhs = x.tilde() * x.tilde() * x.tilde();
+            prop_assert_within!(tensor_distance(lhs, rhs), 12.0, scale, "x̃³ = −x²x̃");
+            prop_assert_within!(tensor_distance(x.tilde().powi(3), rhs), 12.0, scale, "powi(3)");
+        }
+
+        /// For a unit x̄: x̃^{2n} = (−1)^{n−1} x̃² and x̃^{2n−1} = (−1)^{n−1} x̃,
+        /// n = 1..6 (the Errata: these powers hold for a unit vector).
+        ///
+        /// ‖x̃‖₂ = |x| = 1, so the powers neither grow nor shrink and the
+        /// rounding error of x̃^m grows linearly with m: each of the products of
+        /// `powi` adds at most a few ε, and a normalised column has
+        /// |x² − 1| ≤ 2 ε, which x̃^m carries about m/2 times. k = 4m
+        /// (observed ≤ 1.3 m).
+        #[test]
+        fn unit_tilde_powers(a in unit_column_of::<S, T>()) {
+            let (t, t2) = (a.tilde(), a.tilde().powi(2));
+            for n in 1..=6u32 {
+                let sign = T::of(if n % 2 == 1 { 1.0 } else { -1.0 });
+                let (even, odd) = (2 * n, 2 * n - 1);
+                prop_assert_within!(
+                    tensor_distance(t.powi(even), t2 * sign), 4.0 * f64::from(even), 1.0,
+                    "x̃^{2n} = (−1)^{n−1} x̃²"
+                );
+                prop_assert_within!(
+                    tensor_distance(t.powi(odd), t * sign), 4.0 * f64::from(odd), 1.0,
+                    "x̃^{2n−1} = (−1)^{n−1} x̃"
+                );
+            }
+        }
+
+        /// Without the unit length the powers carry the factor (−x²)^{n−1}:
+        /// x̃^{2n−1} = (−x²)^{n−1} x̃ and x̃^{2n} = (−x²)^{n−1} x̃². The errors are
+        /// relative to |x|^m; the same linear growth, plus (n−1) roundings of
+        /// x² (γ₃ each) in the factor: k = 6m.
+        #[test]
+        fn tilde_powers(x in column_of::<S, T>()) {
+            let (t, t2, x2) = (x.tilde(), x.tilde().powi(2), x.norm_squared());
+            for n in 1..=6u32 {
+                let factor = T::of((-x2.f64()).powi(n as i32 - 1));
+                let (even, odd) = (2 * n, 2 * n - 1);
+                prop_assert_within!(
+                    tensor_distance(t.powi(even), t2 * factor), 6.0 * f64::from(even),
+                    x.norm().f64().powi(even as i32), "x̃^{2n} = (−x²)^{n−1} x̃²"
+                );
+                prop_assert_within!(
+                    tensor_distance(t.powi(odd), t * factor), 6.0 * f64::from(odd),
+                    x.norm().f64().powi(odd as i32), "x̃^{2n−1} = (−x²)^{n−1} x̃"
+                );
+            }
         }
     }
 }

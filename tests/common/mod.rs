@@ -5,6 +5,7 @@
 //!   quaternions) computed in `Dd`, and deterministic case generators,
 //!   validated against mpmath by `tests/reference_check.rs`.
 //! - [`strategies`]: the proptest strategies the test files share.
+//! - [`scalar`]: one test body for `f32` and `f64`.
 //! - [`finite_difference`]: derivatives with error bounds.
 //! - [`contracts`]: the documented contracts of the fallible entry points,
 //!   shared by the fuzz targets and `tests/contracts.rs`.
@@ -13,5 +14,6 @@ pub mod contracts;
 pub mod double_double;
 pub mod finite_difference;
 pub mod reference;
+pub mod scalar;
 pub mod strategies;
 pub mod worst;
