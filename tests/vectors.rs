@@ -46,12 +46,6 @@ fn config() -> ProptestConfig {
 // Strategies and helpers
 // ---------------------------------------------------------------------------
 
-/// max |aᵢ − bᵢ|.
-fn distance<A>(a: Column<A>, b: Column<A>) -> f64 {
-    let (a, b) = (a.to_array(), b.to_array());
-    (0..3).fold(0.0, |m, i| m.max((a[i] - b[i]).abs()))
-}
-
 /// Fails the case unless `difference ≤ bound`, and says by how much in
 /// units of `scale` · ε.
 macro_rules! prop_assert_within {
@@ -77,6 +71,8 @@ macro_rules! prop_assert_within {
 // One body for f32 and f64: every bound is in ε of the scalar the test
 // runs in.
 crate::for_f32_and_f64! {
+    tilde;
+
     use common::scalar::{column_distance, column_of, tensor_distance, unit_column_of, TestScalar};
 
     const EPS: f64 = <T as TestScalar>::EPS;
@@ -205,195 +201,208 @@ crate::for_f32_and_f64! {
 // (1.2)–(1.8): norm, scalar product, dyad, cross product, x̃
 // ---------------------------------------------------------------------------
 
-/// A unit column e and a unit column f ⟂ e, from two random directions.
-fn orthonormal_pair() -> impl Strategy<Value = (Column<S>, Column<S>)> {
-    (
-        prop::array::uniform3(-1.0..=1.0f64),
-        prop::array::uniform3(-1.0..=1.0f64),
-    )
-        .prop_filter_map("nearly parallel directions", |(e, w)| {
-            let e = Column::<S>::from_array(e);
-            let w = Column::<S>::from_array(w);
-            let (ne, nw) = (e.norm(), w.norm());
-            // |e × w| ≥ ½|e||w|: f = e × w is well away from the rounding level.
-            let c = e.cross(w);
-            if ne > 0.1 && nw > 0.1 && c.norm() >= 0.5 * ne * nw {
-                Some((e.try_normalize().ok()?, c.try_normalize().ok()?))
-            } else {
-                None
-            }
-        })
-}
+// (1.2)–(1.8) for f32 and f64, from one body.
+crate::for_f32_and_f64! {
+    norm_dot_dyad_cross;
 
-/// A magnitude 10^[-8, 8] times [0.1, 1].
-fn magnitude() -> impl Strategy<Value = f64> {
-    (0.1..=1.0f64, -8..=8i32).prop_map(|(m, e)| m * 10f64.powi(e))
-}
+    use common::scalar::{column_distance, column_of, TestScalar};
 
-proptest! {
-    #![proptest_config(config())]
+    const EPS: f64 = <T as TestScalar>::EPS;
 
-    /// (1.4b): ‖x̄‖ = √(x̲·x̄) = √(x1² + x2² + x3²).
-    ///
-    /// Against `hypot` applied twice (each within 1 ulp): the sum of three
-    /// positive squares is within γ₃ = 1.5 ε relative, its square root
-    /// within 0.75 ε + 0.5 ε; with the reference's 2 ulps, k = 4 relative.
-    #[test]
-    fn norm_is_root_of_row_times_column(x in column::<S>()) {
-        let [x1, x2, x3] = x.to_array();
-        let reference = x1.hypot(x2).hypot(x3);
-        prop_assert_within!((x.norm() - reference).abs(), 4.0, reference, "‖x̄‖ against hypot");
-        // x̲·x̄ and x1² + x2² + x3² are the same sum, rounded the same way.
-        prop_assert_eq!(x.transpose() * x, x.norm_squared());
-        prop_assert_eq!(x.norm_squared(), x1 * x1 + x2 * x2 + x3 * x3);
-        prop_assert_eq!((-x).norm(), x.norm());
+    /// A unit column e and a unit column f ⟂ e, from two random directions.
+    fn orthonormal_pair() -> impl Strategy<Value = (Column<S, T>, Column<S, T>)> {
+        (
+            prop::array::uniform3(-1.0..=1.0f64),
+            prop::array::uniform3(-1.0..=1.0f64),
+        )
+            .prop_filter_map("nearly parallel directions", |(e, w)| {
+                let e = Column::<S, T>::from_array(e.map(T::of));
+                let w = Column::<S, T>::from_array(w.map(T::of));
+                let (ne, nw) = (e.norm(), w.norm());
+                // |e × w| ≥ ½|e||w|: f = e × w is well away from the rounding level.
+                let c = e.cross(w);
+                if ne > T::of(0.1) && nw > T::of(0.1) && c.norm() >= T::of(0.5) * ne * nw {
+                    Some((e.try_normalize().ok()?, c.try_normalize().ok()?))
+                } else {
+                    None
+                }
+            })
     }
 
-    /// ‖2^j x̄‖ = 2^j ‖x̄‖ over the whole exponent range, j in [-1000, 1000]:
-    /// no overflow or underflow of the squares. Scaling by 2^j is exact (but
-    /// for elements pushed into the subnormal range, which lose at most
-    /// 2⁻¹⁰⁷⁵ each); the fast and the rescaled path may each round
-    /// differently, by ≤ 2 ε relative: k = 4 relative, plus 4·2⁻¹⁰⁷⁴.
-    #[test]
-    fn norm_scales_over_the_exponent_range(
-        x in prop::array::uniform3(-1.0..=1.0f64).prop_map(Column::<S>::from_array),
-        j in -1000..=1000i32,
-    ) {
-        let scale = 2f64.powi(j);
-        let expected = x.norm() * scale;
-        let got = (x * scale).norm();
-        let bound = 4.0 * EPS * expected + 4.0 * f64::from_bits(1);
-        prop_assert!((got - expected).abs() <= bound, "‖2^{j} x‖ = {got:e}, expected {expected:e}");
-        prop_assert!(got.is_finite());
+    /// A magnitude 10^[-D, D] times [0.1, 1], rounded to T.
+    fn magnitude() -> impl Strategy<Value = T> {
+        let d = T::DECADES;
+        (0.1..=1.0f64, -d..=d).prop_map(|(m, e)| T::of(m * 10f64.powi(e)))
     }
 
-    /// A normalised column has unit length, whatever its scale
-    /// (10^[-300, 300]): within ~2 ε, allow 4 ε.
-    #[test]
-    fn normalize_gives_unit_length(
-        m in prop::array::uniform3(-1.0..=1.0f64),
-        e in -300..=300i32,
-    ) {
-        let x = Column::<S>::from_array(m.map(|c| c * 10f64.powi(e)));
-        prop_assume!(x.to_array().iter().any(|&c| c != 0.0));
-        let a = x.try_normalize().unwrap();
-        prop_assert_within!((a.norm() - 1.0).abs(), 4.0, 1.0, "‖x̄/‖x̄‖‖ = 1");
-        // Same direction: a × x ≈ 0 relative to |x|.
-        let x1 = x / x.norm();
-        prop_assert_within!(distance(a, x1), 4.0, 1.0, "direction");
-    }
+    proptest! {
+        #![proptest_config(config())]
 
-    /// (1.5b): x̄ • ū = x̲·ū = x1u1 + x2u2 + x3u3, and it is symmetric. All
-    /// exact: the same three products summed in the same order.
-    #[test]
-    fn dot_is_row_times_column(x in column::<S>(), u in column::<S>()) {
-        let ([x1, x2, x3], [u1, u2, u3]) = (x.to_array(), u.to_array());
-        prop_assert_eq!(x.dot(u), x.transpose() * u);
-        prop_assert_eq!(x.dot(u), x1 * u1 + x2 * u2 + x3 * u3);
-        prop_assert_eq!(x.dot(u), u.dot(x));
-        prop_assert_eq!(x.transpose() * u, u.transpose() * x);
-    }
-
-    /// (1.5a): x·u = x u cos φ, for columns built at a known angle φ:
-    /// x̄ = a ē, ū = b (cos φ ē + sin φ f̄) with ē ⟂ f̄ unit.
-    ///
-    /// ē and f̄ are unit within 2 ε and e·f is within ~4 ε of 0 (f̄ is the
-    /// normalised ē × w̄ with |ē × w̄| ≥ ½|w̄|); building ū rounds by ~2 ε
-    /// relative; the dot product by γ₃ = 1.5 ε: k ≈ 9.5 in a b; allow 12.
-    #[test]
-    fn dot_is_cosine_of_angle(
-        (e, f) in orthonormal_pair(),
-        phi in 0.0..=core::f64::consts::PI,
-        a in magnitude(),
-        b in magnitude(),
-    ) {
-        let x = e * a;
-        let u = (e * phi.cos() + f * phi.sin()) * b;
-        prop_assert_within!((x.dot(u) - a * b * phi.cos()).abs(), 12.0, a * b, "x·u = x u cos φ");
-        // (1.7b) ‖x × u‖ = x u sin φ, with the same budget plus the norm.
-        prop_assert_within!(
-            (x.cross(u).norm() - a * b * phi.sin()).abs(), 12.0, a * b,
-            "‖x × u‖ = x u sin φ"
-        );
-    }
-
-    /// (1.6): the dyad x̄ ∘ ū = x̄·u̲ has elements xᵢuⱼ (exact: one rounded
-    /// product each), and `Column * Row` is the dyad, across bases.
-    #[test]
-    fn dyad_elements(x in column::<S>(), u in column::<R>(), v in column::<R>()) {
-        let d: Tensor<S, R> = x * u.transpose();
-        prop_assert_eq!(d, x.dyad(u));
-        let (xa, ua) = (x.to_array(), u.to_array());
-        for i in 0..3 {
-            for j in 0..3 {
-                prop_assert_eq!(d[(i, j)], xa[i] * ua[j]);
-            }
+        /// (1.4b): ‖x̄‖ = √(x̲·x̄) = √(x1² + x2² + x3²).
+        ///
+        /// Against `hypot` applied twice (each within 1 ulp): the sum of three
+        /// positive squares is within γ₃ = 1.5 ε relative, its square root
+        /// within 0.75 ε + 0.5 ε; with the reference's 2 ulps, k = 4 relative.
+        #[test]
+        fn norm_is_root_of_row_times_column(x in column_of::<S, T>()) {
+            let [x1, x2, x3] = x.to_array();
+            let reference = x1.f64().hypot(x2.f64()).hypot(x3.f64());
+            prop_assert_within!((x.norm().f64() - reference).abs(), 4.0, reference, "‖x̄‖ against hypot");
+            // x̲·x̄ and x1² + x2² + x3² are the same sum, rounded the same way.
+            prop_assert_eq!(x.transpose() * x, x.norm_squared());
+            prop_assert_eq!(x.norm_squared(), x1 * x1 + x2 * x2 + x3 * x3);
+            prop_assert_eq!((-x).norm(), x.norm());
         }
-        prop_assert_eq!(d.transpose(), u.dyad(x));
-        // (x̄ ∘ ū)·v̄ = x̄ (u̲·v̄). Left: xᵢuⱼ within ε/2, then the dot product
-        // within γ₃: 2 ε|x||u||v|. Right: u·v within γ₃, times xᵢ within ε/2:
-        // 2 ε|x||u||v|. k = 4.
-        let scale = x.norm() * u.norm() * v.norm();
-        let (lhs, rhs) = (d * v, x * (u.transpose() * v));
-        prop_assert_within!(distance(lhs, rhs), 4.0, scale, "(x∘u)·v = x (u·v)");
-    }
 
-    /// (1.7a): x̄ × ū = (x2u3 − x3u2, x3u1 − x1u3, x1u2 − x2u1); exact, the
-    /// same expressions.
-    #[test]
-    fn cross_components(x in column::<S>(), u in column::<S>()) {
-        let ([x1, x2, x3], [u1, u2, u3]) = (x.to_array(), u.to_array());
-        prop_assert_eq!(
-            x.cross(u).to_array(),
-            [x2 * u3 - x3 * u2, x3 * u1 - x1 * u3, x1 * u2 - x2 * u1]
-        );
-        prop_assert_eq!(x.cross(u), -u.cross(x));
-        prop_assert_eq!(x.cross(x), Column::zero());
-    }
+        /// ‖2^j x̄‖ = 2^j ‖x̄‖ over the whole exponent range, j in [-1000, 1000]
+        /// for f64 and [-120, 120] for f32:
+        /// no overflow or underflow of the squares. Scaling by 2^j is exact (but
+        /// for elements pushed into the subnormal range, which lose at most
+        /// half the smallest subnormal each); the fast and the rescaled path
+        /// may each round differently, by ≤ 2 ε relative: k = 4 relative, plus
+        /// 4 subnormals.
+        #[test]
+        fn norm_scales_over_the_exponent_range(
+            x in prop::array::uniform3(-1.0..=1.0f64).prop_map(|x| Column::<S, T>::from_array(x.map(T::of))),
+            j in -T::MAX_BINARY_EXP..=T::MAX_BINARY_EXP,
+        ) {
+            let scale = 2f64.powi(j);
+            let expected = x.norm().f64() * scale;
+            let got = (x * T::of(scale)).norm().f64();
+            let bound = 4.0 * EPS * expected + 4.0 * T::TINY;
+            prop_assert!((got - expected).abs() <= bound, "‖2^{j} x‖ = {got:e}, expected {expected:e}");
+            prop_assert!(got.is_finite());
+        }
 
-    /// x × u ⟂ x and u.
-    ///
-    /// c = x × u has elements within γ₂ Σ|xⱼuₖ| of exact, so
-    /// |δc·x| ≤ ε Σᵢ|xᵢ|(|xⱼuₖ| + |xₖuⱼ|) ≤ 2 ε|x|²|u|; the dot product adds
-    /// γ₃|c||x| ≤ 1.5 ε|x|²|u|. k = 3.5; allow 4.
-    #[test]
-    fn cross_is_perpendicular(x in column::<S>(), u in column::<S>()) {
-        let c = x.cross(u);
-        let (nx, nu) = (x.norm(), u.norm());
-        prop_assert_within!(c.dot(x).abs(), 4.0, nx * nx * nu, "(x × u)·x = 0");
-        prop_assert_within!(c.dot(u).abs(), 4.0, nx * nu * nu, "(x × u)·u = 0");
-    }
+        /// A normalised column has unit length, whatever its scale
+        /// (10^[-300, 300] for f64, 10^[-36, 36] for f32): within ~2 ε, allow 4 ε.
+        #[test]
+        fn normalize_gives_unit_length(
+            m in prop::array::uniform3(-1.0..=1.0f64),
+            e in -T::MAX_DECADE..=T::MAX_DECADE,
+        ) {
+            let x = Column::<S, T>::from_array(m.map(|c| T::of(c * 10f64.powi(e))));
+            prop_assume!(x.to_array().iter().any(|&c| c != T::of(0.0)));
+            let a = x.try_normalize().unwrap();
+            prop_assert_within!((a.norm().f64() - 1.0).abs(), 4.0, 1.0, "‖x̄/‖x̄‖‖ = 1");
+            // Same direction: a × x ≈ 0 relative to |x|.
+            let x1 = x / x.norm();
+            prop_assert_within!(column_distance(a, x1), 4.0, 1.0, "direction");
+        }
 
-    /// (1.8): x̃ has the layout of (1.8), x̃·ū = x̄ × ū (exact: the zero
-    /// element adds nothing and the other two products are the same), and
-    /// `axial` inverts `tilde` (exact: (xᵢ − (−xᵢ))/2 = xᵢ).
-    #[test]
-    fn tilde_times_column_is_cross(x in column::<S>(), u in column::<S>()) {
-        let [x1, x2, x3] = x.to_array();
-        prop_assert_eq!(
-            x.tilde().to_rows(),
-            [[0.0, -x3, x2], [x3, 0.0, -x1], [-x2, x1, 0.0]]
-        );
-        prop_assert_eq!(x.tilde() * u, x.cross(u));
-        prop_assert_eq!(x.tilde().axial(), x);
-        // A row times x̃: u̲·x̃ = [x̃ᵀ·ū]ᵀ = −[x̃·ū]ᵀ, exact.
-        prop_assert_eq!(u.transpose() * x.tilde(), -(x.cross(u)).transpose());
-    }
+        /// (1.5b): x̄ • ū = x̲·ū = x1u1 + x2u2 + x3u3, and it is symmetric. All
+        /// exact: the same three products summed in the same order.
+        #[test]
+        fn dot_is_row_times_column(x in column_of::<S, T>(), u in column_of::<S, T>()) {
+            let ([x1, x2, x3], [u1, u2, u3]) = (x.to_array(), u.to_array());
+            prop_assert_eq!(x.dot(u), x.transpose() * u);
+            prop_assert_eq!(x.dot(u), x1 * u1 + x2 * u2 + x3 * u3);
+            prop_assert_eq!(x.dot(u), u.dot(x));
+            prop_assert_eq!(x.transpose() * u, u.transpose() * x);
+        }
 
-    /// (1.3): transpose takes a column to the row of the same elements and
-    /// back; x̲·X = [Xᵀ·x̄]ᵀ, exact (the same products in the same order).
-    #[test]
-    fn transpose_column_row(
-        x in column::<S>(),
-        rows in prop::array::uniform3(prop::array::uniform3(wide())),
-    ) {
-        let row: Row<S> = x.transpose();
-        prop_assert_eq!(row.to_array(), x.to_array());
-        prop_assert_eq!(row.transpose(), x);
-        let m = Tensor::<S, R>::from_rows(rows);
-        prop_assert_eq!((x.transpose() * m).transpose(), m.transpose() * x);
-        for i in 0..3 {
-            prop_assert_eq!(row[i], x[i]);
+        /// (1.5a): x·u = x u cos φ, for columns built at a known angle φ:
+        /// x̄ = a ē, ū = b (cos φ ē + sin φ f̄) with ē ⟂ f̄ unit.
+        ///
+        /// ē and f̄ are unit within 2 ε and e·f is within ~4 ε of 0 (f̄ is the
+        /// normalised ē × w̄ with |ē × w̄| ≥ ½|w̄|); building ū rounds by ~2 ε
+        /// relative; the dot product by γ₃ = 1.5 ε: k ≈ 9.5 in a b; allow 12.
+        #[test]
+        fn dot_is_cosine_of_angle(
+            (e, f) in orthonormal_pair(),
+            phi in 0.0..=core::f64::consts::PI,
+            a in magnitude(),
+            b in magnitude(),
+        ) {
+            let x = e * a;
+            let u = (e * T::of(phi.cos()) + f * T::of(phi.sin())) * b;
+            let ab = a.f64() * b.f64();
+            prop_assert_within!((x.dot(u).f64() - ab * phi.cos()).abs(), 12.0, ab, "x·u = x u cos φ");
+            // (1.7b) ‖x × u‖ = x u sin φ, with the same budget plus the norm.
+            prop_assert_within!(
+                (x.cross(u).norm().f64() - ab * phi.sin()).abs(), 12.0, ab,
+                "‖x × u‖ = x u sin φ"
+            );
+        }
+
+        /// (1.6): the dyad x̄ ∘ ū = x̄·u̲ has elements xᵢuⱼ (exact: one rounded
+        /// product each), and `Column * Row` is the dyad, across bases.
+        #[test]
+        fn dyad_elements(x in column_of::<S, T>(), u in column_of::<R, T>(), v in column_of::<R, T>()) {
+            let d: Tensor<S, R, T> = x * u.transpose();
+            prop_assert_eq!(d, x.dyad(u));
+            let (xa, ua) = (x.to_array(), u.to_array());
+            for i in 0..3 {
+                for j in 0..3 {
+                    prop_assert_eq!(d[(i, j)], xa[i] * ua[j]);
+                }
+            }
+            prop_assert_eq!(d.transpose(), u.dyad(x));
+            // (x̄ ∘ ū)·v̄ = x̄ (u̲·v̄). Left: xᵢuⱼ within ε/2, then the dot product
+            // within γ₃: 2 ε|x||u||v|. Right: u·v within γ₃, times xᵢ within ε/2:
+            // 2 ε|x||u||v|. k = 4.
+            let scale = x.norm().f64() * u.norm().f64() * v.norm().f64();
+            let (lhs, rhs) = (d * v, x * (u.transpose() * v));
+            prop_assert_within!(column_distance(lhs, rhs), 4.0, scale, "(x∘u)·v = x (u·v)");
+        }
+
+        /// (1.7a): x̄ × ū = (x2u3 − x3u2, x3u1 − x1u3, x1u2 − x2u1); exact, the
+        /// same expressions.
+        #[test]
+        fn cross_components(x in column_of::<S, T>(), u in column_of::<S, T>()) {
+            let ([x1, x2, x3], [u1, u2, u3]) = (x.to_array(), u.to_array());
+            prop_assert_eq!(
+                x.cross(u).to_array(),
+                [x2 * u3 - x3 * u2, x3 * u1 - x1 * u3, x1 * u2 - x2 * u1]
+            );
+            prop_assert_eq!(x.cross(u), -u.cross(x));
+            prop_assert_eq!(x.cross(x), Column::zero());
+        }
+
+        /// x × u ⟂ x and u.
+        ///
+        /// c = x × u has elements within γ₂ Σ|xⱼuₖ| of exact, so
+        /// |δc·x| ≤ ε Σᵢ|xᵢ|(|xⱼuₖ| + |xₖuⱼ|) ≤ 2 ε|x|²|u|; the dot product adds
+        /// γ₃|c||x| ≤ 1.5 ε|x|²|u|. k = 3.5; allow 4.
+        #[test]
+        fn cross_is_perpendicular(x in column_of::<S, T>(), u in column_of::<S, T>()) {
+            let c = x.cross(u);
+            let (nx, nu) = (x.norm().f64(), u.norm().f64());
+            prop_assert_within!(c.dot(x).f64().abs(), 4.0, nx * nx * nu, "(x × u)·x = 0");
+            prop_assert_within!(c.dot(u).f64().abs(), 4.0, nx * nu * nu, "(x × u)·u = 0");
+        }
+
+        /// (1.8): x̃ has the layout of (1.8), x̃·ū = x̄ × ū (exact: the zero
+        /// element adds nothing and the other two products are the same), and
+        /// `axial` inverts `tilde` (exact: (xᵢ − (−xᵢ))/2 = xᵢ).
+        #[test]
+        fn tilde_times_column_is_cross(x in column_of::<S, T>(), u in column_of::<S, T>()) {
+            let [x1, x2, x3] = x.to_array();
+            prop_assert_eq!(
+                x.tilde().to_rows(),
+                [[T::of(0.0), -x3, x2], [x3, T::of(0.0), -x1], [-x2, x1, T::of(0.0)]]
+            );
+            prop_assert_eq!(x.tilde() * u, x.cross(u));
+            prop_assert_eq!(x.tilde().axial(), x);
+            // A row times x̃: u̲·x̃ = [x̃ᵀ·ū]ᵀ = −[x̃·ū]ᵀ, exact.
+            prop_assert_eq!(u.transpose() * x.tilde(), -(x.cross(u)).transpose());
+        }
+
+        /// (1.3): transpose takes a column to the row of the same elements and
+        /// back; x̲·X = [Xᵀ·x̄]ᵀ, exact (the same products in the same order).
+        #[test]
+        fn transpose_column_row(
+            x in column_of::<S, T>(),
+            rows in prop::array::uniform3(prop::array::uniform3(wide())),
+        ) {
+            let row: Row<S, T> = x.transpose();
+            prop_assert_eq!(row.to_array(), x.to_array());
+            prop_assert_eq!(row.transpose(), x);
+            let m = Tensor::<S, R, T>::from_rows(rows.map(|r| r.map(T::of)));
+            prop_assert_eq!((x.transpose() * m).transpose(), m.transpose() * x);
+            for i in 0..3 {
+                prop_assert_eq!(row[i], x[i]);
+            }
         }
     }
 }

@@ -18,6 +18,13 @@ pub trait TestScalar: Scalar + PartialOrd {
     /// `tests/vectors.rs` stay between `f32`'s smallest normal number and
     /// its largest.
     const DECADES: i32;
+    /// The largest j for which 2^±j times a number in [−1, 1] stays
+    /// within the range of `Self` (normal or subnormal).
+    const MAX_BINARY_EXP: i32;
+    /// The largest decade d for which 10^±d stays within the normal range.
+    const MAX_DECADE: i32;
+    /// The smallest positive subnormal number of `Self`, as `f64`.
+    const TINY: f64;
     /// x rounded to `Self`.
     fn of(x: f64) -> Self;
     /// Exactly, as `f64`.
@@ -27,6 +34,9 @@ pub trait TestScalar: Scalar + PartialOrd {
 impl TestScalar for f64 {
     const EPS: f64 = f64::EPSILON;
     const DECADES: i32 = 8;
+    const MAX_BINARY_EXP: i32 = 1000;
+    const MAX_DECADE: i32 = 300;
+    const TINY: f64 = f64::from_bits(1);
     fn of(x: f64) -> Self {
         x
     }
@@ -38,6 +48,9 @@ impl TestScalar for f64 {
 impl TestScalar for f32 {
     const EPS: f64 = f32::EPSILON as f64;
     const DECADES: i32 = 2;
+    const MAX_BINARY_EXP: i32 = 120;
+    const MAX_DECADE: i32 = 36;
+    const TINY: f64 = f32::from_bits(1) as f64;
     fn of(x: f64) -> Self {
         x as f32
     }
@@ -80,22 +93,27 @@ pub fn tensor_distance<A, B, T: TestScalar>(a: Tensor<A, B, T>, b: Tensor<A, B, 
     })
 }
 
-/// Writes the body twice, as `mod in_f32` and `mod in_f64`, each with
-/// `type T` its scalar and `use super::*`.
+/// `for_f32_and_f64! { name; body }` writes `mod name` holding the body
+/// twice, as `mod in_f32` and `mod in_f64`, each with `type T` its scalar
+/// and the file's items in scope: tests named `name::in_f32::…`.
 #[macro_export]
 macro_rules! for_f32_and_f64 {
-    ($($body:tt)*) => {
-        mod in_f32 {
+    ($name:ident; $($body:tt)*) => {
+        mod $name {
             #[allow(unused_imports)]
             use super::*;
-            type T = f32;
-            $($body)*
-        }
-        mod in_f64 {
-            #[allow(unused_imports)]
-            use super::*;
-            type T = f64;
-            $($body)*
+            mod in_f32 {
+                #[allow(unused_imports)]
+                use super::*;
+                type T = f32;
+                $($body)*
+            }
+            mod in_f64 {
+                #[allow(unused_imports)]
+                use super::*;
+                type T = f64;
+                $($body)*
+            }
         }
     };
 }
