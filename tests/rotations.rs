@@ -10,7 +10,8 @@ mod common;
 use core::f64::consts::{FRAC_PI_2, PI};
 
 use approx::assert_abs_diff_eq;
-use common::strategies::{angle, axis, rotation_by_axis_angle};
+use common::scalar::TestScalar;
+use common::strategies::{angle, axis};
 use hassenpflug::{AxisAngleError, Column, Rotation, Tensor, Transform};
 use proptest::prelude::*;
 
@@ -21,159 +22,199 @@ hassenpflug::frame! {
 
 const EPS: f64 = f64::EPSILON;
 
-fn largest(t: Tensor<S, S>) -> f64 {
+/// The largest |element|, in `f64`.
+fn largest<T: TestScalar>(t: Tensor<S, S, T>) -> f64 {
     t.to_rows()
         .iter()
         .flatten()
-        .fold(0.0, |m: f64, x| m.max(x.abs()))
+        .fold(0.0, |m: f64, x| m.max(x.f64().abs()))
 }
 
-fn max_diff(a: Rotation<S>, b: Rotation<S>) -> f64 {
+fn max_diff<T: TestScalar>(a: Rotation<S, T>, b: Rotation<S, T>) -> f64 {
     largest(a.to_tensor() - b.to_tensor())
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+// The properties of rotations for f32 and f64, from one body.
+crate::for_f32_and_f64! {
+    properties;
 
-    /// Every constructed rotation is orthonormal with det +1 to a few ε.
-    /// Elements within 4 ε of exact give |E·Eᵀ − I| up to about 12 ε (the
-    /// worst of 10⁶ random cases near π measured 11.5 ε), so 16 ε.
-    #[test]
-    fn constructed_rotations_are_rotations(r in rotation_by_axis_angle::<S>(), v in prop::array::uniform3(-4.0..4.0_f64)) {
-        for m in [r, Rotation::exp(Column::from_array(v))] {
-            prop_assert!(m.orthonormality_error() <= 16.0 * EPS, "{}", m.orthonormality_error() / EPS);
-            prop_assert!((m.determinant() - 1.0).abs() <= 16.0 * EPS);
-            prop_assert!(Rotation::<S>::try_from_rows(m.to_rows()).is_ok());
+    const EPS: f64 = <T as TestScalar>::EPS;
+
+    /// The shared strategies' axes, rounded to T.
+    fn axis_t() -> impl Strategy<Value = Column<S, T>> {
+        axis::<S>().prop_map(|a| Column::from_array(a.to_array().map(T::of)))
+    }
+
+    /// The shared strategies' angles, rounded to T.
+    fn angle_t() -> impl Strategy<Value = T> {
+        angle().prop_map(T::of)
+    }
+
+    /// A rotation from [`axis_t`] and [`angle_t`].
+    fn rotation_t() -> impl Strategy<Value = Rotation<S, T>> {
+        (axis_t(), angle_t()).prop_map(|(a, t)| Rotation::from_axis_angle(a, t).expect("valid input"))
+    }
+
+    /// The same numbers in f64 (exact).
+    fn in_f64(x: Column<S, T>) -> Column<S> {
+        Column::from_array(x.to_array().map(TestScalar::f64))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2000))]
+
+        /// Every constructed rotation is orthonormal with det +1 to a few ε.
+        /// Elements within 4 ε of exact give |E·Eᵀ − I| up to about 12 ε (the
+        /// worst of 10⁶ random cases near π measured 11.5 ε), so 16 ε.
+        #[test]
+        fn constructed_rotations_are_rotations(r in rotation_t(), v in prop::array::uniform3(-4.0..4.0_f64)) {
+            for m in [r, Rotation::exp(Column::from_array(v.map(T::of)))] {
+                prop_assert!(m.orthonormality_error().f64() <= 16.0 * EPS, "{}", m.orthonormality_error().f64() / EPS);
+                prop_assert!((m.determinant().f64() - 1.0).abs() <= 16.0 * EPS);
+                prop_assert!(Rotation::<S, T>::try_from_rows(m.to_rows()).is_ok());
+            }
         }
-    }
 
-    /// (2.3) against (2.1): R̄·x̄ = x̄ + sin ϑ (ā × x̄) + (1 − cos ϑ) ā × (ā × x̄).
-    #[test]
-    fn rodrigues_matches_the_vector_form(a in axis::<S>(), t in -10.0..10.0_f64, x in prop::array::uniform3(-1.0..1.0_f64)) {
-        let x = Column::<S>::from_array(x);
-        let unit = a.try_normalize().unwrap();
-        let expected = x + unit.cross(x) * t.sin() + unit.cross(unit.cross(x)) * (1.0 - t.cos());
-        let got = Rotation::from_axis_angle(a, t).unwrap() * x;
-        prop_assert!((got - expected).norm() <= 8.0 * EPS, "{}", (got - expected).norm() / EPS);
-    }
-
-    /// (2.4): the transpose is the rotation through −ϑ, and the inverse.
-    #[test]
-    fn transpose_is_the_opposite_angle(a in axis::<S>(), t in angle()) {
-        let r = Rotation::from_axis_angle(a, t).unwrap();
-        let back = Rotation::from_axis_angle(a, -t).unwrap();
-        prop_assert!(max_diff(r.transpose(), back) <= 2.0 * EPS);
-        prop_assert!(max_diff(r.transpose() * r, Rotation::identity()) <= 16.0 * EPS);
-    }
-
-    /// The axis is unchanged by the rotation: R̄ · ā = ā (2.12).
-    #[test]
-    fn the_axis_is_the_eigenvector_of_eigenvalue_one(r in rotation_by_axis_angle::<S>()) {
-        let (a, _) = r.axis_angle();
-        prop_assert!((r * a - a).norm() <= 8.0 * EPS, "{}", (r * a - a).norm() / EPS);
-        prop_assert!((a.norm() - 1.0).abs() <= 2.0 * EPS);
-    }
-
-    /// exp∘log is the identity on rotations.
-    #[test]
-    fn exp_of_log(r in rotation_by_axis_angle::<S>()) {
-        let again = Rotation::exp(r.log());
-        prop_assert!(max_diff(again, r) <= 8.0 * EPS, "{}", max_diff(again, r) / EPS);
-    }
-
-    /// log∘exp is the identity on rotation vectors of length below π.
-    #[test]
-    fn log_of_exp(a in axis::<S>(), t in 0.0..(PI - 1e-6)) {
-        let v = a.try_normalize().unwrap() * t;
-        let back = Rotation::exp(v).log();
-        prop_assert!((back - v).norm() <= 8.0 * EPS * v.norm(), "{}", (back - v).norm() / (EPS * v.norm()));
-    }
-
-    /// axis_angle inverts from_axis_angle, for angles in [0, π].
-    #[test]
-    fn axis_angle_inverts_from_axis_angle(a in axis::<S>(), t in 1e-300..PI) {
-        let unit = a.try_normalize().unwrap();
-        let (b, u) = Rotation::from_axis_angle(unit, t).unwrap().axis_angle();
-        prop_assert!((u - t).abs() <= 8.0 * EPS * t, "angle {t}: {}", (u - t).abs() / (EPS * t));
-        // Near π the axis is defined by the matrix to within ε / (π − ϑ)
-        // in sign only; its direction is accurate.
-        prop_assert!(b.cross(unit).norm() <= 8.0 * EPS, "{}", b.cross(unit).norm() / EPS);
-        if PI - t > 1e-12 {
-            prop_assert!(b.dot(unit) > 0.0);
+        /// (2.3) against (2.1): R̄·x̄ = x̄ + sin ϑ (ā × x̄) + (1 − cos ϑ) ā × (ā × x̄),
+        /// the vector form in f64 on the same inputs.
+        #[test]
+        fn rodrigues_matches_the_vector_form(a in axis_t(), t in -10.0..10.0_f64, x in prop::array::uniform3(-1.0..1.0_f64)) {
+            let (x, t) = (Column::<S, T>::from_array(x.map(T::of)), T::of(t));
+            let (x64, t64) = (in_f64(x), t.f64());
+            let unit = in_f64(a).try_normalize().unwrap();
+            let expected = x64 + unit.cross(x64) * t64.sin() + unit.cross(unit.cross(x64)) * (1.0 - t64.cos());
+            let got = in_f64(Rotation::from_axis_angle(a, t).unwrap() * x);
+            prop_assert!((got - expected).norm() <= 8.0 * EPS, "{}", (got - expected).norm() / EPS);
         }
-    }
 
-    /// (2.16): composition is the product of the matrices, applied right to
-    /// left, and associative.
-    #[test]
-    fn composition_is_the_matrix_product(r1 in rotation_by_axis_angle::<S>(), r2 in rotation_by_axis_angle::<S>(), r3 in rotation_by_axis_angle::<S>(), x in prop::array::uniform3(-1.0..1.0_f64)) {
-        let x = Column::<S>::from_array(x);
-        let product = r2.to_tensor() * r1.to_tensor();
-        prop_assert_eq!((r2 * r1).to_rows(), product.to_rows());
-        prop_assert!(((r2 * r1) * x - r2 * (r1 * x)).norm() <= 4.0 * EPS);
-        prop_assert!(max_diff((r3 * r2) * r1, r3 * (r2 * r1)) <= 8.0 * EPS);
-        // (2.18): [R̄₂ · R̄₁]ᵀ = R̄₁ᵀ · R̄₂ᵀ, exactly: the same products.
-        prop_assert_eq!((r2 * r1).transpose(), r1.transpose() * r2.transpose());
-    }
+        /// (2.4): the transpose is the rotation through −ϑ, and the inverse.
+        #[test]
+        fn transpose_is_the_opposite_angle(a in axis_t(), t in angle_t()) {
+            let r = Rotation::from_axis_angle(a, t).unwrap();
+            let back = Rotation::from_axis_angle(a, -t).unwrap();
+            prop_assert!(max_diff(r.transpose(), back) <= 2.0 * EPS);
+            prop_assert!(max_diff(r.transpose() * r, Rotation::identity()) <= 16.0 * EPS);
+        }
 
-    /// (2.19): about parallel axes, rotations add.
-    #[test]
-    fn rotations_about_parallel_axes_add(a in axis::<S>(), t1 in -3.0..3.0_f64, t2 in -3.0..3.0_f64) {
-        let unit = a.try_normalize().unwrap();
-        let product = Rotation::exp(unit * t2) * Rotation::exp(unit * t1);
-        let sum = Rotation::exp(unit * (t1 + t2));
-        // Three rotations of ≤ 4 ε each and one product of ≤ 3 ε: 16 ε.
-        prop_assert!(max_diff(product, sum) <= 16.0 * EPS, "{}", max_diff(product, sum) / EPS);
-        prop_assert!(max_diff(product, Rotation::exp(unit * t1) * Rotation::exp(unit * t2)) <= 16.0 * EPS);
-    }
+        /// The axis is unchanged by the rotation: R̄ · ā = ā (2.12).
+        #[test]
+        fn the_axis_is_the_eigenvector_of_eigenvalue_one(r in rotation_t()) {
+            let (a, _) = r.axis_angle();
+            prop_assert!((r * a - a).norm().f64() <= 8.0 * EPS, "{}", (r * a - a).norm().f64() / EPS);
+            prop_assert!((a.norm().f64() - 1.0).abs() <= 2.0 * EPS);
+        }
 
-    /// (2.19): about axes that are not parallel, rotations neither commute
-    /// nor add. For ϑ₁ā₁ and ϑ₂ā₂ the commutator's size is about
-    /// ϑ₁ϑ₂ |ā₁ × ā₂|, so the test asks for a tenth of that.
-    #[test]
-    fn rotations_about_different_axes_neither_commute_nor_add(a1 in axis::<S>(), a2 in axis::<S>(), t1 in 0.1..1.0_f64, t2 in 0.1..1.0_f64) {
-        let (u1, u2) = (a1.try_normalize().unwrap(), a2.try_normalize().unwrap());
-        let sine = u1.cross(u2).norm();
-        prop_assume!(sine > 0.1);
-        let (r1, r2) = (Rotation::exp(u1 * t1), Rotation::exp(u2 * t2));
-        let expected = 0.1 * t1 * t2 * sine;
-        prop_assert!((r2 * r1).angle_to(r1 * r2) > expected);
-        prop_assert!((r2 * r1).angle_to(Rotation::exp(u1 * t1 + u2 * t2)) > 0.5 * expected * 0.1);
-    }
+        /// exp∘log is the identity on rotations.
+        #[test]
+        fn exp_of_log(r in rotation_t()) {
+            let again = Rotation::exp(r.log());
+            prop_assert!(max_diff(again, r) <= 8.0 * EPS, "{}", max_diff(again, r) / EPS);
+        }
 
-    /// The angle between two rotations is a metric: symmetric, zero on the
-    /// diagonal, and the triangle inequality holds.
-    #[test]
-    fn angle_to_is_a_metric(a in rotation_by_axis_angle::<S>(), b in rotation_by_axis_angle::<S>(), c in rotation_by_axis_angle::<S>()) {
-        prop_assert!(a.angle_to(a) <= 8.0 * EPS);
-        prop_assert!((a.angle_to(b) - b.angle_to(a)).abs() <= 16.0 * EPS);
-        prop_assert!(a.angle_to(c) <= a.angle_to(b) + b.angle_to(c) + 32.0 * EPS);
-        prop_assert!(a.angle_to(b) <= PI);
-    }
+        /// log∘exp is the identity on rotation vectors of length below π.
+        #[test]
+        fn log_of_exp(a in axis_t(), t in 0.0..(PI - 1e-6)) {
+            let v = a.try_normalize().unwrap() * T::of(t);
+            let back = Rotation::exp(v).log();
+            let (error, size) = ((back - v).norm().f64(), v.norm().f64());
+            prop_assert!(error <= 8.0 * EPS * size, "{}", error / (EPS * size));
+        }
 
-    /// slerp starts and ends at its ends, moves at a constant rate and stays
-    /// on the rotation group.
-    #[test]
-    fn slerp_is_the_geodesic(a in rotation_by_axis_angle::<S>(), b in rotation_by_axis_angle::<S>(), t in 0.0..1.0_f64) {
-        let total = a.angle_to(b);
-        prop_assume!(total < PI - 1e-3);
-        let m = a.slerp(b, t);
-        prop_assert!(max_diff(a.slerp(b, 0.0), a) <= 8.0 * EPS);
-        prop_assert!(max_diff(a.slerp(b, 1.0), b) <= 16.0 * EPS);
-        prop_assert!((a.angle_to(m) - t * total).abs() <= 32.0 * EPS);
-        prop_assert!((m.angle_to(b) - (1.0 - t) * total).abs() <= 32.0 * EPS);
-        prop_assert!(m.orthonormality_error() <= 16.0 * EPS, "{}", m.orthonormality_error() / EPS);
-    }
+        /// axis_angle inverts from_axis_angle, for angles in [0, π].
+        #[test]
+        fn axis_angle_inverts_from_axis_angle(a in axis_t(), t in 1e-300..PI) {
+            let t = T::of(t);
+            prop_assume!(t > T::of(0.0));
+            let unit = a.try_normalize().unwrap();
+            let (b, u) = Rotation::from_axis_angle(unit, t).unwrap().axis_angle();
+            let (u, t) = (u.f64(), t.f64());
+            prop_assert!((u - t).abs() <= 8.0 * EPS * t, "angle {t}: {}", (u - t).abs() / (EPS * t));
+            // Near π the axis is defined by the matrix to within ε / (π − ϑ)
+            // in sign only; its direction is accurate.
+            prop_assert!(b.cross(unit).norm().f64() <= 8.0 * EPS, "{}", b.cross(unit).norm().f64() / EPS);
+            if PI - t > 4096.0 * EPS {
+                prop_assert!(b.dot(unit) > T::of(0.0));
+            }
+        }
 
-    /// (2.20): the first-order rotation differs from the exact one by
-    /// ½Δϑ² in its largest element (the ã² term), to within Δϑ³.
-    #[test]
-    fn first_order_error_is_second_order(a in axis::<S>(), k in 2..6_i32) {
-        let unit = a.try_normalize().unwrap();
-        let dt = 10f64.powi(-k);
-        let error = largest(Rotation::exp(unit * dt).to_tensor() - Rotation::first_order(unit * dt));
-        let second = largest((unit.tilde() * unit.tilde()) * (0.5 * dt * dt));
-        prop_assert!((error - second).abs() <= dt * dt * dt + 4.0 * EPS, "{error} vs {second}");
+        /// (2.16): composition is the product of the matrices, applied right to
+        /// left, and associative.
+        #[test]
+        fn composition_is_the_matrix_product(r1 in rotation_t(), r2 in rotation_t(), r3 in rotation_t(), x in prop::array::uniform3(-1.0..1.0_f64)) {
+            let x = Column::<S, T>::from_array(x.map(T::of));
+            let product = r2.to_tensor() * r1.to_tensor();
+            prop_assert_eq!((r2 * r1).to_rows(), product.to_rows());
+            prop_assert!(((r2 * r1) * x - r2 * (r1 * x)).norm().f64() <= 4.0 * EPS);
+            prop_assert!(max_diff((r3 * r2) * r1, r3 * (r2 * r1)) <= 8.0 * EPS);
+            // (2.18): [R̄₂ · R̄₁]ᵀ = R̄₁ᵀ · R̄₂ᵀ, exactly: the same products.
+            prop_assert_eq!((r2 * r1).transpose(), r1.transpose() * r2.transpose());
+        }
+
+        /// (2.19): about parallel axes, rotations add.
+        #[test]
+        fn rotations_about_parallel_axes_add(a in axis_t(), t1 in -3.0..3.0_f64, t2 in -3.0..3.0_f64) {
+            let (t1, t2) = (T::of(t1), T::of(t2));
+            let unit = a.try_normalize().unwrap();
+            let product = Rotation::exp(unit * t2) * Rotation::exp(unit * t1);
+            let sum = Rotation::exp(unit * (t1 + t2));
+            // Three rotations of ≤ 4 ε each and one product of ≤ 3 ε: 16 ε.
+            prop_assert!(max_diff(product, sum) <= 16.0 * EPS, "{}", max_diff(product, sum) / EPS);
+            prop_assert!(max_diff(product, Rotation::exp(unit * t1) * Rotation::exp(unit * t2)) <= 16.0 * EPS);
+        }
+
+        /// (2.19): about axes that are not parallel, rotations neither commute
+        /// nor add. For ϑ₁ā₁ and ϑ₂ā₂ the commutator's size is about
+        /// ϑ₁ϑ₂ |ā₁ × ā₂|, so the test asks for a tenth of that.
+        #[test]
+        fn rotations_about_different_axes_neither_commute_nor_add(a1 in axis_t(), a2 in axis_t(), t1 in 0.1..1.0_f64, t2 in 0.1..1.0_f64) {
+            let (t1, t2) = (T::of(t1), T::of(t2));
+            let (u1, u2) = (a1.try_normalize().unwrap(), a2.try_normalize().unwrap());
+            let sine = u1.cross(u2).norm().f64();
+            prop_assume!(sine > 0.1);
+            let (r1, r2) = (Rotation::exp(u1 * t1), Rotation::exp(u2 * t2));
+            let expected = 0.1 * t1.f64() * t2.f64() * sine;
+            prop_assert!((r2 * r1).angle_to(r1 * r2).f64() > expected);
+            prop_assert!((r2 * r1).angle_to(Rotation::exp(u1 * t1 + u2 * t2)).f64() > 0.5 * expected * 0.1);
+        }
+
+        /// The angle between two rotations is a metric: symmetric, zero on the
+        /// diagonal, and the triangle inequality holds.
+        #[test]
+        fn angle_to_is_a_metric(a in rotation_t(), b in rotation_t(), c in rotation_t()) {
+            let angle = |x: Rotation<S, T>, y: Rotation<S, T>| x.angle_to(y).f64();
+            prop_assert!(angle(a, a) <= 8.0 * EPS);
+            prop_assert!((angle(a, b) - angle(b, a)).abs() <= 16.0 * EPS);
+            prop_assert!(angle(a, c) <= angle(a, b) + angle(b, c) + 32.0 * EPS);
+            prop_assert!(a.angle_to(b) <= T::of(PI));
+        }
+
+        /// slerp starts and ends at its ends, moves at a constant rate and stays
+        /// on the rotation group.
+        #[test]
+        fn slerp_is_the_geodesic(a in rotation_t(), b in rotation_t(), t in 0.0..1.0_f64) {
+            let t = T::of(t);
+            let total = a.angle_to(b).f64();
+            prop_assume!(total < PI - 1e-3);
+            let m = a.slerp(b, t);
+            let t = t.f64();
+            prop_assert!(max_diff(a.slerp(b, T::of(0.0)), a) <= 8.0 * EPS);
+            prop_assert!(max_diff(a.slerp(b, T::of(1.0)), b) <= 16.0 * EPS);
+            prop_assert!((a.angle_to(m).f64() - t * total).abs() <= 32.0 * EPS);
+            prop_assert!((m.angle_to(b).f64() - (1.0 - t) * total).abs() <= 32.0 * EPS);
+            prop_assert!(m.orthonormality_error().f64() <= 16.0 * EPS, "{}", m.orthonormality_error().f64() / EPS);
+        }
+
+        /// (2.20): the first-order rotation differs from the exact one by
+        /// ½Δϑ² in its largest element (the ã² term), to within Δϑ³.
+        #[test]
+        fn first_order_error_is_second_order(a in axis_t(), k in 2..6_i32) {
+            let unit = a.try_normalize().unwrap();
+            let dt = T::of(10f64.powi(-k));
+            let error = largest(Rotation::exp(unit * dt).to_tensor() - Rotation::first_order(unit * dt));
+            let second = largest((unit.tilde() * unit.tilde()) * (T::of(0.5) * dt * dt));
+            let dt = dt.f64();
+            prop_assert!((error - second).abs() <= dt * dt * dt + 4.0 * EPS, "{error} vs {second}");
+        }
     }
 }
 
