@@ -18,6 +18,7 @@ use proptest::prelude::*;
 
 use common::double_double::Dd;
 use common::reference;
+use common::scalar::TestScalar;
 use common::strategies::{angle, axis, euler_parameters, omega};
 
 hassenpflug::frame! {
@@ -106,242 +107,380 @@ fn exact_half_turn(direction: [f64; 3]) -> [[f64; 3]; 3] {
     m
 }
 
+// Sections 4.1-4.3 for f32 and f64, from one body.
+crate::for_f32_and_f64! {
+    properties;
+
+    const EPS: f64 = <T as TestScalar>::EPS;
+
+    type Params = EulerParameters<S, R, T>;
+
+    /// Exactly, in f64.
+    fn a64<const N: usize>(x: [T; N]) -> [f64; N] {
+        x.map(TestScalar::f64)
+    }
+
+    fn r64(rows: [[T; 3]; 3]) -> [[f64; 3]; 3] {
+        rows.map(a64)
+    }
+
+    fn norm3(x: [f64; 3]) -> f64 {
+        x.iter().map(|c| c * c).sum::<f64>().sqrt()
+    }
+
+    /// The shared strategies' axes, rounded to T.
+    fn axis_t() -> impl Strategy<Value = Column<S, T>> {
+        axis::<S>().prop_map(|a| Column::from_array(a.to_array().map(T::of)))
+    }
+
+    /// The shared strategies' angles, rounded to T.
+    fn angle_t() -> impl Strategy<Value = T> {
+        angle().prop_map(T::of)
+    }
+
+    /// The shared strategies' parameters, rounded to T and normalised
+    /// there.
+    fn params_t<A: 'static, B: 'static>() -> impl Strategy<Value = EulerParameters<A, B, T>> {
+        euler_parameters::<A, B>()
+            .prop_map(|q| EulerParameters::normalize(q.to_array().map(T::of)).expect("unit parameters"))
+    }
+
+    fn omega_t() -> impl Strategy<Value = AngularVelocity<R, R, S, T>> {
+        omega::<R, R, S>().prop_map(|w| AngularVelocity::from_array(w.to_array().map(T::of)))
+    }
+
+    fn column_r_t() -> impl Strategy<Value = Column<R, T>> {
+        column_r().prop_map(|x| Column::from_array(x.to_array().map(T::of)))
+    }
+
+    /// (4.3) written with the crate's tensors in T: I + 2 q0 q̃ + 2 q̃·q̃.
+    fn matrix_by_4_3(q: Params) -> [[T; 3]; 3] {
+        let [q0, q1, q2, q3] = q.to_array();
+        let two = T::of(2.0);
+        let q_tilde = Column::<S, T>::new(q1, q2, q3).tilde();
+        let e: Tensor<S, S, T> = Tensor::identity() + q_tilde * (two * q0) + q_tilde * q_tilde * two;
+        e.to_rows()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2000))]
+
+        /// (4.2): q0 = cos(ϑ/2), q̄ = sin(ϑ/2) ā, in the canonical sign (the
+        /// same operations as the test's: measured 0); and E^s_r(q) (4.3)/(4.5)
+        /// is the Rodrigues matrix R̄(ϑ, ā) of (2.3). Each matrix is within a
+        /// few ε of exact (accuracy below): their difference within 12 ε
+        /// (measured: 6 ε).
+        #[test]
+        fn from_axis_angle_is_4_2(a in axis_t(), t in angle_t()) {
+            let q = Params::from_axis_angle(a, t).unwrap();
+            let unit = a64(a.to_array());
+            let n = norm3(unit);
+            let unit = unit.map(|x| x / n);
+            let (s, c) = (0.5 * t.f64()).sin_cos();
+            let expected = [c, s * unit[0], s * unit[1], s * unit[2]];
+            let sign = if c < 0.0 { -1.0 } else { 1.0 };
+            prop_assert!(max_diff4(a64(q.to_array()), expected.map(|x| sign * x)) <= 2.0 * EPS);
+            let rodrigues = Transform::<S, R, T>::from_rotation(Rotation::from_axis_angle(a, t).unwrap());
+            let d = max_diff_rows(r64(q.to_transform().to_rows()), r64(rodrigues.to_rows()));
+            prop_assert!(d <= 12.0 * EPS, "{} ε", d / EPS);
+            let r = max_diff_rows(r64(q.to_rotation().to_rows()), r64(rodrigues.to_rows()));
+            prop_assert!(r <= 12.0 * EPS, "{} ε", r / EPS);
+        }
+
+        /// The exponential map of the parameters: from_rotation_vector(ϑā) is
+        /// (4.2) for the angle ‖ϑā‖ and the axis ϑā/‖ϑā‖, canonical for any
+        /// length, 4π and more included (the two ways round differently:
+        /// within 2 ε, measured 1 ε), and the same rotation as Rotation::exp
+        /// (within 12 ε, as above).
+        #[test]
+        fn from_rotation_vector_is_4_2_of_the_norm(a in axis_t(), t in -15.0..15.0_f64) {
+            let u = a * T::of(t);
+            let q = Params::from_rotation_vector(u).unwrap();
+            let via_axis = Params::from_axis_angle(u, u.norm()).unwrap();
+            let d = max_diff4(a64(q.to_array()), a64(via_axis.to_array()));
+            prop_assert!(d <= 2.0 * EPS, "{} ε", d / EPS);
+            prop_assert!(is_canonical(a64(q.to_array())));
+            let exp = Rotation::<S, T>::exp(u);
+            let r = max_diff_rows(r64(q.to_rotation().to_rows()), r64(exp.to_rows()));
+            prop_assert!(r <= 12.0 * EPS, "{} ε", r / EPS);
+        }
+
+        /// (4.5), the element form the crate uses (homogeneous, over q·q),
+        /// against (4.3), I + 2 q0 q̃ + 2 q̃·q̃, with the crate's tensors (which
+        /// takes q·q = 1): each within a few ε of the exact matrix
+        /// (`tests/accuracy.rs`), so to 6 ε of each other.
+        #[test]
+        fn element_form_4_5_is_4_3(q in params_t::<S, R>()) {
+            let d = max_diff_rows(r64(q.to_transform().to_rows()), r64(matrix_by_4_3(q)));
+            prop_assert!(d <= 6.0 * EPS, "{} ε", d / EPS);
+        }
+
+        /// (4.4): E^r_s = E^s_r(q0, −q̄) = (E^s_r)ᵀ. (4.5) forms each pair of
+        /// transposed elements from the same products, so the match is exact.
+        #[test]
+        fn conjugate_is_the_transpose_4_4(q in params_t::<S, R>()) {
+            let e_rs: Transform<R, S, T> = q.conjugate().to_transform();
+            prop_assert_eq!(e_rs.to_rows(), q.to_transform().transpose().to_rows());
+            prop_assert_eq!(q.inverse(), q.conjugate());
+            let [q0, q1, q2, q3] = q.to_array();
+            prop_assert_eq!(q.conjugate().to_array(), [q0, -q1, -q2, -q3]);
+            // q ⊗ q* = (1, 0̄): E^s_r · E^r_s = I, to 6 ε (measured: 3 ε).
+            let identity: EulerParameters<S, S, T> = q * q.conjugate();
+            prop_assert!(max_diff4(a64(identity.to_array()), [1.0, 0.0, 0.0, 0.0]) <= 6.0 * EPS);
+        }
+
+        /// (4.6): every constructor gives unit parameters: |q| − 1 within 2 ε
+        /// (measured: 1.5 ε), and q0² + q̲·q̄ − 1 as `norm_error` computes it,
+        /// with its own rounding, within 6 ε (measured: 3 ε); `normalize` at any
+        /// scale from 10⁻³⁰⁰ to 10³⁰⁰.
+        #[test]
+        fn every_constructor_is_unit_4_6(
+            a in axis_t(),
+            t in angle_t(),
+            p in params_t::<S, R>(),
+            raw in prop::array::uniform4(-1.0..1.0_f64),
+            scale in -T::MAX_DECADE..T::MAX_DECADE,
+            f in 0.0..1.0_f64,
+        ) {
+            let q = Params::from_axis_angle(a, t).unwrap();
+            let from_rotation = Params::from_transform(Transform::from_rotation(
+                Rotation::from_axis_angle(a, t).unwrap(),
+            ));
+            let scaled = raw.map(|x| T::of(x * 10f64.powi(scale)));
+            let mut all = vec![
+                ("from_axis_angle", q),
+                ("from_transform", from_rotation),
+                ("from_transform(to_transform)", Params::from_transform(p.to_transform())),
+                ("identity", Params::identity()),
+                ("default", Params::default()),
+                ("canonical", Params::from_array_unchecked(q.to_array().map(|x| -x)).canonical()),
+                ("slerp", q.slerp(p, T::of(f))),
+                ("try_from_array", Params::try_from_array(q.to_array()).unwrap()),
+                ("try_from_xyzw", Params::try_from_xyzw(q.to_xyzw()).unwrap()),
+                ("conjugate", q.conjugate().conjugate()),
+            ];
+            if scaled.iter().any(|x| *x != T::of(0.0)) {
+                all.push(("normalize", Params::normalize(scaled).unwrap()));
+            }
+            for (name, x) in all {
+                prop_assert!(x.norm_error().f64().abs() <= 6.0 * EPS, "{}: {} ε", name, x.norm_error().f64() / EPS);
+                prop_assert!((norm4(a64(x.to_array())) - 1.0).abs() <= 2.0 * EPS, "{}", name);
+            }
+            // The product of two unit sets is unit to rounding, to 10 ε
+            // (measured: 5 ε).
+            let product = q * p.conjugate();
+            prop_assert!(product.norm_error().f64().abs() <= 10.0 * EPS, "{} ε", product.norm_error().f64() / EPS);
+        }
+
+        /// (4.7): −q gives the same matrix, and the same rotated vectors,
+        /// exactly (every term of (4.5) is a product of two parameters); the
+        /// angle between q and −q is 0 to rounding (measured: 0.7 ε).
+        #[test]
+        fn the_sign_does_not_matter_4_7(q in params_t::<S, R>(), x in column_r_t()) {
+            let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
+            prop_assert_eq!(minus.to_transform().to_rows(), q.to_transform().to_rows());
+            prop_assert_eq!(minus.rotate(x).to_array(), q.rotate(x).to_array());
+            prop_assert!(minus.angle_to(q).f64() <= 2.0 * EPS);
+            prop_assert_eq!(minus.canonical(), q);
+            prop_assert_eq!(minus.angle(), q.angle());
+        }
+
+        /// Composition: E(q_sr ⊗ q_rq) = E^s_r · E^r_q, to 16 ε (measured: 9 ε),
+        /// and rotating by the product is rotating by each, to 16 ε |x̄|
+        /// (measured: 9 ε).
+        #[test]
+        fn product_is_composition(q_sr in params_t::<S, R>(), q_rq in params_t::<R, Q>(), x in prop::array::uniform3(-10.0..10.0_f64)) {
+            let q_sq: EulerParameters<S, Q, T> = q_sr * q_rq;
+            let e_sq: Transform<S, Q, T> = q_sr.to_transform() * q_rq.to_transform();
+            let d = max_diff_rows(r64(q_sq.to_transform().to_rows()), r64(e_sq.to_rows()));
+            prop_assert!(d <= 16.0 * EPS, "{} ε", d / EPS);
+            let x = Column::<Q, T>::from_array(x.map(T::of));
+            let via_parameters = q_sr.rotate(q_rq.rotate(x));
+            prop_assert!((q_sq.rotate(x) - via_parameters).norm().f64() <= 16.0 * EPS * x.norm().f64());
+        }
+
+        /// `rotate` is E^s_r · x̄^r without the matrix, to 8 ε |x̄| (measured:
+        /// 4 ε).
+        #[test]
+        fn rotate_is_the_matrix_product(q in params_t::<S, R>(), x in column_r_t()) {
+            let (d, size) = ((q.rotate(x) - q.to_transform() * x).norm().f64(), x.norm().f64());
+            prop_assert!(d <= 8.0 * EPS * size, "{} ε", d / (EPS * size));
+        }
+
+        /// from_transform ∘ to_transform is the identity on canonical parameters,
+        /// to 6 ε (measured: 3 ε). Where |q0| is at rounding level (a half turn
+        /// to within ε) the sign of q0 is not determined by the matrix: compare
+        /// up to sign there.
+        #[test]
+        fn from_transform_inverts_to_transform(q in params_t::<S, R>()) {
+            let back = Params::from_transform(q.to_transform());
+            prop_assert!(is_canonical(a64(back.to_array())));
+            let (b, q4) = (a64(back.to_array()), a64(q.to_array()));
+            let d = if q4[0] > 4.0 * EPS {
+                max_diff4(b, q4)
+            } else {
+                max_diff4_up_to_sign(b, q4)
+            };
+            prop_assert!(d <= 6.0 * EPS, "{} ε", d / EPS);
+            // The sign given is irrelevant: the matrix is the same (4.7).
+            let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
+            prop_assert_eq!(Params::from_transform(minus.to_transform()), back);
+        }
+
+        /// The canonical form: q0 > 0 for any angle; for an exact half turn
+        /// (q0 = 0) about any axis, the first non-zero component positive. The
+        /// axis is within 3 ε of ±ā (measured: 1.04 ε) and the matrix within
+        /// 8 ε of the half turn (measured: 4.5 ε).
+        #[test]
+        fn constructors_return_the_canonical_form(a in axis_t(), t in -20.0..20.0_f64) {
+            let q = Params::from_axis_angle(a, T::of(t)).unwrap();
+            prop_assert!(q.to_array()[0] > T::of(0.0), "{:?}", q);
+            let m = exact_half_turn(a64(a.to_array())).map(|r| r.map(T::of));
+            let half = Params::from_transform(Transform::from_rows_unchecked(m));
+            prop_assert_eq!(half.to_array()[0], T::of(0.0));
+            prop_assert!(is_canonical(a64(half.to_array())), "{:?}", half);
+            let exact = reference::unit_axis(a64(a.to_array()));
+            let mut v = [Dd::ZERO; 4];
+            v[1..].copy_from_slice(&exact);
+            let h = a64(half.to_array());
+            let d = reference::max_abs_diff_vec(&h, &v)
+                .min(reference::max_abs_diff_vec(&h.map(|x| -x), &v));
+            prop_assert!(d <= 3.0 * EPS, "{} ε", d / EPS);
+            let e = max_diff_rows(r64(half.to_transform().to_rows()), r64(m));
+            prop_assert!(e <= 8.0 * EPS, "{} ε", e / EPS);
+        }
+
+        /// (4.13) both ways: the rate from ω̄^r and from ω̄^s = E^s_r · ω̄^r
+        /// agree (to 6 ε |ω|; measured 3.0 ε, most of it the rounding of ω̄^s),
+        /// and each matches the matrix of (4.13) as printed (to 2 ε |ω|;
+        /// measured 0.77 ε).
+        #[test]
+        fn rate_from_turning_and_reference_agree_4_13(q in params_t::<S, R>(), w in omega_t()) {
+            let w_s: AngularVelocity<S, R, S, T> = q.to_transform() * w;
+            let body = a64(q.derivative_from_turning(w).to_array());
+            let spatial = a64(q.derivative_from_reference(w_s).to_array());
+            let size = w.norm().f64();
+            let d = max_diff4(body, spatial);
+            prop_assert!(d <= 6.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
+            let d = max_diff4(body, rate_by_4_13(a64(q.to_array()), a64(w.to_array()), -1.0));
+            prop_assert!(d <= 2.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
+            let d = max_diff4(spatial, rate_by_4_13(a64(q.to_array()), a64(w_s.to_array()), 1.0));
+            prop_assert!(d <= 2.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
+        }
+
+        /// (4.13) against (3.10): the rate of (4.5) along q̇ is Ė^s_r = E^s_r ω̃^r.
+        /// `to_transform` is E(q/‖q‖); times q·q it is (4.5)'s homogeneous form,
+        /// quadratic in q, so the central difference
+        /// [(q·q) E(q + hq̇) − (q·q) E(q − hq̇)] / 2h is its derivative exactly,
+        /// which at unit q is Ė because q·q̇ = 0 (4.14). To 16 ε |ω|.
+        #[test]
+        fn rate_of_the_parameters_is_the_rate_of_the_matrix(q in params_t::<S, R>(), w in omega_t()) {
+            let rate = a64(q.derivative_from_turning(w).to_array());
+            let size = w.norm().f64();
+            let h = 1.0 / size.max(1.0);
+            let q4 = a64(q.to_array());
+            // The difference in f64, of T's parameters and rate.
+            let at = |k: f64| {
+                let p: [f64; 4] = core::array::from_fn(|i| q4[i] + k * h * rate[i]);
+                let square: f64 = p.iter().map(|x| x * x).sum();
+                EulerParameters::<S, R>::from_array_unchecked(p).to_transform().to_rows().map(|r| r.map(|x| x * square))
+            };
+            let (plus, minus) = (at(1.0), at(-1.0));
+            let difference: [[f64; 3]; 3] =
+                core::array::from_fn(|i| core::array::from_fn(|j| (plus[i][j] - minus[i][j]) / (2.0 * h)));
+            let expected = r64(q.to_transform().derivative_from_turning(w).to_rows());
+            let d = max_diff_rows(difference, expected);
+            prop_assert!(d <= 16.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
+        }
+
+        /// (4.14): q·q̇ = 0 for the rate (4.13) of either form, to 2 ε |ω|
+        /// (measured: 0.55 ε).
+        #[test]
+        fn the_rate_keeps_the_constraint_4_14(q in params_t::<S, R>(), w in omega_t()) {
+            let w_s: AngularVelocity<S, R, S, T> = q.to_transform() * w;
+            let size = w.norm().f64();
+            let body = q.constraint_rate(q.derivative_from_turning(w)).f64();
+            let spatial = q.constraint_rate(q.derivative_from_reference(w_s)).f64();
+            prop_assert!(body.abs() <= 2.0 * EPS * size, "{} ε|ω|", body / (EPS * size));
+            prop_assert!(spatial.abs() <= 2.0 * EPS * size, "{} ε|ω|", spatial / (EPS * size));
+        }
+
+        /// slerp: the endpoints (t = 1 gives `other` up to sign, the shorter
+        /// arc; to 4 ε, measured 2 ε), a constant rate about a fixed axis (the
+        /// angle from `self` is t times the whole, to 8 ε rad; measured 4 ε),
+        /// the shorter arc whatever the sign of `other`, and the same path as
+        /// `Rotation::slerp` (to 16 ε rad; measured 6.4 ε).
+        #[test]
+        fn slerp_is_the_geodesic(p in params_t::<S, R>(), q in params_t::<S, R>(), t in 0.0..1.0_f64) {
+            let start = p.slerp(q, T::of(0.0));
+            prop_assert!(max_diff4(a64(start.to_array()), a64(p.to_array())) <= 4.0 * EPS);
+            let end = p.slerp(q, T::of(1.0));
+            let d_end = max_diff4_up_to_sign(a64(end.to_array()), a64(q.to_array()));
+            prop_assert!(d_end <= 4.0 * EPS, "{} ε", d_end / EPS);
+            prop_assert!(end.angle_to(q).f64() <= 8.0 * EPS);
+            prop_assert!(T::of(0.0) <= p.angle_to(q) && p.angle_to(q) <= T::of(PI));
+            let whole = p.angle_to(q).f64();
+            let t = T::of(t);
+            let m = p.slerp(q, t);
+            let t = t.f64();
+            // Constant rate, and m lies on the arc between them.
+            let d1 = (p.angle_to(m).f64() - t * whole).abs();
+            let d2 = (m.angle_to(q).f64() - (1.0 - t) * whole).abs();
+            prop_assert!(d1 <= 8.0 * EPS, "{} ε", d1 / EPS);
+            prop_assert!(d2 <= 8.0 * EPS, "{} ε", d2 / EPS);
+            // The shorter arc whatever the sign of `other`.
+            let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
+            prop_assert!(p.slerp(minus, T::of(t)).angle_to(m).f64() <= 4.0 * EPS);
+            // The same geodesic as the matrices', where it is unique.
+            if whole < PI - 1e-6 {
+                let r = p.to_rotation().slerp(q.to_rotation(), T::of(t));
+                let d = m.to_rotation().angle_to(r).f64();
+                prop_assert!(d <= 16.0 * EPS, "{} ε", d / EPS);
+            }
+        }
+
+        /// angle_to is the angle of p* ⊗ q in [0, π], symmetric (to 8 ε;
+        /// measured 3 ε), and the angle between the two matrices
+        /// (`Rotation::angle_to`, to 16 ε; measured 7 ε); `angle` is the
+        /// matrix's angle (to 8 ε relative above 1 rad; measured 3.3 ε).
+        #[test]
+        fn angle_to_is_the_rotation_angle_between(p in params_t::<S, R>(), q in params_t::<S, R>()) {
+            prop_assert!(T::of(0.0) <= p.angle_to(q) && p.angle_to(q) <= T::of(PI));
+            let a = p.angle_to(q).f64();
+            prop_assert!((a - q.angle_to(p).f64()).abs() <= 8.0 * EPS);
+            let m = p.to_rotation().angle_to(q.to_rotation()).f64();
+            prop_assert!((a - m).abs() <= 16.0 * EPS, "{} ε", (a - m).abs() / EPS);
+            prop_assert!(p.angle_to(p).f64() <= 2.0 * EPS);
+            let angle = p.angle().f64();
+            prop_assert!((angle - p.to_rotation().angle().f64()).abs() <= 8.0 * EPS * angle.max(1.0));
+        }
+
+        /// Whatever `try_from_array` accepts (up to 128 ε from unit, here scaled
+        /// by 1 + kε for k up to ±60), its E^s_r passes `try_from_rows`, and the
+        /// sign is kept.
+        #[test]
+        fn accepted_parameters_give_a_rotation(q in params_t::<S, R>(), k in -60.0..60.0f64) {
+            let scaled = q.to_array().map(|x| x * T::of(1.0 + k * EPS));
+            let p = Params::try_from_array(scaled).unwrap();
+            prop_assert!(Transform::<S, R, T>::try_from_rows(p.to_transform().to_rows()).is_ok());
+            // 4 ε from unit kept as given is about 16 ε in E, plus rounding.
+            prop_assert!(p.to_transform().orthonormality_error().f64() <= 24.0 * EPS);
+            prop_assert!(p.to_array().iter().zip(&scaled).all(|(a, b)| *a * *b >= T::of(0.0)));
+        }
+
+        /// The scalar-last order `[x, y, z, w]` round trips exactly.
+        #[test]
+        fn xyzw_round_trips(q in params_t::<S, R>()) {
+            let [q0, q1, q2, q3] = q.to_array();
+            prop_assert_eq!(q.to_xyzw(), [q1, q2, q3, q0]);
+            prop_assert_eq!(Params::try_from_xyzw(q.to_xyzw()).unwrap(), q);
+            prop_assert_eq!(Params::try_from_array(q.to_array()).unwrap(), q);
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
-
-    /// (4.2): q0 = cos(ϑ/2), q̄ = sin(ϑ/2) ā, in the canonical sign (the
-    /// same operations as the test's: measured 0); and E^s_r(q) (4.3)/(4.5)
-    /// is the Rodrigues matrix R̄(ϑ, ā) of (2.3). Each matrix is within a
-    /// few ε of exact (accuracy below): their difference within 12 ε
-    /// (measured: 6 ε).
-    #[test]
-    fn from_axis_angle_is_4_2(a in axis::<S>(), t in angle()) {
-        let q = Params::from_axis_angle(a, t).unwrap();
-        let unit = a.try_normalize().unwrap().to_array();
-        let (s, c) = (0.5 * t).sin_cos();
-        let expected = [c, s * unit[0], s * unit[1], s * unit[2]];
-        let sign = if c < 0.0 { -1.0 } else { 1.0 };
-        prop_assert!(max_diff4(q.to_array(), expected.map(|x| sign * x)) <= 2.0 * EPS);
-        let rodrigues = Transform::<S, R>::from_rotation(Rotation::from_axis_angle(a, t).unwrap());
-        let d = max_diff_rows(q.to_transform().to_rows(), rodrigues.to_rows());
-        prop_assert!(d <= 12.0 * EPS, "{} ε", d / EPS);
-        let r = max_diff_rows(q.to_rotation().to_rows(), rodrigues.to_rows());
-        prop_assert!(r <= 12.0 * EPS, "{} ε", r / EPS);
-    }
-
-    /// The exponential map of the parameters: from_rotation_vector(ϑā) is
-    /// (4.2) for the angle ‖ϑā‖ and the axis ϑā/‖ϑā‖, canonical for any
-    /// length, 4π and more included (the two ways round differently:
-    /// within 2 ε, measured 1 ε), and the same rotation as Rotation::exp
-    /// (within 12 ε, as above).
-    #[test]
-    fn from_rotation_vector_is_4_2_of_the_norm(a in axis::<S>(), t in -15.0..15.0_f64) {
-        let u = a * t;
-        let q = Params::from_rotation_vector(u).unwrap();
-        let via_axis = Params::from_axis_angle(u, u.norm()).unwrap();
-        let d = max_diff4(q.to_array(), via_axis.to_array());
-        prop_assert!(d <= 2.0 * EPS, "{} ε", d / EPS);
-        prop_assert!(is_canonical(q.to_array()));
-        let exp = Rotation::<S>::exp(u);
-        let r = max_diff_rows(q.to_rotation().to_rows(), exp.to_rows());
-        prop_assert!(r <= 12.0 * EPS, "{} ε", r / EPS);
-    }
-
-    /// (4.5), the element form the crate uses (homogeneous, over q·q),
-    /// against (4.3), I + 2 q0 q̃ + 2 q̃·q̃, with the crate's tensors (which
-    /// takes q·q = 1): each within a few ε of the exact matrix
-    /// (`tests/accuracy.rs`), so to 6 ε of each other.
-    #[test]
-    fn element_form_4_5_is_4_3(q in euler_parameters::<S, R>()) {
-        let d = max_diff_rows(q.to_transform().to_rows(), matrix_by_4_3(q));
-        prop_assert!(d <= 6.0 * EPS, "{} ε", d / EPS);
-    }
-
-    /// (4.4): E^r_s = E^s_r(q0, −q̄) = (E^s_r)ᵀ. (4.5) forms each pair of
-    /// transposed elements from the same products, so the match is exact.
-    #[test]
-    fn conjugate_is_the_transpose_4_4(q in euler_parameters::<S, R>()) {
-        let e_rs: Transform<R, S> = q.conjugate().to_transform();
-        prop_assert_eq!(e_rs.to_rows(), q.to_transform().transpose().to_rows());
-        prop_assert_eq!(q.inverse(), q.conjugate());
-        let [q0, q1, q2, q3] = q.to_array();
-        prop_assert_eq!(q.conjugate().to_array(), [q0, -q1, -q2, -q3]);
-        // q ⊗ q* = (1, 0̄): E^s_r · E^r_s = I, to 6 ε (measured: 3 ε).
-        let identity: EulerParameters<S, S> = q * q.conjugate();
-        prop_assert!(max_diff4(identity.to_array(), [1.0, 0.0, 0.0, 0.0]) <= 6.0 * EPS);
-    }
-
-    /// (4.6): every constructor gives unit parameters: |q| − 1 within 2 ε
-    /// (measured: 1.5 ε), and q0² + q̲·q̄ − 1 as `norm_error` computes it,
-    /// with its own rounding, within 6 ε (measured: 3 ε); `normalize` at any
-    /// scale from 10⁻³⁰⁰ to 10³⁰⁰.
-    #[test]
-    fn every_constructor_is_unit_4_6(
-        a in axis::<S>(),
-        t in angle(),
-        p in euler_parameters::<S, R>(),
-        raw in prop::array::uniform4(-1.0..1.0_f64),
-        scale in -300..300_i32,
-        f in 0.0..1.0_f64,
-    ) {
-        let q = Params::from_axis_angle(a, t).unwrap();
-        let from_rotation = Params::from_transform(Transform::from_rotation(
-            Rotation::from_axis_angle(a, t).unwrap(),
-        ));
-        let scaled = raw.map(|x| x * 10f64.powi(scale));
-        let mut all = vec![
-            ("from_axis_angle", q),
-            ("from_transform", from_rotation),
-            ("from_transform(to_transform)", Params::from_transform(p.to_transform())),
-            ("identity", Params::identity()),
-            ("default", Params::default()),
-            ("canonical", Params::from_array_unchecked(q.to_array().map(|x| -x)).canonical()),
-            ("slerp", q.slerp(p, f)),
-            ("try_from_array", Params::try_from_array(q.to_array()).unwrap()),
-            ("try_from_xyzw", Params::try_from_xyzw(q.to_xyzw()).unwrap()),
-            ("conjugate", q.conjugate().conjugate()),
-        ];
-        if scaled.iter().any(|x| *x != 0.0) {
-            all.push(("normalize", Params::normalize(scaled).unwrap()));
-        }
-        for (name, x) in all {
-            prop_assert!(x.norm_error().abs() <= 6.0 * EPS, "{}: {} ε", name, x.norm_error() / EPS);
-            prop_assert!((norm4(x.to_array()) - 1.0).abs() <= 2.0 * EPS, "{}", name);
-        }
-        // The product of two unit sets is unit to rounding, to 10 ε
-        // (measured: 5 ε).
-        let product = q * p.conjugate();
-        prop_assert!(product.norm_error().abs() <= 10.0 * EPS, "{} ε", product.norm_error() / EPS);
-    }
-
-    /// (4.7): −q gives the same matrix, and the same rotated vectors,
-    /// exactly (every term of (4.5) is a product of two parameters); the
-    /// angle between q and −q is 0 to rounding (measured: 0.7 ε).
-    #[test]
-    fn the_sign_does_not_matter_4_7(q in euler_parameters::<S, R>(), x in column_r()) {
-        let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
-        prop_assert_eq!(minus.to_transform().to_rows(), q.to_transform().to_rows());
-        prop_assert_eq!(minus.rotate(x).to_array(), q.rotate(x).to_array());
-        prop_assert!(minus.angle_to(q) <= 2.0 * EPS);
-        prop_assert_eq!(minus.canonical(), q);
-        prop_assert_eq!(minus.angle(), q.angle());
-    }
-
-    /// Composition: E(q_sr ⊗ q_rq) = E^s_r · E^r_q, to 16 ε (measured: 9 ε),
-    /// and rotating by the product is rotating by each, to 16 ε |x̄|
-    /// (measured: 9 ε).
-    #[test]
-    fn product_is_composition(q_sr in euler_parameters::<S, R>(), q_rq in euler_parameters::<R, Q>(), x in prop::array::uniform3(-10.0..10.0_f64)) {
-        let q_sq: EulerParameters<S, Q> = q_sr * q_rq;
-        let e_sq: Transform<S, Q> = q_sr.to_transform() * q_rq.to_transform();
-        let d = max_diff_rows(q_sq.to_transform().to_rows(), e_sq.to_rows());
-        prop_assert!(d <= 16.0 * EPS, "{} ε", d / EPS);
-        let x = Column::<Q>::from_array(x);
-        let via_parameters = q_sr.rotate(q_rq.rotate(x));
-        prop_assert!((q_sq.rotate(x) - via_parameters).norm() <= 16.0 * EPS * x.norm());
-    }
-
-    /// `rotate` is E^s_r · x̄^r without the matrix, to 8 ε |x̄| (measured:
-    /// 4 ε).
-    #[test]
-    fn rotate_is_the_matrix_product(q in euler_parameters::<S, R>(), x in column_r()) {
-        let d = (q.rotate(x) - q.to_transform() * x).norm();
-        prop_assert!(d <= 8.0 * EPS * x.norm(), "{} ε", d / (EPS * x.norm()));
-    }
-
-    /// from_transform ∘ to_transform is the identity on canonical parameters,
-    /// to 6 ε (measured: 3 ε). Where |q0| is at rounding level (a half turn
-    /// to within ε) the sign of q0 is not determined by the matrix: compare
-    /// up to sign there.
-    #[test]
-    fn from_transform_inverts_to_transform(q in euler_parameters::<S, R>()) {
-        let back = Params::from_transform(q.to_transform());
-        prop_assert!(is_canonical(back.to_array()));
-        let d = if q.to_array()[0] > 4.0 * EPS {
-            max_diff4(back.to_array(), q.to_array())
-        } else {
-            max_diff4_up_to_sign(back.to_array(), q.to_array())
-        };
-        prop_assert!(d <= 6.0 * EPS, "{} ε", d / EPS);
-        // The sign given is irrelevant: the matrix is the same (4.7).
-        let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
-        prop_assert_eq!(Params::from_transform(minus.to_transform()), back);
-    }
-
-    /// The canonical form: q0 > 0 for any angle; for an exact half turn
-    /// (q0 = 0) about any axis, the first non-zero component positive. The
-    /// axis is within 3 ε of ±ā (measured: 1.04 ε) and the matrix within
-    /// 8 ε of the half turn (measured: 4.5 ε).
-    #[test]
-    fn constructors_return_the_canonical_form(a in axis::<S>(), t in -20.0..20.0_f64) {
-        let q = Params::from_axis_angle(a, t).unwrap();
-        prop_assert!(q.to_array()[0] > 0.0, "{:?}", q);
-        let m = exact_half_turn(a.to_array());
-        let half = Params::from_transform(Transform::from_rows_unchecked(m));
-        prop_assert_eq!(half.to_array()[0], 0.0);
-        prop_assert!(is_canonical(half.to_array()), "{:?}", half);
-        let exact = reference::unit_axis(a.to_array());
-        let mut v = [Dd::ZERO; 4];
-        v[1..].copy_from_slice(&exact);
-        let d = reference::max_abs_diff_vec(&half.to_array(), &v)
-            .min(reference::max_abs_diff_vec(&half.to_array().map(|x| -x), &v));
-        prop_assert!(d <= 3.0 * EPS, "{} ε", d / EPS);
-        let e = max_diff_rows(half.to_transform().to_rows(), m);
-        prop_assert!(e <= 8.0 * EPS, "{} ε", e / EPS);
-    }
-
-    /// (4.13) both ways: the rate from ω̄^r and from ω̄^s = E^s_r · ω̄^r
-    /// agree (to 6 ε |ω|; measured 3.0 ε, most of it the rounding of ω̄^s),
-    /// and each matches the matrix of (4.13) as printed (to 2 ε |ω|;
-    /// measured 0.77 ε).
-    #[test]
-    fn rate_from_turning_and_reference_agree_4_13(q in euler_parameters::<S, R>(), w in omega::<R, R, S>()) {
-        let w_s: AngularVelocity<S, R, S> = q.to_transform() * w;
-        let body = q.derivative_from_turning(w).to_array();
-        let spatial = q.derivative_from_reference(w_s).to_array();
-        let size = w.norm();
-        let d = max_diff4(body, spatial);
-        prop_assert!(d <= 6.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
-        let d = max_diff4(body, rate_by_4_13(q.to_array(), w.to_array(), -1.0));
-        prop_assert!(d <= 2.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
-        let d = max_diff4(spatial, rate_by_4_13(q.to_array(), w_s.to_array(), 1.0));
-        prop_assert!(d <= 2.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
-    }
-
-    /// (4.13) against (3.10): the rate of (4.5) along q̇ is Ė^s_r = E^s_r ω̃^r.
-    /// `to_transform` is E(q/‖q‖); times q·q it is (4.5)'s homogeneous form,
-    /// quadratic in q, so the central difference
-    /// [(q·q) E(q + hq̇) − (q·q) E(q − hq̇)] / 2h is its derivative exactly,
-    /// which at unit q is Ė because q·q̇ = 0 (4.14). To 16 ε |ω|.
-    #[test]
-    fn rate_of_the_parameters_is_the_rate_of_the_matrix(q in euler_parameters::<S, R>(), w in omega::<R, R, S>()) {
-        let rate = q.derivative_from_turning(w).to_array();
-        let size = w.norm();
-        let h = 1.0 / size.max(1.0);
-        let at = |k: f64| {
-            let p: [f64; 4] = core::array::from_fn(|i| q.to_array()[i] + k * h * rate[i]);
-            let square: f64 = p.iter().map(|x| x * x).sum();
-            Params::from_array_unchecked(p).to_transform().to_rows().map(|r| r.map(|x| x * square))
-        };
-        let (plus, minus) = (at(1.0), at(-1.0));
-        let difference: [[f64; 3]; 3] =
-            core::array::from_fn(|i| core::array::from_fn(|j| (plus[i][j] - minus[i][j]) / (2.0 * h)));
-        let expected = q.to_transform().derivative_from_turning(w).to_rows();
-        let d = max_diff_rows(difference, expected);
-        prop_assert!(d <= 16.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
-    }
-
-    /// (4.14): q·q̇ = 0 for the rate (4.13) of either form, to 2 ε |ω|
-    /// (measured: 0.55 ε).
-    #[test]
-    fn the_rate_keeps_the_constraint_4_14(q in euler_parameters::<S, R>(), w in omega::<R, R, S>()) {
-        let w_s: AngularVelocity<S, R, S> = q.to_transform() * w;
-        let size = w.norm();
-        let body = q.constraint_rate(q.derivative_from_turning(w));
-        let spatial = q.constraint_rate(q.derivative_from_reference(w_s));
-        prop_assert!(body.abs() <= 2.0 * EPS * size, "{} ε|ω|", body / (EPS * size));
-        prop_assert!(spatial.abs() <= 2.0 * EPS * size, "{} ε|ω|", spatial / (EPS * size));
-    }
 
     /// (4.13) against a finite difference of a known motion: a product of
     /// two rotations about fixed axes, q_sr(t) = q_sq(θ₁(t)) ⊗ q_qr(θ₂(t)),
@@ -392,75 +531,6 @@ proptest! {
             let d = max_diff4(rate.to_array(), difference);
             prop_assert!(d <= 1e-9, "{:e}", d);
         }
-    }
-
-    /// slerp: the endpoints (t = 1 gives `other` up to sign, the shorter
-    /// arc; to 4 ε, measured 2 ε), a constant rate about a fixed axis (the
-    /// angle from `self` is t times the whole, to 8 ε rad; measured 4 ε),
-    /// the shorter arc whatever the sign of `other`, and the same path as
-    /// `Rotation::slerp` (to 16 ε rad; measured 6.4 ε).
-    #[test]
-    fn slerp_is_the_geodesic(p in euler_parameters::<S, R>(), q in euler_parameters::<S, R>(), t in 0.0..1.0_f64) {
-        let start = p.slerp(q, 0.0);
-        prop_assert!(max_diff4(start.to_array(), p.to_array()) <= 4.0 * EPS);
-        let end = p.slerp(q, 1.0);
-        prop_assert!(max_diff4_up_to_sign(end.to_array(), q.to_array()) <= 4.0 * EPS,
-            "{} ε", max_diff4_up_to_sign(end.to_array(), q.to_array()) / EPS);
-        prop_assert!(end.angle_to(q) <= 8.0 * EPS);
-        let whole = p.angle_to(q);
-        prop_assert!((0.0..=PI).contains(&whole));
-        let m = p.slerp(q, t);
-        // Constant rate, and m lies on the arc between them.
-        let d1 = (p.angle_to(m) - t * whole).abs();
-        let d2 = (m.angle_to(q) - (1.0 - t) * whole).abs();
-        prop_assert!(d1 <= 8.0 * EPS, "{} ε", d1 / EPS);
-        prop_assert!(d2 <= 8.0 * EPS, "{} ε", d2 / EPS);
-        // The shorter arc whatever the sign of `other`.
-        let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
-        prop_assert!(p.slerp(minus, t).angle_to(m) <= 4.0 * EPS);
-        // The same geodesic as the matrices', where it is unique.
-        if whole < PI - 1e-6 {
-            let r = p.to_rotation().slerp(q.to_rotation(), t);
-            let d = m.to_rotation().angle_to(r);
-            prop_assert!(d <= 16.0 * EPS, "{} ε", d / EPS);
-        }
-    }
-
-    /// angle_to is the angle of p* ⊗ q in [0, π], symmetric (to 8 ε;
-    /// measured 3 ε), and the angle between the two matrices
-    /// (`Rotation::angle_to`, to 16 ε; measured 7 ε); `angle` is the
-    /// matrix's angle (to 8 ε relative above 1 rad; measured 3.3 ε).
-    #[test]
-    fn angle_to_is_the_rotation_angle_between(p in euler_parameters::<S, R>(), q in euler_parameters::<S, R>()) {
-        let a = p.angle_to(q);
-        prop_assert!((0.0..=PI).contains(&a));
-        prop_assert!((a - q.angle_to(p)).abs() <= 8.0 * EPS);
-        let m = p.to_rotation().angle_to(q.to_rotation());
-        prop_assert!((a - m).abs() <= 16.0 * EPS, "{} ε", (a - m).abs() / EPS);
-        prop_assert!(p.angle_to(p) <= 2.0 * EPS);
-        prop_assert!((p.angle() - p.to_rotation().angle()).abs() <= 8.0 * EPS * p.angle().max(1.0));
-    }
-
-    /// Whatever `try_from_array` accepts (up to 128 ε from unit, here scaled
-    /// by 1 + kε for k up to ±60), its E^s_r passes `try_from_rows`, and the
-    /// sign is kept.
-    #[test]
-    fn accepted_parameters_give_a_rotation(q in euler_parameters::<S, R>(), k in -60.0..60.0f64) {
-        let scaled = q.to_array().map(|x| x * (1.0 + k * EPS));
-        let p = Params::try_from_array(scaled).unwrap();
-        prop_assert!(Transform::<S, R>::try_from_rows(p.to_transform().to_rows()).is_ok());
-        // 4 ε from unit kept as given is about 16 ε in E, plus rounding.
-        prop_assert!(p.to_transform().orthonormality_error() <= 24.0 * EPS);
-        prop_assert!(p.to_array().iter().zip(&scaled).all(|(a, b)| a * b >= 0.0));
-    }
-
-    /// The scalar-last order `[x, y, z, w]` round trips exactly.
-    #[test]
-    fn xyzw_round_trips(q in euler_parameters::<S, R>()) {
-        let [q0, q1, q2, q3] = q.to_array();
-        prop_assert_eq!(q.to_xyzw(), [q1, q2, q3, q0]);
-        prop_assert_eq!(Params::try_from_xyzw(q.to_xyzw()).unwrap(), q);
-        prop_assert_eq!(Params::try_from_array(q.to_array()).unwrap(), q);
     }
 }
 
