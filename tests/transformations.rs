@@ -12,7 +12,8 @@ use std::cell::RefCell;
 
 mod common;
 
-use common::strategies::{column, quaternion_rows, rotation, rotation_rows, transform, wide};
+use common::scalar::{column_of, TestScalar};
+use common::strategies::{quaternion_rows, rotation_rows, wide};
 use hassenpflug::{Column, Rotation, RotationMatrixError, Tensor, Transform, TOLERANCE_IN_EPSILON};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -88,10 +89,15 @@ fn distance(a: Rows, b: Rows) -> f64 {
     m
 }
 
-/// max |aᵢ − bᵢ|.
-fn column_distance<A>(a: Column<A>, b: Column<A>) -> f64 {
+/// max |aᵢ − bᵢ|, in f64.
+fn column_distance<A, T: TestScalar>(a: Column<A, T>, b: Column<A, T>) -> f64 {
     let (a, b) = (a.to_array(), b.to_array());
-    (0..3).fold(0.0, |m, i| m.max((a[i] - b[i]).abs()))
+    (0..3).fold(0.0, |m, i| m.max((a[i].f64() - b[i].f64()).abs()))
+}
+
+/// The same numbers in f64 (exact).
+fn r64<T: TestScalar>(rows: [[T; 3]; 3]) -> Rows {
+    rows.map(|r| r.map(TestScalar::f64))
 }
 
 /// ‖a − b‖_F.
@@ -115,9 +121,10 @@ const IDENTITY: Rows = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
 /// η: how far the rows and the columns of `e` are from orthonormal,
 /// max(max |E·Eᵀ − I|, max |Eᵀ·E − I|).
-fn eta<A, B>(e: Transform<A, B>) -> f64 {
+fn eta<A, B, T: TestScalar>(e: Transform<A, B, T>) -> f64 {
     e.orthonormality_error()
-        .max(e.transpose().orthonormality_error())
+        .f64()
+        .max(e.transpose().orthonormality_error().f64())
 }
 
 /// Fails the case unless `difference ≤ bound`, reporting in units of ε.
@@ -518,307 +525,334 @@ fn errors_name_the_check_and_the_amount() {
 // (1.12)–(1.15): E^s_r, its transpose and its inverse
 // ---------------------------------------------------------------------------
 
-proptest! {
-    #![proptest_config(config())]
+// Sections (1.12)-(1.22) for f32 and f64, from one body.
+crate::for_f32_and_f64! {
+    products_and_rotations;
 
-    /// (1.12), (1.15): E·Eᵀ = I and Eᵀ·E = I within η; Eᵀ = E⁻¹.
-    #[test]
-    fn transpose_is_inverse(e in transform::<S, R>()) {
-        let gram = (e * e.transpose()).to_rows();
-        prop_assert_eq!(distance(gram, IDENTITY), e.orthonormality_error());
-        prop_assert!(distance(gram, IDENTITY) <= TOLERANCE);
-        prop_assert!(distance((e.transpose() * e).to_rows(), IDENTITY) <= TOLERANCE);
-        prop_assert_eq!(e.inverse(), e.transpose());
-        prop_assert_eq!(e.transpose().transpose(), e);
-        prop_assert_eq!(e.transpose().to_tensor(), e.to_tensor().transpose());
-        // The general inverse: cofactors / det. E⁻¹ = Eᵀ(E·Eᵀ)⁻¹ differs from
-        // Eᵀ by ≤ √3 η; the cofactors (γ₂), det (≈ 3 ε) and the division
-        // round by ≤ 5 ε: k = 5, c = 2.
-        let inverse = e.to_tensor().try_inverse().unwrap();
-        prop_assert_within!(
-            distance(inverse.to_rows(), e.transpose().to_rows()), 5.0 * EPS + 2.0 * eta(e),
-            "Tensor::try_inverse(E) = Eᵀ"
-        );
+    const EPS: f64 = <T as TestScalar>::EPS;
+    /// The default tolerance of `try_from_rows` in T.
+    const TOLERANCE: f64 = TOLERANCE_IN_EPSILON as f64 * EPS;
+
+    /// The shared strategies' rotation rows, rounded to T and checked there.
+    fn rows_t() -> impl Strategy<Value = [[T; 3]; 3]> {
+        rotation_rows().prop_map(|rows| rows.map(|r| r.map(T::of)))
     }
 
-    /// The general inverse at any scale: k·E for a rotation E and k = 10^p,
-    /// p from −300 to 300, has the inverse Eᵀ/k, to the same 5 ε + 2η
-    /// relative (the scaled way divides by k twice more: 2 ε). Before, the
-    /// determinant k³ over- or underflowed beyond |p| ≈ 102 and gave `None`.
-    fn try_inverse_at_any_scale(e in transform::<S, R>(), p in -300i32..=300) {
-        let k = 10f64.powi(p);
-        let scaled = Tensor::<S, R>::from_rows(e.to_rows().map(|r| r.map(|x| x * k)));
-        let inverse = scaled.try_inverse().unwrap();
-        let back = inverse.to_rows().map(|r| r.map(|x| x * k));
-        prop_assert_within!(
-            distance(back, e.transpose().to_rows()), 7.0 * EPS + 2.0 * eta(e),
-            "Tensor::try_inverse(k E) = Eᵀ / k"
-        );
+    fn transform_t<A: 'static, B: 'static>() -> impl Strategy<Value = Transform<A, B, T>> {
+        rows_t().prop_map(|rows| Transform::try_from_rows(rows).expect("a rotation"))
     }
 
-    /// (1.13): x̄^r = E^r_s·x̄^s and back, x̄^s = E^s_r·x̄^r.
-    ///
-    /// Eᵀ(E x) = x + (EᵀE − I) x: the second term ≤ √3 η|x|. Each product
-    /// rounds by γ₃|x| per element, and the first one's error passes through
-    /// Eᵀ as ≤ √3 γ₃|x|: (1.5 + 2.6) ε|x|. k = 5, c = 2.
-    #[test]
-    fn components_round_trip(e_sr in transform::<S, R>(), x_s in column::<S>()) {
-        let e_rs = e_sr.transpose();
-        let x_r: Column<R> = e_rs * x_s;
-        let back: Column<S> = e_sr * x_r;
-        prop_assert_within!(
-            column_distance(back, x_s), (5.0 * EPS + 2.0 * eta(e_sr)) * x_s.norm(),
-            "E^s_r·(E^r_s·x̄^s) = x̄^s"
-        );
-        // A row changes base from the other side: x̲_s·E^s_r = x̲_r, exactly
-        // [E^r_s·x̄^s]ᵀ (the same products, summed in the same order).
-        prop_assert_eq!((x_s.transpose() * e_sr).transpose(), x_r);
+    fn rotation_t<A: 'static>() -> impl Strategy<Value = Rotation<A, T>> {
+        rows_t().prop_map(|rows| Rotation::try_from_rows(rows).expect("a rotation"))
     }
 
-    /// (1.14): the columns of E^s_r are the unit vectors ē_{rj}^s of r in s,
-    /// E^s_r·ē_j (exact: two of the three products are by zero); its rows
-    /// are the unit vectors of s in r.
-    #[test]
-    fn columns_and_rows(e_sr in transform::<S, R>()) {
-        let unit = [Column::<R>::e1(), Column::e2(), Column::e3()];
-        for (j, e_j) in unit.into_iter().enumerate() {
-            prop_assert_eq!(e_sr.column(j), e_sr * e_j);
-            prop_assert_eq!(e_sr.row(j), e_j.retag::<S>().transpose() * e_sr);
-            prop_assert_eq!(e_sr.row(j).transpose(), e_sr.transpose().column(j));
-            prop_assert_eq!(e_sr.column(j), e_sr.to_tensor().column(j));
-            // Unit length: |c|² = (EᵀE)_jj, so ||c| − 1| ≤ η/2 + 2 ε.
-            let length = e_sr.column(j).norm();
-            prop_assert_within!((length - 1.0).abs(), 2.0 * EPS + eta(e_sr), "|ē_rj^s| = 1");
+    fn tensor_t<A: 'static, B: 'static>() -> impl Strategy<Value = Tensor<A, B, T>> {
+        tensor::<A, B>().prop_map(|x| Tensor::from_rows(x.to_rows().map(|r| r.map(T::of))))
+    }
+
+    proptest! {
+        #![proptest_config(config())]
+
+        /// (1.12), (1.15): E·Eᵀ = I and Eᵀ·E = I within η; Eᵀ = E⁻¹.
+        #[test]
+        fn transpose_is_inverse(e in transform_t::<S, R>()) {
+            let gram = r64((e * e.transpose()).to_rows());
+            prop_assert_eq!(distance(gram, IDENTITY), e.orthonormality_error().f64());
+            prop_assert!(distance(gram, IDENTITY) <= TOLERANCE);
+            prop_assert!(distance(r64((e.transpose() * e).to_rows()), IDENTITY) <= TOLERANCE);
+            prop_assert_eq!(e.inverse(), e.transpose());
+            prop_assert_eq!(e.transpose().transpose(), e);
+            prop_assert_eq!(e.transpose().to_tensor(), e.to_tensor().transpose());
+            // The general inverse: cofactors / det. E⁻¹ = Eᵀ(E·Eᵀ)⁻¹ differs from
+            // Eᵀ by ≤ √3 η; the cofactors (γ₂), det (≈ 3 ε) and the division
+            // round by ≤ 5 ε: k = 5, c = 2.
+            let inverse = e.to_tensor().try_inverse().unwrap();
+            prop_assert_within!(
+                distance(r64(inverse.to_rows()), r64(e.transpose().to_rows())), 5.0 * EPS + 2.0 * eta(e),
+                "Tensor::try_inverse(E) = Eᵀ"
+            );
         }
-        let columns = [e_sr.column(0), e_sr.column(1), e_sr.column(2)];
-        prop_assert_eq!(Transform::<S, R>::try_from_columns(columns).unwrap(), e_sr);
-        prop_assert_eq!(Tensor::from_columns(columns), e_sr.to_tensor());
-        // Right-handed: ē_r1 × ē_r2 = ē_r3 within η and the cross product's
-        // rounding (γ₂ per element).
-        prop_assert_within!(
-            column_distance(columns[0].cross(columns[1]), columns[2]), 2.0 * EPS + 3.0 * eta(e_sr),
-            "ē_r1 × ē_r2 = ē_r3"
-        );
+
+        /// The general inverse at any scale: k·E for a rotation E and k = 10^p,
+        /// p from −300 to 300, has the inverse Eᵀ/k, to the same 5 ε + 2η
+        /// relative (the scaled way divides by k twice more: 2 ε). Before, the
+        /// determinant k³ over- or underflowed beyond |p| ≈ 102 and gave `None`.
+        #[test]
+        fn try_inverse_at_any_scale(e in transform_t::<S, R>(), p in -T::MAX_DECADE..=T::MAX_DECADE) {
+            let k = 10f64.powi(p);
+            let scaled = Tensor::<S, R, T>::from_rows(e.to_rows().map(|r| r.map(|x| T::of(x.f64() * k))));
+            let inverse = scaled.try_inverse().unwrap();
+            let back = r64(inverse.to_rows()).map(|r| r.map(|x| x * k));
+            prop_assert_within!(
+                distance(back, r64(e.transpose().to_rows())), 7.0 * EPS + 2.0 * eta(e),
+                "Tensor::try_inverse(k E) = Eᵀ / k"
+            );
+        }
+
+        /// (1.13): x̄^r = E^r_s·x̄^s and back, x̄^s = E^s_r·x̄^r.
+        ///
+        /// Eᵀ(E x) = x + (EᵀE − I) x: the second term ≤ √3 η|x|. Each product
+        /// rounds by γ₃|x| per element, and the first one's error passes through
+        /// Eᵀ as ≤ √3 γ₃|x|: (1.5 + 2.6) ε|x|. k = 5, c = 2.
+        #[test]
+        fn components_round_trip(e_sr in transform_t::<S, R>(), x_s in column_of::<S, T>()) {
+            let e_rs = e_sr.transpose();
+            let x_r: Column<R, T> = e_rs * x_s;
+            let back: Column<S, T> = e_sr * x_r;
+            prop_assert_within!(
+                column_distance(back, x_s), (5.0 * EPS + 2.0 * eta(e_sr)) * x_s.norm().f64(),
+                "E^s_r·(E^r_s·x̄^s) = x̄^s"
+            );
+            // A row changes base from the other side: x̲_s·E^s_r = x̲_r, exactly
+            // [E^r_s·x̄^s]ᵀ (the same products, summed in the same order).
+            prop_assert_eq!((x_s.transpose() * e_sr).transpose(), x_r);
+        }
+
+        /// (1.14): the columns of E^s_r are the unit vectors ē_{rj}^s of r in s,
+        /// E^s_r·ē_j (exact: two of the three products are by zero); its rows
+        /// are the unit vectors of s in r.
+        #[test]
+        fn columns_and_rows(e_sr in transform_t::<S, R>()) {
+            let unit = [Column::<R, T>::e1(), Column::e2(), Column::e3()];
+            for (j, e_j) in unit.into_iter().enumerate() {
+                prop_assert_eq!(e_sr.column(j), e_sr * e_j);
+                prop_assert_eq!(e_sr.row(j), e_j.retag::<S>().transpose() * e_sr);
+                prop_assert_eq!(e_sr.row(j).transpose(), e_sr.transpose().column(j));
+                prop_assert_eq!(e_sr.column(j), e_sr.to_tensor().column(j));
+                // Unit length: |c|² = (EᵀE)_jj, so ||c| − 1| ≤ η/2 + 2 ε.
+                let length = e_sr.column(j).norm().f64();
+                prop_assert_within!((length - 1.0).abs(), 2.0 * EPS + eta(e_sr), "|ē_rj^s| = 1");
+            }
+            let columns = [e_sr.column(0), e_sr.column(1), e_sr.column(2)];
+            prop_assert_eq!(Transform::<S, R, T>::try_from_columns(columns).unwrap(), e_sr);
+            prop_assert_eq!(Tensor::from_columns(columns), e_sr.to_tensor());
+            // Right-handed: ē_r1 × ē_r2 = ē_r3 within η and the cross product's
+            // rounding (γ₂ per element).
+            prop_assert_within!(
+                column_distance(columns[0].cross(columns[1]), columns[2]), 2.0 * EPS + 3.0 * eta(e_sr),
+                "ē_r1 × ē_r2 = ē_r3"
+            );
+        }
+
+        /// Associativity, (E^s_r E^r_q) E^q_p = E^s_r (E^r_q E^q_p), and
+        /// (E·E)·x̄ = E·(E·x̄).
+        ///
+        /// Both sides round the same exact product. Rows and columns are unit,
+        /// so Σₖ|aᵢₖ||bₖⱼ| ≤ 1 (Cauchy–Schwarz): the first product errs by ≤ γ₃
+        /// per element, which the second carries as ≤ √3 γ₃ (‖column‖₁ ≤ √3),
+        /// and the second rounds by ≤ γ₃ itself: (1 + √3) γ₃ ≈ 4.1 ε per side,
+        /// k = 9 for the difference. With a column x̄ the same count, in |x|.
+        #[test]
+        fn products_associate(
+            e_sr in transform_t::<S, R>(),
+            e_rq in transform_t::<R, Q>(),
+            e_qp in transform_t::<Q, P>(),
+            x_p in column_of::<P, T>(),
+        ) {
+            let left: Transform<S, P, T> = (e_sr * e_rq) * e_qp;
+            let right: Transform<S, P, T> = e_sr * (e_rq * e_qp);
+            prop_assert_within!(distance(r64(left.to_rows()), r64(right.to_rows())), 9.0 * EPS, "(EE)E = E(EE)");
+            let e_sq = e_sr * e_rq;
+            let x_q: Column<Q, T> = e_qp * x_p;
+            prop_assert_within!(
+                column_distance(e_sq * x_q, e_sr * (e_rq * x_q)), 9.0 * EPS * x_q.norm().f64(),
+                "(EE)x = E(Ex)"
+            );
+        }
+
+        /// The inverse of a composition, (E^s_r E^r_q)ᵀ = E^q_r E^r_s: exact,
+        /// since (AB)ᵀᵢⱼ and (BᵀAᵀ)ᵢⱼ are the same products in the same order.
+        #[test]
+        fn inverse_of_a_composition(e_sr in transform_t::<S, R>(), e_rq in transform_t::<R, Q>()) {
+            let e_qs: Transform<Q, S, T> = (e_sr * e_rq).transpose();
+            prop_assert_eq!(e_qs, e_rq.transpose() * e_sr.transpose());
+            prop_assert_eq!(e_qs, (e_sr * e_rq).inverse());
+        }
+
+        /// Change of base of a tensor, X^r_r = E^r_s·X^s_s·E^s_r: it preserves
+        /// the trace and the determinant.
+        ///
+        /// Trace: tr(EᵀXE) = tr(X) + tr(X(EEᵀ − I)), the second term
+        /// ≤ Σ|Xᵢⱼ|η ≤ 3η‖X‖_F; the two products round each diagonal element by
+        /// ≤ 3γ₃‖X‖_F and the trace sums add ≤ 2√3 ε‖X‖_F: k = 16, c = 3.
+        /// Determinant: det(EᵀXE) = det X det²E, |det²E − 1| ≤ 3η; the rounded
+        /// elements (≤ 4.5 ε‖X‖_F each) move det by ≤ ‖adj X‖_F‖ΔX‖_F
+        /// ≤ 7.8 ε‖X‖³_F, and each det rounds by ≤ 3 ε‖X‖³_F: k = 16, c = 3.
+        #[test]
+        fn tensor_changes_base(e_sr in transform_t::<S, R>(), x_ss in tensor_t::<S, S>()) {
+            let e_rs = e_sr.transpose();
+            let x_rr: Tensor<R, R, T> = e_rs * x_ss * e_sr;
+            // Either grouping is the same product of three: as for
+            // `products_associate`, Σ|eᵢₖ||xₖₗ||eₗⱼ| ≤ ‖X‖_F and each side rounds
+            // by ≤ 2γ₃‖X‖_F: k = 6.
+            let f = frobenius(r64(x_ss.to_rows()));
+            prop_assert_within!(
+                distance(r64(x_rr.to_rows()), r64((e_rs * (x_ss * e_sr)).to_rows())), 6.0 * EPS * f,
+                "(E X) E = E (X E)"
+            );
+            prop_assert_within!(
+                (x_rr.trace().f64() - x_ss.trace().f64()).abs(), (16.0 * EPS + 3.0 * eta(e_sr)) * f,
+                "tr X^r_r = tr X^s_s"
+            );
+            prop_assert_within!(
+                (x_rr.determinant().f64() - x_ss.determinant().f64()).abs(),
+                (16.0 * EPS + 3.0 * eta(e_sr)) * f * f * f,
+                "det X^r_r = det X^s_s"
+            );
+            // And it goes back: E^s_r·X^r_r·E^r_s = X^s_s, within η (twice) and
+            // rounding (twice the above).
+            let back: Tensor<S, S, T> = e_sr * x_rr * e_rs;
+            prop_assert_within!(
+                distance(r64(back.to_rows()), r64(x_ss.to_rows())), (22.0 * EPS + 6.0 * eta(e_sr)) * f,
+                "X^s_s round trip"
+            );
+        }
+
+        /// The dyad changes base consistently:
+        /// E^r_s·(x̄^s ∘ ū^s)·E^s_r = x̄^r ∘ ū^r, x̄^r = E^r_s·x̄^s.
+        ///
+        /// In exact arithmetic both sides are (E x)(E u)ᵀ, whatever η. Left:
+        /// xᵢuⱼ within ε/2 and two products each within γ₃ (carried with factors
+        /// ≤ √3): ≤ 6 ε|x||u|. Right: E x, E u within γ₃|x|, γ₃|u| per element,
+        /// their product within ε/2: 3.5 ε|x||u|. k = 10.
+        #[test]
+        fn dyad_changes_base(e_sr in transform_t::<S, R>(), x_s in column_of::<S, T>(), u_s in column_of::<S, T>()) {
+            let e_rs = e_sr.transpose();
+            let lhs: Tensor<R, R, T> = e_rs * (x_s * u_s.transpose()) * e_sr;
+            let rhs: Tensor<R, R, T> = (e_rs * x_s) * (e_rs * u_s).transpose();
+            prop_assert_within!(
+                distance(r64(lhs.to_rows()), r64(rhs.to_rows())), 10.0 * EPS * x_s.norm().f64() * u_s.norm().f64(),
+                "E^r_s (x ∘ u) E^s_r = x^r ∘ u^r"
+            );
+        }
+
+        /// E preserves lengths and scalar products.
+        ///
+        /// |Ex|² = |x|² + xᵀ(EᵀE − I)x, so ||Ex| − |x|| ≤ 1.5 η|x|; the product
+        /// rounds by ≤ √3 γ₃|x| and the norm by 1.25 ε|x|: k = 4, c = 2.
+        /// (Ex)·(Eu) = x·u + xᵀ(EᵀE − I)u, ≤ 3η|x||u|; E x and E u round by
+        /// √3 γ₃ (2.6 ε) each, and both dot products by γ₃: k = 9, c = 3.
+        #[test]
+        fn transform_preserves_lengths_and_angles(
+            e_sr in transform_t::<S, R>(),
+            x_r in column_of::<R, T>(),
+            u_r in column_of::<R, T>(),
+        ) {
+            let (x_s, u_s) = (e_sr * x_r, e_sr * u_r);
+            let (nx, nu) = (x_r.norm().f64(), u_r.norm().f64());
+            let bound = (4.0 * EPS + 2.0 * eta(e_sr)) * nx;
+            prop_assert_within!((x_s.norm().f64() - nx).abs(), bound, "|E x| = |x|");
+            prop_assert_within!(
+                (x_s.dot(u_s).f64() - x_r.dot(u_r).f64()).abs(), (9.0 * EPS + 3.0 * eta(e_sr)) * nx * nu,
+                "(E x)·(E u) = x·u"
+            );
+            // The cross product turns with the base (det E = 1):
+            // E(x × u) = (Ex) × (Eu), within η and rounding (k = 12, c = 6).
+            prop_assert_within!(
+                column_distance(e_sr * x_r.cross(u_r), x_s.cross(u_s)),
+                (12.0 * EPS + 6.0 * eta(e_sr)) * nx * nu,
+                "E(x × u) = (Ex) × (Eu)"
+            );
+        }
     }
 
-    /// Associativity, (E^s_r E^r_q) E^q_p = E^s_r (E^r_q E^q_p), and
-    /// (E·E)·x̄ = E·(E·x̄).
-    ///
-    /// Both sides round the same exact product. Rows and columns are unit,
-    /// so Σₖ|aᵢₖ||bₖⱼ| ≤ 1 (Cauchy–Schwarz): the first product errs by ≤ γ₃
-    /// per element, which the second carries as ≤ √3 γ₃ (‖column‖₁ ≤ √3),
-    /// and the second rounds by ≤ γ₃ itself: (1 + √3) γ₃ ≈ 4.1 ε per side,
-    /// k = 9 for the difference. With a column x̄ the same count, in |x|.
-    #[test]
-    fn products_associate(
-        e_sr in transform::<S, R>(),
-        e_rq in transform::<R, Q>(),
-        e_qp in transform::<Q, P>(),
-        x_p in column::<P>(),
-    ) {
-        let left: Transform<S, P> = (e_sr * e_rq) * e_qp;
-        let right: Transform<S, P> = e_sr * (e_rq * e_qp);
-        prop_assert_within!(distance(left.to_rows(), right.to_rows()), 9.0 * EPS, "(EE)E = E(EE)");
-        let e_sq = e_sr * e_rq;
-        let x_q: Column<Q> = e_qp * x_p;
-        prop_assert_within!(
-            column_distance(e_sq * x_q, e_sr * (e_rq * x_q)), 9.0 * EPS * x_q.norm(),
-            "(EE)x = E(Ex)"
-        );
-    }
+    // ---------------------------------------------------------------------------
+    // (1.16)–(1.22): rotations
+    // ---------------------------------------------------------------------------
 
-    /// The inverse of a composition, (E^s_r E^r_q)ᵀ = E^q_r E^r_s: exact,
-    /// since (AB)ᵀᵢⱼ and (BᵀAᵀ)ᵢⱼ are the same products in the same order.
-    #[test]
-    fn inverse_of_a_composition(e_sr in transform::<S, R>(), e_rq in transform::<R, Q>()) {
-        let e_qs: Transform<Q, S> = (e_sr * e_rq).transpose();
-        prop_assert_eq!(e_qs, e_rq.transpose() * e_sr.transpose());
-        prop_assert_eq!(e_qs, (e_sr * e_rq).inverse());
-    }
+    proptest! {
+        #![proptest_config(config())]
 
-    /// Change of base of a tensor, X^r_r = E^r_s·X^s_s·E^s_r: it preserves
-    /// the trace and the determinant.
-    ///
-    /// Trace: tr(EᵀXE) = tr(X) + tr(X(EEᵀ − I)), the second term
-    /// ≤ Σ|Xᵢⱼ|η ≤ 3η‖X‖_F; the two products round each diagonal element by
-    /// ≤ 3γ₃‖X‖_F and the trace sums add ≤ 2√3 ε‖X‖_F: k = 16, c = 3.
-    /// Determinant: det(EᵀXE) = det X det²E, |det²E − 1| ≤ 3η; the rounded
-    /// elements (≤ 4.5 ε‖X‖_F each) move det by ≤ ‖adj X‖_F‖ΔX‖_F
-    /// ≤ 7.8 ε‖X‖³_F, and each det rounds by ≤ 3 ε‖X‖³_F: k = 16, c = 3.
-    #[test]
-    fn tensor_changes_base(e_sr in transform::<S, R>(), x_ss in tensor::<S, S>()) {
-        let e_rs = e_sr.transpose();
-        let x_rr: Tensor<R, R> = e_rs * x_ss * e_sr;
-        // Either grouping is the same product of three: as for
-        // `products_associate`, Σ|eᵢₖ||xₖₗ||eₗⱼ| ≤ ‖X‖_F and each side rounds
-        // by ≤ 2γ₃‖X‖_F: k = 6.
-        let f = frobenius(x_ss.to_rows());
-        prop_assert_within!(
-            distance(x_rr.to_rows(), (e_rs * (x_ss * e_sr)).to_rows()), 6.0 * EPS * f,
-            "(E X) E = E (X E)"
-        );
-        prop_assert_within!(
-            (x_rr.trace() - x_ss.trace()).abs(), (16.0 * EPS + 3.0 * eta(e_sr)) * f,
-            "tr X^r_r = tr X^s_s"
-        );
-        prop_assert_within!(
-            (x_rr.determinant() - x_ss.determinant()).abs(),
-            (16.0 * EPS + 3.0 * eta(e_sr)) * f * f * f,
-            "det X^r_r = det X^s_s"
-        );
-        // And it goes back: E^s_r·X^r_r·E^r_s = X^s_s, within η (twice) and
-        // rounding (twice the above).
-        let back: Tensor<S, S> = e_sr * x_rr * e_rs;
-        prop_assert_within!(
-            distance(back.to_rows(), x_ss.to_rows()), (22.0 * EPS + 6.0 * eta(e_sr)) * f,
-            "X^s_s round trip"
-        );
-    }
+        /// (1.20): R^r_r = E^r_s·R^s_s·E^s_r is what `expressed_in` computes
+        /// (exactly: the same products), and it acts on x̄^r as R̄ acts on x̄^s.
+        ///
+        /// R^r x^r = E R Eᵀ E x = E R x + E R (EᵀE − I) x: ≤ √3 η|x| from η,
+        /// and five products each rounding by ≤ √3 γ₃|x|: k = 13, c = 2.
+        #[test]
+        fn expressed_in_is_1_20(
+            r_ss in rotation_t::<S>(),
+            e_rs in transform_t::<R, S>(),
+            x_s in column_of::<S, T>(),
+        ) {
+            let r_rr: Rotation<R, T> = r_ss.expressed_in(e_rs);
+            let by_hand: Tensor<R, R, T> = e_rs * r_ss.to_tensor() * e_rs.transpose();
+            prop_assert_eq!(r_rr.to_tensor(), by_hand);
+            let x_r = e_rs * x_s;
+            prop_assert_within!(
+                column_distance(r_rr * x_r, e_rs * (r_ss * x_s)),
+                (13.0 * EPS + 2.0 * eta(e_rs)) * x_s.norm().f64(),
+                "R^r_r x^r = E^r_s R^s_s x^s"
+            );
+            // In the same base (E = I) it is the same rotation, exactly.
+            prop_assert_eq!(r_ss.expressed_in(Transform::<S, S, T>::identity()), r_ss);
+            // The rotated matrix is still a rotation: η grows by ≤ 2η_E + rounding.
+            prop_assert!(r_rr.orthonormality_error().f64() <= 3.0 * TOLERANCE);
+        }
 
-    /// The dyad changes base consistently:
-    /// E^r_s·(x̄^s ∘ ū^s)·E^s_r = x̄^r ∘ ū^r, x̄^r = E^r_s·x̄^s.
-    ///
-    /// In exact arithmetic both sides are (E x)(E u)ᵀ, whatever η. Left:
-    /// xᵢuⱼ within ε/2 and two products each within γ₃ (carried with factors
-    /// ≤ √3): ≤ 6 ε|x||u|. Right: E x, E u within γ₃|x|, γ₃|u| per element,
-    /// their product within ε/2: 3.5 ε|x||u|. k = 10.
-    #[test]
-    fn dyad_changes_base(e_sr in transform::<S, R>(), x_s in column::<S>(), u_s in column::<S>()) {
-        let e_rs = e_sr.transpose();
-        let lhs: Tensor<R, R> = e_rs * (x_s * u_s.transpose()) * e_sr;
-        let rhs: Tensor<R, R> = (e_rs * x_s) * (e_rs * u_s).transpose();
-        prop_assert_within!(
-            distance(lhs.to_rows(), rhs.to_rows()), 10.0 * EPS * x_s.norm() * u_s.norm(),
-            "E^r_s (x ∘ u) E^s_r = x^r ∘ u^r"
-        );
-    }
+        /// (1.20) for the base r that R̄ turns s into, E^s_r = R̄ (1.21): there
+        /// R^r_r = E^r_s R̄ E^s_r = R̄ᵀ R̄ R̄ = R̄, the numbers `in_rotated_base`
+        /// gives. R̄ᵀR̄R̄ − R̄ = (R̄ᵀR̄ − I)R̄ ≤ √3 η, and two products round by
+        /// ≤ 5.2 ε: k = 6, c = 2.
+        #[test]
+        fn in_rotated_base_is_expressed_in(r_ss in rotation_t::<S>()) {
+            let e_sr = Transform::<S, R, T>::from_rotation(r_ss);
+            prop_assert_eq!(e_sr.to_rows(), r_ss.to_rows());
+            prop_assert_eq!(e_sr.to_rotation(), r_ss);
+            let tagged: Rotation<R, T> = r_ss.in_rotated_base();
+            prop_assert_eq!(tagged.to_rows(), r_ss.to_rows());
+            let computed: Rotation<R, T> = r_ss.expressed_in(e_sr.transpose());
+            prop_assert_within!(
+                distance(r64(computed.to_rows()), r64(tagged.to_rows())),
+                6.0 * EPS + 2.0 * eta(e_sr),
+                "E^r_s R̄ E^s_r = R̄"
+            );
+        }
 
-    /// E preserves lengths and scalar products.
-    ///
-    /// |Ex|² = |x|² + xᵀ(EᵀE − I)x, so ||Ex| − |x|| ≤ 1.5 η|x|; the product
-    /// rounds by ≤ √3 γ₃|x| and the norm by 1.25 ε|x|: k = 4, c = 2.
-    /// (Ex)·(Eu) = x·u + xᵀ(EᵀE − I)u, ≤ 3η|x||u|; E x and E u round by
-    /// √3 γ₃ (2.6 ε) each, and both dot products by γ₃: k = 9, c = 3.
-    #[test]
-    fn transform_preserves_lengths_and_angles(
-        e_sr in transform::<S, R>(),
-        x_r in column::<R>(),
-        u_r in column::<R>(),
-    ) {
-        let (x_s, u_s) = (e_sr * x_r, e_sr * u_r);
-        let (nx, nu) = (x_r.norm(), u_r.norm());
-        let bound = (4.0 * EPS + 2.0 * eta(e_sr)) * nx;
-        prop_assert_within!((x_s.norm() - nx).abs(), bound, "|E x| = |x|");
-        prop_assert_within!(
-            (x_s.dot(u_s) - x_r.dot(u_r)).abs(), (9.0 * EPS + 3.0 * eta(e_sr)) * nx * nu,
-            "(E x)·(E u) = x·u"
-        );
-        // The cross product turns with the base (det E = 1):
-        // E(x × u) = (Ex) × (Eu), within η and rounding (k = 12, c = 6).
-        prop_assert_within!(
-            column_distance(e_sr * x_r.cross(u_r), x_s.cross(u_s)),
-            (12.0 * EPS + 6.0 * eta(e_sr)) * nx * nu,
-            "E(x × u) = (Ex) × (Eu)"
-        );
-    }
-}
+        /// (1.19): x̄_R^s = R̄·x̄^s = E^s_r·x̄_R^r, with E^s_r = R̄ (1.21) and
+        /// x̄_R^r = x̄^s in numbers (the vector is fixed in the turning base).
+        /// Exact: the same numbers through the same product.
+        #[test]
+        fn active_and_passive_1_19(r_ss in rotation_t::<S>(), x_s in column_of::<S, T>()) {
+            let e_sr = Transform::<S, R, T>::from_rotation(r_ss);
+            let x_rot_s = r_ss * x_s;
+            let x_rot_r: Column<R, T> = x_s.retag();
+            prop_assert_eq!(x_rot_s, e_sr * x_rot_r);
+            // And back: E^r_s·x̄_R^s = R̄ᵀR̄ x̄^s = x̄^s (k = 5, c = 2 as for
+            // `components_round_trip`).
+            prop_assert_within!(
+                column_distance(e_sr.transpose() * x_rot_s, x_rot_r),
+                (5.0 * EPS + 2.0 * eta(e_sr)) * x_s.norm().f64(),
+                "E^r_s x̄_R^s = x̄_R^r"
+            );
+        }
 
-// ---------------------------------------------------------------------------
-// (1.16)–(1.22): rotations
-// ---------------------------------------------------------------------------
-
-proptest! {
-    #![proptest_config(config())]
-
-    /// (1.20): R^r_r = E^r_s·R^s_s·E^s_r is what `expressed_in` computes
-    /// (exactly: the same products), and it acts on x̄^r as R̄ acts on x̄^s.
-    ///
-    /// R^r x^r = E R Eᵀ E x = E R x + E R (EᵀE − I) x: ≤ √3 η|x| from η,
-    /// and five products each rounding by ≤ √3 γ₃|x|: k = 13, c = 2.
-    #[test]
-    fn expressed_in_is_1_20(
-        r_ss in rotation::<S>(),
-        e_rs in transform::<R, S>(),
-        x_s in column::<S>(),
-    ) {
-        let r_rr: Rotation<R> = r_ss.expressed_in(e_rs);
-        let by_hand: Tensor<R, R> = e_rs * r_ss.to_tensor() * e_rs.transpose();
-        prop_assert_eq!(r_rr.to_tensor(), by_hand);
-        let x_r = e_rs * x_s;
-        prop_assert_within!(
-            column_distance(r_rr * x_r, e_rs * (r_ss * x_s)),
-            (13.0 * EPS + 2.0 * eta(e_rs)) * x_s.norm(),
-            "R^r_r x^r = E^r_s R^s_s x^s"
-        );
-        // In the same base (E = I) it is the same rotation, exactly.
-        prop_assert_eq!(r_ss.expressed_in(Transform::<S, S>::identity()), r_ss);
-        // The rotated matrix is still a rotation: η grows by ≤ 2η_E + rounding.
-        prop_assert!(r_rr.orthonormality_error() <= 3.0 * TOLERANCE);
-    }
-
-    /// (1.20) for the base r that R̄ turns s into, E^s_r = R̄ (1.21): there
-    /// R^r_r = E^r_s R̄ E^s_r = R̄ᵀ R̄ R̄ = R̄, the numbers `in_rotated_base`
-    /// gives. R̄ᵀR̄R̄ − R̄ = (R̄ᵀR̄ − I)R̄ ≤ √3 η, and two products round by
-    /// ≤ 5.2 ε: k = 6, c = 2.
-    #[test]
-    fn in_rotated_base_is_expressed_in(r_ss in rotation::<S>()) {
-        let e_sr = Transform::<S, R>::from_rotation(r_ss);
-        prop_assert_eq!(e_sr.to_rows(), r_ss.to_rows());
-        prop_assert_eq!(e_sr.to_rotation(), r_ss);
-        let tagged: Rotation<R> = r_ss.in_rotated_base();
-        prop_assert_eq!(tagged.to_rows(), r_ss.to_rows());
-        let computed: Rotation<R> = r_ss.expressed_in(e_sr.transpose());
-        prop_assert_within!(
-            distance(computed.to_rows(), tagged.to_rows()),
-            6.0 * EPS + 2.0 * eta(e_sr),
-            "E^r_s R̄ E^s_r = R̄"
-        );
-    }
-
-    /// (1.19): x̄_R^s = R̄·x̄^s = E^s_r·x̄_R^r, with E^s_r = R̄ (1.21) and
-    /// x̄_R^r = x̄^s in numbers (the vector is fixed in the turning base).
-    /// Exact: the same numbers through the same product.
-    #[test]
-    fn active_and_passive_1_19(r_ss in rotation::<S>(), x_s in column::<S>()) {
-        let e_sr = Transform::<S, R>::from_rotation(r_ss);
-        let x_rot_s = r_ss * x_s;
-        let x_rot_r: Column<R> = x_s.retag();
-        prop_assert_eq!(x_rot_s, e_sr * x_rot_r);
-        // And back: E^r_s·x̄_R^s = R̄ᵀR̄ x̄^s = x̄^s (k = 5, c = 2 as for
-        // `components_round_trip`).
-        prop_assert_within!(
-            column_distance(e_sr.transpose() * x_rot_s, x_rot_r),
-            (5.0 * EPS + 2.0 * eta(e_sr)) * x_s.norm(),
-            "E^r_s x̄_R^s = x̄_R^r"
-        );
-    }
-
-    /// Composition (2.16) and inverse (1.22) of rotations: (R̄₂R̄₁)x̄ =
-    /// R̄₂(R̄₁x̄) (k = 9 as for `products_associate`), R̄⁻¹ = R̄ᵀ, and
-    /// (R̄₂R̄₁)⁻¹ = R̄₁⁻¹R̄₂⁻¹ exactly.
-    #[test]
-    fn rotations_compose_and_invert(
-        r1 in rotation::<S>(),
-        r2 in rotation::<S>(),
-        x in column::<S>(),
-    ) {
-        let r = r2 * r1;
-        prop_assert_within!(
-            column_distance(r * x, r2 * (r1 * x)), 9.0 * EPS * x.norm(), "(R̄₂R̄₁)x = R̄₂(R̄₁x)"
-        );
-        prop_assert_eq!(r.inverse(), r1.inverse() * r2.inverse());
-        prop_assert_eq!(r1.inverse(), r1.transpose());
-        let eta1 = eta(Transform::<S, S>::from_rotation(r1));
-        prop_assert!(distance((r1.inverse() * r1).to_rows(), IDENTITY) <= eta1);
-        prop_assert_within!(
-            column_distance(r1.inverse() * (r1 * x), x), (5.0 * EPS + 2.0 * eta1) * x.norm(),
-            "R̄⁻¹R̄x = x"
-        );
-        // Composition is not commutative (2.18), but both orders are rotations.
-        prop_assert!(Rotation::<S>::try_from_rows((r1 * r2).to_rows()).is_ok());
-        // A rotation preserves lengths (as E does).
-        let bound = (4.0 * EPS + 2.0 * eta1) * x.norm();
-        prop_assert_within!(((r1 * x).norm() - x.norm()).abs(), bound, "|R̄x| = |x|");
+        /// Composition (2.16) and inverse (1.22) of rotations: (R̄₂R̄₁)x̄ =
+        /// R̄₂(R̄₁x̄) (k = 9 as for `products_associate`), R̄⁻¹ = R̄ᵀ, and
+        /// (R̄₂R̄₁)⁻¹ = R̄₁⁻¹R̄₂⁻¹ exactly.
+        #[test]
+        fn rotations_compose_and_invert(
+            r1 in rotation_t::<S>(),
+            r2 in rotation_t::<S>(),
+            x in column_of::<S, T>(),
+        ) {
+            let r = r2 * r1;
+            prop_assert_within!(
+                column_distance(r * x, r2 * (r1 * x)), 9.0 * EPS * x.norm().f64(), "(R̄₂R̄₁)x = R̄₂(R̄₁x)"
+            );
+            prop_assert_eq!(r.inverse(), r1.inverse() * r2.inverse());
+            prop_assert_eq!(r1.inverse(), r1.transpose());
+            let eta1 = eta(Transform::<S, S, T>::from_rotation(r1));
+            prop_assert!(distance(r64((r1.inverse() * r1).to_rows()), IDENTITY) <= eta1);
+            prop_assert_within!(
+                column_distance(r1.inverse() * (r1 * x), x), (5.0 * EPS + 2.0 * eta1) * x.norm().f64(),
+                "R̄⁻¹R̄x = x"
+            );
+            // Composition is not commutative (2.18), but both orders are rotations.
+            prop_assert!(Rotation::<S, T>::try_from_rows((r1 * r2).to_rows()).is_ok());
+            // A rotation preserves lengths (as E does).
+            let bound = (4.0 * EPS + 2.0 * eta1) * x.norm().f64();
+            prop_assert_within!(((r1 * x).norm().f64() - x.norm().f64()).abs(), bound, "|R̄x| = |x|");
+        }
     }
 }
 
