@@ -668,244 +668,341 @@ fn within(what: &str, error: f64, scale: f64, k: f64) -> Result<f64, TestCaseErr
     }
 }
 
-fn axis_strategy() -> impl Strategy<Value = Column<S>> {
-    prop::array::uniform3(-1.0..1.0_f64)
-        .prop_filter("non-zero axis", |a| {
-            a.iter().map(|x| x * x).sum::<f64>() > 1e-4
-        })
-        .prop_map(Column::from_array)
-}
+// The properties of random motions for f32 and f64, from one body.
+crate::for_f32_and_f64! {
+    random_motions;
 
-/// Any angle in [−4π, 4π], or one close to a singularity 2πk of (3.20) with
-/// |sin(ϑ/2)| = 10^e, e ∈ [−7.4, 0] (above the threshold √ε ≈ 10^−7.83).
-fn regular_angle() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        -2.0 * TAU..2.0 * TAU,
-        (-2..=2_i32, -7.4..0.0_f64, prop::bool::ANY).prop_map(|(k, e, plus)| {
-            let offset = 2.0 * 10f64.powf(e).asin();
-            f64::from(k) * TAU + if plus { offset } else { -offset }
-        }),
-    ]
-}
+    use common::scalar::TestScalar;
 
-/// As [`regular_angle`], and also the singular angles themselves.
-fn any_angle() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        4 => regular_angle(),
-        1 => (-2..=2_i32).prop_map(|k| f64::from(k) * TAU),
-        1 => (-300..-8_i32).prop_map(|k| 10f64.powi(k)),
-    ]
-}
+    const EPS: f64 = <T as TestScalar>::EPS;
 
-/// The raw axis rate (before `AxisAngleMotion::new` removes its component
-/// along ā) and the motion.
-fn motion_strategy(
-    angle: impl Strategy<Value = f64>,
-) -> impl Strategy<Value = (AxisAngleMotion<S, R>, Column<S>)> {
-    (
-        axis_strategy(),
-        angle,
-        prop::array::uniform3(-3.0..3.0_f64),
-        -3.0..3.0_f64,
-    )
-        .prop_map(|(a, angle, rate, angle_rate)| {
-            let rate = Column::from_array(rate);
-            let m =
-                AxisAngleMotion::new(a, angle, Velocity::of_components(rate), angle_rate).unwrap();
-            (m, rate)
-        })
-}
+    /// `error ≤ k ε scale` in T's ε, returning error / (k ε scale).
+    fn within(what: &str, error: f64, scale: f64, k: f64) -> Result<f64, TestCaseError> {
+        let tolerance = k * EPS * scale.max(f64::MIN_POSITIVE);
+        if error <= tolerance {
+            Ok(error / tolerance)
+        } else {
+            Err(TestCaseError::fail(format!(
+                "{what}: error {error:e} > {k} ε · {scale:e}"
+            )))
+        }
+    }
 
-/// |ϑ̇| + 2‖ȧ‖ + ‖ȧ₀‖: a bound on ‖ω̄‖ from (3.16), plus the raw axis rate
-/// ȧ₀ given to `AxisAngleMotion::new`. The projection there leaves
-/// a̲·ȧ ≈ ε‖ȧ₀‖, not ε‖ȧ‖, and that residual reaches a̲·ω̄ (3.18) through
-/// sin ϑ a̲·ȧ: with ‖ȧ₀‖ = 3.4, ‖ȧ‖ = 0.15 and ϑ̇ = 0 it was 5.5 ε against a
-/// scale of 0.29 without the ȧ₀ term.
-fn omega_scale(m: AxisAngleMotion<S, R>, raw: Column<S>) -> f64 {
-    m.angle_rate().abs() + 2.0 * m.axis_rate().norm() + raw.norm()
-}
+    /// Exactly, in f64.
+    fn a64<const N: usize>(x: [T; N]) -> [f64; N] {
+        x.map(TestScalar::f64)
+    }
 
-/// (3.17) with the erratum: ω² = ϑ̇² + 4 sin²(ϑ/2) ‖ȧ‖², for ω̄^r and ω̄^s.
-#[test]
-fn norm_of_angular_velocity_3_17() {
-    property(
-        "(3.17) ω² [16 ε (|ϑ̇| + 2|ȧ| + |ȧ₀|)²]",
-        motion_strategy(any_angle()),
-        |(m, raw)| {
-            let half = (0.5 * m.angle()).sin();
-            let expected = m.angle_rate().powi(2)
-                + 4.0 * half * half * m.axis_rate().to_column().norm_squared();
-            let scale = omega_scale(m, raw).powi(2);
-            let body = m.angular_velocity_in_turning().to_column().norm_squared();
-            let spatial = m.angular_velocity_in_reference().to_column().norm_squared();
-            Ok(
-                within("ω^r", (body - expected).abs(), scale, 16.0)?.max(within(
-                    "ω^s",
-                    (spatial - expected).abs(),
+    fn r64(rows: [[T; 3]; 3]) -> [[f64; 3]; 3] {
+        rows.map(a64)
+    }
+
+    fn axis_strategy() -> impl Strategy<Value = Column<S, T>> {
+        prop::array::uniform3(-1.0..1.0_f64)
+            .prop_filter("non-zero axis", |a| {
+                a.iter().map(|x| x * x).sum::<f64>() > 1e-4
+            })
+            .prop_map(|a| Column::from_array(a.map(T::of)))
+    }
+
+    /// Any angle in [−4π, 4π], or one close to a singularity 2πk of (3.20) with
+    /// |sin(ϑ/2)| = 10^e, e ∈ [0.945 log₁₀ √ε, 0] (above the threshold √ε:
+    /// 10^−7.83 for f64, where e starts at −7.40, and 10^−3.46 for f32), in T.
+    fn regular_angle() -> impl Strategy<Value = T> {
+        let lowest = 0.945 * EPS.sqrt().log10();
+        prop_oneof![
+            (-2.0 * TAU..2.0 * TAU).prop_map(T::of),
+            (-2..=2_i32, lowest..0.0_f64, prop::bool::ANY).prop_map(|(k, e, plus)| {
+                let offset = 2.0 * 10f64.powf(e).asin();
+                T::of(f64::from(k) * TAU + if plus { offset } else { -offset })
+            }),
+        ]
+    }
+
+    /// As [`regular_angle`], and also the singular angles themselves.
+    fn any_angle() -> impl Strategy<Value = T> {
+        prop_oneof![
+            4 => regular_angle(),
+            1 => (-2..=2_i32).prop_map(|k| T::of(f64::from(k) * TAU)),
+            1 => (-300..-8_i32).prop_map(|k| T::of(10f64.powi(k))),
+        ]
+    }
+
+    /// The raw axis rate (before `AxisAngleMotion::new` removes its component
+    /// along ā) and the motion.
+    fn motion_strategy(
+        angle: impl Strategy<Value = T>,
+    ) -> impl Strategy<Value = (AxisAngleMotion<S, R, T>, Column<S, T>)> {
+        (
+            axis_strategy(),
+            angle,
+            prop::array::uniform3(-3.0..3.0_f64),
+            -3.0..3.0_f64,
+        )
+            .prop_map(|(a, angle, rate, angle_rate)| {
+                let rate = Column::from_array(rate.map(T::of));
+                let m = AxisAngleMotion::new(a, angle, Velocity::of_components(rate), T::of(angle_rate))
+                    .unwrap();
+                (m, rate)
+            })
+    }
+
+    /// |ϑ̇| + 2‖ȧ‖ + ‖ȧ₀‖: a bound on ‖ω̄‖ from (3.16), plus the raw axis rate
+    /// ȧ₀ given to `AxisAngleMotion::new`. The projection there leaves
+    /// a̲·ȧ ≈ ε‖ȧ₀‖, not ε‖ȧ‖, and that residual reaches a̲·ω̄ (3.18) through
+    /// sin ϑ a̲·ȧ: with ‖ȧ₀‖ = 3.4, ‖ȧ‖ = 0.15 and ϑ̇ = 0 it was 5.5 ε against a
+    /// scale of 0.29 without the ȧ₀ term.
+    fn omega_scale(m: AxisAngleMotion<S, R, T>, raw: Column<S, T>) -> f64 {
+        m.angle_rate().f64().abs() + 2.0 * m.axis_rate().norm().f64() + raw.norm().f64()
+    }
+
+    /// (3.17) with the erratum: ω² = ϑ̇² + 4 sin²(ϑ/2) ‖ȧ‖², for ω̄^r and ω̄^s.
+    #[test]
+    fn norm_of_angular_velocity_3_17() {
+        property(
+            "(3.17) ω² [16 ε (|ϑ̇| + 2|ȧ| + |ȧ₀|)²]",
+            motion_strategy(any_angle()),
+            |(m, raw)| {
+                let half = (0.5 * m.angle().f64()).sin();
+                let axis_rate = a64(m.axis_rate().to_array());
+                let expected = m.angle_rate().f64().powi(2)
+                    + 4.0 * half * half * axis_rate.iter().map(|x| x * x).sum::<f64>();
+                let scale = omega_scale(m, raw).powi(2);
+                let body = m.angular_velocity_in_turning().to_column().norm_squared().f64();
+                let spatial = m.angular_velocity_in_reference().to_column().norm_squared().f64();
+                Ok(
+                    within("ω^r", (body - expected).abs(), scale, 16.0)?.max(within(
+                        "ω^s",
+                        (spatial - expected).abs(),
+                        scale,
+                        16.0,
+                    )?),
+                )
+            },
+        );
+    }
+
+    /// (3.18) ϑ̇ = a̲·ω̄^r = a̲·ω̄^s.
+    #[test]
+    fn angle_rate_3_18() {
+        property(
+            "(3.18) ϑ̇ = a·ω [8 ε (|ϑ̇| + 2|ȧ| + |ȧ₀|)]",
+            motion_strategy(any_angle()),
+            |(m, raw)| {
+                let a = m.axis();
+                let scale = omega_scale(m, raw);
+                let body = a
+                    .retag::<R>()
+                    .dot(m.angular_velocity_in_turning().to_column());
+                let spatial = a.dot(m.angular_velocity_in_reference().to_column());
+                let (body, spatial, rate) = (body.f64(), spatial.f64(), m.angle_rate().f64());
+                Ok(
+                    within("a·ω^r", (body - rate).abs(), scale, 8.0)?.max(within(
+                        "a·ω^s",
+                        (spatial - rate).abs(),
+                        scale,
+                        8.0,
+                    )?),
+                )
+            },
+        );
+    }
+
+    /// (3.19) ϑ̇ā = ω̄ + ã·ã·ω̄, for ω̄^r and ω̄^s.
+    #[test]
+    fn axial_part_3_19() {
+        property(
+            "(3.19) ϑ̇a = ω + ãã·ω [16 ε (|ϑ̇| + 2|ȧ| + |ȧ₀|)]",
+            motion_strategy(any_angle()),
+            |(m, raw)| {
+                let a = m.axis();
+                let scale = omega_scale(m, raw);
+                let w_r = m.angular_velocity_in_turning().to_column();
+                let w_s = m.angular_velocity_in_reference().to_column();
+                let a_r = a.retag::<R>();
+                let lhs_r = a_r * m.angle_rate();
+                let rhs_r = w_r + a_r.tilde() * a_r.tilde() * w_r;
+                let lhs_s = a * m.angle_rate();
+                let rhs_s = w_s + a.tilde() * a.tilde() * w_s;
+                Ok(within(
+                    "ω^r",
+                    max_abs(a64(lhs_r.to_array()), a64(rhs_r.to_array())),
                     scale,
                     16.0,
-                )?),
-            )
-        },
-    );
-}
-
-/// (3.18) ϑ̇ = a̲·ω̄^r = a̲·ω̄^s.
-#[test]
-fn angle_rate_3_18() {
-    property(
-        "(3.18) ϑ̇ = a·ω [8 ε (|ϑ̇| + 2|ȧ| + |ȧ₀|)]",
-        motion_strategy(any_angle()),
-        |(m, raw)| {
-            let a = m.axis();
-            let scale = omega_scale(m, raw);
-            let body = a
-                .retag::<R>()
-                .dot(m.angular_velocity_in_turning().to_column());
-            let spatial = a.dot(m.angular_velocity_in_reference().to_column());
-            Ok(
-                within("a·ω^r", (body - m.angle_rate()).abs(), scale, 8.0)?.max(within(
-                    "a·ω^s",
-                    (spatial - m.angle_rate()).abs(),
+                )?
+                .max(within(
+                    "ω^s",
+                    max_abs(a64(lhs_s.to_array()), a64(rhs_s.to_array())),
                     scale,
-                    8.0,
-                )?),
-            )
-        },
-    );
-}
+                    16.0,
+                )?))
+            },
+        );
+    }
 
-/// (3.19) ϑ̇ā = ω̄ + ã·ã·ω̄, for ω̄^r and ω̄^s.
-#[test]
-fn axial_part_3_19() {
-    property(
-        "(3.19) ϑ̇a = ω + ãã·ω [16 ε (|ϑ̇| + 2|ȧ| + |ȧ₀|)]",
-        motion_strategy(any_angle()),
-        |(m, raw)| {
-            let a = m.axis();
-            let scale = omega_scale(m, raw);
-            let w_r = m.angular_velocity_in_turning().to_column();
-            let w_s = m.angular_velocity_in_reference().to_column();
-            let a_r = a.retag::<R>();
-            let lhs_r = a_r * m.angle_rate();
-            let rhs_r = w_r + a_r.tilde() * a_r.tilde() * w_r;
-            let lhs_s = a * m.angle_rate();
-            let rhs_s = w_s + a.tilde() * a.tilde() * w_s;
-            Ok(within(
-                "ω^r",
-                max_abs(lhs_r.to_array(), rhs_r.to_array()),
-                scale,
-                16.0,
-            )?
-            .max(within(
-                "ω^s",
-                max_abs(lhs_s.to_array(), rhs_s.to_array()),
-                scale,
-                16.0,
-            )?))
-        },
-    );
-}
-
-/// (3.21) K_r = K_s·E^s_r.
-#[test]
-fn mixed_base_tensors_3_21() {
-    property(
-        "(3.21) K_r = K_s·E [16 ε (1 + |cot(ϑ/2)|)]",
-        (axis_strategy(), regular_angle()),
-        |(a, angle)| {
-            let e: Transform<S, R> =
-                Transform::from_rotation(Rotation::from_axis_angle(a, angle).unwrap());
-            let k_r: Tensor<S, R> = axis_rate_tensor_turning(a, angle).unwrap();
-            let k_s: Tensor<S, S> = axis_rate_tensor_reference(a, angle).unwrap();
-            let product: Tensor<S, R> = k_s * e;
-            let scale = 1.0 + (1.0 / (0.5 * angle).tan()).abs();
-            within(
-                "K_r − K_s·E",
-                max_abs(flat(k_r.to_rows()), flat(product.to_rows())),
-                scale,
-                16.0,
-            )
-        },
-    );
-}
-
-/// (3.14) ã·ȧ̃·ã = 0 for a unit axis with a̲·ȧ = 0 (and ȧ̃·ã·ȧ̃ = 0, from
-/// x̃·ỹ·x̃ = −(x̲·ȳ) x̃).
-#[test]
-fn unit_axis_identities_3_14() {
-    property(
-        "(3.14) ã·ȧ̃·ã = 0 [16 ε ‖ȧ₀‖ (1 + ‖ȧ₀‖)]",
-        motion_strategy(any_angle()),
-        |(m, raw)| {
-            let (at, adt) = (m.axis().tilde(), m.axis_rate().to_column().tilde());
-            // ā·ȧ is zero to about 2 ε ‖raw ȧ‖ after the projection in `new`.
-            let scale = raw.norm() * (1.0 + raw.norm());
-            Ok(within(
-                "ã·ȧ̃·ã",
-                max_norm(flat((at * adt * at).to_rows())),
-                scale,
-                16.0,
-            )?
-            .max(within(
-                "ȧ̃·ã·ȧ̃",
-                max_norm(flat((adt * at * adt).to_rows())),
-                scale,
-                16.0,
-            )?))
-        },
-    );
-}
-
-/// `from_turning` ∘ `angular_velocity_in_turning` and `from_reference` ∘
-/// `angular_velocity_in_reference` give back ȧ and ϑ̇: ȧ to
-/// ε (1 + |cot(ϑ/2)|)(|ϑ̇| + 2|ȧ| + |ȧ₀|), which grows like 1/ϑ near the
-/// singularity, as the conditioning of (3.20) does.
-#[test]
-fn from_body_round_trip() {
-    property(
-        "(3.16)→(3.20) round trip [32 ε (1+|cot|)(|ϑ̇|+2|ȧ|+|ȧ₀|)]",
-        motion_strategy(regular_angle()),
-        |(m, raw)| {
-            // Shrinking moves angles towards 0: keep it out of the singularity.
-            prop_assume!((0.5 * m.angle()).sin().abs() >= axis_rate_threshold::<f64>());
-            let cot = 1.0 / (0.5 * m.angle()).tan();
-            let scale = (1.0 + cot.abs()) * omega_scale(m, raw);
-            let body =
-                AxisAngleMotion::from_turning(m.axis(), m.angle(), m.angular_velocity_in_turning())
-                    .unwrap();
-            let spatial = AxisAngleMotion::from_reference(
-                m.axis(),
-                m.angle(),
-                m.angular_velocity_in_reference(),
-            )
-            .unwrap();
-            let mut worst = 0.0_f64;
-            for back in [body, spatial] {
-                worst = worst.max(within(
-                    "ȧ",
-                    max_abs(back.axis_rate().to_array(), m.axis_rate().to_array()),
+    /// (3.21) K_r = K_s·E^s_r.
+    #[test]
+    fn mixed_base_tensors_3_21() {
+        property(
+            "(3.21) K_r = K_s·E [16 ε (1 + |cot(ϑ/2)|)]",
+            (axis_strategy(), regular_angle()),
+            |(a, angle)| {
+                let e: Transform<S, R, T> =
+                    Transform::from_rotation(Rotation::from_axis_angle(a, angle).unwrap());
+                let k_r: Tensor<S, R, T> = axis_rate_tensor_turning(a, angle).unwrap();
+                let k_s: Tensor<S, S, T> = axis_rate_tensor_reference(a, angle).unwrap();
+                let product: Tensor<S, R, T> = k_s * e;
+                let scale = 1.0 + (1.0 / (0.5 * angle.f64()).tan()).abs();
+                within(
+                    "K_r − K_s·E",
+                    max_abs(flat(r64(k_r.to_rows())), flat(r64(product.to_rows()))),
                     scale,
-                    32.0,
-                )?);
-                worst = worst.max(within(
-                    "ϑ̇",
-                    (back.angle_rate() - m.angle_rate()).abs(),
-                    omega_scale(m, raw),
-                    8.0,
-                )?);
-                // The axis is normalised again, which may move it by an ulp.
-                worst = worst.max(within(
-                    "ā",
-                    max_abs(back.axis().to_array(), m.axis().to_array()),
-                    1.0,
+                    16.0,
+                )
+            },
+        );
+    }
+
+    /// (3.14) ã·ȧ̃·ã = 0 for a unit axis with a̲·ȧ = 0 (and ȧ̃·ã·ȧ̃ = 0, from
+    /// x̃·ỹ·x̃ = −(x̲·ȳ) x̃).
+    #[test]
+    fn unit_axis_identities_3_14() {
+        property(
+            "(3.14) ã·ȧ̃·ã = 0 [16 ε ‖ȧ₀‖ (1 + ‖ȧ₀‖)]",
+            motion_strategy(any_angle()),
+            |(m, raw)| {
+                let (at, adt) = (m.axis().tilde(), m.axis_rate().to_column().tilde());
+                // ā·ȧ is zero to about 2 ε ‖raw ȧ‖ after the projection in `new`.
+                let scale = raw.norm().f64() * (1.0 + raw.norm().f64());
+                Ok(within(
+                    "ã·ȧ̃·ã",
+                    max_norm(flat(r64((at * adt * at).to_rows()))),
+                    scale,
+                    16.0,
+                )?
+                .max(within(
+                    "ȧ̃·ã·ȧ̃",
+                    max_norm(flat(r64((adt * at * adt).to_rows()))),
+                    scale,
+                    16.0,
+                )?))
+            },
+        );
+    }
+
+    /// `from_turning` ∘ `angular_velocity_in_turning` and `from_reference` ∘
+    /// `angular_velocity_in_reference` give back ȧ and ϑ̇: ȧ to
+    /// ε (1 + |cot(ϑ/2)|)(|ϑ̇| + 2|ȧ| + |ȧ₀|), which grows like 1/ϑ near the
+    /// singularity, as the conditioning of (3.20) does.
+    #[test]
+    fn from_body_round_trip() {
+        property(
+            "(3.16)→(3.20) round trip [32 ε (1+|cot|)(|ϑ̇|+2|ȧ|+|ȧ₀|)]",
+            motion_strategy(regular_angle()),
+            |(m, raw)| {
+                // Shrinking moves angles towards 0: keep it out of the singularity.
+                prop_assume!((0.5 * m.angle().f64()).sin().abs() >= axis_rate_threshold::<T>().f64());
+                let cot = 1.0 / (0.5 * m.angle().f64()).tan();
+                let scale = (1.0 + cot.abs()) * omega_scale(m, raw);
+                let body =
+                    AxisAngleMotion::from_turning(m.axis(), m.angle(), m.angular_velocity_in_turning())
+                        .unwrap();
+                let spatial = AxisAngleMotion::from_reference(
+                    m.axis(),
+                    m.angle(),
+                    m.angular_velocity_in_reference(),
+                )
+                .unwrap();
+                let mut worst = 0.0_f64;
+                for back in [body, spatial] {
+                    worst = worst.max(within(
+                        "ȧ",
+                        max_abs(a64(back.axis_rate().to_array()), a64(m.axis_rate().to_array())),
+                        scale,
+                        32.0,
+                    )?);
+                    worst = worst.max(within(
+                        "ϑ̇",
+                        (back.angle_rate().f64() - m.angle_rate().f64()).abs(),
+                        omega_scale(m, raw),
+                        8.0,
+                    )?);
+                    // The axis is normalised again, which may move it by an ulp.
+                    worst = worst.max(within(
+                        "ā",
+                        max_abs(a64(back.axis().to_array()), a64(m.axis().to_array())),
+                        1.0,
+                        2.0,
+                    )?);
+                    prop_assert_eq!(back.angle(), m.angle());
+                }
+                Ok(worst)
+            },
+        );
+    }
+
+    /// −ω_rs = ω_sr, physically: the angular velocity of s relative to r, read
+    /// from E^r_s = (E^s_r)ᵀ and its rate (Ė^s_r)ᵀ, is minus that of r
+    /// relative to s; and ω_rs + ω_sr = ω_ss = 0 exactly.
+    #[test]
+    fn negation_swaps_the_bases() {
+        property(
+            "−ω_rs = ω_sr [2 ε (|ϑ̇| + 2|ȧ| + |ȧ₀|)]",
+            motion_strategy(any_angle()),
+            |(m, raw)| {
+                let e = m.transform();
+                let w_r = m.angular_velocity_in_turning();
+                let rate: TensorRate<S, R, Order1, T> = e.derivative_from_turning(w_r);
+                let w_sr: AngularVelocity<R, S, R, T> = e
+                    .transpose()
+                    .angular_velocity_in_reference(rate.transpose());
+                let minus: AngularVelocity<R, S, R, T> = -e.angular_velocity_in_turning(rate);
+                let zero: AngularVelocity<R, S, S, T> = w_sr + w_r;
+                prop_assert_eq!((-(-w_r)).to_array(), w_r.to_array());
+                let scale = omega_scale(m, raw);
+                let measured = within("ω_sr + ω_rs", max_norm(a64(zero.to_array())), scale, 16.0)?;
+                Ok(measured.max(within(
+                    "ω_sr = −ω_rs",
+                    max_abs(a64(w_sr.to_array()), a64(minus.to_array())),
+                    scale,
                     2.0,
-                )?);
-                prop_assert_eq!(back.angle(), m.angle());
-            }
-            Ok(worst)
-        },
-    );
+                )?))
+            },
+        );
+    }
+
+    /// E^s_r·ω̄^r = ω̄^s and E^r_s·ω̄^s = ω̄^r for random motions, with the
+    /// norm kept.
+    #[test]
+    fn change_of_expressed_base() {
+        property(
+            "E·ω^r = ω^s [16 ε (|ϑ̇| + 2|ȧ| + |ȧ₀|)]",
+            motion_strategy(any_angle()),
+            |(m, raw)| {
+                let e = m.transform();
+                let (w_r, w_s) = (
+                    m.angular_velocity_in_turning(),
+                    m.angular_velocity_in_reference(),
+                );
+                let scale = omega_scale(m, raw);
+                let to_s: AngularVelocity<S, R, S, T> = e * w_r;
+                let to_r: AngularVelocity<R, R, S, T> = e.transpose() * w_s;
+                Ok(within(
+                    "E·ω^r",
+                    max_abs(a64(to_s.to_array()), a64(w_s.to_array())),
+                    scale,
+                    16.0,
+                )?
+                .max(within(
+                    "Eᵀ·ω^s",
+                    max_abs(a64(to_r.to_array()), a64(w_r.to_array())),
+                    scale,
+                    16.0,
+                )?)
+                .max(within("‖ω‖", (w_r.norm().f64() - w_s.norm().f64()).abs(), scale, 16.0)?))
+            },
+        );
+    }
 }
 
 /// ω_qs = ω_qr + ω_rs, physically: r turns in s and q turns in r at
@@ -969,69 +1066,6 @@ fn composition_of_angular_velocities() {
             "ω_qs: error {error:e} > {bound:e} (in s {error_s:e}, in q {error_q:e}, difference {error_d:e})"
         );
             Ok(error / bound)
-        },
-    );
-}
-
-/// −ω_rs = ω_sr, physically: the angular velocity of s relative to r, read
-/// from E^r_s = (E^s_r)ᵀ and its rate (Ė^s_r)ᵀ, is minus that of r
-/// relative to s; and ω_rs + ω_sr = ω_ss = 0 exactly.
-#[test]
-fn negation_swaps_the_bases() {
-    property(
-        "−ω_rs = ω_sr [2 ε (|ϑ̇| + 2|ȧ| + |ȧ₀|)]",
-        motion_strategy(any_angle()),
-        |(m, raw)| {
-            let e = m.transform();
-            let w_r = m.angular_velocity_in_turning();
-            let rate: TensorRate<S, R, Order1> = e.derivative_from_turning(w_r);
-            let w_sr: AngularVelocity<R, S, R> = e
-                .transpose()
-                .angular_velocity_in_reference(rate.transpose());
-            let minus: AngularVelocity<R, S, R> = -e.angular_velocity_in_turning(rate);
-            let zero: AngularVelocity<R, S, S> = w_sr + w_r;
-            prop_assert_eq!((-(-w_r)).to_array(), w_r.to_array());
-            let scale = omega_scale(m, raw);
-            let measured = within("ω_sr + ω_rs", max_norm(zero.to_array()), scale, 16.0)?;
-            Ok(measured.max(within(
-                "ω_sr = −ω_rs",
-                max_abs(w_sr.to_array(), minus.to_array()),
-                scale,
-                2.0,
-            )?))
-        },
-    );
-}
-
-/// E^s_r·ω̄^r = ω̄^s and E^r_s·ω̄^s = ω̄^r for random motions, with the
-/// norm kept.
-#[test]
-fn change_of_expressed_base() {
-    property(
-        "E·ω^r = ω^s [16 ε (|ϑ̇| + 2|ȧ| + |ȧ₀|)]",
-        motion_strategy(any_angle()),
-        |(m, raw)| {
-            let e = m.transform();
-            let (w_r, w_s) = (
-                m.angular_velocity_in_turning(),
-                m.angular_velocity_in_reference(),
-            );
-            let scale = omega_scale(m, raw);
-            let to_s: AngularVelocity<S, R, S> = e * w_r;
-            let to_r: AngularVelocity<R, R, S> = e.transpose() * w_s;
-            Ok(within(
-                "E·ω^r",
-                max_abs(to_s.to_array(), w_s.to_array()),
-                scale,
-                16.0,
-            )?
-            .max(within(
-                "Eᵀ·ω^s",
-                max_abs(to_r.to_array(), w_r.to_array()),
-                scale,
-                16.0,
-            )?)
-            .max(within("‖ω‖", (w_r.norm() - w_s.norm()).abs(), scale, 16.0)?))
         },
     );
 }
