@@ -865,76 +865,93 @@ fn noise(delta: f64) -> impl Strategy<Value = Rows> {
     prop::array::uniform3(prop::array::uniform3(-delta..=delta))
 }
 
-proptest! {
-    #![proptest_config(config())]
+// orthonormalize for f32 and f64, from one body: Q, N and H in f64, M
+// rounded to T.
+crate::for_f32_and_f64! {
+    orthonormalize;
 
-    /// A rotation Q plus noise N of size δ = 1e-6 or 1e-3 is repaired: the
-    /// result passes `try_from_rows` and lies within ‖N‖_F of Q. (To first
-    /// order the polar factor of Q + N is Q(I + skew(QᵀN)), and
-    /// ‖skew(A)‖_F ≤ ‖A‖_F; allow 10‖N‖²_F for the second order.) It is
-    /// nearer to M than Q and than rotations near either.
-    #[test]
-    fn orthonormalize_repairs_noise(
-        q in rotation_rows(),
-        delta in prop_oneof![Just(1e-6), Just(1e-3)],
-        n in prop::array::uniform3(prop::array::uniform3(-1.0..=1.0f64)),
-        turn in small_rotation_rows(),
-    ) {
-        let n = n.map(|row| row.map(|x| x * delta));
-        let m: Rows = core::array::from_fn(|i| core::array::from_fn(|j| q[i][j] + n[i][j]));
-        let o = Transform::<S, R>::orthonormalize(m);
-        prop_assert!(o.is_ok(), "{:?}", o);
-        let o = o.unwrap().to_rows();
-        prop_assert!(Transform::<S, R>::try_from_rows(o).is_ok());
-        prop_assert!(Rotation::<S>::try_from_rows(o).is_ok());
-        let nf = frobenius(n);
-        let bound = nf + 10.0 * nf * nf + 16.0 * EPS;
-        prop_assert_within!(frobenius_distance(o, q), bound, "‖O − Q‖_F ≤ ‖N‖_F");
-        // The nearest: no other rotation tried is nearer to M (to within the
-        // rounding of the norms, 8 ε·‖M‖_F).
-        let d = frobenius_distance(o, m);
-        let slack = 8.0 * EPS * frobenius(m);
-        for other in [q, mul(o, turn), mul(turn, o), mul(q, turn)] {
-            prop_assert!(d <= frobenius_distance(other, m) + slack,
-                "‖O − M‖ = {:e} > ‖P − M‖ = {:e}", d, frobenius_distance(other, m));
+    const EPS: f64 = <T as TestScalar>::EPS;
+
+    /// The shared strategies' rotation rows, rounded to T.
+    fn rows_t() -> impl Strategy<Value = [[T; 3]; 3]> {
+        rotation_rows().prop_map(|rows| rows.map(|r| r.map(T::of)))
+    }
+
+    proptest! {
+        #![proptest_config(config())]
+
+        /// A rotation Q plus noise N of size δ = 1e-6 or 1e-3 is repaired: the
+        /// result passes `try_from_rows` and lies within ‖N‖_F of Q. (To first
+        /// order the polar factor of Q + N is Q(I + skew(QᵀN)), and
+        /// ‖skew(A)‖_F ≤ ‖A‖_F; allow 10‖N‖²_F for the second order.) It is
+        /// nearer to M than Q and than rotations near either.
+        #[test]
+        fn orthonormalize_repairs_noise(
+            q in rotation_rows(),
+            delta in prop_oneof![Just(1e-6), Just(1e-3)],
+            n in prop::array::uniform3(prop::array::uniform3(-1.0..=1.0f64)),
+            turn in small_rotation_rows(),
+        ) {
+            let n = n.map(|row| row.map(|x| x * delta));
+            let m: Rows = core::array::from_fn(|i| core::array::from_fn(|j| q[i][j] + n[i][j]));
+            // M in T: its rounding (half an ulp of T per element) is part of N.
+            let m_t = m.map(|r| r.map(T::of));
+            let m = r64(m_t);
+            let o = Transform::<S, R, T>::orthonormalize(m_t);
+            prop_assert!(o.is_ok(), "{:?}", o);
+            let o_t = o.unwrap().to_rows();
+            prop_assert!(Transform::<S, R, T>::try_from_rows(o_t).is_ok());
+            prop_assert!(Rotation::<S, T>::try_from_rows(o_t).is_ok());
+            let o = r64(o_t);
+            let nf = frobenius(n);
+            let bound = nf + 10.0 * nf * nf + 16.0 * EPS;
+            prop_assert_within!(frobenius_distance(o, q), bound, "‖O − Q‖_F ≤ ‖N‖_F");
+            // The nearest: no other rotation tried is nearer to M (to within the
+            // rounding of the norms, 8 ε·‖M‖_F).
+            let d = frobenius_distance(o, m);
+            let slack = 8.0 * EPS * frobenius(m);
+            for other in [q, mul(o, turn), mul(turn, o), mul(q, turn)] {
+                prop_assert!(d <= frobenius_distance(other, m) + slack,
+                    "‖O − M‖ = {:e} > ‖P − M‖ = {:e}", d, frobenius_distance(other, m));
+            }
+            // The same for a Rotation.
+            prop_assert_eq!(Rotation::<S, T>::orthonormalize(m_t).unwrap().to_rows(), o_t);
         }
-        // The same for a Rotation.
-        prop_assert_eq!(Rotation::<S>::orthonormalize(m).unwrap().to_rows(), o);
-    }
 
-    /// On a rotation it changes elements by at most about its own η (the
-    /// nearest exact rotation is that close) plus a few ε; and it is
-    /// idempotent on its own result.
-    #[test]
-    fn orthonormalize_is_idempotent(q in rotation_rows()) {
-        let eta = eta(Transform::<S, S>::try_from_rows(q).unwrap());
-        let o = Transform::<S, R>::orthonormalize(q).unwrap();
-        prop_assert_within!(distance(o.to_rows(), q), 4.0 * EPS + eta, "orthonormalize(Q) = Q");
-        let eta_o = o.orthonormality_error();
-        prop_assert!(eta_o <= 4.0 * EPS, "η = {} ε", eta_o / EPS);
-        let oo = Transform::<S, R>::orthonormalize(o.to_rows()).unwrap();
-        prop_assert_within!(distance(oo.to_rows(), o.to_rows()), 4.0 * EPS, "orthonormalize twice");
-    }
+        /// On a rotation it changes elements by at most about its own η (the
+        /// nearest exact rotation is that close) plus a few ε; and it is
+        /// idempotent on its own result.
+        #[test]
+        fn orthonormalize_is_idempotent(q in rows_t()) {
+            let eta = eta(Transform::<S, S, T>::try_from_rows(q).unwrap());
+            let o = Transform::<S, R, T>::orthonormalize(q).unwrap();
+            prop_assert_within!(distance(r64(o.to_rows()), r64(q)), 4.0 * EPS + eta, "orthonormalize(Q) = Q");
+            let eta_o = o.orthonormality_error().f64();
+            prop_assert!(eta_o <= 4.0 * EPS, "η = {} ε", eta_o / EPS);
+            let oo = Transform::<S, R, T>::orthonormalize(o.to_rows()).unwrap();
+            prop_assert_within!(distance(r64(oo.to_rows()), r64(o.to_rows())), 4.0 * EPS, "orthonormalize twice");
+        }
 
-    /// Far from orthonormal: M = Q·H with H symmetric positive definite (the
-    /// polar decomposition) gives back Q. H = U diag(d) Uᵀ with d in
-    /// [0.1, 10]; the polar factor's condition is about (d_max + d_min)/
-    /// (d_i + d_j) ≤ 100, so allow 64 ε plus η of Q and U.
-    #[test]
-    fn orthonormalize_polar_factor(
-        q in rotation_rows(),
-        u in rotation_rows(),
-        d in prop::array::uniform3(0.1..=10.0f64),
-    ) {
-        let diag = [[d[0], 0.0, 0.0], [0.0, d[1], 0.0], [0.0, 0.0, d[2]]];
-        let ut: Rows = core::array::from_fn(|i| core::array::from_fn(|j| u[j][i]));
-        let h = mul(mul(u, diag), ut);
-        let m = mul(q, h);
-        let o = Transform::<S, R>::orthonormalize(m).unwrap();
-        let eta = eta(Transform::<S, S>::try_from_rows(q).unwrap())
-            + eta(Transform::<S, S>::try_from_rows(u).unwrap());
-        let bound = 64.0 * EPS + 16.0 * eta;
-        prop_assert_within!(distance(o.to_rows(), q), bound, "polar factor of Q·H");
+        /// Far from orthonormal: M = Q·H with H symmetric positive definite (the
+        /// polar decomposition) gives back Q. H = U diag(d) Uᵀ with d in
+        /// [0.1, 10]; the polar factor's condition is about (d_max + d_min)/
+        /// (d_i + d_j) ≤ 100, so allow 64 ε plus η of Q and U.
+        #[test]
+        fn orthonormalize_polar_factor(
+            q in rotation_rows(),
+            u in rotation_rows(),
+            d in prop::array::uniform3(0.1..=10.0f64),
+        ) {
+            let diag = [[d[0], 0.0, 0.0], [0.0, d[1], 0.0], [0.0, 0.0, d[2]]];
+            let ut: Rows = core::array::from_fn(|i| core::array::from_fn(|j| u[j][i]));
+            let h = mul(mul(u, diag), ut);
+            let m = mul(q, h).map(|r| r.map(T::of));
+            let o = Transform::<S, R, T>::orthonormalize(m).unwrap();
+            let eta = eta(Transform::<S, S>::try_from_rows(q).unwrap())
+                + eta(Transform::<S, S>::try_from_rows(u).unwrap());
+            let bound = 64.0 * EPS + 16.0 * eta;
+            prop_assert_within!(distance(r64(o.to_rows()), q), bound, "polar factor of Q·H");
+        }
     }
 }
 
