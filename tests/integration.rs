@@ -15,6 +15,8 @@
 //! drift measurement for longer (in release, for speed), as does
 //! `cargo run --release --example attitude`.
 
+mod common;
+
 use hassenpflug::attitude::{direct_step, euler_parameters_rk4_step, exponential_step, rkmk4_step};
 use hassenpflug::kinematics::{AngularVelocity, TensorRate, TimeStep};
 use hassenpflug::{Column, EulerParameters, Rotation, Transform};
@@ -516,4 +518,84 @@ fn bad_input_gives_nan_not_a_frozen_attitude() {
     }
     assert!(euler_parameters_rk4_step(q0, 0.0, TimeStep(0.1), ok_w).is_finite());
     assert!(direct_step(e0, 0.0, TimeStep(0.1), ok_w).is_finite());
+}
+
+// Each integrator for f32 and f64, from one body.
+crate::for_f32_and_f64! {
+    scalars;
+
+    use common::scalar::TestScalar;
+
+    const EPS: f64 = <T as TestScalar>::EPS;
+
+    /// `steps` steps of Δt in T of the motion, from its exact attitude at 0
+    /// rounded to T (and orthonormalised there), with ω̄^r(t) in f64 rounded
+    /// to T; returns the largest element of |E − E_exact| at the end (E_exact
+    /// in f64), and the largest max |E·Eᵀ − I| and |q·q − 1| over the run.
+    fn run_t(method: Method, motion: &impl Motion, dt: f64, steps: usize) -> (f64, f64, f64) {
+        let omega = |t: T| {
+            AngularVelocity::<R, R, S, T>::from_array(motion.omega(t.f64()).to_array().map(T::of))
+        };
+        let start = motion.attitude(0.0).to_rows().map(|r| r.map(T::of));
+        let mut e = Transform::<S, R, T>::orthonormalize(start).expect("a rotation");
+        let mut q = EulerParameters::from_transform(e);
+        let (mut orthonormality, mut norm) = (0.0f64, 0.0f64);
+        for n in 0..steps {
+            let (t, h) = (T::of(n as f64 * dt), TimeStep(T::of(dt)));
+            match method {
+                Method::Direct => e = direct_step(e, t, h, omega),
+                Method::EulerParametersRk4 => {
+                    q = euler_parameters_rk4_step(q, t, h, omega);
+                    e = q.to_transform();
+                    norm = norm.max(q.norm_error().f64().abs());
+                }
+                Method::Exponential => e = exponential_step(e, t, h, omega),
+                Method::Rkmk4 => e = rkmk4_step(e, t, h, omega),
+            }
+            orthonormality = orthonormality.max(e.orthonormality_error().f64());
+        }
+        let exact = motion.attitude(steps as f64 * dt).to_rows();
+        let got = e.to_rows();
+        let error = (0..9).fold(0.0f64, |m, k| {
+            let (i, j) = (k / 3, k % 3);
+            m.max((got[i][j].f64() - exact[i][j]).abs())
+        });
+        (error, orthonormality, norm)
+    }
+
+    /// 1000 steps of 1 ms at |ω| = 1 rad/s, where each method's truncation
+    /// error (about (|ω|Δt)⁵/120 a step for the fourth-order ones, none for
+    /// the exponential and RKMK4 steps on a constant ω̄) is below one ε of
+    /// f64 a step: what is left is rounding, which must stay within N ε / 4
+    /// of the exact attitude, in T's ε (measured: at most 0.056 N ε in f64
+    /// and 0.029 N ε in f32), and the attitude a rotation to rounding
+    /// as in f64 (8 ε, 16 ε for E(q), 6 ε for |q·q − 1|). Coning is left out
+    /// for the exponential step, which is of second order there.
+    #[test]
+    fn each_method_keeps_a_rotation_and_only_rounding_is_left() {
+        let steps = 1000;
+        let constant = Constant::new([0.6, -0.48, 0.64]);
+        let coning = Coning::with_angular_speed(30f64.to_radians(), 1.0);
+        for method in Method::ALL {
+            let mut runs = vec![(constant.name(), run_t(method, &constant, 1e-3, steps))];
+            if method != Method::Exponential {
+                runs.push((coning.name(), run_t(method, &coning, 1e-3, steps)));
+            }
+            for (name, (error, orthonormality, norm)) in runs {
+                eprintln!(
+                    "integration: {}: {:34} {:10} error {:.3} N ε, max |E·Eᵀ − I| {:.1} ε, max |q·q − 1| {:.1} ε",
+                    core::any::type_name::<T>(),
+                    method.name(),
+                    name,
+                    error / (steps as f64 * EPS),
+                    orthonormality / EPS,
+                    norm / EPS
+                );
+                assert!(error <= 0.25 * steps as f64 * EPS, "{} on {name}: {:.3} N ε", method.name(), error / (steps as f64 * EPS));
+                let bound = if method == Method::EulerParametersRk4 { 16.0 } else { 8.0 };
+                assert!(orthonormality <= bound * EPS, "{} on {name}: {} ε", method.name(), orthonormality / EPS);
+                assert!(norm <= 6.0 * EPS, "{} on {name}: {} ε", method.name(), norm / EPS);
+            }
+        }
+    }
 }
