@@ -291,7 +291,11 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// parameters normalised in floating point lose nothing to their last
     /// bits: every element within 2.5 ε of exact (measured 1.65 ε in `f64`,
     /// 1.77 ε in `f32`, `tests/accuracy.rs`; SciPy's formulas on the same
-    /// inputs 2.35 ε).
+    /// inputs 2.35 ε). "Any norm" is any whose square q·q is a normal
+    /// number, 10⁻¹⁵⁴ < ‖q‖ < 10¹⁵⁴ in `f64` (10⁻¹⁹ < ‖q‖ < 10¹⁹ in `f32`),
+    /// where the same bound holds (measured 2.03 ε and 1.95 ε over 10^±150
+    /// and 10^±18, `parameters_of_any_norm_keep_the_bounds`); beyond, q·q
+    /// underflows or overflows and the elements are not to be trusted.
     #[must_use]
     pub fn to_transform(self) -> Transform<S, R, T> {
         Transform::from_data(quaternion_kernel::to_matrix(&self.q))
@@ -324,10 +328,12 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
 
     /// E^s_r · x̄^r: the matrix of [`to_transform`](Self::to_transform)
     /// applied to x̄^r, each element of the result within 3 ε ‖x̄^r‖ of
-    /// exact for parameters of any norm (measured 2.17 ε in `f64`, 2.23 ε
-    /// in `f32`; SciPy's `apply` on the same inputs 2.79 ε). The shorter
-    /// x̄ + 2q0 (q̄ × x̄) + 2 q̄ × (q̄ × x̄) takes q·q = 1 and was within 4 ε
-    /// only (`benches/README.md`, item 20).
+    /// exact for parameters of any norm whose square is a normal number, as
+    /// for `to_transform` (measured 2.17 ε in `f64`, 2.23 ε in `f32`, and
+    /// 2.35 ε and 2.10 ε at norms across that range; SciPy's `apply` on the
+    /// same inputs 2.79 ε). The shorter
+    /// x̄ + 2q0 (q̄ × x̄) + 2 q̄ × (q̄ × x̄) takes q·q = 1 and was within
+    /// 4.95 ε only (`benches/README.md`, item 20).
     #[must_use]
     pub fn rotate(self, x: Column<R, T>) -> Column<S, T> {
         Column::from_data(quaternion_kernel::rotate(&self.q, &x.components))

@@ -145,8 +145,9 @@
 //! functions, and `--no-default-features --features libm` builds for `no_std`.
 //! The two libraries' `sin`, `cos`, `atan2` and the like differ in the last
 //! bit here and there, so a result can differ between the two builds by an
-//! ulp or two; every documented bound holds in both (CI runs the numerical
-//! tests in each). With both features, `std` is used.
+//! ulp or two; every documented bound holds in both, and where one differs
+//! the docs give both (CI runs the numerical tests in each). With both
+//! features, `std` is used.
 
 #![no_std]
 #![forbid(unsafe_code)]

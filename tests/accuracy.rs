@@ -26,6 +26,8 @@ trait Real: Scalar + core::fmt::Debug {
     const NAME: &'static str;
     /// The binary exponents a column's elements are drawn from, ±this.
     const EXPONENTS: f64;
+    /// The decades k for which (10^k q)·(10^k q) is a normal number, ±this.
+    const NORM_DECADES: i32;
     fn wide(self) -> f64;
     fn narrow(x: f64) -> Self;
 }
@@ -33,6 +35,7 @@ trait Real: Scalar + core::fmt::Debug {
 impl Real for f64 {
     const NAME: &'static str = "f64";
     const EXPONENTS: f64 = 1000.0;
+    const NORM_DECADES: i32 = 150;
     fn wide(self) -> f64 {
         self
     }
@@ -44,6 +47,7 @@ impl Real for f64 {
 impl Real for f32 {
     const NAME: &'static str = "f32";
     const EXPONENTS: f64 = 120.0;
+    const NORM_DECADES: i32 = 18;
     fn wide(self) -> f64 {
         f64::from(self)
     }
@@ -670,4 +674,50 @@ fn the_worst_cases_keep_their_bounds() {
     }
     assert!(checked >= 2);
     let _ = Transform::<S, R>::identity();
+}
+
+/// E(q) and rotation by q for parameters of any norm whose square is a
+/// normal number: [`parameters`] scaled by m·10^k, m in [0.5, 2], |k| up
+/// to 150 (`f64`) or 18 (`f32`), against E(q/‖q‖) in double-double, within
+/// the bounds of unit parameters (2.5 ε and 3 ε ‖x̄‖).
+fn measure_any_norm<T: Real>(cases: usize) -> (f64, f64) {
+    let mut rng = SplitMix64::new(0xA11_0F_A11);
+    let (mut matrix, mut rotated) = (0.0f64, 0.0f64);
+    for _ in 0..cases {
+        let k =
+            (rng.uniform(0.0, 1.0) * f64::from(2 * T::NORM_DECADES + 1)) as i32 - T::NORM_DECADES;
+        let factor = rng.uniform(0.5, 2.0) * 10f64.powi(k);
+        let q = parameters::<T>(&mut rng).map(|c| T::narrow(c.wide() * factor));
+        let exact_e = reference::quaternion_to_matrix(unit(dd(q)));
+        let e = EulerParameters::<S, R, T>::from_array_unchecked(q).to_transform();
+        matrix = matrix.max(max_diff_mat(&e.to_rows(), &exact_e) / eps::<T>());
+        let x: [T; 3] = core::array::from_fn(|_| T::narrow(rng.uniform(-1.0, 1.0)));
+        let got = EulerParameters::<S, R, T>::from_array_unchecked(q)
+            .rotate(Column::from_array(x))
+            .to_array();
+        let xd = dd(x);
+        let exact_x: [Dd; 3] = core::array::from_fn(|i| {
+            exact_e[i][0] * xd[0] + exact_e[i][1] * xd[1] + exact_e[i][2] * xd[2]
+        });
+        let size = x.iter().map(|v| v.wide().powi(2)).sum::<f64>().sqrt();
+        rotated = rotated.max(max_diff(&got, &exact_x) / (size * eps::<T>()));
+    }
+    (matrix, rotated)
+}
+
+#[test]
+fn parameters_of_any_norm_keep_the_bounds() {
+    let cases = if cfg!(debug_assertions) {
+        20_000
+    } else {
+        200_000
+    };
+    for (name, (matrix, rotated)) in [
+        ("f64", measure_any_norm::<f64>(cases)),
+        ("f32", measure_any_norm::<f32>(cases)),
+    ] {
+        println!("any norm, {name}: E(q) {matrix:.2} ε, rotate {rotated:.2} ε ‖x̄‖");
+        assert!(matrix <= 2.5, "{name}: E(q) {matrix} ε");
+        assert!(rotated <= 3.0, "{name}: rotate {rotated} ε");
+    }
 }

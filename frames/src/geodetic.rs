@@ -191,10 +191,11 @@ impl Geodetic {
     /// antimeridian, the polar axis, random points, and the worst cases
     /// found; heights from −10 km to 10⁷ m): the height is within 0.93 nm of
     /// the exact value up to 10⁷ m (half a unit in the last place of
-    /// 10⁷ m); the latitude within one unit in its last place (measured
-    /// 0.98, 2.17 × 10⁻¹⁶ rad, at (471946.89, −3331922.08, −5461919.77) m;
-    /// 1.19 on `libm`), the longitude within one unit in its last place
-    /// (measured 0.50; 0.95 on `libm`): the `f64` atan2 rounds them.
+    /// 10⁷ m); the latitude within one unit in its last place with `std`
+    /// (measured 0.98, 2.17 × 10⁻¹⁶ rad, at (471946.89, −3331922.08,
+    /// −5461919.77) m) and within 1.25 with `libm`, whose atan2 rounds a
+    /// little worse (measured 1.19); the longitude within one unit in its
+    /// last place with either (measured 0.50; 0.95 on `libm`).
     ///
     /// Points within about 43 km of the centre, inside the evolute of the
     /// meridian ellipse, have more than one normal through them; the one to

@@ -24,7 +24,8 @@
 //! - [`Geodetic`] ↔ ECEF on the WGS 84 ellipsoid: the height within 0.93 nm
 //!   up to 10⁷ m (correctly rounded at 1199 of 1263 reference points, the
 //!   others less than 10⁻²⁵ m further off), the latitude and the longitude
-//!   within a unit in their last place;
+//!   within a unit in their last place (the latitude within 1.25 with
+//!   `libm`, whose atan2 rounds a little worse);
 //! - the Earth's rotation: [`earth::EARTH_ROTATION`], the angular velocity of
 //!   ECEF relative to ECI, and [`earth::eci_from_ecef`] at an Earth rotation
 //!   angle from [`earth::rotation_angle`].

@@ -15,8 +15,9 @@
 //! below: the rounding of φ and λ to `f64` alone moves the point by up to
 //! half a unit in their last place times the radius, 1.8 nm in latitude and
 //! 3.6 nm in longitude (near λ = ±π) at 10⁷ m. So the test reports it beside
-//! that floor, and checks the height (the position along the normal) to 1 nm
-//! and the angles to a unit in their last place.
+//! that floor, and checks the height (the position along the normal) to 0.93 nm
+//! and the angles to a unit in their last place (the latitude to 1.25 on
+//! `libm`).
 
 use hassenpflug::Column;
 use hassenpflug_frames::earth::wgs84::{ECCENTRICITY_SQUARED as E2, SEMI_MAJOR_AXIS as A};
@@ -248,5 +249,6 @@ fn from_ecef_matches_the_reference() {
         "longitude error {} ulp",
         lon_ulps.value
     );
-    assert!(height.value <= 1.0, "height error {} nm", height.value);
+    // The docs: within 0.93 nm, half a unit in the last place of 10⁷ m.
+    assert!(height.value <= 0.93, "height error {} nm", height.value);
 }
