@@ -246,7 +246,8 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// the zero vector gives the identity and a tiny one (ū/2 to the last
     /// bit) loses nothing. ‖q‖ is within 2 ε of 1 in `f64` and in `f32`
     /// (measured 1.50 ε in each over 10⁶ rotation vectors of lengths
-    /// 10⁻³⁰ to 10³⁰, `tests/contracts.rs`).
+    /// 10⁻³⁰ to 10³⁰, and 1.75 ε and 1.67 ε over the whole exponent range,
+    /// `tests/contracts.rs`).
     ///
     /// One norm, one `sin_cos` and one division: cheaper than
     /// `from_axis_angle(ū, ū.norm())`, which normalises ū first.

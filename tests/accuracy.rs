@@ -681,7 +681,7 @@ fn the_worst_cases_keep_their_bounds() {
 /// to 150 (`f64`) or 18 (`f32`), against E(q/‖q‖) in double-double, within
 /// the bounds of unit parameters (2.5 ε and 3 ε ‖x̄‖).
 fn measure_any_norm<T: Real>(cases: usize) -> (f64, f64) {
-    let mut rng = SplitMix64::new(0xA11_0F_A11);
+    let mut rng = SplitMix64::new(0xA110_FA11);
     let (mut matrix, mut rotated) = (0.0f64, 0.0f64);
     for _ in 0..cases {
         let k =

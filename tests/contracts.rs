@@ -313,4 +313,30 @@ fn from_rotation_vector_is_unit_within_two_epsilon() {
     }
     println!("max ||q| − 1|: f64 {worst64:.2} ε, f32 {worst32:.2} ε");
     assert!(worst64 <= 2.0 && worst32 <= 2.0, "{worst64} {worst32}");
+    // Over the whole exponent range of each scalar, the largest lengths
+    // included, where sin(ϑ/2)/ϑ is subnormal (ϑ > 2¹⁰²² in f64, 2¹²⁶ in
+    // f32): the fuzzer found ‖q‖ − 1 = −2.25 ε at ū = (−1.68·10³⁰⁸, 0, 0)
+    // before the axis was taken first there.
+    let (mut worst64, mut worst32, mut huge) = (0.0f64, 0.0f64, 0);
+    for _ in 0..1_000_000 {
+        let e = unit();
+        let u = [unit(), unit(), unit()].map(|x| x * 2f64.powf(e * 1024.0));
+        if let Ok(q) = EulerParameters::<S, R>::from_rotation_vector(Column::from_array(u)) {
+            worst64 = worst64.max((q.norm_error() / 2.0).abs() / f64::EPSILON);
+            huge += usize::from(Column::<S>::from_array(u).norm() > 2f64.powi(1022));
+        }
+        let v = [unit(), unit(), unit()].map(|x| (x * 2f64.powf(e * 128.0)) as f32);
+        if let Ok(q) = EulerParameters::<S, R, f32>::from_rotation_vector(Column::from_array(v)) {
+            let n = q
+                .to_array()
+                .iter()
+                .map(|&x| f64::from(x).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            worst32 = worst32.max((n - 1.0).abs() / f64::from(f32::EPSILON));
+        }
+    }
+    println!("over the whole range ({huge} f64 lengths beyond 2^1022): f64 {worst64:.2} ε, f32 {worst32:.2} ε");
+    assert!(huge > 100, "{huge}");
+    assert!(worst64 <= 2.0 && worst32 <= 2.0, "{worst64} {worst32}");
 }

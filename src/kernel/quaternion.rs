@@ -246,7 +246,10 @@ pub fn from_rotation_vector<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleFault
         let (sin, cos) = (angle * lit(0.5)).sin_cos();
         (cos, sin / angle)
     } else {
-        half_angle_rescaled(u)?
+        match half_angle_rescaled(u)? {
+            Rescaled::HalfAngle(cos, k) => (cos, k),
+            Rescaled::Parameters(q) => return Ok(q),
+        }
     };
     Ok(half_angle_parameters(u, cos, k))
 }
@@ -259,10 +262,19 @@ fn half_angle_parameters<T: Scalar>(u: V3<T>, cos: T, k: T) -> Q4<T> {
     [cos.abs(), k * u[0], k * u[1], k * u[2]]
 }
 
+/// What the rare way gives: (cos ϑ/2, sin(ϑ/2)/ϑ) as the usual way does,
+/// or the finished parameters where sin(ϑ/2)/ϑ would be subnormal.
+enum Rescaled<T> {
+    HalfAngle(T, T),
+    Parameters(Q4<T>),
+}
+
 /// (cos ϑ/2, sin(ϑ/2)/ϑ) for a rotation vector that is zero, tiny, huge or
-/// not finite.
+/// not finite. Beyond ϑ = 1/(the smallest normal number), 2¹⁰²² in `f64`,
+/// sin(ϑ/2)/ϑ is subnormal and k ū would lose its last bits: there the
+/// parameters are sin(ϑ/2) (ū/ϑ), the axis first.
 #[cold]
-fn half_angle_rescaled<T: Scalar>(u: V3<T>) -> Result<(T, T), AxisAngleFault> {
+fn half_angle_rescaled<T: Scalar>(u: V3<T>) -> Result<Rescaled<T>, AxisAngleFault> {
     let angle = vector::norm(&u);
     if !angle.is_finite() {
         return Err(AxisAngleFault::NonFiniteRotationVector);
@@ -270,10 +282,14 @@ fn half_angle_rescaled<T: Scalar>(u: V3<T>) -> Result<(T, T), AxisAngleFault> {
     if angle < T::epsilon().sqrt() {
         // sin(ϑ/2)/ϑ = ½ (1 − ϑ²/24 + …) is ½ to the last bit here, and ϑ/2
         // itself could lose the last bit of a subnormal ϑ.
-        return Ok((T::one(), lit(0.5)));
+        return Ok(Rescaled::HalfAngle(T::one(), lit(0.5)));
     }
     let (sin, cos) = (angle * lit(0.5)).sin_cos();
-    Ok((cos, sin / angle))
+    if angle > T::one() / T::min_positive_value() {
+        let axis = u.map(|x| x / angle);
+        return Ok(Rescaled::Parameters(half_angle_parameters(axis, cos, sin)));
+    }
+    Ok(Rescaled::HalfAngle(cos, sin / angle))
 }
 
 /// The canonical sign (4.7): q0 > 0, or for a half turn the first non-zero
