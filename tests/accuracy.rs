@@ -64,6 +64,16 @@ fn dd<const N: usize, T: Real>(x: [T; N]) -> [Dd; N] {
     x.map(|v| Dd::from(v.wide()))
 }
 
+/// E x̄ in double-double for the exact E, and ‖x̄‖.
+fn exact_product<T: Real>(exact_e: &DdMat3, x: [T; 3]) -> ([Dd; 3], f64) {
+    let xd = dd(x);
+    let exact_x: [Dd; 3] = core::array::from_fn(|i| {
+        exact_e[i][0] * xd[0] + exact_e[i][1] * xd[1] + exact_e[i][2] * xd[2]
+    });
+    let size = x.iter().map(|v| v.wide().powi(2)).sum::<f64>().sqrt();
+    (exact_x, size)
+}
+
 /// q / ‖q‖ in double-double.
 fn unit(q: DdQuat) -> DdQuat {
     let n = (q[0].sqr() + q[1].sqr() + q[2].sqr() + q[3].sqr()).sqrt();
@@ -303,11 +313,7 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         let rotated = EulerParameters::<S, R, T>::from_array_unchecked(q)
             .rotate(Column::from_array(x))
             .to_array();
-        let xd = dd(x);
-        let exact_x: [Dd; 3] = core::array::from_fn(|i| {
-            exact_e[i][0] * xd[0] + exact_e[i][1] * xd[1] + exact_e[i][2] * xd[2]
-        });
-        let size = x.iter().map(|v| v.wide().powi(2)).sum::<f64>().sqrt();
+        let (exact_x, size) = exact_product(&exact_e, x);
         worst[1] = worst[1].max(max_diff(&rotated, &exact_x) / (size * eps::<T>()));
         if T::NAME == "f64" {
             let peer = scipy_apply(q.map(Real::wide), x.map(Real::wide));
@@ -695,11 +701,7 @@ fn measure_any_norm<T: Real>(cases: usize) -> (f64, f64) {
         let got = EulerParameters::<S, R, T>::from_array_unchecked(q)
             .rotate(Column::from_array(x))
             .to_array();
-        let xd = dd(x);
-        let exact_x: [Dd; 3] = core::array::from_fn(|i| {
-            exact_e[i][0] * xd[0] + exact_e[i][1] * xd[1] + exact_e[i][2] * xd[2]
-        });
-        let size = x.iter().map(|v| v.wide().powi(2)).sum::<f64>().sqrt();
+        let (exact_x, size) = exact_product(&exact_e, x);
         rotated = rotated.max(max_diff(&got, &exact_x) / (size * eps::<T>()));
     }
     (matrix, rotated)

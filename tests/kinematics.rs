@@ -658,7 +658,12 @@ where
 
 /// `error ≤ k ε scale`, returning error / (k ε scale) for the report.
 fn within(what: &str, error: f64, scale: f64, k: f64) -> Result<f64, TestCaseError> {
-    let tolerance = k * EPS * scale.max(f64::MIN_POSITIVE);
+    within_eps(what, error, scale, k, EPS)
+}
+
+/// [`within`] for the ε `eps` of another scalar.
+fn within_eps(what: &str, error: f64, scale: f64, k: f64, eps: f64) -> Result<f64, TestCaseError> {
+    let tolerance = k * eps * scale.max(f64::MIN_POSITIVE);
     if error <= tolerance {
         Ok(error / tolerance)
     } else {
@@ -678,14 +683,7 @@ crate::for_f32_and_f64! {
 
     /// `error ≤ k ε scale` in T's ε, returning error / (k ε scale).
     fn within(what: &str, error: f64, scale: f64, k: f64) -> Result<f64, TestCaseError> {
-        let tolerance = k * EPS * scale.max(f64::MIN_POSITIVE);
-        if error <= tolerance {
-            Ok(error / tolerance)
-        } else {
-            Err(TestCaseError::fail(format!(
-                "{what}: error {error:e} > {k} ε · {scale:e}"
-            )))
-        }
+        within_eps(what, error, scale, k, EPS)
     }
 
     /// Exactly, in f64.
