@@ -573,6 +573,35 @@ mod accuracy {
         exp.check("exp, max element error", 4.0, CASES);
     }
 
+    /// Beyond π, where `from_axis_angle` promises 4 ε for any finite angle
+    /// and `exp` 4 ε (1 + ‖ū‖/π): 100,000 axes with angles up to ±10³,
+    /// then up to ±10⁶, against the exact rotation at the f64 angle (and,
+    /// for `exp`, at the exact length of ū).
+    #[test]
+    fn beyond_pi_from_axis_angle_within_4_eps_and_exp_within_its_bound() {
+        let mut rng = reference::SplitMix64::new(0xB1_0D_E5);
+        let (mut rodrigues, mut exp) = (0.0f64, 0.0f64);
+        for i in 0..100_000 {
+            let axis: [f64; 3] = core::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+            if axis.iter().map(|x| x * x).sum::<f64>() < 1e-6 {
+                continue;
+            }
+            let limit = if i % 2 == 0 { 1e3 } else { 1e6 };
+            let angle = rng.uniform(-limit, limit);
+            let r = Rotation::<S>::from_axis_angle(Column::from_array(axis), angle).unwrap();
+            let exact = reference::rodrigues(axis, angle);
+            rodrigues = rodrigues.max(reference::max_abs_diff_mat(&r.to_rows(), &exact) / EPS);
+            let u = Column::<S>::from_array(axis) * angle;
+            let bound = 4.0 * (1.0 + u.norm() / PI);
+            let exact = reference::exp_map(u.to_array());
+            let e = reference::max_abs_diff_mat(&Rotation::exp(u).to_rows(), &exact) / EPS;
+            exp = exp.max(e / bound);
+        }
+        println!("beyond π: from_axis_angle {rodrigues:.2} ε, exp {exp:.3} of its bound");
+        assert!(rodrigues <= 4.0, "from_axis_angle {rodrigues} ε");
+        assert!(exp <= 1.0, "exp {exp} of 4 ε (1 + ‖ū‖/π)");
+    }
+
     /// The angle in [0, π] and the rotation vector of the exact rotation
     /// about `axis` through `angle` (which may exceed π by an ulp or two).
     fn exact_log(case: &Case) -> (Dd, [Dd; 3]) {

@@ -69,8 +69,9 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// The angle is in radians, counter-clockwise about the axis (right-hand
     /// rule); any finite angle is accepted. 1 − cos ϑ is computed as
     /// 2 sin²(ϑ/2), so tiny angles lose nothing to cancellation. Every
-    /// element is within 4 ε of the exact rotation (`tests/rotations.rs`
-    /// measures it against a double-double reference). Its transpose (2.4) is
+    /// element is within 4 ε of the exact rotation at the given angle
+    /// (`tests/rotations.rs` measures it against a double-double reference,
+    /// angles up to ±10⁶ included: 2.84 ε). Its transpose (2.4) is
     /// the rotation through −ϑ.
     ///
     /// # Errors

@@ -17,7 +17,8 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// beyond: there ϑ = ‖ū‖ itself is rounded, by up to half an ulp of ϑ,
     /// and the elements move with it (measured 2.73 ε and 2.13 ε (1 + ϑ/π)
     /// in `f64`, `tests/accuracy.rs`; 7.95 ε at ‖ū‖ = 11.35, a worst case
-    /// kept in `tests/data/accuracy_worst_cases.txt`).
+    /// kept in `tests/data/accuracy_worst_cases.txt`; up to ‖ū‖ = 10⁶, at
+    /// most 0.83 of the bound, `tests/rotations.rs`).
     ///
     /// A vector with a NaN or infinite element, or one whose length ϑ
     /// overflows (elements near the largest finite number), gives a matrix
