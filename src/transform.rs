@@ -237,11 +237,13 @@ impl<S, R, T: Scalar> Transform<S, R, T> {
 
     /// As [`apply_to_columns`](Self::apply_to_columns), with each row's
     /// dot product formed by fused multiply-adds, E_i1 x1 + E_i2 x2 + E_i3 x3
-    /// rounded twice instead of five times, where the build has them
+    /// rounded three times instead of five, where the build has them
     /// (`std` and the `fma` target feature, for example
     /// `-C target-cpu=x86-64-v3`): about a quarter faster, and at least as
-    /// accurate, but not the bits of `self * x`. Without FMA it is
-    /// `apply_to_columns`.
+    /// accurate in its bound (each element within γ₃ Σⱼ|E_ij x_j| of the
+    /// exact product, as the plain one, with no term rounded more often;
+    /// `tests/transformations.rs` measures both), but not the bits of
+    /// `self * x`. Without FMA it is `apply_to_columns`.
     #[inline]
     pub fn apply_to_columns_fused<const N: usize>(
         &self,
