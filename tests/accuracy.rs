@@ -17,51 +17,30 @@ use std::fmt::Write as _;
 
 use common::double_double::Dd;
 use common::reference::{self, DdMat3, DdQuat, SplitMix64};
-use hassenpflug::{Column, EulerParameters, Rotation, Scalar, Transform};
+use common::scalar::TestScalar;
+use hassenpflug::{Column, EulerParameters, Rotation, Transform};
 
 hassenpflug::frame! { S; R; Q; }
 
-/// The scalars measured, with their exact widening to `f64`.
-trait Real: Scalar + core::fmt::Debug {
+/// The scalars measured: `tests/common/scalar.rs`'s, with each one's name.
+trait Real: TestScalar {
     const NAME: &'static str;
-    /// The binary exponents a column's elements are drawn from, ±this.
-    const EXPONENTS: f64;
-    /// The decades k for which (10^k q)·(10^k q) is a normal number, ±this.
-    const NORM_DECADES: i32;
-    fn wide(self) -> f64;
-    fn narrow(x: f64) -> Self;
 }
 
 impl Real for f64 {
     const NAME: &'static str = "f64";
-    const EXPONENTS: f64 = 1000.0;
-    const NORM_DECADES: i32 = 150;
-    fn wide(self) -> f64 {
-        self
-    }
-    fn narrow(x: f64) -> Self {
-        x
-    }
 }
 
 impl Real for f32 {
     const NAME: &'static str = "f32";
-    const EXPONENTS: f64 = 120.0;
-    const NORM_DECADES: i32 = 18;
-    fn wide(self) -> f64 {
-        f64::from(self)
-    }
-    fn narrow(x: f64) -> Self {
-        x as f32
-    }
 }
 
 fn eps<T: Real>() -> f64 {
-    T::epsilon().wide()
+    T::EPS
 }
 
 fn dd<const N: usize, T: Real>(x: [T; N]) -> [Dd; N] {
-    x.map(|v| Dd::from(v.wide()))
+    x.map(|v| Dd::from(v.f64()))
 }
 
 /// E x̄ in double-double for the exact E, and ‖x̄‖.
@@ -70,7 +49,7 @@ fn exact_product<T: Real>(exact_e: &DdMat3, x: [T; 3]) -> ([Dd; 3], f64) {
     let exact_x: [Dd; 3] = core::array::from_fn(|i| {
         exact_e[i][0] * xd[0] + exact_e[i][1] * xd[1] + exact_e[i][2] * xd[2]
     });
-    let size = x.iter().map(|v| v.wide().powi(2)).sum::<f64>().sqrt();
+    let size = x.iter().map(|v| v.f64().powi(2)).sum::<f64>().sqrt();
     (exact_x, size)
 }
 
@@ -112,7 +91,7 @@ fn polar(m: [[f64; 3]; 3]) -> DdMat3 {
 fn max_diff<const N: usize, T: Real>(got: &[T; N], exact: &[Dd; N]) -> f64 {
     got.iter()
         .zip(exact)
-        .map(|(g, e)| (Dd::from(g.wide()) - *e).abs().to_f64())
+        .map(|(g, e)| (Dd::from(g.f64()) - *e).abs().to_f64())
         .fold(0.0, f64::max)
 }
 
@@ -126,9 +105,9 @@ fn max_diff_mat<T: Real>(got: &[[T; 3]; 3], exact: &DdMat3) -> f64 {
 /// them, ‖q‖ within a few ε of 1.
 fn parameters<T: Real>(rng: &mut SplitMix64) -> [T; 4] {
     loop {
-        let q: [T; 4] = core::array::from_fn(|_| T::narrow(rng.uniform(-1.0, 1.0)));
+        let q: [T; 4] = core::array::from_fn(|_| T::of(rng.uniform(-1.0, 1.0)));
         if let Ok(p) = EulerParameters::<S, R, T>::normalize(q) {
-            if q.iter().map(|x| x.wide().powi(2)).sum::<f64>() > 0.01 {
+            if q.iter().map(|x| x.f64().powi(2)).sum::<f64>() > 0.01 {
                 return p.to_array();
             }
         }
@@ -213,7 +192,7 @@ fn e_of<T: Real>(rng: &mut SplitMix64) -> [[T; 3]; 3] {
         rng.uniform(-1.0, 1.0) + 1e-3,
     ];
     let angle = rng.uniform(-std::f64::consts::PI, std::f64::consts::PI);
-    reference::rodrigues(axis, angle).map(|r| r.map(|x| T::narrow(x.to_f64())))
+    reference::rodrigues(axis, angle).map(|r| r.map(|x| T::of(x.to_f64())))
 }
 
 /// The unit quaternion of a rotation, q0 ≥ 0, in double-double: the
@@ -305,18 +284,18 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         let exact_e = reference::quaternion_to_matrix(exact_q);
         worst[0] = worst[0].max(max_diff_mat(&e.to_rows(), &exact_e) / eps::<T>());
         if T::NAME == "f64" {
-            let peer = scipy_matrix(q.map(Real::wide));
+            let peer = scipy_matrix(q.map(TestScalar::f64));
             SCIPY[0].with(|w| w.set(w.get().max(max_diff_mat(&peer, &exact_e) / f64::EPSILON)));
         }
         // 1: E(q) · x̄, the error over ‖x̄‖.
-        let x: [T; 3] = core::array::from_fn(|_| T::narrow(rng.uniform(-1.0, 1.0)));
+        let x: [T; 3] = core::array::from_fn(|_| T::of(rng.uniform(-1.0, 1.0)));
         let rotated = EulerParameters::<S, R, T>::from_array_unchecked(q)
             .rotate(Column::from_array(x))
             .to_array();
         let (exact_x, size) = exact_product(&exact_e, x);
         worst[1] = worst[1].max(max_diff(&rotated, &exact_x) / (size * eps::<T>()));
         if T::NAME == "f64" {
-            let peer = scipy_apply(q.map(Real::wide), x.map(Real::wide));
+            let peer = scipy_apply(q.map(TestScalar::f64), x.map(TestScalar::f64));
             SCIPY[1].with(|w| {
                 w.set(
                     w.get()
@@ -332,7 +311,7 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         let exact_product = hamilton(exact_q, unit(dd(p)));
         worst[2] = worst[2].max(max_diff(&product, &exact_product) / eps::<T>());
         if T::NAME == "f64" {
-            let peer = scipy_compose(q.map(Real::wide), p.map(Real::wide));
+            let peer = scipy_compose(q.map(TestScalar::f64), p.map(TestScalar::f64));
             SCIPY[2].with(|w| w.set(w.get().max(max_diff(&peer, &exact_product) / f64::EPSILON)));
         }
         // 6: the product normalised, as SciPy's is: the difference of the
@@ -346,10 +325,10 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         // 4: matrix → q → matrix, against the input's polar factor.
         let rows = e.to_rows();
         let back = EulerParameters::from_transform(e).to_transform().to_rows();
-        let exact_polar = polar(rows.map(|r| r.map(Real::wide)));
+        let exact_polar = polar(rows.map(|r| r.map(TestScalar::f64)));
         worst[4] = worst[4].max(max_diff_mat(&back, &exact_polar) / eps::<T>());
         if T::NAME == "f64" {
-            let wide = rows.map(|r| r.map(Real::wide));
+            let wide = rows.map(|r| r.map(TestScalar::f64));
             let peer = scipy_matrix(scipy_from_matrix(wide));
             SCIPY[4].with(|w| {
                 w.set(
@@ -363,11 +342,11 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         let direction: [f64; 3] = core::array::from_fn(|_| rng_exp.uniform(-1.0, 1.0));
         let length = rng_exp.uniform(0.0, 4.0 * std::f64::consts::PI);
         let scale = length / direction.iter().map(|v| v * v).sum::<f64>().sqrt();
-        let u: [T; 3] = direction.map(|v| T::narrow(v * scale));
-        let norm = u.iter().map(|v| v.wide().powi(2)).sum::<f64>().sqrt();
+        let u: [T; 3] = direction.map(|v| T::of(v * scale));
+        let norm = u.iter().map(|v| v.f64().powi(2)).sum::<f64>().sqrt();
         if norm > 0.0 {
             let got = Rotation::<S, T>::exp(Column::from_array(u)).to_rows();
-            let exact = reference::exp_map(u.map(Real::wide));
+            let exact = reference::exp_map(u.map(TestScalar::f64));
             let error = max_diff_mat(&got, &exact) / eps::<T>();
             if norm <= std::f64::consts::PI {
                 worst[7] = worst[7].max(error);
@@ -378,13 +357,13 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         // 9: ‖x̄‖ relative, 10: x̄/‖x̄‖, for columns of any scale.
         // The reference is taken of the column scaled by 2⁻ᵉ (exact), where
         // double-double keeps all its digits.
-        let e = (rng_column.uniform(-1.0, 1.0) * T::EXPONENTS).round() as i32;
+        let e = (rng_column.uniform(-1.0, 1.0) * f64::from(T::MAX_BINARY_EXP)).round() as i32;
         let mantissas: [f64; 3] = core::array::from_fn(|_| rng_column.uniform(-1.0, 1.0));
-        let column: [T; 3] = mantissas.map(|m| T::narrow(m * 2f64.powi(e)));
-        let scaled = column.map(|v| Dd::from(v.wide() * 2f64.powi(-e)));
+        let column: [T; 3] = mantissas.map(|m| T::of(m * 2f64.powi(e)));
+        let scaled = column.map(|v| Dd::from(v.f64() * 2f64.powi(-e)));
         let exact_norm = scaled.iter().map(|v| v.sqr()).sum::<Dd>().sqrt();
         if exact_norm.to_f64() > 0.0 {
-            let norm = Column::<S, T>::from_array(column).norm().wide() * 2f64.powi(-e);
+            let norm = Column::<S, T>::from_array(column).norm().f64() * 2f64.powi(-e);
             let relative = (Dd::from(norm) - exact_norm).abs().to_f64() / exact_norm.to_f64();
             worst[9] = worst[9].max(relative / eps::<T>());
             let unit = Column::<S, T>::from_array(column)
@@ -397,7 +376,7 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         // 11: from_transform against the parameters of the polar factor,
         // 12: log against its rotation vector, relative to the angle.
         let rows = e_of(&mut rng_matrix);
-        let exact_rotation = polar(rows.map(|r| r.map(Real::wide)));
+        let exact_rotation = polar(rows.map(|r| r.map(TestScalar::f64)));
         let exact_q = quaternion_of(&exact_rotation);
         let t = Transform::<S, R, T>::from_rows_unchecked(rows);
         let q = EulerParameters::from_transform(t).to_array();
@@ -413,19 +392,19 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         }
         // 13: from_rotation_vector against (4.2) at the exact length.
         let u = Column::<S, T>::from_array(core::array::from_fn(|_| {
-            T::narrow(rng_vector.uniform(-3.0, 3.0))
+            T::of(rng_vector.uniform(-3.0, 3.0))
         }));
         let q = EulerParameters::<S, R, T>::from_rotation_vector(u)
             .unwrap()
             .to_array();
-        let exact = reference::exp_map_quaternion(u.to_array().map(Real::wide));
+        let exact = reference::exp_map_quaternion(u.to_array().map(TestScalar::f64));
         let minus = exact.map(|x| -x);
         worst[13] = worst[13].max(max_diff(&q, &exact).min(max_diff(&q, &minus)) / eps::<T>());
         // 5: R(ā, ϑ) from an axis and an angle in [−π, π].
-        let axis: [T; 3] = core::array::from_fn(|_| T::narrow(rng_axis.uniform(-1.0, 1.0)));
-        let angle = T::narrow(rng_axis.uniform(-std::f64::consts::PI, std::f64::consts::PI));
+        let axis: [T; 3] = core::array::from_fn(|_| T::of(rng_axis.uniform(-1.0, 1.0)));
+        let angle = T::of(rng_axis.uniform(-std::f64::consts::PI, std::f64::consts::PI));
         if let Ok(r) = Rotation::<S, T>::from_axis_angle(Column::from_array(axis), angle) {
-            let exact = reference::rodrigues(axis.map(Real::wide), angle.wide());
+            let exact = reference::rodrigues(axis.map(TestScalar::f64), angle.f64());
             worst[5] = worst[5].max(max_diff_mat(&r.to_rows(), &exact) / eps::<T>());
         }
     }
@@ -690,14 +669,14 @@ fn measure_any_norm<T: Real>(cases: usize) -> (f64, f64) {
     let mut rng = SplitMix64::new(0xA110_FA11);
     let (mut matrix, mut rotated) = (0.0f64, 0.0f64);
     for _ in 0..cases {
-        let k =
-            (rng.uniform(0.0, 1.0) * f64::from(2 * T::NORM_DECADES + 1)) as i32 - T::NORM_DECADES;
+        let k = (rng.uniform(0.0, 1.0) * f64::from(2 * (T::MAX_DECADE / 2) + 1)) as i32
+            - (T::MAX_DECADE / 2);
         let factor = rng.uniform(0.5, 2.0) * 10f64.powi(k);
-        let q = parameters::<T>(&mut rng).map(|c| T::narrow(c.wide() * factor));
+        let q = parameters::<T>(&mut rng).map(|c| T::of(c.f64() * factor));
         let exact_e = reference::quaternion_to_matrix(unit(dd(q)));
         let e = EulerParameters::<S, R, T>::from_array_unchecked(q).to_transform();
         matrix = matrix.max(max_diff_mat(&e.to_rows(), &exact_e) / eps::<T>());
-        let x: [T; 3] = core::array::from_fn(|_| T::narrow(rng.uniform(-1.0, 1.0)));
+        let x: [T; 3] = core::array::from_fn(|_| T::of(rng.uniform(-1.0, 1.0)));
         let got = EulerParameters::<S, R, T>::from_array_unchecked(q)
             .rotate(Column::from_array(x))
             .to_array();

@@ -294,6 +294,11 @@ fn from_rotation_vector_is_unit_within_two_epsilon() {
     hassenpflug::frame! { S; R; }
     let mut mix = Mix(5);
     let mut unit = || (mix.next() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+    // ||q| − 1| of f32 parameters, the norm taken exactly in f64, in f32's ε.
+    let deviation32 = |q: [f32; 4]| {
+        let n = q.iter().map(|&x| f64::from(x).powi(2)).sum::<f64>().sqrt();
+        (n - 1.0).abs() / f64::from(f32::EPSILON)
+    };
     let (mut worst64, mut worst32) = (0.0f64, 0.0f64);
     for _ in 0..1_000_000 {
         let s = 10f64.powf(unit() * 30.0);
@@ -303,13 +308,7 @@ fn from_rotation_vector_is_unit_within_two_epsilon() {
         worst64 = worst64.max((q.norm_error() / 2.0).abs() / f64::EPSILON);
         let v = u.map(|x| x as f32);
         let q = EulerParameters::<S, R, f32>::from_rotation_vector(Column::from_array(v)).unwrap();
-        let n = q
-            .to_array()
-            .iter()
-            .map(|&x| f64::from(x).powi(2))
-            .sum::<f64>()
-            .sqrt();
-        worst32 = worst32.max((n - 1.0).abs() / f64::from(f32::EPSILON));
+        worst32 = worst32.max(deviation32(q.to_array()));
     }
     println!("max ||q| − 1|: f64 {worst64:.2} ε, f32 {worst32:.2} ε");
     assert!(worst64 <= 2.0 && worst32 <= 2.0, "{worst64} {worst32}");
@@ -327,13 +326,7 @@ fn from_rotation_vector_is_unit_within_two_epsilon() {
         }
         let v = [unit(), unit(), unit()].map(|x| (x * 2f64.powf(e * 128.0)) as f32);
         if let Ok(q) = EulerParameters::<S, R, f32>::from_rotation_vector(Column::from_array(v)) {
-            let n = q
-                .to_array()
-                .iter()
-                .map(|&x| f64::from(x).powi(2))
-                .sum::<f64>()
-                .sqrt();
-            worst32 = worst32.max((n - 1.0).abs() / f64::from(f32::EPSILON));
+            worst32 = worst32.max(deviation32(q.to_array()));
         }
     }
     println!("over the whole range ({huge} f64 lengths beyond 2^1022): f64 {worst64:.2} ε, f32 {worst32:.2} ε");
