@@ -706,8 +706,11 @@ crate::for_f32_and_f64! {
     /// Any angle in [−4π, 4π], or one close to a singularity 2πk of (3.20) with
     /// |sin(ϑ/2)| = 10^e, e ∈ [0.945 log₁₀ √ε, 0] (above the threshold √ε:
     /// 10^−7.83 for f64, where e starts at −7.40, and 10^−3.46 for f32), in T.
+    /// The uniform arm lands within the threshold of 2πk about once in 9,000
+    /// f32 cases, so every value, shrunk ones included, is held to that floor.
     fn regular_angle() -> impl Strategy<Value = T> {
         let lowest = 0.945 * EPS.sqrt().log10();
+        let floor = 0.99 * 10f64.powf(lowest);
         prop_oneof![
             (-2.0 * TAU..2.0 * TAU).prop_map(T::of),
             (-2..=2_i32, lowest..0.0_f64, prop::bool::ANY).prop_map(|(k, e, plus)| {
@@ -715,6 +718,9 @@ crate::for_f32_and_f64! {
                 T::of(f64::from(k) * TAU + if plus { offset } else { -offset })
             }),
         ]
+        .prop_filter("away from 2πk", move |angle| {
+            (0.5 * angle.f64()).sin().abs() >= floor
+        })
     }
 
     /// As [`regular_angle`], and also the singular angles themselves.
