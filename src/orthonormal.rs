@@ -15,11 +15,13 @@ use crate::scalar::Scalar;
 /// `TOLERANCE_IN_EPSILON · ε` (2.8 × 10⁻¹⁴ for `f64`, 1.5 × 10⁻⁵ for `f32`)
 /// and its determinant is within twice that of +1.
 ///
-/// A single rotation built by this crate is within about 12 ε; rounding
-/// grows with every product, and over 20,000 random chains the worst
-/// product of 50 rotations measured 46 ε and of 200 rotations 112 ε
-/// (`tests/transformations.rs`). Longer chains, and a matrix read from
-/// six-decimal text, want [`orthonormalize`](crate::Transform::orthonormalize).
+/// Rounding grows with every product, like a random walk:
+/// `tests/transformations.rs` holds every product of n ≤ 200 random
+/// rotations within (12√n + 4) ε, in `f32` and in `f64`, and every product
+/// of up to 50 passes this check (over its 1,000 chains, the worst f64
+/// product of 50 measured 42 ε and of 200, 83 ε). Longer chains, and a
+/// matrix read from six-decimal text, want
+/// [`orthonormalize`](crate::Transform::orthonormalize).
 pub const TOLERANCE_IN_EPSILON: u32 = crate::kernel::orthonormal::TOLERANCE_IN_EPSILON;
 
 /// The default tolerance [`TOLERANCE_IN_EPSILON`] · ε in the scalar type `T`.

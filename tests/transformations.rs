@@ -34,8 +34,6 @@ type Rows = [[f64; 3]; 3];
 
 const EPS: f64 = f64::EPSILON;
 const CASES: u32 = 1000;
-/// The default tolerance of `try_from_rows` on max |E·Eᵀ − I|.
-const TOLERANCE: f64 = TOLERANCE_IN_EPSILON as f64 * EPS;
 
 /// At least 1000 cases per property. A failing case is kept beside this file
 /// (`<name>.proptest-regressions`), where proptest looks for it next time.
@@ -173,352 +171,356 @@ fn exact_rotations() -> Vec<Rows> {
 }
 
 // ---------------------------------------------------------------------------
-// Checked construction: try_from_rows accepts rotations...
+// Checked construction: try_from_rows accepts rotations and rejects
+// everything else, saying why (f32 and f64, from one body)
 // ---------------------------------------------------------------------------
 
-proptest! {
-    #![proptest_config(config())]
+crate::for_f32_and_f64! {
+    checked_construction;
 
-    /// Every rotation from a unit quaternion passes both checks, and the
-    /// accessors give its numbers back.
+    const EPS: f64 = <T as TestScalar>::EPS;
+    /// The default tolerance of `try_from_rows` in T.
+    const TOLERANCE: f64 = TOLERANCE_IN_EPSILON as f64 * EPS;
+    /// Chains of this many rotations, recorded at every length.
+    const CHAIN: usize = 200;
+
+    type RowsT = [[T; 3]; 3];
+
+    /// The shared strategies' rotation rows, rounded to T.
+    fn rows_t() -> impl Strategy<Value = RowsT> {
+        rotation_rows().prop_map(|rows| rows.map(|r| r.map(T::of)))
+    }
+
+    fn t_rows(rows: Rows) -> RowsT {
+        rows.map(|r| r.map(T::of))
+    }
+
+    type Check = fn(RowsT) -> Result<(), RotationMatrixError<T>>;
+
+    const CHECKS: [(&str, Check); 2] = [
+        ("Transform", |rows| {
+            Transform::<S, R, T>::try_from_rows(rows).map(drop)
+        }),
+        ("Rotation", |rows| {
+            Rotation::<S, T>::try_from_rows(rows).map(drop)
+        }),
+    ];
+
+    /// The growth of η = max |E·Eᵀ − I| along chains of `CHAIN` random
+    /// rotations, recorded at every length n (a fixed seed, so the figures
+    /// printed are reproducible).
+    ///
+    /// Each product adds rounding of about γ₃ to η and, more, the η of the
+    /// new factor, partly cancelling: η grows like a random walk, as √n.
+    /// Every product of up to 50 must pass the default check
+    /// (`TOLERANCE_IN_EPSILON` promises it), and every product must stay
+    /// within 12 ε √n + 4 ε.
     #[test]
-    fn try_from_rows_accepts_rotations(rows in rotation_rows()) {
-        let e = Transform::<S, R>::try_from_rows(rows);
-        prop_assert!(e.is_ok(), "{:?}", e);
-        let e = e.unwrap();
-        prop_assert_eq!(e.to_rows(), rows);
-        prop_assert!(e.orthonormality_error() <= TOLERANCE);
-        prop_assert!((e.determinant() - 1.0).abs() <= 2.0 * TOLERANCE);
-        let r = Rotation::<S>::try_from_rows(rows);
-        prop_assert!(r.is_ok(), "{:?}", r);
-        prop_assert_eq!(r.unwrap().to_rows(), rows);
-        for i in 0..3 {
-            for j in 0..3 {
-                prop_assert_eq!(e[(i, j)], rows[i][j]);
-            }
+    fn products_of_up_to_200_rotations() {
+        let config = ProptestConfig {
+            failure_persistence: None,
+            ..ProptestConfig::with_cases(CASES)
+        };
+        let mut runner = TestRunner::new_with_rng(
+            config.clone(),
+            TestRng::deterministic_rng(config.rng_algorithm),
+        );
+        let worst = RefCell::new([[0.0f64; CHAIN + 1]; 2]);
+        runner
+            .run(&prop::collection::vec(rows_t(), CHAIN), |chain| {
+                let mut e = Transform::<S, S, T>::identity();
+                let mut r = Rotation::<S, T>::identity();
+                for (i, rows) in chain.iter().enumerate() {
+                    let n = i + 1;
+                    e = e * Transform::try_from_rows(*rows).unwrap();
+                    r = Rotation::try_from_rows(*rows).unwrap() * r;
+                    let bound = (12.0 * (n as f64).sqrt() + 4.0) * EPS;
+                    for (k, (what, eta)) in [
+                        ("E·E·…·E", e.orthonormality_error().f64()),
+                        ("R̄ₙ·…·R̄₁", r.orthonormality_error().f64()),
+                    ]
+                    .into_iter()
+                    .enumerate()
+                    {
+                        let mut w = worst.borrow_mut();
+                        w[k][n] = w[k][n].max(eta / EPS);
+                        prop_assert!(
+                            eta <= bound,
+                            "η of {} of {} = {} ε, more than {} ε",
+                            what,
+                            n,
+                            eta / EPS,
+                            bound / EPS
+                        );
+                    }
+                    prop_assert!((e.determinant().f64() - 1.0).abs() <= 2.0 * bound);
+                    if n <= 50 {
+                        let t = Transform::<S, S, T>::try_from_rows(e.to_rows());
+                        prop_assert!(t.is_ok(), "product of {}: {:?}", n, t);
+                        let t = Rotation::<S, T>::try_from_rows(r.to_rows());
+                        prop_assert!(t.is_ok(), "product of {}: {:?}", n, t);
+                    }
+                }
+                Ok(())
+            })
+            .unwrap();
+        let w = worst.borrow();
+        eprintln!("worst η of a product of n rotations, in ε ({CASES} chains):");
+        eprintln!("    n   E·E·…·E   R̄ₙ·…·R̄₁   η/(ε√n)");
+        for n in [1, 2, 3, 5, 10, 20, 50, 100, 150, 200] {
+            let most = w[0][n].max(w[1][n]);
+            eprintln!("  {n:3}   {:7.2}   {:7.2}   {:7.2}", w[0][n], w[1][n], most / (n as f64).sqrt());
         }
     }
-}
 
-/// The growth of η in products of n random rotations, 1 ≤ n ≤ 50, over 1000
-/// chains (a fixed seed, so the numbers printed are reproducible).
-///
-/// Each product adds rounding of about γ₃ to η and, more, the η of the new
-/// factor, partly cancelling: η grows like a random walk. `try_from_rows`
-/// (128 ε) accepts products of up to 10 with a wide margin, and of 50 too
-/// (`products_of_50_rotations_pass_the_default_check`). Here every product
-/// must stay within a linear bound, 16 ε + 4 n ε.
-#[test]
-fn products_of_up_to_50_rotations() {
-    // A fixed seed: nothing to persist, and the numbers are reproducible.
-    let config = ProptestConfig {
-        failure_persistence: None,
-        ..ProptestConfig::with_cases(CASES)
-    };
-    let mut runner = TestRunner::new_with_rng(
-        config.clone(),
-        TestRng::deterministic_rng(config.rng_algorithm),
-    );
-    let worst = RefCell::new([0.0f64; 51]);
-    let worst_rotation = RefCell::new([0.0f64; 51]);
-    runner
-        .run(&prop::collection::vec(rotation_rows(), 1..=50), |chain| {
-            let mut e = Transform::<S, S>::identity();
-            let mut r = Rotation::<S>::identity();
-            for (i, rows) in chain.iter().enumerate() {
-                let n = i + 1;
-                e = e * Transform::try_from_rows(*rows).unwrap();
-                r = Rotation::try_from_rows(*rows).unwrap() * r;
-                let (eta_e, eta_r) = (e.orthonormality_error(), r.orthonormality_error());
-                let mut w = worst.borrow_mut();
-                w[n] = w[n].max(eta_e / EPS);
-                let mut wr = worst_rotation.borrow_mut();
-                wr[n] = wr[n].max(eta_r / EPS);
-                let bound = (16.0 + 4.0 * n as f64) * EPS;
-                prop_assert!(
-                    eta_e <= bound,
-                    "η of a product of {} = {} ε",
-                    n,
-                    eta_e / EPS
-                );
-                prop_assert!(
-                    eta_r <= bound,
-                    "η of a product of {} = {} ε",
-                    n,
-                    eta_r / EPS
-                );
-                prop_assert!((e.determinant() - 1.0).abs() <= 2.0 * bound);
-                if n <= 10 {
-                    let t = Transform::<S, S>::try_from_rows(e.to_rows());
-                    prop_assert!(t.is_ok(), "product of {}: {:?}", n, t);
-                    let t = Rotation::<S>::try_from_rows(r.to_rows());
-                    prop_assert!(t.is_ok(), "product of {}: {:?}", n, t);
+    /// The exact rotations (signed permutations) have η = 0 and det = 1 exactly.
+    #[test]
+    fn exact_rotations_are_exact() {
+        for rows in exact_rotations() {
+            let e = Transform::<S, R, T>::try_from_rows(t_rows(rows)).unwrap();
+            assert_eq!(e.orthonormality_error(), 0.0);
+            assert_eq!(e.determinant(), 1.0);
+            assert_eq!(e * e.transpose(), Transform::identity());
+        }
+    }
+
+    /// The tolerance is `TOLERANCE_IN_EPSILON` ε on max |E·Eᵀ − I|: a scale
+    /// 1 + kε makes E·Eᵀ = (1 + 2kε) I exactly (k²ε² is below half an ulp),
+    /// so k = half the tolerance − 1 passes and k = half + 1 does not.
+    #[test]
+    fn tolerance_is_as_documented() {
+        let half = f64::from(TOLERANCE_IN_EPSILON / 2);
+        for rows in exact_rotations() {
+            let inside = (T::of(1.0 + (half - 1.0) * EPS), T::of(1.0 + (half + 1.0) * EPS));
+            let scaled = |s: T| t_rows(rows).map(|row| row.map(|x| x * s));
+            assert!(Transform::<S, R, T>::try_from_rows(scaled(inside.0)).is_ok());
+            assert!(Rotation::<S, T>::try_from_rows(scaled(inside.0)).is_ok());
+            match Transform::<S, R, T>::try_from_rows(scaled(inside.1)) {
+                Err(RotationMatrixError::NotOrthonormal {
+                    deviation,
+                    tolerance,
+                }) => {
+                    assert_eq!(deviation, T::of(2.0 * (half + 1.0) * EPS));
+                    assert_eq!(tolerance, T::of(TOLERANCE));
+                }
+                other => panic!("expected NotOrthonormal, got {other:?}"),
+            }
+            // With your own tolerance the same matrix passes.
+            assert!(Transform::<S, R, T>::try_from_rows_within(
+                scaled(inside.1),
+                T::of(4.0 * TOLERANCE)
+            )
+            .is_ok());
+        }
+    }
+
+    proptest! {
+        #![proptest_config(config())]
+
+        /// Every rotation from a unit quaternion, rounded to T, passes both
+        /// checks, and the accessors give its numbers back.
+        #[test]
+        fn try_from_rows_accepts_rotations(rows in rows_t()) {
+            let e = Transform::<S, R, T>::try_from_rows(rows);
+            prop_assert!(e.is_ok(), "{:?}", e);
+            let e = e.unwrap();
+            prop_assert_eq!(e.to_rows(), rows);
+            prop_assert!(e.orthonormality_error().f64() <= TOLERANCE);
+            prop_assert!((e.determinant().f64() - 1.0).abs() <= 2.0 * TOLERANCE);
+            let r = Rotation::<S, T>::try_from_rows(rows);
+            prop_assert!(r.is_ok(), "{:?}", r);
+            prop_assert_eq!(r.unwrap().to_rows(), rows);
+            for i in 0..3 {
+                for j in 0..3 {
+                    prop_assert_eq!(e[(i, j)], rows[i][j]);
                 }
             }
-            Ok(())
-        })
-        .unwrap();
-    let (w, wr) = (worst.borrow(), worst_rotation.borrow());
-    eprintln!("worst orthonormality_error() of a product of n rotations, in ε ({CASES} chains):");
-    eprintln!("    n   E·E·…·E   R̄ₙ·…·R̄₁");
-    for n in [1, 2, 3, 5, 10, 15, 20, 25, 30, 40, 50] {
-        eprintln!("  {n:3}   {:7.2}   {:7.2}", w[n], wr[n]);
-    }
-    // The first factor alone is an accepted rotation.
-    assert!(w[1] * EPS <= TOLERANCE);
-}
+        }
 
-/// What the documentation of `TOLERANCE_IN_EPSILON` promises: products of
-/// 50 rotations from unit quaternions pass the default check (the worst
-/// seen over 20,000 chains was ≈ 46 ε at n = 50, ≈ 112 ε at n = 200).
-#[test]
-fn products_of_50_rotations_pass_the_default_check() {
-    let config = ProptestConfig {
-        failure_persistence: None,
-        ..ProptestConfig::with_cases(10 * CASES)
-    };
-    let mut runner = TestRunner::new_with_rng(
-        config.clone(),
-        TestRng::deterministic_rng(config.rng_algorithm),
-    );
-    runner
-        .run(&prop::collection::vec(rotation_rows(), 50), |chain| {
-            let e = chain.iter().fold(Transform::<S, S>::identity(), |e, rows| {
-                e * Transform::try_from_rows(*rows).unwrap()
-            });
-            let t = Transform::<S, S>::try_from_rows(e.to_rows());
-            prop_assert!(t.is_ok(), "{:?}", t);
-            Ok(())
-        })
-        .unwrap();
-}
-
-/// The exact rotations (signed permutations) have η = 0 and det = 1 exactly.
-#[test]
-fn exact_rotations_are_exact() {
-    for rows in exact_rotations() {
-        let e = Transform::<S, R>::try_from_rows(rows).unwrap();
-        assert_eq!(e.orthonormality_error(), 0.0);
-        assert_eq!(e.determinant(), 1.0);
-        assert_eq!(e * e.transpose(), Transform::identity());
-    }
-}
-
-/// The tolerance is `TOLERANCE_IN_EPSILON` ε on max |E·Eᵀ − I|: a scale
-/// 1 + kε makes E·Eᵀ = (1 + 2kε) I exactly, so k = half the tolerance − 1
-/// passes and k = half + 1 does not.
-#[test]
-fn tolerance_is_as_documented() {
-    let half = f64::from(TOLERANCE_IN_EPSILON / 2);
-    for rows in exact_rotations() {
-        let inside = (1.0 + (half - 1.0) * EPS, 1.0 + (half + 1.0) * EPS);
-        let scaled = |s: f64| rows.map(|row| row.map(|x| x * s));
-        assert!(Transform::<S, R>::try_from_rows(scaled(inside.0)).is_ok());
-        assert!(Rotation::<S>::try_from_rows(scaled(inside.0)).is_ok());
-        match Transform::<S, R>::try_from_rows(scaled(inside.1)) {
-            Err(RotationMatrixError::NotOrthonormal {
-                deviation,
-                tolerance,
-            }) => {
-                assert_eq!(deviation, 2.0 * (half + 1.0) * EPS);
-                assert_eq!(tolerance, TOLERANCE);
+        /// A reflection (one row negated, or two rows swapped) has orthonormal
+        /// rows and det = −1 (within 4 ε + 2η): `NotProper`.
+        #[test]
+        fn rejects_reflections(rows in rows_t(), i in 0..3usize, swap in any::<bool>()) {
+            let mut m = rows;
+            if swap {
+                m.swap(i, (i + 1) % 3);
+            } else {
+                m[i] = m[i].map(|x| -x);
             }
-            other => panic!("expected NotOrthonormal, got {other:?}"),
-        }
-        // With your own tolerance the same matrix passes.
-        assert!(Transform::<S, R>::try_from_rows_within(scaled(inside.1), 4.0 * TOLERANCE).is_ok());
-    }
-}
-
-// ---------------------------------------------------------------------------
-// ... and rejects everything else, saying why
-// ---------------------------------------------------------------------------
-
-type Check = fn(Rows) -> Result<(), RotationMatrixError<f64>>;
-
-const CHECKS: [(&str, Check); 2] = [
-    ("Transform", |rows| {
-        Transform::<S, R>::try_from_rows(rows).map(drop)
-    }),
-    ("Rotation", |rows| {
-        Rotation::<S>::try_from_rows(rows).map(drop)
-    }),
-];
-
-proptest! {
-    #![proptest_config(config())]
-
-    /// A reflection (one row negated, or two rows swapped) has orthonormal
-    /// rows and det = −1 (within 3 ε + η): `NotProper`.
-    #[test]
-    fn rejects_reflections(rows in rotation_rows(), i in 0..3usize, swap in any::<bool>()) {
-        let mut m = rows;
-        if swap {
-            m.swap(i, (i + 1) % 3);
-        } else {
-            m[i] = m[i].map(|x| -x);
-        }
-        let eta = Transform::<S, R>::try_from_rows(rows).unwrap().orthonormality_error();
-        for (name, check) in CHECKS {
-            match check(m) {
-                Err(RotationMatrixError::NotProper { determinant, tolerance }) => {
-                    let bound = 4.0 * EPS + 2.0 * eta;
-                    prop_assert_within!((determinant + 1.0).abs(), bound, "det = −1");
-                    prop_assert_eq!(tolerance, 2.0 * TOLERANCE);
+            let eta = Transform::<S, R, T>::try_from_rows(rows).unwrap().orthonormality_error().f64();
+            for (name, check) in CHECKS {
+                match check(m) {
+                    Err(RotationMatrixError::NotProper { determinant, tolerance }) => {
+                        let bound = 4.0 * EPS + 2.0 * eta;
+                        prop_assert_within!((determinant.f64() + 1.0).abs(), bound, "det = −1");
+                        prop_assert_eq!(tolerance, T::of(2.0 * TOLERANCE));
+                    }
+                    other => prop_assert!(false, "{}: expected NotProper, got {:?}", name, other),
                 }
-                other => prop_assert!(false, "{}: expected NotProper, got {:?}", name, other),
             }
         }
-    }
 
-    /// 1.001·E: E·Eᵀ = 1.002001 I, `NotOrthonormal` with deviation 0.002001.
-    #[test]
-    fn rejects_scaled_rotations(rows in rotation_rows()) {
-        let m = rows.map(|row| row.map(|x| 1.001 * x));
-        let eta = Transform::<S, R>::try_from_rows(rows).unwrap().orthonormality_error();
-        for (name, check) in CHECKS {
-            match check(m) {
-                Err(RotationMatrixError::NotOrthonormal { deviation, tolerance }) => {
-                    // 1.001² (η + a few ε of rounding in the Gram matrix).
-                    prop_assert_within!(
-                        (deviation - (1.001f64 * 1.001 - 1.0)).abs(), 4.0 * EPS + 2.0 * eta,
-                        "deviation of 1.001·E"
-                    );
-                    prop_assert_eq!(tolerance, TOLERANCE);
+        /// k·E with k = 1.001 rounded to T: E·Eᵀ = k² I, `NotOrthonormal`
+        /// with deviation k² − 1.
+        #[test]
+        fn rejects_scaled_rotations(rows in rows_t()) {
+            let k = T::of(1.001);
+            let m = rows.map(|row| row.map(|x| k * x));
+            let eta = Transform::<S, R, T>::try_from_rows(rows).unwrap().orthonormality_error().f64();
+            let expected = k.f64() * k.f64() - 1.0;
+            for (name, check) in CHECKS {
+                match check(m) {
+                    Err(RotationMatrixError::NotOrthonormal { deviation, tolerance }) => {
+                        // k² (η + a few ε of rounding in the Gram matrix), and
+                        // the rounding of k·x: 2 ε more.
+                        prop_assert_within!(
+                            (deviation.f64() - expected).abs(), 6.0 * EPS + 2.0 * eta,
+                            "deviation of 1.001·E"
+                        );
+                        prop_assert_eq!(tolerance, T::of(TOLERANCE));
+                    }
+                    other => prop_assert!(false, "{}: expected NotOrthonormal, got {:?}", name, other),
                 }
-                other => prop_assert!(false, "{}: expected NotOrthonormal, got {:?}", name, other),
+            }
+        }
+
+        /// A shear E·[[1, s, 0], [0, 1, 0], [0, 0, 1]], |s| from max(10⁻⁶,
+        /// 1000 ε) to 0.5 (formed in f64, then rounded to T): not orthonormal.
+        #[test]
+        fn rejects_shears(
+            rows in rotation_rows(),
+            s in prop_oneof![(1e-6f64).max(1e3 * EPS)..=0.5f64, -0.5..=-(1e-6f64).max(1e3 * EPS)],
+        ) {
+            let shear = [[1.0, s, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+            let m = t_rows(mul(rows, shear));
+            for (name, check) in CHECKS {
+                match check(m) {
+                    Err(RotationMatrixError::NotOrthonormal { deviation, .. }) => {
+                        // E·S·Sᵀ·Eᵀ − I = E·(S·Sᵀ − I)·Eᵀ, whose largest element
+                        // is at least its spectral norm / 3 ≥ |s|(1 − |s|)/3,
+                        // less the η of E and the rounding (≤ 16 ε here).
+                        let floor = s.abs() * (1.0 - s.abs()) / 3.0 - 16.0 * EPS;
+                        prop_assert!(deviation.f64() >= floor, "{} < {}", deviation, floor);
+                    }
+                    other => prop_assert!(false, "{}: expected NotOrthonormal, got {:?}", name, other),
+                }
             }
         }
     }
 
-    /// A shear E·[[1, s, 0], [0, 1, 0], [0, 0, 1]], |s| ≥ 1e-6: not orthonormal.
     #[test]
-    fn rejects_shears(rows in rotation_rows(), s in prop_oneof![1e-6..=0.5f64, -0.5..=-1e-6f64]) {
-        let shear = [[1.0, s, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-        let m = mul(rows, shear);
+    fn rejects_the_plain_shear() {
+        let shear = t_rows([[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
         for (name, check) in CHECKS {
-            match check(m) {
+            // E·Eᵀ = [[1 + 0.1², 0.1, 0], [0.1, 1, 0], [0, 0, 1]]: 0.1 the largest.
+            match check(shear) {
                 Err(RotationMatrixError::NotOrthonormal { deviation, .. }) => {
-                    // E·S·Sᵀ·Eᵀ − I = E·(S·Sᵀ − I)·Eᵀ, whose largest element is
-                    // at least its spectral norm / 3 ≥ |s|(1 − |s|)/3.
-                    prop_assert!(deviation >= s.abs() * (1.0 - s.abs()) / 3.0, "{}", deviation);
+                    assert_eq!(deviation, T::of(0.1), "{name}");
                 }
-                other => prop_assert!(false, "{}: expected NotOrthonormal, got {:?}", name, other),
+                other => panic!("{name}: expected NotOrthonormal, got {other:?}"),
             }
         }
     }
-}
 
-#[test]
-fn rejects_the_plain_shear() {
-    let shear = [[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    for (name, check) in CHECKS {
-        // E·Eᵀ = [[1.01, 0.1, 0], [0.1, 1, 0], [0, 0, 1]].
-        match check(shear) {
-            Err(RotationMatrixError::NotOrthonormal { deviation, .. }) => {
-                assert_eq!(deviation, 0.1, "{name}");
-            }
-            other => panic!("{name}: expected NotOrthonormal, got {other:?}"),
-        }
-    }
-}
-
-#[test]
-fn rejects_non_finite_elements_where_they_are() {
-    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        for i in 0..3 {
-            for j in 0..3 {
-                let mut m = IDENTITY;
-                m[i][j] = bad;
-                for (name, check) in CHECKS {
-                    assert_eq!(
-                        check(m),
-                        Err(RotationMatrixError::NotFinite { row: i, column: j }),
-                        "{name}: {bad} at ({i}, {j})"
-                    );
+    #[test]
+    fn rejects_non_finite_elements_where_they_are() {
+        for bad in [T::NAN, T::INFINITY, T::NEG_INFINITY] {
+            for i in 0..3 {
+                for j in 0..3 {
+                    let mut m = t_rows(IDENTITY);
+                    m[i][j] = bad;
+                    for (name, check) in CHECKS {
+                        assert_eq!(
+                            check(m),
+                            Err(RotationMatrixError::NotFinite { row: i, column: j }),
+                            "{name}: {bad} at ({i}, {j})"
+                        );
+                    }
                 }
             }
         }
+        // The first in row-major order is reported.
+        let mut m = t_rows(IDENTITY);
+        m[2][0] = T::NAN;
+        m[0][2] = T::INFINITY;
+        m[1][1] = T::NAN;
+        for (_, check) in CHECKS {
+            assert_eq!(
+                check(m),
+                Err(RotationMatrixError::NotFinite { row: 0, column: 2 })
+            );
+        }
     }
-    // The first in row-major order is reported.
-    let mut m = IDENTITY;
-    m[2][0] = f64::NAN;
-    m[0][2] = f64::INFINITY;
-    m[1][1] = f64::NAN;
-    for (_, check) in CHECKS {
+
+    #[test]
+    fn rejects_the_zero_and_singular_matrices() {
+        let singular = t_rows([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]]);
+        for (name, check) in CHECKS {
+            assert!(
+                matches!(
+                    check([[0.0; 3]; 3]),
+                    Err(RotationMatrixError::NotOrthonormal { deviation, .. }) if deviation == 1.0
+                ),
+                "{name}"
+            );
+            assert!(
+                matches!(
+                    check(singular),
+                    Err(RotationMatrixError::NotOrthonormal { deviation, .. }) if deviation == 1.0
+                ),
+                "{name}"
+            );
+        }
+    }
+
+    #[test]
+    fn errors_name_the_check_and_the_amount() {
+        let reflection = t_rows([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]);
+        let e = Transform::<S, R, T>::try_from_rows(reflection).unwrap_err();
         assert_eq!(
-            check(m),
-            Err(RotationMatrixError::NotFinite { row: 0, column: 2 })
+            e,
+            RotationMatrixError::NotProper {
+                determinant: -1.0,
+                tolerance: T::of(2.0 * TOLERANCE)
+            }
         );
+        let text = e.to_string();
+        assert!(text.contains("determinant -1 "), "{text}");
+        assert!(text.contains("reflection"), "{text}");
+        assert!(text.contains(&format!("{:e}", T::of(2.0 * TOLERANCE))), "{text}");
+
+        let k = T::of(1.001);
+        let scaled = t_rows(IDENTITY).map(|row| row.map(|x| k * x));
+        let e = Rotation::<S, T>::try_from_rows(scaled).unwrap_err();
+        let RotationMatrixError::NotOrthonormal {
+            deviation,
+            tolerance,
+        } = e
+        else {
+            panic!("{e:?}")
+        };
+        // k² − 1 rounded to T once (k² is formed, then 1 taken off exactly).
+        assert!((deviation.f64() - (k.f64() * k.f64() - 1.0)).abs() <= EPS);
+        let text = e.to_string();
+        assert!(text.contains("not orthonormal"), "{text}");
+        assert!(text.contains(&format!("{deviation:e}")), "{text}");
+        assert!(text.contains(&format!("{tolerance:e}")), "{text}");
+
+        let mut m = t_rows(IDENTITY);
+        m[1][2] = T::NAN;
+        let text = Transform::<S, R, T>::try_from_rows(m).unwrap_err().to_string();
+        assert!(text.contains("(1, 2)") && text.contains("NaN"), "{text}");
+
+        let text = Transform::<S, R, T>::orthonormalize(reflection)
+            .unwrap_err()
+            .to_string();
+        assert!(text.contains("determinant -1e0"), "{text}");
+        assert!(text.contains("not positive"), "{text}");
+
+        // The error is a std::error::Error.
+        let boxed: Box<dyn std::error::Error> = Box::new(e);
+        assert!(boxed.to_string().contains("orthonormal"));
     }
-}
-
-#[test]
-fn rejects_the_zero_and_singular_matrices() {
-    let singular = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]];
-    for (name, check) in CHECKS {
-        assert!(
-            matches!(
-                check([[0.0; 3]; 3]),
-                Err(RotationMatrixError::NotOrthonormal { deviation, .. }) if deviation == 1.0
-            ),
-            "{name}"
-        );
-        assert!(
-            matches!(
-                check(singular),
-                Err(RotationMatrixError::NotOrthonormal { deviation, .. }) if deviation == 1.0
-            ),
-            "{name}"
-        );
-    }
-}
-
-#[test]
-fn errors_name_the_check_and_the_amount() {
-    let reflection = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
-    let e = Transform::<S, R>::try_from_rows(reflection).unwrap_err();
-    assert_eq!(
-        e,
-        RotationMatrixError::NotProper {
-            determinant: -1.0,
-            tolerance: 2.0 * TOLERANCE
-        }
-    );
-    let text = e.to_string();
-    assert!(text.contains("determinant -1 "), "{text}");
-    assert!(text.contains("reflection"), "{text}");
-    assert!(text.contains(&format!("{:e}", 2.0 * TOLERANCE)), "{text}");
-
-    let scaled = IDENTITY.map(|row| row.map(|x| 1.001 * x));
-    let e = Rotation::<S>::try_from_rows(scaled).unwrap_err();
-    let RotationMatrixError::NotOrthonormal {
-        deviation,
-        tolerance,
-    } = e
-    else {
-        panic!("{e:?}")
-    };
-    assert!((deviation - 0.002001).abs() < 1e-15);
-    let text = e.to_string();
-    assert!(text.contains("not orthonormal"), "{text}");
-    assert!(text.contains(&format!("{deviation:e}")), "{text}");
-    assert!(text.contains(&format!("{tolerance:e}")), "{text}");
-
-    let mut m = IDENTITY;
-    m[1][2] = f64::NAN;
-    let text = Transform::<S, R>::try_from_rows(m).unwrap_err().to_string();
-    assert!(text.contains("(1, 2)") && text.contains("NaN"), "{text}");
-
-    let text = Transform::<S, R>::orthonormalize(reflection)
-        .unwrap_err()
-        .to_string();
-    assert!(text.contains("determinant -1e0"), "{text}");
-    assert!(text.contains("not positive"), "{text}");
-
-    // The error is a std::error::Error.
-    let boxed: Box<dyn std::error::Error> = Box::new(e);
-    assert!(boxed.to_string().contains("orthonormal"));
 }
 
 // ---------------------------------------------------------------------------
