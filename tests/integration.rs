@@ -599,3 +599,91 @@ crate::for_f32_and_f64! {
         }
     }
 }
+
+/// The book's table of drift over 10⁶ steps (`docs/src/4-1-general.md`,
+/// "Drift over 10⁶ steps"): the coning motion with |ω| = 1 rad/s, β = 30°,
+/// Δt = 0.01 s. Each stated attitude error is met to 1 % (the last of its
+/// three digits moves with libm's sin and cos and with FMA), each stated
+/// maximum in ε is not exceeded and is "a few ε" (≤ 4), and the
+/// exponential step's error is the coning error Δt²/24 · |ω × ω̇| per
+/// second to 5 %.
+#[test]
+fn the_book_drift_table_holds() {
+    const STEPS: usize = 1_000_000;
+    let page = include_str!("../docs/src/4-1-general.md");
+    let section = page
+        .split("## Drift over 10⁶ steps")
+        .nth(1)
+        .expect("the page has its drift section");
+    let rows: Vec<Vec<&str>> = section
+        .lines()
+        .filter(|l| l.starts_with("| `"))
+        .map(|l| l.trim_matches('|').split(" | ").map(str::trim).collect())
+        .collect();
+    assert_eq!(rows.len(), 4, "one row per method");
+    let coning = Coning::with_angular_speed(30f64.to_radians(), 1.0);
+    for (method, row) in Method::ALL.into_iter().zip(&rows) {
+        let short = method.name().split(' ').next().unwrap();
+        assert_eq!(row[0], format!("`{short}`"), "the rows' order");
+        let r = run(method, &coning, 0.01, STEPS, 1000);
+        let stated_error = parse_scientific(row[1].trim_end_matches(" rad"));
+        assert!(
+            (r.error - stated_error).abs() <= 0.01 * stated_error,
+            "{short}: error {:e} rad against the page's {}",
+            r.error,
+            row[1]
+        );
+        for (what, measured, stated) in [
+            ("max |E·Eᵀ − I|", r.max_orthonormality, row[2]),
+            ("max |q·q − 1|", r.max_norm, row[3]),
+        ] {
+            let Some(stated) = stated.strip_suffix(" ε") else {
+                assert_eq!(stated, "—", "{short}: {what}");
+                continue;
+            };
+            let stated: f64 = stated.parse().unwrap();
+            assert!(
+                measured / EPS <= stated && stated <= 4.0,
+                "{short}: {what} {} ε against the page's {stated} ε",
+                measured / EPS
+            );
+        }
+        if method == Method::Exponential {
+            // |ω × ω̇| for the coning motion, from its closed form at t = 0
+            // (constant in time) and a central difference of ω̄.
+            let h = 1e-4;
+            let w = coning.omega(0.0).to_column().to_array();
+            let (p, m) = (
+                coning.omega(h).to_column().to_array(),
+                coning.omega(-h).to_column().to_array(),
+            );
+            let w_dot: [f64; 3] = core::array::from_fn(|i| (p[i] - m[i]) / (2.0 * h));
+            let cross = Column::<R>::from_array(w)
+                .cross(Column::from_array(w_dot))
+                .norm();
+            let predicted = 0.01f64.powi(2) / 24.0 * cross * (STEPS as f64 * 0.01);
+            assert!(
+                (r.error - predicted).abs() <= 0.05 * predicted,
+                "coning error {:e} rad against Δt²/24 · |ω × ω̇| · t = {predicted:e}",
+                r.error
+            );
+        }
+    }
+}
+
+/// "6.41 × 10⁻⁷" → 6.41e-7.
+fn parse_scientific(text: &str) -> f64 {
+    let (mantissa, power) = text.split_once(" × 10").expect("m × 10ⁿ");
+    let exponent: String = power
+        .chars()
+        .map(|c| {
+            if c == '⁻' {
+                return '-';
+            }
+            let digit = "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c);
+            let digit = digit.unwrap_or_else(|| panic!("{c} in {text}"));
+            char::from_digit(digit as u32, 10).unwrap()
+        })
+        .collect();
+    format!("{mantissa}e{exponent}").parse().unwrap()
+}
