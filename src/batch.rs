@@ -255,78 +255,98 @@ mod tests {
 
     crate::frame! { S = "s"; R = "r"; }
 
-    fn transform() -> Transform<S, R> {
-        let q = EulerParameters::<S, R>::normalize([0.9, 0.1, -0.3, 0.2]).unwrap();
-        q.to_transform()
+    /// One body for `f32` and `f64` (glam's pattern): `T` is the scalar.
+    macro_rules! for_f32_and_f64 {
+        ($($body:tt)*) => {
+            mod in_f32 {
+                use super::*;
+                type T = f32;
+                $($body)*
+            }
+            mod in_f64 {
+                use super::*;
+                type T = f64;
+                $($body)*
+            }
+        };
     }
 
-    fn columns<A, const N: usize>() -> [Column<A>; N] {
-        core::array::from_fn(|i| {
-            let t = i as f64;
-            Column::new(t.sin(), (0.7 * t).cos(), 0.1 * t - 1.0)
-        })
-    }
-
-    #[test]
-    fn slices_give_the_bits_of_the_single_product() {
-        let e = transform();
-        let x: [Column<R>; 37] = columns();
-        let mut y = [Column::<S>::zero(); 37];
-        e.apply_to_slice(&x, &mut y);
-        assert_eq!(y, x.map(|x| e * x));
-
-        let mut back = [Column::<R>::zero(); 37];
-        e.transpose_apply_to_slice(&y, &mut back);
-        assert_eq!(back, y.map(|y| e.transpose() * y));
-
-        let r = e.to_rotation();
-        let mut rotated = [Column::<S>::zero(); 37];
-        let xs = x.map(Column::retag::<S>);
-        r.apply_to_slice(&xs, &mut rotated);
-        let mut in_place = xs;
-        r.apply_in_place(&mut in_place);
-        assert_eq!(rotated, xs.map(|x| r * x));
-        assert_eq!(in_place, rotated);
-    }
-
-    #[test]
-    fn structure_of_arrays_gives_the_bits_of_the_single_product() {
-        let e = transform();
-        let x: [Column<R>; 37] = columns();
-        let soa = Columns::from_columns(&x);
-        assert_eq!(soa.to_columns(), x);
-        let mut out = Columns::<S, 37>::zero();
-        e.apply_to_columns(&soa, &mut out);
-        assert_eq!(out.to_columns(), x.map(|x| e * x));
-
-        let mut fused = Columns::<S, 37>::zero();
-        e.apply_to_columns_fused(&soa, &mut fused);
-        for (i, x) in x.iter().enumerate() {
-            let exact = e * *x;
-            assert!((fused.column(i) - exact).norm() <= 4.0 * f64::EPSILON * x.norm());
+    for_f32_and_f64! {
+        fn transform() -> Transform<S, R, T> {
+            let q = EulerParameters::<S, R, T>::normalize([0.9, 0.1, -0.3, 0.2]).unwrap();
+            q.to_transform()
         }
 
-        let r = e.to_rotation();
-        let xs = Columns::<S, 37>::from_columns(&x.map(Column::retag));
-        let mut rotated = Columns::zero();
-        r.apply_to_columns(&xs, &mut rotated);
-        assert_eq!(rotated.to_columns(), xs.to_columns().map(|x| r * x));
+        fn columns<A, const N: usize>() -> [Column<A, T>; N] {
+            core::array::from_fn(|i| {
+                let t = i as f64;
+                Column::new(t.sin() as T, (0.7 * t).cos() as T, (0.1 * t - 1.0) as T)
+            })
+        }
 
-        // R̄ = E^s_r as a rotation of base s: the same matrix, so the same
-        // fused bits as the transformation's.
-        let mut rotated_fused = Columns::<S, 37>::zero();
-        r.apply_to_columns_fused(&xs, &mut rotated_fused);
-        assert_eq!(rotated_fused, fused);
-    }
+        #[test]
+        fn slices_give_the_bits_of_the_single_product() {
+            let e = transform();
+            let x: [Column<R, T>; 37] = columns();
+            let mut y = [Column::<S, T>::zero(); 37];
+            e.apply_to_slice(&x, &mut y);
+            assert_eq!(y, x.map(|x| e * x));
 
-    #[test]
-    fn euler_parameters_agree_with_rotate() {
-        let q = EulerParameters::<S, R>::normalize([0.9, 0.1, -0.3, 0.2]).unwrap();
-        let x: [Column<R>; 16] = columns();
-        let mut y = [Column::<S>::zero(); 16];
-        q.rotate_slice(&x, &mut y);
-        for (x, y) in x.iter().zip(&y) {
-            assert_eq!(q.rotate(*x), *y);
+            let mut back = [Column::<R, T>::zero(); 37];
+            e.transpose_apply_to_slice(&y, &mut back);
+            assert_eq!(back, y.map(|y| e.transpose() * y));
+
+            let r = e.to_rotation();
+            let mut rotated = [Column::<S, T>::zero(); 37];
+            let xs = x.map(Column::retag::<S>);
+            r.apply_to_slice(&xs, &mut rotated);
+            let mut in_place = xs;
+            r.apply_in_place(&mut in_place);
+            assert_eq!(rotated, xs.map(|x| r * x));
+            assert_eq!(in_place, rotated);
+        }
+
+        #[test]
+        fn structure_of_arrays_gives_the_bits_of_the_single_product() {
+            let e = transform();
+            let x: [Column<R, T>; 37] = columns();
+            let soa = Columns::from_columns(&x);
+            assert_eq!(soa.to_columns(), x);
+            let mut out = Columns::<S, 37, T>::zero();
+            e.apply_to_columns(&soa, &mut out);
+            assert_eq!(out.to_columns(), x.map(|x| e * x));
+
+            // Fused: within γ₃ Σ|E||x| of the exact product, and so within
+            // 4 ε ‖x‖ of the plain one (which is within γ₃ Σ|E||x| too).
+            let mut fused = Columns::<S, 37, T>::zero();
+            e.apply_to_columns_fused(&soa, &mut fused);
+            for (i, x) in x.iter().enumerate() {
+                let plain = e * *x;
+                assert!((fused.column(i) - plain).norm() <= 4.0 * T::EPSILON * x.norm());
+            }
+
+            let r = e.to_rotation();
+            let xs = Columns::<S, 37, T>::from_columns(&x.map(Column::retag));
+            let mut rotated = Columns::zero();
+            r.apply_to_columns(&xs, &mut rotated);
+            assert_eq!(rotated.to_columns(), xs.to_columns().map(|x| r * x));
+
+            // R̄ = E^s_r as a rotation of base s: the same matrix, so the same
+            // fused bits as the transformation's.
+            let mut rotated_fused = Columns::<S, 37, T>::zero();
+            r.apply_to_columns_fused(&xs, &mut rotated_fused);
+            assert_eq!(rotated_fused, fused);
+        }
+
+        #[test]
+        fn euler_parameters_agree_with_rotate() {
+            let q = EulerParameters::<S, R, T>::normalize([0.9, 0.1, -0.3, 0.2]).unwrap();
+            let x: [Column<R, T>; 16] = columns();
+            let mut y = [Column::<S, T>::zero(); 16];
+            q.rotate_slice(&x, &mut y);
+            for (x, y) in x.iter().zip(&y) {
+                assert_eq!(q.rotate(*x), *y);
+            }
         }
     }
 
@@ -349,7 +369,7 @@ mod tests {
     #[test]
     #[should_panic(expected = "batch: 2 input columns but room for 3 results")]
     fn mismatched_lengths_panic() {
-        let e = transform();
+        let e = Transform::<S, R>::identity();
         let mut out = [Column::<S>::zero(); 3];
         e.apply_to_slice(&[Column::zero(); 2], &mut out);
     }

@@ -16,7 +16,7 @@ use core::mem::size_of;
 use approx::{assert_relative_eq, assert_ulps_eq, relative_eq, ulps_eq};
 mod common;
 
-use common::strategies::{column, wide};
+use common::strategies::wide;
 use hassenpflug::{Column, NormalizeError, Rotation, Row, Tensor, Transform};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -633,58 +633,68 @@ fn approx_comparisons() {
 // Many columns normalised at once
 // ---------------------------------------------------------------------------
 
-/// Columns of every kind `try_normalize` meets: ordinary ones (the strategy
-/// above), and ones its rescaling way takes or refuses: tiny, subnormal,
-/// huge (x² overflows), zero, NaN and infinite.
-fn any_column() -> impl Strategy<Value = Column<S>> {
-    prop_oneof![
-        6 => column::<S>(),
-        1 => column::<S>().prop_map(|x| x * 1e-300),
-        1 => column::<S>().prop_map(|x| x * 1e300),
-        1 => Just(Column::new(0.0, f64::from_bits(3), -0.0)),
-        1 => Just(Column::zero()),
-        1 => (0..3usize, prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)])
-            .prop_map(|(i, bad)| {
-                let mut c = [0.5, -2.0, 1.0];
-                c[i] = bad;
-                Column::from_array(c)
-            }),
-    ]
-}
+// Each for f32 and f64, from one body.
+crate::for_f32_and_f64! {
+    normalize_slices;
 
-/// The same bits, component by component (NaN included).
-fn same_bits(a: Column<S>, b: Column<S>) -> bool {
-    a.to_array()
-        .iter()
-        .zip(b.to_array())
-        .all(|(x, y)| x.to_bits() == y.to_bits())
-}
+    use common::scalar::{column_of, TestScalar};
 
-proptest! {
-    #![proptest_config(config())]
+    /// Columns of every kind `try_normalize` meets: ordinary ones (the
+    /// strategy above, rounded to T), and ones its rescaling way takes or
+    /// refuses: tiny, subnormal, huge (x² overflows), zero, NaN and infinite.
+    fn any_column() -> impl Strategy<Value = Column<S, T>> {
+        // Scales that keep column_of's 10^±DECADES inside T's normal range.
+        let reach = T::MAX_DECADE - T::DECADES;
+        let (tiny, huge) = (T::of(10f64.powi(-reach)), T::of(10f64.powi(reach)));
+        prop_oneof![
+            6 => column_of::<S, T>(),
+            1 => column_of::<S, T>().prop_map(move |x| x * tiny),
+            1 => column_of::<S, T>().prop_map(move |x| x * huge),
+            1 => Just(Column::new(0.0, T::of(3.0 * T::TINY), -0.0)),
+            1 => Just(Column::zero()),
+            1 => (0..3usize, prop_oneof![Just(T::NAN), Just(T::INFINITY), Just(T::NEG_INFINITY)])
+                .prop_map(|(i, bad)| {
+                    let mut c = [0.5, -2.0, 1.0];
+                    c[i] = bad;
+                    Column::from_array(c)
+                }),
+        ]
+    }
 
-    /// Every column as `try_normalize` gives it, bit for bit; a refused
-    /// column copied unchanged; the error naming the first refused column,
-    /// why, and how many were refused.
-    #[test]
-    fn try_normalize_slice_is_try_normalize_per_column(x in prop::collection::vec(any_column(), 0..40)) {
-        let mut out = vec![Column::<S>::new(7.0, 7.0, 7.0); x.len()];
-        let result = Column::try_normalize_slice(&x, &mut out);
-        for (x, y) in x.iter().zip(&out) {
-            let want = x.try_normalize().unwrap_or(*x);
-            prop_assert!(same_bits(*y, want), "{x:?}: {y:?}, not {want:?}");
-        }
-        let refused: Vec<(usize, NormalizeError)> = x
+    /// The same bits, component by component (NaN included).
+    fn same_bits(a: Column<S, T>, b: Column<S, T>) -> bool {
+        a.to_array()
             .iter()
-            .enumerate()
-            .filter_map(|(i, x)| x.try_normalize().err().map(|e| (i, e)))
-            .collect();
-        match refused.first() {
-            None => prop_assert_eq!(result, Ok(())),
-            Some(&(index, error)) => prop_assert_eq!(
-                result,
-                Err(hassenpflug::batch::NormalizeSliceError { index, error, refused: refused.len() })
-            ),
+            .zip(b.to_array())
+            .all(|(x, y)| x.to_bits() == y.to_bits())
+    }
+
+    proptest! {
+        #![proptest_config(config())]
+
+        /// Every column as `try_normalize` gives it, bit for bit; a refused
+        /// column copied unchanged; the error naming the first refused column,
+        /// why, and how many were refused.
+        #[test]
+        fn try_normalize_slice_is_try_normalize_per_column(x in prop::collection::vec(any_column(), 0..40)) {
+            let mut out = vec![Column::<S, T>::new(7.0, 7.0, 7.0); x.len()];
+            let result = Column::try_normalize_slice(&x, &mut out);
+            for (x, y) in x.iter().zip(&out) {
+                let want = x.try_normalize().unwrap_or(*x);
+                prop_assert!(same_bits(*y, want), "{x:?}: {y:?}, not {want:?}");
+            }
+            let refused: Vec<(usize, NormalizeError)> = x
+                .iter()
+                .enumerate()
+                .filter_map(|(i, x)| x.try_normalize().err().map(|e| (i, e)))
+                .collect();
+            match refused.first() {
+                None => prop_assert_eq!(result, Ok(())),
+                Some(&(index, error)) => prop_assert_eq!(
+                    result,
+                    Err(hassenpflug::batch::NormalizeSliceError { index, error, refused: refused.len() })
+                ),
+            }
         }
     }
 }
