@@ -571,6 +571,30 @@ mod accuracy {
         }
         rodrigues.check("from_axis_angle, max element error", 4.0, CASES);
         exp.check("exp, max element error", 4.0, CASES);
+        book_states("from_axis_angle", 4.0, &rodrigues);
+        book_states("exp", 4.0, &exp);
+    }
+
+    /// The book's accuracy table for (2.9) (`docs/src/2-1-rodrigues.md`)
+    /// states this function's tested bound and a worst measured figure that
+    /// this run does not exceed (the figure moves in its last digit with
+    /// libm's sin and cos and with FMA, so it is an upper bound here).
+    fn book_states(function: &str, bound: f64, worst: &Worst) {
+        let page = include_str!("../docs/src/2-1-rodrigues.md");
+        let prefix = format!("| `{function}`, ");
+        let row = page
+            .lines()
+            .find(|l| l.starts_with(&prefix))
+            .unwrap_or_else(|| panic!("no row for {function} in the book's table"));
+        let cells: Vec<&str> = row.trim_matches('|').split(" | ").map(str::trim).collect();
+        let figure = |cell: &str| -> f64 { cell.trim_end_matches(" ε").parse().unwrap() };
+        assert_eq!(figure(cells[1]), bound, "{function}: the book's bound");
+        assert!(
+            worst.error <= figure(cells[2]) + 0.005,
+            "{function}: measured {:.2} ε, the book says {}",
+            worst.error,
+            cells[2]
+        );
     }
 
     /// Beyond π, where `from_axis_angle` promises 4 ε for any finite angle
@@ -671,6 +695,8 @@ mod accuracy {
         }
         angles.check("axis_angle, relative angle error", 8.0, CASES);
         vectors.check("log, relative rotation-vector error", 8.0, CASES);
+        book_states("axis_angle", 8.0, &angles);
+        book_states("log", 8.0, &vectors);
         assert!(axes > CASES / 2);
     }
 }
