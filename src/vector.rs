@@ -161,10 +161,13 @@ impl<A, T: Scalar> Column<A, T> {
 
     /// The norm ‖x̄‖ = √(x̲ · x̄) (1.4b).
     ///
-    /// Within 1.5 ε relative over the whole range of `T` (measured 1.29 ε
-    /// in `f64`, 1.28 ε in `f32`, `tests/accuracy.rs`): elements whose
-    /// squares would overflow or underflow are rescaled first. NaN in, NaN
-    /// out; an infinite element gives infinity.
+    /// Within 1.5 ε relative wherever ‖x̄‖ is a normal number, up to the
+    /// largest finite one (measured 1.29 ε in `f64`, 1.28 ε in `f32`,
+    /// `tests/accuracy.rs`): elements whose squares would overflow or
+    /// underflow are rescaled first. A norm below the normal range is
+    /// within twice the smallest subnormal number (2⁻¹⁰⁷³ in `f64`), half
+    /// of it from its last rounding. NaN in, NaN out; an infinite element
+    /// gives infinity.
     #[must_use]
     #[inline]
     pub fn norm(self) -> T {
@@ -172,7 +175,8 @@ impl<A, T: Scalar> Column<A, T> {
     }
 
     /// The unit column x̄ / ‖x̄‖ in the same base.
-    /// Each element within 2 ε of exact, at any scale (measured 1.07 ε in
+    /// Each element within 2 ε of exact, at any scale from the smallest
+    /// subnormal number to the largest finite one (measured 1.07 ε in
     /// `f64`, 1.15 ε in `f32`, `tests/accuracy.rs`).
     ///
     /// # Errors

@@ -702,3 +702,86 @@ fn parameters_of_any_norm_keep_the_bounds() {
         assert!(rotated <= 3.0, "{name}: rotate {rotated} ε");
     }
 }
+
+/// ‖x̄‖ and x̄/‖x̄‖ over the whole range of T: columns m·2ᵉ, m in [−1, 1]
+/// per element, e from below the subnormals (2⁻¹⁰⁷⁴ in `f64`) to the top
+/// (a norm just under the largest finite number), against the exact norm
+/// of the column as given. Returns the worst relative error of a normal
+/// norm in ε, the worst absolute error of a subnormal one in units of the
+/// smallest subnormal, and the worst element error of the unit column in ε.
+fn measure_whole_range<T: Real>(cases: usize) -> (f64, f64, f64) {
+    let mut rng = SplitMix64::new(0x0DD5_CA1E);
+    // (p, the precision, and the exponents of the smallest subnormal and
+    // of the largest power of two below the largest finite number.)
+    let p = -(T::EPS.log2() as i32) + 1;
+    let (tiny_exp, top_exp) = (T::TINY.log2() as i32, T::MAX_BINARY_EXP_FINITE);
+    let min_normal = T::TINY * 2f64.powi(p - 1);
+    let (mut normal, mut subnormal, mut unit) = (0.0f64, 0.0f64, 0.0f64);
+    let mut seen = [0usize; 2];
+    for _ in 0..cases {
+        // The top of the range: |m| ≤ 1 per element, so ‖x̄‖ < √3·2ᵉ stays
+        // finite for e ≤ top_exp − 1.
+        let e =
+            tiny_exp + 20 + (rng.uniform(0.0, 1.0) * f64::from(top_exp - 1 - tiny_exp - 20)) as i32;
+        let column: [T; 3] = core::array::from_fn(|_| {
+            let m = rng.uniform(-1.0, 1.0);
+            T::of(m * 2f64.powi(e))
+        });
+        // Exact in double-double after scaling by 2⁻ᵉ (no element is lost:
+        // each is an f64 times a power of two).
+        // 2ᵏ in two factors, each finite for every k used here.
+        let times_two_to = |x: f64, k: i32| x * 2f64.powi(k / 2) * 2f64.powi(k - k / 2);
+        let scaled = column.map(|v| Dd::from(times_two_to(v.f64(), -e)));
+        let exact = scaled.iter().map(|v| v.sqr()).sum::<Dd>().sqrt();
+        if exact.to_f64() == 0.0 {
+            continue;
+        }
+        let got = times_two_to(Column::<S, T>::from_array(column).norm().f64(), -e);
+        let error = (Dd::from(got) - exact).abs().to_f64();
+        let exact_norm = times_two_to(exact.to_f64(), e);
+        if exact_norm >= min_normal {
+            normal = normal.max(error / exact.to_f64() / T::EPS);
+            seen[0] += 1;
+        } else {
+            subnormal = subnormal.max(times_two_to(error, e) / T::TINY);
+            seen[1] += 1;
+        }
+        let u = Column::<S, T>::from_array(column)
+            .try_normalize()
+            .unwrap()
+            .to_array();
+        let exact_unit = scaled.map(|v| v / exact);
+        unit = unit.max(max_diff(&u, &exact_unit) / T::EPS);
+    }
+    assert!(seen[0] > cases / 2 && seen[1] > 0, "{}: {seen:?}", T::NAME);
+    (normal, subnormal, unit)
+}
+
+/// The norm's documented bounds hold from the smallest subnormal to the
+/// largest finite number: 1.5 ε relative where ‖x̄‖ is normal, and within
+/// twice the smallest subnormal where it is subnormal; `try_normalize`
+/// within 2 ε everywhere.
+#[test]
+fn norm_and_normalize_over_the_whole_range() {
+    let cases = if cfg!(debug_assertions) {
+        20_000
+    } else {
+        200_000
+    };
+    for (name, (normal, subnormal, unit)) in [
+        ("f64", measure_whole_range::<f64>(cases)),
+        ("f32", measure_whole_range::<f32>(cases)),
+    ] {
+        println!(
+            "whole range, {name}: ‖x̄‖ {normal:.2} ε (normal), {subnormal:.2} of the smallest subnormal (subnormal); x̄/‖x̄‖ {unit:.2} ε"
+        );
+        assert!(normal <= 1.5, "{name}: ‖x̄‖ {normal} ε");
+        // Half a subnormal ulp from the last rounding, and 1.5 ε relative
+        // before it, which below the normals is less than 1.5 of them.
+        assert!(
+            subnormal <= 2.0,
+            "{name}: subnormal ‖x̄‖ off by {subnormal} of the smallest"
+        );
+        assert!(unit <= 2.0, "{name}: x̄/‖x̄‖ {unit} ε");
+    }
+}

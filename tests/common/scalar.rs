@@ -25,6 +25,8 @@ pub trait TestScalar: Scalar + PartialOrd {
     const MAX_DECADE: i32;
     /// The smallest positive subnormal number of `Self`, as `f64`.
     const TINY: f64;
+    /// The exponent of the largest power of two that is finite in `Self`.
+    const MAX_BINARY_EXP_FINITE: i32;
     /// x rounded to `Self`.
     fn of(x: f64) -> Self;
     /// Exactly, as `f64`.
@@ -37,6 +39,7 @@ impl TestScalar for f64 {
     const MAX_BINARY_EXP: i32 = 1000;
     const MAX_DECADE: i32 = 300;
     const TINY: f64 = f64::from_bits(1);
+    const MAX_BINARY_EXP_FINITE: i32 = f64::MAX_EXP - 1;
     fn of(x: f64) -> Self {
         x
     }
@@ -51,6 +54,7 @@ impl TestScalar for f32 {
     const MAX_BINARY_EXP: i32 = 120;
     const MAX_DECADE: i32 = 36;
     const TINY: f64 = f32::from_bits(1) as f64;
+    const MAX_BINARY_EXP_FINITE: i32 = f32::MAX_EXP - 1;
     fn of(x: f64) -> Self {
         x as f32
     }
