@@ -14,6 +14,11 @@
 //! ratios and the drift figures; `HASSENPFLUG_DRIFT_STEPS=1000000` runs the
 //! drift measurement for longer (in release, for speed), as does
 //! `cargo run --release --example attitude`.
+//!
+//! The convergence orders and the drift are measured in `f64`, where the
+//! truncation error stands above rounding over four decades of Δt; the
+//! `scalars` block at the end runs every integrator for `f32` and `f64`
+//! from one body and checks what is left there: a rotation, and rounding.
 
 mod common;
 

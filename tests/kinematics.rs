@@ -11,6 +11,12 @@
 //!    velocities, and the order arithmetic of a `TimeStep`.
 //! 3. The singularity of (3.20) and the printed notation.
 //!
+//! The properties (2) run for `f32` and `f64` from one body, with
+//! tolerances in each scalar's ε. The finite-difference checks (1) run in
+//! `f64` only: they test the formulas, which are generic, and in `f32` the
+//! stencil's rounding term δ/h^m would be 10⁸ times larger and hide the
+//! truncation term they separate.
+//!
 //! Tolerances are multiples of ε = `f64::EPSILON` scaled to the magnitudes
 //! involved. A finite-difference tolerance is the sum of a rounding term,
 //! (Σ|c_k| / d) · δ / h^m for a stencil with coefficients c_k / (d h^m) applied
