@@ -13,42 +13,45 @@
 //! Run with `cargo run --example flight`.
 
 use hassenpflug::kinematics::{AngularVelocity, TimeStep, Velocity};
-use hassenpflug::{Column, Notation, Transform};
+use hassenpflug::{Column, Notation, Point, Transform};
 use hassenpflug_frames::earth::{self, Eci, EARTH_ROTATION};
-use hassenpflug_frames::{Ecef, Geodetic, Ned};
+use hassenpflug_frames::{Ecef, Geodetic, LocalLevel, Ned};
 
 hassenpflug_frames::site! {
-    /// The airfield: the origin of the local-level base (the runway
-    /// threshold, say).
-    pub Airfield = "airfield";
+    /// The airfield (Amsterdam Schiphol, roughly; ellipsoidal height):
+    /// the origin of the local level (the runway threshold, say).
+    pub Airfield = "airfield" at (52.3086, 4.7639, 40.0);
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    // The airfield (Amsterdam Schiphol, roughly; ellipsoidal height).
-    let site = Geodetic::from_degrees(52.3086, 4.7639, 40.0)?;
-    let e_ecef_ned: Transform<Ecef, Ned<Airfield>> = site.ecef_from_ned();
-    let x_site: Column<Ecef> = site.to_ecef();
-    println!("The airfield at {site:.4}");
-    println!("  {:.3}", x_site.named("x_0"));
+    let airfield = LocalLevel::<Airfield>::fixed();
+    let e_ecef_ned: Transform<Ecef, Ned<Airfield>> = airfield.ecef_from_ned();
+    let o_site: Point<Ecef> = airfield.origin();
+    println!("The airfield at {:.4}", airfield.geodetic());
+    println!("  {:.3}", o_site.named("O"));
     println!("  {:.6}\n", e_ecef_ned);
 
     // The aircraft: 8 km south-west of the threshold and 600 m above its
     // tangent plane (645 m above the ellipsoid: the Earth curves away by
     // 5 m over 8 km), flying north-east at 70 m/s over the ground and
-    // descending at 3.7 m/s (a 3° glide path).
-    let r_ned = Column::<Ned<Airfield>>::new(-5_656.854, -5_656.854, -600.0);
-    let x_ecef: Column<Ecef> = x_site + e_ecef_ned * r_ned;
-    let aircraft = Geodetic::from_ecef(x_ecef)?;
+    // descending at 3.7 m/s (a 3° glide path). A position is a point: the
+    // site's pose X^ecef_ned = (E^ecef_ned, r̄^ecef_O) moves it to ECEF.
+    let r_ned = Point::<Ned<Airfield>>::new(-5_656.854, -5_656.854, -600.0);
+    let p_ecef: Point<Ecef> = airfield.from_ned(r_ned);
+    let aircraft = Geodetic::from_ecef(p_ecef)?;
     println!("The aircraft at {aircraft:.6}");
     println!("  {:.3}   relative to the airfield", r_ned.named("r"));
-    println!("  {:.3}\n", x_ecef);
+    println!("  {:.3}\n", p_ecef);
+    // (3.12) wants the position as a vector from the centre of the turning
+    // base, ECEF's origin: r̄^ecef_P − r̄^ecef_{O_ecef}.
+    let x_ecef: Column<Ecef> = p_ecef - Point::origin();
 
     // ẋ^ned: the derivative of the aircraft's NED components, taken in ned.
     let xdot_ned = Velocity::<Ned<Airfield>, Ned<Airfield>>::new(49.497, 49.497, 3.668);
     // The airfield does not turn relative to the Earth: (3.12) with ω = 0
     // makes it the velocity taken in ECEF, with the same numbers.
     let fixed = AngularVelocity::<Ned<Airfield>, Ned<Airfield>, Ecef>::zero();
-    let v_ned: Velocity<Ned<Airfield>, Ecef> = xdot_ned.transport(r_ned, fixed);
+    let v_ned: Velocity<Ned<Airfield>, Ecef> = xdot_ned.transport(r_ned.to_column(), fixed);
     // E^ecef_ned: the same velocity, expressed in ECEF.
     let v_ecef: Velocity<Ecef, Ecef> = e_ecef_ned * v_ned;
     println!("Velocity relative to the Earth");
@@ -57,7 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("  |v| = {:.3} m/s\n", v_ecef.norm());
 
     // The Earth rotation angle at 2026-06-21 12:00 UT1, 9668 days after J2000.
-    let theta = earth::rotation_angle(9_668.0);
+    let theta = earth::rotation_angle(earth::DaysSinceJ2000::new(9_668.0)?);
     let e_eci_ecef: Transform<Eci, Ecef> = earth::eci_from_ecef(theta);
     println!("The Earth: θ = {theta:.9} rad ({:.4}°)", theta.to_degrees());
     println!("  {:.11}", EARTH_ROTATION);

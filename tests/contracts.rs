@@ -272,14 +272,14 @@ mod reproducers {
 
     #[test]
     fn eight_geodetic_latitude_for_a_tiny_z() {
-        let x = Column::<Ecef>::new(20000.0, 0.0, 1.6e-153);
+        let x = hassenpflug::Point::<Ecef>::new(20000.0, 0.0, 1.6e-153);
         let g = Geodetic::from_ecef(x).unwrap();
         let back = g.to_ecef();
         assert!(
             (back - x).norm() <= 8.0 * f64::EPSILON * 6_378_137.0,
             "{back:?}"
         );
-        let on_plane = Geodetic::from_ecef(Column::new(20000.0, 0.0, 0.0)).unwrap();
+        let on_plane = Geodetic::from_ecef(hassenpflug::Point::new(20000.0, 0.0, 0.0)).unwrap();
         assert!((g.latitude() - on_plane.latitude()).abs() <= 1e-15);
         assert_eq!(g.height(), on_plane.height());
     }

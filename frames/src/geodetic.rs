@@ -4,13 +4,12 @@
 use core::f64::consts::FRAC_PI_2;
 use core::fmt;
 
-use hassenpflug::{Column, Transform};
+use hassenpflug::Point;
 use num_traits::Float;
 
 use crate::dd::Dd;
 use crate::earth::wgs84::{ECCENTRICITY_SQUARED as E2, SEMI_MAJOR_AXIS as A};
 use crate::earth::Ecef;
-use crate::local::{Enu, Ned, Site};
 
 /// e² − `E2`: the rest of the exact WGS 84 e² = f(2 − f) with
 /// 1/f = 298.257223563 (mpmath), below the `f64` constant's last place. It
@@ -103,8 +102,10 @@ impl Geodetic {
     /// [`GeodeticError::Latitude`] if the latitude is NaN or |φ| > π/2 (the
     /// `f64` nearest π/2 is accepted), [`GeodeticError::Longitude`] or
     /// [`GeodeticError::Height`] if they are NaN or infinite.
-    pub fn new(latitude: f64, longitude: f64, height: f64) -> Result<Self, GeodeticError> {
-        if !(-FRAC_PI_2..=FRAC_PI_2).contains(&latitude) {
+    pub const fn new(latitude: f64, longitude: f64, height: f64) -> Result<Self, GeodeticError> {
+        // Written with comparisons, not a range's `contains`, to be a
+        // `const fn` (a fixed site's position is checked at compile time).
+        if !(latitude >= -FRAC_PI_2 && latitude <= FRAC_PI_2) {
             return Err(GeodeticError::Latitude(latitude));
         }
         if !longitude.is_finite() {
@@ -125,14 +126,17 @@ impl Geodetic {
     ///
     /// # Errors
     /// As [`new`](Self::new); ±90° is accepted.
-    pub fn from_degrees(latitude: f64, longitude: f64, height: f64) -> Result<Self, GeodeticError> {
-        let phi = latitude.to_radians();
+    pub const fn from_degrees(
+        latitude: f64,
+        longitude: f64,
+        height: f64,
+    ) -> Result<Self, GeodeticError> {
         // ±90° is the pole, whichever way `to_radians` rounds it (today to
         // the f64 nearest π/2).
-        let phi = if Float::abs(latitude) == 90.0 {
-            Float::copysign(FRAC_PI_2, latitude)
+        let phi = if latitude.abs() == 90.0 {
+            FRAC_PI_2.copysign(latitude)
         } else {
-            phi
+            latitude.to_radians()
         };
         Self::new(phi, longitude.to_radians(), height)
     }
@@ -140,40 +144,44 @@ impl Geodetic {
     /// The geodetic latitude φ, radians, in [−π/2, π/2].
     #[must_use]
     #[inline]
-    pub fn latitude(&self) -> f64 {
+    pub const fn latitude(&self) -> f64 {
         self.latitude
     }
 
     /// The longitude λ, radians.
     #[must_use]
     #[inline]
-    pub fn longitude(&self) -> f64 {
+    pub const fn longitude(&self) -> f64 {
         self.longitude
     }
 
     /// The ellipsoidal height h, metres.
     #[must_use]
     #[inline]
-    pub fn height(&self) -> f64 {
+    pub const fn height(&self) -> f64 {
         self.height
     }
 
-    /// x̄^ecef: the ECEF position, metres,
+    /// r̄^ecef: the point's position in ECEF, metres, from the Earth's
+    /// centre,
     ///
-    /// x̄^ecef = ((N + h) cos φ cos λ, (N + h) cos φ sin λ, (N (1 − e²) + h) sin φ),
+    /// r̄^ecef = ((N + h) cos φ cos λ, (N + h) cos φ sin λ, (N (1 − e²) + h) sin φ),
     ///
     /// with N = a / √(1 − e² sin² φ) the radius of curvature in the prime
-    /// vertical. Each element is within a few units in the last place.
+    /// vertical. Each element is within a few units in the last place. A
+    /// [`Point`], not a column: a transformation alone does not take it
+    /// to a site's NED; the site's [`LocalLevel`](crate::LocalLevel) does.
     #[must_use]
-    pub fn to_ecef(&self) -> Column<Ecef> {
+    pub fn to_ecef(&self) -> Point<Ecef> {
         let (sp, cp) = Float::sin_cos(self.latitude);
         let (sl, cl) = Float::sin_cos(self.longitude);
         let n = A / Float::sqrt(1.0 - E2 * sp * sp);
         let r = (n + self.height) * cp;
-        Column::new(r * cl, r * sl, (n * E2M + self.height) * sp)
+        Point::new(r * cl, r * sl, (n * E2M + self.height) * sp)
     }
 
-    /// The geodetic coordinates of the ECEF position `x` (metres).
+    /// The geodetic coordinates of the point at the ECEF position `x`
+    /// (metres).
     ///
     /// The method is the closed form of H. Vermeille, "An analytical method
     /// to transform geocentric into geodetic coordinates", J. Geodesy 85,
@@ -206,7 +214,7 @@ impl Geodetic {
     /// [`GeodeticError::EcefNotFinite`] for a NaN or infinite element, and
     /// [`GeodeticError::Height`] for a point so far out (beyond 10³⁰⁸ m)
     /// that its height overflows.
-    pub fn from_ecef(x: Column<Ecef>) -> Result<Self, GeodeticError> {
+    pub fn from_ecef(x: Point<Ecef>) -> Result<Self, GeodeticError> {
         let [x, y, z] = x.to_array();
         if let Some(index) = [x, y, z].iter().position(|v| !v.is_finite()) {
             return Err(GeodeticError::EcefNotFinite { index });
@@ -226,69 +234,6 @@ impl Geodetic {
             refined(x, y, z, c0, s0)
         };
         Self::new(latitude, longitude, height)
-    }
-
-    /// E^ecef_ned: the NED base of a site at this point, in ECEF. Its
-    /// columns are north, east and down in ECEF:
-    ///
-    /// ```text
-    /// [ −sin φ cos λ   −sin λ   −cos φ cos λ ]
-    /// [ −sin φ sin λ    cos λ   −cos φ sin λ ]
-    /// [  cos φ            0     −sin φ       ]
-    /// ```
-    ///
-    /// The height does not enter. The site `S` is usually inferred; name it
-    /// with `ecef_from_ned::<Airfield>()`.
-    ///
-    /// ```
-    /// use hassenpflug::Column;
-    /// use hassenpflug_frames::{Ecef, Geodetic, Ned};
-    /// let equator = Geodetic::new(0.0, 0.0, 0.0)?;
-    /// let down: Column<Ecef> = equator.ecef_from_ned() * Column::<Ned>::new(0.0, 0.0, 1.0);
-    /// assert_eq!(down.to_array(), [-1.0, 0.0, 0.0]);
-    /// # Ok::<(), hassenpflug_frames::GeodeticError>(())
-    /// ```
-    #[must_use]
-    pub fn ecef_from_ned<S: Site>(&self) -> Transform<Ecef, Ned<S>> {
-        let (sp, cp) = Float::sin_cos(self.latitude);
-        let (sl, cl) = Float::sin_cos(self.longitude);
-        Transform::from_rows_unchecked([
-            [-sp * cl, -sl, -cp * cl],
-            [-sp * sl, cl, -cp * sl],
-            [cp, 0.0, -sp],
-        ])
-    }
-
-    /// E^ned_ecef = [E^ecef_ned]ᵀ: ECEF components to the NED components
-    /// of a site at this point.
-    #[must_use]
-    pub fn ned_from_ecef<S: Site>(&self) -> Transform<Ned<S>, Ecef> {
-        self.ecef_from_ned().transpose()
-    }
-
-    /// E^ecef_enu: the ENU base of a site at this point, in ECEF. Its
-    /// columns are east, north and up in ECEF:
-    ///
-    /// ```text
-    /// [ −sin λ   −sin φ cos λ   cos φ cos λ ]
-    /// [  cos λ   −sin φ sin λ   cos φ sin λ ]
-    /// [    0        cos φ         sin φ     ]
-    /// ```
-    #[must_use]
-    pub fn ecef_from_enu<S: Site>(&self) -> Transform<Ecef, Enu<S>> {
-        let (sp, cp) = Float::sin_cos(self.latitude);
-        let (sl, cl) = Float::sin_cos(self.longitude);
-        Transform::from_rows_unchecked([
-            [-sl, -sp * cl, cp * cl],
-            [cl, -sp * sl, cp * sl],
-            [0.0, cp, sp],
-        ])
-    }
-
-    /// E^enu_ecef = [E^ecef_enu]ᵀ.
-    #[must_use]
-    pub fn enu_from_ecef<S: Site>(&self) -> Transform<Enu<S>, Ecef> {
-        self.ecef_from_enu().transpose()
     }
 }
 

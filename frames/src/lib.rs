@@ -19,8 +19,12 @@
 //!   [`Ned::FROM_ENU`] is E^ned_enu, [`Frd::FROM_FLU`] is E^frd_flu, and
 //!   [`Enu::FROM_NED`], [`Flu::FROM_FRD`], [`Flu::FROM_OPTICAL`],
 //!   [`Optical::FROM_FLU`], [`Frd::FROM_OPTICAL`], [`Optical::FROM_FRD`];
-//! - the local level at a point: [`Geodetic::ecef_from_ned`],
-//!   [`Geodetic::ecef_from_enu`] and their transposes;
+//! - sites with their origins ([`site`](mod@site)): a site's [`LocalLevel`] gives
+//!   its NED and ENU frames as poses in ECEF, X^ecef_ned, the NED or ENU
+//!   position of an ECEF point seen from the site and back, and azimuth,
+//!   elevation and range ([`AzElRange`]); a site's coordinates are
+//!   constants of its type ([`FixedSite`]) or bound at run time by a named
+//!   escape hatch, and there is no default site;
 //! - [`Geodetic`] ↔ ECEF on the WGS 84 ellipsoid: the height within 0.93 nm
 //!   up to 10⁷ m (correctly rounded at 1199 of 1263 reference points, the
 //!   others less than 10⁻²⁵ m further off), the latitude and the longitude
@@ -31,16 +35,23 @@
 //!   angle from [`earth::rotation_angle`].
 //!
 //! ```
-//! use hassenpflug::Column;
-//! use hassenpflug_frames::{Ecef, Geodetic, Ned};
+//! use hassenpflug::{Column, Point};
+//! use hassenpflug_frames::{Ecef, Geodetic, LocalLevel, Ned};
 //! hassenpflug_frames::site! {
-//!     /// The airfield.
-//!     pub Airfield = "airfield";
+//!     /// The airfield, at 52° N, 4.5° E, on the ellipsoid.
+//!     pub Airfield = "airfield" at (52.0, 4.5, 0.0);
 //! }
-//! let airfield = Geodetic::from_degrees(52.0, 4.5, 0.0)?;
-//! let wind_ned = Column::<Ned<Airfield>>::new(-5.0, 0.0, 0.0); // from the north
-//! let wind_ecef: Column<Ecef> = airfield.ecef_from_ned() * wind_ned;
+//! let airfield = LocalLevel::<Airfield>::fixed();
+//! // A vector turns: the wind, from the north.
+//! let wind = Column::<Ned<Airfield>>::new(-5.0, 0.0, 0.0);
+//! let wind_ecef: Column<Ecef> = airfield.ecef_from_ned() * wind;
 //! assert!((wind_ecef.norm() - 5.0).abs() < 1e-14);
+//! // A point moves too: 1 km north and 100 m up of the airfield.
+//! let p = Point::<Ned<Airfield>>::new(1000.0, 0.0, -100.0);
+//! let p_ecef: Point<Ecef> = airfield.from_ned(p);
+//! let where_it_is = Geodetic::from_ecef(p_ecef)?;
+//! assert!((where_it_is.height() - 100.08).abs() < 0.01); // the Earth curves away
+//! assert!((airfield.to_ned(p_ecef) - p).norm() < 1e-9);
 //! # Ok::<(), hassenpflug_frames::GeodeticError>(())
 //! ```
 //!
@@ -64,8 +75,10 @@ mod dd;
 pub mod earth;
 mod geodetic;
 pub mod local;
+pub mod site;
 
 pub use body::{Flu, Frd, Optical};
 pub use earth::{Ecef, Eci};
 pub use geodetic::{Geodetic, GeodeticError};
-pub use local::{Enu, Here, Ned, Site};
+pub use local::{Enu, Ned, Site};
+pub use site::{AzElRange, AzElRangeError, FixedSite, LocalLevel};

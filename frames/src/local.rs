@@ -2,11 +2,13 @@
 //!
 //! A local-level base is tied to a point on the Earth: north at one airfield
 //! is not north at another, so the NED bases of two sites are different
-//! bases. `Ned<S>` is the NED base of site `S`; the site defaults to
-//! [`Here`], so a program with one site writes plain `Ned` and `Enu`, and a
-//! program with several declares them with [`site!`](crate::site!) and
-//! writes `Ned<Airfield>`. Mixing them is a compile error that names both:
-//! "expected `Column<Ned>`, found `Column<Ned<Airfield>>`".
+//! bases. `Ned<S>` is the NED base of site `S`, declared with
+//! [`site!`](crate::site!). There is no default site: a program with one
+//! site names it too, so that two parts of a program cannot share a site
+//! by leaving the parameter out. Mixing sites is a compile error that
+//! names both: "expected `Column<Ned<Tower>>`, found
+//! `Column<Ned<Airfield>>`". Where a site is, and the conversions between
+//! its bases and ECEF, are its [`LocalLevel`](crate::LocalLevel).
 //!
 //! ```
 //! use hassenpflug::Column;
@@ -15,25 +17,24 @@
 //!     /// The airfield.
 //!     pub Airfield = "airfield";
 //! }
-//! let v_here = Column::<Ned>::new(10.0, 0.0, -1.0);
-//! let v_enu: Column<Enu> = Enu::FROM_NED * v_here;
+//! let v = Column::<Ned<Airfield>>::new(10.0, 0.0, -1.0);
+//! let v_enu: Column<Enu<Airfield>> = Enu::FROM_NED * v;
 //! assert_eq!(v_enu.to_array(), [0.0, 10.0, 1.0]);
-//! let v_airfield = Column::<Ned<Airfield>>::new(5.0, 5.0, 0.0);
-//! assert_eq!(format!("{v_airfield}"), "x̄^ned(airfield) = [5, 5, 0]");
+//! assert_eq!(format!("{v}"), "x̄^ned(airfield) = [10, 0, -1]");
 //! ```
 //!
 //! ```compile_fail,E0308
 //! # use hassenpflug::Column;
 //! # use hassenpflug_frames::Ned;
-//! # hassenpflug_frames::site! { pub Airfield = "airfield"; }
+//! # hassenpflug_frames::site! { pub Airfield = "airfield"; pub Tower = "tower"; }
 //! let there = Column::<Ned<Airfield>>::new(5.0, 5.0, 0.0);
-//! let here: Column<Ned> = there; // north at the airfield is not north here
+//! let here: Column<Ned<Tower>> = there; // north at the airfield is not north here
 //! ```
 //!
 //! The exact constants belong to every site: `Ned::FROM_ENU` takes its site
-//! from the product it is in. Named on its own, write `<Ned>::FROM_ENU` for
-//! the default site or `Ned::<Airfield>::FROM_ENU`; a bare
-//! `let e = Ned::FROM_ENU;` is "type annotations needed".
+//! from the product it is in. Named on its own, write
+//! `Ned::<Airfield>::FROM_ENU`; a bare `let e = Ned::FROM_ENU;` is "type
+//! annotations needed".
 
 use core::convert::Infallible;
 use core::fmt;
@@ -46,10 +47,13 @@ use hassenpflug::{Frame, Transform};
 /// are the NED and ENU bases of site `S`.
 ///
 /// A site is a marker type, like a base; declare sites with
-/// [`site!`](crate::site!), which also writes the symbols below. Where a site
-/// is (its latitude and longitude) is data, given to
-/// [`Geodetic::ecef_from_ned`](crate::Geodetic::ecef_from_ned) and its
-/// siblings; a site that moves (a ship's local level) is still one site.
+/// [`site!`](crate::site!), which also writes the symbols below. Where a
+/// site is, is bound to it in its [`LocalLevel`](crate::LocalLevel): from
+/// constants of its type for a [`FixedSite`](crate::FixedSite), or by the
+/// named escape hatch [`LocalLevel::assume_at`](crate::LocalLevel::assume_at)
+/// for a site known at run time. A site that moves (a ship's local level)
+/// is still one site, rebound at each fix (the [`site`](mod@crate::site)
+/// module says what the types cannot check).
 pub trait Site: 'static {
     /// The site's symbol, e.g. `"airfield"`.
     const NAME: &'static str;
@@ -60,28 +64,62 @@ pub trait Site: 'static {
     const ENU_NAME: &'static str;
 }
 
-/// Declares sites: uninhabited types that implement [`Site`].
+/// Declares sites: uninhabited types that implement [`Site`], and with
+/// coordinates, [`FixedSite`](crate::FixedSite).
 ///
 /// Each entry is `visibility Name = "symbol";` or `visibility Name;` (the
-/// symbol then defaults to the type's name). The symbol must be a string
-/// literal. The site's bases print as `ned(symbol)` and `enu(symbol)`.
+/// symbol then defaults to the type's name), optionally followed by
+/// `at (latitude°, longitude°, height m)` before the `;`: a fixed site,
+/// whose coordinates are checked when the crate compiles (a latitude
+/// beyond ±90° or a coordinate that is not finite does not compile). The
+/// symbol must be a string literal. The site's bases print as
+/// `ned(symbol)` and `enu(symbol)`.
 ///
 /// ```
 /// use hassenpflug::Frame;
-/// use hassenpflug_frames::{Ned, Site};
+/// use hassenpflug_frames::{FixedSite, Ned, Site};
 /// hassenpflug_frames::site! {
-///     /// The airfield.
-///     pub Airfield = "airfield";
-///     /// The control tower (symbol "Tower").
+///     /// The airfield, where it is.
+///     pub Airfield = "airfield" at (52.0, 4.5, -4.0);
+///     /// The control tower (symbol "Tower"), known at run time.
 ///     pub Tower;
 /// }
 /// assert_eq!(Airfield::NAME, "airfield");
 /// assert_eq!(<Ned<Airfield>>::NAME, "ned(airfield)");
 /// assert_eq!(<Ned<Tower>>::NAME, "ned(Tower)");
+/// assert_eq!(Airfield::POSITION.height(), -4.0);
+/// ```
+///
+/// ```compile_fail,E0080
+/// hassenpflug_frames::site! { pub Nowhere = "nowhere" at (91.0, 0.0, 0.0); }
 /// ```
 #[macro_export]
 macro_rules! site {
     () => {};
+    (@fixed $name:ident ($lat:expr, $lon:expr, $h:expr)) => {
+        impl $crate::FixedSite for $name {
+            const POSITION: $crate::Geodetic = match $crate::Geodetic::from_degrees($lat, $lon, $h) {
+                ::core::result::Result::Ok(position) => position,
+                ::core::result::Result::Err(_) => ::core::panic!(::core::concat!(
+                    "site ", ::core::stringify!($name),
+                    ": not a position (latitude within ±90°, every coordinate finite)"
+                )),
+            };
+        }
+        // Evaluated where the site is declared, so that a bad position
+        // fails to compile there, used or not.
+        const _: $crate::Geodetic = <$name as $crate::FixedSite>::POSITION;
+    };
+    ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:literal at ($lat:expr, $lon:expr, $h:expr $(,)?); $($rest:tt)*) => {
+        $crate::site! { $(#[$attr])* $vis $name = $symbol; }
+        $crate::site! { @fixed $name ($lat, $lon, $h) }
+        $crate::site! { $($rest)* }
+    };
+    ($(#[$attr:meta])* $vis:vis $name:ident at ($lat:expr, $lon:expr, $h:expr $(,)?); $($rest:tt)*) => {
+        $crate::site! { $(#[$attr])* $vis $name; }
+        $crate::site! { @fixed $name ($lat, $lon, $h) }
+        $crate::site! { $($rest)* }
+    };
     ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:literal; $($rest:tt)*) => {
         $(#[$attr])*
         #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -106,18 +144,7 @@ macro_rules! site {
     };
 }
 
-/// The default site: the one place a single-site program works at. Its
-/// bases print plainly, `ned` and `enu`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Here {}
-
-impl Site for Here {
-    const NAME: &'static str = "here";
-    const NED_NAME: &'static str = "ned";
-    const ENU_NAME: &'static str = "enu";
-}
-
-/// Local level, North-East-Down, at site `S` (default [`Here`]):
+/// Local level, North-East-Down, at site `S`:
 ///
 /// - ē_1 north: along the meridian, towards the north pole, in the plane
 ///   tangent to the WGS 84 ellipsoid;
@@ -128,13 +155,13 @@ impl Site for Here {
 ///
 /// The base of aircraft navigation: a body's [`Frd`](crate::Frd) coincides
 /// with it at zero yaw, pitch and roll. Its relation to ECEF is
-/// [`Geodetic::ecef_from_ned`](crate::Geodetic::ecef_from_ned).
-pub enum Ned<S = Here> {
+/// [`LocalLevel::ecef_from_ned`](crate::LocalLevel::ecef_from_ned).
+pub enum Ned<S> {
     #[doc(hidden)]
     Never(Infallible, PhantomData<fn() -> S>),
 }
 
-/// Local level, East-North-Up, at site `S` (default [`Here`]):
+/// Local level, East-North-Up, at site `S`:
 ///
 /// - ē_1 east;
 /// - ē_2 north;
@@ -143,8 +170,8 @@ pub enum Ned<S = Here> {
 /// The base of surveying, of ROS (REP 103 "map"/"odom" frames) and of most
 /// ground robotics: a body's [`Flu`](crate::Flu) coincides with it when the
 /// body is level and faces east. Its relation to ECEF is
-/// [`Geodetic::ecef_from_enu`](crate::Geodetic::ecef_from_enu).
-pub enum Enu<S = Here> {
+/// [`LocalLevel::ecef_from_enu`](crate::LocalLevel::ecef_from_enu).
+pub enum Enu<S> {
     #[doc(hidden)]
     Never(Infallible, PhantomData<fn() -> S>),
 }

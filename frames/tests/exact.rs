@@ -5,6 +5,8 @@ use hassenpflug::{Column, Transform};
 use hassenpflug_frames::{Enu, Flu, Frd, Ned, Optical, Site};
 
 hassenpflug_frames::site! {
+    /// A site.
+    pub Here = "here";
     /// A second site, to check the constants at any site.
     pub Airfield = "airfield";
 }
@@ -30,8 +32,8 @@ fn assert_signed_permutation<S, R>(e: Transform<S, R>) {
 
 #[test]
 fn every_constant_is_a_proper_signed_permutation() {
-    assert_signed_permutation(<Ned>::FROM_ENU);
-    assert_signed_permutation(<Enu>::FROM_NED);
+    assert_signed_permutation(<Ned<Here>>::FROM_ENU);
+    assert_signed_permutation(<Enu<Here>>::FROM_NED);
     assert_signed_permutation(Ned::<Airfield>::FROM_ENU);
     assert_signed_permutation(Frd::FROM_FLU);
     assert_signed_permutation(Flu::FROM_FRD);
@@ -44,7 +46,7 @@ fn every_constant_is_a_proper_signed_permutation() {
 #[test]
 fn the_matrices_are_the_documented_ones() {
     assert_eq!(
-        <Ned>::FROM_ENU.to_rows(),
+        <Ned<Here>>::FROM_ENU.to_rows(),
         [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]]
     );
     assert_eq!(
@@ -63,8 +65,14 @@ fn the_matrices_are_the_documented_ones() {
 
 #[test]
 fn round_trips_are_the_identity_exactly() {
-    assert_eq!((<Ned>::FROM_ENU * <Enu>::FROM_NED).to_rows(), IDENTITY);
-    assert_eq!((<Enu>::FROM_NED * <Ned>::FROM_ENU).to_rows(), IDENTITY);
+    assert_eq!(
+        (<Ned<Here>>::FROM_ENU * <Enu<Here>>::FROM_NED).to_rows(),
+        IDENTITY
+    );
+    assert_eq!(
+        (<Enu<Here>>::FROM_NED * <Ned<Here>>::FROM_ENU).to_rows(),
+        IDENTITY
+    );
     assert_eq!(
         (Enu::<Airfield>::FROM_NED * Ned::<Airfield>::FROM_ENU).to_rows(),
         IDENTITY
@@ -74,13 +82,13 @@ fn round_trips_are_the_identity_exactly() {
     assert_eq!((Optical::FROM_FLU * Flu::FROM_OPTICAL).to_rows(), IDENTITY);
     assert_eq!((Frd::FROM_OPTICAL * Optical::FROM_FRD).to_rows(), IDENTITY);
     // And the column NED → ENU → NED comes back bit for bit.
-    let x = Column::<Ned>::new(0.1, -2.5e-300, 7.0e300);
-    assert_eq!(<Ned>::FROM_ENU * (<Enu>::FROM_NED * x), x);
+    let x = Column::<Ned<Here>>::new(0.1, -2.5e-300, 7.0e300);
+    assert_eq!(<Ned<Here>>::FROM_ENU * (<Enu<Here>>::FROM_NED * x), x);
 }
 
 #[test]
 fn transposes_are_inverses() {
-    assert_eq!(<Ned>::FROM_ENU.transpose(), <Enu>::FROM_NED);
+    assert_eq!(<Ned<Here>>::FROM_ENU.transpose(), <Enu<Here>>::FROM_NED);
     assert_eq!(Frd::FROM_FLU.transpose(), Flu::FROM_FRD);
     assert_eq!(Flu::FROM_OPTICAL.transpose(), Optical::FROM_FLU);
     assert_eq!(Frd::FROM_OPTICAL.transpose(), Optical::FROM_FRD);
@@ -129,9 +137,18 @@ fn axes_point_where_the_names_say() {
         -Column::<Flu>::e3()
     );
     // ENU's east is NED's east; ENU's up is NED's −down.
-    assert_eq!(<Ned>::FROM_ENU * Column::<Enu>::e1(), Column::<Ned>::e2());
-    assert_eq!(<Ned>::FROM_ENU * Column::<Enu>::e2(), Column::<Ned>::e1());
-    assert_eq!(<Ned>::FROM_ENU * Column::<Enu>::e3(), -Column::<Ned>::e3());
+    assert_eq!(
+        <Ned<Here>>::FROM_ENU * Column::<Enu<Here>>::e1(),
+        Column::<Ned<Here>>::e2()
+    );
+    assert_eq!(
+        <Ned<Here>>::FROM_ENU * Column::<Enu<Here>>::e2(),
+        Column::<Ned<Here>>::e1()
+    );
+    assert_eq!(
+        <Ned<Here>>::FROM_ENU * Column::<Enu<Here>>::e3(),
+        -Column::<Ned<Here>>::e3()
+    );
 }
 
 #[test]
@@ -143,8 +160,8 @@ fn constants_are_usable_in_const_context() {
 #[test]
 fn site_symbols() {
     use hassenpflug::Frame;
-    assert_eq!(<Ned>::NAME, "ned");
-    assert_eq!(<Enu>::NAME, "enu");
+    assert_eq!(<Ned<Here>>::NAME, "ned(here)");
+    assert_eq!(<Enu<Here>>::NAME, "enu(here)");
     assert_eq!(<Ned<Airfield>>::NAME, "ned(airfield)");
     assert_eq!(<Enu<Airfield>>::NAME, "enu(airfield)");
     assert_eq!(Airfield::NAME, "airfield");

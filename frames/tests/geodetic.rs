@@ -10,12 +10,12 @@
 
 use core::f64::consts::{FRAC_PI_2, PI};
 
-use hassenpflug::Column;
+use hassenpflug::Point;
 use hassenpflug_frames::earth::wgs84::{SEMI_MAJOR_AXIS as A, SEMI_MINOR_AXIS as B};
 use hassenpflug_frames::{Ecef, Geodetic, GeodeticError};
 
-fn ecef(x: f64, y: f64, z: f64) -> Column<Ecef> {
-    Column::new(x, y, z)
+fn ecef(x: f64, y: f64, z: f64) -> Point<Ecef> {
+    Point::new(x, y, z)
 }
 
 /// Latitudes in degrees: every degree, and ever closer to the poles and the
@@ -62,7 +62,7 @@ fn round_trips_over_a_dense_grid() {
                 let x = g.to_ecef();
                 let back = Geodetic::from_ecef(x).unwrap();
                 let x_back = back.to_ecef();
-                let scale = f64::EPSILON * x.norm();
+                let scale = f64::EPSILON * x.to_column().norm();
                 n += 1;
 
                 let d_lat = (back.latitude() - g.latitude()).abs();
@@ -73,7 +73,8 @@ fn round_trips_over_a_dense_grid() {
                 if d_lon.abs() > PI {
                     d_lon -= 2.0 * PI * d_lon.signum();
                 }
-                let horizontal = (x.norm() * d_lat).hypot(x.norm() * g.latitude().cos() * d_lon);
+                let horizontal = (x.to_column().norm() * d_lat)
+                    .hypot(x.to_column().norm() * g.latitude().cos() * d_lon);
                 let position = (x_back - x).norm();
 
                 worst_lat = worst_lat.max(d_lat);
@@ -169,7 +170,8 @@ fn points_near_the_centre_have_a_finite_nearest_normal() {
         // The nearest point of the ellipsoid is at least b − |p| and at most
         // b + |p| away, and the geodetic point converts back to p.
         assert!(
-            -g.height() <= B + p.norm() && -g.height() >= B - p.norm() - 1e-6,
+            -g.height() <= B + p.to_column().norm()
+                && -g.height() >= B - p.to_column().norm() - 1e-6,
             "{at}"
         );
         let back = g.to_ecef();
@@ -272,7 +274,7 @@ fn bad_input_is_an_error() {
             let mut v = [1.0, 2.0, 3.0];
             v[index] = bad;
             assert_eq!(
-                Geodetic::from_ecef(Column::from_array(v)),
+                Geodetic::from_ecef(Point::from_array(v)),
                 Err(GeodeticError::EcefNotFinite { index })
             );
         }

@@ -19,7 +19,7 @@
 //! and the angles to a unit in their last place (the latitude to 1.25 on
 //! `libm`).
 
-use hassenpflug::Column;
+use hassenpflug::Point;
 use hassenpflug_frames::earth::wgs84::{ECCENTRICITY_SQUARED as E2, SEMI_MAJOR_AXIS as A};
 use hassenpflug_frames::{Ecef, Geodetic};
 
@@ -174,7 +174,7 @@ fn from_ecef_matches_the_reference() {
     let cases = cases();
     for case in &cases {
         let [x, y, z] = case.point;
-        let g = Geodetic::from_ecef(Column::<Ecef>::new(x, y, z)).unwrap();
+        let g = Geodetic::from_ecef(Point::<Ecef>::new(x, y, z)).unwrap();
         let [phi, lambda, h] = case.geodetic;
         let at = || format!("x̄ = ({x:e}, {y:e}, {z:e}), h {:.6e}", h.hi);
         let d_phi = phi.error(g.latitude());

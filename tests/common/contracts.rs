@@ -902,6 +902,7 @@ const EARTH: f64 = 6_378_137.0;
 
 /// `Geodetic::new`, `from_degrees`, `from_ecef` and the round trips.
 pub fn geodetic(data: &[u8]) {
+    use hassenpflug::Point;
     use hassenpflug_frames::{Ecef, Geodetic, GeodeticError};
     let mut b = Bytes::new(data);
     let (lat, lon, h) = (b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>());
@@ -913,7 +914,7 @@ pub fn geodetic(data: &[u8]) {
                 let back = Geodetic::from_ecef(x).expect("a finite ECEF position");
                 let again = back.to_ecef();
                 // (N + h) cos φ rounds at the scale of the Earth's radius.
-                let scale = EARTH + x.norm();
+                let scale = EARTH + x.to_column().norm();
                 assert!(
                     (again - x).norm() <= 8.0 * f64::EPSILON * scale,
                     "{lat}, {lon}, {h}: {:?} came back as {:?}",
@@ -928,14 +929,14 @@ pub fn geodetic(data: &[u8]) {
         Err(e) => panic!("Geodetic::new: undocumented {e:?}"),
     }
     let x = b.column::<f64>();
-    match Geodetic::from_ecef(Column::<Ecef>::from_array(x)) {
+    match Geodetic::from_ecef(Point::<Ecef>::from_array(x)) {
         Ok(g) => {
             assert!(all_finite(&x));
             let back = g.to_ecef();
             let d = Column::<Ecef>::from_array(x).norm();
             if d < 1e9 && d > 1e-300 {
                 assert!(
-                    (back - Column::from_array(x)).norm() <= 8.0 * f64::EPSILON * (EARTH + d),
+                    (back - Point::from_array(x)).norm() <= 8.0 * f64::EPSILON * (EARTH + d),
                     "{x:?} came back as {:?}",
                     back.to_array()
                 );
@@ -949,11 +950,298 @@ pub fn geodetic(data: &[u8]) {
     }
 }
 
+/// `AzElRange::new`, `AzElRange::from_enu` and a site's local level from
+/// fuzzed coordinates (`LocalLevel::assume_at`): what each accepts and
+/// refuses, and the round trips within their bounds.
+pub fn site(data: &[u8]) {
+    use core::f64::consts::{FRAC_PI_2, TAU};
+    use hassenpflug::Point;
+    use hassenpflug_frames::{AzElRange, AzElRangeError, Enu, Geodetic, LocalLevel, Ned};
+    hassenpflug_frames::site! {
+        /// The site the fuzzer moves about.
+        Fuzzed = "fuzzed";
+    }
+    let mut b = Bytes::new(data);
+    let (az, el, range) = (b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>());
+    match AzElRange::<Fuzzed>::new(az, el, range) {
+        Ok(look) => {
+            assert!(az.is_finite() && el.abs() <= FRAC_PI_2 && range >= 0.0 && range.is_finite());
+            assert_eq!(
+                (look.azimuth(), look.elevation(), look.range()),
+                (az, el, range)
+            );
+            let p = look.to_enu();
+            assert!(p.is_finite(), "{look:?} gave {p:?}");
+            // Where the elements are normal numbers (and the norm cannot
+            // overflow), the angles and the range come back.
+            if range > 1e-290 && range < 1e300 && el.abs() < FRAC_PI_2 - 1e-6 {
+                let back = AzElRange::from_enu(p).expect("a finite position");
+                assert!((back.range() - range).abs() <= 4.0 * f64::EPSILON * range);
+                assert!((back.elevation() - el).abs() <= 4.0 * f64::EPSILON);
+                let reduced = az.rem_euclid(TAU);
+                let d = (back.azimuth() - reduced).abs();
+                let d = d.min((d - TAU).abs());
+                // The azimuth as given may be large: its reduction rounds.
+                assert!(
+                    d <= 8.0 * f64::EPSILON * az.abs().max(1.0),
+                    "{az} came back as {}",
+                    back.azimuth()
+                );
+            }
+        }
+        Err(AzElRangeError::Azimuth(x)) => assert!(!x.is_finite() && x.to_bits() == az.to_bits()),
+        Err(AzElRangeError::Elevation(x)) => {
+            assert!(az.is_finite() && !(x.abs() <= FRAC_PI_2) && x.to_bits() == el.to_bits());
+        }
+        Err(AzElRangeError::Range(x)) => {
+            assert!(az.is_finite() && el.abs() <= FRAC_PI_2);
+            assert!(!(x >= 0.0 && x.is_finite()) && x.to_bits() == range.to_bits());
+        }
+        Err(e) => panic!("AzElRange::new: undocumented {e:?}"),
+    }
+    let x = b.column::<f64>();
+    match AzElRange::<Fuzzed>::from_enu(Point::<Enu<Fuzzed>>::from_array(x)) {
+        Ok(look) => {
+            assert!(all_finite(&x));
+            assert!((0.0..TAU).contains(&look.azimuth()), "{look:?}");
+            assert!(
+                look.elevation().abs() <= FRAC_PI_2 && look.range() >= 0.0,
+                "{look:?}"
+            );
+            let size = look.range();
+            if size > 1e-290 && size < 1e300 {
+                let back = look.to_enu();
+                assert!((back - Point::from_array(x)).norm() <= 8.0 * f64::EPSILON * size);
+            }
+        }
+        Err(AzElRangeError::NotFinite { index }) => {
+            assert_eq!(x.iter().position(|v| !v.is_finite()), Some(index));
+        }
+        Err(AzElRangeError::Range(r)) => assert!(all_finite(&x) && r == f64::INFINITY),
+        Err(e) => panic!("AzElRange::from_enu: undocumented {e:?}"),
+    }
+    let (lat, lon, h) = (b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>());
+    let d = b.column::<f64>();
+    if let Ok(g) = Geodetic::new(lat, lon, h) {
+        let site = LocalLevel::<Fuzzed>::assume_at(g);
+        assert_eq!(site.origin(), g.to_ecef());
+        assert!(site.ecef_from_ned().orthonormality_error() <= 4.0 * f64::EPSILON);
+        let size = Point::<Ned<Fuzzed>>::from_array(d).to_column().norm();
+        if all_finite(&d) && h.abs() < 1e7 && size < 1e7 {
+            let p = site.from_ned(Point::from_array(d));
+            assert!(p.is_finite());
+            let scale = EARTH + h.abs() + size;
+            let back = site.to_ned(p);
+            assert!(
+                (back - Point::from_array(d)).norm() <= 8.0 * f64::EPSILON * scale,
+                "{d:?} came back as {back:?}"
+            );
+            let look = site.look_at(p).expect("a finite point");
+            assert!((site.point_at(look) - p).norm() <= 8.0 * f64::EPSILON * scale);
+        }
+    }
+}
+
+/// The typed times of `hassenpflug_frames::earth` (`DaysSinceJ2000::new`,
+/// `JulianDate::new`, `from_parts`, `from_modified`): `Ok` exactly when
+/// the numbers are finite and the time lies within 10⁶ days of J2000.0,
+/// the documented error otherwise, and for every `Ok` time an Earth
+/// rotation angle that is finite and in [0, 2π).
+pub fn earth_time(data: &[u8]) {
+    earth_time::check(data);
+}
+
+mod earth_time {
+    use core::f64::consts::TAU;
+
+    use hassenpflug_frames::earth::{rotation_angle, DaysSinceJ2000, JulianDate, TimeError};
+
+    use super::Bytes;
+
+    pub fn check(data: &[u8]) {
+        let mut b = Bytes::new(data);
+        let (x, y) = (b.time(), b.time());
+        time_days_since_j2000(x);
+        time_days_since_j2000(y);
+        time_julian_date("JulianDate::new", JulianDate::new(x), x, 0.0);
+        time_julian_date("JulianDate::from_parts", JulianDate::from_parts(x, y), x, y);
+        time_julian_date("JulianDate::from_parts", JulianDate::from_parts(y, x), y, x);
+        time_julian_date(
+            "JulianDate::from_modified",
+            JulianDate::from_modified(y),
+            TIME_MJD_ZERO,
+            y,
+        );
+        // Each error displays its amounts.
+        for e in [
+            DaysSinceJ2000::new(x).err(),
+            JulianDate::from_parts(x, y).err(),
+        ]
+        .into_iter()
+        .flatten()
+        {
+            assert!(!e.to_string().is_empty());
+        }
+    }
+
+    const TIME_J2000: f64 = 2_451_545.0;
+    const TIME_MJD_ZERO: f64 = 2_400_000.5;
+    const TIME_LIMIT: f64 = 1.0e6;
+
+    /// Times at and around the acceptance boundaries, and special values.
+    const TIME_SPECIAL: [f64; 26] = [
+        0.0,
+        -0.0,
+        TIME_LIMIT,
+        -TIME_LIMIT,
+        TIME_J2000,
+        TIME_J2000 + TIME_LIMIT,
+        TIME_J2000 - TIME_LIMIT,
+        TIME_MJD_ZERO,
+        51_544.5,
+        51_544.5 + TIME_LIMIT,
+        51_544.5 - TIME_LIMIT,
+        2_460_000.5,
+        0.123_456_789,
+        1.0e7,
+        -TIME_J2000,
+        f64::NAN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::MAX,
+        -f64::MAX,
+        f64::MIN_POSITIVE,
+        5e-324,
+        -5e-324,
+        1e300,
+        (1_u64 << 60) as f64,
+        -((1_u64 << 60) as f64),
+    ];
+
+    impl Bytes<'_> {
+        /// One time: a scalar as [`Bytes::scalar`] reads it, or a time at or
+        /// about an acceptance boundary, moved by up to ±128 units in the last
+        /// place.
+        fn time(&mut self) -> f64 {
+            if self.u8() & 1 == 0 {
+                return self.scalar::<f64>();
+            }
+            let base = TIME_SPECIAL[usize::from(self.u8()) % TIME_SPECIAL.len()];
+            let step = i64::from(self.u8() as i8);
+            f64::from_bits((base.to_bits() as i64).wrapping_add(step) as u64)
+        }
+    }
+
+    /// The angle of an accepted time: finite, in [0, 2π).
+    fn time_angle_of(t: DaysSinceJ2000, what: &str) {
+        let theta = rotation_angle(t);
+        assert!(
+            theta.is_finite() && (0.0..TAU).contains(&theta),
+            "{what}: θ({}) = {theta}",
+            t.days()
+        );
+    }
+
+    fn time_days_since_j2000(x: f64) {
+        match DaysSinceJ2000::new(x) {
+            Ok(t) => {
+                assert!(
+                    x.is_finite() && x.abs() <= TIME_LIMIT,
+                    "DaysSinceJ2000::new({x:e}) accepted"
+                );
+                assert_eq!(t.days().to_bits(), x.to_bits());
+                time_angle_of(t, "DaysSinceJ2000::new");
+            }
+            Err(TimeError::NotFinite { value }) => {
+                assert!(
+                    !x.is_finite() && value.to_bits() == x.to_bits(),
+                    "{x:e}: {value:e}"
+                );
+            }
+            Err(e @ TimeError::OutOfRange { days, limit }) => {
+                assert!(
+                    x.is_finite() && x.abs() > TIME_LIMIT,
+                    "DaysSinceJ2000::new({x:e}) refused"
+                );
+                assert!(
+                    days.to_bits() == x.to_bits() && limit == TIME_LIMIT,
+                    "{e:?}"
+                );
+                let hint = e.to_string().contains("JulianDate");
+                assert_eq!(hint, x > TIME_LIMIT && x < 1.0e7, "{x:e}: {e}");
+            }
+            Err(e) => panic!("DaysSinceJ2000::new({x:e}): undocumented {e:?}"),
+        }
+    }
+
+    /// The documented outcome of `from_parts(day, fraction)`.
+    fn time_expected(day: f64, fraction: f64) -> Result<f64, TimeError> {
+        for value in [day, fraction] {
+            if !value.is_finite() {
+                return Err(TimeError::NotFinite { value });
+            }
+        }
+        let count = (day - TIME_J2000) + fraction;
+        for days in [count, (day + fraction) - TIME_J2000] {
+            if days.abs() > TIME_LIMIT {
+                return Err(TimeError::OutOfRange {
+                    days,
+                    limit: TIME_LIMIT,
+                });
+            }
+        }
+        Ok(count)
+    }
+
+    fn time_julian_date(what: &str, got: Result<JulianDate, TimeError>, day: f64, fraction: f64) {
+        let same_bits = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        match (got, time_expected(day, fraction)) {
+            (Ok(jd), Ok(count)) => {
+                let (d, f) = jd.parts();
+                assert!(
+                    same_bits(d, day) && same_bits(f, fraction),
+                    "{what}: parts {d}, {f}"
+                );
+                let t = jd.to_days_since_j2000();
+                assert!(
+                    same_bits(t.days(), count),
+                    "{what}: {} against {count}",
+                    t.days()
+                );
+                assert_eq!(DaysSinceJ2000::from(jd), t);
+                // The invariant of DaysSinceJ2000 holds for the converted time.
+                assert_eq!(DaysSinceJ2000::new(t.days()), Ok(t), "{what}");
+                let jd_f64 = jd.to_f64();
+                assert!(
+                    (jd_f64 - TIME_J2000).abs() <= TIME_LIMIT,
+                    "{what}: JD {jd_f64}"
+                );
+                time_angle_of(t, what);
+            }
+            (Err(TimeError::NotFinite { value: a }), Err(TimeError::NotFinite { value: b })) => {
+                assert!(same_bits(a, b), "{what}: NotFinite {a:e}, documented {b:e}");
+            }
+            (
+                Err(TimeError::OutOfRange { days: a, limit }),
+                Err(TimeError::OutOfRange { days: b, .. }),
+            ) => {
+                assert!(
+                    same_bits(a, b) && limit == TIME_LIMIT,
+                    "{what}: {a:e}, documented {b:e}"
+                );
+            }
+            (got, documented) => {
+                panic!("{what}({day:e}, {fraction:e}): {got:?}, documented {documented:?}")
+            }
+        }
+    }
+}
+
 /// A family's name and its check of one input.
 pub type Family = (&'static str, fn(&[u8]));
 
 /// Every family by name, for the corpus replay and the fuzz targets.
-pub const FAMILIES: [Family; 8] = [
+pub const FAMILIES: [Family; 10] = [
     ("rotation_matrix", rotation_matrix),
     ("euler_parameters", euler_parameters),
     ("normalize", normalize),
@@ -962,4 +1250,6 @@ pub const FAMILIES: [Family; 8] = [
     ("attitude", attitude),
     ("geodetic", geodetic),
     ("pose", pose),
+    ("site", site),
+    ("earth_time", earth_time),
 ];
