@@ -87,7 +87,8 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for EulerParametersError<T> {
                 tolerance,
             } => write!(
                 f,
-                "not Euler parameters: q0² + q̲·q̄ − 1 = {deviation:e} exceeds the tolerance {tolerance:e} (4.6)"
+                "not Euler parameters: q0² + q̲·q̄ − 1 = {deviation:e} exceeds the tolerance {tolerance:e} (4.6); \
+                 `EulerParameters::normalize` gives the unit parameters along them"
             ),
             Self::Zero => f.write_str("cannot normalise Euler parameters that are all zero"),
         }

@@ -14,9 +14,9 @@
 //! \dot{\overline{x}}^{s} = \underline{\overline{E}}^{s}_{r}\cdot\left[\dot{\overline{x}}^{r} + \underline{\overline{\tilde{\omega}}}^{r}_{r}\cdot\overline{x}^{r}\right]
 //! </div>
 //!
-//! (The equations are typeset by the KaTeX shipped in `docs/src/katex`, with
-//! no network access, when the docs are built by `docs/build.sh`; elsewhere
-//! they show as LaTeX source.)
+//! (The equations are typeset by KaTeX: the copy shipped in `docs/src/katex`,
+//! with no network access, when the docs are built by `docs/build.sh`, and
+//! the same version from jsDelivr on docs.rs, by `docs/rustdoc-header.html`.)
 //!
 //! ```
 //! use hassenpflug::{Column, Transform};
@@ -180,6 +180,10 @@ pub mod pose;
 pub mod product;
 pub mod rotation;
 pub mod scalar;
+#[cfg(feature = "serde")]
+pub mod serde_impls;
+#[cfg(feature = "proptest")]
+pub mod strategies;
 pub mod tensor;
 pub mod transform;
 pub mod vector;

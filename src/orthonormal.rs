@@ -81,7 +81,8 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for RotationMatrixError<T> {
             } => write!(
                 f,
                 "not a rotation matrix: rows not orthonormal, max |E·Eᵀ − I| = {deviation:e} \
-                 exceeds the tolerance {tolerance:e}"
+                 exceeds the tolerance {tolerance:e}; if it is a rotation written with a few \
+                 decimals (four leave about 1e-4), `orthonormalize` gives the nearest rotation"
             ),
             Self::NotProper {
                 determinant,

@@ -40,6 +40,19 @@ fn skip(why: &str) {
 
 #[test]
 fn ui() {
+    // The messages list the impls a type has; the optional features add
+    // some, so the files are for the default features alone.
+    if cfg!(any(
+        feature = "serde",
+        feature = "proptest",
+        feature = "internals"
+    )) {
+        let _ = writeln!(
+            std::io::stderr(),
+            "\n*** SKIPPED ui tests: .stderr files are for the default features; run them without --all-features ***\n"
+        );
+        return;
+    }
     match rustc_version() {
         Ok(version) if version.starts_with(STDERR_RUSTC) => {}
         Ok(version) => {

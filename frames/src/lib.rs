@@ -75,6 +75,8 @@ mod dd;
 pub mod earth;
 mod geodetic;
 pub mod local;
+#[cfg(feature = "serde")]
+pub mod serde_impls;
 pub mod site;
 
 pub use body::{Flu, Frd, Optical};

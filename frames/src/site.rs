@@ -26,7 +26,9 @@
 //! \alpha = \operatorname{atan2}(e, n), \quad
 //! \varepsilon = \operatorname{atan2}\left(u, \sqrt{e^2 + n^2}\right), \quad
 //! \rho = \sqrt{e^2 + n^2 + u^2};
-//! \qquad
+//! </div>
+//!
+//! <div class="math">
 //! (e, n, u) = \rho\,(\cos\varepsilon \sin\alpha,\ \cos\varepsilon\cos\alpha,\ \sin\varepsilon).
 //! </div>
 //!

@@ -1,0 +1,483 @@
+//! `serde` for every value type (feature `serde`): each is a record that
+//! names its bases by [`Frame::NAME`] beside its numbers, and loads only
+//! into the type whose bases have those names, checked as the type's
+//! checked constructor checks.
+//!
+//! | type | record |
+//! |---|---|
+//! | `Column<A>` | `{"base": "a", "column": [x1, x2, x3]}` |
+//! | `Row<A>` | `{"base": "a", "row": [x1, x2, x3]}` |
+//! | `Tensor<A, B>` | `{"upper": "a", "lower": "b", "rows": [[…], […], […]]}` |
+//! | `Transform<S, R>` (E^s_r) | `{"to": "s", "from": "r", "rows": [[…], […], […]]}` |
+//! | `Rotation<S>` | `{"base": "s", "rotation": [[…], […], […]]}` |
+//! | `EulerParameters<S, R>` | `{"to": "s", "from": "r", "order": "scalar-first", "q": [q0, q1, q2, q3]}` |
+//! | `Point<A>` | `{"frame": "a", "point": [r1, r2, r3]}` |
+//! | `Pose<S, R>` (X^s_r) | `{"to": "s", "from": "r", "rows": [[E₁₁, E₁₂, E₁₃, o₁], …]}`: [E^s_r \| r̄^s_{O_r}] |
+//! | `RigidMotion<S>` | `{"base": "s", "rows": [[R̄₁₁, R̄₁₂, R̄₁₃, t₁], …]}` |
+//! | `AngularVelocity<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "omega": […]}` |
+//! | `AngularAcceleration<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "omega_rate": […]}` |
+//! | `Derivative<A, W, N>` | `{"base": "a", "taken_in": "w", "order": n, "components": […]}` |
+//! | `TensorRate<A, B, N>` | `{"upper": "a", "lower": "b", "order": n, "rows": […]}` |
+//!
+//! What loading checks, and refuses with an error that says what and by
+//! how much:
+//!
+//! - **the names**: every base name against the target type's
+//!   ([`Frame::NAME`]); a file written for `Transform<Ned, Frd>` does not
+//!   load as `Transform<Enu, Frd>`, and the error names both. The names
+//!   are what is checked: two bases with the same symbol are one base to
+//!   a file;
+//! - **the content**, as the checked constructors do: a transformation, a
+//!   rotation and a pose's or a motion's matrix by
+//!   [`Transform::try_from_rows`] (orthonormal and proper within its
+//!   tolerance), Euler parameters by
+//!   [`EulerParameters::try_from_array`] (unit norm within its tolerance)
+//!   and their order by name, so that a scalar-last (JPL, ROS) file is
+//!   refused, not misread;
+//! - **finiteness**: every number of every type. JSON cannot hold NaN or
+//!   an infinity, and no checked constructor accepts one, so saving a value
+//!   with a NaN or infinite element is an error too, in every format:
+//!   nothing is written that could not be read back.
+//!
+//! What is saved is loaded bit for bit (`f64` through JSON needs
+//! `serde_json`'s `float_roundtrip` feature): Euler parameters within the
+//! tolerance are kept as they are, not renormalised.
+//!
+//! ```
+//! # #[cfg(feature = "serde")] {
+//! use hassenpflug::{Rotation, Transform};
+//! hassenpflug::frame! { pub Ned = "ned"; pub Frd = "frd"; pub Enu = "enu"; }
+//! let e: Transform<Ned, Frd> = Transform::from_rotation(Rotation::about_e3(0.3));
+//! let text = serde_json::to_string(&e).unwrap();
+//! assert!(text.starts_with(r#"{"to":"ned","from":"frd","rows":[["#));
+//! let back: Transform<Ned, Frd> = serde_json::from_str(&text).unwrap();
+//! assert_eq!(back, e);
+//! let wrong = serde_json::from_str::<Transform<Enu, Frd>>(&text).unwrap_err();
+//! assert!(wrong.to_string().contains(r#"the record's "to" is "ned", this type's is "enu""#));
+//! # }
+//! ```
+
+use core::fmt;
+use core::marker::PhantomData;
+
+use serde::de::{self, DeserializeSeed, Deserializer, MapAccess, SeqAccess, Visitor};
+use serde::ser::{self, SerializeStruct, Serializer};
+use serde::{Deserialize, Serialize};
+
+use crate::kinematics::{AngularAcceleration, AngularVelocity, Derivative, Order, TensorRate};
+use crate::pose::RigidMotion;
+use crate::{
+    Column, EulerParameters, Frame, Point, Pose, Rotation, Row, Scalar, Tensor, Transform,
+};
+
+/// A record's fixed fields: each key with the value the target type
+/// expects there (a base's name, the order of the parameters, a
+/// derivative's order).
+#[derive(Clone, Copy)]
+#[doc(hidden)]
+pub enum Expected {
+    Name(&'static str),
+    Count(u64),
+}
+
+/// Writes `{key₁: value₁, …, data_key: data}` after checking that every
+/// number of the data is finite.
+#[doc(hidden)]
+pub fn save<S: Serializer, D: Serialize>(
+    serializer: S,
+    type_name: &'static str,
+    fields: &[(&'static str, Expected)],
+    data_key: &'static str,
+    data: &D,
+    finite: bool,
+) -> Result<S::Ok, S::Error> {
+    if !finite {
+        return Err(ser::Error::custom(format_args!(
+            "{type_name}: a NaN or infinite element cannot be saved (JSON cannot hold it, and \
+             no checked constructor would load it back)"
+        )));
+    }
+    let mut record = serializer.serialize_struct(type_name, fields.len() + 1)?;
+    for (key, expected) in fields {
+        match *expected {
+            Expected::Name(name) => record.serialize_field(key, name)?,
+            Expected::Count(n) => record.serialize_field(key, &n)?,
+        }
+    }
+    record.serialize_field(data_key, data)?;
+    record.end()
+}
+
+/// Reads one fixed field and checks it against the target type's value.
+struct FixedField {
+    type_name: &'static str,
+    key: &'static str,
+    expected: Expected,
+}
+
+impl<'de> DeserializeSeed<'de> for FixedField {
+    type Value = ();
+
+    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<(), D::Error> {
+        match self.expected {
+            Expected::Name(_) => deserializer.deserialize_str(self),
+            Expected::Count(_) => deserializer.deserialize_u64(self),
+        }
+    }
+}
+
+impl Visitor<'_> for FixedField {
+    type Value = ();
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.expected {
+            Expected::Name(name) => write!(f, "the name \"{name}\" for \"{}\"", self.key),
+            Expected::Count(n) => write!(f, "the number {n} for \"{}\"", self.key),
+        }
+    }
+
+    fn visit_str<E: de::Error>(self, found: &str) -> Result<(), E> {
+        match self.expected {
+            Expected::Name(name) if name == found => Ok(()),
+            Expected::Name(name) => Err(E::custom(format_args!(
+                "{}: the record's \"{}\" is \"{found}\", this type's is \"{name}\"",
+                self.type_name, self.key
+            ))),
+            Expected::Count(_) => Err(E::invalid_type(de::Unexpected::Str(found), &self)),
+        }
+    }
+
+    fn visit_u64<E: de::Error>(self, found: u64) -> Result<(), E> {
+        match self.expected {
+            Expected::Count(n) if n == found => Ok(()),
+            Expected::Count(n) => Err(E::custom(format_args!(
+                "{}: the record's \"{}\" is {found}, this type's is {n}",
+                self.type_name, self.key
+            ))),
+            Expected::Name(_) => Err(E::invalid_type(de::Unexpected::Unsigned(found), &self)),
+        }
+    }
+}
+
+/// The field key a map record names, as an index into the record's keys.
+struct Key<'a> {
+    keys: &'a [&'static str],
+}
+
+impl<'de> DeserializeSeed<'de> for Key<'_> {
+    type Value = usize;
+
+    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<usize, D::Error> {
+        deserializer.deserialize_identifier(self)
+    }
+}
+
+impl Visitor<'_> for Key<'_> {
+    type Value = usize;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "one of the keys {:?}", self.keys)
+    }
+
+    fn visit_str<E: de::Error>(self, key: &str) -> Result<usize, E> {
+        self.keys
+            .iter()
+            .position(|k| *k == key)
+            .ok_or_else(|| E::unknown_field(key, &[]))
+    }
+
+    fn visit_u64<E: de::Error>(self, index: u64) -> Result<usize, E> {
+        usize::try_from(index)
+            .ok()
+            .filter(|i| *i < self.keys.len())
+            .ok_or_else(|| E::invalid_value(de::Unexpected::Unsigned(index), &self))
+    }
+}
+
+/// Reads a record of fixed fields and one data field, in order (a binary
+/// format's sequence) or by key (JSON's map, any order, each key once).
+struct Record<'a, D> {
+    type_name: &'static str,
+    fields: &'a [(&'static str, Expected)],
+    keys: &'a [&'static str],
+    data: PhantomData<D>,
+}
+
+impl<'de, D: Deserialize<'de>> Visitor<'de> for Record<'_, D> {
+    type Value = D;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "a {} record with the keys {:?}",
+            self.type_name, self.keys
+        )
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<D, A::Error> {
+        for (i, (key, expected)) in self.fields.iter().enumerate() {
+            let field = FixedField {
+                type_name: self.type_name,
+                key,
+                expected: *expected,
+            };
+            seq.next_element_seed(field)?
+                .ok_or_else(|| de::Error::invalid_length(i, &self))?;
+        }
+        seq.next_element()?
+            .ok_or_else(|| de::Error::invalid_length(self.fields.len(), &self))
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<D, A::Error> {
+        let n = self.fields.len();
+        let mut seen = [false; 8];
+        let mut data = None;
+        while let Some(index) = map.next_key_seed(Key { keys: self.keys })? {
+            if seen[index] {
+                return Err(de::Error::duplicate_field(self.keys[index]));
+            }
+            seen[index] = true;
+            if index < n {
+                let (key, expected) = self.fields[index];
+                map.next_value_seed(FixedField {
+                    type_name: self.type_name,
+                    key,
+                    expected,
+                })?;
+            } else {
+                data = Some(map.next_value()?);
+            }
+        }
+        if let Some(missing) = (0..=n).find(|i| !seen[*i]) {
+            return Err(de::Error::missing_field(self.keys[missing]));
+        }
+        data.ok_or_else(|| de::Error::missing_field(self.keys[n]))
+    }
+}
+
+/// Reads the record `{key₁: value₁, …, data_key: data}` (the keys are
+/// `keys`, the data's last) and returns the data, every fixed field
+/// checked.
+#[doc(hidden)]
+pub fn load<'de, De: Deserializer<'de>, D: Deserialize<'de>>(
+    deserializer: De,
+    type_name: &'static str,
+    fields: &[(&'static str, Expected)],
+    keys: &'static [&'static str],
+) -> Result<D, De::Error> {
+    deserializer.deserialize_struct(
+        type_name,
+        keys,
+        Record {
+            type_name,
+            fields,
+            keys,
+            data: PhantomData,
+        },
+    )
+}
+
+fn all_finite<T: Scalar>(x: &[T]) -> bool {
+    x.iter().all(|v| v.is_finite())
+}
+
+fn refuse_non_finite<E: de::Error>(type_name: &'static str) -> E {
+    E::custom(format_args!(
+        "{type_name}: an element is NaN or infinite (binary formats can hold one; no checked \
+         constructor accepts it)"
+    ))
+}
+
+/// `serde` for a type whose record is fixed fields and one array of
+/// numbers, from its parts:
+/// `name, [generics], fields, keys, data key, data type, to data, from data`.
+macro_rules! record {
+    (
+        $name:literal, $ty:ident < $($tag:ident : $bound:path),* >,
+        fields: [$(($key:literal, $expected:expr)),*],
+        data: $data_key:literal as $data:ty,
+        save: |$s:ident| $to:expr,
+        load: |$d:ident| $from:expr $(,)?
+    ) => {
+        impl<$($tag: $bound,)* T: Scalar + Serialize> Serialize for $ty<$($tag,)* T> {
+            fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
+                let $s = *self;
+                let data: $data = $to;
+                let finite = all_finite(Flat::<T>::flat(&data));
+                save(serializer, $name, &[$(($key, $expected)),*], $data_key, &data, finite)
+            }
+        }
+
+        impl<'de, $($tag: $bound,)* T> Deserialize<'de> for $ty<$($tag,)* T>
+        where
+            T: Scalar + Deserialize<'de> + fmt::Display + fmt::LowerExp,
+        {
+            fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+                const KEYS: &[&str] = &[$($key,)* $data_key];
+                let $d: $data = load(deserializer, $name, &[$(($key, $expected)),*], KEYS)?;
+                if !all_finite(Flat::<T>::flat(&$d)) {
+                    return Err(refuse_non_finite($name));
+                }
+                $from
+            }
+        }
+    };
+}
+
+/// The numbers of a record's data, in one slice.
+trait Flat<T> {
+    fn flat(&self) -> &[T];
+}
+
+impl<T, const N: usize> Flat<T> for [T; N] {
+    fn flat(&self) -> &[T] {
+        self
+    }
+}
+
+impl<T, const N: usize, const M: usize> Flat<T> for [[T; N]; M] {
+    fn flat(&self) -> &[T] {
+        self.as_flattened()
+    }
+}
+
+fn name<F: Frame>() -> Expected {
+    Expected::Name(F::NAME)
+}
+
+fn order<N: Order>() -> Expected {
+    Expected::Count(<N::Count as typenum::Unsigned>::U64)
+}
+
+fn rows_3x4<T: Copy>(e: [[T; 3]; 3], o: [T; 3]) -> [[T; 4]; 3] {
+    core::array::from_fn(|i| [e[i][0], e[i][1], e[i][2], o[i]])
+}
+
+fn split_3x4<T: Copy>(rows: [[T; 4]; 3]) -> ([[T; 3]; 3], [T; 3]) {
+    (
+        rows.map(|r| [r[0], r[1], r[2]]),
+        [rows[0][3], rows[1][3], rows[2][3]],
+    )
+}
+
+/// A checked constructor's error, as the deserialiser's, with the type.
+fn refused<E: de::Error>(type_name: &'static str, error: impl fmt::Display) -> E {
+    E::custom(format_args!("{type_name}: {error}"))
+}
+
+record! {
+    "Column", Column<A: Frame>,
+    fields: [("base", name::<A>())],
+    data: "column" as [T; 3],
+    save: |x| x.to_array(),
+    load: |d| Ok(Column::from_array(d)),
+}
+
+record! {
+    "Row", Row<A: Frame>,
+    fields: [("base", name::<A>())],
+    data: "row" as [T; 3],
+    save: |x| x.to_array(),
+    load: |d| Ok(Row::from_array(d)),
+}
+
+record! {
+    "Point", Point<A: Frame>,
+    fields: [("frame", name::<A>())],
+    data: "point" as [T; 3],
+    save: |x| x.to_array(),
+    load: |d| Ok(Point::from_array(d)),
+}
+
+record! {
+    "Tensor", Tensor<A: Frame, B: Frame>,
+    fields: [("upper", name::<A>()), ("lower", name::<B>())],
+    data: "rows" as [[T; 3]; 3],
+    save: |x| x.to_rows(),
+    load: |d| Ok(Tensor::from_rows(d)),
+}
+
+record! {
+    "Transform", Transform<S: Frame, R: Frame>,
+    fields: [("to", name::<S>()), ("from", name::<R>())],
+    data: "rows" as [[T; 3]; 3],
+    save: |x| x.to_rows(),
+    load: |d| Transform::try_from_rows(d).map_err(|e| refused("Transform", e)),
+}
+
+record! {
+    "Rotation", Rotation<S: Frame>,
+    fields: [("base", name::<S>())],
+    data: "rotation" as [[T; 3]; 3],
+    save: |x| x.to_rows(),
+    load: |d| Rotation::try_from_rows(d).map_err(|e| refused("Rotation", e)),
+}
+
+record! {
+    "EulerParameters", EulerParameters<S: Frame, R: Frame>,
+    fields: [("to", name::<S>()), ("from", name::<R>()), ("order", Expected::Name("scalar-first"))],
+    data: "q" as [T; 4],
+    save: |x| x.to_array(),
+    // Checked as `try_from_array` checks, and kept bit for bit.
+    load: |d| EulerParameters::<S, R, T>::try_from_array(d)
+        .map(|_| EulerParameters::from_array_unchecked(d))
+        .map_err(|e| refused("EulerParameters", e)),
+}
+
+record! {
+    "Pose", Pose<S: Frame, R: Frame>,
+    fields: [("to", name::<S>()), ("from", name::<R>())],
+    data: "rows" as [[T; 4]; 3],
+    save: |x| rows_3x4(x.transform().to_rows(), x.origin().to_array()),
+    load: |d| {
+        let (e, o) = split_3x4(d);
+        Transform::try_from_rows(e)
+            .map(|e| Pose::new(e, Point::from_array(o)))
+            .map_err(|e| refused("Pose", e))
+    },
+}
+
+record! {
+    "RigidMotion", RigidMotion<S: Frame>,
+    fields: [("base", name::<S>())],
+    data: "rows" as [[T; 4]; 3],
+    save: |x| rows_3x4(x.rotation().to_rows(), x.translation().to_array()),
+    load: |d| {
+        let (r, t) = split_3x4(d);
+        Rotation::try_from_rows(r)
+            .map(|r| RigidMotion::new(r, Column::from_array(t)))
+            .map_err(|e| refused("RigidMotion", e))
+    },
+}
+
+record! {
+    "AngularVelocity", AngularVelocity<E: Frame, R: Frame, S: Frame>,
+    fields: [("in", name::<E>()), ("of", name::<R>()), ("relative_to", name::<S>())],
+    data: "omega" as [T; 3],
+    save: |x| x.to_array(),
+    load: |d| Ok(AngularVelocity::from_array(d)),
+}
+
+record! {
+    "AngularAcceleration", AngularAcceleration<E: Frame, R: Frame, S: Frame>,
+    fields: [("in", name::<E>()), ("of", name::<R>()), ("relative_to", name::<S>())],
+    data: "omega_rate" as [T; 3],
+    save: |x| x.to_array(),
+    load: |d| Ok(AngularAcceleration::from_array(d)),
+}
+
+record! {
+    "Derivative", Derivative<A: Frame, W: Frame, N: Order>,
+    fields: [("base", name::<A>()), ("taken_in", name::<W>()), ("order", order::<N>())],
+    data: "components" as [T; 3],
+    save: |x| x.to_array(),
+    load: |d| Ok(Derivative::from_array(d)),
+}
+
+record! {
+    "TensorRate", TensorRate<A: Frame, B: Frame, N: Order>,
+    fields: [("upper", name::<A>()), ("lower", name::<B>()), ("order", order::<N>())],
+    data: "rows" as [[T; 3]; 3],
+    save: |x| x.to_rows(),
+    load: |d| Ok(TensorRate::from_rows(d)),
+}

@@ -1,0 +1,301 @@
+//! Saving and loading with checked frames (feature `serde`): every value
+//! type round trips bit for bit through JSON (serde_json with
+//! `float_roundtrip`) and a binary format (postcard); a record for other
+//! bases, a matrix that is not a rotation, parameters that are not unit or
+//! are in another order, and NaN are refused, each with its error.
+//!
+//! Run with `cargo test --features serde --test serde`.
+#![cfg(feature = "serde")]
+
+use core::fmt::Debug;
+
+use hassenpflug::kinematics::{AngularAcceleration, AngularVelocity, Order2, TensorRate, Velocity};
+use hassenpflug::pose::RigidMotion;
+use hassenpflug::{Column, EulerParameters, Point, Pose, Rotation, Row, Tensor, Transform};
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+
+hassenpflug::frame! {
+    pub Ned = "ned";
+    pub Frd = "frd";
+    pub Enu = "enu";
+}
+
+/// SplitMix64: reproducible numbers of every binade, including ones whose
+/// decimal form needs all 17 digits.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    fn uniform(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+
+    /// Any finite f64: random bits, redrawn while not finite.
+    fn any(&mut self) -> f64 {
+        loop {
+            let x = f64::from_bits(self.next());
+            if x.is_finite() {
+                return x;
+            }
+        }
+    }
+
+    fn column(&mut self) -> [f64; 3] {
+        [self.any(), self.any(), self.any()]
+    }
+
+    fn rotation(&mut self) -> Rotation<Ned> {
+        let q = EulerParameters::<Ned, Ned>::normalize([
+            self.uniform(),
+            self.uniform(),
+            self.uniform(),
+            self.uniform(),
+        ])
+        .unwrap();
+        Rotation::from_rows_unchecked(q.to_transform().to_rows())
+    }
+}
+
+/// The bits of a value, as its Debug text (which prints every digit and
+/// the sign of zero).
+fn bits<V: Debug>(v: &V) -> String {
+    format!("{v:?}")
+}
+
+/// JSON and postcard, there and back, bit for bit.
+fn round_trip<V: Serialize + DeserializeOwned + Debug + PartialEq>(v: V) {
+    let text = serde_json::to_string(&v).unwrap();
+    let back: V = serde_json::from_str(&text).unwrap();
+    assert_eq!(bits(&back), bits(&v), "JSON: {text}");
+    let bytes = postcard::to_stdvec(&v).unwrap();
+    let back: V = postcard::from_bytes(&bytes).unwrap();
+    assert_eq!(bits(&back), bits(&v), "postcard");
+}
+
+#[test]
+fn every_type_round_trips_bit_for_bit() {
+    let mut rng = Rng(0x5e5d_e5e5);
+    for _ in 0..2000 {
+        let r = rng.rotation();
+        let e: Transform<Ned, Frd> = Transform::from_rotation(r);
+        let q = EulerParameters::<Ned, Frd>::from_transform(e);
+        round_trip(Column::<Ned>::from_array(rng.column()));
+        round_trip(Row::<Ned>::from_array(rng.column()));
+        round_trip(Point::<Ned>::from_array(rng.column()));
+        round_trip(Tensor::<Ned, Frd>::from_rows([
+            rng.column(),
+            rng.column(),
+            rng.column(),
+        ]));
+        round_trip(e);
+        round_trip(r);
+        round_trip(q);
+        round_trip(Pose::new(e, Point::<Ned>::from_array(rng.column())));
+        round_trip(RigidMotion::new(r, Column::from_array(rng.column())));
+        round_trip(AngularVelocity::<Frd, Frd, Ned>::from_array(rng.column()));
+        round_trip(AngularAcceleration::<Ned, Frd, Ned>::from_array(
+            rng.column(),
+        ));
+        round_trip(Velocity::<Ned, Frd>::from_array(rng.column()));
+        round_trip(TensorRate::<Ned, Frd, Order2>::from_rows([
+            rng.column(),
+            rng.column(),
+            rng.column(),
+        ]));
+    }
+    // f32 too, and the signed zero and the subnormals.
+    round_trip(Column::<Ned, f32>::new(0.1, -0.0, f32::from_bits(1)));
+    round_trip(Column::<Ned>::new(-0.0, 5e-324, f64::MAX));
+    round_trip(Transform::<Ned, Frd, f32>::identity());
+}
+
+#[test]
+fn the_records_name_their_bases() {
+    let e = Transform::<Ned, Frd>::identity();
+    assert_eq!(
+        serde_json::to_string(&e).unwrap(),
+        r#"{"to":"ned","from":"frd","rows":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]}"#
+    );
+    let q = EulerParameters::<Ned, Frd>::identity();
+    assert_eq!(
+        serde_json::to_string(&q).unwrap(),
+        r#"{"to":"ned","from":"frd","order":"scalar-first","q":[1.0,0.0,0.0,0.0]}"#
+    );
+    let w = AngularVelocity::<Frd, Frd, Ned>::new(0.0, 0.0, 0.5);
+    assert_eq!(
+        serde_json::to_string(&w).unwrap(),
+        r#"{"in":"frd","of":"frd","relative_to":"ned","omega":[0.0,0.0,0.5]}"#
+    );
+    let v = Velocity::<Ned, Frd>::new(1.0, 2.0, 3.0);
+    assert_eq!(
+        serde_json::to_string(&v).unwrap(),
+        r#"{"base":"ned","taken_in":"frd","order":1,"components":[1.0,2.0,3.0]}"#
+    );
+    let x = Pose::<Ned, Frd>::new(e, Point::new(10.0, 0.0, -5.0));
+    assert_eq!(
+        serde_json::to_string(&x).unwrap(),
+        r#"{"to":"ned","from":"frd","rows":[[1.0,0.0,0.0,10.0],[0.0,1.0,0.0,0.0],[0.0,0.0,1.0,-5.0]]}"#
+    );
+    // The keys in any order, and spaces, as a person writes them.
+    let by_hand = r#"{ "rows": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "from": "frd", "to": "ned" }"#;
+    assert_eq!(
+        serde_json::from_str::<Transform<Ned, Frd>>(by_hand).unwrap(),
+        e
+    );
+}
+
+fn refused<V: DeserializeOwned + Debug>(json: &str) -> String {
+    serde_json::from_str::<V>(json).unwrap_err().to_string()
+}
+
+#[test]
+fn a_record_for_other_bases_is_refused_naming_both() {
+    let text = serde_json::to_string(&Transform::<Ned, Frd>::identity()).unwrap();
+    let e = refused::<Transform<Enu, Frd>>(&text);
+    assert!(
+        e.contains(r#"Transform: the record's "to" is "ned", this type's is "enu""#),
+        "{e}"
+    );
+    let e = refused::<Transform<Ned, Enu>>(&text);
+    assert!(
+        e.contains(r#""from" is "frd", this type's is "enu""#),
+        "{e}"
+    );
+    // A transformation's record is not a tensor's, nor a rotation's.
+    assert!(refused::<Tensor<Ned, Frd>>(&text).contains("unknown field"));
+    assert!(refused::<Rotation<Ned>>(&text).contains("unknown field"));
+    // Binary too: the names are in the bytes.
+    let bytes = postcard::to_stdvec(&Column::<Ned>::new(1.0, 2.0, 3.0)).unwrap();
+    let e = postcard::from_bytes::<Column<Enu>>(&bytes).unwrap_err();
+    assert!(matches!(e, postcard::Error::SerdeDeCustom), "{e:?}");
+    // A derivative of another order, and an angular velocity of other bases.
+    let v = serde_json::to_string(&Velocity::<Ned, Frd>::zero()).unwrap();
+    let e = refused::<hassenpflug::kinematics::Acceleration<Ned, Frd>>(&v);
+    assert!(
+        e.contains(r#"the record's "order" is 1, this type's is 2"#),
+        "{e}"
+    );
+    let w = serde_json::to_string(&AngularVelocity::<Frd, Frd, Ned>::zero()).unwrap();
+    let e = refused::<AngularVelocity<Frd, Frd, Enu>>(&w);
+    assert!(
+        e.contains(r#""relative_to" is "ned", this type's is "enu""#),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_matrix_that_is_not_a_rotation_is_refused_with_the_hint() {
+    // A rotation about ē_3 by 0.3 rad, written with four decimals.
+    let rounded =
+        r#"{"to":"ned","from":"frd","rows":[[0.9553,-0.2955,0],[0.2955,0.9553,0],[0,0,1]]}"#;
+    let e = refused::<Transform<Ned, Frd>>(rounded);
+    assert!(e.contains("rows not orthonormal"), "{e}");
+    assert!(e.contains("orthonormalize"), "{e}");
+    // The repair the message names gives a rotation within 10⁻⁴ of it.
+    let rows = [
+        [0.9553, -0.2955, 0.0],
+        [0.2955, 0.9553, 0.0],
+        [0.0, 0.0, 1.0],
+    ];
+    let repaired = Transform::<Ned, Frd>::orthonormalize(rows).unwrap();
+    assert!((repaired[(0, 1)] + 0.2955).abs() < 1e-4);
+    // A reflection, in a rotation's and in a pose's record.
+    let e = refused::<Rotation<Ned>>(r#"{"base":"ned","rotation":[[1,0,0],[0,1,0],[0,0,-1]]}"#);
+    assert!(e.contains("determinant -1"), "{e}");
+    let e = refused::<Pose<Ned, Frd>>(
+        r#"{"to":"ned","from":"frd","rows":[[2,0,0,1],[0,1,0,0],[0,0,1,0]]}"#,
+    );
+    assert!(e.starts_with("Pose: not a rotation matrix"), "{e}");
+}
+
+#[test]
+fn euler_parameters_not_unit_or_in_another_order_are_refused() {
+    // sguaba's example: [0.1, 0.2, 0.3, 0.4] would shrink a 1 m vector to 0.797 m.
+    let e = refused::<EulerParameters<Ned, Frd>>(
+        r#"{"to":"ned","from":"frd","order":"scalar-first","q":[0.1,0.2,0.3,0.4]}"#,
+    );
+    assert!(
+        e.contains("not Euler parameters: q0² + q̲·q̄ − 1 = -7e-1"),
+        "{e}"
+    );
+    assert!(e.contains("normalize"), "{e}");
+    // A scalar-last (JPL, ROS) record is refused by its order, not misread.
+    let e = refused::<EulerParameters<Ned, Frd>>(
+        r#"{"to":"ned","from":"frd","order":"scalar-last","q":[0.0,0.0,0.0,1.0]}"#,
+    );
+    assert!(
+        e.contains(r#""order" is "scalar-last", this type's is "scalar-first""#),
+        "{e}"
+    );
+    // And one with no order at all.
+    let e =
+        refused::<EulerParameters<Ned, Frd>>(r#"{"to":"ned","from":"frd","q":[1.0,0.0,0.0,0.0]}"#);
+    assert!(e.contains("missing field `order`"), "{e}");
+    // Parameters that are unit within the tolerance keep their bits.
+    let nearly = [1.0 + 8.0 * f64::EPSILON, 0.0, 0.0, 0.0];
+    let q = EulerParameters::<Ned, Frd>::from_array_unchecked(nearly);
+    let back: EulerParameters<Ned, Frd> =
+        serde_json::from_str(&serde_json::to_string(&q).unwrap()).unwrap();
+    assert_eq!(back.to_array(), nearly);
+}
+
+#[test]
+fn nan_is_neither_saved_nor_loaded() {
+    let nan = Column::<Ned>::new(1.0, f64::NAN, 0.0);
+    let e = serde_json::to_string(&nan).unwrap_err().to_string();
+    assert!(
+        e.contains("Column: a NaN or infinite element cannot be saved"),
+        "{e}"
+    );
+    assert!(postcard::to_stdvec(&nan).is_err());
+    assert!(serde_json::to_string(&Point::<Ned>::new(f64::INFINITY, 0.0, 0.0)).is_err());
+    // JSON's null is not a number.
+    assert!(refused::<Column<Ned>>(r#"{"base":"ned","column":[1,null,0]}"#).contains("null"));
+    // A binary record can hold a NaN: it is refused on loading.
+    let mut bytes = postcard::to_stdvec(&Column::<Ned>::new(1.0, 2.0, 3.0)).unwrap();
+    let two = 2.0f64.to_le_bytes();
+    let at = bytes.windows(8).position(|w| w == two).unwrap();
+    bytes[at..at + 8].copy_from_slice(&f64::NAN.to_le_bytes());
+    assert!(postcard::from_bytes::<Column<Ned>>(&bytes).is_err());
+    let mut bytes = postcard::to_stdvec(&Transform::<Ned, Frd>::identity()).unwrap();
+    let one = 1.0f64.to_le_bytes();
+    let at = bytes.windows(8).position(|w| w == one).unwrap();
+    bytes[at..at + 8].copy_from_slice(&f64::INFINITY.to_le_bytes());
+    assert!(postcard::from_bytes::<Transform<Ned, Frd>>(&bytes).is_err());
+}
+
+#[test]
+fn malformed_records_are_errors_not_panics() {
+    for text in [
+        "",
+        "{}",
+        "[]",
+        r#"{"to":"ned"}"#,
+        r#"{"to":"ned","from":"frd","rows":[[1,0,0],[0,1,0]]}"#,
+        r#"{"to":"ned","from":"frd","rows":[[1,0,0],[0,1,0],[0,0,1]],"to":"ned"}"#,
+        r#"{"to":1,"from":"frd","rows":[[1,0,0],[0,1,0],[0,0,1]]}"#,
+        r#"{"to":"ned","from":"frd","rows":[[1,0,0],[0,1,0],[0,0,1]],"extra":0}"#,
+        r#"["ned","frd",[[1,0,0],[0,1,0],[0,0,1]]]"#,
+    ] {
+        let result = serde_json::from_str::<Transform<Ned, Frd>>(text);
+        if text.starts_with("[\"") {
+            // A sequence in the record's order is the same record.
+            assert!(result.is_ok(), "{text}: {result:?}");
+        } else {
+            assert!(result.is_err(), "{text}");
+        }
+    }
+    for n in 0..40 {
+        let bytes: Vec<u8> = (0..n).map(|i| (i * 37 + 11) as u8).collect();
+        let _ = postcard::from_bytes::<Pose<Ned, Frd>>(&bytes);
+        let _ = postcard::from_bytes::<EulerParameters<Ned, Frd>>(&bytes);
+    }
+}
