@@ -164,6 +164,7 @@ extern crate std;
 
 pub mod attitude;
 pub mod batch;
+pub mod euler_angles;
 pub mod euler_parameters;
 pub mod frame;
 mod impls;

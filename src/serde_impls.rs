@@ -18,6 +18,7 @@
 //! | `AngularAcceleration<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "omega_rate": […]}` |
 //! | `Derivative<A, W, N>` | `{"base": "a", "taken_in": "w", "order": n, "components": […]}` |
 //! | `TensorRate<A, B, N>` | `{"upper": "a", "lower": "b", "order": n, "rows": […]}` |
+//! | `EulerAngles<S, R>` | `{"to": "s", "from": "r", "euler_angles": ["intrinsic z-y-x", [α, β, γ]]}` |
 //!
 //! What loading checks, and refuses with an error that says what and by
 //! how much:
@@ -480,4 +481,98 @@ record! {
     data: "rows" as [[T; 3]; 3],
     save: |x| x.to_rows(),
     load: |d| Ok(TensorRate::from_rows(d)),
+}
+
+/// A [`Sequence`](crate::euler_angles::Sequence) is its name,
+/// `"intrinsic z-y-x"`: read back by the same words.
+impl Serialize for crate::euler_angles::Sequence {
+    fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
+        serializer.collect_str(self)
+    }
+}
+
+impl<'de> Deserialize<'de> for crate::euler_angles::Sequence {
+    fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+        struct Name;
+        impl Visitor<'_> for Name {
+            type Value = crate::euler_angles::Sequence;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a sequence such as \"intrinsic z-y-x\"")
+            }
+            fn visit_str<E: de::Error>(self, text: &str) -> Result<Self::Value, E> {
+                crate::euler_angles::Sequence::ALL
+                    .into_iter()
+                    .find(|s| {
+                        let mut buffer = [0u8; 16];
+                        let mut w = Writer { buffer: &mut buffer, len: 0 };
+                        fmt::write(&mut w, format_args!("{s}")).is_ok() && w.text() == text
+                    })
+                    .ok_or_else(|| {
+                        E::custom(format_args!(
+                            "not a sequence: \"{text}\" (write \"intrinsic z-y-x\", \"extrinsic x-y-z\", …)"
+                        ))
+                    })
+            }
+        }
+        deserializer.deserialize_str(Name)
+    }
+}
+
+/// A sequence's name, written without allocating.
+struct Writer<'a> {
+    buffer: &'a mut [u8; 16],
+    len: usize,
+}
+
+impl Writer<'_> {
+    fn text(&self) -> &str {
+        core::str::from_utf8(&self.buffer[..self.len]).unwrap_or("")
+    }
+}
+
+impl fmt::Write for Writer<'_> {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        let end = self.len + s.len();
+        if end > self.buffer.len() {
+            return Err(fmt::Error);
+        }
+        self.buffer[self.len..end].copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
+    }
+}
+
+/// `{"to": "s", "from": "r", "euler_angles": ["intrinsic z-y-x", [α, β, γ]]}`.
+impl<S: Frame, R: Frame, T: Scalar + Serialize> Serialize
+    for crate::euler_angles::EulerAngles<S, R, T>
+{
+    fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
+        let angles = self.angles();
+        let fields = [("to", name::<S>()), ("from", name::<R>())];
+        let data = (self.sequence(), angles);
+        save(
+            serializer,
+            "EulerAngles",
+            &fields,
+            "euler_angles",
+            &data,
+            all_finite(&angles),
+        )
+    }
+}
+
+impl<'de, S: Frame, R: Frame, T: Scalar + Deserialize<'de>> Deserialize<'de>
+    for crate::euler_angles::EulerAngles<S, R, T>
+{
+    fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+        let fields = [("to", name::<S>()), ("from", name::<R>())];
+        let (sequence, angles): (crate::euler_angles::Sequence, [T; 3]) = load(
+            deserializer,
+            "EulerAngles",
+            &fields,
+            &["to", "from", "euler_angles"],
+        )?;
+        crate::euler_angles::EulerAngles::new(sequence, angles)
+            .map_err(|e| refused("EulerAngles", e))
+    }
 }

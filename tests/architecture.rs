@@ -13,7 +13,7 @@ fn layer_of_module(module: &str) -> Option<usize> {
         "kernel" => 0,
         "frame" | "scalar" | "notation" | "impls" => 1,
         "vector" | "tensor" | "transform" | "rotation" | "euler_parameters" | "kinematics"
-        | "batch" | "orthonormal" | "point" | "pose" => 2,
+        | "batch" | "orthonormal" | "point" | "pose" | "euler_angles" => 2,
         "product" => 3,
         "attitude" | "serde_impls" | "strategies" => 4,
         _ => return None,

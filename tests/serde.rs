@@ -9,6 +9,7 @@
 
 use core::fmt::Debug;
 
+use hassenpflug::euler_angles::{EulerAngles, Sequence};
 use hassenpflug::kinematics::{AngularAcceleration, AngularVelocity, Order2, TensorRate, Velocity};
 use hassenpflug::pose::RigidMotion;
 use hassenpflug::{Column, EulerParameters, Point, Pose, Rotation, Row, Tensor, Transform};
@@ -110,6 +111,8 @@ fn every_type_round_trips_bit_for_bit() {
             rng.column(),
             rng.column(),
         ]));
+        let sequence = Sequence::ALL[(rng.next() % 24) as usize];
+        round_trip(EulerAngles::<Ned, Frd>::from_transform(e, sequence));
     }
     // f32 too, and the signed zero and the subnormals.
     round_trip(Column::<Ned, f32>::new(0.1, -0.0, f32::from_bits(1)));
@@ -298,4 +301,20 @@ fn malformed_records_are_errors_not_panics() {
         let _ = postcard::from_bytes::<Pose<Ned, Frd>>(&bytes);
         let _ = postcard::from_bytes::<EulerParameters<Ned, Frd>>(&bytes);
     }
+}
+
+#[test]
+fn euler_angles_name_their_sequence() {
+    let a = EulerAngles::<Ned, Frd>::yaw_pitch_roll(0.5, 0.25, -0.125).unwrap();
+    let text = serde_json::to_string(&a).unwrap();
+    assert_eq!(
+        text,
+        r#"{"to":"ned","from":"frd","euler_angles":["intrinsic z-y-x",[0.5,0.25,-0.125]]}"#
+    );
+    let e = refused::<EulerAngles<Ned, Frd>>(&text.replace("intrinsic z-y-x", "intrinsic z-z-x"));
+    assert!(e.contains(r#"not a sequence: "intrinsic z-z-x""#), "{e}");
+    let e = refused::<EulerAngles<Enu, Frd>>(&text);
+    assert!(e.contains(r#""to" is "ned", this type's is "enu""#), "{e}");
+    let nan = r#"{"to":"ned","from":"frd","euler_angles":["intrinsic z-y-x",[0.5,null,0]]}"#;
+    assert!(serde_json::from_str::<EulerAngles<Ned, Frd>>(nan).is_err());
 }

@@ -18,6 +18,7 @@
 pub mod attitude;
 pub mod batch;
 pub mod eigen;
+pub mod euler;
 pub mod kinematics;
 pub mod matrix;
 pub mod orthonormal;

@@ -1237,11 +1237,82 @@ mod earth_time {
     }
 }
 
+/// `Sequence::new`, `EulerAngles::new` and the angles of a rotation: what
+/// is accepted and refused; for every rotation `try_from_rows` accepts,
+/// angles in their ranges that rebuild it within 4 ε + 40 η.
+pub fn euler_angles(data: &[u8]) {
+    use hassenpflug::euler_angles::{Axis, EulerAngles, EulerAnglesError, Order, Sequence};
+    let mut b = Bytes::new(data);
+    let axis = |x: u8| [Axis::E1, Axis::E2, Axis::E3][usize::from(x % 3)];
+    let axes = [axis(b.u8()), axis(b.u8()), axis(b.u8())];
+    let order = if b.u8() & 1 == 0 {
+        Order::Intrinsic
+    } else {
+        Order::Extrinsic
+    };
+    let sequence = match Sequence::new(axes, order) {
+        Ok(s) => {
+            assert!(axes[0] != axes[1] && axes[1] != axes[2]);
+            s
+        }
+        Err(EulerAnglesError::RepeatedAxis { position }) => {
+            assert_eq!(axes[position], axes[position + 1]);
+            assert!(position == 0 || axes[0] != axes[1]);
+            return;
+        }
+        Err(e) => panic!("Sequence::new: undocumented {e:?}"),
+    };
+    let angles = [b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>()];
+    match EulerAngles::<S, R>::new(sequence, angles) {
+        Ok(a) => {
+            assert!(all_finite(&angles));
+            let e = a.to_transform();
+            assert!(e.is_finite());
+            assert!(
+                e.orthonormality_error() <= 4.0 * f64::EPSILON,
+                "{a:?}: {e:?}"
+            );
+        }
+        Err(EulerAnglesError::NotFinite { index }) => {
+            assert_eq!(angles.iter().position(|v| !v.is_finite()), Some(index));
+        }
+        Err(e) => panic!("EulerAngles::new: undocumented {e:?}"),
+    }
+    let rows = b.rotation_rows();
+    if let Ok(e) = Transform::<S, R>::try_from_rows(rows) {
+        let a = EulerAngles::from_transform(e, sequence).angles();
+        let pi = core::f64::consts::PI;
+        let middle = if sequence.is_proper() {
+            (0.0..=pi).contains(&a[1])
+        } else {
+            a[1].abs() <= pi / 2.0
+        };
+        assert!(
+            middle && a[0].abs() <= pi && a[2].abs() <= pi,
+            "{sequence}: {a:?}"
+        );
+        let rebuilt = EulerAngles::<S, R>::new(sequence, a)
+            .unwrap()
+            .to_transform()
+            .to_rows();
+        let eta = e
+            .orthonormality_error()
+            .max(e.transpose().orthonormality_error());
+        let d = (0..9).fold(0.0f64, |m, n| {
+            m.max((rebuilt[n / 3][n % 3] - rows[n / 3][n % 3]).abs())
+        });
+        assert!(
+            d <= 4.0 * f64::EPSILON + 40.0 * eta,
+            "{sequence}: {d:e} with η {eta:e}"
+        );
+    }
+}
+
 /// A family's name and its check of one input.
 pub type Family = (&'static str, fn(&[u8]));
 
 /// Every family by name, for the corpus replay and the fuzz targets.
-pub const FAMILIES: [Family; 10] = [
+pub const FAMILIES: [Family; 11] = [
     ("rotation_matrix", rotation_matrix),
     ("euler_parameters", euler_parameters),
     ("normalize", normalize),
@@ -1252,4 +1323,5 @@ pub const FAMILIES: [Family; 10] = [
     ("pose", pose),
     ("site", site),
     ("earth_time", earth_time),
+    ("euler_angles", euler_angles),
 ];

@@ -1,0 +1,407 @@
+//! Euler angles, all 24 sequences (12 axis sequences × intrinsic and
+//! extrinsic):
+//!
+//! - a random rotation E, its angles, and the rotation rebuilt from them:
+//!   every element within 4 ε of E away from gimbal lock, within 8 ε at
+//!   and near it (the middle angle 10⁻⁸ rad and closer to its lock);
+//! - the angles in their documented ranges, and at lock exactly the third
+//!   angle 0;
+//! - the rotation of given angles against each sequence's product of
+//!   elementary rotations written out independently (and the aerospace
+//!   direction-cosine matrix in closed form), and SciPy's documented
+//!   example;
+//! - beside SciPy's `as_euler` (its algorithm re-implemented here, with its
+//!   gimbal-lock threshold of 10⁻⁷) on the same inputs.
+
+use core::f64::consts::{FRAC_PI_2, PI};
+
+use hassenpflug::euler_angles::{Axis, EulerAngles, EulerAnglesError, Order, Sequence};
+use hassenpflug::{EulerParameters, Transform};
+
+hassenpflug::frame! {
+    pub S = "s";
+    pub R = "r";
+}
+
+const EPS: f64 = f64::EPSILON;
+
+/// SplitMix64.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+
+    /// A random rotation, uniform enough, orthonormal to the last bits
+    /// (`orthonormalize`'s polar factor of E(q)): the f64 matrix nearest a
+    /// rotation that can be had, so that what is measured is the angles'
+    /// error, not the input's own distance from a rotation.
+    fn transform(&mut self) -> Transform<S, R> {
+        let q = [0; 4].map(|_| self.uniform(-1.0, 1.0));
+        let e = EulerParameters::<S, R>::normalize(q)
+            .unwrap()
+            .to_transform();
+        Transform::orthonormalize(e.to_rows()).unwrap()
+    }
+}
+
+fn max_diff(a: Transform<S, R>, b: Transform<S, R>) -> f64 {
+    let (a, b) = (a.to_rows(), b.to_rows());
+    (0..9).fold(0.0, |m, n| m.max((a[n / 3][n % 3] - b[n / 3][n % 3]).abs()))
+}
+
+/// The lock value of the middle angle: 0 and π for a proper sequence,
+/// ±π/2 for a Tait–Bryan one.
+fn locks(sequence: Sequence) -> [f64; 2] {
+    if sequence.is_proper() {
+        [0.0, PI]
+    } else {
+        [-FRAC_PI_2, FRAC_PI_2]
+    }
+}
+
+fn in_range(sequence: Sequence, a: [f64; 3]) -> bool {
+    let middle = if sequence.is_proper() {
+        (0.0..=PI).contains(&a[1])
+    } else {
+        (-FRAC_PI_2..=FRAC_PI_2).contains(&a[1])
+    };
+    middle && (-PI..=PI).contains(&a[0]) && (-PI..=PI).contains(&a[2])
+}
+
+#[test]
+fn twenty_four_sequences_rebuild_the_rotation() {
+    assert_eq!(Sequence::ALL.len(), 24);
+    let mut rng = Rng(0xe01e_7a11);
+    let mut worst_away = 0.0f64;
+    let mut worst_near = 0.0f64;
+    for sequence in Sequence::ALL {
+        // Away from lock: random rotations.
+        for _ in 0..20_000 {
+            let e = rng.transform();
+            let angles = EulerAngles::from_transform(e, sequence);
+            let a = angles.angles();
+            assert!(in_range(sequence, a), "{sequence}: {a:?}");
+            let rebuilt = angles.to_transform();
+            let d = max_diff(rebuilt, e) / EPS;
+            let [l0, l1] = locks(sequence);
+            let distance = (a[1] - l0).abs().min((a[1] - l1).abs());
+            if distance > 1e-6 {
+                worst_away = worst_away.max(d);
+                assert!(d <= 4.0, "{sequence}: {d} ε at {a:?}");
+            }
+        }
+        // At and near lock: the middle angle at its lock and 10⁻⁸ … 10⁻¹⁶
+        // from it, the others random.
+        for lock in locks(sequence) {
+            for offset in [0.0, 1e-8, -1e-8, 1e-10, 1e-12, -1e-14, 1e-16, 3e-300] {
+                for _ in 0..500 {
+                    let middle = lock + offset;
+                    let given = [rng.uniform(-PI, PI), middle, rng.uniform(-PI, PI)];
+                    let e = EulerAngles::<S, R>::new(sequence, given)
+                        .unwrap()
+                        .to_transform();
+                    let angles = EulerAngles::from_transform(e, sequence);
+                    assert!(
+                        in_range(sequence, angles.angles()),
+                        "{sequence}: {:?}",
+                        angles.angles()
+                    );
+                    let d = max_diff(angles.to_transform(), e) / EPS;
+                    worst_near = worst_near.max(d);
+                    assert!(d <= 8.0, "{sequence} at {middle}: {d} ε");
+                }
+            }
+        }
+    }
+    println!("rebuilt from the angles: {worst_away:.2} ε away from lock, {worst_near:.2} ε at and near it");
+}
+
+/// At lock exactly the third angle, as the sequence names it, is 0.
+#[test]
+fn at_gimbal_lock_the_third_angle_is_zero() {
+    for sequence in Sequence::ALL {
+        for lock in locks(sequence) {
+            for first in [-3.0, -1.0, 0.25, 2.0] {
+                let e = EulerAngles::<S, R>::new(sequence, [first, lock, 0.0])
+                    .unwrap()
+                    .to_transform();
+                let q = EulerParameters::from_transform(e);
+                // Exactly at lock only if the parameters say so: build them
+                // as the product of the three half-angle turns instead.
+                let a = EulerAngles::from_euler_parameters(q, sequence).angles();
+                let d = max_diff(
+                    EulerAngles::<S, R>::new(sequence, a)
+                        .unwrap()
+                        .to_transform(),
+                    e,
+                );
+                assert!(d <= 8.0 * EPS, "{sequence}: {d}");
+                if (a[1] - lock).abs() == 0.0 {
+                    assert_eq!(a[2], 0.0, "{sequence} at lock: {a:?}");
+                }
+            }
+        }
+    }
+    // The identity is at lock for every proper sequence: all three 0.
+    for sequence in Sequence::ALL.into_iter().filter(|s| s.is_proper()) {
+        let a = EulerAngles::from_transform(Transform::<S, R>::identity(), sequence).angles();
+        assert_eq!(a.map(f64::abs), [0.0; 3], "{sequence}");
+    }
+    // Yaw–pitch–roll at pitch 90°: roll 0, yaw the whole turn (ψ − φ).
+    let e = EulerAngles::<S, R>::yaw_pitch_roll(0.7, FRAC_PI_2, 0.2)
+        .unwrap()
+        .to_transform();
+    let [yaw, pitch, roll] = EulerAngles::from_transform(e, Sequence::YAW_PITCH_ROLL).angles();
+    assert!((pitch - FRAC_PI_2).abs() < 1e-7, "{pitch}");
+    let rebuilt = EulerAngles::<S, R>::yaw_pitch_roll(yaw, pitch, roll)
+        .unwrap()
+        .to_transform();
+    assert!(max_diff(rebuilt, e) <= 8.0 * EPS);
+}
+
+/// R_k(α) written out, and each sequence's product of them in its order:
+/// an independent statement of the module's equations.
+fn elementary(axis: usize, angle: f64) -> [[f64; 3]; 3] {
+    let (s, c) = angle.sin_cos();
+    match axis {
+        0 => [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]],
+        1 => [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
+        _ => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+    }
+}
+
+fn mul(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    core::array::from_fn(|i| core::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+#[test]
+fn the_rotation_of_given_angles_is_the_product_of_the_turns() {
+    let mut rng = Rng(0x00dd_ba11);
+    for sequence in Sequence::ALL {
+        let axes = sequence.axes().map(|a| match a {
+            Axis::E1 => 0,
+            Axis::E2 => 1,
+            Axis::E3 => 2,
+        });
+        for _ in 0..2000 {
+            let a = [
+                rng.uniform(-PI, PI),
+                rng.uniform(-PI, PI),
+                rng.uniform(-PI, PI),
+            ];
+            let [r1, r2, r3] = [0, 1, 2].map(|n| elementary(axes[n], a[n]));
+            let expected = match sequence.order() {
+                Order::Intrinsic => mul(mul(r1, r2), r3),
+                Order::Extrinsic => mul(mul(r3, r2), r1),
+            };
+            let got = EulerAngles::<S, R>::new(sequence, a)
+                .unwrap()
+                .to_transform();
+            let d = max_diff(got, Transform::from_rows_unchecked(expected));
+            assert!(d <= 4.0 * EPS, "{sequence}: {d}");
+        }
+    }
+    // The aerospace direction-cosine matrix C^n_b in closed form (e.g.
+    // Stevens and Lewis, "Aircraft Control and Simulation", eq. 1.3-20).
+    for _ in 0..2000 {
+        let (psi, theta, phi) = (
+            rng.uniform(-PI, PI),
+            rng.uniform(-1.5, 1.5),
+            rng.uniform(-PI, PI),
+        );
+        let (sps, cps) = psi.sin_cos();
+        let (sth, cth) = theta.sin_cos();
+        let (sph, cph) = phi.sin_cos();
+        let dcm = [
+            [
+                cth * cps,
+                sph * sth * cps - cph * sps,
+                cph * sth * cps + sph * sps,
+            ],
+            [
+                cth * sps,
+                sph * sth * sps + cph * cps,
+                cph * sth * sps - sph * cps,
+            ],
+            [-sth, sph * cth, cph * cth],
+        ];
+        let got = EulerAngles::<S, R>::yaw_pitch_roll(psi, theta, phi)
+            .unwrap()
+            .to_transform();
+        assert!(max_diff(got, Transform::from_rows_unchecked(dcm)) <= 4.0 * EPS);
+    }
+}
+
+/// SciPy 1.17.1 on the example of its documentation,
+/// `Rotation.from_euler('zyx', [90, 45, 30], degrees=True).as_quat()`
+/// (lower case is extrinsic there; scalar last): printed by SciPy as
+/// `[0.43045933 0.09229596 0.70105738 0.56098553]`, and to 17 digits below.
+#[test]
+fn scipy_from_euler_example() {
+    let sequence = Sequence::new([Axis::E3, Axis::E2, Axis::E1], Order::Extrinsic).unwrap();
+    let angles = [90f64, 45.0, 30.0].map(f64::to_radians);
+    let q = EulerAngles::<S, R>::new(sequence, angles)
+        .unwrap()
+        .to_euler_parameters()
+        .to_array();
+    let [x, y, z, w] = SCIPY_ZYX_90_45_30;
+    let expected = [w, x, y, z];
+    let sign = q[0].signum();
+    for (got, want) in q.iter().zip(expected) {
+        assert!((sign * got - want).abs() <= 2.0 * EPS, "{q:?}");
+    }
+    let back = EulerAngles::from_euler_parameters(
+        EulerParameters::<S, R>::try_from_array(q).unwrap(),
+        sequence,
+    );
+    for (got, want) in back.angles().iter().zip(angles) {
+        assert!((got - want).abs() <= 4.0 * EPS, "{:?}", back.angles());
+    }
+}
+
+/// The sequence SciPy names `name` (upper case intrinsic, lower extrinsic).
+fn scipy_sequence(name: &str) -> Sequence {
+    let axis = |c: char| match c.to_ascii_lowercase() {
+        'x' => Axis::E1,
+        'y' => Axis::E2,
+        _ => Axis::E3,
+    };
+    let c: Vec<char> = name.chars().collect();
+    let order = if c[0].is_ascii_uppercase() {
+        Order::Intrinsic
+    } else {
+        Order::Extrinsic
+    };
+    Sequence::new([axis(c[0]), axis(c[1]), axis(c[2])], order).unwrap()
+}
+
+/// Beside SciPy 1.17.1's `as_euler` on the same Euler parameters
+/// (`tests/data/scipy_as_euler.txt`: 40 random and 40 near-lock rotations
+/// per sequence, SciPy's angles to 17 digits): both sets of angles
+/// rebuilt by `to_transform` and compared with E(q). SciPy sets the third
+/// angle to 0 within 10⁻⁷ of lock, which costs it up to 10⁻⁷ there.
+#[test]
+fn beside_scipy_as_euler_on_the_same_inputs() {
+    let text = include_str!("data/scipy_as_euler.txt");
+    let (mut ours, mut theirs, mut count) = ([0.0f64; 2], [0.0f64; 2], [0usize; 2]);
+    for (n, line) in text.lines().filter(|l| !l.starts_with('#')).enumerate() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        let sequence = scipy_sequence(f[0]);
+        let x: Vec<f64> = f[1..].iter().map(|v| v.parse().unwrap()).collect();
+        let q = EulerParameters::<S, R>::try_from_array([x[0], x[1], x[2], x[3]]).unwrap();
+        let e = q.to_transform();
+        let scipy = EulerAngles::<S, R>::new(sequence, [x[4], x[5], x[6]]).unwrap();
+        // The second 40 of each sequence's 80 are the near-lock ones.
+        let k = usize::from(n % 80 >= 40);
+        count[k] += 1;
+        for mine in [
+            EulerAngles::from_euler_parameters(q, sequence),
+            EulerAngles::from_transform(e, sequence),
+        ] {
+            assert!(
+                in_range(sequence, mine.angles()),
+                "{sequence}: {:?}",
+                mine.angles()
+            );
+            ours[k] = ours[k].max(max_diff(mine.to_transform(), e) / EPS);
+        }
+        theirs[k] = theirs[k].max(max_diff(scipy.to_transform(), e) / EPS);
+    }
+    assert_eq!(count, [960, 960]);
+    println!(
+        "beside SciPy, rebuilt rotation's worst element error against E(q): random {:.2} ε (SciPy {:.2} ε); \
+         10⁻¹²–10⁻⁸ rad from lock {:.2} ε (SciPy {:.3e} ε)",
+        ours[0], theirs[0], ours[1], theirs[1]
+    );
+    assert!(ours[1] <= 8.0 && ours[1] < theirs[1], "{ours:?} {theirs:?}");
+    assert!(ours[0] <= theirs[0] + 0.5, "{ours:?} {theirs:?}");
+}
+
+#[test]
+fn bad_input_is_refused() {
+    assert_eq!(
+        Sequence::new([Axis::E1, Axis::E1, Axis::E2], Order::Intrinsic),
+        Err(EulerAnglesError::RepeatedAxis { position: 0 })
+    );
+    assert_eq!(
+        Sequence::new([Axis::E1, Axis::E2, Axis::E2], Order::Extrinsic),
+        Err(EulerAnglesError::RepeatedAxis { position: 1 })
+    );
+    assert_eq!(
+        EulerAngles::<S, R>::new(Sequence::YAW_PITCH_ROLL, [0.0, f64::NAN, 0.0]),
+        Err(EulerAnglesError::NotFinite { index: 1 })
+    );
+    assert_eq!(
+        EulerAngles::<S, R>::yaw_pitch_roll(f64::INFINITY, 0.0, 0.0),
+        Err(EulerAnglesError::NotFinite { index: 0 })
+    );
+    assert!(EulerAnglesError::NotFinite { index: 2 }
+        .to_string()
+        .contains("angle 2"));
+    let text = format!(
+        "{:?}",
+        EulerAngles::<S, R>::yaw_pitch_roll(0.1, 0.2, 0.3).unwrap()
+    );
+    assert!(
+        text.starts_with("EulerAngles<S, R>(intrinsic z-y-x, [0.1, 0.2, 0.3])"),
+        "{text}"
+    );
+}
+
+/// SciPy 1.17.1, `from_euler('zyx', [90, 45, 30], degrees=True).as_quat()`.
+const SCIPY_ZYX_90_45_30: [f64; 4] = [
+    0.43045933457687935,
+    0.09229595564125731,
+    0.7010573846499778,
+    0.560985526796931,
+];
+
+/// Matrices that are rotations only to within their own η (E(q) of
+/// parameters normalised in f64, η up to about 3 ε): the angles reproduce
+/// them within 4 ε + 40 η, since near lock the elements the angles are
+/// read from carry η to the others (up to η/|cos β| ≤ 20 η for each of
+/// the first and third angles).
+#[test]
+fn matrices_a_few_eps_from_orthonormal() {
+    let mut rng = Rng(0x00e7_a5e5);
+    let mut worst = 0.0f64;
+    for sequence in Sequence::ALL {
+        for n in 0..20_000 {
+            let q = [0; 4].map(|_| rng.uniform(-1.0, 1.0));
+            let e = if n % 2 == 0 {
+                EulerParameters::<S, R>::normalize(q)
+                    .unwrap()
+                    .to_transform()
+            } else {
+                // Near lock: 10⁻¹ … 10⁻⁹ from it.
+                let lock = locks(sequence)[n % 4 / 2];
+                let offset =
+                    10f64.powf(rng.uniform(-9.0, -1.0)) * if lock > 0.0 { -1.0 } else { 1.0 };
+                let given = [rng.uniform(-PI, PI), lock + offset, rng.uniform(-PI, PI)];
+                let exact = EulerAngles::<S, R>::new(sequence, given)
+                    .unwrap()
+                    .to_euler_parameters();
+                EulerParameters::<S, R>::normalize(exact.to_array())
+                    .unwrap()
+                    .to_transform()
+            };
+            let eta = e
+                .orthonormality_error()
+                .max(e.transpose().orthonormality_error());
+            let d = max_diff(EulerAngles::from_transform(e, sequence).to_transform(), e);
+            worst = worst.max((d - 4.0 * EPS) / eta.max(EPS));
+        }
+    }
+    println!("a few ε from orthonormal: error − 4 ε ≤ {worst:.2} η");
+    assert!(worst <= 40.0, "{worst} η");
+}
