@@ -18,7 +18,7 @@ mdbook build docs
 # The features docs.rs documents (`[package.metadata.docs.rs]`).
 RUSTDOCFLAGS="-D warnings --html-in-header $root/docs/rustdoc-header.html" \
   cargo doc --workspace --no-deps \
-  --features hassenpflug/serde,hassenpflug/proptest,hassenpflug-frames/serde
+  --features hassenpflug/serde,hassenpflug/proptest,hassenpflug/mint,hassenpflug/nalgebra,hassenpflug/glam,hassenpflug-frames/serde
 target_dir="${CARGO_TARGET_DIR:-$root/target}"
 mkdir -p "$target_dir/doc/katex"
 cp -r docs/src/katex/. "$target_dir/doc/katex/"

@@ -168,6 +168,8 @@ pub mod euler_angles;
 pub mod euler_parameters;
 pub mod frame;
 mod impls;
+#[cfg(any(feature = "mint", feature = "nalgebra", feature = "glam"))]
+pub mod interop;
 #[cfg(feature = "internals")]
 #[doc(hidden)]
 pub mod kernel;

@@ -15,7 +15,7 @@ fn layer_of_module(module: &str) -> Option<usize> {
         "vector" | "tensor" | "transform" | "rotation" | "euler_parameters" | "kinematics"
         | "batch" | "orthonormal" | "point" | "pose" | "euler_angles" => 2,
         "product" => 3,
-        "attitude" | "serde_impls" | "strategies" => 4,
+        "attitude" | "serde_impls" | "strategies" | "interop" => 4,
         _ => return None,
     })
 }
