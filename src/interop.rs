@@ -13,8 +13,8 @@
 //!   `Transform::try_from_rows(m.into())` of a nalgebra matrix would read
 //!   its transpose. Only the conversions here are offered for matrices.
 //! - **Rotations are checked where the source does not guarantee one**: a
-//!   general matrix by [`Transform::try_from_rows`] (`TryFrom`), Euler
-//!   parameters by [`EulerParameters::try_from_array`] even from a peer's
+//!   general matrix by [`Transform::try_from_rows`](crate::Transform::try_from_rows) (`TryFrom`), Euler
+//!   parameters by [`EulerParameters::try_from_array`](crate::EulerParameters::try_from_array) even from a peer's
 //!   unit quaternion (which can be built unchecked), a pose's matrix too.
 //! - **Quaternions**: every peer here uses Hamilton's product with the
 //!   vector part i, j, k; they store it differently (nalgebra
@@ -25,7 +25,7 @@
 //! | this crate | mint | nalgebra | glam (f64, f32) |
 //! |---|---|---|---|
 //! | `Column<A>` | `Vector3` | `Vector3` | `DVec3`, `Vec3` |
-//! | `Point<A>` | `Point3` | `Point3` | (a `DVec3`: [`Point::from_column`] of the column) |
+//! | `Point<A>` | `Point3` | `Point3` | (a `DVec3`: [`Point::from_column`](crate::Point::from_column) of the column) |
 //! | `Tensor<A, B>` | `RowMatrix3`, `ColumnMatrix3` | `Matrix3` | `DMat3`, `Mat3` |
 //! | `Transform<S, R>` (checked) | `RowMatrix3`, `ColumnMatrix3` | `Matrix3`, `Rotation3` | `DMat3`, `Mat3` |
 //! | `EulerParameters<S, R>` (checked) | `Quaternion` | `UnitQuaternion` | `DQuat`, `Quat` |
