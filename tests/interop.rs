@@ -237,3 +237,17 @@ fn what_is_not_a_rotation_is_refused() {
         Err(PoseError::NotFinite { row: 1, column: 3 })
     );
 }
+
+#[path = "common/interop_check.rs"]
+mod interop_check;
+
+/// Every `TryFrom` against the checked constructor on random bytes (the
+/// fuzz target `interop` runs the same check).
+#[test]
+fn every_conversion_accepts_what_the_checked_constructor_accepts() {
+    let mut rng = Rng(0x1e7e_0c0d);
+    for len in 0..20_000usize {
+        let bytes: Vec<u8> = (0..len % 140).map(|_| (rng.next() >> 56) as u8).collect();
+        interop_check::check(&bytes);
+    }
+}
