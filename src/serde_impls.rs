@@ -18,6 +18,8 @@
 //! | `AngularAcceleration<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "omega_rate": […]}` |
 //! | `Derivative<A, W, N>` | `{"base": "a", "taken_in": "w", "order": n, "components": […]}` |
 //! | `TensorRate<A, B, N>` | `{"upper": "a", "lower": "b", "order": n, "rows": […]}` |
+//! | `EulerParametersRate<S, R>` | `{"to": "s", "from": "r", "order": "scalar-first", "q_rate": [q̇0, …]}` |
+//! | `AxisAngleMotion<S, R>` | `{"to": "s", "from": "r", "axis_angle_rates": [[a₁, a₂, a₃], ϑ, [ȧ₁, ȧ₂, ȧ₃], ϑ̇]}` |
 //! | `EulerAngles<S, R>` | `{"to": "s", "from": "r", "euler_angles": ["intrinsic z-y-x", [α, β, γ]]}` |
 //!
 //! What loading checks, and refuses with an error that says what and by
@@ -65,10 +67,13 @@ use serde::de::{self, DeserializeSeed, Deserializer, MapAccess, SeqAccess, Visit
 use serde::ser::{self, SerializeStruct, Serializer};
 use serde::{Deserialize, Serialize};
 
+use crate::kernel::scalar::lit;
+
 use crate::kinematics::{AngularAcceleration, AngularVelocity, Derivative, Order, TensorRate};
 use crate::pose::RigidMotion;
 use crate::{
-    Column, EulerParameters, Frame, Point, Pose, Rotation, Row, Scalar, Tensor, Transform,
+    Column, EulerParameters, EulerParametersRate, Frame, Point, Pose, Rotation, Row, Scalar,
+    Tensor, Transform,
 };
 
 /// A record's fixed fields: each key with the value the target type
@@ -481,6 +486,77 @@ record! {
     data: "rows" as [[T; 3]; 3],
     save: |x| x.to_rows(),
     load: |d| Ok(TensorRate::from_rows(d)),
+}
+
+record! {
+    "EulerParametersRate", EulerParametersRate<S: Frame, R: Frame>,
+    fields: [("to", name::<S>()), ("from", name::<R>()), ("order", Expected::Name("scalar-first"))],
+    data: "q_rate" as [T; 4],
+    save: |x| x.to_array(),
+    load: |d| Ok(EulerParametersRate::from_array(d)),
+}
+
+/// `{"to": "s", "from": "r", "axis_angle_rates": [[a₁, a₂, a₃], ϑ, [ȧ₁, ȧ₂, ȧ₃], ϑ̇]}`,
+/// checked by [`AxisAngleMotion::new`](crate::kinematics::AxisAngleMotion::new).
+impl<S: Frame, R: Frame, T: Scalar + Serialize> Serialize
+    for crate::kinematics::AxisAngleMotion<S, R, T>
+{
+    fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
+        let (axis, angle) = (self.axis().to_array(), self.angle());
+        let (rate, angle_rate) = (self.axis_rate().to_array(), self.angle_rate());
+        let finite =
+            all_finite(&axis) && all_finite(&rate) && angle.is_finite() && angle_rate.is_finite();
+        let fields = [("to", name::<S>()), ("from", name::<R>())];
+        let data = (axis, angle, rate, angle_rate);
+        save(
+            serializer,
+            "AxisAngleMotion",
+            &fields,
+            "axis_angle_rates",
+            &data,
+            finite,
+        )
+    }
+}
+
+impl<'de, S: Frame, R: Frame, T: Scalar + Deserialize<'de>> Deserialize<'de>
+    for crate::kinematics::AxisAngleMotion<S, R, T>
+{
+    fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+        let fields = [("to", name::<S>()), ("from", name::<R>())];
+        let (axis, angle, rate, angle_rate): ([T; 3], T, [T; 3], T) = load(
+            deserializer,
+            "AxisAngleMotion",
+            &fields,
+            &["to", "from", "axis_angle_rates"],
+        )?;
+        let checked = crate::kinematics::AxisAngleMotion::<S, R, T>::new(
+            Column::from_array(axis),
+            angle,
+            Derivative::from_array(rate),
+            angle_rate,
+        )
+        .map_err(|e| refused("AxisAngleMotion", e))?;
+        // `new` normalises ā and takes ȧ's part along it off; a record it
+        // changes by no more than rounding (one this crate saved) keeps
+        // its bits.
+        let tolerance = T::epsilon() * lit(4.0);
+        let near = |a: [T; 3], b: [T; 3]| {
+            (0..3).all(|i| (a[i] - b[i]).abs() <= tolerance * (T::one() + b[i].abs()))
+        };
+        if near(checked.axis().to_array(), axis) && near(checked.axis_rate().to_array(), rate) {
+            Ok(crate::kinematics::AxisAngleMotion::from_data(
+                crate::kernel::kinematics::AxisAngleState {
+                    axis,
+                    angle,
+                    axis_rate: rate,
+                    angle_rate,
+                },
+            ))
+        } else {
+            Ok(checked)
+        }
+    }
 }
 
 /// A [`Sequence`](crate::euler_angles::Sequence) is its name,

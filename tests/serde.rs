@@ -10,9 +10,13 @@
 use core::fmt::Debug;
 
 use hassenpflug::euler_angles::{EulerAngles, Sequence};
-use hassenpflug::kinematics::{AngularAcceleration, AngularVelocity, Order2, TensorRate, Velocity};
+use hassenpflug::kinematics::{
+    AngularAcceleration, AngularVelocity, AxisAngleMotion, Order2, TensorRate, Velocity,
+};
 use hassenpflug::pose::RigidMotion;
-use hassenpflug::{Column, EulerParameters, Point, Pose, Rotation, Row, Tensor, Transform};
+use hassenpflug::{
+    Column, EulerParameters, EulerParametersRate, Point, Pose, Rotation, Row, Tensor, Transform,
+};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 
@@ -111,6 +115,20 @@ fn every_type_round_trips_bit_for_bit() {
             rng.column(),
             rng.column(),
         ]));
+        round_trip(EulerParametersRate::<Ned, Frd>::from_array([
+            rng.any(),
+            rng.any(),
+            rng.any(),
+            rng.any(),
+        ]));
+        let axis = Column::<Ned>::new(rng.uniform(), rng.uniform(), 0.5);
+        let motion = AxisAngleMotion::<Ned, Frd>::new(
+            axis,
+            rng.uniform() * 3.0,
+            Velocity::new(rng.uniform(), rng.uniform(), rng.uniform()),
+            rng.uniform(),
+        );
+        round_trip(motion.unwrap());
         let sequence = Sequence::ALL[(rng.next() % 24) as usize];
         round_trip(EulerAngles::<Ned, Frd>::from_transform(e, sequence));
     }
