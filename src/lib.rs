@@ -190,6 +190,7 @@ pub mod strategies;
 pub mod tensor;
 pub mod transform;
 pub mod vector;
+pub mod wahba;
 
 pub use euler_parameters::{EulerParameters, EulerParametersError, EulerParametersRate};
 pub use frame::Frame;

@@ -14,6 +14,7 @@ fn layer_of_module(module: &str) -> Option<usize> {
         "frame" | "scalar" | "notation" | "impls" => 1,
         "vector" | "tensor" | "transform" | "rotation" | "euler_parameters" | "kinematics"
         | "batch" | "orthonormal" | "point" | "pose" | "euler_angles" => 2,
+        "wahba" => 4,
         "product" => 3,
         "attitude" | "serde_impls" | "strategies" | "interop" => 4,
         _ => return None,

@@ -27,3 +27,4 @@ pub mod quaternion;
 pub mod rotation;
 pub mod scalar;
 pub mod vector;
+pub mod wahba;

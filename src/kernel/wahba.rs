@@ -1,0 +1,326 @@
+//! Wahba's problem on plain arrays: the rotation E that minimises
+//! ½ Σ wᵢ |r̄ᵢ − E b̄ᵢ|², equivalently maximises tr(Eᵀ B) with the attitude
+//! profile matrix B = Σ wᵢ r̄ᵢ b̄ᵢᵀ; its solvers, the covariance of its
+//! error, and the shortest rotation between two directions.
+
+use super::matrix::{self, M3};
+use super::quaternion::{self, Q4};
+use super::scalar::{lit, Scalar};
+use super::vector::{self, V3};
+
+/// B += w r̄ b̄ᵀ: one observation's term of the attitude profile matrix
+/// B = Σ wᵢ r̄ᵢ b̄ᵢᵀ, by columns.
+pub fn add_to_profile<T: Scalar>(b: &mut M3<T>, r: &V3<T>, m: &V3<T>, w: T) {
+    for (j, column) in b.iter_mut().enumerate() {
+        for (i, x) in column.iter_mut().enumerate() {
+            *x = *x + w * r[i] * m[j];
+        }
+    }
+}
+
+/// F += w (I − b̄ b̄ᵀ): one observation's term of the Fisher information of
+/// the small-angle attitude error in base b, when w = 1/σ² (Shuster 1990).
+pub fn add_to_information<T: Scalar>(f: &mut M3<T>, m: &V3<T>, w: T) {
+    for (j, column) in f.iter_mut().enumerate() {
+        for (i, x) in column.iter_mut().enumerate() {
+            let delta = if i == j { T::one() } else { T::zero() };
+            *x = *x + w * (delta - m[i] * m[j]);
+        }
+    }
+}
+
+/// Davenport's K of B (the same form as `orthonormal::maximum_trace_rotation`):
+/// q̲ K q = tr(E(q)ᵀ B).
+fn davenport<T: Scalar>(b: &M3<T>) -> [[T; 4]; 4] {
+    let e = |i: usize, j: usize| b[j][i];
+    let t = e(0, 0) + e(1, 1) + e(2, 2);
+    let a = [e(1, 2) - e(2, 1), e(2, 0) - e(0, 2), e(0, 1) - e(1, 0)];
+    core::array::from_fn(|i| {
+        core::array::from_fn(|j| match (i, j) {
+            (0, 0) => t,
+            (0, j) => -a[j - 1],
+            (i, 0) => -a[i - 1],
+            (i, j) => {
+                let s = e(i - 1, j - 1) + e(j - 1, i - 1);
+                if i == j {
+                    s - t
+                } else {
+                    s
+                }
+            }
+        })
+    })
+}
+
+/// Davenport's q-method: the unit eigenvector of K's largest eigenvalue,
+/// with the gap to the next (0 when the optimum is not unique).
+#[must_use]
+pub fn q_method<T: Scalar>(b: &M3<T>) -> (Q4<T>, T) {
+    let (values, vectors) = super::eigen::symmetric_eigen(&davenport(b));
+    let mut order = [0, 1, 2, 3];
+    order.sort_by(|&x, &y| {
+        values[y]
+            .partial_cmp(&values[x])
+            .unwrap_or(core::cmp::Ordering::Equal)
+    });
+    let q = vectors[order[0]];
+    let n = quaternion::dot4(&q, &q).sqrt();
+    (q.map(|x| x / n), values[order[0]] - values[order[1]])
+}
+
+/// QUEST (Shuster and Oh, "Three-axis attitude determination from vector
+/// observations", J. Guidance 4(1), 1981): λ_max by Newton's method on
+/// K's characteristic polynomial from λ = Σ wᵢ, then the Gibbs vector
+/// ȳ = [(λ + σ) I − S]⁻¹ z̄ and q = (1, ȳ)/√(1 + ȳ²). Near 180°, where
+/// ȳ grows without bound, the method of sequential rotations: the problem
+/// is solved for the references turned by π about ē_1, ē_2 or ē_3 (the
+/// one that keeps q0 largest) and the turn taken back off.
+#[must_use]
+pub fn quest<T: Scalar>(b: &M3<T>, weight_sum: T) -> Q4<T> {
+    // Turning every reference by π about ē_k is B ↦ R_k(π) B: each of the
+    // candidates, and the plain one, solved; the best conditioned kept.
+    let mut best: Option<(T, Q4<T>)> = None;
+    for k in 0..4 {
+        let turned = if k == 0 {
+            *b
+        } else {
+            let mut m = *b;
+            for column in m.iter_mut() {
+                for (i, x) in column.iter_mut().enumerate() {
+                    if i != k - 1 {
+                        *x = -*x;
+                    }
+                }
+            }
+            m
+        };
+        let (q, conditioning) = quest_unrotated(&turned, weight_sum);
+        // Undo: the solution for R_k(π)B is R_k(π)E, so E = R_k(π)ᵀ of it;
+        // for quaternions, q = (0, ē_k)* ⊗ q_turned.
+        let q = if k == 0 {
+            q
+        } else {
+            let mut turn = [T::zero(); 4];
+            turn[k] = -T::one();
+            quaternion::hamilton(&turn, &q)
+        };
+        if best.is_none_or(|(c, _)| conditioning > c) {
+            best = Some((conditioning, q));
+        }
+        // The plain solution is well conditioned: no need to turn.
+        if k == 0 && conditioning > lit(0.1) {
+            break;
+        }
+    }
+    best.map_or([T::nan(); 4], |(_, q)| q)
+}
+
+/// QUEST without sequential rotations, and |q0| of its answer (how far
+/// it is from the 180° singularity).
+fn quest_unrotated<T: Scalar>(b: &M3<T>, weight_sum: T) -> (Q4<T>, T) {
+    let e = |i: usize, j: usize| b[j][i];
+    let sigma = e(0, 0) + e(1, 1) + e(2, 2);
+    let s: M3<T> = matrix::add(*b, matrix::transpose(*b));
+    let z = [e(1, 2) - e(2, 1), e(2, 0) - e(0, 2), e(0, 1) - e(1, 0)];
+    // The characteristic equation of K, in Shuster's form:
+    // (λ² − a)(λ² − b) − cλ + c σ − d = 0, with
+    // a = σ² − κ, b = σ² + z̄·z̄, c = Δ + z̄ᵀ S z̄, d = z̄ᵀ S² z̄,
+    // κ = tr adj S, Δ = det S.
+    let adj = matrix::adjugate(&s);
+    let kappa = matrix::trace(&adj);
+    let delta = matrix::det(&s);
+    let sz = matrix::mul_vec(&s, &z);
+    let zz = vector::dot(&z, &z);
+    let a = sigma * sigma - kappa;
+    let bb = sigma * sigma + zz;
+    let c = delta + vector::dot(&z, &sz);
+    let d = vector::dot(&sz, &sz);
+    let f = |l: T| (l * l - a) * (l * l - bb) - c * l + c * sigma - d;
+    let df = |l: T| lit::<T>(2.0) * l * (lit::<T>(2.0) * l * l - a - bb) - c;
+    let mut lambda = weight_sum;
+    for _ in 0..20 {
+        let step = f(lambda) / df(lambda);
+        if !step.is_finite() {
+            break;
+        }
+        lambda = lambda - step;
+        if step.abs() <= T::epsilon() * weight_sum {
+            break;
+        }
+    }
+    // (λ + σ) I − S, and its solution by the adjugate (no division until
+    // the end): ȳ = −adj(M) z̄ / det M, q ∝ (det M, −adj(M) z̄).
+    let mut m = matrix::neg(s);
+    for (i, column) in m.iter_mut().enumerate() {
+        column[i] = column[i] + lambda + sigma;
+    }
+    // K q = λ q for K = [[σ, −z̄ᵀ], [−z̄, S − σI]] (the form of
+    // `davenport`): [(λ + σ) I − S] q̄ = −z̄ q0.
+    let y = matrix::mul_vec(&matrix::adjugate(&m), &z);
+    let q = [matrix::det(&m), -y[0], -y[1], -y[2]];
+    let n = quaternion::dot4(&q, &q).sqrt();
+    let q = q.map(|x| x / n);
+    (q, q[0].abs())
+}
+
+/// The rotation maximising tr(Eᵀ B) by the SVD of B (Markley, "Attitude
+/// determination using vector observations and the singular value
+/// decomposition", J. Astronaut. Sci. 36(3), 1988): B = U Σ Vᵀ,
+/// E = U diag(1, 1, det U det V) Vᵀ. The SVD is one-sided Jacobi
+/// (Hestenes), which orthogonalises the columns of B V.
+#[must_use]
+pub fn svd_method<T: Scalar>(b: &M3<T>) -> M3<T> {
+    let (u, _, v) = svd(b);
+    let d = matrix::det(&u) * matrix::det(&v);
+    // U diag(1, 1, d) Vᵀ, by columns: Σₖ dₖ uₖ vₖᵀ.
+    let mut e = [[T::zero(); 3]; 3];
+    for k in 0..3 {
+        let dk = if k == 2 { d.signum() } else { T::one() };
+        for (j, column) in e.iter_mut().enumerate() {
+            for (i, x) in column.iter_mut().enumerate() {
+                *x = *x + dk * u[k][i] * v[k][j];
+            }
+        }
+    }
+    e
+}
+
+/// B = U Σ Vᵀ by one-sided Jacobi rotations: U and V by columns, the
+/// singular values in descending order.
+#[must_use]
+pub fn svd<T: Scalar>(b: &M3<T>) -> (M3<T>, [T; 3], M3<T>) {
+    let mut a = *b; // columns of B V
+    let mut v = matrix::identity::<T>();
+    for _ in 0..60 {
+        let mut rotated = false;
+        for p in 0..3 {
+            for q in p + 1..3 {
+                let alpha = vector::dot(&a[p], &a[p]);
+                let beta = vector::dot(&a[q], &a[q]);
+                let gamma = vector::dot(&a[p], &a[q]);
+                if gamma.abs() <= T::epsilon() * (alpha * beta).sqrt() || gamma == T::zero() {
+                    continue;
+                }
+                rotated = true;
+                let zeta = (beta - alpha) / (lit::<T>(2.0) * gamma);
+                let t = zeta.signum() / (zeta.abs() + (T::one() + zeta * zeta).sqrt());
+                let c = T::one() / (T::one() + t * t).sqrt();
+                let s = c * t;
+                let rotate = |x: &mut M3<T>| {
+                    let (cp, cq) = (x[p], x[q]);
+                    x[p] = core::array::from_fn(|i| c * cp[i] - s * cq[i]);
+                    x[q] = core::array::from_fn(|i| s * cp[i] + c * cq[i]);
+                };
+                rotate(&mut a);
+                rotate(&mut v);
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    let mut sigma = [0, 1, 2].map(|k| vector::norm(&a[k]));
+    let mut u: M3<T> = core::array::from_fn(|k| {
+        if sigma[k] > T::zero() {
+            a[k].map(|x| x / sigma[k])
+        } else {
+            [T::zero(); 3]
+        }
+    });
+    // Order by σ, and complete U where a σ is zero.
+    let mut order = [0, 1, 2];
+    order.sort_by(|&x, &y| {
+        sigma[y]
+            .partial_cmp(&sigma[x])
+            .unwrap_or(core::cmp::Ordering::Equal)
+    });
+    let (u0, v0, s0) = (u, v, sigma);
+    u = order.map(|k| u0[k]);
+    v = order.map(|k| v0[k]);
+    sigma = order.map(|k| s0[k]);
+    if sigma[1] == T::zero() {
+        u[1] = perpendicular(&u[0]);
+    }
+    if sigma[2] == T::zero() {
+        u[2] = vector::cross(&u[0], &u[1]);
+    }
+    (u, sigma, v)
+}
+
+/// A unit vector perpendicular to the unit `a`: a × ē_k for the axis k
+/// along which `a` is smallest, normalised.
+#[must_use]
+pub fn perpendicular<T: Scalar>(a: &V3<T>) -> V3<T> {
+    let mut k = 0;
+    for i in 1..3 {
+        if a[i].abs() < a[k].abs() {
+            k = i;
+        }
+    }
+    let mut e = [T::zero(); 3];
+    e[k] = T::one();
+    vector::try_normalize(vector::cross(a, &e)).unwrap_or(e)
+}
+
+/// TRIAD (Black 1964; Shuster and Oh 1981): the frame of the first pair and
+/// the normal to both, in each base: E = [t̄₁ t̄₂ t̄₃]_n [t̄₁ t̄₂ t̄₃]_bᵀ with
+/// t̄₁ = r̄₁, t̄₂ = r̄₁ × r̄₂ / |r̄₁ × r̄₂|, t̄₃ = t̄₁ × t̄₂. The first pair is
+/// matched exactly.
+#[must_use]
+pub fn triad<T: Scalar>(r: [V3<T>; 2], b: [V3<T>; 2]) -> Option<M3<T>> {
+    let frame = |x: [V3<T>; 2]| -> Option<M3<T>> {
+        let t1 = x[0];
+        let t2 = vector::try_normalize(vector::cross(&x[0], &x[1])).ok()?;
+        Some([t1, t2, vector::cross(&t1, &t2)])
+    };
+    let (n, m) = (frame(r)?, frame(b)?);
+    Some(matrix::mul(&n, &matrix::transpose(m)))
+}
+
+/// x·y − u·v to within an ulp or so, whatever cancels (Kahan's difference
+/// of products: the rounding error of u·v recovered by a fused
+/// multiply-add and added back).
+fn difference_of_products<T: Scalar>(x: T, y: T, u: T, v: T) -> T {
+    let w = u * v;
+    let e = (-u).mul_add(v, w);
+    let f = x.mul_add(y, -w);
+    f + e
+}
+
+/// a × b, each component to within an ulp or so of itself: for nearly
+/// parallel or opposite directions the plain products cancel to an
+/// absolute error of ε, which relative to |a × b| is large.
+fn accurate_cross<T: Scalar>(a: &V3<T>, b: &V3<T>) -> V3<T> {
+    [
+        difference_of_products(a[1], b[2], a[2], b[1]),
+        difference_of_products(a[2], b[0], a[0], b[2]),
+        difference_of_products(a[0], b[1], a[1], b[0]),
+    ]
+}
+
+/// The shortest rotation taking the unit `a` to the unit `b`: about
+/// a × b through the angle between them, as Euler parameters
+/// q ∝ (1 + a·b, a × b), and for opposite directions (1 + a·b = 0, where
+/// the axis is any perpendicular of a) about the perpendicular of a along
+/// its smallest component, through π.
+#[must_use]
+pub fn between<T: Scalar>(a: &V3<T>, b: &V3<T>) -> Q4<T> {
+    let x = accurate_cross(a, b);
+    // 1 + a·b loses its digits near −1; |a + b| and |a − b| do not: the
+    // half-angle form (cos ϑ/2, sin ϑ/2 n̂) from them.
+    let plus = vector::norm(&vector::add(*a, *b));
+    let minus = vector::norm(&vector::sub(*a, *b));
+    if plus == T::zero() {
+        let axis = perpendicular(a);
+        return [T::zero(), axis[0], axis[1], axis[2]];
+    }
+    // cos(ϑ/2) = |a + b|/2, sin(ϑ/2) = |a − b|/2 for unit a, b.
+    let half = lit::<T>(0.5);
+    match vector::try_normalize(x) {
+        Ok(n) => {
+            let s = minus * half;
+            [plus * half, s * n[0], s * n[1], s * n[2]]
+        }
+        Err(_) => [T::one(), T::zero(), T::zero(), T::zero()],
+    }
+}

@@ -1,0 +1,461 @@
+//! Attitude determination from vector observations: Wahba's problem,
+//! with the frames in the types.
+//!
+//! A vehicle measures directions in its body base b (a star tracker's
+//! stars, the Sun, the magnetic field, gravity) whose directions in a
+//! reference base n it knows (a catalogue, an ephemeris, a field model).
+//! Each pair, an [`Observation<N, B>`], says r̄ᵢ^n = E^n_b b̄ᵢ^b up to
+//! noise, and the attitude E^n_b is the rotation that minimises Wahba's
+//! loss (G. Wahba, SIAM Review 7(3), 1965)
+//!
+//! <div class="math">
+//! L(\underline{\overline{E}}^{n}_{b}) = \tfrac12 \sum_i w_i \left|\overline{r}^{n}_i - \underline{\overline{E}}^{n}_{b}\,\overline{b}^{b}_i\right|^2
+//! = \sum_i w_i - \operatorname{tr}\!\left(\underline{\overline{E}}^{n\,T}_{b} B\right),
+//! \qquad B = \sum_i w_i\,\overline{r}^{n}_i\,\overline{b}^{b\,T}_i .
+//! </div>
+//!
+//! The solvers, each returning an [`Attitude<N, B>`] (E^n_b, its Euler
+//! parameters, the loss and the covariance):
+//!
+//! | solver | method | source |
+//! |---|---|---|
+//! | [`q_method`] | the top eigenvector of Davenport's K | P. B. Davenport (1968); Markley and Crassidis, *Fundamentals of Spacecraft Attitude Determination and Control* (2014), 5.5 |
+//! | [`quest`] | λ_max by Newton, then the Gibbs vector, with sequential rotations near 180° | M. D. Shuster and S. D. Oh, J. Guidance 4(1), 1981 |
+//! | [`svd`] | B = U Σ Vᵀ, E = U diag(1, 1, det U det V) Vᵀ | F. L. Markley, J. Astronaut. Sci. 36(3), 1988 |
+//! | [`triad`] | the frame of two observations, the first matched exactly | H. D. Black, AIAA J. 2(7), 1964 |
+//!
+//! The covariance of the small-angle error δθ̄^b (E^n_b estimated =
+//! E^n_b · (I + δθ̃)) is F⁻¹ with F = Σ wᵢ (I − b̄ᵢ b̄ᵢᵀ) when each weight is
+//! 1/σᵢ² of a measurement whose noise is σᵢ per axis across its direction
+//! (Shuster, J. Astronaut. Sci. 38(3), 1990; Markley and Crassidis 5.61).
+//!
+//! And [`shortest_rotation`], the rotation taking one direction to another,
+//! and [`register`], the pose between two frames from matched points
+//! (Horn 1987, by the same eigenvector, so a reflection never comes out).
+//!
+//! What cannot be determined is an error that says why: fewer than two
+//! observations, directions all along one line (the turn about it is
+//! free), an optimum that is not unique.
+//!
+//! ```
+//! use hassenpflug::wahba::{self, Observation};
+//! use hassenpflug::{Column, Rotation, Transform};
+//! hassenpflug::frame! { pub Inertial = "n"; pub Body = "b"; }
+//! let truth: Transform<Inertial, Body> = Transform::from_rotation(Rotation::about_e3(0.4));
+//! let stars = [Column::<Inertial>::new(1.0, 0.0, 0.0), Column::new(0.0, 1.0, 0.0), Column::new(0.0, 0.6, 0.8)];
+//! let seen: Vec<Observation<Inertial, Body>> = stars
+//!     .iter()
+//!     .map(|&r| Observation::new(r, truth.transpose() * r, 1.0))
+//!     .collect::<Result<_, _>>()?;
+//! let found = wahba::q_method(&seen)?;
+//! assert!(found.transform().to_rotation().angle_to(truth.to_rotation()) < 1e-15);
+//! # Ok::<(), hassenpflug::wahba::WahbaError<f64>>(())
+//! ```
+
+use core::fmt;
+
+use crate::kernel::wahba as kernel;
+use crate::kernel::{quaternion, scalar::lit, vector};
+use crate::{Column, EulerParameters, Point, Pose, Rotation, Scalar, Tensor, Transform};
+
+/// One observation: the unit direction r̄^n known in the reference base n,
+/// the same direction b̄^b measured in the body base b, and its weight
+/// (1/σ² for the covariance to be the estimate's).
+pub struct Observation<N, B, T = f64> {
+    reference: Column<N, T>,
+    measured: Column<B, T>,
+    weight: T,
+}
+
+impl<N, B, T: Copy> Clone for Observation<N, B, T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<N, B, T: Copy> Copy for Observation<N, B, T> {}
+
+impl<N, B, T: fmt::Debug + Scalar> fmt::Debug for Observation<N, B, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Observation")
+            .field("reference", &self.reference)
+            .field("measured", &self.measured)
+            .field("weight", &self.weight)
+            .finish()
+    }
+}
+
+/// Why observations give no attitude (or an input is not one).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum WahbaError<T> {
+    /// A direction is NaN, infinite or zero: `measured` says which of the
+    /// two.
+    Direction {
+        /// True for the measured direction, false for the reference.
+        measured: bool,
+    },
+    /// The weight is NaN, infinite, zero or negative.
+    Weight(T),
+    /// Fewer observations than the solver needs.
+    TooFew {
+        /// How many were given.
+        given: usize,
+        /// How many the solver needs.
+        needed: usize,
+    },
+    /// Every direction lies along one line (within `sine`, the largest
+    /// |b̄₀ × b̄ᵢ|, or of the references): the turn about it is free.
+    Parallel {
+        /// The largest sine between two of the directions.
+        sine: T,
+    },
+    /// The optimum is not unique: the two largest eigenvalues of
+    /// Davenport's K differ by `gap` only.
+    NotUnique {
+        /// λ₁ − λ₂.
+        gap: T,
+    },
+}
+
+impl<T: fmt::Display + fmt::LowerExp> fmt::Display for WahbaError<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Direction { measured } => write!(
+                f,
+                "not an observation: the {} direction is NaN, infinite or zero",
+                if *measured { "measured" } else { "reference" }
+            ),
+            Self::Weight(w) => write!(f, "not an observation: weight {w} is not finite and positive"),
+            Self::TooFew { given, needed } => write!(
+                f,
+                "no attitude: {given} observations, and it takes {needed} that are not parallel"
+            ),
+            Self::Parallel { sine } => write!(
+                f,
+                "no attitude: the directions lie along one line (largest sine between them {sine:e}), \
+                 so the turn about it is free"
+            ),
+            Self::NotUnique { gap } => write!(
+                f,
+                "no unique attitude: the optimum is degenerate (eigenvalue gap {gap:e})"
+            ),
+        }
+    }
+}
+
+impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for WahbaError<T> {}
+
+impl<N, B, T: Scalar> Observation<N, B, T> {
+    /// The pair (r̄^n, b̄^b) with weight w; both directions are normalised.
+    ///
+    /// # Errors
+    /// [`WahbaError::Direction`] for a zero, NaN or infinite direction,
+    /// [`WahbaError::Weight`] for a weight that is not finite and positive.
+    pub fn new(
+        reference: Column<N, T>,
+        measured: Column<B, T>,
+        weight: T,
+    ) -> Result<Self, WahbaError<T>> {
+        let reference = reference
+            .try_normalize()
+            .map_err(|_| WahbaError::Direction { measured: false })?;
+        let measured = measured
+            .try_normalize()
+            .map_err(|_| WahbaError::Direction { measured: true })?;
+        if !(weight > T::zero() && weight.is_finite()) {
+            return Err(WahbaError::Weight(weight));
+        }
+        Ok(Self {
+            reference,
+            measured,
+            weight,
+        })
+    }
+
+    /// r̄^n, unit.
+    #[must_use]
+    pub fn reference(&self) -> Column<N, T> {
+        self.reference
+    }
+
+    /// b̄^b, unit.
+    #[must_use]
+    pub fn measured(&self) -> Column<B, T> {
+        self.measured
+    }
+
+    /// The weight.
+    #[must_use]
+    pub fn weight(&self) -> T {
+        self.weight
+    }
+}
+
+/// An attitude from observations: E^n_b, Wahba's loss there, and the
+/// covariance of its error in b.
+pub struct Attitude<N, B, T = f64> {
+    transform: Transform<N, B, T>,
+    loss: T,
+    covariance: Tensor<B, B, T>,
+}
+
+impl<N, B, T: Copy> Clone for Attitude<N, B, T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<N, B, T: Copy> Copy for Attitude<N, B, T> {}
+
+impl<N, B, T: fmt::Debug + Scalar> fmt::Debug for Attitude<N, B, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Attitude")
+            .field("transform", &self.transform)
+            .field("loss", &self.loss)
+            .field("covariance", &self.covariance)
+            .finish()
+    }
+}
+
+impl<N, B, T: Scalar> Attitude<N, B, T> {
+    /// E^n_b: body components to reference components.
+    #[must_use]
+    pub fn transform(&self) -> Transform<N, B, T> {
+        self.transform
+    }
+
+    /// The Euler parameters of E^n_b.
+    #[must_use]
+    pub fn euler_parameters(&self) -> EulerParameters<N, B, T> {
+        EulerParameters::from_transform(self.transform)
+    }
+
+    /// Wahba's loss at the answer, ½ Σ wᵢ |r̄ᵢ − E b̄ᵢ|², summed directly
+    /// (not Σ w − λ_max, which cancels).
+    #[must_use]
+    pub fn loss(&self) -> T {
+        self.loss
+    }
+
+    /// F⁻¹, F = Σ wᵢ (I − b̄ᵢ b̄ᵢᵀ): the covariance of the small-angle error
+    /// δθ̄^b, rad², when each weight is 1/σᵢ² (module docs).
+    #[must_use]
+    pub fn covariance(&self) -> Tensor<B, B, T> {
+        self.covariance
+    }
+}
+
+/// The answer from the rotation E (by columns): the loss summed directly,
+/// the covariance from the information of the measured directions.
+fn finish<N, B, T: Scalar>(
+    observations: &[Observation<N, B, T>],
+    e: [[T; 3]; 3],
+) -> Attitude<N, B, T> {
+    let transform = Transform::from_data(e);
+    let mut loss = T::zero();
+    let mut information = [[T::zero(); 3]; 3];
+    for o in observations {
+        let d = (o.reference - transform * o.measured).to_array();
+        loss = loss + o.weight * vector::dot(&d, &d) * lit(0.5);
+        kernel::add_to_information(&mut information, &o.measured.to_array(), o.weight);
+    }
+    let covariance = match crate::kernel::matrix::try_inverse(&information) {
+        Some(p) => Tensor::from_data(p),
+        None => Tensor::from_rows([[T::infinity(); 3]; 3]),
+    };
+    Attitude {
+        transform,
+        loss,
+        covariance,
+    }
+}
+
+/// B = Σ wᵢ r̄ᵢ b̄ᵢᵀ, after the checks every solver makes: at least
+/// `needed` observations, not all along one line.
+fn profile<N, B, T: Scalar>(
+    observations: &[Observation<N, B, T>],
+    needed: usize,
+) -> Result<[[T; 3]; 3], WahbaError<T>> {
+    if observations.len() < needed {
+        return Err(WahbaError::TooFew {
+            given: observations.len(),
+            needed,
+        });
+    }
+    // The largest sine between the first direction and any other, in
+    // each base.
+    let spread = |first: [T; 3], all: &mut dyn Iterator<Item = [T; 3]>| {
+        all.fold(T::zero(), |m, x| {
+            m.max(vector::norm(&vector::cross(&first, &x)))
+        })
+    };
+    let (r0, b0) = (
+        observations[0].reference.to_array(),
+        observations[0].measured.to_array(),
+    );
+    let sine_r = spread(r0, &mut observations.iter().map(|o| o.reference.to_array()));
+    let sine_b = spread(b0, &mut observations.iter().map(|o| o.measured.to_array()));
+    let sine = sine_r.min(sine_b);
+    if sine <= lit::<T>(16.0) * T::epsilon() {
+        return Err(WahbaError::Parallel { sine });
+    }
+    let mut b = [[T::zero(); 3]; 3];
+    for o in observations {
+        kernel::add_to_profile(
+            &mut b,
+            &o.reference.to_array(),
+            &o.measured.to_array(),
+            o.weight,
+        );
+    }
+    Ok(b)
+}
+
+fn weight_sum<N, B, T: Scalar>(observations: &[Observation<N, B, T>]) -> T {
+    observations.iter().fold(T::zero(), |s, o| s + o.weight)
+}
+
+/// Davenport's q-method: E^n_b = E(q) for the unit eigenvector q of the
+/// largest eigenvalue of K (q̲ K q = tr(E(q)ᵀ B)), by Jacobi's method.
+///
+/// # Errors
+/// [`WahbaError::TooFew`] below two observations, [`WahbaError::Parallel`]
+/// if they are all along one line, [`WahbaError::NotUnique`] if the two
+/// largest eigenvalues of K are within 16 ε Σw of each other.
+pub fn q_method<N, B, T: Scalar>(
+    observations: &[Observation<N, B, T>],
+) -> Result<Attitude<N, B, T>, WahbaError<T>> {
+    let b = profile(observations, 2)?;
+    let (q, gap) = kernel::q_method(&b);
+    if gap <= lit::<T>(16.0) * T::epsilon() * weight_sum(observations) {
+        return Err(WahbaError::NotUnique { gap });
+    }
+    Ok(finish(observations, quaternion::to_matrix(&q)))
+}
+
+/// QUEST (Shuster and Oh 1981): λ_max of K by Newton's method from Σw,
+/// then the Gibbs vector, with sequential rotations near 180°. The same
+/// answer as [`q_method`] to within its rounding, without an eigensolver.
+///
+/// # Errors
+/// As [`q_method`].
+pub fn quest<N, B, T: Scalar>(
+    observations: &[Observation<N, B, T>],
+) -> Result<Attitude<N, B, T>, WahbaError<T>> {
+    let b = profile(observations, 2)?;
+    let (_, gap) = kernel::q_method(&b);
+    if gap <= lit::<T>(16.0) * T::epsilon() * weight_sum(observations) {
+        return Err(WahbaError::NotUnique { gap });
+    }
+    let q = kernel::quest(&b, weight_sum(observations));
+    Ok(finish(observations, quaternion::to_matrix(&q)))
+}
+
+/// Markley's SVD method: B = U Σ Vᵀ, E^n_b = U diag(1, 1, det U det V) Vᵀ.
+///
+/// # Errors
+/// As [`q_method`]; not unique when σ₂ + d σ₃ = 0 (d = det U det V).
+pub fn svd<N, B, T: Scalar>(
+    observations: &[Observation<N, B, T>],
+) -> Result<Attitude<N, B, T>, WahbaError<T>> {
+    let b = profile(observations, 2)?;
+    let (u, sigma, v) = kernel::svd(&b);
+    let d = crate::kernel::matrix::det(&u) * crate::kernel::matrix::det(&v);
+    let gap = sigma[1] + d.signum() * sigma[2];
+    if gap <= lit::<T>(16.0) * T::epsilon() * weight_sum(observations) {
+        return Err(WahbaError::NotUnique { gap });
+    }
+    Ok(finish(observations, kernel::svd_method(&b)))
+}
+
+/// TRIAD: the frame of two observations, the first matched exactly (give
+/// it the more accurate one), E^n_b = [t̄₁ t̄₂ t̄₃]ⁿ [t̄₁ t̄₂ t̄₃]ᵇᵀ with
+/// t̄₁ = first, t̄₂ ∝ first × second, t̄₃ = t̄₁ × t̄₂.
+///
+/// # Errors
+/// [`WahbaError::Parallel`] if the two are parallel in either base.
+pub fn triad<N, B, T: Scalar>(
+    first: Observation<N, B, T>,
+    second: Observation<N, B, T>,
+) -> Result<Attitude<N, B, T>, WahbaError<T>> {
+    let pair = [first, second];
+    profile(&pair, 2)?;
+    let r = [first.reference.to_array(), second.reference.to_array()];
+    let m = [first.measured.to_array(), second.measured.to_array()];
+    let e = kernel::triad(r, m).ok_or(WahbaError::Parallel { sine: T::zero() })?;
+    Ok(finish(&pair, e))
+}
+
+/// The shortest rotation R̄ in base s taking the direction `from` to the
+/// direction `to` (both normalised first): about from × to, through the
+/// angle between them, from the half-angle form (|a + b|/2, |a − b|/2 n̂),
+/// which keeps its digits for nearly opposite directions; exactly
+/// opposite ones turn through π about a perpendicular of `from`.
+///
+/// # Errors
+/// [`WahbaError::Direction`] for a zero, NaN or infinite direction
+/// (`measured` is true for `to`).
+pub fn shortest_rotation<S, T: Scalar>(
+    from: Column<S, T>,
+    to: Column<S, T>,
+) -> Result<Rotation<S, T>, WahbaError<T>> {
+    let a = from
+        .try_normalize()
+        .map_err(|_| WahbaError::Direction { measured: false })?;
+    let b = to
+        .try_normalize()
+        .map_err(|_| WahbaError::Direction { measured: true })?;
+    let q = kernel::between(&a.to_array(), &b.to_array());
+    Ok(EulerParameters::<S, S, T>::from_array_unchecked(q).to_rotation())
+}
+
+/// One point seen in two frames: (r̄^s, r̄^r).
+pub type MatchedPoints<S, R, T = f64> = (Point<S, T>, Point<R, T>);
+
+/// The pose X^s_r from points matched in the two frames, (r̄ᵢ^s, r̄ᵢ^r):
+/// the rotation that best turns the centred r points onto the centred s
+/// points (Horn, "Closed-form solution of absolute orientation using unit
+/// quaternions", JOSA A 4(4), 1987: the q-method of their cross-covariance,
+/// so a reflection never comes out, where the plain SVD of Kabsch would
+/// need its sign fixed), and the origin r̄^s_{O_r} = c̄^s − E c̄^r from the
+/// centroids.
+///
+/// # Errors
+/// [`WahbaError::TooFew`] below three points, [`WahbaError::NotUnique`]
+/// if they lie on one line (the turn about it is free), and
+/// [`WahbaError::Direction`] for a NaN or infinite point.
+pub fn register<S, R, T: Scalar>(
+    pairs: &[MatchedPoints<S, R, T>],
+) -> Result<Pose<S, R, T>, WahbaError<T>> {
+    if pairs.len() < 3 {
+        return Err(WahbaError::TooFew {
+            given: pairs.len(),
+            needed: 3,
+        });
+    }
+    if pairs.iter().any(|(s, r)| !s.is_finite() || !r.is_finite()) {
+        return Err(WahbaError::Direction { measured: false });
+    }
+    let n = T::from(pairs.len()).unwrap_or_else(T::nan);
+    let (mut cs, mut cr) = ([T::zero(); 3], [T::zero(); 3]);
+    for (s, r) in pairs {
+        cs = vector::add(cs, s.to_array());
+        cr = vector::add(cr, r.to_array());
+    }
+    let (cs, cr) = (vector::div(cs, n), vector::div(cr, n));
+    let mut b = [[T::zero(); 3]; 3];
+    let mut size = T::zero();
+    for (s, r) in pairs {
+        let (ds, dr) = (vector::sub(s.to_array(), cs), vector::sub(r.to_array(), cr));
+        kernel::add_to_profile(&mut b, &ds, &dr, T::one());
+        size = size + vector::dot(&ds, &ds) + vector::dot(&dr, &dr);
+    }
+    let (q, gap) = kernel::q_method(&b);
+    if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() * size {
+        return Err(WahbaError::NotUnique { gap });
+    }
+    let e: Transform<S, R, T> = Transform::from_data(quaternion::to_matrix(&q));
+    let origin = Point::from_array(vector::sub(cs, (e * Column::from_array(cr)).to_array()));
+    Ok(Pose::new(e, origin))
+}
