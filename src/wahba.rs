@@ -300,13 +300,16 @@ fn profile<N, B, T: Scalar>(
     if sine <= lit::<T>(16.0) * T::epsilon() {
         return Err(WahbaError::Parallel { sine });
     }
+    // B / Σw: the same optimum, and no overflow in QUEST's quartic
+    // whatever the weights' scale.
+    let total = weight_sum(observations);
     let mut b = [[T::zero(); 3]; 3];
     for o in observations {
         kernel::add_to_profile(
             &mut b,
             &o.reference.to_array(),
             &o.measured.to_array(),
-            o.weight,
+            o.weight / total,
         );
     }
     Ok(b)
@@ -322,13 +325,13 @@ fn weight_sum<N, B, T: Scalar>(observations: &[Observation<N, B, T>]) -> T {
 /// # Errors
 /// [`WahbaError::TooFew`] below two observations, [`WahbaError::Parallel`]
 /// if they are all along one line, [`WahbaError::NotUnique`] if the two
-/// largest eigenvalues of K are within 16 ε Σw of each other.
+/// largest eigenvalues of K (of B/Σw) are within 16 ε of each other.
 pub fn q_method<N, B, T: Scalar>(
     observations: &[Observation<N, B, T>],
 ) -> Result<Attitude<N, B, T>, WahbaError<T>> {
     let b = profile(observations, 2)?;
     let (q, gap) = kernel::q_method(&b);
-    if gap <= lit::<T>(16.0) * T::epsilon() * weight_sum(observations) {
+    if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() {
         return Err(WahbaError::NotUnique { gap });
     }
     Ok(finish(observations, quaternion::to_matrix(&q)))
@@ -345,28 +348,27 @@ pub fn quest<N, B, T: Scalar>(
 ) -> Result<Attitude<N, B, T>, WahbaError<T>> {
     let b = profile(observations, 2)?;
     let (_, gap) = kernel::q_method(&b);
-    if gap <= lit::<T>(16.0) * T::epsilon() * weight_sum(observations) {
+    if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() {
         return Err(WahbaError::NotUnique { gap });
     }
-    let q = kernel::quest(&b, weight_sum(observations));
+    let q = kernel::quest(&b, T::one());
     Ok(finish(observations, quaternion::to_matrix(&q)))
 }
 
 /// Markley's SVD method: B = U Σ Vᵀ, E^n_b = U diag(1, 1, det U det V) Vᵀ.
 ///
 /// # Errors
-/// As [`q_method`]; not unique when σ₂ + d σ₃ = 0 (d = det U det V).
+/// As [`q_method`]; not unique when σ₂ + d σ₃ of B/Σw is within 16 ε of
+/// 0 (d = det U det V).
 pub fn svd<N, B, T: Scalar>(
     observations: &[Observation<N, B, T>],
 ) -> Result<Attitude<N, B, T>, WahbaError<T>> {
     let b = profile(observations, 2)?;
-    let (u, sigma, v) = kernel::svd(&b);
-    let d = crate::kernel::matrix::det(&u) * crate::kernel::matrix::det(&v);
-    let gap = sigma[1] + d.signum() * sigma[2];
-    if gap <= lit::<T>(16.0) * T::epsilon() * weight_sum(observations) {
+    let (e, gap) = kernel::svd_method(&b);
+    if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() {
         return Err(WahbaError::NotUnique { gap });
     }
-    Ok(finish(observations, kernel::svd_method(&b)))
+    Ok(finish(observations, e))
 }
 
 /// TRIAD: the frame of two observations, the first matched exactly (give

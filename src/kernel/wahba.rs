@@ -77,47 +77,69 @@ pub fn q_method<T: Scalar>(b: &M3<T>) -> (Q4<T>, T) {
 /// one that keeps q0 largest) and the turn taken back off.
 #[must_use]
 pub fn quest<T: Scalar>(b: &M3<T>, weight_sum: T) -> Q4<T> {
-    // Turning every reference by π about ē_k is B ↦ R_k(π) B: each of the
-    // candidates, and the plain one, solved; the best conditioned kept.
-    let mut best: Option<(T, Q4<T>)> = None;
-    for k in 0..4 {
-        let turned = if k == 0 {
-            *b
-        } else {
-            let mut m = *b;
-            for column in m.iter_mut() {
+    // The value each candidate reaches, q̲ K q = tr(E(q)ᵀ B), rules out
+    // one the Gibbs formula got wrong (it gives the identity whenever the
+    // turned B is symmetric, optimal or not): only candidates within
+    // rounding of λ_max compete, and among them the best conditioned (the
+    // largest |q0| of its own problem) wins. The value alone cannot choose:
+    // it is quadratic in the error, blind to 10⁻⁸ rad.
+    let k = davenport(b);
+    let value = |q: &Q4<T>| {
+        let kq: Q4<T> = core::array::from_fn(|i| (0..4).fold(T::zero(), |s, j| s + k[i][j] * q[j]));
+        quaternion::dot4(q, &kq)
+    };
+    let mut candidates: [Option<(T, T, Q4<T>)>; 4] = [None; 4];
+    let mut lambda_max = T::nan();
+    for axis in 0..4 {
+        // Turning every reference by π about ē_axis is B ↦ R(π) B: the
+        // rows other than the axis's change sign.
+        let mut turned = *b;
+        if axis > 0 {
+            for column in turned.iter_mut() {
                 for (i, x) in column.iter_mut().enumerate() {
-                    if i != k - 1 {
+                    if i != axis - 1 {
                         *x = -*x;
                     }
                 }
             }
-            m
-        };
-        let (q, conditioning) = quest_unrotated(&turned, weight_sum);
-        // Undo: the solution for R_k(π)B is R_k(π)E, so E = R_k(π)ᵀ of it;
-        // for quaternions, q = (0, ē_k)* ⊗ q_turned.
-        let q = if k == 0 {
+        }
+        let (q, conditioning, lambda) = quest_unrotated(&turned, weight_sum);
+        if axis == 0 {
+            lambda_max = lambda;
+        }
+        // The solution for R(π)B is R(π)E, so E's parameters are
+        // (0, −ē_axis) ⊗ those found.
+        let q = if axis == 0 {
             q
         } else {
             let mut turn = [T::zero(); 4];
-            turn[k] = -T::one();
+            turn[axis] = -T::one();
             quaternion::hamilton(&turn, &q)
         };
-        if best.is_none_or(|(c, _)| conditioning > c) {
-            best = Some((conditioning, q));
-        }
-        // The plain solution is well conditioned: no need to turn.
-        if k == 0 && conditioning > lit(0.1) {
+        candidates[axis] = Some((value(&q), conditioning, q));
+        // Far from 180° the plain solution is well conditioned.
+        if axis == 0 && conditioning > lit(0.1) {
             break;
         }
     }
-    best.map_or([T::nan(); 4], |(_, q)| q)
+    let floor = lambda_max - lit::<T>(64.0) * T::epsilon() * weight_sum;
+    let mut best: Option<(T, Q4<T>)> = None;
+    for (v, conditioning, q) in candidates.into_iter().flatten() {
+        if v >= floor && best.is_none_or(|(c, _)| conditioning > c) {
+            best = Some((conditioning, q));
+        }
+    }
+    match best {
+        Some((_, q)) => q,
+        // No candidate reached λ_max (B degenerate beyond what the callers
+        // refuse): the eigenvector itself.
+        None => q_method(b).0,
+    }
 }
 
-/// QUEST without sequential rotations, and |q0| of its answer (how far
-/// it is from the 180° singularity).
-fn quest_unrotated<T: Scalar>(b: &M3<T>, weight_sum: T) -> (Q4<T>, T) {
+/// QUEST without sequential rotations: its answer, |q0| of it (how far
+/// from the 180° singularity), and λ_max.
+fn quest_unrotated<T: Scalar>(b: &M3<T>, weight_sum: T) -> (Q4<T>, T, T) {
     let e = |i: usize, j: usize| b[j][i];
     let sigma = e(0, 0) + e(1, 1) + e(2, 2);
     let s: M3<T> = matrix::add(*b, matrix::transpose(*b));
@@ -160,36 +182,57 @@ fn quest_unrotated<T: Scalar>(b: &M3<T>, weight_sum: T) -> (Q4<T>, T) {
     let q = [matrix::det(&m), -y[0], -y[1], -y[2]];
     let n = quaternion::dot4(&q, &q).sqrt();
     let q = q.map(|x| x / n);
-    (q, q[0].abs())
+    (q, q[0].abs(), lambda)
 }
 
 /// The rotation maximising tr(Eᵀ B) by the SVD of B (Markley, "Attitude
 /// determination using vector observations and the singular value
 /// decomposition", J. Astronaut. Sci. 36(3), 1988): B = U Σ Vᵀ,
-/// E = U diag(1, 1, det U det V) Vᵀ. The SVD is one-sided Jacobi
-/// (Hestenes), which orthogonalises the columns of B V.
+/// E = U diag(1, 1, det U det V) Vᵀ, and σ₂ + det U det V σ₃, which is 0
+/// when the optimum is not unique.
+///
+/// The SVD is one-sided Jacobi (Hestenes): V orthogonalises the columns
+/// of B V = [σ₁u₁ σ₂u₂ σ₃u₃]. Only u₁ and u₂ are needed, and since
+/// U diag(1, 1, det U det V) = [u₁ u₂ det V (u₁ × u₂)], the result is
+/// E = u₁v₁ᵀ + u₂v₂ᵀ + det V (u₁ × u₂) v₃ᵀ, orthonormal however small σ₂
+/// and σ₃ are.
 #[must_use]
-pub fn svd_method<T: Scalar>(b: &M3<T>) -> M3<T> {
-    let (u, _, v) = svd(b);
-    let d = matrix::det(&u) * matrix::det(&v);
-    // U diag(1, 1, d) Vᵀ, by columns: Σₖ dₖ uₖ vₖᵀ.
+pub fn svd_method<T: Scalar>(b: &M3<T>) -> (M3<T>, T) {
+    let (a, v) = jacobi_columns(b);
+    let sigma = [0, 1, 2].map(|k| vector::norm(&a[k]));
+    let u0 = vector::try_normalize(a[0]).unwrap_or([T::one(), T::zero(), T::zero()]);
+    // u₂ ⊥ u₁ by construction to rounding; taken off again, and replaced
+    // by a perpendicular when σ₂ is below the rounding of σ₁.
+    let along = vector::scale(u0, vector::dot(&a[1], &u0));
+    let u1 = if sigma[1] > T::epsilon() * sigma[0] {
+        vector::try_normalize(vector::sub(a[1], along)).unwrap_or_else(|_| perpendicular(&u0))
+    } else {
+        perpendicular(&u0)
+    };
+    let u2 = vector::cross(&u0, &u1);
+    let det_v = matrix::det(&v);
+    // det U: the sign of the third column of B V along u₁ × u₂.
+    let det_u = if vector::dot(&a[2], &u2) < T::zero() {
+        -T::one()
+    } else {
+        T::one()
+    };
+    let third = vector::scale(u2, det_v.signum());
     let mut e = [[T::zero(); 3]; 3];
-    for k in 0..3 {
-        let dk = if k == 2 { d.signum() } else { T::one() };
+    for (u, k) in [(u0, 0), (u1, 1), (third, 2)] {
         for (j, column) in e.iter_mut().enumerate() {
             for (i, x) in column.iter_mut().enumerate() {
-                *x = *x + dk * u[k][i] * v[k][j];
+                *x = *x + u[i] * v[k][j];
             }
         }
     }
-    e
+    (e, sigma[1] + det_u * det_v.signum() * sigma[2])
 }
 
-/// B = U Σ Vᵀ by one-sided Jacobi rotations: U and V by columns, the
-/// singular values in descending order.
-#[must_use]
-pub fn svd<T: Scalar>(b: &M3<T>) -> (M3<T>, [T; 3], M3<T>) {
-    let mut a = *b; // columns of B V
+/// The columns of B V, ordered by their norms (largest first), and V (by
+/// columns), from one-sided Jacobi rotations.
+fn jacobi_columns<T: Scalar>(b: &M3<T>) -> (M3<T>, M3<T>) {
+    let mut a = *b;
     let mut v = matrix::identity::<T>();
     for _ in 0..60 {
         let mut rotated = false;
@@ -198,7 +241,7 @@ pub fn svd<T: Scalar>(b: &M3<T>) -> (M3<T>, [T; 3], M3<T>) {
                 let alpha = vector::dot(&a[p], &a[p]);
                 let beta = vector::dot(&a[q], &a[q]);
                 let gamma = vector::dot(&a[p], &a[q]);
-                if gamma.abs() <= T::epsilon() * (alpha * beta).sqrt() || gamma == T::zero() {
+                if gamma == T::zero() || gamma.abs() <= T::epsilon() * (alpha * beta).sqrt() {
                     continue;
                 }
                 rotated = true;
@@ -219,32 +262,14 @@ pub fn svd<T: Scalar>(b: &M3<T>) -> (M3<T>, [T; 3], M3<T>) {
             break;
         }
     }
-    let mut sigma = [0, 1, 2].map(|k| vector::norm(&a[k]));
-    let mut u: M3<T> = core::array::from_fn(|k| {
-        if sigma[k] > T::zero() {
-            a[k].map(|x| x / sigma[k])
-        } else {
-            [T::zero(); 3]
-        }
-    });
-    // Order by σ, and complete U where a σ is zero.
+    let norms = [0, 1, 2].map(|k| vector::dot(&a[k], &a[k]));
     let mut order = [0, 1, 2];
     order.sort_by(|&x, &y| {
-        sigma[y]
-            .partial_cmp(&sigma[x])
+        norms[y]
+            .partial_cmp(&norms[x])
             .unwrap_or(core::cmp::Ordering::Equal)
     });
-    let (u0, v0, s0) = (u, v, sigma);
-    u = order.map(|k| u0[k]);
-    v = order.map(|k| v0[k]);
-    sigma = order.map(|k| s0[k]);
-    if sigma[1] == T::zero() {
-        u[1] = perpendicular(&u[0]);
-    }
-    if sigma[2] == T::zero() {
-        u[2] = vector::cross(&u[0], &u[1]);
-    }
-    (u, sigma, v)
+    (order.map(|k| a[k]), order.map(|k| v[k]))
 }
 
 /// A unit vector perpendicular to the unit `a`: a × ē_k for the axis k

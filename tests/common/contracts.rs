@@ -1308,11 +1308,114 @@ pub fn euler_angles(data: &[u8]) {
     }
 }
 
+/// `Observation::new`, the four solvers of `wahba`, `shortest_rotation`
+/// and `register`: what each accepts and refuses, and for every answer a
+/// rotation, a finite non-negative loss no larger than the identity's
+/// (for the optimal three), and the shortest rotation taking its first
+/// direction to its second.
+pub fn wahba(data: &[u8]) {
+    use hassenpflug::wahba::{self, Observation, WahbaError};
+    use hassenpflug::Point;
+    let mut b = Bytes::new(data);
+    let count = usize::from(b.u8() % 7);
+    let mut seen = Vec::new();
+    for _ in 0..count {
+        let (r, m, w) = (b.column::<f64>(), b.column::<f64>(), b.scalar::<f64>());
+        match Observation::<S, R>::new(Column::from_array(r), Column::from_array(m), w) {
+            Ok(o) => {
+                assert!(all_finite(&r) && all_finite(&m) && w > 0.0 && w.is_finite());
+                seen.push(o);
+            }
+            Err(WahbaError::Direction { measured }) => {
+                let bad = |x: [f64; 3]| Column::<S>::from_array(x).try_normalize().is_err();
+                assert!(
+                    if measured { bad(m) && !bad(r) } else { bad(r) },
+                    "{r:?} {m:?}"
+                );
+            }
+            Err(WahbaError::Weight(x)) => assert!(!(x > 0.0 && x.is_finite())),
+            Err(e) => panic!("Observation::new: undocumented {e:?}"),
+        }
+    }
+    let identity_loss: f64 = seen
+        .iter()
+        .map(|o| 0.5 * o.weight() * (o.reference().retag::<R>() - o.measured()).norm_squared())
+        .sum();
+    type Solver = fn(&[Observation<S, R>]) -> Result<wahba::Attitude<S, R>, WahbaError<f64>>;
+    let solvers: [(&str, Solver); 3] = [
+        ("q_method", wahba::q_method),
+        ("quest", wahba::quest),
+        ("svd", wahba::svd),
+    ];
+    for (name, solve) in solvers {
+        match solve(&seen) {
+            Ok(a) => {
+                let e = a.transform();
+                assert!(
+                    e.is_finite() && e.orthonormality_error() <= 16.0 * f64::EPSILON,
+                    "{name}: {e:?}"
+                );
+                let loss = a.loss();
+                assert!(loss.is_finite() && loss >= 0.0, "{name}: loss {loss}");
+                // The optimum is no worse than the identity, to rounding.
+                let slack = 64.0 * f64::EPSILON * seen.iter().map(|o| o.weight()).sum::<f64>();
+                assert!(
+                    loss <= identity_loss + slack || identity_loss.is_infinite(),
+                    "{name}: {loss} > {identity_loss}"
+                );
+            }
+            Err(WahbaError::TooFew { given, needed }) => {
+                assert!(given < needed && given == seen.len())
+            }
+            Err(WahbaError::Parallel { .. } | WahbaError::NotUnique { .. }) => {
+                assert!(seen.len() >= 2)
+            }
+            Err(e) => panic!("{name}: undocumented {e:?}"),
+        }
+    }
+    if seen.len() >= 2 {
+        match wahba::triad(seen[0], seen[1]) {
+            Ok(a) => assert!(a.transform().orthonormality_error() <= 16.0 * f64::EPSILON),
+            Err(WahbaError::Parallel { .. }) => {}
+            Err(e) => panic!("triad: undocumented {e:?}"),
+        }
+    }
+    let (from, to) = (b.column::<f64>(), b.column::<f64>());
+    if let Ok(r) = wahba::shortest_rotation(Column::<S>::from_array(from), Column::from_array(to)) {
+        let (a, t) = (
+            Column::<S>::from_array(from).try_normalize().unwrap(),
+            Column::<S>::from_array(to).try_normalize().unwrap(),
+        );
+        assert!(
+            (r * a - t).norm() <= 8.0 * f64::EPSILON,
+            "{from:?} → {to:?}: {}",
+            (r * a - t).norm()
+        );
+    }
+    let points: Vec<(Point<S>, Point<R>)> = (0..usize::from(b.u8() % 6))
+        .map(|_| {
+            (
+                Point::from_array(b.column::<f64>()),
+                Point::from_array(b.column::<f64>()),
+            )
+        })
+        .collect();
+    match wahba::register(&points) {
+        Ok(x) => assert!(
+            x.transform().orthonormality_error() <= 16.0 * f64::EPSILON
+                && x.transform().determinant() > 0.0
+        ),
+        Err(WahbaError::TooFew { given, .. }) => assert_eq!(given, points.len()),
+        Err(WahbaError::NotUnique { .. } | WahbaError::Direction { .. }) => {}
+        Err(e) => panic!("register: undocumented {e:?}"),
+    }
+}
+
 /// A family's name and its check of one input.
 pub type Family = (&'static str, fn(&[u8]));
 
 /// Every family by name, for the corpus replay and the fuzz targets.
-pub const FAMILIES: [Family; 11] = [
+pub const FAMILIES: [Family; 12] = [
     ("rotation_matrix", rotation_matrix),
     ("euler_parameters", euler_parameters),
     ("normalize", normalize),
@@ -1324,4 +1427,5 @@ pub const FAMILIES: [Family; 11] = [
     ("site", site),
     ("earth_time", earth_time),
     ("euler_angles", euler_angles),
+    ("wahba", wahba),
 ];
