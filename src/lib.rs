@@ -235,6 +235,7 @@ mod book {
         AttitudeDetermination = "4-attitude-determination.md";
         AttitudeGeneral = "4-1-general.md";
         EulerParameters = "4-2-euler-parameters.md";
+        AttitudeFromObservations = "4-3-attitude-from-observations.md";
         Frames = "5-frames.md";
         PointsAndPoses = "6-points-and-poses.md";
         FrameErrors = "frame-errors.md";
