@@ -320,7 +320,10 @@ fn weight_sum<N, B, T: Scalar>(observations: &[Observation<N, B, T>]) -> T {
 }
 
 /// Davenport's q-method: E^n_b = E(q) for the unit eigenvector q of the
-/// largest eigenvalue of K (q̲ K q = tr(E(q)ᵀ B)), by Jacobi's method.
+/// largest eigenvalue of K (q̲ K q = tr(E(q)ᵀ B)), by Jacobi's method,
+/// then one Newton step on SO(3) for tr(Eᵀ B), which takes off the
+/// eigensolver's rounding (without it, 16.5 ε; with it, 2.88 ε on
+/// noise-free observations, `tests/wahba.rs`).
 ///
 /// # Errors
 /// [`WahbaError::TooFew`] below two observations, [`WahbaError::Parallel`]
@@ -334,12 +337,17 @@ pub fn q_method<N, B, T: Scalar>(
     if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() {
         return Err(WahbaError::NotUnique { gap });
     }
-    Ok(finish(observations, quaternion::to_matrix(&q)))
+    Ok(finish(
+        observations,
+        quaternion::to_matrix(&kernel::polish(&q, &b)),
+    ))
 }
 
 /// QUEST (Shuster and Oh 1981): λ_max of K by Newton's method from Σw,
-/// then the Gibbs vector, with sequential rotations near 180°. The same
-/// answer as [`q_method`] to within its rounding, without an eigensolver.
+/// then the Gibbs vector, with sequential rotations near 180°, and the
+/// same Newton step as [`q_method`] (33 ε without it, 3.5 ε with it on
+/// noise-free observations). The same answer as [`q_method`] to within
+/// rounding, without an eigensolver.
 ///
 /// # Errors
 /// As [`q_method`].
@@ -352,7 +360,10 @@ pub fn quest<N, B, T: Scalar>(
         return Err(WahbaError::NotUnique { gap });
     }
     let q = kernel::quest(&b, T::one());
-    Ok(finish(observations, quaternion::to_matrix(&q)))
+    Ok(finish(
+        observations,
+        quaternion::to_matrix(&kernel::polish(&q, &b)),
+    ))
 }
 
 /// Markley's SVD method: B = U Σ Vᵀ, E^n_b = U diag(1, 1, det U det V) Vᵀ.
@@ -457,7 +468,8 @@ pub fn register<S, R, T: Scalar>(
     if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() * size {
         return Err(WahbaError::NotUnique { gap });
     }
-    let e: Transform<S, R, T> = Transform::from_data(quaternion::to_matrix(&q));
+    let e: Transform<S, R, T> =
+        Transform::from_data(quaternion::to_matrix(&kernel::polish(&q, &b)));
     let origin = Point::from_array(vector::sub(cs, (e * Column::from_array(cr)).to_array()));
     Ok(Pose::new(e, origin))
 }

@@ -13,13 +13,9 @@ hassenpflug::frame! {
 }
 
 const EPS: f64 = f64::EPSILON;
-/// The bound asserted on noise-free recovery, every element of E^n_b
-/// against the truth: 8 ε for the SVD method and TRIAD, which meet the
-/// aim; 32 ε for the q-method (its eigenvector from Jacobi's method) and
-/// 64 ε for QUEST (λ from a quartic whose coefficients cancel, then an
-/// adjugate; its error grows as the gap between K's top eigenvalues
-/// shrinks), which do not (the figures printed).
-const BOUND: f64 = 32.0;
+/// The bound on noise-free recovery, every element of E^n_b against the
+/// truth: 8 ε.
+const BOUND: f64 = 8.0;
 
 /// SplitMix64, with Gaussian draws by Box–Muller.
 struct Rng(u64);
@@ -103,12 +99,7 @@ fn noise_free_observations_give_the_true_attitude_within_8_eps() {
             let found = solve(&seen).unwrap_or_else(|e| panic!("{name}: {e}"));
             let d = max_diff(found.transform(), truth) / EPS;
             worst[k] = worst[k].max(d);
-            let bound = match *name {
-                "SVD" => 8.0,
-                "QUEST" => 2.0 * BOUND,
-                _ => BOUND,
-            };
-            assert!(d <= bound, "{name}: {d} ε with {} observations", seen.len());
+            assert!(d <= BOUND, "{name}: {d} ε with {} observations", seen.len());
             assert!(
                 found.loss() <= 64.0 * EPS * EPS * 10.0,
                 "{name}: loss {}",
@@ -118,7 +109,7 @@ fn noise_free_observations_give_the_true_attitude_within_8_eps() {
         let found = wahba::triad(seen[0], seen[1]).unwrap();
         let d = max_diff(found.transform(), truth) / EPS;
         worst[3] = worst[3].max(d);
-        assert!(d <= 8.0, "TRIAD: {d} ε");
+        assert!(d <= BOUND, "TRIAD: {d} ε");
     }
     println!(
         "noise free: q-method {:.2} ε, QUEST {:.2} ε, SVD {:.2} ε, TRIAD {:.2} ε",

@@ -68,6 +68,37 @@ pub fn q_method<T: Scalar>(b: &M3<T>) -> (Q4<T>, T) {
     (q.map(|x| x / n), values[order[0]] - values[order[1]])
 }
 
+/// One Newton step on SO(3) for tr(Eᵀ B), from the unit `q`: with
+/// E = E(q) · e^{θ̃} and M = E(q)ᵀ B, tr(Eᵀ B) ≈ tr M − θ̄·m̄ + ½ θ̄ᵀ H θ̄,
+/// m̄ = (M₂₃ − M₃₂, M₃₁ − M₁₃, M₁₂ − M₂₁), H = ½(M + Mᵀ) − tr M · I, so
+/// θ̄ = H⁻¹ m̄, and q ⊗ (1, θ̄/2) normalised. From an answer already
+/// within rounding of the optimum it removes the rounding an eigensolver
+/// or a Gibbs vector leaves; `q` itself where H is singular.
+#[must_use]
+pub fn polish<T: Scalar>(q: &Q4<T>, b: &M3<T>) -> Q4<T> {
+    let e = quaternion::to_matrix(q);
+    let m = matrix::mul(&matrix::transpose(e), b);
+    let x = |i: usize, j: usize| m[j][i];
+    let gradient = [x(1, 2) - x(2, 1), x(2, 0) - x(0, 2), x(0, 1) - x(1, 0)];
+    let t = matrix::trace(&m);
+    let mut h = matrix::symmetric_part(&m);
+    for (i, column) in h.iter_mut().enumerate() {
+        column[i] = column[i] - t;
+    }
+    let Some(inverse) = matrix::try_inverse(&h) else {
+        return *q;
+    };
+    let theta = matrix::mul_vec(&inverse, &gradient);
+    if !vector::is_finite(&theta) || vector::norm(&theta) > lit(1e-3) {
+        return *q;
+    }
+    let half = lit::<T>(0.5);
+    let step = [T::one(), theta[0] * half, theta[1] * half, theta[2] * half];
+    let p = quaternion::hamilton(q, &step);
+    let n = quaternion::dot4(&p, &p).sqrt();
+    p.map(|v| v / n)
+}
+
 /// QUEST (Shuster and Oh, "Three-axis attitude determination from vector
 /// observations", J. Guidance 4(1), 1981): λ_max by Newton's method on
 /// K's characteristic polynomial from λ = Σ wᵢ, then the Gibbs vector
