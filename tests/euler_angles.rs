@@ -13,6 +13,9 @@
 //! - beside SciPy's `as_euler` (its algorithm re-implemented here, with its
 //!   gimbal-lock threshold of 10⁻⁷) on the same inputs.
 
+mod common;
+
+use common::reference::SplitMix64;
 use core::f64::consts::{FRAC_PI_2, PI};
 
 use hassenpflug::euler_angles::{Axis, EulerAngles, EulerAnglesError, Order, Sequence};
@@ -25,16 +28,17 @@ hassenpflug::frame! {
 
 const EPS: f64 = f64::EPSILON;
 
-/// SplitMix64.
-struct Rng(u64);
+/// The shared SplitMix64 (`tests/common/reference.rs`), with this file's
+/// draws.
+struct Rng(SplitMix64);
 
 impl Rng {
+    fn new(seed: u64) -> Self {
+        Rng(SplitMix64::new(seed))
+    }
+
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
@@ -81,7 +85,7 @@ fn in_range(sequence: Sequence, a: [f64; 3]) -> bool {
 #[test]
 fn twenty_four_sequences_rebuild_the_rotation() {
     assert_eq!(Sequence::ALL.len(), 24);
-    let mut rng = Rng(0xe01e_7a11);
+    let mut rng = Rng::new(0xe01e_7a11);
     let mut worst_away = 0.0f64;
     let mut worst_near = 0.0f64;
     for sequence in Sequence::ALL {
@@ -186,7 +190,7 @@ fn mul(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
 
 #[test]
 fn the_rotation_of_given_angles_is_the_product_of_the_turns() {
-    let mut rng = Rng(0x00dd_ba11);
+    let mut rng = Rng::new(0x00dd_ba11);
     for sequence in Sequence::ALL {
         let axes = sequence.axes().map(|a| match a {
             Axis::E1 => 0,
@@ -373,7 +377,7 @@ const SCIPY_ZYX_90_45_30: [f64; 4] = [
 /// the first and third angles).
 #[test]
 fn matrices_a_few_eps_from_orthonormal() {
-    let mut rng = Rng(0x00e7_a5e5);
+    let mut rng = Rng::new(0x00e7_a5e5);
     let mut worst = 0.0f64;
     for sequence in Sequence::ALL {
         for n in 0..20_000 {

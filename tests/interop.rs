@@ -6,6 +6,9 @@
 //! Run with `cargo test --features mint,nalgebra,glam --test interop`.
 #![cfg(all(feature = "mint", feature = "nalgebra", feature = "glam"))]
 
+mod common;
+
+use common::reference::SplitMix64;
 use hassenpflug::{
     Column, EulerParameters, Point, Pose, PoseError, RotationMatrixError, Transform,
 };
@@ -18,16 +21,17 @@ hassenpflug::frame! {
 
 const EPS: f64 = f64::EPSILON;
 
-/// SplitMix64.
-struct Rng(u64);
+/// The shared SplitMix64 (`tests/common/reference.rs`), with this file's
+/// draws.
+struct Rng(SplitMix64);
 
 impl Rng {
+    fn new(seed: u64) -> Self {
+        Rng(SplitMix64::new(seed))
+    }
+
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     fn uniform(&mut self) -> f64 {
@@ -64,7 +68,7 @@ fn norm(x: [f64; 3]) -> f64 {
 
 #[test]
 fn nalgebra_products_agree() {
-    let mut rng = Rng(0x0a16_eb2a);
+    let mut rng = Rng::new(0x0a16_eb2a);
     for _ in 0..10_000 {
         let [w, i, j, k] = rng.quaternion();
         let uq = na::UnitQuaternion::new_normalize(na::Quaternion::new(w, i, j, k));
@@ -143,7 +147,7 @@ fn the_transposed_matrix_trap() {
 
 #[test]
 fn glam_products_agree() {
-    let mut rng = Rng(0x0000_91a3);
+    let mut rng = Rng::new(0x0000_91a3);
     for _ in 0..10_000 {
         let [w, i, j, k] = rng.quaternion();
         let gq = glam::DQuat::from_xyzw(i, j, k, w).normalize();
@@ -245,7 +249,7 @@ mod interop_check;
 /// fuzz target `interop` runs the same check).
 #[test]
 fn every_conversion_accepts_what_the_checked_constructor_accepts() {
-    let mut rng = Rng(0x1e7e_0c0d);
+    let mut rng = Rng::new(0x1e7e_0c0d);
     for len in 0..20_000usize {
         let bytes: Vec<u8> = (0..len % 140).map(|_| (rng.next() >> 56) as u8).collect();
         interop_check::check(&bytes);

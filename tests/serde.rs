@@ -7,6 +7,9 @@
 //! Run with `cargo test --features serde --test serde`.
 #![cfg(feature = "serde")]
 
+mod common;
+
+use common::reference::SplitMix64;
 use core::fmt::Debug;
 
 use hassenpflug::euler_angles::{EulerAngles, Sequence};
@@ -26,17 +29,17 @@ hassenpflug::frame! {
     pub Enu = "enu";
 }
 
-/// SplitMix64: reproducible numbers of every binade, including ones whose
-/// decimal form needs all 17 digits.
-struct Rng(u64);
+/// The shared SplitMix64 (`tests/common/reference.rs`), with this file's
+/// draws.
+struct Rng(SplitMix64);
 
 impl Rng {
+    fn new(seed: u64) -> Self {
+        Rng(SplitMix64::new(seed))
+    }
+
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     fn uniform(&mut self) -> f64 {
@@ -87,7 +90,7 @@ fn round_trip<V: Serialize + DeserializeOwned + Debug + PartialEq>(v: V) {
 
 #[test]
 fn every_type_round_trips_bit_for_bit() {
-    let mut rng = Rng(0x5e5d_e5e5);
+    let mut rng = Rng::new(0x5e5d_e5e5);
     for _ in 0..2000 {
         let r = rng.rotation();
         let e: Transform<Ned, Frd> = Transform::from_rotation(r);

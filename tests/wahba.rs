@@ -4,6 +4,9 @@
 //! 10⁴ Monte Carlo runs, the degenerate cases, the shortest rotation and
 //! point-set registration.
 
+mod common;
+
+use common::reference::SplitMix64;
 use hassenpflug::wahba::{self, Attitude, Observation, WahbaError};
 use hassenpflug::{Column, EulerParameters, Point, Pose, Rotation, Transform};
 
@@ -17,16 +20,17 @@ const EPS: f64 = f64::EPSILON;
 /// truth: 8 ε.
 const BOUND: f64 = 8.0;
 
-/// SplitMix64, with Gaussian draws by Box–Muller.
-struct Rng(u64);
+/// The shared SplitMix64 (`tests/common/reference.rs`), with this file's
+/// draws.
+struct Rng(SplitMix64);
 
 impl Rng {
+    fn new(seed: u64) -> Self {
+        Rng(SplitMix64::new(seed))
+    }
+
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     fn uniform(&mut self) -> f64 {
@@ -90,7 +94,7 @@ fn noise_free(rng: &mut Rng, truth: Transform<N, B>, count: usize) -> Vec<Observ
 
 #[test]
 fn noise_free_observations_give_the_true_attitude_within_8_eps() {
-    let mut rng = Rng(0x03a7_5ca1);
+    let mut rng = Rng::new(0x03a7_5ca1);
     let mut worst = [0.0f64; 4];
     for n in 0..3000 {
         let truth = rng.attitude();
@@ -121,7 +125,7 @@ fn noise_free_observations_give_the_true_attitude_within_8_eps() {
 /// sequential rotations take over.
 #[test]
 fn near_half_turns_too() {
-    let mut rng = Rng(0x0180_0180);
+    let mut rng = Rng::new(0x0180_0180);
     let mut worst = 0.0f64;
     for _ in 0..500 {
         let axis: Column<N> = rng.unit();
@@ -145,7 +149,7 @@ fn near_half_turns_too() {
 /// Newton iteration), TRIAD is worse, and no loss is above the truth's.
 #[test]
 fn with_noise_they_agree_and_beat_the_truth() {
-    let mut rng = Rng(0x0000_0015e);
+    let mut rng = Rng::new(0x0000_0015e);
     let sigma = 1e-3;
     let mut spread = 0.0f64;
     for _ in 0..2000 {
@@ -187,7 +191,7 @@ fn with_noise_they_agree_and_beat_the_truth() {
 /// The covariance F⁻¹ against the scatter of 10⁴ noisy runs.
 #[test]
 fn the_covariance_matches_monte_carlo() {
-    let mut rng = Rng(0x0000_c0fa);
+    let mut rng = Rng::new(0x0000_c0fa);
     let truth = rng.attitude();
     let references: Vec<Column<N>> = (0..4).map(|_| rng.unit()).collect();
     let sigmas = [1e-4, 2e-4, 5e-4, 1e-3];
@@ -294,7 +298,7 @@ fn what_cannot_be_determined_says_why() {
 
 #[test]
 fn the_shortest_rotation() {
-    let mut rng = Rng(0x5407_7e57);
+    let mut rng = Rng::new(0x5407_7e57);
     for _ in 0..10_000 {
         let (a, b): (Column<N>, Column<N>) = (rng.unit(), rng.unit());
         let r = wahba::shortest_rotation(a, b).unwrap();
@@ -328,7 +332,7 @@ hassenpflug::frame! {
 
 #[test]
 fn registration_recovers_the_pose() {
-    let mut rng = Rng(0x000c_10d5);
+    let mut rng = Rng::new(0x000c_10d5);
     let mut worst = (0.0f64, 0.0f64);
     for n in 0..2000 {
         let e: Transform<N, Scan> = rng.attitude().retag();

@@ -4,6 +4,7 @@
 //! the nearest rotation (Horn 1987; Bar-Itzhack 2000; Davenport's q-method
 //! for Wahba's problem).
 
+use super::matrix::M3;
 use super::scalar::{lit, Scalar};
 
 /// A symmetric 4×4 matrix, `k[i][j]`.
@@ -63,6 +64,34 @@ pub fn symmetric_eigen<T: Scalar>(k: &K4<T>) -> ([T; 4], [[T; 4]; 4]) {
     let values = core::array::from_fn(|i| a[i][i]);
     let vectors = core::array::from_fn(|i| core::array::from_fn(|r| v[r][i]));
     (values, vectors)
+}
+
+/// K of a 3×3 `m` (by columns), with q̲ K q = tr(E(q)ᵀ m) for unit q:
+/// K = [[t, −āᵀ], [−ā, m + mᵀ − t I]], t = tr m,
+/// ā = (m₂₃ − m₃₂, m₃₁ − m₁₃, m₁₂ − m₂₁). Its top eigenvector is the rotation
+/// that maximises tr(Qᵀ m): the nearest rotation to m (Bar-Itzhack), the
+/// answer to Wahba's problem for m = B (Davenport), to absolute
+/// orientation for the points' cross-covariance (Horn).
+#[must_use]
+pub fn trace_form<T: Scalar>(m: &M3<T>) -> K4<T> {
+    let e = |i: usize, j: usize| m[j][i];
+    let t = e(0, 0) + e(1, 1) + e(2, 2);
+    let a = [e(1, 2) - e(2, 1), e(2, 0) - e(0, 2), e(0, 1) - e(1, 0)];
+    core::array::from_fn(|i| {
+        core::array::from_fn(|j| match (i, j) {
+            (0, 0) => t,
+            (0, j) => -a[j - 1],
+            (i, 0) => -a[i - 1],
+            (i, j) => {
+                let s = e(i - 1, j - 1) + e(j - 1, i - 1);
+                if i == j {
+                    s - t
+                } else {
+                    s
+                }
+            }
+        })
+    })
 }
 
 /// The unit eigenvector of the largest eigenvalue of a symmetric `k`.

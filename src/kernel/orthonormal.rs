@@ -185,25 +185,7 @@ pub fn nearest_rotation<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<M3<T>, Mat
 /// matrix", J. Guidance 23(6)): E(q) for the top eigenvector of K.
 #[must_use]
 pub fn maximum_trace_rotation<T: Scalar>(m: &M3<T>) -> M3<T> {
-    // E_{i+1, j+1}, read from the column storage.
-    let e = |i: usize, j: usize| m[j][i];
-    let t = e(0, 0) + e(1, 1) + e(2, 2);
-    let a = [e(1, 2) - e(2, 1), e(2, 0) - e(0, 2), e(0, 1) - e(1, 0)];
-    let k: super::eigen::K4<T> = core::array::from_fn(|i| {
-        core::array::from_fn(|j| match (i, j) {
-            (0, 0) => t,
-            (0, j) => -a[j - 1],
-            (i, 0) => -a[i - 1],
-            (i, j) => {
-                let s = e(i - 1, j - 1) + e(j - 1, i - 1);
-                if i == j {
-                    s - t
-                } else {
-                    s
-                }
-            }
-        })
-    });
+    let k = super::eigen::trace_form(m);
     let q = super::eigen::top_eigenvector(&k);
     let norm = super::quaternion::dot4(&q, &q).sqrt();
     super::quaternion::to_matrix(&q.map(|x| x / norm))

@@ -29,34 +29,11 @@ pub fn add_to_information<T: Scalar>(f: &mut M3<T>, m: &V3<T>, w: T) {
     }
 }
 
-/// Davenport's K of B (the same form as `orthonormal::maximum_trace_rotation`):
-/// q̲ K q = tr(E(q)ᵀ B).
-fn davenport<T: Scalar>(b: &M3<T>) -> [[T; 4]; 4] {
-    let e = |i: usize, j: usize| b[j][i];
-    let t = e(0, 0) + e(1, 1) + e(2, 2);
-    let a = [e(1, 2) - e(2, 1), e(2, 0) - e(0, 2), e(0, 1) - e(1, 0)];
-    core::array::from_fn(|i| {
-        core::array::from_fn(|j| match (i, j) {
-            (0, 0) => t,
-            (0, j) => -a[j - 1],
-            (i, 0) => -a[i - 1],
-            (i, j) => {
-                let s = e(i - 1, j - 1) + e(j - 1, i - 1);
-                if i == j {
-                    s - t
-                } else {
-                    s
-                }
-            }
-        })
-    })
-}
-
 /// Davenport's q-method: the unit eigenvector of K's largest eigenvalue,
 /// with the gap to the next (0 when the optimum is not unique).
 #[must_use]
 pub fn q_method<T: Scalar>(b: &M3<T>) -> (Q4<T>, T) {
-    let (values, vectors) = super::eigen::symmetric_eigen(&davenport(b));
+    let (values, vectors) = super::eigen::symmetric_eigen(&super::eigen::trace_form(b));
     let mut order = [0, 1, 2, 3];
     order.sort_by(|&x, &y| {
         values[y]
@@ -114,7 +91,7 @@ pub fn quest<T: Scalar>(b: &M3<T>, weight_sum: T) -> Q4<T> {
     // rounding of λ_max compete, and among them the best conditioned (the
     // largest |q0| of its own problem) wins. The value alone cannot choose:
     // it is quadratic in the error, blind to 10⁻⁸ rad.
-    let k = davenport(b);
+    let k = super::eigen::trace_form(b);
     let value = |q: &Q4<T>| {
         let kq: Q4<T> = core::array::from_fn(|i| (0..4).fold(T::zero(), |s, j| s + k[i][j] * q[j]));
         quaternion::dot4(q, &kq)
