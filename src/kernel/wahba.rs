@@ -35,7 +35,7 @@ pub fn add_to_information<T: Scalar>(f: &mut M3<T>, m: &V3<T>, w: T) {
 pub fn q_method<T: Scalar>(b: &M3<T>) -> (Q4<T>, T) {
     let (values, vectors) = super::eigen::symmetric_eigen(&super::eigen::trace_form(b));
     let mut order = [0, 1, 2, 3];
-    order.sort_by(|&x, &y| {
+    order.sort_unstable_by(|&x, &y| {
         values[y]
             .partial_cmp(&values[x])
             .unwrap_or(core::cmp::Ordering::Equal)
@@ -272,7 +272,7 @@ fn jacobi_columns<T: Scalar>(b: &M3<T>) -> (M3<T>, M3<T>) {
     }
     let norms = [0, 1, 2].map(|k| vector::dot(&a[k], &a[k]));
     let mut order = [0, 1, 2];
-    order.sort_by(|&x, &y| {
+    order.sort_unstable_by(|&x, &y| {
         norms[y]
             .partial_cmp(&norms[x])
             .unwrap_or(core::cmp::Ordering::Equal)
