@@ -12,17 +12,87 @@ hassenpflug::frame! {
     R = "r";
 }
 
-fn heading(title: &str) {
+/// A section's title, and one sentence on what the types check there.
+fn heading(title: &str, why: &str) {
     println!("\n{title}\n{}", "-".repeat(title.chars().count()));
+    // Wrapped at 76 characters, for an 80-column terminal.
+    let mut line = String::new();
+    for word in why.split(' ') {
+        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > 76 {
+            println!("{line}");
+            line.clear();
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    println!("{line}\n");
 }
 
+/// Prints a quantity in the notation beside its equation: a matrix over
+/// three lines, its columns aligned, and no negative zero (a −0.0000 is a
+/// rounding's sign, not a number the paper would print).
 fn show(equation: &str, quantity: impl core::fmt::Display) {
     let text = format!("{quantity:.4}");
-    println!("{text:<64}  ({equation})");
+    let text = without_negative_zero(&text);
+    match text.split_once(" = [[") {
+        Some((name, rest)) => {
+            let rows: Vec<Vec<&str>> = rest
+                .trim_end_matches("]]")
+                .split("], [")
+                .map(|row| row.split(", ").collect())
+                .collect();
+            let width = rows
+                .iter()
+                .flatten()
+                .map(|x| x.chars().count())
+                .max()
+                .unwrap_or(0);
+            let indent = " ".repeat(name.chars().count() + 3);
+            for (i, row) in rows.iter().enumerate() {
+                let cells: Vec<String> = row.iter().map(|x| format!("{x:>width$}")).collect();
+                let lead = if i == 0 {
+                    format!("{name} = ")
+                } else {
+                    indent.clone()
+                };
+                let line = format!("{lead}[ {} ]", cells.join("  "));
+                if i == 0 {
+                    println!("{line:<64}  ({equation})");
+                } else {
+                    println!("{line}");
+                }
+            }
+        }
+        None => println!("{text:<64}  ({equation})"),
+    }
+}
+
+/// "-0.0000" where it stands for a number, as "0.0000".
+fn without_negative_zero(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(i) = rest.find("-0.") {
+        let tail = &rest[i + 1..];
+        let digits = tail[2..].chars().take_while(char::is_ascii_digit).count();
+        let all_zero = digits > 0 && tail[2..2 + digits].chars().all(|c| c == '0');
+        let starts_number = i == 0 || !rest[..i].ends_with(|c: char| c.is_ascii_digit());
+        out.push_str(&rest[..i]);
+        if !(all_zero && starts_number) {
+            out.push('-');
+        }
+        rest = tail;
+    }
+    out.push_str(rest);
+    out
 }
 
 fn section_1() -> Result<(), Box<dyn std::error::Error>> {
-    heading("1.1 Basic vector notation");
+    heading(
+        "1.1 Basic vector notation",
+        "A column knows its base: x̄^s + ū^r, or x̲_s · ū^r, does not compile.",
+    );
     let x = Column::<S>::new(1.0, 2.0, 2.0);
     let u = Column::<S>::new(0.0, 3.0, -4.0);
     show("1.2", x);
@@ -37,7 +107,10 @@ fn section_1() -> Result<(), Box<dyn std::error::Error>> {
     show("1.9, x̃·x̃", square.named("x̃²"));
     show("1.9, x̄·x̲ − x² I", identity.named("x̃²"));
 
-    heading("1.2 Vector transformations");
+    heading(
+        "1.2 Vector transformations",
+        "E^s_r takes components in r to components in s and nothing else: E^s_r · x̄^s does not compile, and a matrix that is not a rotation is refused.",
+    );
     // Base r is base s turned by 30° about ē_3^s.
     let (sin, cos) = 30_f64.to_radians().sin_cos();
     let e_sr =
@@ -55,7 +128,10 @@ fn section_1() -> Result<(), Box<dyn std::error::Error>> {
         (e_sr * e_sr.transpose()).named("I"),
     );
 
-    heading("1.3 Vector rotations");
+    heading(
+        "1.3 Vector rotations",
+        "A rotation R̄ stays within one base; a Transform and a Rotation are different types, so an active turn is never mistaken for a change of base.",
+    );
     let rotation: Rotation<S> = e_sr.to_rotation();
     show("1.21, R̄ = E^s_r", rotation);
     let x_s = Column::<S>::new(1.0, 0.0, 0.0);
@@ -76,7 +152,10 @@ fn section_1() -> Result<(), Box<dyn std::error::Error>> {
 fn section_2() -> Result<(), Box<dyn std::error::Error>> {
     use core::f64::consts::{FRAC_PI_2, PI};
 
-    heading("2.1 The general rotation matrix (Rodrigues formula)");
+    heading(
+        "2.1 The general rotation matrix (Rodrigues formula)",
+        "The axis is a column of the base the rotation acts in, and a zero or NaN axis is an error, not a silent identity.",
+    );
     let axis = Column::<S>::new(1.0, 1.0, 1.0);
     let angle = 2.0 * PI / 3.0;
     let r = Rotation::from_axis_angle(axis, angle)?;
@@ -98,7 +177,10 @@ fn section_2() -> Result<(), Box<dyn std::error::Error>> {
     show("2.12, a half turn: ā up to sign", a_pi.named("a"));
     println!("ϑ = {theta_pi} = π  (2.12)");
 
-    heading("2.2 Multiple rotations");
+    heading(
+        "2.2 Multiple rotations",
+        "Products chain only where the bases meet, so the order R̄₂ · R̄₁ is the order the types allow.",
+    );
     let r1 = Rotation::<S>::about_e3(FRAC_PI_2);
     let r2 = Rotation::<S>::about_e1(FRAC_PI_2);
     show("2.16, R̄ = R̄₂ · R̄₁", (r2 * r1).named("R"));
@@ -109,7 +191,10 @@ fn section_2() -> Result<(), Box<dyn std::error::Error>> {
         (r2 * r1).angle_to(sum)
     );
 
-    heading("2.3 Infinitesimal rotations");
+    heading(
+        "2.3 Infinitesimal rotations",
+        "The small-angle form is a tensor of its base like any other; the exact exponential is there beside it.",
+    );
     let small = Column::<S>::new(1e-3, -2e-3, 5e-4);
     show(
         "2.20, ΔR̄ ≈ I + Δϑ ã",
@@ -130,7 +215,10 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
         AngularVelocity, AxisAngleMotion, Derivative, TimeStep, Velocity,
     };
 
-    heading("3.1 Angular velocity");
+    heading(
+        "3.1 Angular velocity",
+        "ω̄ names the two frames it relates and the base it is expressed in: ω of r relative to s cannot be added to ω of s relative to q without composing them.",
+    );
     let e_sr = Transform::<S, R>::from_rotation(Rotation::about_e3(0.5));
     let w_r = AngularVelocity::<R, R, S>::new(0.0, 0.0, 2.0);
     show("3.8, ω of r relative to s, in r", w_r);
@@ -149,7 +237,10 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
         e_sr.angular_velocity_in_turning(e_sr.derivative_from_turning(w_r)),
     );
 
-    heading("3.2 Rotation kinematics");
+    heading(
+        "3.2 Rotation kinematics",
+        "A derivative knows the base it was taken in: the velocity taken in r and the one taken in s are different types, joined only by the transport theorem (3.12).",
+    );
     let x_r = Column::<R>::new(1.0, 0.0, 0.0);
     let apparent = Velocity::<R, R>::new(0.1, 0.0, 0.0);
     show("3.11, x̄^s = E^s_r · x̄^r", e_sr * x_r);
@@ -188,7 +279,10 @@ fn section_4() -> Result<(), Box<dyn std::error::Error>> {
     use hassenpflug::kinematics::{AngularVelocity, TimeStep};
     use hassenpflug::EulerParameters;
 
-    heading("4.1 General");
+    heading(
+        "4.1 General",
+        "An integrator takes E^s_r and ω̄^r and gives E^s_r back: the bases of the attitude cannot be swapped on the way.",
+    );
     let spin = |t: f64| AngularVelocity::<R, R, S>::new(0.3 * t.cos(), 0.0, 1.0);
     let (mut e, dt) = (Transform::<S, R>::identity(), TimeStep(0.01));
     for i in 0..100 {
@@ -197,7 +291,10 @@ fn section_4() -> Result<(), Box<dyn std::error::Error>> {
     show("4.1 integrated for 1 s (RKMK4)", e);
     println!("|E·Eᵀ − I| = {:.1e}", e.orthonormality_error());
 
-    heading("4.2 Euler symmetric parameters");
+    heading(
+        "4.2 Euler symmetric parameters",
+        "Parameters are checked unit when made, and the Hamilton product of q^s_r and q^r_q gives q^s_q as E^s_r E^r_q does.",
+    );
     let q = EulerParameters::<S, R>::from_axis_angle(
         Column::new(1.0, 1.0, 1.0),
         2.0 * core::f64::consts::PI / 3.0,
