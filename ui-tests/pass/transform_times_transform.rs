@@ -1,4 +1,5 @@
-// Transform<A, B> * Transform<B, C> = Transform<A, C>: E^s_r · E^r_q = E^s_q (2.17).
+// Transform<A, B> * Transform<B, C> = Transform<A, C>: E^s_r · E^r_q = E^s_q, (1.13) twice
+// (the paper's (2.17) is E^s_r = R̄₂ · R̄₁, a product of rotations).
 use hassenpflug::Transform;
 
 hassenpflug::frame! {
