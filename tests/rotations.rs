@@ -715,3 +715,143 @@ fn exp_of_a_vector_whose_length_overflows() {
     assert_eq!(about_e1.to_rows()[0], [1.0, 0.0, 0.0]);
     assert!(about_e1.orthonormality_error() <= 4.0 * EPS);
 }
+
+/// Checks of (1.12), (1.19), (1.22) and (2.12) by routes independent of the
+/// library's own construction and checks (issue 23's tautologies).
+mod independent {
+    use super::common::double_double::Dd;
+    use super::common::reference::{self, SplitMix64};
+    use super::*;
+
+    fn random_axis_angle(rng: &mut SplitMix64) -> ([f64; 3], f64) {
+        loop {
+            let a = [
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+            ];
+            if a.iter().map(|x| x * x).sum::<f64>() > 1e-2 {
+                return (a, rng.uniform(-PI, PI));
+            }
+        }
+    }
+
+    /// (1.12): E^s_r · E^r_s = I, for matrices the library did not make
+    /// and did not check: Rodrigues' matrix in double-double, rounded to
+    /// f64 element by element, its product with its transpose formed in
+    /// double-double. Each element of E is within half an ulp (≤ ε/2) of
+    /// an exact rotation, so every element of E·Eᵀ − I is within
+    /// 2·3·(ε/2)·1 + 3(ε/2)² ≈ 3 ε.
+    #[test]
+    fn rows_of_a_rounded_exact_rotation_are_orthonormal_1_12() {
+        let mut rng = SplitMix64::new(0x0001_0012);
+        let mut worst = 0.0f64;
+        for _ in 0..20_000 {
+            let (a, t) = random_axis_angle(&mut rng);
+            let exact = reference::rodrigues(a, t);
+            let e: [[f64; 3]; 3] = exact.map(|row| row.map(|x| x.to_f64()));
+            for i in 0..3 {
+                for j in 0..3 {
+                    let dot = (0..3).fold(Dd::from_f64(0.0), |s, k| {
+                        s + Dd::from_prod(e[i][k], e[j][k])
+                    });
+                    let target = if i == j { 1.0 } else { 0.0 };
+                    worst = worst.max((dot - Dd::from_f64(target)).abs().to_f64() / EPS);
+                }
+            }
+        }
+        println!("(1.12) on rounded exact rotations: |E·Eᵀ − I| ≤ {worst:.2} ε");
+        assert!(worst <= 3.0, "{worst} ε");
+    }
+
+    /// (2.12): ā is the eigenvector of eigenvalue 1, and the other two are
+    /// e^{±iϑ}: the characteristic polynomial λ³ − tλ² + mλ − d of R̄ has
+    /// t = m = 1 + 2 cos ϑ (the trace and the sum of the principal 2×2
+    /// minors) and d = 1; and R̄ turns a vector ū ⊥ ā through ϑ about ā:
+    /// ū·R̄ū = cos ϑ |ū|², ā·(ū × R̄ū) = sin ϑ |ū|².
+    #[test]
+    fn eigenvalues_one_and_e_to_the_plus_minus_i_theta_2_12() {
+        let mut rng = SplitMix64::new(0x0002_0012);
+        for _ in 0..20_000 {
+            let (a, t) = random_axis_angle(&mut rng);
+            let axis = Column::<S>::from_array(a).try_normalize().unwrap();
+            let r = Rotation::<S>::from_axis_angle(axis, t).unwrap();
+            let m = r.to_rows();
+            let trace = m[0][0] + m[1][1] + m[2][2];
+            let minors = (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                + (m[0][0] * m[2][2] - m[0][2] * m[2][0])
+                + (m[0][0] * m[1][1] - m[0][1] * m[1][0]);
+            let expected = 1.0 + 2.0 * t.cos();
+            assert!(
+                (trace - expected).abs() <= 12.0 * EPS,
+                "trace {trace} against {expected}"
+            );
+            assert!(
+                (minors - expected).abs() <= 24.0 * EPS,
+                "minors {minors} against {expected}"
+            );
+            assert!((r.to_tensor().determinant() - 1.0).abs() <= 12.0 * EPS);
+            // A vector perpendicular to the axis turns through ϑ about it.
+            let u = axis
+                .cross(Column::new(0.3, -0.5, 0.8))
+                .try_normalize()
+                .unwrap();
+            let ru = r * u;
+            assert!((u.dot(ru) - t.cos()).abs() <= 8.0 * EPS);
+            assert!((axis.dot(u.cross(ru)) - t.sin()).abs() <= 8.0 * EPS);
+        }
+    }
+
+    /// (1.19): the rotated vector x̄_R^s = R̄ x̄^s against (2.1) written as a
+    /// vector formula, x̄ cos ϑ + (ā × x̄) sin ϑ + ā (ā·x̄)(1 − cos ϑ), in
+    /// double-double: the matrix product (1.19) and the vector form of the
+    /// turn are different computations of one vector.
+    #[test]
+    fn rotated_vector_against_the_vector_form_of_2_1() {
+        let mut rng = SplitMix64::new(0x0001_0019);
+        let mut worst = 0.0f64;
+        for _ in 0..20_000 {
+            let (a, t) = random_axis_angle(&mut rng);
+            let x = [
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+            ];
+            let r = Rotation::<S>::from_axis_angle(Column::from_array(a), t).unwrap();
+            let got = (r * Column::<S>::from_array(x)).to_array();
+            let u = reference::unit_axis(a);
+            let (s, c) = (Dd::from_f64(t.sin()), Dd::from_f64(t.cos()));
+            let xd = x.map(Dd::from_f64);
+            let cross = [
+                u[1] * xd[2] - u[2] * xd[1],
+                u[2] * xd[0] - u[0] * xd[2],
+                u[0] * xd[1] - u[1] * xd[0],
+            ];
+            let along = u[0] * xd[0] + u[1] * xd[1] + u[2] * xd[2];
+            let size = x.iter().map(|v| v * v).sum::<f64>().sqrt();
+            for i in 0..3 {
+                let exact = xd[i] * c + cross[i] * s + u[i] * along * (Dd::from_f64(1.0) - c);
+                worst = worst.max((Dd::from_f64(got[i]) - exact).abs().to_f64() / (EPS * size));
+            }
+        }
+        println!("(1.19) against the vector form of (2.1): {worst:.2} ε |x̄|");
+        // The matrix's elements within 4 ε (2.9), the product's rounding
+        // γ₃, and sin ϑ, cos ϑ rounded in the reference: 8 ε |x̄|.
+        assert!(worst <= 8.0, "{worst}");
+    }
+
+    /// (1.22): R̄⁻¹ = R̄ᵀ, with the inverse computed as the general inverse
+    /// of a 3×3 tensor (cofactors over the determinant), which knows
+    /// nothing of rotations.
+    #[test]
+    fn the_general_inverse_of_a_rotation_is_its_transpose_1_22() {
+        let mut rng = SplitMix64::new(0x0001_0022);
+        for _ in 0..20_000 {
+            let (a, t) = random_axis_angle(&mut rng);
+            let r = Rotation::<S>::from_axis_angle(Column::from_array(a), t).unwrap();
+            let inverse = r.to_tensor().try_inverse().unwrap();
+            let d = largest(inverse - r.transpose().to_tensor());
+            assert!(d <= 16.0 * EPS, "{} ε", d / EPS);
+        }
+    }
+}

@@ -829,7 +829,7 @@ crate::for_f32_and_f64! {
         }
 
         /// Composition (2.16) and inverse (1.22) of rotations: (R̄₂R̄₁)x̄ =
-        /// R̄₂(R̄₁x̄) (k = 9 as for `products_associate`), R̄⁻¹ = R̄ᵀ, and
+        /// R̄₂(R̄₁x̄) (k = 9 as for `products_associate`), and
         /// (R̄₂R̄₁)⁻¹ = R̄₁⁻¹R̄₂⁻¹ exactly.
         #[test]
         fn rotations_compose_and_invert(
@@ -842,7 +842,9 @@ crate::for_f32_and_f64! {
                 column_distance(r * x, r2 * (r1 * x)), 9.0 * EPS * x.norm().f64(), "(R̄₂R̄₁)x = R̄₂(R̄₁x)"
             );
             prop_assert_eq!(r.inverse(), r1.inverse() * r2.inverse());
-            prop_assert_eq!(r1.inverse(), r1.transpose());
+            // R̄⁻¹ = R̄ᵀ (1.22) holds by construction here (`inverse` is the
+            // transpose); `tests/rotations.rs` checks it against the general
+            // inverse, which knows nothing of rotations.
             let eta1 = eta(Transform::<S, S, T>::from_rotation(r1));
             prop_assert!(distance(r64((r1.inverse() * r1).to_rows()), IDENTITY) <= eta1);
             prop_assert_within!(
