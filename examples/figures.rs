@@ -329,7 +329,8 @@ fn site_axes() -> String {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let figures: [(&str, fn() -> String); 6] = [
+    type Draw = fn() -> String;
+    let figures: [(&str, Draw); 6] = [
         ("1a-bases.svg", bases),
         ("1b-active.svg", active),
         ("2a-about-an-axis.svg", about_an_axis),
