@@ -30,6 +30,8 @@ hassenpflug_frames::site! {
 struct Figure {
     body: String,
     scale: f64,
+    /// Seen from above, ē_3 towards the reader (for motions in a plane).
+    top: bool,
 }
 
 impl Figure {
@@ -37,12 +39,24 @@ impl Figure {
         Figure {
             body: String::new(),
             scale,
+            top: false,
+        }
+    }
+
+    fn from_above(scale: f64) -> Self {
+        Figure {
+            body: String::new(),
+            scale,
+            top: true,
         }
     }
 
     /// The page position of a point given in the drawing's base.
     fn at(&self, p: [f64; 3]) -> (f64, f64) {
         let (x, y, z) = (p[0], p[1], p[2]);
+        if self.top {
+            return (200.0 + self.scale * x, 160.0 - self.scale * y);
+        }
         (
             200.0 + self.scale * (y - 0.5 * x),
             190.0 - self.scale * (z - 0.35 * x),
@@ -328,15 +342,84 @@ fn site_axes() -> String {
     f.finish()
 }
 
+/// The turntable of `examples/turntable.rs`: a bead in a radial groove,
+/// x̄^r(t) = (r0 + A sin νt, 0, 0), seen from the turntable (a line) and
+/// from the room (x̄^s = E^s_r(t) · x̄^r(t), a rosette), over one turn.
+fn turntable() -> String {
+    let (omega, r0, amp, nu) = (2.0, 0.5, 0.2, 3.0);
+    let times: Vec<f64> = (0..=200)
+        .map(|k| f64::from(k) * core::f64::consts::PI / 200.0)
+        .collect();
+    let in_room: Vec<[f64; 3]> = times
+        .iter()
+        .map(|&t| {
+            let e_sr = Transform::<S, R>::from_rotation(Rotation::about_e3(omega * t));
+            let x_r = Column::<R>::new(r0 + amp * (nu * t).sin(), 0.0, 0.0);
+            (e_sr * x_r).to_array().map(|v| 2.0 * v)
+        })
+        .collect();
+    let on_table: Vec<[f64; 3]> = times
+        .iter()
+        .map(|&t| [2.0 * (r0 + amp * (nu * t).sin()), 0.0, 0.0])
+        .collect();
+    let mut f = Figure::from_above(80.0);
+    f.arrow(ORIGIN, [1.7, 0.0, 0.0], "black", "ē_s1");
+    f.arrow(ORIGIN, [0.0, 1.5, 0.0], "black", "ē_s2");
+    f.path(&in_room, "firebrick");
+    f.path(&on_table, "darkgreen");
+    f.text([-1.2, 1.3, 0.0], "firebrick", "x̄^s(t)");
+    f.text([1.0, -0.25, 0.0], "darkgreen", "x̄^r(t)");
+    f.caption("the bead on the table (green) and in the room (red): x̄^s = E^s_r · x̄^r");
+    f.finish()
+}
+
+/// The coning motion of section 4.1: E^s_r(t) = R₃(Ωt) R₁(β) R₃(−Ωt), the
+/// body axis ē_3 of r sweeping a cone of half angle β = 30° about ē_3 of s.
+fn coning() -> String {
+    let beta = 30f64.to_radians();
+    let at = |phase: f64| -> Transform<S, R> {
+        Transform::from_rotation(
+            Rotation::about_e3(phase) * Rotation::about_e1(beta) * Rotation::about_e3(-phase),
+        )
+    };
+    let tips: Vec<[f64; 3]> = (0..=72)
+        .map(|k| {
+            (at(f64::from(k) * 5f64.to_radians()) * Column::<R>::e3())
+                .to_array()
+                .map(|v| 1.4 * v)
+        })
+        .collect();
+    let mut f = Figure::new(95.0);
+    f.base(
+        ORIGIN,
+        [[1.2, 0.0, 0.0], [0.0, 1.2, 0.0], [0.0, 0.0, 1.6]],
+        "black",
+        ["ē_s1", "ē_s2", "ē_s3"],
+    );
+    f.path(&tips, "steelblue");
+    for k in 0..4 {
+        let tip = (at(f64::from(k) * core::f64::consts::FRAC_PI_2) * Column::<R>::e3())
+            .to_array()
+            .map(|v| 1.4 * v);
+        f.dashed(ORIGIN, tip, "steelblue");
+    }
+    let now = (at(0.6) * Column::<R>::e3()).to_array().map(|v| 1.4 * v);
+    f.arrow(ORIGIN, now, "steelblue", "ē_r3");
+    f.caption("coning: ē_3 of r sweeps a cone of 30° about ē_3 of s (section 4.1)");
+    f.finish()
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     type Draw = fn() -> String;
-    let figures: [(&str, Draw); 6] = [
+    let figures: [(&str, Draw); 8] = [
         ("1a-bases.svg", bases),
         ("1b-active.svg", active),
         ("2a-about-an-axis.svg", about_an_axis),
         ("2b-two-turns.svg", two_turns),
         ("5-site-axes.svg", site_axes),
         ("6-pose-and-point.svg", pose_and_point),
+        ("3-turntable.svg", turntable),
+        ("4-coning.svg", coning),
     ];
     let check = std::env::args().any(|a| a == "--check");
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/src/figures");
