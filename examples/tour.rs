@@ -170,8 +170,14 @@ fn section_2() -> Result<(), Box<dyn std::error::Error>> {
         Rotation::exp_series(v, 12).named("R"),
     );
     let (a, theta) = r.axis_angle();
-    show("2.11/2.12, the axis back", a.named("a"));
-    println!("ϑ = {theta:.6} = 2π/3 + {:.1e}  (2.10)", theta - angle);
+    show(
+        "the axis back, by (4.8)–(4.10), not (2.10)–(2.11)",
+        a.named("a"),
+    );
+    println!(
+        "ϑ = {theta:.6} = 2π/3 + {:.1e}  (the angle back: 2 atan2(‖q̄‖, q0); (2.10)'s arccos loses digits near 0 and π)",
+        theta - angle
+    );
     let (a_pi, theta_pi) =
         Rotation::<S>::from_axis_angle(Column::new(1.0, -1.0, 0.0), PI)?.axis_angle();
     show("2.12, a half turn: ā up to sign", a_pi.named("a"));
@@ -248,7 +254,10 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
     show("E^s_r · ẋ^r: still apparent, written in s", e_sr * apparent);
     let absolute: Velocity<S, S> = e_sr * apparent.transport(x_r, w_r);
     show("3.12, ẋ^s = E^s_r · [ẋ^r + ω̃^r_r · x̄^r]", absolute);
-    show("ẋ^r · Δt, a displacement", apparent * TimeStep(0.1));
+    show(
+        "d̄^r = ẋ^r · Δt, a displacement",
+        (apparent * TimeStep(0.1)).named("d"),
+    );
 
     let axis = Column::<S>::new(0.0, 0.6, 0.8);
     let motion = AxisAngleMotion::<S, R>::new(axis, 1.2, Derivative::new(1.0, 0.0, 0.0), 0.5)?;
