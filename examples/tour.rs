@@ -1,7 +1,9 @@
 //! A walk through the paper, section by section: each quantity printed in the
 //! notation with its numbers and the equation it comes from.
 //!
-//! Run it with `cargo run --example tour`.
+//! Run it with `cargo run --example tour`; `cargo run --example tour --
+//! --ascii` prints plain ASCII for a terminal whose font lacks the
+//! combining marks (x̄ becomes x, ϑ theta, and so on).
 
 use hassenpflug::{Column, Notation, Rotation, Tensor, Transform};
 
@@ -12,14 +14,77 @@ hassenpflug::frame! {
     R = "r";
 }
 
+static ASCII: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// `println!`, through [`plain`] when `--ascii` was given.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        let line = format!($($arg)*);
+        if ASCII.load(std::sync::atomic::Ordering::Relaxed) {
+            println!("{}", plain(&line));
+        } else {
+            println!("{line}");
+        }
+    }};
+}
+
+/// The line in ASCII: combining marks dropped (the bar over x̄, the dot
+/// over ẋ, the tilde over x̃), Greek letters and the other symbols spelled.
+fn plain(line: &str) -> String {
+    let mut out = String::with_capacity(line.len());
+    for c in line.chars() {
+        let word = match c {
+            '\u{0300}'..='\u{036f}' => "",
+            'ϑ' | 'θ' => "theta",
+            'ω' => "omega",
+            'Ω' => "Omega",
+            'ψ' => "psi",
+            'φ' => "phi",
+            'π' => "pi",
+            'Δ' => "D",
+            'ε' => "eps",
+            'ā' | 'ã' | 'ȧ' => "a",
+            'ē' => "e",
+            'ū' => "u",
+            'ẋ' => "xdot",
+            'Ė' => "Edot",
+            '·' => "*",
+            '×' => "x",
+            '∘' => "o",
+            '−' => "-",
+            '‖' => "|",
+            '≈' => "~",
+            '≠' => "!=",
+            '√' => "sqrt",
+            'ᵀ' => "^T",
+            '²' => "^2",
+            '₀' => "0",
+            '₁' => "1",
+            '₂' => "2",
+            '⁻' => "^-",
+            '¹' => "1",
+            '½' => "1/2",
+            '…' => "...",
+            '–' => "-",
+            c if c.is_ascii() => {
+                out.push(c);
+                continue;
+            }
+            _ => "?",
+        };
+        out.push_str(word);
+    }
+    out
+}
+
 /// A section's title, and one sentence on what the types check there.
 fn heading(title: &str, why: &str) {
-    println!("\n{title}\n{}", "-".repeat(title.chars().count()));
+    say!("\n{title}\n{}", "-".repeat(title.chars().count()));
     // Wrapped at 76 characters, for an 80-column terminal.
     let mut line = String::new();
     for word in why.split(' ') {
         if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > 76 {
-            println!("{line}");
+            say!("{line}");
             line.clear();
         }
         if !line.is_empty() {
@@ -27,7 +92,7 @@ fn heading(title: &str, why: &str) {
         }
         line.push_str(word);
     }
-    println!("{line}\n");
+    say!("{line}\n");
 }
 
 /// Prints a quantity in the notation beside its equation: a matrix over
@@ -59,13 +124,13 @@ fn show(equation: &str, quantity: impl core::fmt::Display) {
                 };
                 let line = format!("{lead}[ {} ]", cells.join("  "));
                 if i == 0 {
-                    println!("{line:<64}  ({equation})");
+                    say!("{line:<64}  ({equation})");
                 } else {
-                    println!("{line}");
+                    say!("{line}");
                 }
             }
         }
-        None => println!("{text:<64}  ({equation})"),
+        None => say!("{text:<64}  ({equation})"),
     }
 }
 
@@ -97,8 +162,8 @@ fn section_1() -> Result<(), Box<dyn std::error::Error>> {
     let u = Column::<S>::new(0.0, 3.0, -4.0);
     show("1.2", x);
     show("1.3", x.transpose());
-    println!("‖x̄‖ = {:.4}  (1.4b)", x.norm());
-    println!("x̲ · ū = {:.4}  (1.5b)", x.transpose() * u);
+    say!("‖x̄‖ = {:.4}  (1.4b)", x.norm());
+    say!("x̲ · ū = {:.4}  (1.5b)", x.transpose() * u);
     show("1.6, the dyad x̄ ∘ ū", (x * u.transpose()).named("D"));
     show("1.7a", x.cross(u).named("w"));
     show("1.8, the cross-product tensor", x.tilde().named("x̃"));
@@ -174,14 +239,14 @@ fn section_2() -> Result<(), Box<dyn std::error::Error>> {
         "the axis back, by (4.8)–(4.10), not (2.10)–(2.11)",
         a.named("a"),
     );
-    println!(
+    say!(
         "ϑ = {theta:.6} = 2π/3 + {:.1e}  (the angle back: 2 atan2(‖q̄‖, q0); (2.10)'s arccos loses digits near 0 and π)",
         theta - angle
     );
     let (a_pi, theta_pi) =
         Rotation::<S>::from_axis_angle(Column::new(1.0, -1.0, 0.0), PI)?.axis_angle();
     show("2.12, a half turn: ā up to sign", a_pi.named("a"));
-    println!("ϑ = {theta_pi} = π  (2.12)");
+    say!("ϑ = {theta_pi} = π  (2.12)");
 
     heading(
         "2.2 Multiple rotations",
@@ -192,7 +257,7 @@ fn section_2() -> Result<(), Box<dyn std::error::Error>> {
     show("2.16, R̄ = R̄₂ · R̄₁", (r2 * r1).named("R"));
     show("2.18, R̄₁ · R̄₂ ≠ R̄₂ · R̄₁", (r1 * r2).named("R"));
     let sum = Rotation::exp(Column::new(FRAC_PI_2, 0.0, FRAC_PI_2));
-    println!(
+    say!(
         "angle between e^{{ϑ₂ã₂}}·e^{{ϑ₁ã₁}} and e^{{ϑ₁ã₁+ϑ₂ã₂}}: {:.4} rad  (2.19)",
         (r2 * r1).angle_to(sum)
     );
@@ -212,7 +277,7 @@ fn section_2() -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .flatten()
         .fold(0.0_f64, |m, x| m.max(x.abs()));
-    println!("largest element of e^{{Δϑã}} − (I + Δϑã): {largest:.2e} ≈ ½Δϑ²  (2.20)");
+    say!("largest element of e^{{Δϑã}} − (I + Δϑã): {largest:.2e} ≈ ½Δϑ²  (2.20)");
     Ok(())
 }
 
@@ -269,16 +334,14 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
     let w = motion.angular_velocity_in_turning().norm();
     let (theta, rate) = (motion.angle(), motion.axis_rate().norm());
     let rhs = (0.5_f64.powi(2) + 4.0 * (theta / 2.0).sin().powi(2) * rate * rate).sqrt();
-    println!(
-        "|ω| = {w:.6}, √(ϑ̇² + 4 sin²(ϑ/2) ȧ²) = {rhs:.6}  (3.17, with the square the text loses)"
-    );
+    say!("|ω| = {w:.6}, √(ϑ̇² + 4 sin²(ϑ/2) ȧ²) = {rhs:.6}  (3.17, with the square the text loses)");
     let back = AxisAngleMotion::from_turning(axis, 1.2, motion.angular_velocity_in_turning())?;
-    println!("ϑ̇ = a̲ · ω̄^r = {:.6}  (3.18)", back.angle_rate());
+    say!("ϑ̇ = a̲ · ω̄^r = {:.6}  (3.18)", back.angle_rate());
     show("3.20, ȧ = K_r · ω̄^r", back.axis_rate().named("a"));
     if let Err(e) =
         AxisAngleMotion::<S, R>::from_turning(axis, 0.0, motion.angular_velocity_in_turning())
     {
-        println!("at ϑ = 0: {e}  (3.20)");
+        say!("at ϑ = 0: {e}  (3.20)");
     }
     Ok(())
 }
@@ -298,7 +361,7 @@ fn section_4() -> Result<(), Box<dyn std::error::Error>> {
         e = rkmk4_step(e, f64::from(i) * 0.01, dt, spin);
     }
     show("4.1 integrated for 1 s (RKMK4)", e);
-    println!("|E·Eᵀ − I| = {:.1e}", e.orthonormality_error());
+    say!("|E·Eᵀ − I| = {:.1e}", e.orthonormality_error());
 
     heading(
         "4.2 Euler symmetric parameters",
@@ -308,24 +371,24 @@ fn section_4() -> Result<(), Box<dyn std::error::Error>> {
         Column::new(1.0, 1.0, 1.0),
         2.0 * core::f64::consts::PI / 3.0,
     )?;
-    println!("{q:.4}  (4.2)");
+    say!("{q:.4}  (4.2)");
     show("4.3/4.5, E^s_r(q0, q̄)", q.to_transform());
-    println!("{:.4}  (4.4, the conjugate)", q.conjugate());
-    println!(
+    say!("{:.4}  (4.4, the conjugate)", q.conjugate());
+    say!(
         "{:.4}  (4.8–4.11, from E^s_r)",
         EulerParameters::from_transform(q.to_transform())
     );
-    println!("q0² + q̲·q̄ − 1 = {:.1e}  (4.6)", q.norm_error());
+    say!("q0² + q̲·q̄ − 1 = {:.1e}  (4.6)", q.norm_error());
     let w_r = AngularVelocity::<R, R, S>::new(0.0, 0.0, 1.0);
     let rate = q.derivative_from_turning(w_r);
-    println!("q̇ = {:.4?}  (4.13)", rate.to_array());
-    println!("[q0 q̲] · q̇ = {:.1e}  (4.14)", q.constraint_rate(rate));
+    say!("q̇ = {:.4?}  (4.13)", rate.to_array());
+    say!("[q0 q̲] · q̇ = {:.1e}  (4.14)", q.constraint_rate(rate));
     let mut p = EulerParameters::<S, R>::identity();
     for i in 0..100 {
         p = euler_parameters_rk4_step(p, f64::from(i) * 0.01, dt, spin);
     }
-    println!("{p:.4}  (4.13 integrated for 1 s, RK4)");
-    println!(
+    say!("{p:.4}  (4.13 integrated for 1 s, RK4)");
+    say!(
         "angle between the two integrations: {:.1e} rad",
         p.to_rotation().angle_to(e.to_rotation())
     );
@@ -333,7 +396,10 @@ fn section_4() -> Result<(), Box<dyn std::error::Error>> {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    println!("The Hassenpflug notation, in types: a tour of the paper");
+    if std::env::args().any(|a| a == "--ascii") {
+        ASCII.store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+    say!("The Hassenpflug notation, in types: a tour of the paper");
     section_1()?;
     section_2()?;
     section_3()?;
