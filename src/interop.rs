@@ -15,7 +15,8 @@
 //! - **Rotations are checked where the source does not guarantee one**: a
 //!   general matrix by [`Transform::try_from_rows`](crate::Transform::try_from_rows) (`TryFrom`), Euler
 //!   parameters by [`EulerParameters::try_from_array`](crate::EulerParameters::try_from_array) even from a peer's
-//!   unit quaternion (which can be built unchecked), a pose's matrix too.
+//!   unit quaternion (which can be built unchecked), a pose's rotation as
+//!   the matrix it gives.
 //! - **Quaternions**: every peer here uses Hamilton's product with the
 //!   vector part i, j, k; they store it differently (nalgebra
 //!   `[i, j, k, w]`, glam `(x, y, z, w)`, mint `{v, s}`), and the
@@ -271,9 +272,9 @@ mod nalgebra_impls {
         }
     }
 
-    /// An `Isometry3` is the pose X^s_r: r̄^s = R̄ r̄^r + t̄. Its rotation is a
-    /// unit quaternion, checked as Euler parameters; the error is a
-    /// [`PoseError::Rotation`] of the matrix they give.
+    /// An `Isometry3` is the pose X^s_r: r̄^s = R̄ r̄^r + t̄. Its rotation, a
+    /// unit quaternion that can be built unchecked, is checked as the
+    /// rotation matrix it gives; the error is a [`PoseError::Rotation`].
     impl<S, R, T: Scalar + na::RealField> TryFrom<na::Isometry3<T>> for Pose<S, R, T> {
         type Error = PoseError<T>;
         fn try_from(x: na::Isometry3<T>) -> Result<Self, Self::Error> {

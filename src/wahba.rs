@@ -322,8 +322,9 @@ fn weight_sum<N, B, T: Scalar>(observations: &[Observation<N, B, T>]) -> T {
 /// Davenport's q-method: E^n_b = E(q) for the unit eigenvector q of the
 /// largest eigenvalue of K (q̲ K q = tr(E(q)ᵀ B)), by Jacobi's method,
 /// then one Newton step on SO(3) for tr(Eᵀ B), which takes off the
-/// eigensolver's rounding (without it, 16.5 ε; with it, 2.88 ε on
-/// noise-free observations, `tests/wahba.rs`).
+/// eigensolver's rounding: on noise-free observations every element within
+/// 8 ε of the truth (`tests/wahba.rs`; measured 2.88 ε, and 16.5 ε
+/// without the step when it was added).
 ///
 /// # Errors
 /// [`WahbaError::TooFew`] below two observations, [`WahbaError::Parallel`]
@@ -345,8 +346,8 @@ pub fn q_method<N, B, T: Scalar>(
 
 /// QUEST (Shuster and Oh 1981): λ_max of K by Newton's method from Σw,
 /// then the Gibbs vector, with sequential rotations near 180°, and the
-/// same Newton step as [`q_method`] (33 ε without it, 3.5 ε with it on
-/// noise-free observations). The same answer as [`q_method`] to within
+/// same Newton step as [`q_method`] (within 8 ε on noise-free
+/// observations; measured 3.5 ε, and 33 ε without the step). The same answer as [`q_method`] to within
 /// rounding, without an eigensolver.
 ///
 /// # Errors

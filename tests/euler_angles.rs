@@ -133,44 +133,67 @@ fn twenty_four_sequences_rebuild_the_rotation() {
 /// At lock exactly the third angle, as the sequence names it, is 0.
 #[test]
 fn at_gimbal_lock_the_third_angle_is_zero() {
+    // Matrices exactly at lock: the middle turn written with exact zeros and
+    // ones (sin and cos of π/2 or π are not exact in f64), the outer two
+    // turned by random angles; each product element is then a single
+    // product or exactly zero where the lock makes it so.
+    let exact_turn = |axis: usize, lock: f64| -> [[f64; 3]; 3] {
+        let (s, c) = if lock == 0.0 {
+            (0.0, 1.0)
+        } else if lock == PI {
+            (0.0, -1.0)
+        } else if lock > 0.0 {
+            (1.0, 0.0)
+        } else {
+            (-1.0, 0.0)
+        };
+        match axis {
+            0 => [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]],
+            1 => [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
+            _ => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+        }
+    };
+    let mut rng = Rng::new(0x0010_c4ed);
     for sequence in Sequence::ALL {
+        let axes = sequence.axes().map(|a| a as usize);
+        let mut hits = 0;
         for lock in locks(sequence) {
-            for first in [-3.0, -1.0, 0.25, 2.0] {
-                let e = EulerAngles::<S, R>::new(sequence, [first, lock, 0.0])
-                    .unwrap()
-                    .to_transform();
-                let q = EulerParameters::from_transform(e);
-                // Exactly at lock only if the parameters say so: build them
-                // as the product of the three half-angle turns instead.
-                let a = EulerAngles::from_euler_parameters(q, sequence).angles();
-                let d = max_diff(
-                    EulerAngles::<S, R>::new(sequence, a)
-                        .unwrap()
-                        .to_transform(),
-                    e,
-                );
-                assert!(d <= 8.0 * EPS, "{sequence}: {d}");
-                if (a[1] - lock).abs() == 0.0 {
-                    assert_eq!(a[2], 0.0, "{sequence} at lock: {a:?}");
+            for _ in 0..50 {
+                let (alpha, gamma) = (rng.uniform(-PI, PI), rng.uniform(-PI, PI));
+                let middle = exact_turn(axes[1], lock);
+                let (first, third) = (elementary(axes[0], alpha), elementary(axes[2], gamma));
+                let m = match sequence.order() {
+                    Order::Intrinsic => mul(mul(first, middle), third),
+                    Order::Extrinsic => mul(mul(third, middle), first),
+                };
+                let e = Transform::<S, R>::from_rows_unchecked(m);
+                for angles in [
+                    EulerAngles::from_transform(e, sequence),
+                    EulerAngles::from_euler_parameters(
+                        EulerParameters::from_transform(e),
+                        sequence,
+                    ),
+                ] {
+                    let a = angles.angles();
+                    assert!(
+                        max_diff(angles.to_transform(), e) <= 8.0 * EPS,
+                        "{sequence}: {a:?}"
+                    );
+                    if a[1] == lock {
+                        hits += 1;
+                        assert_eq!(a[2], 0.0, "{sequence} at lock {lock}: {a:?}");
+                    }
                 }
             }
         }
+        // Most land on the lock exactly; every sequence has some that do.
+        assert!(hits >= 50, "{sequence}: {hits} of 200 exactly at lock");
     }
     // The identity is at lock for every proper sequence: all three 0.
     for sequence in Sequence::ALL.into_iter().filter(|s| s.is_proper()) {
         let a = EulerAngles::from_transform(Transform::<S, R>::identity(), sequence).angles();
         assert_eq!(a.map(f64::abs), [0.0; 3], "{sequence}");
     }
-    // Yaw–pitch–roll at pitch 90°: roll 0, yaw the whole turn (ψ − φ).
-    let e = EulerAngles::<S, R>::yaw_pitch_roll(0.7, FRAC_PI_2, 0.2)
-        .unwrap()
-        .to_transform();
-    let [yaw, pitch, roll] = EulerAngles::from_transform(e, Sequence::YAW_PITCH_ROLL).angles();
-    assert!((pitch - FRAC_PI_2).abs() < 1e-7, "{pitch}");
-    let rebuilt = EulerAngles::<S, R>::yaw_pitch_roll(yaw, pitch, roll)
-        .unwrap()
-        .to_transform();
-    assert!(max_diff(rebuilt, e) <= 8.0 * EPS);
 }
 
 /// R_k(α) written out, and each sequence's product of them in its order:

@@ -170,7 +170,7 @@ fn with_noise_they_agree_and_beat_the_truth() {
             .sum();
         for a in &answers {
             assert!(
-                a.loss() <= truth_loss * (1.0 + 1e-12),
+                a.loss() <= truth_loss * (1.0 + 16.0 * EPS),
                 "{} > {}",
                 a.loss(),
                 truth_loss
@@ -185,7 +185,7 @@ fn with_noise_they_agree_and_beat_the_truth() {
     println!(
         "with noise σ = 1e-3: the three optimal solvers within {spread:.2e} rad of each other"
     );
-    assert!(spread <= 1e-12, "{spread}");
+    assert!(spread <= 16.0 * EPS, "{spread}");
 }
 
 /// The covariance F⁻¹ against the scatter of 10⁴ noisy runs.

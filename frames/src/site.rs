@@ -115,14 +115,16 @@ pub trait FixedSite: Site {
 /// | [`to_enu`](Self::to_enu), [`from_enu`](Self::from_enu) | r̄^enu_P ↔ r̄^ecef_P |
 /// | [`look_at`](Self::look_at), [`point_at`](Self::point_at) | azimuth, elevation and range ↔ r̄^ecef_P |
 ///
-/// Accuracy (`frames/tests/sites.rs`, 300 sites including both poles and
-/// the antimeridian, points up to 100 km across and 1000 km up): NED or
-/// ENU → ECEF → back within 1 nm (measured 0.84 nm: the rounding of the
-/// ECEF elements, half a unit in their last place, 0.47 nm each, is all
-/// that is left); ECEF → NED → ECEF within 1 nm (0.04 nm); ECEF →
-/// azimuth, elevation and range → ECEF within 1 nm (0.07 nm). Prefer
-/// [`to_ned`](Self::to_ned) to `pose_ned().inverse() *`: the inverse pose
-/// subtracts two products of 6·10⁶ m and loses about 2 nm.
+/// Accuracy (`frames/tests/sites.rs`: 200 sites, both poles and the
+/// antimeridian among them, 50 points each up to 100 km across and 1000 km
+/// up; 100 sites for the azimuth round trip): NED or ENU → ECEF → back
+/// within 1 nm (measured 0.84 nm: the rounding of the ECEF elements, half
+/// a unit in their last place, 0.47 nm each, is all that is left); ECEF →
+/// NED → ECEF within 1 nm (0.04 nm); ECEF → azimuth, elevation and range
+/// → ECEF within 1 nm (0.07 nm). Prefer [`to_ned`](Self::to_ned) to
+/// `pose_ned().inverse() *`: the inverse pose subtracts two products of
+/// 6·10⁶ m, each rounded by up to about 2 nm, and is within 5 nm
+/// (measured 2.2 nm).
 pub struct LocalLevel<S> {
     geodetic: Geodetic,
     origin: Point<Ecef>,
