@@ -392,3 +392,24 @@ fn registration_recovers_the_pose() {
         })
     ));
 }
+
+/// Found by the fuzzer: two opposite directions that normalise to
+/// components one ulp apart, so that a + b is not zero but a × b is. The
+/// rotation must still be the half turn, not the identity.
+#[test]
+fn opposite_directions_that_round_apart() {
+    let (a, b) = (
+        Column::<N>::new(1e-160, 1e-160, 1e-160),
+        Column::<N>::new(-1.92e69, -1.92e69, -1.92e69),
+    );
+    let r = wahba::shortest_rotation(a, b).unwrap();
+    let (ua, ub) = (a.try_normalize().unwrap(), b.try_normalize().unwrap());
+    assert!(
+        (r * ua - ub).norm() <= 4.0 * EPS,
+        "{}",
+        (r * ua - ub).norm()
+    );
+    // And parallel ones that round apart: about no angle.
+    let r = wahba::shortest_rotation(a, -b).unwrap();
+    assert!((r * ua - ua).norm() <= 4.0 * EPS);
+}

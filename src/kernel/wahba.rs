@@ -303,7 +303,9 @@ pub fn perpendicular<T: Scalar>(a: &V3<T>) -> V3<T> {
 pub fn triad<T: Scalar>(r: [V3<T>; 2], b: [V3<T>; 2]) -> Option<M3<T>> {
     let frame = |x: [V3<T>; 2]| -> Option<M3<T>> {
         let t1 = x[0];
-        let t2 = vector::try_normalize(vector::cross(&x[0], &x[1])).ok()?;
+        // The compensated cross product: for nearly parallel directions the
+        // plain one is off by ε absolute, and t̄₂ would not be ⊥ t̄₁.
+        let t2 = vector::try_normalize(accurate_cross(&x[0], &x[1])).ok()?;
         Some([t1, t2, vector::cross(&t1, &t2)])
     };
     let (n, m) = (frame(r)?, frame(b)?);
@@ -343,17 +345,13 @@ pub fn between<T: Scalar>(a: &V3<T>, b: &V3<T>) -> Q4<T> {
     // half-angle form (cos ϑ/2, sin ϑ/2 n̂) from them.
     let plus = vector::norm(&vector::add(*a, *b));
     let minus = vector::norm(&vector::sub(*a, *b));
-    if plus == T::zero() {
-        let axis = perpendicular(a);
-        return [T::zero(), axis[0], axis[1], axis[2]];
-    }
-    // cos(ϑ/2) = |a + b|/2, sin(ϑ/2) = |a − b|/2 for unit a, b.
+    // cos(ϑ/2) = |a + b|/2, sin(ϑ/2) = |a − b|/2 for unit a, b. Where
+    // a × b is zero in floating point, a and b are parallel or opposite to
+    // rounding (opposite exactly when a + b = 0): any axis perpendicular
+    // to a then serves, and the half-angle form still gives the turn,
+    // about none for parallel ones and about π for opposite ones.
+    let n = vector::try_normalize(x).unwrap_or_else(|_| perpendicular(a));
     let half = lit::<T>(0.5);
-    match vector::try_normalize(x) {
-        Ok(n) => {
-            let s = minus * half;
-            [plus * half, s * n[0], s * n[1], s * n[2]]
-        }
-        Err(_) => [T::one(), T::zero(), T::zero(), T::zero()],
-    }
+    let s = minus * half;
+    [plus * half, s * n[0], s * n[1], s * n[2]]
 }

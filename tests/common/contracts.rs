@@ -1358,7 +1358,10 @@ pub fn wahba(data: &[u8]) {
                 let loss = a.loss();
                 assert!(loss.is_finite() && loss >= 0.0, "{name}: loss {loss}");
                 // The optimum is no worse than the identity, to rounding.
-                let slack = 64.0 * f64::EPSILON * seen.iter().map(|o| o.weight()).sum::<f64>();
+                // (And the smallest normal number: with subnormal weights the
+                // losses underflow, and their rounding is absolute.)
+                let slack = 64.0 * f64::EPSILON * seen.iter().map(|o| o.weight()).sum::<f64>()
+                    + f64::MIN_POSITIVE;
                 assert!(
                     loss <= identity_loss + slack || identity_loss.is_infinite(),
                     "{name}: {loss} > {identity_loss}"
