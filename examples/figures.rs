@@ -73,11 +73,7 @@ impl Figure {
         if !label.is_empty() {
             let (dx, dy) = (x2 - x1, y2 - y1);
             let n = (dx * dx + dy * dy).sqrt().max(1.0);
-            let (lx, ly) = (x2 + 12.0 * dx / n, y2 + 12.0 * dy / n + 4.0);
-            let _ = writeln!(
-                self.body,
-                r#"<text x="{lx:.1}" y="{ly:.1}" fill="{colour}" font-family="serif" font-size="15" text-anchor="middle">{label}</text>"#
-            );
+            self.label_at(x2 + 12.0 * dx / n, y2 + 12.0 * dy / n + 4.0, colour, label);
         }
     }
 
@@ -89,13 +85,11 @@ impl Figure {
         let (x2, y2) = self.at(to);
         let (dx, dy) = (x2 - x1, y2 - y1);
         let n = (dx * dx + dy * dy).sqrt().max(1.0);
-        let (lx, ly) = (
+        self.label_at(
             0.5 * (x1 + x2) - side * 14.0 * dy / n,
             0.5 * (y1 + y2) + side * 14.0 * dx / n + 4.0,
-        );
-        let _ = writeln!(
-            self.body,
-            r#"<text x="{lx:.1}" y="{ly:.1}" fill="{colour}" font-family="serif" font-size="15" text-anchor="middle">{label}</text>"#
+            colour,
+            label,
         );
     }
 
@@ -123,6 +117,11 @@ impl Figure {
 
     fn text(&mut self, at: [f64; 3], colour: &str, text: &str) {
         let (x, y) = self.at(at);
+        self.label_at(x, y, colour, text);
+    }
+
+    /// A label at page position (x, y).
+    fn label_at(&mut self, x: f64, y: f64, colour: &str, text: &str) {
         let _ = writeln!(
             self.body,
             r#"<text x="{x:.1}" y="{y:.1}" fill="{colour}" font-family="serif" font-size="15" text-anchor="middle">{text}</text>"#

@@ -315,6 +315,16 @@ fn profile<N, B, T: Scalar>(
     Ok(b)
 }
 
+/// [`WahbaError::NotUnique`] unless the optimum's gap (between K's top
+/// eigenvalues, or σ₂ + d σ₃) is above the rounding of a problem of size
+/// `scale`, 16 ε · scale.
+fn unique<T: Scalar>(gap: T, scale: T) -> Result<(), WahbaError<T>> {
+    if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() * scale {
+        return Err(WahbaError::NotUnique { gap });
+    }
+    Ok(())
+}
+
 fn weight_sum<N, B, T: Scalar>(observations: &[Observation<N, B, T>]) -> T {
     observations.iter().fold(T::zero(), |s, o| s + o.weight)
 }
@@ -335,9 +345,7 @@ pub fn q_method<N, B, T: Scalar>(
 ) -> Result<Attitude<N, B, T>, WahbaError<T>> {
     let b = profile(observations, 2)?;
     let (q, gap) = kernel::q_method(&b);
-    if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() {
-        return Err(WahbaError::NotUnique { gap });
-    }
+    unique(gap, T::one())?;
     Ok(finish(
         observations,
         quaternion::to_matrix(&kernel::polish(&q, &b)),
@@ -357,9 +365,7 @@ pub fn quest<N, B, T: Scalar>(
 ) -> Result<Attitude<N, B, T>, WahbaError<T>> {
     let b = profile(observations, 2)?;
     let (_, gap) = kernel::q_method(&b);
-    if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() {
-        return Err(WahbaError::NotUnique { gap });
-    }
+    unique(gap, T::one())?;
     let q = kernel::quest(&b, T::one());
     Ok(finish(
         observations,
@@ -377,9 +383,7 @@ pub fn svd<N, B, T: Scalar>(
 ) -> Result<Attitude<N, B, T>, WahbaError<T>> {
     let b = profile(observations, 2)?;
     let (e, gap) = kernel::svd_method(&b);
-    if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() {
-        return Err(WahbaError::NotUnique { gap });
-    }
+    unique(gap, T::one())?;
     Ok(finish(observations, e))
 }
 
@@ -466,9 +470,7 @@ pub fn register<S, R, T: Scalar>(
         size = size + vector::dot(&ds, &ds) + vector::dot(&dr, &dr);
     }
     let (q, gap) = kernel::q_method(&b);
-    if gap.is_nan() || gap <= lit::<T>(16.0) * T::epsilon() * size {
-        return Err(WahbaError::NotUnique { gap });
-    }
+    unique(gap, size)?;
     let e: Transform<S, R, T> =
         Transform::from_data(quaternion::to_matrix(&kernel::polish(&q, &b)));
     let origin = Point::from_array(vector::sub(cs, (e * Column::from_array(cr)).to_array()));

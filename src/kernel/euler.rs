@@ -9,33 +9,10 @@
 //! of the frame turned so far. The extrinsic sequence (a, b, c) is
 //! R = R_c(γ) R_b(β) R_a(α): each turn about an axis of the fixed frame.
 
+use super::compensated::{scale, two_product, two_sum};
 use super::matrix::{self, M3};
 use super::quaternion::Q4;
 use super::scalar::{lit, Scalar};
-
-/// x·y exactly, as an unevaluated sum hi + lo (`mul_add` is a fused
-/// multiply-add, exact in its one rounding, on every target).
-fn two_product<T: Scalar>(x: T, y: T) -> (T, T) {
-    let hi = x * y;
-    (hi, x.mul_add(y, -hi))
-}
-
-/// (hi, lo) + (hi, lo), to about 2⁻¹⁰⁶ relative (Knuth's two-sum, then
-/// the low parts).
-fn two_sum<T: Scalar>(a: (T, T), b: (T, T)) -> (T, T) {
-    let s = a.0 + b.0;
-    let v = s - a.0;
-    let e = (a.0 - (s - v)) + (b.0 - v);
-    let lo = e + a.1 + b.1;
-    let hi = s + lo;
-    (hi, lo - (hi - s))
-}
-
-/// x · (hi, lo).
-fn scale<T: Scalar>(x: T, y: (T, T)) -> (T, T) {
-    let (hi, lo) = two_product(x, y.0);
-    (hi, lo + x * y.1)
-}
 
 /// The rotation through the angle with sine `s` and cosine `c` about axis
 /// `k`, by rows: each element is 0, 1, ±s or ±c.

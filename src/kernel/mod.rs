@@ -17,6 +17,7 @@
 
 pub mod attitude;
 pub mod batch;
+pub mod compensated;
 pub mod eigen;
 pub mod euler;
 pub mod kinematics;

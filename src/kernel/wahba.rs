@@ -3,6 +3,7 @@
 //! profile matrix B = Σ wᵢ r̄ᵢ b̄ᵢᵀ; its solvers, the covariance of its
 //! error, and the shortest rotation between two directions.
 
+use super::compensated;
 use super::matrix::{self, M3};
 use super::quaternion::{self, Q4};
 use super::scalar::{lit, Scalar};
@@ -305,32 +306,11 @@ pub fn triad<T: Scalar>(r: [V3<T>; 2], b: [V3<T>; 2]) -> Option<M3<T>> {
         let t1 = x[0];
         // The compensated cross product: for nearly parallel directions the
         // plain one is off by ε absolute, and t̄₂ would not be ⊥ t̄₁.
-        let t2 = vector::try_normalize(accurate_cross(&x[0], &x[1])).ok()?;
+        let t2 = vector::try_normalize(compensated::cross(&x[0], &x[1])).ok()?;
         Some([t1, t2, vector::cross(&t1, &t2)])
     };
     let (n, m) = (frame(r)?, frame(b)?);
     Some(matrix::mul(&n, &matrix::transpose(m)))
-}
-
-/// x·y − u·v to within an ulp or so, whatever cancels (Kahan's difference
-/// of products: the rounding error of u·v recovered by a fused
-/// multiply-add and added back).
-fn difference_of_products<T: Scalar>(x: T, y: T, u: T, v: T) -> T {
-    let w = u * v;
-    let e = (-u).mul_add(v, w);
-    let f = x.mul_add(y, -w);
-    f + e
-}
-
-/// a × b, each component to within an ulp or so of itself: for nearly
-/// parallel or opposite directions the plain products cancel to an
-/// absolute error of ε, which relative to |a × b| is large.
-fn accurate_cross<T: Scalar>(a: &V3<T>, b: &V3<T>) -> V3<T> {
-    [
-        difference_of_products(a[1], b[2], a[2], b[1]),
-        difference_of_products(a[2], b[0], a[0], b[2]),
-        difference_of_products(a[0], b[1], a[1], b[0]),
-    ]
 }
 
 /// The shortest rotation taking the unit `a` to the unit `b`: about
@@ -340,7 +320,7 @@ fn accurate_cross<T: Scalar>(a: &V3<T>, b: &V3<T>) -> V3<T> {
 /// its smallest component, through π.
 #[must_use]
 pub fn between<T: Scalar>(a: &V3<T>, b: &V3<T>) -> Q4<T> {
-    let x = accurate_cross(a, b);
+    let x = compensated::cross(a, b);
     // 1 + a·b loses its digits near −1; |a + b| and |a − b| do not: the
     // half-angle form (cos ϑ/2, sin ϑ/2 n̂) from them.
     let plus = vector::norm(&vector::add(*a, *b));
