@@ -345,6 +345,118 @@ fn transformation_rate_matches_finite_differences() {
     }
 }
 
+/// (3.1)–(3.4): three small turns about ē_1, ē_2 and ē_3 in turn,
+/// ΔR̄ = ΔR̄_1·ΔR̄_2·ΔR̄_3, are one turn I + Δϑ̃ (3.1) with Δϑ̃ the cross
+/// tensor of (Δϑ_1, Δϑ_2, Δϑ_3) (3.2), up to second order; so a vector
+/// turned by them is x̄_Δ = x̄ + Δϑ̃·x̄ (3.3) and the change is
+/// Δx̄ = Δϑ̃·x̄ (3.4). The turns are exact rotations
+/// (`Rotation::from_axis_angle`), so the neglected part is the second-order
+/// term ½ΣΔϑ̃_i² + Σ_{i<j} Δϑ̃_i·Δϑ̃_j, each element at most
+/// ½ΣΔϑ_i² + Σ_{i<j}|Δϑ_i Δϑ_j|; and it falls as the square of the turn.
+#[test]
+fn three_small_turns_about_the_axes_are_one_cross_tensor_3_1_to_3_4() {
+    let direction = [0.3, -0.7, 0.5];
+    let x = Column::<S>::new(0.4, 1.1, -0.8);
+    let axes = [Column::<S>::e1(), Column::e2(), Column::e3()];
+    let mut errors = Vec::new();
+    for k in 2..=5 {
+        let h = 10f64.powi(-k);
+        let d = direction.map(|c| c * h);
+        let turn = |i: usize| {
+            Rotation::from_axis_angle(axes[i], d[i])
+                .unwrap()
+                .to_tensor()
+        };
+        let product: Tensor<S, S> = turn(0) * turn(1) * turn(2);
+        let theta = Column::<S>::from_array(d).tilde();
+        let second = 0.5 * d.iter().map(|v| v * v).sum::<f64>()
+            + (d[0] * d[1]).abs()
+            + (d[0] * d[2]).abs()
+            + (d[1] * d[2]).abs();
+        let error = max_abs(
+            flat(product.to_rows()),
+            flat((Tensor::identity() + theta).to_rows()),
+        );
+        println!("(3.1), (3.2) at |Δϑ| ~ 1e-{k}: {error:.3e}, second-order bound {second:.3e}");
+        assert!(
+            error <= 1.01 * second + 8.0 * EPS,
+            "(3.1) {error:e} > {second:e}"
+        );
+        // (3.3), (3.4): a row of P − I − Δϑ̃ times x̄ is at most 3·error·|x̄|.
+        let moved = product * x;
+        let change = moved - x;
+        let first_order = theta * x;
+        let error_x = max_abs(change.to_array(), first_order.to_array());
+        let bound_x = 3.0 * (1.01 * second + 8.0 * EPS) * x.norm();
+        assert!(error_x <= bound_x, "(3.4) {error_x:e} > {bound_x:e}");
+        assert!(
+            max_abs(moved.to_array(), (x + first_order).to_array()) <= bound_x,
+            "(3.3)"
+        );
+        errors.push(error);
+    }
+    // Second order, not first: ten times smaller turns, a hundred times
+    // smaller error (rounding is 10⁻¹⁶, far below the smallest, 10⁻¹⁰).
+    for pair in errors.windows(2) {
+        let ratio = pair[0] / pair[1];
+        assert!((90.0..=110.0).contains(&ratio), "error ratio {ratio}");
+    }
+}
+
+/// (3.5)–(3.8): a vector fixed in the turning base, x̄^s(t) = E^s_r(t)·x̄^r
+/// with x̄^r constant, moves by ẋ^s = ω̃^s_s·x̄^s (3.6) = ω̄^s × x̄^s (3.7):
+/// its derivative (3.5) by finite differences against ω̄^s of (3.16) and the
+/// library's cross product, and against the cross tensor's rows multiplied
+/// out here. And (3.8): ω_i is the limit of Δϑ_i/Δt, with Δϑ̄ the rotation
+/// vector (`Rotation::log`, another code path) of the turn
+/// E^s_r(t + Δt)·E^r_s(t) over the step: the central difference of it
+/// converges to ω̄^s at second order.
+#[test]
+fn a_vector_fixed_in_the_turning_base_moves_by_omega_cross_x_3_5_to_3_8() {
+    let worst = Worst::new("(3.5)–(3.7) ẋ^s vs finite difference");
+    let fixed = Column::<R>::new(0.7, -1.3, 0.4);
+    let f = |t: f64| (e_sr(t) * fixed).to_array();
+    let m5 = derivative_bound(&f, 5);
+    // Each element of E^s_r·x̄^r sums three elements of E times |x_j|.
+    let delta = DELTA_E * (0.7 + 1.3 + 0.4) + 4.0 * EPS * fixed.norm();
+    let bound = d1_bound(delta, m5);
+    for t in TIMES {
+        let rate_fd = d1(&f, t);
+        let w_s = omega_s(t);
+        let x_s = e_sr(t) * fixed;
+        let product = 8.0 * EPS * w_s.norm() * x_s.norm();
+        worst.check(
+            &format!("(3.7) ω̄^s × x̄^s at t = {t}"),
+            max_abs(w_s.cross(x_s).to_array(), rate_fd),
+            bound + product,
+        );
+        let tilde = w_s.tilde().to_rows();
+        let by_rows: [f64; 3] = from_fn(|i| (0..3).map(|j| tilde[i][j] * x_s.to_array()[j]).sum());
+        worst.check(
+            &format!("(3.6) ω̃^s_s·x̄^s at t = {t}"),
+            max_abs(by_rows, rate_fd),
+            bound + product,
+        );
+        // (3.8): Δϑ̄(Δt)/Δt → ω̄^s, central, at Δt = 1/32, 1/64, 1/128.
+        let turn = |dt: f64| (e_sr(t + dt) * e_sr(t).transpose()).to_rotation().log();
+        let errors: Vec<f64> = [32.0, 64.0, 128.0]
+            .iter()
+            .map(|n| {
+                let dt = 1.0 / n;
+                let rate = (turn(dt) - turn(-dt)) * (0.5 / dt);
+                max_abs(rate.to_array(), w_s.to_array())
+            })
+            .collect();
+        for pair in errors.windows(2) {
+            let ratio = pair[0] / pair[1];
+            assert!(
+                (3.5..=4.5).contains(&ratio),
+                "(3.8) at t = {t}: errors {errors:?} do not fall as Δt²"
+            );
+        }
+    }
+}
+
 /// E^s_r·ω̄^r = ω̄^s, (3.15), (3.18) and (3.20) along the closed-form motion.
 #[test]
 fn axis_angle_rates_along_the_motion() {

@@ -716,8 +716,8 @@ fn exp_of_a_vector_whose_length_overflows() {
     assert!(about_e1.orthonormality_error() <= 4.0 * EPS);
 }
 
-/// Checks of (1.12), (1.19), (1.22) and (2.12) by routes independent of the
-/// library's own construction and checks (issue 23's tautologies).
+/// Checks of (1.12), (1.17), (1.18), (1.19), (1.22), (2.10), (2.11) and
+/// (2.12) by routes independent of the library's own construction and checks.
 mod independent {
     use super::common::double_double::Dd;
     use super::common::reference::{self, SplitMix64};
@@ -838,6 +838,76 @@ mod independent {
         // The matrix's elements within 4 ε (2.9), the product's rounding
         // γ₃, and sin ϑ, cos ϑ rounded in the reference: 8 ε |x̄|.
         assert!(worst <= 8.0, "{worst}");
+    }
+
+    /// (1.16)–(1.18): turning each unit vector of base s by R̄ gives base
+    /// r, B_r = R·B_s (1.17), so the columns of E^s_r = R^s_s (1.18) are
+    /// the turned unit vectors ē_ri^s (1.14). The turned vectors come from
+    /// (2.1) written as a vector formula in double-double, applied to ē_1,
+    /// ē_2, ē_3 one by one (1.16), and the matrix from
+    /// `Transform::from_rotation` of `Rotation::from_axis_angle`: two
+    /// computations that share only the rounded sin ϑ and cos ϑ.
+    #[test]
+    fn turned_unit_vectors_are_the_columns_of_the_transformation_1_17_1_18() {
+        let mut rng = SplitMix64::new(0x0001_0017);
+        let mut worst = 0.0f64;
+        for _ in 0..20_000 {
+            let (a, t) = random_axis_angle(&mut rng);
+            let e_sr = Transform::<S, R>::from_rotation(
+                Rotation::from_axis_angle(Column::from_array(a), t).unwrap(),
+            );
+            let u = reference::unit_axis(a);
+            let (s, c) = (Dd::from_f64(t.sin()), Dd::from_f64(t.cos()));
+            let one = Dd::from_f64(1.0);
+            for j in 0..3 {
+                // ē_j cos ϑ + (ā × ē_j) sin ϑ + ā a_j (1 − cos ϑ)
+                let e_j = |i: usize| Dd::from_f64(if i == j { 1.0 } else { 0.0 });
+                let cross = [
+                    u[1] * e_j(2) - u[2] * e_j(1),
+                    u[2] * e_j(0) - u[0] * e_j(2),
+                    u[0] * e_j(1) - u[1] * e_j(0),
+                ];
+                let got = e_sr.column(j).to_array();
+                for i in 0..3 {
+                    let exact = e_j(i) * c + cross[i] * s + u[i] * u[j] * (one - c);
+                    worst = worst.max((Dd::from_f64(got[i]) - exact).abs().to_f64() / EPS);
+                }
+            }
+        }
+        println!("(1.17), (1.18): columns of E^s_r against the turned ē_i: {worst:.2} ε");
+        // An element of (2.9) within 4 ε of the exact rotation of its
+        // arguments, and sin ϑ, cos ϑ rounded in the reference: 6 ε.
+        assert!(worst <= 6.0, "{worst} ε");
+    }
+
+    /// (2.10), (2.11): the angle and axis are in the trace and the skew
+    /// part of (2.9): 2 cos ϑ = E_11 + E_22 + E_33 − 1 and
+    /// 2 sin ϑ ā = (E_32 − E_23, E_13 − E_31, E_21 − E_12). The library
+    /// does not recover ā and ϑ this way (the log uses the eigenvector
+    /// route of (2.12)), so the relations check the matrix it builds, on
+    /// random axes and angles.
+    #[test]
+    fn trace_and_skew_part_of_the_matrix_give_angle_and_axis_2_10_2_11() {
+        let mut rng = SplitMix64::new(0x0002_0010);
+        let (mut worst_cos, mut worst_sin) = (0.0f64, 0.0f64);
+        for _ in 0..20_000 {
+            let (a, t) = random_axis_angle(&mut rng);
+            let axis = reference::unit_axis(a).map(|x| x.to_f64());
+            let m = Rotation::<S>::from_axis_angle(Column::from_array(a), t)
+                .unwrap()
+                .to_rows();
+            let trace = m[0][0] + m[1][1] + m[2][2] - 1.0;
+            worst_cos = worst_cos.max((trace - 2.0 * t.cos()).abs() / EPS);
+            let skew = [m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]];
+            for i in 0..3 {
+                worst_sin = worst_sin.max((skew[i] - 2.0 * t.sin() * axis[i]).abs() / EPS);
+            }
+        }
+        println!("(2.10): {worst_cos:.2} ε, (2.11): {worst_sin:.2} ε");
+        // Each element within 4 ε (2.9), three or two summed, and the
+        // rounding of the sums: 16 ε and 12 ε.
+        assert!(worst_cos <= 16.0, "(2.10) {worst_cos} ε");
+        assert!(worst_sin <= 12.0, "(2.11) {worst_sin} ε");
     }
 
     /// (1.22): R̄⁻¹ = R̄ᵀ, with the inverse computed as the general inverse
