@@ -482,7 +482,9 @@ crate::for_f32_and_f64! {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
-    /// (4.13) against a finite difference of a known motion: a product of
+    /// (4.12) and (4.13), the rate of (4.2) in the element form the paper's
+    /// text lacks and in the matrix form, against a finite difference of
+    /// a known motion: a product of
     /// two rotations about fixed axes, q_sr(t) = q_sq(θ₁(t)) ⊗ q_qr(θ₂(t)),
     /// whose angular velocity is ω_rs = ω_rq + ω_qs, with ω̄_qs = θ̇₁ ā and
     /// ω̄_rq = θ̇₂ b̄ (the axes are fixed in both bases of each factor). The
@@ -612,7 +614,9 @@ fn exact_cases_at_0_half_pi_and_pi() {
     );
 }
 
-/// (4.8)–(4.11): each of the four columns is taken where the two
+/// (4.8), (4.9), (4.10), (4.11): the parameters from the matrix, the
+/// squares (4.8) and products (4.9) of its elements, the largest |2q_i|
+/// (4.10) and its column (4.11). Each of the four columns is taken where the two
 /// comparisons of the diagonal send it (E33 ≤ 0 and E11 ≥ E22: q1;
 /// E33 ≤ 0 and E11 < E22: q2; E33 > 0 and E11 + E22 ≥ 0: q0; E33 > 0 and
 /// E11 + E22 < 0: q3), on both sides of each boundary, and gives the exact

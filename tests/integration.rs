@@ -257,7 +257,9 @@ fn ratios(method: Method, motion: &impl Motion, total: f64, steps: usize) -> ([f
 }
 
 /// The order p of each method: the error at T falls by 2^p when the step
-/// halves. p = 4 for direct_step, euler_parameters_rk4_step and rkmk4_step
+/// halves. direct_step integrates (4.1), Ė^s_r = ω̃^s_s·E^s_r, and converges
+/// to the exact attitude at p = 4, as does every method here but one:
+/// p = 4 for direct_step, euler_parameters_rk4_step and rkmk4_step
 /// on both motions, p = 2 for exponential_step on coning. Step sizes are
 /// chosen where the error is well above rounding (≥ 10⁻¹¹) and the next
 /// term of the error expansion is small: both ratios within ±10 % of 2^p.

@@ -592,7 +592,7 @@ fn axis_angle_rates_along_the_motion() {
 // ---------------------------------------------------------------------------
 
 /// (3.12) ẋ^s = E^s_r·[ẋ^r + ω̃^r_r·x̄^r], and the acceleration transport,
-/// against finite differences of x̄^s(t) = E^s_r(t)·x̄^r(t).
+/// against finite differences of x̄^s(t) = E^s_r(t)·x̄^r(t) (3.11).
 #[test]
 fn transport_theorem_matches_finite_differences() {
     let worst_v = Worst::new("(3.12) velocity transport vs fd");

@@ -75,8 +75,9 @@ crate::for_f32_and_f64! {
             }
         }
 
-        /// (2.3) against (2.1): R̄·x̄ = x̄ + sin ϑ (ā × x̄) + (1 − cos ϑ) ā × (ā × x̄),
-        /// the vector form in f64 on the same inputs.
+        /// (2.2), (2.3) against (2.1): R̄·x̄ with R̄ = I + sin ϑ ã + (1 − cos ϑ) ã·ã
+        /// is x̄ + sin ϑ (ā × x̄) + (1 − cos ϑ) ā × (ā × x̄), the vector form in
+        /// f64 on the same inputs.
         #[test]
         fn rodrigues_matches_the_vector_form(a in axis_t(), t in -10.0..10.0_f64, x in prop::array::uniform3(-1.0..1.0_f64)) {
             let (x, t) = (Column::<S, T>::from_array(x.map(T::of)), T::of(t));
@@ -137,8 +138,10 @@ crate::for_f32_and_f64! {
             }
         }
 
-        /// (2.16): composition is the product of the matrices, applied right to
-        /// left, and associative.
+        /// (2.13), (2.14), (2.15), (2.16): turning x̄ by R̄₁, then the result by
+        /// R̄₂, is turning it by R̄ = R̄₂·R̄₁: composition is the product of the
+        /// matrices, applied right to left, and associative. (2.17): the base
+        /// r turned so has E^s_r = R̄₂·R̄₁.
         #[test]
         fn composition_is_the_matrix_product(r1 in rotation_t(), r2 in rotation_t(), r3 in rotation_t(), x in prop::array::uniform3(-1.0..1.0_f64)) {
             let x = Column::<S, T>::from_array(x.map(T::of));
@@ -146,6 +149,11 @@ crate::for_f32_and_f64! {
             prop_assert_eq!((r2 * r1).to_rows(), product.to_rows());
             prop_assert!(((r2 * r1) * x - r2 * (r1 * x)).norm().f64() <= 4.0 * EPS);
             prop_assert!(max_diff((r3 * r2) * r1, r3 * (r2 * r1)) <= 8.0 * EPS);
+            // (2.17): a vector fixed in r, with x̄^r the numbers of x̄^s, is
+            // at R̄₂·(R̄₁·x̄^s) in s.
+            let e_sr = Transform::<S, R, T>::from_rotation(r2 * r1);
+            let x_r = Column::<R, T>::from_array(x.to_array());
+            prop_assert!((in_f64((e_sr * x_r).retag::<S>()) - in_f64(r2 * (r1 * x))).norm() <= 4.0 * EPS);
             // (2.18): [R̄₂ · R̄₁]ᵀ = R̄₁ᵀ · R̄₂ᵀ, exactly: the same products.
             prop_assert_eq!((r2 * r1).transpose(), r1.transpose() * r2.transpose());
         }
@@ -220,7 +228,8 @@ crate::for_f32_and_f64! {
 
 #[test]
 fn first_order_and_commutation_errors_fall_as_the_square() {
-    // (2.20) and (2.23): halving Δϑ quarters both errors.
+    // (2.20), (2.21) and (2.23): halving Δϑ quarters both errors; and
+    // (2.22): ΔR̄₁·ΔR̄₂ is I + Δϑ₁ã₁ + Δϑ₂ã₂ but for Δϑ₁Δϑ₂ ã₁·ã₂.
     let (u1, u2) = (
         Column::<S>::new(1.0, 2.0, 2.0) / 3.0,
         Column::<S>::new(0.0, 0.6, -0.8),
@@ -234,6 +243,12 @@ fn first_order_and_commutation_errors_fall_as_the_square() {
             Rotation::first_order(u2 * dt),
         );
         let commutation = largest(d1 * d2 - d2 * d1);
+        let second = largest(u1.tilde() * u2.tilde()) * dt * dt;
+        let neglected = largest(d1 * d2 - Rotation::first_order(u1 * dt + u2 * dt));
+        assert!(
+            (neglected - second).abs() <= 4.0 * EPS,
+            "(2.22) {neglected:e} against {second:e}"
+        );
         if let Some((p1, p2)) = previous {
             assert!(
                 (p1 / first - 4.0).abs() < 0.01,
@@ -284,7 +299,8 @@ fn infinitesimal_rotations_add_in_any_order() {
 
 #[test]
 fn exp_series_converges_to_the_closed_form() {
-    // (2.7) truncated after n terms errs by about ϑⁿ/n!.
+    // (2.7) truncated after n terms errs by about ϑⁿ/n!; the closed form
+    // is e^{ϑã} (2.8), and e^{−ϑã} is its transpose.
     let v = Column::<S>::new(0.9, -1.2, 2.0);
     let theta = v.norm();
     let closed = Rotation::exp(v).to_tensor();
@@ -296,6 +312,7 @@ fn exp_series_converges_to_the_closed_form() {
         assert!(error <= bound, "{n} terms: {error:e} > {bound:e}");
     }
     assert!(largest(closed - Rotation::exp_series(v, 40)) <= 8.0 * EPS);
+    assert!(max_diff(Rotation::exp(-v), Rotation::exp(v).transpose()) <= 4.0 * EPS);
 }
 
 #[test]

@@ -728,7 +728,8 @@ crate::for_f32_and_f64! {
             );
         }
 
-        /// E preserves lengths and scalar products.
+        /// E preserves lengths and scalar products: the length of a vector is
+        /// its own, ‖x⃗‖ = x (1.4a), the same from its elements in any base.
         ///
         /// |Ex|² = |x|² + xᵀ(EᵀE − I)x, so ||Ex| − |x|| ≤ 1.5 η|x|; the product
         /// rounds by ≤ √3 γ₃|x| and the norm by 1.25 ε|x|: k = 4, c = 2.

@@ -515,6 +515,12 @@ fn unit_columns_of_the_base() {
         Tensor::<S, S>::identity().to_rows(),
         [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
     );
+    // (1.1), (1.2): a column is its elements along the unit columns,
+    // x̄ = ē_1 x_1 + ē_2 x_2 + ē_3 x_3, exactly; (1.10): I's rows above.
+    let x = Column::<S>::new(1.5, -2.25, 4.0);
+    let sum = Column::<S>::e1() * 1.5 + Column::e2() * -2.25 + Column::e3() * 4.0;
+    assert_eq!(sum, x);
+    assert_eq!(x.to_array(), [1.5, -2.25, 4.0]);
     // (1.9) on exact small integers: every identity holds exactly.
     let (x, u) = (Column::<S>::new(1.0, 2.0, 3.0), Column::new(-2.0, 0.5, 4.0));
     assert_eq!(x.tilde().powi(3), x.tilde() * -14.0);
