@@ -222,6 +222,7 @@ mod book {
     pages! {
         Introduction = "introduction.md";
         Symbols = "symbols.md";
+        Coverage = "coverage.md";
         Notation = "1-notation.md";
         BasicVectorNotation = "1-1-basic-vector-notation.md";
         VectorTransformations = "1-2-vector-transformations.md";
