@@ -77,22 +77,57 @@ fn plain(line: &str) -> String {
     out
 }
 
-/// A section's title, and one sentence on what the types check there.
+/// A section's title, and one sentence on what the types check there,
+/// wrapped at 76 characters, for an 80-column terminal.
 fn heading(title: &str, why: &str) {
     say!("\n{title}\n{}", "-".repeat(title.chars().count()));
-    // Wrapped at 76 characters, for an 80-column terminal.
-    let mut line = String::new();
-    for word in why.split(' ') {
-        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > 76 {
-            say!("{line}");
-            line.clear();
-        }
-        if !line.is_empty() {
-            line.push(' ');
-        }
-        line.push_str(word);
+    for line in wrap(why, 76) {
+        say!("{line}");
     }
-    say!("{line}\n");
+    say!("");
+}
+
+/// The words of `text` in lines of at most `width` characters.
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = vec![String::new()];
+    for word in text.split(' ') {
+        let line = lines.last_mut().unwrap();
+        if !line.is_empty() && columns(line) + 1 + columns(word) > width {
+            lines.push(word.to_string());
+        } else {
+            if !line.is_empty() {
+                line.push(' ');
+            }
+            line.push_str(word);
+        }
+    }
+    lines
+}
+
+/// The widest line the tour prints.
+const WIDTH: usize = 100;
+
+/// The columns `line` takes as printed: a combining mark takes none, and
+/// the ASCII mode spells some glyphs out.
+fn columns(line: &str) -> usize {
+    if ASCII.load(std::sync::atomic::Ordering::Relaxed) {
+        plain(line).chars().count()
+    } else {
+        let combining = |c: &char| ('\u{300}'..='\u{36f}').contains(c) || *c == '\u{20d7}';
+        line.chars().filter(|c| !combining(c)).count()
+    }
+}
+
+/// A quantity's line with its equation beside it, or, where the two do
+/// not fit in `WIDTH` columns, the equation on the next line.
+fn beside(line: &str, equation: &str) {
+    let both = format!("{line:<64}  ({equation})");
+    if columns(&both) <= WIDTH {
+        say!("{both}");
+    } else {
+        say!("{line}");
+        say!("    ({equation})");
+    }
 }
 
 /// Prints a quantity in the notation beside its equation: a matrix over
@@ -115,22 +150,30 @@ fn show(equation: &str, quantity: impl core::fmt::Display) {
                 .max()
                 .unwrap_or(0);
             let indent = " ".repeat(name.chars().count() + 3);
-            for (i, row) in rows.iter().enumerate() {
-                let cells: Vec<String> = row.iter().map(|x| format!("{x:>width$}")).collect();
-                let lead = if i == 0 {
-                    format!("{name} = ")
-                } else {
-                    indent.clone()
-                };
-                let line = format!("{lead}[ {} ]", cells.join("  "));
-                if i == 0 {
-                    say!("{line:<64}  ({equation})");
-                } else {
-                    say!("{line}");
-                }
+            let lines: Vec<String> = rows
+                .iter()
+                .enumerate()
+                .map(|(i, row)| {
+                    let cells: Vec<String> = row.iter().map(|x| format!("{x:>width$}")).collect();
+                    let lead = if i == 0 {
+                        format!("{name} = ")
+                    } else {
+                        indent.clone()
+                    };
+                    format!("{lead}[ {} ]", cells.join("  "))
+                })
+                .collect();
+            let first = format!("{:<64}  ({equation})", lines[0]);
+            if columns(&first) <= WIDTH {
+                say!("{first}");
+                lines[1..].iter().for_each(|line| say!("{line}"));
+            } else {
+                // Below the matrix, so that its rows stay together.
+                lines.iter().for_each(|line| say!("{line}"));
+                say!("    ({equation})");
             }
         }
-        None => say!("{text:<64}  ({equation})"),
+        None => beside(&text, equation),
     }
 }
 
@@ -239,9 +282,9 @@ fn section_2() -> Result<(), Box<dyn std::error::Error>> {
         "the axis back, by (4.8)–(4.10), not (2.10)–(2.11)",
         a.named("a"),
     );
-    say!(
-        "ϑ = {theta:.6} = 2π/3 + {:.1e}  (the angle back: 2 atan2(‖q̄‖, q0); (2.10)'s arccos loses digits near 0 and π)",
-        theta - angle
+    beside(
+        &format!("ϑ = {theta:.6} = 2π/3 + {:.1e}", theta - angle),
+        "the angle back: 2 atan2(‖q̄‖, q0); (2.10)'s arccos loses digits near 0 and π",
     );
     let (a_pi, theta_pi) =
         Rotation::<S>::from_axis_angle(Column::new(1.0, -1.0, 0.0), PI)?.axis_angle();
@@ -334,14 +377,19 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
     let w = motion.angular_velocity_in_turning().norm();
     let (theta, rate) = (motion.angle(), motion.axis_rate().norm());
     let rhs = (0.5_f64.powi(2) + 4.0 * (theta / 2.0).sin().powi(2) * rate * rate).sqrt();
-    say!("|ω| = {w:.6}, √(ϑ̇² + 4 sin²(ϑ/2) ȧ²) = {rhs:.6}  (3.17, with the square the text loses)");
+    beside(
+        &format!("|ω| = {w:.6}, √(ϑ̇² + 4 sin²(ϑ/2) ȧ²) = {rhs:.6}"),
+        "3.17, with the square the text loses",
+    );
     let back = AxisAngleMotion::from_turning(axis, 1.2, motion.angular_velocity_in_turning())?;
     say!("ϑ̇ = a̲ · ω̄^r = {:.6}  (3.18)", back.angle_rate());
     show("3.20, ȧ = K_r · ω̄^r", back.axis_rate().named("a"));
     if let Err(e) =
         AxisAngleMotion::<S, R>::from_turning(axis, 0.0, motion.angular_velocity_in_turning())
     {
-        say!("at ϑ = 0: {e}  (3.20)");
+        for line in wrap(&format!("at ϑ = 0: {e}  (3.20)"), WIDTH) {
+            say!("{line}");
+        }
     }
     Ok(())
 }
