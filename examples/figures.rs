@@ -124,14 +124,16 @@ impl Figure {
     fn label_at(&mut self, x: f64, y: f64, colour: &str, text: &str) {
         let _ = writeln!(
             self.body,
-            r#"<text x="{x:.1}" y="{y:.1}" fill="{colour}" font-family="serif" font-size="15" text-anchor="middle">{text}</text>"#
+            r#"<text x="{x:.1}" y="{y:.1}" fill="{colour}" font-family="serif" font-size="15" text-anchor="middle">{}</text>"#,
+            indices(text)
         );
     }
 
     fn caption(&mut self, text: &str) {
         let _ = writeln!(
             self.body,
-            r#"<text x="200" y="308" font-family="sans-serif" font-size="12" text-anchor="middle" fill="black">{text}</text>"#
+            r#"<text x="200" y="308" font-family="sans-serif" font-size="12" text-anchor="middle" fill="black">{}</text>"#,
+            indices(text)
         );
     }
 
@@ -443,4 +445,35 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!("every figure is what the code draws");
     }
     Ok(())
+}
+
+/// A label with its indices set as in the notation: "E^s_r" with s raised
+/// and r lowered, small. An index is the run of letters and digits after
+/// `^` or `_`.
+fn indices(text: &str) -> String {
+    let mut out = String::new();
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        let shift = match c {
+            '^' => "super",
+            '_' => "sub",
+            _ => {
+                out.push(c);
+                continue;
+            }
+        };
+        let mut index = String::new();
+        while let Some(&next) = chars.peek() {
+            if !next.is_alphanumeric() {
+                break;
+            }
+            index.push(next);
+            chars.next();
+        }
+        let _ = write!(
+            out,
+            r#"<tspan baseline-shift="{shift}" font-size="70%">{index}</tspan>"#
+        );
+    }
+    out
 }
