@@ -258,6 +258,8 @@ fn log_of(q: DdQuat) -> [Dd; 3] {
 /// for each scalar, and the bound each is checked against.
 struct Row {
     operation: &'static str,
+    /// The operation as the book writes it, its notation typeset.
+    book: &'static str,
     f64: f64,
     f32: f64,
     bound: f64,
@@ -435,6 +437,7 @@ fn the_accuracy_table() {
     let rows = [
         Row {
             operation: "E(q), q normalised in the scalar (`to_transform`)",
+            book: "<span class=\"math\">\\underline{\\overline{E}}(q)</span>, <span class=\"math\">q</span> normalised in the scalar (`to_transform`)",
             f64: w64[0],
             f32: w32[0],
             bound: 2.5,
@@ -442,6 +445,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "E(q) · x̄, error / ‖x̄‖ (`rotate`)",
+            book: "<span class=\"math\">\\underline{\\overline{E}}(q)\\cdot\\overline{x}</span>, error / <span class=\"math\">\\lVert\\overline{x}\\rVert</span> (`rotate`)",
             f64: w64[1],
             f32: w32[1],
             bound: 3.0,
@@ -449,6 +453,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "q ⊗ p, against the product of q/‖q‖ and p/‖p‖",
+            book: "<span class=\"math\">q\\otimes p</span>, against the product of <span class=\"math\">q/\\lVert q\\rVert</span> and <span class=\"math\">p/\\lVert p\\rVert</span>",
             f64: w64[2],
             f32: w32[2],
             bound: 2.5,
@@ -458,6 +463,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "q ⊗ p normalised after, as SciPy's, against the same",
+            book: "<span class=\"math\">q\\otimes p</span> normalised after, as SciPy's, against the same",
             f64: w64[6],
             f32: w32[6],
             bound: 1.5,
@@ -465,6 +471,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "q ⊗ p, against the exact product of q and p",
+            book: "<span class=\"math\">q\\otimes p</span>, against the exact product of <span class=\"math\">q</span> and <span class=\"math\">p</span>",
             f64: w64[3],
             f32: w32[3],
             bound: 1.5,
@@ -472,6 +479,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "matrix → q → matrix, against the polar factor",
+            book: "matrix → <span class=\"math\">q</span> → matrix, against the polar factor",
             f64: w64[4],
             f32: w32[4],
             bound: 3.0,
@@ -479,6 +487,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "e^{ũ}, ‖ū‖ ≤ π (`Rotation::exp`)",
+            book: "<span class=\"math\">e^{\\underline{\\overline{\\tilde{u}}}}</span>, <span class=\"math\">\\lVert\\overline{u}\\rVert \\leq \\pi</span> (`Rotation::exp`)",
             f64: w64[7],
             f32: w32[7],
             bound: 4.0,
@@ -486,6 +495,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "e^{ũ}, π < ‖ū‖ ≤ 4π, over 1 + ‖ū‖/π",
+            book: "<span class=\"math\">e^{\\underline{\\overline{\\tilde{u}}}}</span>, <span class=\"math\">\\pi \\lt \\lVert\\overline{u}\\rVert \\leq 4\\pi</span>, over <span class=\"math\">1 + \\lVert\\overline{u}\\rVert/\\pi</span>",
             f64: w64[8],
             f32: w32[8],
             bound: 4.0,
@@ -493,6 +503,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "‖x̄‖ relative, any scale (`Column::norm`)",
+            book: "<span class=\"math\">\\lVert\\overline{x}\\rVert</span> relative, any scale (`Column::norm`)",
             f64: w64[9],
             f32: w32[9],
             bound: 1.5,
@@ -500,6 +511,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "x̄/‖x̄‖, any scale (`Column::try_normalize`)",
+            book: "<span class=\"math\">\\overline{x}/\\lVert\\overline{x}\\rVert</span>, any scale (`Column::try_normalize`)",
             f64: w64[10],
             f32: w32[10],
             bound: 2.0,
@@ -507,6 +519,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "matrix → q, against the polar factor's (`from_transform`)",
+            book: "matrix → <span class=\"math\">q</span>, against the polar factor's (`from_transform`)",
             f64: w64[11],
             f32: w32[11],
             bound: 3.0,
@@ -514,6 +527,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "log R̄ relative to ϑ, ϑ < 3.1 (`Rotation::log`)",
+            book: "<span class=\"math\">\\log\\underline{\\overline{R}}</span> relative to <span class=\"math\">\\vartheta</span>, <span class=\"math\">\\vartheta \\lt 3.1</span> (`Rotation::log`)",
             f64: w64[12],
             f32: w32[12],
             bound: 8.0,
@@ -521,6 +535,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "ū → q, at the exact ‖ū‖ (`from_rotation_vector`)",
+            book: "<span class=\"math\">\\overline{u}\\to q</span>, at the exact <span class=\"math\">\\lVert\\overline{u}\\rVert</span> (`from_rotation_vector`)",
             f64: w64[13],
             f32: w32[13],
             bound: 3.0,
@@ -528,6 +543,7 @@ fn the_accuracy_table() {
         },
         Row {
             operation: "R̄(ā, ϑ), −π ≤ ϑ ≤ π (`Rotation::from_axis_angle`)",
+            book: "<span class=\"math\">\\underline{\\overline{R}}(\\overline{a}, \\vartheta)</span>, <span class=\"math\">-\\pi \\leq \\vartheta \\leq \\pi</span> (`Rotation::from_axis_angle`)",
             f64: w64[5],
             f32: w32[5],
             bound: 4.0,
@@ -550,6 +566,11 @@ fn the_accuracy_table() {
         .unwrap();
     }
     println!("{cases} cases each\n\n{table}");
+    let mut book = String::new();
+    for (row, line) in rows.iter().zip(table.lines().skip(2)) {
+        let figures = line.split_once(" | ").unwrap().1;
+        writeln!(book, "| {} | {figures}", row.book).unwrap();
+    }
 
     // The book's page states this table: the same figures from the
     // release run (200,000 cases), and none exceeded in a debug run (the
@@ -559,7 +580,7 @@ fn the_accuracy_table() {
         .lines()
         .filter(|l| l.starts_with("| ") && !l.contains(" ε") && l.matches(" | ").count() == 4)
         .collect();
-    let measured: Vec<&str> = table.lines().skip(2).collect();
+    let measured: Vec<&str> = book.lines().collect();
     let on_page: Vec<&str> = stated
         .into_iter()
         .filter(|l| !l.starts_with("| operation"))
