@@ -29,6 +29,8 @@ shoot "$root/docs/book/2-1-rodrigues.html" "$out/book-2-1-rodrigues.png"
 shoot "$root/docs/book/1-2-vector-transformations.html" "$out/book-1-2-figure-1a.png"
 shoot "$root/docs/book/5-frames.html" "$out/book-5-figure-5.png"
 shoot "$root/docs/book/6-points-and-poses.html" "$out/book-6-figure-6.png"
+# The coverage table: every equation, where it is displayed, what tests it.
+shoot "$root/docs/book/coverage.html" "$out/book-coverage.png"
 shoot "${CARGO_TARGET_DIR:-$root/target}/doc/hassenpflug/index.html" "$out/api-index.png"
 
 # The packages as docs.rs gets them: unpacked, each its own workspace, docs
