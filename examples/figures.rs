@@ -263,7 +263,8 @@ fn about_an_axis() -> String {
 fn two_turns() -> String {
     let r1 = Rotation::<S>::about_e3(90f64.to_radians());
     let r2 = Rotation::<S>::about_e1(90f64.to_radians());
-    let x = Column::<S>::new(0.0, 1.2, 0.0);
+    // Off every axis, so that no two of the four arrows coincide.
+    let x = Column::<S>::new(1.3, 0.0, 0.9);
     let (x_r, x_rr, x_other) = (r1 * x, r2 * (r1 * x), r1 * (r2 * x));
     let mut f = Figure::new(90.0);
     f.base(
