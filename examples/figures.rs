@@ -258,8 +258,8 @@ fn about_an_axis() -> String {
     f.finish()
 }
 
-/// Figure 2(b): two turns, R̄₁ then R̄₂, against R̄₁ after R̄₂ (2.16),
-/// (2.18): the order matters.
+/// Figure 2(b): two turns, R̄₁ then R̄₂ (2.16), against R̄₁ after R̄₂:
+/// the order matters.
 fn two_turns() -> String {
     let r1 = Rotation::<S>::about_e3(90f64.to_radians());
     let r2 = Rotation::<S>::about_e1(90f64.to_radians());
@@ -277,7 +277,7 @@ fn two_turns() -> String {
     f.arrow(ORIGIN, x_r.to_array(), "darkorange", "R̄₁x̄");
     f.arrow(ORIGIN, x_rr.to_array(), "darkgreen", "R̄₂R̄₁x̄");
     f.arrow(ORIGIN, x_other.to_array(), "steelblue", "R̄₁R̄₂x̄");
-    f.caption("2(b): R̄₂ · R̄₁ (2.16) is not R̄₁ · R̄₂ (2.18)");
+    f.caption("2(b): R̄₂ · R̄₁ (2.16) is not R̄₁ · R̄₂");
     f.finish()
 }
 
