@@ -313,8 +313,9 @@ fn site_axes() -> String {
     let o = (site.origin() - Point::origin())
         .to_array()
         .map(|v| 1.6 * v / radius);
-    let ned: [[f64; 3]; 3] = columns_of(site.ecef_from_ned()).map(|c| c.map(|v| 0.7 * v));
-    let enu: [[f64; 3]; 3] = columns_of(site.ecef_from_enu()).map(|c| c.map(|v| 0.55 * v));
+    // N and n, E and e point alike: lengths far apart keep their labels apart.
+    let ned: [[f64; 3]; 3] = columns_of(site.ecef_from_ned()).map(|c| c.map(|v| 0.95 * v));
+    let enu: [[f64; 3]; 3] = columns_of(site.ecef_from_enu()).map(|c| c.map(|v| 0.45 * v));
     let mut f = Figure::new(70.0);
     f.base(
         ORIGIN,
@@ -330,9 +331,10 @@ fn site_axes() -> String {
         .collect();
     f.path(&equator, "gray");
     let geodetic = Geodetic::from_degrees(50.0, 10.0, 0.0).unwrap_or(site.geodetic());
-    let meridian: Vec<[f64; 3]> = (0..=36)
+    // From 30° S to the pole: further south it would cross the caption.
+    let meridian: Vec<[f64; 3]> = (0..=24)
         .map(|k| {
-            let lat = (f64::from(k) * 5.0 - 90.0).to_radians();
+            let lat = (f64::from(k) * 5.0 - 30.0).to_radians();
             let (sl, cl) = geodetic.longitude().sin_cos();
             [1.6 * lat.cos() * cl, 1.6 * lat.cos() * sl, 1.6 * lat.sin()]
         })
