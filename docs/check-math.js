@@ -78,7 +78,8 @@ for (const file of [...files(path.join(root, "docs/src"), ".md"), ...files(path.
     const i = written.findIndex((tex, j) => built[j] !== tex);
     console.error(
       `${path.relative(root, file)}: ${written.length} inline spans written, ${built.length} built; ` +
-        `first changed by markdown: ${JSON.stringify(written[i])} became ${JSON.stringify(built[i])}`,
+        `first changed by markdown: ${JSON.stringify(written[i])} became ${JSON.stringify(built[i])} ` +
+        "(an _ after } or ) can pair with another into emphasis: write a space before it, `} _{r}`)",
     );
   }
 }
