@@ -208,7 +208,9 @@ fn table(chapters: &[(String, String)]) -> String {
             None => "(nowhere)".to_string(),
         };
         let checked = match check {
-            Test(file, name) => format!("`{name}` in `{file}`"),
+            // A test's name may break anywhere (docs/theme/book.css): the
+            // names are long and have no spaces.
+            Test(file, name) => format!("<code class=\"test-name\">{name}</code> in `{file}`"),
             Why(reason) => format!("no test: {reason}"),
         };
         out.push_str(&format!("| ({n}) | {shown} | {checked} |\n"));
