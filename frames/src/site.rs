@@ -18,18 +18,18 @@
 //! [`Transform`] does not take a point (only a [`Pose`] does), so that
 //! mistake does not compile.
 //!
-//! Azimuth α (from north, towards east, in [0, 2π)), elevation ε (above
+//! Azimuth α (from north, towards east, in [0, 2π)), elevation β (above
 //! the local horizontal, in [−π/2, π/2]) and range ρ of a point with ENU
 //! position (e, n, u):
 //!
 //! <div class="math">
 //! \alpha = \operatorname{atan2}(e, n), \quad
-//! \varepsilon = \operatorname{atan2}\left(u, \sqrt{e^2 + n^2}\right), \quad
+//! \beta = \operatorname{atan2}\left(u, \sqrt{e^2 + n^2}\right), \quad
 //! \rho = \sqrt{e^2 + n^2 + u^2};
 //! </div>
 //!
 //! <div class="math">
-//! (e, n, u) = \rho\,(\cos\varepsilon \sin\alpha,\ \cos\varepsilon\cos\alpha,\ \sin\varepsilon).
+//! (e, n, u) = \rho\,(\cos\beta \sin\alpha,\ \cos\beta\cos\alpha,\ \sin\beta).
 //! </div>
 //!
 //! ## Sites that cannot be confused
@@ -307,9 +307,9 @@ impl<S: Site> LocalLevel<S> {
     }
 }
 
-/// Azimuth α, elevation ε and range ρ of a point from site `S`, in its
+/// Azimuth α, elevation β and range ρ of a point from site `S`, in its
 /// local level (see the [module](self) for the equations): α clockwise
-/// from north seen from above, radians; ε above the horizontal, radians;
+/// from north seen from above, radians; β above the horizontal, radians;
 /// ρ metres.
 ///
 /// Azimuth, elevation and range → ENU → back: each angle within 4 ε
@@ -422,7 +422,7 @@ impl<S> AzElRange<S> {
         self.azimuth
     }
 
-    /// The elevation ε above the local horizontal, radians, in [−π/2, π/2].
+    /// The elevation β above the local horizontal, radians, in [−π/2, π/2].
     #[must_use]
     pub fn elevation(&self) -> f64 {
         self.elevation
@@ -473,7 +473,7 @@ impl<S> AzElRange<S> {
     }
 
     /// Azimuth, elevation and range of the ENU position `p`:
-    /// α = atan2(e, n) in [0, 2π), ε = atan2(u, √(e² + n²)), ρ = ‖r̄^enu‖.
+    /// α = atan2(e, n) in [0, 2π), β = atan2(u, √(e² + n²)), ρ = ‖r̄^enu‖.
     ///
     /// Straight up or down (e = n = 0) the azimuth is 0, and at the site
     /// itself (ρ = 0) the elevation is 0 too: any angle names that point,
@@ -525,7 +525,7 @@ impl<S> AzElRange<S> {
         })
     }
 
-    /// r̄^enu = ρ (cos ε sin α, cos ε cos α, sin ε).
+    /// r̄^enu = ρ (cos β sin α, cos β cos α, sin β).
     #[must_use]
     pub fn to_enu(&self) -> Point<Enu<S>> {
         let (sa, ca) = Float::sin_cos(self.azimuth);
@@ -534,14 +534,14 @@ impl<S> AzElRange<S> {
         Point::new(horizontal * sa, horizontal * ca, self.range * se)
     }
 
-    /// r̄^ned = ρ (cos ε cos α, cos ε sin α, −sin ε).
+    /// r̄^ned = ρ (cos β cos α, cos β sin α, −sin β).
     #[must_use]
     pub fn to_ned(&self) -> Point<Ned<S>> {
         let [e, n, u] = self.to_enu().to_array();
         Point::new(n, e, -u)
     }
 
-    /// The unit line of sight in ENU, (cos ε sin α, cos ε cos α, sin ε).
+    /// The unit line of sight in ENU, (cos β sin α, cos β cos α, sin β).
     #[must_use]
     pub fn direction_enu(&self) -> Column<Enu<S>> {
         let (sa, ca) = Float::sin_cos(self.azimuth);
