@@ -72,10 +72,10 @@ for (const file of [...files(path.join(root, "docs/src"), ".md"), ...files(path.
     continue;
   }
   const built = spans(fs.readFileSync(page, "utf8")).map(unescapeHtml);
-  const lost = written.filter((tex, i) => built[i] !== tex);
-  if (built.length !== written.length || lost.length > 0) {
+  const changed = written.findIndex((tex, i) => built[i] !== tex);
+  if (built.length !== written.length || changed >= 0) {
     failed += 1;
-    const i = written.findIndex((tex, j) => built[j] !== tex);
+    const i = changed >= 0 ? changed : written.length;
     console.error(
       `${path.relative(root, file)}: ${written.length} inline spans written, ${built.length} built; ` +
         `first changed by markdown: ${JSON.stringify(written[i])} became ${JSON.stringify(built[i])} ` +

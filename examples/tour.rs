@@ -121,11 +121,19 @@ fn columns(line: &str) -> usize {
 /// A quantity's line with its equation beside it, or, where the two do
 /// not fit in `WIDTH` columns, the equation on the next line.
 fn beside(line: &str, equation: &str) {
-    let both = format!("{line:<64}  ({equation})");
-    if columns(&both) <= WIDTH {
-        say!("{both}");
+    beside_first(&[line.to_string()], equation);
+}
+
+/// A quantity's lines with its equation beside the first, or, where the
+/// two do not fit in `WIDTH` columns, on a line below them all, so that a
+/// matrix's rows stay together.
+fn beside_first(lines: &[String], equation: &str) {
+    let first = format!("{:<64}  ({equation})", lines[0]);
+    if columns(&first) <= WIDTH {
+        say!("{first}");
+        lines[1..].iter().for_each(|line| say!("{line}"));
     } else {
-        say!("{line}");
+        lines.iter().for_each(|line| say!("{line}"));
         say!("    ({equation})");
     }
 }
@@ -163,15 +171,7 @@ fn show(equation: &str, quantity: impl core::fmt::Display) {
                     format!("{lead}[ {} ]", cells.join("  "))
                 })
                 .collect();
-            let first = format!("{:<64}  ({equation})", lines[0]);
-            if columns(&first) <= WIDTH {
-                say!("{first}");
-                lines[1..].iter().for_each(|line| say!("{line}"));
-            } else {
-                // Below the matrix, so that its rows stay together.
-                lines.iter().for_each(|line| say!("{line}"));
-                say!("    ({equation})");
-            }
+            beside_first(&lines, equation);
         }
         None => beside(&text, equation),
     }

@@ -753,6 +753,20 @@ mod independent {
         }
     }
 
+    /// (2.1) as a vector formula in double-double, for the unit axis `u`
+    /// and the rounded sin ϑ and cos ϑ:
+    /// x̄ cos ϑ + (ā × x̄) sin ϑ + ā (ā·x̄)(1 − cos ϑ).
+    fn turned(u: [Dd; 3], x: [Dd; 3], sin: f64, cos: f64) -> [Dd; 3] {
+        let (s, c) = (Dd::from_f64(sin), Dd::from_f64(cos));
+        let cross = [
+            u[1] * x[2] - u[2] * x[1],
+            u[2] * x[0] - u[0] * x[2],
+            u[0] * x[1] - u[1] * x[0],
+        ];
+        let along = u[0] * x[0] + u[1] * x[1] + u[2] * x[2];
+        core::array::from_fn(|i| x[i] * c + cross[i] * s + u[i] * along * (Dd::from_f64(1.0) - c))
+    }
+
     /// (1.12): E^s_r · E^r_s = I, for matrices the library did not make
     /// and did not check: Rodrigues' matrix in double-double, rounded to
     /// f64 element by element, its product with its transpose formed in
@@ -836,19 +850,15 @@ mod independent {
             ];
             let r = Rotation::<S>::from_axis_angle(Column::from_array(a), t).unwrap();
             let got = (r * Column::<S>::from_array(x)).to_array();
-            let u = reference::unit_axis(a);
-            let (s, c) = (Dd::from_f64(t.sin()), Dd::from_f64(t.cos()));
-            let xd = x.map(Dd::from_f64);
-            let cross = [
-                u[1] * xd[2] - u[2] * xd[1],
-                u[2] * xd[0] - u[0] * xd[2],
-                u[0] * xd[1] - u[1] * xd[0],
-            ];
-            let along = u[0] * xd[0] + u[1] * xd[1] + u[2] * xd[2];
+            let exact = turned(
+                reference::unit_axis(a),
+                x.map(Dd::from_f64),
+                t.sin(),
+                t.cos(),
+            );
             let size = x.iter().map(|v| v * v).sum::<f64>().sqrt();
             for i in 0..3 {
-                let exact = xd[i] * c + cross[i] * s + u[i] * along * (Dd::from_f64(1.0) - c);
-                worst = worst.max((Dd::from_f64(got[i]) - exact).abs().to_f64() / (EPS * size));
+                worst = worst.max((Dd::from_f64(got[i]) - exact[i]).abs().to_f64() / (EPS * size));
             }
         }
         println!("(1.19) against the vector form of (2.1): {worst:.2} ε |x̄|");
@@ -874,20 +884,12 @@ mod independent {
                 Rotation::from_axis_angle(Column::from_array(a), t).unwrap(),
             );
             let u = reference::unit_axis(a);
-            let (s, c) = (Dd::from_f64(t.sin()), Dd::from_f64(t.cos()));
-            let one = Dd::from_f64(1.0);
             for j in 0..3 {
-                // ē_j cos ϑ + (ā × ē_j) sin ϑ + ā a_j (1 − cos ϑ)
-                let e_j = |i: usize| Dd::from_f64(if i == j { 1.0 } else { 0.0 });
-                let cross = [
-                    u[1] * e_j(2) - u[2] * e_j(1),
-                    u[2] * e_j(0) - u[0] * e_j(2),
-                    u[0] * e_j(1) - u[1] * e_j(0),
-                ];
+                let e_j = core::array::from_fn(|i| Dd::from_f64(if i == j { 1.0 } else { 0.0 }));
+                let exact = turned(u, e_j, t.sin(), t.cos());
                 let got = e_sr.column(j).to_array();
                 for i in 0..3 {
-                    let exact = e_j(i) * c + cross[i] * s + u[i] * u[j] * (one - c);
-                    worst = worst.max((Dd::from_f64(got[i]) - exact).abs().to_f64() / EPS);
+                    worst = worst.max((Dd::from_f64(got[i]) - exact[i]).abs().to_f64() / EPS);
                 }
             }
         }
@@ -900,8 +902,8 @@ mod independent {
     /// (2.10), (2.11): the angle and axis are in the trace and the skew
     /// part of (2.9): 2 cos ϑ = E_11 + E_22 + E_33 − 1 and
     /// 2 sin ϑ ā = (E_32 − E_23, E_13 − E_31, E_21 − E_12). The library
-    /// does not recover ā and ϑ this way (the log uses the eigenvector
-    /// route of (2.12)), so the relations check the matrix it builds, on
+    /// does not recover ā and ϑ this way (it goes through the Euler
+    /// parameters, (4.8)–(4.11)), so the relations check the matrix it builds, on
     /// random axes and angles.
     #[test]
     fn trace_and_skew_part_of_the_matrix_give_angle_and_axis_2_10_2_11() {
