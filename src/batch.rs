@@ -53,8 +53,9 @@ use core::fmt;
 use crate::frame::Tags;
 use crate::impls::{tagged, Data};
 use crate::kernel::batch::Soa;
+pub use crate::kernel::error::NormalizeSliceError;
 use crate::kernel::matrix::{self, M3};
-use crate::{Column, NormalizeError, Scalar};
+use crate::{Column, Scalar};
 #[cfg(test)]
 use crate::{EulerParameters, Transform};
 
@@ -91,37 +92,6 @@ pub(crate) fn transpose_mul_vec_slice<A, B, T: Scalar>(
 ) {
     for (x, y) in input.iter().zip(output.iter_mut()) {
         *y = Column::from_data(matrix::transpose_mul_vec(m, &x.components));
-    }
-}
-
-/// Why [`Column::try_normalize_slice`] could not normalise every column.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct NormalizeSliceError {
-    /// The first column that could not be normalised.
-    pub index: usize,
-    /// Why not.
-    pub error: NormalizeError,
-    /// How many columns could not be normalised, the first included. Each
-    /// of them was copied to the output unchanged.
-    pub refused: usize,
-}
-
-impl fmt::Display for NormalizeSliceError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "column {} of the batch: {} ({} column{} not normalised)",
-            self.index,
-            self.error,
-            self.refused,
-            if self.refused == 1 { "" } else { "s" }
-        )
-    }
-}
-
-impl core::error::Error for NormalizeSliceError {
-    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
-        Some(&self.error)
     }
 }
 

@@ -68,6 +68,7 @@
 use core::fmt;
 
 use crate::frame::Tags;
+pub use crate::kernel::error::EulerAnglesError;
 use crate::kernel::euler;
 use crate::{EulerParameters, Rotation, Scalar, Transform};
 
@@ -127,40 +128,6 @@ pub struct Sequence {
     axes: [Axis; 3],
     order: Order,
 }
-
-/// Why a sequence or three angles are not Euler angles.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[non_exhaustive]
-pub enum EulerAnglesError {
-    /// The axes at `position` and `position + 1` (from 0) are the same:
-    /// two turns about one axis are one turn.
-    RepeatedAxis {
-        /// The first of the two.
-        position: usize,
-    },
-    /// The angle at `index` (from 0) is NaN or infinite.
-    NotFinite {
-        /// Its index.
-        index: usize,
-    },
-}
-
-impl fmt::Display for EulerAnglesError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::RepeatedAxis { position } => write!(
-                f,
-                "not an Euler-angle sequence: axes {position} and {} are the same",
-                position + 1
-            ),
-            Self::NotFinite { index } => {
-                write!(f, "not Euler angles: angle {index} is NaN or infinite")
-            }
-        }
-    }
-}
-
-impl core::error::Error for EulerAnglesError {}
 
 impl Sequence {
     /// The aerospace yaw ψ, pitch θ, roll φ: intrinsic z-y-x,

@@ -7,7 +7,8 @@ use core::fmt;
 
 use crate::frame::Tags;
 use crate::impls::tagged;
-use crate::kernel::quaternion::{self as quaternion_kernel, QuaternionFault};
+pub use crate::kernel::error::EulerParametersError;
+use crate::kernel::quaternion as quaternion_kernel;
 use crate::kinematics::AngularVelocity;
 use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform};
 
@@ -54,64 +55,6 @@ pub struct EulerParameters<S, R, T = f64> {
 pub struct EulerParametersRate<S, R, T = f64> {
     q: [T; 4],
     tags: Tags<(S, R)>,
-}
-
-/// Why an array is not a set of Euler parameters.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[non_exhaustive]
-pub enum EulerParametersError<T> {
-    /// Component `index` (0 for q0) is NaN or infinite.
-    NotFinite {
-        /// The first offending component, in the order given.
-        index: usize,
-    },
-    /// q0² + q̲·q̄ is not 1 within the tolerance (4.6).
-    NotUnit {
-        /// q0² + q̲·q̄ − 1.
-        deviation: T,
-        /// The largest |deviation| accepted.
-        tolerance: T,
-    },
-    /// Every component is zero: there is nothing to normalise.
-    Zero,
-}
-
-impl<T: fmt::Display + fmt::LowerExp> fmt::Display for EulerParametersError<T> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NotFinite { index } => {
-                write!(f, "not Euler parameters: component {index} is NaN or infinite")
-            }
-            Self::NotUnit {
-                deviation,
-                tolerance,
-            } => write!(
-                f,
-                "not Euler parameters: q0² + q̲·q̄ − 1 = {deviation:e} exceeds the tolerance {tolerance:e} (4.6); \
-                 `EulerParameters::normalize` gives the unit parameters along them"
-            ),
-            Self::Zero => f.write_str("cannot normalise Euler parameters that are all zero"),
-        }
-    }
-}
-
-impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for EulerParametersError<T> {}
-
-impl<T> From<QuaternionFault<T>> for EulerParametersError<T> {
-    #[inline]
-    fn from(fault: QuaternionFault<T>) -> Self {
-        match fault {
-            QuaternionFault::NotFinite { index } => Self::NotFinite { index },
-            QuaternionFault::NotUnit {
-                deviation,
-                tolerance,
-            } => Self::NotUnit {
-                deviation,
-                tolerance,
-            },
-            QuaternionFault::Zero => Self::Zero,
-        }
-    }
 }
 
 /// The scalar-first and scalar-last views of four components.
@@ -168,7 +111,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// |q0² + q̲·q̄ − 1|: [`TOLERANCE_IN_EPSILON`](crate::TOLERANCE_IN_EPSILON) · ε.
     #[must_use]
     pub fn tolerance() -> T {
-        crate::kernel::orthonormal::default_tolerance()
+        crate::kernel::scalar::default_tolerance()
     }
 
     /// The parameters `[q0, q1, q2, q3]` (scalar first), if they are finite
@@ -185,7 +128,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     pub fn try_from_array(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::check_unit(&q) {
             Ok(()) => Ok(Self::from_data(quaternion_kernel::nearly_unit(q))),
-            Err(e) => Err(e.into()),
+            Err(e) => Err(e),
         }
     }
 
@@ -197,7 +140,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     pub fn try_from_xyzw(xyzw: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::from_xyzw(xyzw) {
             Ok(q) => Ok(Self::from_data(quaternion_kernel::nearly_unit(q))),
-            Err(e) => Err(e.into()),
+            Err(e) => Err(e),
         }
     }
 
@@ -211,7 +154,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     pub fn normalize(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::normalize(q) {
             Ok(q) => Ok(Self::from_data(q)),
-            Err(e) => Err(e.into()),
+            Err(e) => Err(e),
         }
     }
 
@@ -237,7 +180,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     pub fn from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
         match quaternion_kernel::from_axis_angle(axis.components, angle) {
             Ok(q) => Ok(Self::from_data(q)),
-            Err(e) => Err(e.into()),
+            Err(e) => Err(e),
         }
     }
 
@@ -267,7 +210,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     pub fn from_rotation_vector(rotation_vector: Column<S, T>) -> Result<Self, AxisAngleError> {
         match quaternion_kernel::from_rotation_vector(rotation_vector.components) {
             Ok(q) => Ok(Self::from_data(q)),
-            Err(e) => Err(e.into()),
+            Err(e) => Err(e),
         }
     }
 

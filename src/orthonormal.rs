@@ -2,9 +2,7 @@
 //! finite, orthonormal (1.12), (1.15), of determinant +1; and the repair of a
 //! matrix that has drifted from them.
 
-use core::fmt;
-
-use crate::kernel::orthonormal::MatrixFault;
+pub use crate::kernel::error::RotationMatrixError;
 use crate::scalar::Scalar;
 
 /// The default tolerance of [`Transform::try_from_rows`](crate::Transform::try_from_rows)
@@ -22,109 +20,12 @@ use crate::scalar::Scalar;
 /// product of 50 measured 42 ε and of 200, 83 ε). Longer chains, and a
 /// matrix read from six-decimal text, want
 /// [`orthonormalize`](crate::Transform::orthonormalize).
-pub const TOLERANCE_IN_EPSILON: u32 = crate::kernel::orthonormal::TOLERANCE_IN_EPSILON;
+pub const TOLERANCE_IN_EPSILON: u32 = crate::kernel::scalar::TOLERANCE_IN_EPSILON;
 
 /// The default tolerance [`TOLERANCE_IN_EPSILON`] · ε in the scalar type `T`.
 #[must_use]
 pub fn default_tolerance<T: Scalar>() -> T {
-    crate::kernel::orthonormal::default_tolerance()
-}
-
-/// Why a matrix is not a transformation E^s_r (or a rotation R̄).
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[non_exhaustive]
-pub enum RotationMatrixError<T> {
-    /// The element in `row`, `column` (from 0) is NaN or infinite.
-    NotFinite {
-        /// The row of the first offending element.
-        row: usize,
-        /// Its column.
-        column: usize,
-    },
-    /// The rows are not orthonormal: the largest element of |E·Eᵀ − I| is
-    /// `deviation`, more than `tolerance`.
-    NotOrthonormal {
-        /// max |(E·Eᵀ − I)_ij|.
-        deviation: T,
-        /// The largest deviation accepted.
-        tolerance: T,
-    },
-    /// The rows are orthonormal but the determinant is not +1: −1 means the
-    /// matrix is a reflection (a left-handed base).
-    NotProper {
-        /// det E.
-        determinant: T,
-        /// The largest |det E − 1| accepted.
-        tolerance: T,
-    },
-    /// `orthonormalize` was given a matrix whose determinant is not
-    /// positive beyond its own rounding error: a reflection (det < 0), or a
-    /// matrix so nearly singular that rounding decides its orientation
-    /// (or, relative to its largest element, below the smallest normal
-    /// number).
-    Degenerate {
-        /// det M.
-        determinant: T,
-    },
-}
-
-impl<T: fmt::Display + fmt::LowerExp> fmt::Display for RotationMatrixError<T> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NotFinite { row, column } => write!(
-                f,
-                "not a rotation matrix: element ({row}, {column}) is NaN or infinite"
-            ),
-            Self::NotOrthonormal {
-                deviation,
-                tolerance,
-            } => write!(
-                f,
-                "not a rotation matrix: rows not orthonormal, max |E·Eᵀ − I| = {deviation:e} \
-                 exceeds the tolerance {tolerance:e}; if it is a rotation written with a few \
-                 decimals (four leave about 1e-4), `orthonormalize` gives the nearest rotation"
-            ),
-            Self::NotProper {
-                determinant,
-                tolerance,
-            } => write!(
-                f,
-                "not a rotation matrix: determinant {determinant} is not +1 within {tolerance:e} \
-                 (−1 is a reflection)"
-            ),
-            Self::Degenerate { determinant } => write!(
-                f,
-                "cannot orthonormalize: determinant {determinant:e} is not positive \
-                 beyond its rounding error (a reflection, or too nearly singular)"
-            ),
-        }
-    }
-}
-
-impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for RotationMatrixError<T> {}
-
-impl<T> From<MatrixFault<T>> for RotationMatrixError<T> {
-    #[inline]
-    fn from(fault: MatrixFault<T>) -> Self {
-        match fault {
-            MatrixFault::NotFinite { row, column } => Self::NotFinite { row, column },
-            MatrixFault::NotOrthonormal {
-                deviation,
-                tolerance,
-            } => Self::NotOrthonormal {
-                deviation,
-                tolerance,
-            },
-            MatrixFault::NotProper {
-                determinant,
-                tolerance,
-            } => Self::NotProper {
-                determinant,
-                tolerance,
-            },
-            MatrixFault::Degenerate { determinant } => Self::Degenerate { determinant },
-        }
-    }
+    crate::kernel::scalar::default_tolerance()
 }
 
 /// The checked and unchecked constructors, and the accessors, shared by
@@ -188,7 +89,7 @@ macro_rules! rotation_matrix_api {
                     tolerance,
                 ) {
                     Ok(()) => Ok(Self::from_rows_unchecked(rows)),
-                    Err(e) => Err(e.into()),
+                    Err(e) => Err(e),
                 }
             }
 
@@ -230,7 +131,7 @@ macro_rules! rotation_matrix_api {
                     $crate::orthonormal::default_tolerance(),
                 ) {
                     Ok(columns) => Ok(Self::from_data(columns)),
-                    Err(e) => Err(e.into()),
+                    Err(e) => Err(e),
                 }
             }
 

@@ -18,10 +18,11 @@
 use core::fmt;
 
 use crate::impls::tagged;
+pub use crate::kernel::error::PoseError;
 use crate::kernel::pose as kernel;
 use crate::kernel::{matrix, orthonormal, vector};
 use crate::notation::{display_by_notation, write_list, Notation};
-use crate::{Frame, Point, Rotation, RotationMatrixError, Scalar, Transform};
+use crate::{Frame, Point, Rotation, Scalar, Transform};
 
 /// The pose of frame r in frame s: E^s_r and the position r̄^s_{O_r} of
 /// r's origin in s. It maps `Point<R>` to `Point<S>` and `Column<R>` to
@@ -61,53 +62,6 @@ pub struct Pose<S, R, T = f64> {
 
 tagged!(Pose<S, R>, data: [[T; 3]; 4]);
 display_by_notation!(Pose<S, R>);
-
-/// Why a 4×4 matrix is not the homogeneous form of a pose.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[non_exhaustive]
-pub enum PoseError<T> {
-    /// The element in `row`, `column` (from 0) is the first, by rows, that
-    /// is NaN or infinite.
-    NotFinite {
-        /// Its row.
-        row: usize,
-        /// Its column.
-        column: usize,
-    },
-    /// The bottom row is not [0 0 0 1]: `deviation` is the largest
-    /// difference from it.
-    BottomRow {
-        /// max |row₄ − [0 0 0 1]|.
-        deviation: T,
-    },
-    /// The upper-left 3×3 block is not a rotation; the cause says why.
-    Rotation(RotationMatrixError<T>),
-}
-
-impl<T: fmt::Display + fmt::LowerExp> fmt::Display for PoseError<T> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NotFinite { row, column } => write!(
-                f,
-                "not a pose: element ({row}, {column}) is NaN or infinite"
-            ),
-            Self::BottomRow { deviation } => write!(
-                f,
-                "not a pose: the bottom row is {deviation:e} from [0 0 0 1]"
-            ),
-            Self::Rotation(e) => write!(f, "not a pose: the 3×3 block: {e}"),
-        }
-    }
-}
-
-impl<T: fmt::Debug + fmt::Display + fmt::LowerExp + 'static> core::error::Error for PoseError<T> {
-    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
-        match self {
-            Self::Rotation(e) => Some(e),
-            _ => None,
-        }
-    }
-}
 
 impl<S, R, T: Copy> Pose<S, R, T> {
     /// The columns of E and the origin.
@@ -217,12 +171,15 @@ impl<S, R, T: Scalar> Pose<S, R, T> {
             return Err(PoseError::BottomRow { deviation });
         }
         let block: [[T; 3]; 3] = core::array::from_fn(|i| [rows[i][0], rows[i][1], rows[i][2]]);
-        match orthonormal::check(&matrix::from_rows(block), orthonormal::default_tolerance()) {
+        match orthonormal::check(
+            &matrix::from_rows(block),
+            crate::kernel::scalar::default_tolerance(),
+        ) {
             Ok(()) => Ok(Self::from_parts(
                 matrix::from_rows(block),
                 [rows[0][3], rows[1][3], rows[2][3]],
             )),
-            Err(e) => Err(PoseError::Rotation(e.into())),
+            Err(e) => Err(PoseError::Rotation(e)),
         }
     }
 

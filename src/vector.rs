@@ -4,8 +4,9 @@ use core::fmt;
 
 use crate::batch::NormalizeSliceError;
 use crate::impls::{tagged, three_elements, vector_space};
+pub use crate::kernel::error::NormalizeError;
 use crate::kernel::matrix;
-use crate::kernel::vector::{self, NormalizeFault, V3};
+use crate::kernel::vector::{self, V3};
 use crate::notation::{
     display_by_notation, split_first_char, write_list, Notation, OVERBAR, UNDERBAR,
 };
@@ -65,37 +66,6 @@ impl<A, T: Scalar> core::ops::Sub<Column<A, T>> for Column<A, T> {
 vector_space!(Row<A>, components);
 display_by_notation!(Column<A>);
 display_by_notation!(Row<A>);
-
-/// Why a column could not be normalised to unit length.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[non_exhaustive]
-pub enum NormalizeError {
-    /// Every element is zero: the column has no direction.
-    Zero,
-    /// An element is NaN or infinite.
-    NotFinite,
-}
-
-impl fmt::Display for NormalizeError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Self::Zero => "cannot normalise a zero column: it has no direction",
-            Self::NotFinite => "cannot normalise a column with a NaN or infinite element",
-        })
-    }
-}
-
-impl core::error::Error for NormalizeError {}
-
-impl From<NormalizeFault> for NormalizeError {
-    #[inline]
-    fn from(fault: NormalizeFault) -> Self {
-        match fault {
-            NormalizeFault::Zero => Self::Zero,
-            NormalizeFault::NotFinite => Self::NotFinite,
-        }
-    }
-}
 
 three_elements!(Column<A>, "column x̄^a");
 three_elements!(Row<A>, "row x̲_a");
@@ -192,11 +162,7 @@ impl<A, T: Scalar> Column<A, T> {
     /// assert_eq!(Column::<S>::zero().try_normalize(), Err(NormalizeError::Zero));
     /// ```
     pub fn try_normalize(self) -> Result<Self, NormalizeError> {
-        match vector::try_normalize(self.components) {
-            Ok(unit) => Ok(Self::from_data(unit)),
-            Err(NormalizeFault::Zero) => Err(NormalizeError::Zero),
-            Err(NormalizeFault::NotFinite) => Err(NormalizeError::NotFinite),
-        }
+        vector::try_normalize(self.components).map(Self::from_data)
     }
 
     /// The vector product x̄ × ū (1.7a), for two columns of the same base.
@@ -276,19 +242,7 @@ impl<A, T: Scalar> Column<A, T> {
         output: &mut [Self],
     ) -> Result<(), NormalizeSliceError> {
         crate::batch::same_length(input.len(), output.len());
-        match crate::kernel::batch::try_normalize_slice(
-            input,
-            output,
-            |x| x.components,
-            Self::from_data,
-        ) {
-            Ok(()) => Ok(()),
-            Err(f) => Err(NormalizeSliceError {
-                index: f.index,
-                error: f.fault.into(),
-                refused: f.refused,
-            }),
-        }
+        crate::kernel::batch::try_normalize_slice(input, output, |x| x.components, Self::from_data)
     }
 }
 

@@ -54,6 +54,7 @@
 
 use core::fmt;
 
+pub use crate::kernel::error::WahbaError;
 use crate::kernel::wahba as kernel;
 use crate::kernel::{quaternion, scalar::lit, vector};
 use crate::{Column, EulerParameters, Point, Pose, Rotation, Scalar, Tensor, Transform};
@@ -84,67 +85,6 @@ impl<N, B, T: fmt::Debug + Scalar> fmt::Debug for Observation<N, B, T> {
             .finish()
     }
 }
-
-/// Why observations give no attitude (or an input is not one).
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[non_exhaustive]
-pub enum WahbaError<T> {
-    /// A direction is NaN, infinite or zero: `measured` says which of the
-    /// two.
-    Direction {
-        /// True for the measured direction, false for the reference.
-        measured: bool,
-    },
-    /// The weight is NaN, infinite, zero or negative.
-    Weight(T),
-    /// Fewer observations than the solver needs.
-    TooFew {
-        /// How many were given.
-        given: usize,
-        /// How many the solver needs.
-        needed: usize,
-    },
-    /// Every direction lies along one line (within `sine`, the largest
-    /// |b̄₀ × b̄ᵢ|, or of the references): the turn about it is free.
-    Parallel {
-        /// The largest sine between two of the directions.
-        sine: T,
-    },
-    /// The optimum is not unique: the two largest eigenvalues of
-    /// Davenport's K differ by `gap` only.
-    NotUnique {
-        /// λ₁ − λ₂.
-        gap: T,
-    },
-}
-
-impl<T: fmt::Display + fmt::LowerExp> fmt::Display for WahbaError<T> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Direction { measured } => write!(
-                f,
-                "not an observation: the {} direction is NaN, infinite or zero",
-                if *measured { "measured" } else { "reference" }
-            ),
-            Self::Weight(w) => write!(f, "not an observation: weight {w} is not finite and positive"),
-            Self::TooFew { given, needed } => write!(
-                f,
-                "no attitude: {given} observations, and it takes {needed} that are not parallel"
-            ),
-            Self::Parallel { sine } => write!(
-                f,
-                "no attitude: the directions lie along one line (largest sine between them {sine:e}), \
-                 so the turn about it is free"
-            ),
-            Self::NotUnique { gap } => write!(
-                f,
-                "no unique attitude: the optimum is degenerate (eigenvalue gap {gap:e})"
-            ),
-        }
-    }
-}
-
-impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for WahbaError<T> {}
 
 impl<N, B, T: Scalar> Observation<N, B, T> {
     /// The pair (r̄^n, b̄^b) with weight w; both directions are normalised.

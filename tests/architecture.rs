@@ -1,25 +1,34 @@
 //! The layers of `ARCHITECTURE.md`, checked on the source: every path a
 //! file of `src/` names through `crate::` (or `$crate::` in a macro) must
-//! be in its own layer or a layer above it, and nothing under
-//! `src/kernel/` may name anything outside `kernel`.
+//! be in its own layer or a layer above it; nothing under `src/kernel/`
+//! may name anything outside `kernel`; the edges are named by nothing; and
+//! the modules' imports form no cycle except the one the data types are
+//! allowed (a type's methods return the others' types).
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The layer of a module of the crate, by its first path segment, from 0
-/// (the kernel) to 4 (the algorithms).
+/// (the kernel) to 5 (the edges).
 fn layer_of_module(module: &str) -> Option<usize> {
     Some(match module {
         "kernel" => 0,
         "frame" | "scalar" | "notation" | "impls" => 1,
         "vector" | "tensor" | "transform" | "rotation" | "euler_parameters" | "kinematics"
         | "batch" | "orthonormal" | "point" | "pose" | "euler_angles" => 2,
-        "wahba" => 4,
         "product" => 3,
-        "attitude" | "serde_impls" | "strategies" | "interop" => 4,
+        "attitude" | "wahba" => 4,
+        "serde_impls" | "strategies" | "interop" => EDGES,
         _ => return None,
     })
 }
+
+/// The layer of the data types, whose files may name each other.
+const DATA_TYPES: usize = 2;
+
+/// The layer of the edges (serde, strategies, interop): they reach every
+/// type through its public constructors and nothing names them.
+const EDGES: usize = 5;
 
 /// The module of an item re-exported at the crate root.
 fn module_of_root_item(item: &str) -> Option<&'static str> {
@@ -34,7 +43,7 @@ fn module_of_root_item(item: &str) -> Option<&'static str> {
         "Notation" | "Latex" | "Named" => "notation",
         "RotationMatrixError" | "TOLERANCE_IN_EPSILON" => "orthonormal",
         "Point" => "point",
-        "Pose" | "PoseError" => "pose",
+        "Pose" | "PoseError" | "RigidMotion" => "pose",
         _ => return None,
     })
 }
@@ -153,6 +162,182 @@ fn the_kernel_names_nothing_outside_itself() {
             "{path:?} climbs out of the kernel"
         );
     }
+}
+
+/// The node of a file in the import graph: its module by the first path
+/// segment, and each file of the kernel on its own (`kernel::vector`), as
+/// the kernel must be acyclic file by file.
+fn node_of_file(relative: &Path) -> Option<String> {
+    let mut parts = relative
+        .components()
+        .map(|c| c.as_os_str().to_str().unwrap());
+    let first = parts.next()?;
+    let module = first.strip_suffix(".rs").unwrap_or(first);
+    match module {
+        "lib" => None,
+        "kernel" => {
+            let file = parts.next()?;
+            Some(format!(
+                "kernel::{}",
+                file.strip_suffix(".rs").unwrap_or(file)
+            ))
+        }
+        _ => Some(module.to_owned()),
+    }
+}
+
+/// Every module's imports: `crate::` paths (a root item counted as its
+/// module) and, inside the kernel, `super::` paths between its files.
+fn import_graph() -> BTreeMap<String, BTreeSet<String>> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut all = Vec::new();
+    files(&src, &mut all);
+    let mut graph: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for path in &all {
+        let relative = path.strip_prefix(&src).unwrap();
+        let Some(node) = node_of_file(relative) else {
+            continue;
+        };
+        let text = code(&std::fs::read_to_string(path).unwrap());
+        let targets = graph.entry(node.clone()).or_default();
+        if node.starts_with("kernel::") {
+            let mut rest = text.as_str();
+            while let Some(i) = rest.find("super::") {
+                rest = &rest[i + "super::".len()..];
+                let file: String = rest
+                    .chars()
+                    .take_while(|c| c.is_alphanumeric() || *c == '_')
+                    .collect();
+                if !file.is_empty() && file != "super" {
+                    targets.insert(format!("kernel::{file}"));
+                }
+            }
+        }
+        for head in crate_paths(&text) {
+            let module = module_of_root_item(&head).unwrap_or(&head);
+            // `crate::kernel::x` inside the kernel is its file x; from
+            // outside, the kernel is below everything and closes no cycle.
+            if module != "kernel" && !node.starts_with("kernel::") {
+                targets.insert(module.to_owned());
+            }
+        }
+        targets.remove(&node);
+    }
+    graph
+}
+
+/// The strongly connected components of more than one node (Tarjan):
+/// each is a set of modules that import one another in a circle.
+fn cycles(graph: &BTreeMap<String, BTreeSet<String>>) -> Vec<BTreeSet<String>> {
+    struct Search<'a> {
+        graph: &'a BTreeMap<String, BTreeSet<String>>,
+        index: BTreeMap<&'a str, usize>,
+        low: BTreeMap<&'a str, usize>,
+        stack: Vec<&'a str>,
+        found: Vec<BTreeSet<String>>,
+    }
+    impl<'a> Search<'a> {
+        fn visit(&mut self, v: &'a str) {
+            let n = self.index.len();
+            self.index.insert(v, n);
+            self.low.insert(v, n);
+            self.stack.push(v);
+            for w in self.graph.get(v).into_iter().flatten() {
+                let w = w.as_str();
+                if !self.index.contains_key(w) {
+                    self.visit(w);
+                    let low = self.low[v].min(self.low[w]);
+                    self.low.insert(v, low);
+                } else if self.stack.contains(&w) {
+                    let low = self.low[v].min(self.index[w]);
+                    self.low.insert(v, low);
+                }
+            }
+            if self.low[v] == self.index[v] {
+                let mut component = BTreeSet::new();
+                while let Some(w) = self.stack.pop() {
+                    component.insert(w.to_owned());
+                    if w == v {
+                        break;
+                    }
+                }
+                if component.len() > 1 {
+                    self.found.push(component);
+                }
+            }
+        }
+    }
+    let mut search = Search {
+        graph,
+        index: BTreeMap::new(),
+        low: BTreeMap::new(),
+        stack: Vec::new(),
+        found: Vec::new(),
+    };
+    for v in graph.keys() {
+        if !search.index.contains_key(v.as_str()) {
+            search.visit(v);
+        }
+    }
+    search.found
+}
+
+fn layer_of_node(node: &str) -> usize {
+    let module = node.split("::").next().unwrap();
+    layer_of_module(module).unwrap_or_else(|| panic!("{node} is in no layer"))
+}
+
+#[test]
+fn no_import_cycle_except_among_the_data_types() {
+    let graph = import_graph();
+    assert!(
+        graph.keys().filter(|n| n.starts_with("kernel::")).count() >= 12,
+        "the kernel's files are missing from {graph:?}"
+    );
+    let bad: Vec<_> = cycles(&graph)
+        .into_iter()
+        .filter(|c| c.iter().any(|n| layer_of_node(n) != DATA_TYPES))
+        .collect();
+    assert!(bad.is_empty(), "import cycles: {bad:?}");
+}
+
+#[test]
+fn the_edges_are_named_by_nothing_outside_them() {
+    let graph = import_graph();
+    for (node, targets) in &graph {
+        if layer_of_node(node) == EDGES {
+            continue;
+        }
+        for target in targets {
+            assert_ne!(
+                layer_of_node(target),
+                EDGES,
+                "{node} names the edge {target}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_cycle_finder_finds_a_circle_and_only_a_circle() {
+    let graph = |edges: &[(&str, &str)]| {
+        let mut g: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+        for (a, b) in edges {
+            g.entry((*a).to_owned())
+                .or_default()
+                .insert((*b).to_owned());
+            g.entry((*b).to_owned()).or_default();
+        }
+        g
+    };
+    let circle = graph(&[("a", "b"), ("b", "c"), ("c", "a"), ("c", "d")]);
+    let found = cycles(&circle);
+    assert_eq!(found.len(), 1);
+    assert_eq!(found[0], ["a", "b", "c"].map(String::from).into());
+    assert!(cycles(&graph(&[("a", "b"), ("b", "c"), ("a", "c")])).is_empty());
+    let kernel = import_graph();
+    assert!(kernel["kernel::quaternion"].contains("kernel::vector"));
+    assert!(kernel["vector"].contains("tensor"));
 }
 
 #[test]

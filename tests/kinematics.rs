@@ -1543,6 +1543,10 @@ fn axis_rate_error_source_and_hashable_errors() {
         source.downcast_ref::<AxisAngleError>(),
         Some(&AxisAngleError::ZeroAxis)
     );
+    assert!(
+        !e.to_string().contains(&source.to_string()),
+        "{e} repeats its source"
+    );
     assert!(AxisRateError::<f64>::NonFiniteAngularVelocity
         .source()
         .is_none());

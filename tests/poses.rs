@@ -123,6 +123,12 @@ fn try_from_homogeneous_says_what_is_wrong() {
     ));
     assert!(std::error::Error::source(&error).is_some());
     assert!(error.to_string().contains("3×3 block"));
+    // The cause is the source's to print, not the message's too.
+    let cause = std::error::Error::source(&error).unwrap().to_string();
+    assert!(
+        !error.to_string().contains(&cause),
+        "{error} repeats {cause}"
+    );
     let mut reflected = good;
     reflected[2][2] = -1.0;
     assert!(matches!(

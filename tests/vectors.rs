@@ -743,7 +743,7 @@ fn try_normalize_slice_cases() {
     assert_eq!(out[3], Column::zero());
     assert_eq!(
         err.to_string(),
-        "column 1 of the batch: cannot normalise a column with a NaN or infinite element (2 columns not normalised)"
+        "column 1 of the batch could not be normalised (2 columns not normalised)"
     );
     let source = std::error::Error::source(&err).expect("the column's error");
     assert_eq!(source.to_string(), NormalizeError::NotFinite.to_string());

@@ -12,7 +12,7 @@ use hassenpflug::Scalar;
 
 use crate::k_twin::{self as twin, Cols, M3, Q4, V3};
 use crate::plain;
-use hassenpflug::kernel::rotation::AxisAngleFault;
+use hassenpflug::kernel::error::{AxisAngleError, NormalizeError};
 use hassenpflug::kernel::{matrix, orthonormal, rotation, vector};
 
 /// `axis_angle::rodrigues` with one form for every diagonal element,
@@ -41,13 +41,14 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
 
 /// `Rotation::from_axis_angle` with the `rodrigues` above.
 #[inline(always)]
-pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleFault> {
+pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleError> {
     if !angle.is_finite() {
-        return Err(AxisAngleFault::NonFiniteAngle);
+        return Err(AxisAngleError::NonFiniteAngle);
     }
     match twin::try_normalize(axis) {
         Ok(unit) => Ok(twin::from_rows(rodrigues(unit, angle))),
-        Err(e) => Err(e.into()),
+        Err(NormalizeError::Zero) => Err(AxisAngleError::ZeroAxis),
+        Err(_) => Err(AxisAngleError::NonFiniteAxis),
     }
 }
 

@@ -4,8 +4,8 @@
 //! the same functions, so the zero-cost guard measures what the tags cost
 //! and nothing else; there is no copy to keep in step.
 
-use hassenpflug::kernel::rotation::AxisAngleFault;
-use hassenpflug::kernel::vector::NormalizeFault;
+use hassenpflug::kernel::error::AxisAngleError;
+use hassenpflug::kernel::error::NormalizeError;
 use hassenpflug::kernel::{attitude, batch, matrix, pose, quaternion, rotation, vector};
 use hassenpflug::Scalar;
 
@@ -88,7 +88,7 @@ pub fn col_cross<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
 
 /// `Column::try_normalize`.
 #[inline]
-pub fn try_normalize<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeFault> {
+pub fn try_normalize<T: Scalar>(a: V3<T>) -> Result<V3<T>, NormalizeError> {
     vector::try_normalize(a)
 }
 
@@ -127,7 +127,7 @@ pub fn tr_transpose<T: Scalar>(e: Cols<T>) -> Cols<T> {
 /// # Errors
 /// As `Rotation::from_axis_angle`.
 #[inline(always)]
-pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleFault> {
+pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleError> {
     match rotation::from_axis_angle(axis, angle) {
         Ok(m) => Ok(Cols(m)),
         Err(e) => Err(e),
@@ -163,7 +163,7 @@ pub fn euler_from_transform<T: Scalar>(e: Cols<T>) -> Q4<T> {
 /// # Errors
 /// As `EulerParameters::from_rotation_vector`.
 #[inline]
-pub fn euler_from_rotation_vector<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleFault> {
+pub fn euler_from_rotation_vector<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleError> {
     quaternion::from_rotation_vector(u)
 }
 

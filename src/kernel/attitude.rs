@@ -5,10 +5,10 @@
 //! [`direct_step`] works on the rows of its matrix and returns the columns.
 
 use super::matrix::{self, M3};
-use super::orthonormal::{self, default_tolerance, inverse_transpose, newton_average};
+use super::orthonormal::{self, inverse_transpose, newton_average};
 use super::quaternion::{self, Q4};
 use super::rotation;
-use super::scalar::{lit, Scalar};
+use super::scalar::{default_tolerance, lit, Scalar};
 use super::vector::{self, V3};
 
 /// ω̄ at the three nodes of a step, t, t + Δt/2 and t + Δt: the samples

@@ -2,9 +2,10 @@
 //! elements of N columns in one array, the second in another, the third
 //! in a third, so that E · x̄ runs as whole-register multiply-adds.
 
+use super::error::NormalizeSliceError;
 use super::matrix::{self, M3};
 use super::scalar::Scalar;
-use super::vector::{self, NormalizeFault, V3};
+use super::vector::{self, V3};
 
 /// N columns by their elements: column i is `[x[i], y[i], z[i]]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,18 +61,6 @@ pub fn mul_vec_fused<T: Scalar, const N: usize>(
     mul_vec(m, input, output);
 }
 
-/// The first column that [`try_normalize_slice`] could not normalise, why,
-/// and how many it could not.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct NormalizeSliceFault {
-    /// The first refused column.
-    pub index: usize,
-    /// Why.
-    pub fault: NormalizeFault,
-    /// How many were refused.
-    pub refused: usize,
-}
-
 /// x̄_i / ‖x̄_i‖ for every column of a slice, in two passes: the first
 /// divides every column by √(x²) without a branch, which vectorises, and
 /// notes whether every x² was well scaled; only if one was not does the
@@ -88,7 +77,7 @@ pub fn try_normalize_slice<X: Copy, T: Scalar>(
     output: &mut [X],
     get: impl Fn(&X) -> V3<T>,
     put: impl Fn(V3<T>) -> X,
-) -> Result<(), NormalizeSliceFault> {
+) -> Result<(), NormalizeSliceError> {
     let mut all_well_scaled = true;
     for (x, y) in input.iter().zip(output.iter_mut()) {
         let (unit, well_scaled) = vector::normalize_unchecked(get(x));
@@ -98,7 +87,7 @@ pub fn try_normalize_slice<X: Copy, T: Scalar>(
     if all_well_scaled {
         return Ok(());
     }
-    let mut refused: Option<NormalizeSliceFault> = None;
+    let mut refused: Option<NormalizeSliceError> = None;
     for (index, (x, y)) in input.iter().zip(output.iter_mut()).enumerate() {
         let c = get(x);
         if vector::well_scaled(vector::dot(&c, &c)) {
@@ -109,9 +98,9 @@ pub fn try_normalize_slice<X: Copy, T: Scalar>(
             Err(fault) => {
                 *y = *x;
                 refused
-                    .get_or_insert(NormalizeSliceFault {
+                    .get_or_insert(NormalizeSliceError {
                         index,
-                        fault,
+                        error: fault,
                         refused: 0,
                     })
                     .refused += 1;

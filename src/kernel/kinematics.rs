@@ -1,33 +1,10 @@
 //! Rotation kinematics on plain arrays: the transport theorem (3.12) and
 //! the rates of an axis and an angle (3.14)–(3.21).
 
+use super::error::{AxisAngleError, AxisRateError};
 use super::matrix::{self, M3};
-use super::rotation::{unit_axis, AxisAngleFault};
 use super::scalar::{lit, Scalar};
-use super::vector::{self, V3};
-
-/// Why (3.20) gives no rate of the axis.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum AxisRateFault<T> {
-    /// |sin(ϑ/2)| is below `threshold`.
-    Singular {
-        /// The angle given.
-        angle: T,
-        /// The threshold, √ε.
-        threshold: T,
-    },
-    /// The axis or the angle is not usable.
-    AxisAngle(AxisAngleFault),
-    /// The angular velocity has a NaN or infinite element.
-    NonFiniteAngularVelocity,
-}
-
-impl<T> From<AxisAngleFault> for AxisRateFault<T> {
-    #[inline]
-    fn from(fault: AxisAngleFault) -> Self {
-        Self::AxisAngle(fault)
-    }
-}
+use super::vector::{self, unit_axis, V3};
 
 /// ẋ_s = ẋ_r + ω̄ × x̄ (3.12), every vector in one base.
 #[inline]
@@ -64,11 +41,11 @@ pub fn axis_rate_threshold<T: Scalar>() -> T {
 }
 
 /// cot(ϑ/2), or the singularity.
-fn half_cot<T: Scalar>(angle: T) -> Result<T, AxisRateFault<T>> {
+fn half_cot<T: Scalar>(angle: T) -> Result<T, AxisRateError<T>> {
     let (sin, cos) = (angle * lit(0.5)).sin_cos();
     let threshold = axis_rate_threshold::<T>();
     if sin.abs() < threshold {
-        return Err(AxisRateFault::Singular { angle, threshold });
+        return Err(AxisRateError::Singular { angle, threshold });
     }
     Ok(cos / sin)
 }
@@ -77,13 +54,13 @@ fn half_cot<T: Scalar>(angle: T) -> Result<T, AxisRateFault<T>> {
 /// the turning base; −1 gives K_s, for ω̄ in the reference base.
 ///
 /// # Errors
-/// [`AxisRateFault::AxisAngle`] for a zero or non-finite axis or a
-/// non-finite angle, then [`AxisRateFault::Singular`].
+/// [`AxisRateError::AxisAngle`] for a zero or non-finite axis or a
+/// non-finite angle, then [`AxisRateError::Singular`].
 pub fn axis_rate_tensor<T: Scalar>(
     axis: V3<T>,
     angle: T,
     sign: T,
-) -> Result<M3<T>, AxisRateFault<T>> {
+) -> Result<M3<T>, AxisRateError<T>> {
     let a = unit_axis(axis, angle)?;
     let cot = half_cot(angle)?;
     let tilde = matrix::tilde(&a);
@@ -123,17 +100,17 @@ pub struct AxisAngleState<T> {
 ///
 /// # Errors
 /// A zero or non-finite axis, a non-finite angle, or a non-finite rate
-/// ([`AxisAngleFault::NonFiniteRate`], also for an axis rate whose part
+/// ([`AxisAngleError::NonFiniteRate`], also for an axis rate whose part
 /// across ā overflows).
 pub fn axis_angle_state<T: Scalar>(
     axis: V3<T>,
     angle: T,
     axis_rate: V3<T>,
     angle_rate: T,
-) -> Result<AxisAngleState<T>, AxisAngleFault> {
+) -> Result<AxisAngleState<T>, AxisAngleError> {
     let axis = unit_axis(axis, angle)?;
     if !angle_rate.is_finite() || !vector::is_finite(&axis_rate) {
-        return Err(AxisAngleFault::NonFiniteRate);
+        return Err(AxisAngleError::NonFiniteRate);
     }
     let mut perpendicular = perpendicular_part(axis_rate, &axis);
     if !vector::is_finite(&perpendicular) {
@@ -145,7 +122,7 @@ pub fn axis_angle_state<T: Scalar>(
             scale,
         );
         if !vector::is_finite(&perpendicular) {
-            return Err(AxisAngleFault::NonFiniteRate);
+            return Err(AxisAngleError::NonFiniteRate);
         }
     }
     Ok(AxisAngleState {
@@ -160,16 +137,16 @@ pub fn axis_angle_state<T: Scalar>(
 /// ȧ = K · ω̄ (3.20), K as [`axis_rate_tensor`] with `sign`.
 ///
 /// # Errors
-/// [`AxisRateFault::NonFiniteAngularVelocity`], then those of
+/// [`AxisRateError::NonFiniteAngularVelocity`], then those of
 /// `axis_rate_tensor` and [`axis_angle_state`].
 pub fn axis_angle_state_from_omega<T: Scalar>(
     axis: V3<T>,
     angle: T,
     omega: V3<T>,
     sign: T,
-) -> Result<AxisAngleState<T>, AxisRateFault<T>> {
+) -> Result<AxisAngleState<T>, AxisRateError<T>> {
     if !vector::is_finite(&omega) {
-        return Err(AxisRateFault::NonFiniteAngularVelocity);
+        return Err(AxisRateError::NonFiniteAngularVelocity);
     }
     let k = axis_rate_tensor(axis, angle, sign)?;
     let a = unit_axis(axis, angle)?;

@@ -8,8 +8,8 @@
 //!   scalar first ([`quaternion::Q4`]).
 //! - Matrices are `[[T; 3]; 3]` **by columns** ([`matrix::M3`]): `m[j][i]`
 //!   is the element (i + 1, j + 1), the storage of the tagged matrices.
-//! - Failures are this module's own `*Fault` values; the typed layer maps
-//!   them to its public errors with `From`.
+//! - Failures are the crate's public errors, defined once in [`error`]
+//!   (they carry no tags) and re-exported by the typed layer.
 //!
 //! Nothing here imports anything from outside `kernel`. It is public only
 //! with the `internals` feature, for the benchmarks, and is not part of the
@@ -19,6 +19,7 @@ pub mod attitude;
 pub mod batch;
 pub mod compensated;
 pub mod eigen;
+pub mod error;
 pub mod euler;
 pub mod kinematics;
 pub mod matrix;

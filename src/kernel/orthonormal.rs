@@ -4,40 +4,9 @@
 //!
 //! Matrices are stored by columns ([`matrix`](super::matrix)).
 
+use super::error::RotationMatrixError;
 use super::matrix::{self, M3};
 use super::scalar::{exponent, lit, times_power_of_two, Scalar};
-
-/// Why a matrix is not a rotation.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum MatrixFault<T> {
-    /// The element in `row`, `column` (from 0) is the first, by rows, that
-    /// is NaN or infinite.
-    NotFinite {
-        /// Its row.
-        row: usize,
-        /// Its column.
-        column: usize,
-    },
-    /// max |(M·Mᵀ − I)_ij| is `deviation`, more than `tolerance`.
-    NotOrthonormal {
-        /// max |(M·Mᵀ − I)_ij|.
-        deviation: T,
-        /// The largest deviation accepted.
-        tolerance: T,
-    },
-    /// det M is not +1 within `tolerance`.
-    NotProper {
-        /// det M.
-        determinant: T,
-        /// The largest |det M − 1| accepted.
-        tolerance: T,
-    },
-    /// det M is not positive beyond its own rounding error.
-    Degenerate {
-        /// det M.
-        determinant: T,
-    },
-}
 
 /// max |(M·Mᵀ − I)_ij|: how far the rows of M are from orthonormal.
 #[must_use]
@@ -63,11 +32,11 @@ pub fn orthonormality_error<T: Scalar>(m: &M3<T>) -> T {
 ///
 /// # Errors
 /// The first check that fails, with its amounts.
-pub fn check<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<(), MatrixFault<T>> {
+pub fn check<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<(), RotationMatrixError<T>> {
     check_finite(m)?;
     let deviation = orthonormality_error(m);
     if not_within(deviation, tolerance) {
-        return Err(MatrixFault::NotOrthonormal {
+        return Err(RotationMatrixError::NotOrthonormal {
             deviation,
             tolerance,
         });
@@ -75,7 +44,7 @@ pub fn check<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<(), MatrixFault<T>> {
     let determinant = matrix::det(m);
     let det_tolerance = tolerance + tolerance;
     if not_within((determinant - T::one()).abs(), det_tolerance) {
-        return Err(MatrixFault::NotProper {
+        return Err(RotationMatrixError::NotProper {
             determinant,
             tolerance: det_tolerance,
         });
@@ -108,14 +77,17 @@ pub fn frobenius<T: Scalar>(m: &M3<T>) -> T {
 /// checked by [`check`] with `tolerance` at the end.
 ///
 /// # Errors
-/// [`MatrixFault::NotFinite`] for a NaN or infinite element,
-/// [`MatrixFault::Degenerate`] for a matrix whose determinant is not
+/// [`RotationMatrixError::NotFinite`] for a NaN or infinite element,
+/// [`RotationMatrixError::Degenerate`] for a matrix whose determinant is not
 /// positive beyond its rounding error.
-pub fn nearest_rotation<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<M3<T>, MatrixFault<T>> {
+pub fn nearest_rotation<T: Scalar>(
+    m: &M3<T>,
+    tolerance: T,
+) -> Result<M3<T>, RotationMatrixError<T>> {
     check_finite(m)?;
     let largest = matrix::largest_abs(m);
     if largest == T::zero() {
-        return Err(MatrixFault::Degenerate {
+        return Err(RotationMatrixError::Degenerate {
             determinant: T::zero(),
         });
     }
@@ -126,7 +98,7 @@ pub fn nearest_rotation<T: Scalar>(m: &M3<T>, tolerance: T) -> Result<M3<T>, Mat
     // way).
     let start = scaled_by_power_of_two(m, largest);
     if !clearly_positive(&start) {
-        return Err(MatrixFault::Degenerate {
+        return Err(RotationMatrixError::Degenerate {
             determinant: matrix::det(m),
         });
     }
@@ -266,29 +238,20 @@ pub fn not_within<T: PartialOrd>(x: T, limit: T) -> bool {
 }
 
 /// The first element, by rows, that is NaN or infinite.
-fn check_finite<T: Scalar>(m: &M3<T>) -> Result<(), MatrixFault<T>> {
+fn check_finite<T: Scalar>(m: &M3<T>) -> Result<(), RotationMatrixError<T>> {
     for row in 0..3 {
         if let Some(column) = matrix::row(m, row).iter().position(|x| !x.is_finite()) {
-            return Err(MatrixFault::NotFinite { row, column });
+            return Err(RotationMatrixError::NotFinite { row, column });
         }
     }
     Ok(())
-}
-
-/// The default tolerance of the checks, in multiples of the scalar's ε.
-pub const TOLERANCE_IN_EPSILON: u32 = 128;
-
-/// [`TOLERANCE_IN_EPSILON`] · ε in the scalar type `T`.
-#[inline]
-#[must_use]
-pub fn default_tolerance<T: Scalar>() -> T {
-    lit::<T>(f64::from(TOLERANCE_IN_EPSILON)) * T::epsilon()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::kernel::quaternion;
+    use crate::kernel::scalar::default_tolerance;
 
     /// For M = Q · H with H symmetric positive definite, the maximum-trace
     /// rotation is Q, the polar factor: checked against Q itself on

@@ -1,33 +1,13 @@
 //! Unit quaternions (Euler parameters) `[q0, q1, q2, q3]`, scalar first:
 //! (4.2)–(4.14) on plain arrays.
 
+use super::error::{AxisAngleError, EulerParametersError};
 use super::matrix::M3;
-use super::orthonormal::default_tolerance;
-use super::rotation::AxisAngleFault;
-use super::scalar::{lit, Scalar};
+use super::scalar::{default_tolerance, lit, Scalar};
 use super::vector::{self, V3};
 
 /// Four elements `[q0, q1, q2, q3]`, scalar first.
 pub type Q4<T> = [T; 4];
-
-/// Why four numbers are not Euler parameters.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum QuaternionFault<T> {
-    /// Element `index`, in the order given, is NaN or infinite.
-    NotFinite {
-        /// The first offending element.
-        index: usize,
-    },
-    /// q0² + q̲·q̄ − 1 is `deviation`, beyond `tolerance`.
-    NotUnit {
-        /// q0² + q̲·q̄ − 1.
-        deviation: T,
-        /// The largest |deviation| accepted.
-        tolerance: T,
-    },
-    /// Every element is zero.
-    Zero,
-}
 
 /// The unit quaternion of a rotation matrix, with q0 ≥ 0.
 ///
@@ -148,15 +128,15 @@ pub fn identity<T: Scalar>() -> Q4<T> {
 /// Finite, and of unit norm within the default tolerance (4.6).
 ///
 /// # Errors
-/// [`QuaternionFault::NotFinite`] or [`QuaternionFault::NotUnit`].
-pub fn check_unit<T: Scalar>(q: &Q4<T>) -> Result<(), QuaternionFault<T>> {
+/// [`EulerParametersError::NotFinite`] or [`EulerParametersError::NotUnit`].
+pub fn check_unit<T: Scalar>(q: &Q4<T>) -> Result<(), EulerParametersError<T>> {
     if let Some(index) = q.iter().position(|x| !x.is_finite()) {
-        return Err(QuaternionFault::NotFinite { index });
+        return Err(EulerParametersError::NotFinite { index });
     }
     let deviation = dot4(q, q) - T::one();
     let tolerance = default_tolerance();
     if deviation.abs() > tolerance {
-        return Err(QuaternionFault::NotUnit {
+        return Err(EulerParametersError::NotUnit {
             deviation,
             tolerance,
         });
@@ -168,11 +148,11 @@ pub fn check_unit<T: Scalar>(q: &Q4<T>) -> Result<(), QuaternionFault<T>> {
 ///
 /// # Errors
 /// As `check_unit`, with `index` in the order given.
-pub fn from_xyzw<T: Scalar>(xyzw: Q4<T>) -> Result<Q4<T>, QuaternionFault<T>> {
+pub fn from_xyzw<T: Scalar>(xyzw: Q4<T>) -> Result<Q4<T>, EulerParametersError<T>> {
     // Checked here, in the order given, so that `index` is the first
     // offending component of `xyzw` (not of the reordered array).
     if let Some(index) = xyzw.iter().position(|x| !x.is_finite()) {
-        return Err(QuaternionFault::NotFinite { index });
+        return Err(EulerParametersError::NotFinite { index });
     }
     let [x, y, z, w] = xyzw;
     let q = [w, x, y, z];
@@ -196,8 +176,8 @@ pub fn nearly_unit<T: Scalar>(q: Q4<T>) -> Q4<T> {
 /// The sign is kept.
 ///
 /// # Errors
-/// [`QuaternionFault::NotFinite`] or [`QuaternionFault::Zero`].
-pub fn normalize<T: Scalar>(q: Q4<T>) -> Result<Q4<T>, QuaternionFault<T>> {
+/// [`EulerParametersError::NotFinite`] or [`EulerParametersError::Zero`].
+pub fn normalize<T: Scalar>(q: Q4<T>) -> Result<Q4<T>, EulerParametersError<T>> {
     let n2 = dot4(&q, &q);
     if vector::well_scaled(n2) {
         let norm = n2.sqrt();
@@ -207,13 +187,13 @@ pub fn normalize<T: Scalar>(q: Q4<T>) -> Result<Q4<T>, QuaternionFault<T>> {
 }
 
 #[cold]
-fn normalize_rescaled<T: Scalar>(q: Q4<T>) -> Result<Q4<T>, QuaternionFault<T>> {
+fn normalize_rescaled<T: Scalar>(q: Q4<T>) -> Result<Q4<T>, EulerParametersError<T>> {
     if let Some(index) = q.iter().position(|x| !x.is_finite()) {
-        return Err(QuaternionFault::NotFinite { index });
+        return Err(EulerParametersError::NotFinite { index });
     }
     let scale = vector::largest_abs(&q);
     if scale == T::zero() {
-        return Err(QuaternionFault::Zero);
+        return Err(EulerParametersError::Zero);
     }
     let scaled = q.map(|x| x / scale);
     let norm = dot4(&scaled, &scaled).sqrt();
@@ -224,9 +204,9 @@ fn normalize_rescaled<T: Scalar>(q: Q4<T>) -> Result<Q4<T>, QuaternionFault<T>> 
 /// canonical.
 ///
 /// # Errors
-/// As [`rotation::unit_axis`](super::rotation::unit_axis).
-pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Q4<T>, AxisAngleFault> {
-    let a = super::rotation::unit_axis(axis, angle)?;
+/// As [`vector::unit_axis`].
+pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Q4<T>, AxisAngleError> {
+    let a = vector::unit_axis(axis, angle)?;
     let (sin, cos) = (angle * lit(0.5)).sin_cos();
     let [a1, a2, a3] = a;
     Ok(canonical([cos, sin * a1, sin * a2, sin * a3]))
@@ -235,9 +215,9 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Q4<T>, AxisAn
 /// (cos(ϑ/2), (sin(ϑ/2) / ϑ) ū) with ϑ = ‖ū‖, q0 ≥ 0.
 ///
 /// # Errors
-/// [`AxisAngleFault::NonFiniteRotationVector`].
+/// [`AxisAngleError::NonFiniteRotationVector`].
 #[inline]
-pub fn from_rotation_vector<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleFault> {
+pub fn from_rotation_vector<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleError> {
     // Both ways meet in (cos ϑ/2, sin(ϑ/2)/ϑ), two scalars in registers,
     // not in two finished arrays, which would meet in memory.
     let n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
@@ -274,10 +254,10 @@ enum Rescaled<T> {
 /// sin(ϑ/2)/ϑ is subnormal and k ū would lose its last bits: there the
 /// parameters are sin(ϑ/2) (ū/ϑ), the axis first.
 #[cold]
-fn half_angle_rescaled<T: Scalar>(u: V3<T>) -> Result<Rescaled<T>, AxisAngleFault> {
+fn half_angle_rescaled<T: Scalar>(u: V3<T>) -> Result<Rescaled<T>, AxisAngleError> {
     let angle = vector::norm(&u);
     if !angle.is_finite() {
-        return Err(AxisAngleFault::NonFiniteRotationVector);
+        return Err(AxisAngleError::NonFiniteRotationVector);
     }
     if angle < T::epsilon().sqrt() {
         // sin(ϑ/2)/ϑ = ½ (1 − ϑ²/24 + …) is ½ to the last bit here, and ϑ/2

@@ -2,51 +2,11 @@
 //! exponential map (2.6)–(2.8) and their inverses, on matrices stored by
 //! columns.
 
+use super::error::{AxisAngleError, NormalizeError};
 use super::matrix::{self, M3};
 use super::quaternion;
 use super::scalar::{lit, Scalar};
-use super::vector::{self, NormalizeFault, V3};
-
-/// Why an axis and an angle (or a rotation vector) give no rotation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum AxisAngleFault {
-    /// The axis is zero.
-    ZeroAxis,
-    /// An element of the axis is NaN or infinite.
-    NonFiniteAxis,
-    /// The angle is NaN or infinite.
-    NonFiniteAngle,
-    /// An element of the rotation vector, or its norm, is NaN or infinite.
-    NonFiniteRotationVector,
-    /// A rate of the angle or the axis is NaN or infinite.
-    NonFiniteRate,
-}
-
-/// An axis that cannot be normalised is an axis that cannot be used.
-impl From<NormalizeFault> for AxisAngleFault {
-    #[inline]
-    fn from(fault: NormalizeFault) -> Self {
-        match fault {
-            NormalizeFault::Zero => Self::ZeroAxis,
-            NormalizeFault::NotFinite => Self::NonFiniteAxis,
-        }
-    }
-}
-
-/// The unit axis of a rotation through a finite `angle`.
-///
-/// # Errors
-/// [`AxisAngleFault::NonFiniteAngle`] first, then the axis's.
-#[inline]
-pub fn unit_axis<T: Scalar>(axis: V3<T>, angle: T) -> Result<V3<T>, AxisAngleFault> {
-    if !angle.is_finite() {
-        return Err(AxisAngleFault::NonFiniteAngle);
-    }
-    match vector::try_normalize(axis) {
-        Ok(a) => Ok(a),
-        Err(e) => Err(e.into()),
-    }
-}
+use super::vector::{self, V3};
 
 /// R̄ = I + sin ϑ ã + (1 − cos ϑ) ã·ã (2.3) for any non-zero finite axis and
 /// finite angle: the checks, then (2.9). Always inlined, so that a caller
@@ -54,10 +14,10 @@ pub fn unit_axis<T: Scalar>(axis: V3<T>, angle: T) -> Result<V3<T>, AxisAngleFau
 /// memory.
 ///
 /// # Errors
-/// [`AxisAngleFault::ZeroAxis`], [`AxisAngleFault::NonFiniteAxis`] or
-/// [`AxisAngleFault::NonFiniteAngle`].
+/// [`AxisAngleError::ZeroAxis`], [`AxisAngleError::NonFiniteAxis`] or
+/// [`AxisAngleError::NonFiniteAngle`].
 #[inline(always)]
-pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAngleFault> {
+pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAngleError> {
     match vector::try_normalize(axis) {
         Ok(unit) => {
             // With a unit axis only a NaN or infinite angle gives a NaN
@@ -66,13 +26,13 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<M3<T>, AxisAn
             // angle before.
             let rows = rodrigues_rows(unit, angle);
             if rows[0][0].is_nan() {
-                Err(AxisAngleFault::NonFiniteAngle)
+                Err(AxisAngleError::NonFiniteAngle)
             } else {
                 Ok(matrix::from_rows(rows))
             }
         }
-        Err(_) if !angle.is_finite() => Err(AxisAngleFault::NonFiniteAngle),
-        Err(e) => Err(e.into()),
+        Err(_) if !angle.is_finite() => Err(AxisAngleError::NonFiniteAngle),
+        Err(e) => Err(AxisAngleError::of_axis(e)),
     }
 }
 
@@ -172,8 +132,8 @@ fn exp_rescaled_rows<T: Scalar>(u1: T, u2: T, u3: T) -> M3<T> {
     let u = [u1, u2, u3];
     match vector::try_normalize(u) {
         Ok(axis) => rodrigues_rows(axis, vector::norm(&u)),
-        Err(NormalizeFault::Zero) => matrix::identity(),
-        Err(NormalizeFault::NotFinite) => [[T::nan(); 3]; 3],
+        Err(NormalizeError::Zero) => matrix::identity(),
+        Err(NormalizeError::NotFinite) => [[T::nan(); 3]; 3],
     }
 }
 
@@ -191,8 +151,8 @@ pub fn axis_angle<T: Scalar>(m: &M3<T>) -> (V3<T>, T) {
     let angle = lit::<T>(2.0) * half_sin.atan2(q0);
     match vector::try_normalize(vector) {
         Ok(axis) => (axis, angle),
-        Err(NormalizeFault::Zero) => ([T::one(), T::zero(), T::zero()], T::zero()),
-        Err(NormalizeFault::NotFinite) => ([T::nan(); 3], T::nan()),
+        Err(NormalizeError::Zero) => ([T::one(), T::zero(), T::zero()], T::zero()),
+        Err(NormalizeError::NotFinite) => ([T::nan(); 3], T::nan()),
     }
 }
 

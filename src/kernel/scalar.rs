@@ -39,3 +39,13 @@ pub fn times_power_of_two<T: Scalar>(x: T, k: i32) -> T {
     let two = T::one() + T::one();
     x * two.powi(k / 2) * two.powi(k - k / 2)
 }
+
+/// The default tolerance of the checks, in multiples of the scalar's ε.
+pub const TOLERANCE_IN_EPSILON: u32 = 128;
+
+/// [`TOLERANCE_IN_EPSILON`] · ε in the scalar type `T`.
+#[inline]
+#[must_use]
+pub fn default_tolerance<T: Scalar>() -> T {
+    lit::<T>(f64::from(TOLERANCE_IN_EPSILON)) * T::epsilon()
+}

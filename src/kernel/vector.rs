@@ -1,18 +1,10 @@
 //! Columns of three elements, `[T; 3]`: (1.2)–(1.8) on plain arrays.
 
+use super::error::{AxisAngleError, NormalizeError};
 use super::scalar::Scalar;
 
 /// Three elements x1, x2, x3.
 pub type V3<T> = [T; 3];
-
-/// Why a column has no unit direction.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum NormalizeFault {
-    /// Every element is zero.
-    Zero,
-    /// An element is NaN or infinite.
-    NotFinite,
-}
 
 /// x̲ · ū = x1 u1 + x2 u2 + x3 u3 (1.5b).
 #[inline]
@@ -154,9 +146,9 @@ fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
 /// x̄ / √(x²), which loses nothing; anything else rescaled first.
 ///
 /// # Errors
-/// [`NormalizeFault::NotFinite`] or [`NormalizeFault::Zero`].
+/// [`NormalizeError::NotFinite`] or [`NormalizeError::Zero`].
 #[inline]
-pub fn try_normalize<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeFault> {
+pub fn try_normalize<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> {
     let n2 = dot(&c, &c);
     if well_scaled(n2) {
         return Ok(div(c, n2.sqrt()));
@@ -168,13 +160,13 @@ pub fn try_normalize<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeFault> {
 /// a call would return its `Result` through memory and the fast path would
 /// pay for that merge.
 #[inline(always)]
-fn try_normalize_rescaled<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeFault> {
+fn try_normalize_rescaled<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeError> {
     if !is_finite(&c) {
-        return Err(NormalizeFault::NotFinite);
+        return Err(NormalizeError::NotFinite);
     }
     let m = largest_abs(&c);
     if m == T::zero() {
-        return Err(NormalizeFault::Zero);
+        return Err(NormalizeError::Zero);
     }
     let scaled = div(c, m);
     Ok(div(scaled, norm(&scaled)))
@@ -188,6 +180,18 @@ fn try_normalize_rescaled<T: Scalar>(c: V3<T>) -> Result<V3<T>, NormalizeFault> 
 pub fn normalize_unchecked<T: Scalar>(c: V3<T>) -> (V3<T>, bool) {
     let n2 = dot(&c, &c);
     (div(c, n2.sqrt()), well_scaled_branch_free(n2))
+}
+
+/// The unit axis of a rotation through a finite `angle`.
+///
+/// # Errors
+/// [`AxisAngleError::NonFiniteAngle`] first, then the axis's.
+#[inline]
+pub fn unit_axis<T: Scalar>(axis: V3<T>, angle: T) -> Result<V3<T>, AxisAngleError> {
+    if !angle.is_finite() {
+        return Err(AxisAngleError::NonFiniteAngle);
+    }
+    try_normalize(axis).map_err(AxisAngleError::of_axis)
 }
 
 #[cfg(test)]

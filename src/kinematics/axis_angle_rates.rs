@@ -6,7 +6,8 @@ use super::Order1;
 
 use super::{AngularVelocity, Derivative};
 use crate::impls::{tagged, Data};
-use crate::kernel::kinematics::{self, AxisAngleState, AxisRateFault};
+pub use crate::kernel::error::AxisRateError;
+use crate::kernel::kinematics::{self, AxisAngleState};
 use crate::kernel::rotation;
 use crate::{AxisAngleError, Column, Scalar, Tensor, Transform};
 
@@ -20,60 +21,6 @@ use crate::{AxisAngleError, Column, Scalar, Tensor, Transform};
 #[must_use]
 pub fn axis_rate_threshold<T: Scalar>() -> T {
     kinematics::axis_rate_threshold()
-}
-
-/// Why (3.20) cannot give the rate of the axis.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[non_exhaustive]
-pub enum AxisRateError<T> {
-    /// The angle is within the singularity of (3.20) at ϑ = 0, ±2π:
-    /// |sin(ϑ/2)| is below [`axis_rate_threshold`].
-    Singular {
-        /// The angle given.
-        angle: T,
-        /// |sin(ϑ/2)| must be at least this.
-        threshold: T,
-    },
-    /// The axis or the angle is not usable.
-    AxisAngle(AxisAngleError),
-    /// The angular velocity has a NaN or infinite element.
-    NonFiniteAngularVelocity,
-}
-
-impl<T: fmt::Display + fmt::LowerExp> fmt::Display for AxisRateError<T> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Singular { angle, threshold } => write!(
-                f,
-                "(3.20) is singular at angle {angle}: |sin(ϑ/2)| is below {threshold:e}, \
-                 so the rate of the axis is undefined"
-            ),
-            Self::AxisAngle(e) => fmt::Display::fmt(e, f),
-            Self::NonFiniteAngularVelocity => {
-                f.write_str("the angular velocity has a NaN or infinite element")
-            }
-        }
-    }
-}
-
-impl<T> From<AxisRateFault<T>> for AxisRateError<T> {
-    #[inline]
-    fn from(fault: AxisRateFault<T>) -> Self {
-        match fault {
-            AxisRateFault::Singular { angle, threshold } => Self::Singular { angle, threshold },
-            AxisRateFault::AxisAngle(e) => Self::AxisAngle(e.into()),
-            AxisRateFault::NonFiniteAngularVelocity => Self::NonFiniteAngularVelocity,
-        }
-    }
-}
-
-impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for AxisRateError<T> {
-    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
-        match self {
-            Self::AxisAngle(e) => Some(e),
-            _ => None,
-        }
-    }
 }
 
 /// A rotation E^s_r = R̄(ϑ, ā) (2.3) with the rates of its angle and axis:
@@ -108,7 +55,7 @@ pub fn axis_rate_tensor_turning<S, R, T: Scalar>(
 ) -> Result<Tensor<S, R, T>, AxisRateError<T>> {
     match kinematics::axis_rate_tensor(axis.components, angle, T::one()) {
         Ok(k) => Ok(Tensor::from_data(k)),
-        Err(e) => Err(e.into()),
+        Err(e) => Err(e),
     }
 }
 
@@ -123,7 +70,7 @@ pub fn axis_rate_tensor_reference<S, T: Scalar>(
 ) -> Result<Tensor<S, S, T>, AxisRateError<T>> {
     match kinematics::axis_rate_tensor(axis.components, angle, -T::one()) {
         Ok(k) => Ok(Tensor::from_data(k)),
-        Err(e) => Err(e.into()),
+        Err(e) => Err(e),
     }
 }
 
@@ -147,7 +94,7 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
         match kinematics::axis_angle_state(axis.components, angle, axis_rate.components, angle_rate)
         {
             Ok(state) => Ok(Self::from_data(state)),
-            Err(e) => Err(e.into()),
+            Err(e) => Err(e),
         }
     }
 
@@ -187,7 +134,7 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     ) -> Result<Self, AxisRateError<T>> {
         match kinematics::axis_angle_state_from_omega(axis.components, angle, omega, sign) {
             Ok(state) => Ok(Self::from_data(state)),
-            Err(e) => Err(e.into()),
+            Err(e) => Err(e),
         }
     }
 

@@ -1,61 +1,10 @@
 //! The general rotation about an axis: the Rodrigues formula (2.1)–(2.5),
 //! (2.9), and its inverse, axis and angle from the matrix (2.10)–(2.12).
 
-use core::fmt;
-
+pub use crate::kernel::error::AxisAngleError;
 use crate::kernel::matrix;
-use crate::kernel::rotation::{self, AxisAngleFault};
+use crate::kernel::rotation;
 use crate::{Column, Rotation, Scalar};
-
-/// Why an axis and an angle (or a rotation vector) do not make a rotation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[non_exhaustive]
-pub enum AxisAngleError {
-    /// The axis is the zero column: it has no direction.
-    ZeroAxis,
-    /// An element of the axis is NaN or infinite.
-    NonFiniteAxis,
-    /// The angle is NaN or infinite.
-    NonFiniteAngle,
-    /// An element of the rotation vector is NaN or infinite, or its norm,
-    /// the angle, is beyond the range of the scalar.
-    NonFiniteRotationVector,
-    /// The rate of the angle or of the axis is NaN or infinite, or (from an
-    /// angular velocity, (3.18)–(3.20)) comes out beyond the range of the
-    /// scalar.
-    NonFiniteRate,
-}
-
-impl fmt::Display for AxisAngleError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Self::ZeroAxis => "the rotation axis is zero: it has no direction",
-            Self::NonFiniteAxis => "the rotation axis has a NaN or infinite element",
-            Self::NonFiniteAngle => "the rotation angle is NaN or infinite",
-            Self::NonFiniteRotationVector => {
-                "the rotation vector has a NaN or infinite element or an infinite norm"
-            }
-            Self::NonFiniteRate => {
-                "the rate of the angle or of the axis is NaN or infinite, or beyond the range"
-            }
-        })
-    }
-}
-
-impl core::error::Error for AxisAngleError {}
-
-impl From<AxisAngleFault> for AxisAngleError {
-    #[inline]
-    fn from(fault: AxisAngleFault) -> Self {
-        match fault {
-            AxisAngleFault::ZeroAxis => Self::ZeroAxis,
-            AxisAngleFault::NonFiniteAxis => Self::NonFiniteAxis,
-            AxisAngleFault::NonFiniteAngle => Self::NonFiniteAngle,
-            AxisAngleFault::NonFiniteRotationVector => Self::NonFiniteRotationVector,
-            AxisAngleFault::NonFiniteRate => Self::NonFiniteRate,
-        }
-    }
-}
 
 impl<S, T: Scalar> Rotation<S, T> {
     /// The rotation through `angle` about `axis` (2.3), by the Rodrigues
@@ -90,7 +39,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     pub fn from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
         match rotation::from_axis_angle(axis.components, angle) {
             Ok(columns) => Ok(Self::from_data(columns)),
-            Err(e) => Err(e.into()),
+            Err(e) => Err(e),
         }
     }
 
