@@ -55,7 +55,7 @@ use crate::impls::{tagged, Data};
 use crate::kernel::batch::Soa;
 pub use crate::kernel::error::NormalizeSliceError;
 use crate::kernel::matrix::{self, M3};
-use crate::{Column, Scalar};
+use crate::{Column, Frame, Scalar};
 #[cfg(test)]
 use crate::{EulerParameters, Transform};
 
@@ -119,6 +119,14 @@ impl<T: fmt::Debug, const N: usize> Data<T> for Soa<T, N> {
 }
 
 tagged!(@generic Columns [A, const N: usize] [A, N], data: Soa<T, N>);
+
+impl<A: Frame, const N: usize, T: fmt::Debug> fmt::Debug for Columns<A, N, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Columns<{}, {N}>(", A::NAME)?;
+        fmt::Debug::fmt(&self.data, f)?;
+        f.write_str(")")
+    }
+}
 
 impl<A, const N: usize, T> Columns<A, N, T> {
     /// The columns whose first, second and third elements are `x`, `y` and

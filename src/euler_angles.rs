@@ -70,7 +70,7 @@ use core::fmt;
 use crate::frame::Tags;
 pub use crate::kernel::error::EulerAnglesError;
 use crate::kernel::euler;
-use crate::{EulerParameters, Rotation, Scalar, Transform};
+use crate::{EulerParameters, Frame, Rotation, Scalar, Transform};
 
 /// A coordinate axis ē_1, ē_2 or ē_3 (x, y, z).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -254,9 +254,9 @@ impl<S, R, T: PartialEq> PartialEq for EulerAngles<S, R, T> {
     }
 }
 
-impl<S, R, T: fmt::Debug> fmt::Debug for EulerAngles<S, R, T> {
+impl<S: Frame, R: Frame, T: fmt::Debug> fmt::Debug for EulerAngles<S, R, T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        crate::frame::write_type_without_scalar::<Self, T>(f)?;
+        crate::frame::write_tagged(f, "EulerAngles", &[S::NAME, R::NAME])?;
         write!(f, "({}, {:?})", self.sequence, self.angles)
     }
 }

@@ -11,14 +11,15 @@
 ///
 /// The supertraits are the ones `frame!` derives. They let code generic over
 /// a base use what a struct derives: `#[derive(Clone, Copy, Debug,
-/// PartialEq)] struct State<F> { x: Column<F> }` is `Clone`, `Debug` and
-/// `PartialEq` for every `F: Frame`, because the derives ask those traits of
-/// `F`.
+/// PartialEq)] struct State<F: Frame> { x: Column<F> }` is `Clone`, `Debug`
+/// and `PartialEq` for every `F: Frame`, because the derives ask those
+/// traits of `F` (and `Debug` prints the base by its [`NAME`](Frame::NAME),
+/// so the struct declares `F: Frame`).
 ///
 /// ```
 /// use hassenpflug::{Column, Frame};
 /// #[derive(Clone, Copy, Debug, PartialEq)]
-/// struct State<F> {
+/// struct State<F: Frame> {
 ///     x: Column<F>,
 /// }
 /// fn same<F: Frame>(a: &State<F>) -> bool {
@@ -72,54 +73,41 @@ macro_rules! frame {
     };
 }
 
-/// Writes each identifier path of a type's name without its leading
-/// modules, keeping the punctuation of generic arguments as it is.
-fn write_short(f: &mut core::fmt::Formatter<'_>, full: &str) -> core::fmt::Result {
-    let mut rest = full;
-    while !rest.is_empty() {
-        let end = rest
-            .find(['<', '>', ',', ' ', '(', ')', '[', ']', ';', '&'])
-            .unwrap_or(rest.len());
-        let (path, tail) = rest.split_at(end);
-        f.write_str(path.rsplit("::").next().unwrap_or(path))?;
-        let mut chars = tail.chars();
-        if let Some(c) = chars.next() {
-            write!(f, "{c}")?;
-        }
-        rest = chars.as_str();
+/// What the `Debug` of a tagged type prints for each of its type
+/// arguments: a base's [`Frame::NAME`], a derivative order's name. Sealed:
+/// the trait sits in a private module, so it bounds the `Debug` impls
+/// without being a name users can implement or call.
+mod tag {
+    pub trait DebugTag {
+        const TAG: &'static str;
     }
-    Ok(())
+
+    impl<F: super::Frame> DebugTag for F {
+        const TAG: &'static str = F::NAME;
+    }
 }
 
-/// Writes a tagged type's short name without its scalar, each path
-/// shortened to its last segment: `Column<S>` for `Column<S, f64>` and
-/// `Column<S, f32>`, `Ned<Airfield>` for `my_crate::Ned<my_crate::Airfield>`,
-/// `Columns<S, 64>`. The `Debug` of every tagged type starts so.
-pub(crate) fn write_type_without_scalar<X: ?Sized, T: ?Sized>(
+pub(crate) use tag::DebugTag;
+
+/// Writes `Name<tag, tag, ..>`: a tagged type's name as its `Debug`
+/// prints it, the scalar left out (`Column<s>` for `Column<S, f64>` with
+/// `frame! { S = "s"; }`), each base by its [`Frame::NAME`], which this
+/// crate controls, rather than by `core::any::type_name`, whose format std
+/// does not promise.
+pub(crate) fn write_tagged(
     f: &mut core::fmt::Formatter<'_>,
+    name: &str,
+    tags: &[&str],
 ) -> core::fmt::Result {
-    let full = core::any::type_name::<X>();
-    let scalar = core::any::type_name::<T>();
-    let mut depth = 0usize;
-    let mut last_comma = None;
-    for (i, c) in full.char_indices() {
-        match c {
-            '<' | '(' | '[' => depth += 1,
-            '>' | ')' | ']' => depth = depth.saturating_sub(1),
-            ',' if depth == 1 => last_comma = Some(i),
-            _ => {}
+    f.write_str(name)?;
+    f.write_str("<")?;
+    for (i, tag) in tags.iter().enumerate() {
+        if i > 0 {
+            f.write_str(", ")?;
         }
+        f.write_str(tag)?;
     }
-    // The scalar is the last argument, unless rustc left it out as the
-    // default.
-    if let Some(i) = last_comma {
-        let last = full[i + 1..full.len() - 1].trim();
-        if last == scalar {
-            write_short(f, &full[..i])?;
-            return f.write_str(">");
-        }
-    }
-    write_short(f, full)
+    f.write_str(">")
 }
 
 /// The phantom field of a tagged type. `fn() -> X` keeps the tags from

@@ -163,8 +163,9 @@ impl<T: crate::Scalar> Linear<T> for matrix::M3<T> {
 /// `Clone`, `Copy`, `PartialEq`, `Debug`, `from_data` and (unless
 /// `@no_approx`) the `approx` traits for a tagged type `$ty<tags.., T>`
 /// whose data is the field `$field` and whose tags are the field `tags`.
-/// `Debug` prints the type as written, without the scalar, then the data:
-/// `Column<S>([1.0, 2.0, 3.0])`.
+/// `Debug` prints the type by its bases' names, without the scalar, then
+/// the data: `Column<S>([1.0, 2.0, 3.0])`. (The `@generic` arm, for a type
+/// with a const parameter, writes no `Debug`: the type writes its own.)
 macro_rules! tagged {
     ($ty:ident < $($tag:ident),+ >, $field:ident : $data:ty) => {
         $crate::impls::tagged!(@no_approx $ty < $($tag),+ >, $field : $data);
@@ -222,6 +223,21 @@ macro_rules! tagged {
     };
     (@no_approx $ty:ident < $($tag:ident),+ >, $field:ident : $data:ty) => {
         $crate::impls::tagged!(@generic $ty [$($tag),+] [$($tag),+], $field : $data);
+
+        impl<$($tag: $crate::frame::DebugTag,)+ T: core::fmt::Debug> core::fmt::Debug
+            for $ty<$($tag,)+ T>
+        {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                $crate::frame::write_tagged(
+                    f,
+                    ::core::stringify!($ty),
+                    &[$(<$tag as $crate::frame::DebugTag>::TAG),+],
+                )?;
+                f.write_str("(")?;
+                $crate::impls::Data::<T>::fmt_data(&self.$field, f)?;
+                f.write_str(")")
+            }
+        }
     };
     // `[impl generics] [type arguments]`, for a type with a const parameter.
     (@generic $ty:ident [$($gen:tt)*] [$($arg:tt)*], $field:ident : $data:ty) => {
@@ -250,15 +266,6 @@ macro_rules! tagged {
             #[inline]
             fn eq(&self, other: &Self) -> bool {
                 self.$field == other.$field
-            }
-        }
-
-        impl<$($gen)*, T: core::fmt::Debug> core::fmt::Debug for $ty<$($arg)*, T> {
-            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-                $crate::frame::write_type_without_scalar::<Self, T>(f)?;
-                f.write_str("(")?;
-                $crate::impls::Data::<T>::fmt_data(&self.$field, f)?;
-                f.write_str(")")
             }
         }
     };

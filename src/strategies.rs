@@ -40,11 +40,11 @@ use proptest::prelude::*;
 
 use crate::kinematics::AngularVelocity;
 use crate::pose::RigidMotion;
-use crate::{Column, EulerParameters, Point, Pose, Rotation, Transform};
+use crate::{Column, EulerParameters, Frame, Point, Pose, Rotation, Transform};
 
 /// Euler parameters E^s_r uniform on the unit sphere S³ (Shoemake), so
 /// that their rotation is uniform on SO(3); q0 takes both signs.
-pub fn euler_parameters<S: 'static, R: 'static>() -> impl Strategy<Value = EulerParameters<S, R>> {
+pub fn euler_parameters<S: Frame, R: Frame>() -> impl Strategy<Value = EulerParameters<S, R>> {
     (0.0..1.0f64, 0.0..1.0f64, 0.0..1.0f64).prop_map(|(u1, u2, u3)| {
         let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
         let (s2, c2) = (TAU * u2).sin_cos();
@@ -57,40 +57,40 @@ pub fn euler_parameters<S: 'static, R: 'static>() -> impl Strategy<Value = Euler
 }
 
 /// A rotation R̄ in base s, uniform on SO(3).
-pub fn rotation<S: 'static>() -> impl Strategy<Value = Rotation<S>> {
+pub fn rotation<S: Frame>() -> impl Strategy<Value = Rotation<S>> {
     euler_parameters::<S, S>().prop_map(|q| q.to_transform().to_rotation())
 }
 
 /// A transformation E^s_r, uniform on SO(3).
-pub fn transform<S: 'static, R: 'static>() -> impl Strategy<Value = Transform<S, R>> {
+pub fn transform<S: Frame, R: Frame>() -> impl Strategy<Value = Transform<S, R>> {
     euler_parameters::<S, R>().prop_map(|q| q.to_transform())
 }
 
 /// A column x̄^a with each element uniform in [−scale, scale].
-pub fn column<A: 'static>(scale: f64) -> impl Strategy<Value = Column<A>> {
+pub fn column<A: Frame>(scale: f64) -> impl Strategy<Value = Column<A>> {
     let scale = scale.abs();
     prop::array::uniform3(-scale..=scale).prop_map(Column::from_array)
 }
 
 /// A point r̄^a with each element uniform in [−scale, scale].
-pub fn point<A: 'static>(scale: f64) -> impl Strategy<Value = Point<A>> {
+pub fn point<A: Frame>(scale: f64) -> impl Strategy<Value = Point<A>> {
     column::<A>(scale).prop_map(Point::from_column)
 }
 
 /// A pose X^s_r: a uniform rotation, and the origin of r as [`point()`]`(scale)`.
-pub fn pose<S: 'static, R: 'static>(scale: f64) -> impl Strategy<Value = Pose<S, R>> {
+pub fn pose<S: Frame, R: Frame>(scale: f64) -> impl Strategy<Value = Pose<S, R>> {
     (transform::<S, R>(), point::<S>(scale)).prop_map(|(e, o)| Pose::new(e, o))
 }
 
 /// A rigid motion within base s: a uniform rotation and a translation as
 /// [`column()`]`(scale)`.
-pub fn rigid_motion<S: 'static>(scale: f64) -> impl Strategy<Value = RigidMotion<S>> {
+pub fn rigid_motion<S: Frame>(scale: f64) -> impl Strategy<Value = RigidMotion<S>> {
     (rotation::<S>(), column::<S>(scale)).prop_map(|(r, t)| RigidMotion::new(r, t))
 }
 
 /// An angular velocity ω̄ of r relative to s, expressed in e, each element
 /// uniform in [−max, max] rad/s.
-pub fn angular_velocity<E: 'static, R: 'static, S: 'static>(
+pub fn angular_velocity<E: Frame, R: Frame, S: Frame>(
     max: f64,
 ) -> impl Strategy<Value = AngularVelocity<E, R, S>> {
     let max = max.abs();

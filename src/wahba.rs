@@ -57,7 +57,7 @@ use core::fmt;
 pub use crate::kernel::error::WahbaError;
 use crate::kernel::wahba as kernel;
 use crate::kernel::{quaternion, scalar::lit, vector};
-use crate::{Column, EulerParameters, Point, Pose, Rotation, Scalar, Tensor, Transform};
+use crate::{Column, EulerParameters, Frame, Point, Pose, Rotation, Scalar, Tensor, Transform};
 
 /// One observation: the unit direction r̄^n known in the reference base n,
 /// the same direction b̄^b measured in the body base b, and its weight
@@ -76,7 +76,7 @@ impl<N, B, T: Copy> Clone for Observation<N, B, T> {
 
 impl<N, B, T: Copy> Copy for Observation<N, B, T> {}
 
-impl<N, B, T: fmt::Debug + Scalar> fmt::Debug for Observation<N, B, T> {
+impl<N: Frame, B: Frame, T: fmt::Debug + Scalar> fmt::Debug for Observation<N, B, T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("Observation")
             .field("reference", &self.reference)
@@ -148,7 +148,7 @@ impl<N, B, T: Copy> Clone for Attitude<N, B, T> {
 
 impl<N, B, T: Copy> Copy for Attitude<N, B, T> {}
 
-impl<N, B, T: fmt::Debug + Scalar> fmt::Debug for Attitude<N, B, T> {
+impl<N: Frame, B: Frame, T: fmt::Debug + Scalar> fmt::Debug for Attitude<N, B, T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("Attitude")
             .field("transform", &self.transform)

@@ -380,7 +380,8 @@ fn bad_input_is_refused() {
         EulerAngles::<S, R>::yaw_pitch_roll(0.1, 0.2, 0.3).unwrap()
     );
     assert!(
-        text.starts_with("EulerAngles<S, R>(intrinsic z-y-x, [0.1, 0.2, 0.3])"),
+        // The bases by their symbols, `frame! { S = "s"; R = "r"; }`.
+        text.starts_with("EulerAngles<s, r>(intrinsic z-y-x, [0.1, 0.2, 0.3])"),
         "{text}"
     );
 }

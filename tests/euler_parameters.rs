@@ -140,7 +140,7 @@ crate::for_f32_and_f64! {
 
     /// The shared strategies' parameters, rounded to T and normalised
     /// there.
-    fn params_t<A: 'static, B: 'static>() -> impl Strategy<Value = EulerParameters<A, B, T>> {
+    fn params_t<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = EulerParameters<A, B, T>> {
         euler_parameters::<A, B>()
             .prop_map(|q| EulerParameters::normalize(q.to_array().map(T::of)).expect("unit parameters"))
     }

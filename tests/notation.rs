@@ -134,14 +134,27 @@ fn euler_parameters() {
     );
 }
 
+/// `Debug` names each base by its `Frame::NAME` (its symbol, here "s"
+/// and "r"), an order by its name, and leaves the scalar out.
 #[test]
 fn debug_names_the_bases() {
     assert_eq!(
         format!("{:?}", Column::<S>::new(1.0, 2.0, 3.0)),
-        "Column<S>([1.0, 2.0, 3.0])"
+        "Column<s>([1.0, 2.0, 3.0])"
     );
-    assert!(format!("{:?}", Transform::<S, R>::identity()).starts_with("Transform<S, R>("));
+    assert_eq!(
+        format!("{:?}", Column::<S, f32>::new(1.0, 2.0, 3.0)),
+        "Column<s>([1.0, 2.0, 3.0])"
+    );
+    assert!(format!("{:?}", Transform::<S, R>::identity()).starts_with("Transform<s, r>(["));
     assert!(
-        format!("{:?}", EulerParameters::<S, R>::identity()).starts_with("EulerParameters<S, R>(")
+        format!("{:?}", EulerParameters::<S, R>::identity()).starts_with("EulerParameters<s, r>([")
     );
+    let velocity = hassenpflug::kinematics::Velocity::<S, S>::of_components(Column::zero());
+    assert_eq!(
+        format!("{:?}", velocity.retag::<S, R, hassenpflug::kinematics::Order2>()),
+        "Derivative<s, r, Order2>([0.0, 0.0, 0.0])"
+    );
+    let batch = hassenpflug::batch::Columns::<Ned, 2>::from_columns(&[Column::e1(); 2]);
+    assert!(format!("{batch:?}").starts_with("Columns<ned, 2>("), "{batch:?}");
 }

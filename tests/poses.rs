@@ -35,7 +35,7 @@ fn block_differences(a: H, b: H) -> (f64, f64) {
     (rotation, translation)
 }
 
-fn pose<A: 'static, B: 'static>() -> impl Strategy<Value = Pose<A, B>> {
+fn pose<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = Pose<A, B>> {
     (transform::<A, B>(), column::<A>()).prop_map(|(e, o)| Pose::new(e, Point::from_column(o)))
 }
 
@@ -167,7 +167,7 @@ fn points_and_displacements() {
     assert_eq!(p.distance(q), 5.0);
     assert_eq!(Point::<S>::origin() + p.to_column(), p);
     assert_eq!(format!("{p}"), "r̄^s = [1, 2, 3]");
-    assert_eq!(format!("{p:?}"), "Point<S>([1.0, 2.0, 3.0])");
+    assert_eq!(format!("{p:?}"), "Point<s>([1.0, 2.0, 3.0])");
     let x = Pose::<S, R>::from_translation(Point::new(1.0, 2.0, 3.0));
     assert_eq!(
         format!("{x}"),

@@ -65,7 +65,7 @@ fn small_rotation_rows() -> impl Strategy<Value = Rows> {
 }
 
 /// A general tensor X^a_b: O(1) elements, or each in its own decade.
-fn tensor<A: 'static, B: 'static>() -> impl Strategy<Value = Tensor<A, B>> {
+fn tensor<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = Tensor<A, B>> {
     prop_oneof![
         prop::array::uniform3(prop::array::uniform3(-1.0..=1.0f64)).prop_map(Tensor::from_rows),
         prop::array::uniform3(prop::array::uniform3(wide())).prop_map(Tensor::from_rows),
@@ -540,15 +540,15 @@ crate::for_f32_and_f64! {
         rotation_rows().prop_map(|rows| rows.map(|r| r.map(T::of)))
     }
 
-    fn transform_t<A: 'static, B: 'static>() -> impl Strategy<Value = Transform<A, B, T>> {
+    fn transform_t<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = Transform<A, B, T>> {
         rows_t().prop_map(|rows| Transform::try_from_rows(rows).expect("a rotation"))
     }
 
-    fn rotation_t<A: 'static>() -> impl Strategy<Value = Rotation<A, T>> {
+    fn rotation_t<A: hassenpflug::Frame>() -> impl Strategy<Value = Rotation<A, T>> {
         rows_t().prop_map(|rows| Rotation::try_from_rows(rows).expect("a rotation"))
     }
 
-    fn tensor_t<A: 'static, B: 'static>() -> impl Strategy<Value = Tensor<A, B, T>> {
+    fn tensor_t<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = Tensor<A, B, T>> {
         tensor::<A, B>().prop_map(|x| Tensor::from_rows(x.to_rows().map(|r| r.map(T::of))))
     }
 

@@ -609,12 +609,12 @@ fn display_in_the_notation() {
 fn debug_names_the_bases() {
     let x = Column::<S>::new(1.0, 2.0, 3.0);
     let d = format!("{x:?}");
-    assert!(d.starts_with("Column<S>"), "{d}");
+    assert!(d.starts_with("Column<s>"), "{d}");
     assert!(d.contains("1.0") && d.contains("3.0"), "{d}");
-    assert!(format!("{:?}", x.transpose()).starts_with("Row<S>"));
-    assert!(format!("{:?}", Tensor::<S, R>::zero()).starts_with("Tensor<S, R>"));
-    assert!(format!("{:?}", Transform::<S, R>::identity()).starts_with("Transform<S, R>"));
-    assert!(format!("{:?}", Rotation::<R>::identity()).starts_with("Rotation<R>"));
+    assert!(format!("{:?}", x.transpose()).starts_with("Row<s>"));
+    assert!(format!("{:?}", Tensor::<S, R>::zero()).starts_with("Tensor<s, r>"));
+    assert!(format!("{:?}", Transform::<S, R>::identity()).starts_with("Transform<s, r>"));
+    assert!(format!("{:?}", Rotation::<R>::identity()).starts_with("Rotation<r>"));
 }
 
 #[test]

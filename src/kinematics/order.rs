@@ -89,6 +89,10 @@ macro_rules! orders {
                 type Count = typenum::$count;
             }
 
+            impl $crate::frame::DebugTag for $name {
+                const TAG: &'static str = ::core::stringify!($name);
+            }
+
             impl Counted for typenum::$count {
                 type Order = $name;
             }

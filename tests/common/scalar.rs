@@ -65,7 +65,7 @@ impl TestScalar for f32 {
 
 /// The shared strategies' columns, rounded to `T`: O(1); three elements
 /// of one common scale 10^[−D, D]; each element in its own decade.
-pub fn column_of<A: 'static, T: TestScalar>() -> impl Strategy<Value = Column<A, T>> {
+pub fn column_of<A: hassenpflug::Frame, T: TestScalar>() -> impl Strategy<Value = Column<A, T>> {
     let d = T::DECADES;
     let round = |m: [f64; 3]| Column::from_array(m.map(T::of));
     prop_oneof![
@@ -78,7 +78,7 @@ pub fn column_of<A: 'static, T: TestScalar>() -> impl Strategy<Value = Column<A,
 }
 
 /// A unit column in `T`: any non-zero column of [`column_of`], normalised.
-pub fn unit_column_of<A: 'static, T: TestScalar>() -> impl Strategy<Value = Column<A, T>> {
+pub fn unit_column_of<A: hassenpflug::Frame, T: TestScalar>() -> impl Strategy<Value = Column<A, T>> {
     column_of::<A, T>().prop_filter_map("zero column", |x| x.try_normalize().ok())
 }
 

@@ -17,7 +17,7 @@ pub fn wide() -> impl Strategy<Value = f64> {
 
 /// Columns of base `A`: O(1); three elements of one common scale
 /// 10^[-8, 8]; and each element in its own decade.
-pub fn column<A: 'static>() -> impl Strategy<Value = Column<A>> {
+pub fn column<A: hassenpflug::Frame>() -> impl Strategy<Value = Column<A>> {
     prop_oneof![
         prop::array::uniform3(-1.0..=1.0f64).prop_map(Column::from_array),
         (prop::array::uniform3(-1.0..=1.0f64), -8..=8i32)
@@ -27,12 +27,12 @@ pub fn column<A: 'static>() -> impl Strategy<Value = Column<A>> {
 }
 
 /// A unit column: any column of [`column`] that is not zero, normalised.
-pub fn unit_column<A: 'static>() -> impl Strategy<Value = Column<A>> {
+pub fn unit_column<A: hassenpflug::Frame>() -> impl Strategy<Value = Column<A>> {
     column::<A>().prop_filter_map("zero column", |x| x.try_normalize().ok())
 }
 
 /// An axis in base `A`, elements in (−1, 1), not too short (|a|² > 10⁻⁶).
-pub fn axis<A: 'static>() -> impl Strategy<Value = Column<A>> {
+pub fn axis<A: hassenpflug::Frame>() -> impl Strategy<Value = Column<A>> {
     prop::array::uniform3(-1.0..1.0_f64)
         .prop_filter("non-zero", |a| a.iter().map(|x| x * x).sum::<f64>() > 1e-6)
         .prop_map(Column::from_array)
@@ -53,13 +53,13 @@ pub fn angle() -> impl Strategy<Value = f64> {
 }
 
 /// A rotation R̄ in base `A` from [`axis`] and [`angle`].
-pub fn rotation_by_axis_angle<A: 'static>() -> impl Strategy<Value = Rotation<A>> {
+pub fn rotation_by_axis_angle<A: hassenpflug::Frame>() -> impl Strategy<Value = Rotation<A>> {
     (axis::<A>(), angle()).prop_map(|(a, t)| Rotation::from_axis_angle(a, t).expect("valid input"))
 }
 
 /// Canonical Euler parameters of E^a_b, from (4.2) with [`axis`] and
 /// [`angle`].
-pub fn euler_parameters<A: 'static, B: 'static>() -> impl Strategy<Value = EulerParameters<A, B>> {
+pub fn euler_parameters<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = EulerParameters<A, B>> {
     (axis::<A>(), angle())
         .prop_map(|(a, t)| EulerParameters::from_axis_angle(a, t).expect("valid input"))
 }
@@ -79,17 +79,17 @@ pub fn rotation_rows() -> impl Strategy<Value = [[f64; 3]; 3]> {
 }
 
 /// A random transformation E^a_b.
-pub fn transform<A: 'static, B: 'static>() -> impl Strategy<Value = Transform<A, B>> {
+pub fn transform<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = Transform<A, B>> {
     rotation_rows().prop_map(|rows| Transform::try_from_rows(rows).expect("a rotation"))
 }
 
 /// A random rotation R̄ in base a.
-pub fn rotation<A: 'static>() -> impl Strategy<Value = Rotation<A>> {
+pub fn rotation<A: hassenpflug::Frame>() -> impl Strategy<Value = Rotation<A>> {
     rotation_rows().prop_map(|rows| Rotation::try_from_rows(rows).expect("a rotation"))
 }
 
 /// An angular velocity ω̄ of r relative to s in e, elements in (−10, 10).
-pub fn omega<E: 'static, R: 'static, S: 'static>() -> impl Strategy<Value = AngularVelocity<E, R, S>>
+pub fn omega<E: hassenpflug::Frame, R: hassenpflug::Frame, S: hassenpflug::Frame>() -> impl Strategy<Value = AngularVelocity<E, R, S>>
 {
     prop::array::uniform3(-10.0..10.0_f64).prop_map(AngularVelocity::from_array)
 }
