@@ -170,10 +170,10 @@ pub mod frame;
 mod impls;
 #[cfg(any(feature = "mint", feature = "nalgebra", feature = "glam"))]
 pub mod interop;
-#[cfg(feature = "internals")]
+#[cfg(hassenpflug_internals)]
 #[doc(hidden)]
 pub mod kernel;
-#[cfg(not(feature = "internals"))]
+#[cfg(not(hassenpflug_internals))]
 mod kernel;
 pub mod kinematics;
 pub mod notation;
@@ -203,46 +203,3 @@ pub use scalar::Scalar;
 pub use tensor::Tensor;
 pub use transform::Transform;
 pub use vector::{Column, NormalizeError, Row};
-
-/// The book's pages in `docs/src`, compiled and run as doctests so that a
-/// broken page fails `cargo test`.
-#[cfg(doctest)]
-mod book {
-    macro_rules! pages {
-        ($($page:ident = $file:literal;)*) => {
-            $(
-                #[doc = include_str!(concat!("../docs/src/", $file))]
-                struct $page;
-            )*
-        };
-    }
-    #[doc = include_str!("../README.md")]
-    struct Readme;
-
-    pages! {
-        Introduction = "introduction.md";
-        Symbols = "symbols.md";
-        Coverage = "coverage.md";
-        Notation = "1-notation.md";
-        BasicVectorNotation = "1-1-basic-vector-notation.md";
-        VectorTransformations = "1-2-vector-transformations.md";
-        VectorRotations = "1-3-vector-rotations.md";
-        GeneralRotations = "2-general-rotations.md";
-        Rodrigues = "2-1-rodrigues.md";
-        MultipleRotations = "2-2-multiple-rotations.md";
-        InfinitesimalRotations = "2-3-infinitesimal-rotations.md";
-        RotationKinematics = "3-rotation-kinematics.md";
-        AngularVelocity = "3-1-angular-velocity.md";
-        RotationKinematicsPage = "3-2-rotation-kinematics.md";
-        AttitudeDetermination = "4-attitude-determination.md";
-        AttitudeGeneral = "4-1-general.md";
-        EulerParameters = "4-2-euler-parameters.md";
-        AttitudeFromObservations = "4-3-attitude-from-observations.md";
-        Frames = "5-frames.md";
-        PointsAndPoses = "6-points-and-poses.md";
-        FrameErrors = "frame-errors.md";
-        Translation = "translation.md";
-        Accuracy = "accuracy.md";
-        Performance = "performance.md";
-    }
-}

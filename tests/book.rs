@@ -1,11 +1,12 @@
 //! Every page of the book is compiled as a doctest; this checks that none is
-//! left out of the list in `src/lib.rs`.
+//! left out of the list in `book/src/lib.rs` (the `hassenpflug-book` crate,
+//! never published, whose doctests they are).
 
 use std::fs;
 
 #[test]
 fn every_book_page_is_a_doctest() {
-    let lib = fs::read_to_string("src/lib.rs").expect("src/lib.rs");
+    let lib = fs::read_to_string("book/src/lib.rs").expect("book/src/lib.rs");
     let mut pages = 0;
     for entry in fs::read_dir("docs/src").expect("docs/src") {
         let name = entry
@@ -17,7 +18,7 @@ fn every_book_page_is_a_doctest() {
             pages += 1;
             assert!(
                 lib.contains(&format!("\"{name}\"")),
-                "docs/src/{name} is not listed in src/lib.rs's `book` module, so its code is not tested"
+                "docs/src/{name} is not listed in book/src/lib.rs's `book` module, so its code is not tested"
             );
         }
     }

@@ -42,11 +42,7 @@ fn skip(why: &str) {
 fn ui() {
     // The messages list the impls a type has; the optional features add
     // some, so the files are for the default features alone.
-    if cfg!(any(
-        feature = "serde",
-        feature = "proptest",
-        feature = "internals"
-    )) {
+    if cfg!(any(feature = "serde", feature = "proptest")) {
         let _ = writeln!(
             std::io::stderr(),
             "\n*** SKIPPED ui tests: .stderr files are for the default features; run them without --all-features ***\n"
