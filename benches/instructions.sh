@@ -10,6 +10,11 @@ set -euo pipefail
 cd "$(dirname "$0")"
 # This crate builds into its own target/ whatever the caller set.
 export CARGO_TARGET_DIR="$PWD/target"
+# A caller's RUSTFLAGS replaces .cargo/config.toml's flags: keep the cfg
+# that makes `hassenpflug::kernel` public for the twin.
+if [ -n "${RUSTFLAGS:-}" ]; then
+    export RUSTFLAGS="--cfg hassenpflug_internals $RUSTFLAGS"
+fi
 
 cargo build --release --quiet
 bin=target/release/hassenpflug-benches

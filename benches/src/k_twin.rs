@@ -1,5 +1,5 @@
 //! The untagged twin: the library's own kernels (`hassenpflug::kernel`,
-//! behind the `internals` feature) called on plain `[T; 3]`, `[[T; 3]; 3]`
+//! public under `--cfg hassenpflug_internals`) called on plain `[T; 3]`, `[[T; 3]; 3]`
 //! by columns and `[T; 4]`, with no frame tags. The tagged library calls
 //! the same functions, so the zero-cost guard measures what the tags cost
 //! and nothing else; there is no copy to keep in step.
