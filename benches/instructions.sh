@@ -43,7 +43,7 @@ for _ in 1 2 3 4 5 6 7 8; do
         echo "valgrind failed outside the kernels" >&2
         exit 1
     fi
-    echo "valgrind 3.19 cannot run $culprit (an AVX encoding it does not decode): left out" >&2
+    echo "*** skipped $culprit: valgrind 3.19 cannot run it (an AVX encoding it does not decode), so it is left out of the counts and the guard ***" >&2
     skip="${skip:+$skip,}$culprit"
 done
 "$bin" report "$out" "$@"

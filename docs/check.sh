@@ -43,7 +43,7 @@ shoot "${CARGO_TARGET_DIR:-$root/target}/doc/hassenpflug/index.html" "$out/api-i
 # sandbox with no network beyond package registries, so only its attempt is
 # checked (the page must hold the CDN's <script> once katex/ is gone).
 target_dir="${CARGO_TARGET_DIR:-$root/target}"
-cargo package --workspace --no-verify --allow-dirty --offline
+cargo package --workspace --exclude hassenpflug-book --no-verify --allow-dirty --offline
 pkg="$(mktemp -d)"
 trap 'rm -rf "$pkg"' EXIT
 unpacked() { # crate name -> its unpacked directory

@@ -22,7 +22,7 @@ seconds=${1:-20}
 jobs=${2:-1}
 
 if ! cargo +nightly --version >/dev/null 2>&1; then
-    echo "*** SKIPPED fuzzing: no nightly toolchain (cargo +nightly); the contracts ran on stable ***" >&2
+    echo "*** skipped fuzzing: no nightly toolchain (cargo +nightly); the contracts ran on stable ***" >&2
     exit 0
 fi
 if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
@@ -30,14 +30,21 @@ if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
     cargo install cargo-fuzz --locked >&2
 fi
 
+targets=$(cargo +nightly fuzz list)
+if [ -z "$targets" ]; then
+    echo "fuzz: cargo fuzz list found no targets" >&2
+    exit 1
+fi
 total=0
-for target in $(cargo +nightly fuzz list); do
+for target in $targets; do
     work=target/corpus/$target
     # A fixed budget starts from the committed corpus alone, as in CI.
     if [ -n "${FUZZ_RUNS:-}" ]; then rm -rf "$work"; fi
     mkdir -p "$work" artifacts/"$target"
     if [ -d ../tests/data/corpus/"$target" ]; then
         cp ../tests/data/corpus/"$target"/* "$work"/ 2>/dev/null || true
+    else
+        echo "fuzz: $target: no committed corpus (tests/data/corpus/$target), its copy skipped: starting from nothing" >&2
     fi
     log=target/$target.log
     if [ -n "${FUZZ_RUNS:-}" ]; then

@@ -34,7 +34,7 @@ fn rustc_version() -> Result<String, String> {
 fn skip(why: &str) {
     let _ = writeln!(
         std::io::stderr(),
-        "\n*** SKIPPED ui tests: .stderr files are exact for rustc 1.95, {why} ***\n"
+        "\n*** skipped ui tests: .stderr files are exact for rustc 1.95, {why} ***\n"
     );
 }
 
@@ -45,7 +45,7 @@ fn ui() {
     if cfg!(any(feature = "serde", feature = "proptest")) {
         let _ = writeln!(
             std::io::stderr(),
-            "\n*** SKIPPED ui tests: .stderr files are for the default features; run them without --all-features ***\n"
+            "\n*** skipped ui tests: .stderr files are for the default features; run them without --all-features ***\n"
         );
         return;
     }
