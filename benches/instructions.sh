@@ -10,6 +10,11 @@ set -euo pipefail
 cd "$(dirname "$0")"
 # This crate builds into its own target/ whatever the caller set.
 export CARGO_TARGET_DIR="$PWD/target"
+# A caller's RUSTFLAGS replaces .cargo/config.toml's flags: keep the cfg
+# that makes `hassenpflug::kernel` public for the twin.
+if [ -n "${RUSTFLAGS:-}" ]; then
+    export RUSTFLAGS="--cfg hassenpflug_internals $RUSTFLAGS"
+fi
 
 cargo build --release --quiet
 bin=target/release/hassenpflug-benches
@@ -38,7 +43,7 @@ for _ in 1 2 3 4 5 6 7 8; do
         echo "valgrind failed outside the kernels" >&2
         exit 1
     fi
-    echo "valgrind 3.19 cannot run $culprit (an AVX encoding it does not decode): left out" >&2
+    echo "*** skipped $culprit: valgrind 3.19 cannot run it (an AVX encoding it does not decode), so it is left out of the counts and the guard ***" >&2
     skip="${skip:+$skip,}$culprit"
 done
 "$bin" report "$out" "$@"

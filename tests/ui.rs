@@ -34,7 +34,7 @@ fn rustc_version() -> Result<String, String> {
 fn skip(why: &str) {
     let _ = writeln!(
         std::io::stderr(),
-        "\n*** SKIPPED ui tests: .stderr files are exact for rustc 1.95, {why} ***\n"
+        "\n*** skipped ui tests: .stderr files are exact for rustc 1.95, {why} ***\n"
     );
 }
 
@@ -42,14 +42,10 @@ fn skip(why: &str) {
 fn ui() {
     // The messages list the impls a type has; the optional features add
     // some, so the files are for the default features alone.
-    if cfg!(any(
-        feature = "serde",
-        feature = "proptest",
-        feature = "internals"
-    )) {
+    if cfg!(any(feature = "serde", feature = "proptest")) {
         let _ = writeln!(
             std::io::stderr(),
-            "\n*** SKIPPED ui tests: .stderr files are for the default features; run them without --all-features ***\n"
+            "\n*** skipped ui tests: .stderr files are for the default features; run them without --all-features ***\n"
         );
         return;
     }
