@@ -1,6 +1,6 @@
 //! The accuracy table: every operation's largest error, in multiples of
 //! the scalar's ε, measured against a double-double reference
-//! (`tests/common/reference.rs`, itself checked against mpmath) on random
+//! (`support/src/reference.rs`, itself checked against mpmath) on random
 //! inputs and on the committed worst cases, for `f64` and `f32` from one
 //! body, each row checked against the bound its docs state. The book's
 //! accuracy page (`docs/src/accuracy.md`) is this table;
@@ -11,18 +11,19 @@
 //! rounding); for a matrix, of its nearest rotation (its polar factor,
 //! computed here in double-double by Newton's iteration).
 
-mod common;
+use hassenpflug_test_support as common;
 
 use std::fmt::Write as _;
 
 use common::double_double::Dd;
-use common::reference::{self, DdMat3, DdQuat, SplitMix64};
+use common::reference::{self, DdMat3, DdQuat};
 use common::scalar::TestScalar;
+use common::SplitMix64;
 use hassenpflug::{Column, EulerParameters, Rotation, Transform};
 
 hassenpflug::frame! { S; R; Q; }
 
-/// The scalars measured: `tests/common/scalar.rs`'s, with each one's name.
+/// The scalars measured: `support/src/scalar.rs`'s, with each one's name.
 trait Real: TestScalar {
     const NAME: &'static str;
 }

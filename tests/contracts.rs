@@ -1,35 +1,24 @@
 //! The documented contracts of every fallible entry point
-//! (`tests/common/contracts.rs`), on stable: a deterministic sweep of
+//! (`support/src/contracts.rs`), on stable: a deterministic sweep of
 //! special values in every slot (sampled, since the products are too big
 //! to enumerate), the eight reproducers of the bad-input campaign, and a
 //! replay of the committed fuzz corpus (`tests/data/corpus/<family>/`),
 //! so that every input the fuzzers kept is checked by CI.
 
-mod common;
+use hassenpflug_test_support as common;
 
 use common::contracts::{self, lit, Real, FAMILIES, SPECIAL};
+use common::SplitMix64;
 
-/// splitmix64: the sweep's deterministic choices.
-struct Mix(u64);
-
-impl Mix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn special<T: Real>(&mut self) -> T {
-        lit(SPECIAL[(self.next() % SPECIAL.len() as u64) as usize])
-    }
+/// A special value of `SPECIAL`, drawn by the shared SplitMix64.
+fn special<T: Real>(mix: &mut SplitMix64) -> T {
+    lit(*mix.pick(&SPECIAL))
 }
 
 /// Matrices whose nine elements are special values, and rotations with
 /// one, two or three elements replaced by one.
 fn special_matrices<T: Real>(n: usize, seed: u64) -> Vec<[[T; 3]; 3]> {
-    let mut mix = Mix(seed);
+    let mut mix = SplitMix64::new(seed);
     let rotation: [[T; 3]; 3] = [
         [lit(0.36), lit(0.48), lit(-0.8)],
         [lit(-0.8), lit(0.6), lit(0.0)],
@@ -38,12 +27,12 @@ fn special_matrices<T: Real>(n: usize, seed: u64) -> Vec<[[T; 3]; 3]> {
     (0..n)
         .map(|k| {
             if k % 2 == 0 {
-                core::array::from_fn(|_| core::array::from_fn(|_| mix.special()))
+                core::array::from_fn(|_| core::array::from_fn(|_| special(&mut mix)))
             } else {
                 let mut m = rotation;
                 for _ in 0..=(k / 2) % 3 {
-                    let i = (mix.next() % 9) as usize;
-                    m[i / 3][i % 3] = mix.special();
+                    let i = (mix.next_u64() % 9) as usize;
+                    m[i / 3][i % 3] = special(&mut mix);
                 }
                 m
             }
@@ -65,17 +54,17 @@ fn special_values_in_every_slot_of_a_matrix() {
 
 /// Bytes that make the decoders pick special values in every slot: a mode
 /// byte of 1 (special) before each index.
-fn special_bytes(mix: &mut Mix, len: usize) -> Vec<u8> {
+fn special_bytes(mix: &mut SplitMix64, len: usize) -> Vec<u8> {
     (0..len)
         .map(|i| {
             if i % 2 == 0 {
-                if mix.next().is_multiple_of(5) {
-                    (mix.next() % 256) as u8
+                if mix.next_u64().is_multiple_of(5) {
+                    (mix.next_u64() % 256) as u8
                 } else {
                     1
                 }
             } else {
-                (mix.next() % 256) as u8
+                (mix.next_u64() % 256) as u8
             }
         })
         .collect()
@@ -83,7 +72,7 @@ fn special_bytes(mix: &mut Mix, len: usize) -> Vec<u8> {
 
 #[test]
 fn special_values_in_every_family() {
-    let mut mix = Mix(3);
+    let mut mix = SplitMix64::new(3);
     for (name, family) in FAMILIES {
         for _ in 0..20_000 {
             let bytes = special_bytes(&mut mix, 160);
@@ -96,10 +85,10 @@ fn special_values_in_every_family() {
 
 #[test]
 fn random_bytes_in_every_family() {
-    let mut mix = Mix(4);
+    let mut mix = SplitMix64::new(4);
     for (name, family) in FAMILIES {
         for _ in 0..20_000 {
-            let bytes: Vec<u8> = (0..200).map(|_| (mix.next() % 256) as u8).collect();
+            let bytes: Vec<u8> = (0..200).map(|_| (mix.next_u64() % 256) as u8).collect();
             if std::panic::catch_unwind(|| family(&bytes)).is_err() {
                 panic!("{name}: contract broken by {bytes:?}");
             }
@@ -292,8 +281,8 @@ mod reproducers {
 fn from_rotation_vector_is_unit_within_two_epsilon() {
     use hassenpflug::{Column, EulerParameters};
     hassenpflug::frame! { S; R; }
-    let mut mix = Mix(5);
-    let mut unit = || (mix.next() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+    let mut mix = SplitMix64::new(5);
+    let mut unit = || mix.signed();
     // ||q| − 1| of f32 parameters, the norm taken exactly in f64, in f32's ε.
     let deviation32 = |q: [f32; 4]| {
         let n = q.iter().map(|&x| f64::from(x).powi(2)).sum::<f64>().sqrt();

@@ -13,9 +13,9 @@
 //! - beside SciPy's `as_euler` (its algorithm re-implemented here, with its
 //!   gimbal-lock threshold of 10⁻⁷) on the same inputs.
 
-mod common;
+use hassenpflug_test_support as common;
 
-use common::reference::SplitMix64;
+use common::SplitMix64;
 use core::f64::consts::{FRAC_PI_2, PI};
 
 use hassenpflug::euler_angles::{Axis, EulerAngles, EulerAnglesError, Order, Sequence};
@@ -28,8 +28,8 @@ hassenpflug::frame! {
 
 const EPS: f64 = f64::EPSILON;
 
-/// The shared SplitMix64 (`tests/common/reference.rs`), with this file's
-/// draws.
+/// The shared SplitMix64 (`hassenpflug_test_support`), with this file's
+/// draws (`rng.0` for its own).
 struct Rng(SplitMix64);
 
 impl Rng {
@@ -37,20 +37,12 @@ impl Rng {
         Rng(SplitMix64::new(seed))
     }
 
-    fn next(&mut self) -> u64 {
-        self.0.next_u64()
-    }
-
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-
     /// A random rotation, uniform enough, orthonormal to the last bits
     /// (`orthonormalize`'s polar factor of E(q)): the f64 matrix nearest a
     /// rotation that can be had, so that what is measured is the angles'
     /// error, not the input's own distance from a rotation.
     fn transform(&mut self) -> Transform<S, R> {
-        let q = [0; 4].map(|_| self.uniform(-1.0, 1.0));
+        let q = [0; 4].map(|_| self.0.uniform(-1.0, 1.0));
         let e = EulerParameters::<S, R>::normalize(q)
             .unwrap()
             .to_transform();
@@ -110,7 +102,7 @@ fn twenty_four_sequences_rebuild_the_rotation() {
             for offset in [0.0, 1e-8, -1e-8, 1e-10, 1e-12, -1e-14, 1e-16, 3e-300] {
                 for _ in 0..500 {
                     let middle = lock + offset;
-                    let given = [rng.uniform(-PI, PI), middle, rng.uniform(-PI, PI)];
+                    let given = [rng.0.uniform(-PI, PI), middle, rng.0.uniform(-PI, PI)];
                     let e = EulerAngles::<S, R>::new(sequence, given)
                         .unwrap()
                         .to_transform();
@@ -159,7 +151,7 @@ fn at_gimbal_lock_the_third_angle_is_zero() {
         let mut hits = 0;
         for lock in locks(sequence) {
             for _ in 0..50 {
-                let (alpha, gamma) = (rng.uniform(-PI, PI), rng.uniform(-PI, PI));
+                let (alpha, gamma) = (rng.0.uniform(-PI, PI), rng.0.uniform(-PI, PI));
                 let middle = exact_turn(axes[1], lock);
                 let (first, third) = (elementary(axes[0], alpha), elementary(axes[2], gamma));
                 let m = match sequence.order() {
@@ -222,9 +214,9 @@ fn the_rotation_of_given_angles_is_the_product_of_the_turns() {
         });
         for _ in 0..2000 {
             let a = [
-                rng.uniform(-PI, PI),
-                rng.uniform(-PI, PI),
-                rng.uniform(-PI, PI),
+                rng.0.uniform(-PI, PI),
+                rng.0.uniform(-PI, PI),
+                rng.0.uniform(-PI, PI),
             ];
             let [r1, r2, r3] = [0, 1, 2].map(|n| elementary(axes[n], a[n]));
             let expected = match sequence.order() {
@@ -242,9 +234,9 @@ fn the_rotation_of_given_angles_is_the_product_of_the_turns() {
     // Stevens and Lewis, "Aircraft Control and Simulation", eq. 1.3-20).
     for _ in 0..2000 {
         let (psi, theta, phi) = (
-            rng.uniform(-PI, PI),
-            rng.uniform(-1.5, 1.5),
-            rng.uniform(-PI, PI),
+            rng.0.uniform(-PI, PI),
+            rng.0.uniform(-1.5, 1.5),
+            rng.0.uniform(-PI, PI),
         );
         let (sps, cps) = psi.sin_cos();
         let (sth, cth) = theta.sin_cos();
@@ -404,7 +396,7 @@ fn matrices_a_few_eps_from_orthonormal() {
     let mut worst = 0.0f64;
     for sequence in Sequence::ALL {
         for n in 0..20_000 {
-            let q = [0; 4].map(|_| rng.uniform(-1.0, 1.0));
+            let q = [0; 4].map(|_| rng.0.uniform(-1.0, 1.0));
             let e = if n % 2 == 0 {
                 EulerParameters::<S, R>::normalize(q)
                     .unwrap()
@@ -413,8 +405,12 @@ fn matrices_a_few_eps_from_orthonormal() {
                 // Near lock: 10⁻¹ … 10⁻⁹ from it.
                 let lock = locks(sequence)[n % 4 / 2];
                 let offset =
-                    10f64.powf(rng.uniform(-9.0, -1.0)) * if lock > 0.0 { -1.0 } else { 1.0 };
-                let given = [rng.uniform(-PI, PI), lock + offset, rng.uniform(-PI, PI)];
+                    10f64.powf(rng.0.uniform(-9.0, -1.0)) * if lock > 0.0 { -1.0 } else { 1.0 };
+                let given = [
+                    rng.0.uniform(-PI, PI),
+                    lock + offset,
+                    rng.0.uniform(-PI, PI),
+                ];
                 let exact = EulerAngles::<S, R>::new(sequence, given)
                     .unwrap()
                     .to_euler_parameters();

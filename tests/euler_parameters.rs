@@ -2,12 +2,12 @@
 //!
 //! Tolerances are multiples of ε = `f64::EPSILON`. The accuracy tests
 //! (`mod accuracy`, at the end) compare with the double-double reference of
-//! `tests/common/` over 10⁵ cases; run
+//! `support/` over 10⁵ cases; run
 //! `cargo test --test euler_parameters -- --nocapture accuracy` to see the
 //! figures. The property tests bound what the accuracy figures imply, with
 //! the worst value measured over 10⁶ random cases quoted beside each bound.
 
-mod common;
+use hassenpflug_test_support as common;
 
 use core::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI};
 
@@ -108,7 +108,7 @@ fn exact_half_turn(direction: [f64; 3]) -> [[f64; 3]; 3] {
 }
 
 // Sections 4.1-4.3 for f32 and f64, from one body.
-crate::for_f32_and_f64! {
+common::for_f32_and_f64! {
     properties;
 
     const EPS: f64 = <T as TestScalar>::EPS;
@@ -899,8 +899,9 @@ mod accuracy {
     //! cases (random, π − 10⁻ᵏ, π ± ulps, exactly π, 10⁻ᵏ for k up to 300,
     //! zero), every special angle, and 3000 more within 10⁻⁸ of π.
 
-    use super::common::reference::{self, AngleClass, AxisClass, Case, SplitMix64};
+    use super::common::reference::{self, AngleClass, AxisClass, Case};
     use super::common::worst::Worst;
+    use super::common::SplitMix64;
     use super::*;
 
     const CASES: usize = 100_000;

@@ -20,7 +20,7 @@
 //! `scalars` block at the end runs every integrator for `f32` and `f64`
 //! from one body and checks what is left there: a rotation, and rounding.
 
-mod common;
+use hassenpflug_test_support as common;
 
 use hassenpflug::attitude::{direct_step, euler_parameters_rk4_step, exponential_step, rkmk4_step};
 use hassenpflug::kinematics::{AngularVelocity, TensorRate, TimeStep};
@@ -528,7 +528,7 @@ fn bad_input_gives_nan_not_a_frozen_attitude() {
 }
 
 // Each integrator for f32 and f64, from one body.
-crate::for_f32_and_f64! {
+common::for_f32_and_f64! {
     scalars;
 
     use common::scalar::TestScalar;

@@ -6,9 +6,9 @@
 //! Run with `cargo test --features mint,nalgebra,glam --test interop`.
 #![cfg(all(feature = "mint", feature = "nalgebra", feature = "glam"))]
 
-mod common;
+use hassenpflug_test_support as common;
 
-use common::reference::SplitMix64;
+use common::SplitMix64;
 use hassenpflug::{
     Column, EulerParameters, Point, Pose, PoseError, RotationMatrixError, Transform,
 };
@@ -21,8 +21,8 @@ hassenpflug::frame! {
 
 const EPS: f64 = f64::EPSILON;
 
-/// The shared SplitMix64 (`tests/common/reference.rs`), with this file's
-/// draws.
+/// The shared SplitMix64 (`hassenpflug_test_support`), with this file's
+/// draws (`rng.0` for its own).
 struct Rng(SplitMix64);
 
 impl Rng {
@@ -30,28 +30,20 @@ impl Rng {
         Rng(SplitMix64::new(seed))
     }
 
-    fn next(&mut self) -> u64 {
-        self.0.next_u64()
-    }
-
-    fn uniform(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-
     fn vector(&mut self) -> [f64; 3] {
         [
-            self.uniform() * 100.0,
-            self.uniform() * 100.0,
-            self.uniform() * 100.0,
+            self.0.signed() * 100.0,
+            self.0.signed() * 100.0,
+            self.0.signed() * 100.0,
         ]
     }
 
     fn quaternion(&mut self) -> [f64; 4] {
         let q = [
-            self.uniform(),
-            self.uniform(),
-            self.uniform(),
-            self.uniform(),
+            self.0.signed(),
+            self.0.signed(),
+            self.0.signed(),
+            self.0.signed(),
         ];
         let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
         q.map(|x| x / n)
@@ -242,8 +234,7 @@ fn what_is_not_a_rotation_is_refused() {
     );
 }
 
-#[path = "common/interop_check.rs"]
-mod interop_check;
+use common::interop_check;
 
 /// Every `TryFrom` against the checked constructor on random bytes (the
 /// fuzz target `interop` runs the same check).
@@ -251,7 +242,9 @@ mod interop_check;
 fn every_conversion_accepts_what_the_checked_constructor_accepts() {
     let mut rng = Rng::new(0x1e7e_0c0d);
     for len in 0..20_000usize {
-        let bytes: Vec<u8> = (0..len % 140).map(|_| (rng.next() >> 56) as u8).collect();
+        let bytes: Vec<u8> = (0..len % 140)
+            .map(|_| (rng.0.next_u64() >> 56) as u8)
+            .collect();
         interop_check::check(&bytes);
     }
 }

@@ -23,7 +23,7 @@
 //! to values with absolute error δ, and the stencil's truncation term
 //! C h^p · max|f^(p+m)|; the higher derivative is bounded by estimating it
 //! over the whole time range with a coarse finite difference and doubling it
-//! (`tests/common/finite_difference.rs`). Run `cargo test --test kinematics --
+//! (`support/src/finite_difference.rs`). Run `cargo test --test kinematics --
 //! --nocapture` to see the measured errors next to the tolerances.
 
 use core::f64::consts::TAU;
@@ -40,7 +40,7 @@ use hassenpflug::{AxisAngleError, Column, Notation, Rotation, Tensor, Transform}
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 
-mod common;
+use hassenpflug_test_support as common;
 
 use common::finite_difference::*;
 
@@ -792,7 +792,7 @@ fn within_eps(what: &str, error: f64, scale: f64, k: f64, eps: f64) -> Result<f6
 }
 
 // The properties of random motions for f32 and f64, from one body.
-crate::for_f32_and_f64! {
+common::for_f32_and_f64! {
     random_motions;
 
     use common::scalar::TestScalar;

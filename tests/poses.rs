@@ -3,7 +3,7 @@
 //! the homogeneous round trip, the checked constructor's errors, and
 //! interpolation.
 
-mod common;
+use hassenpflug_test_support as common;
 
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 

@@ -1,4 +1,4 @@
-//! Validates the double-double reference in `tests/common/` against mpmath
+//! Validates the double-double reference in `support/` against mpmath
 //! (60 digits): `tests/data/mpmath_rodrigues.txt`, written by
 //! `tests/data/generate_mpmath_reference.py`.
 //!
@@ -8,7 +8,7 @@
 //! rotations are checked to full relative precision as well). The worst
 //! differences are reported with `eprintln!` (`cargo test -- --nocapture`).
 
-mod common;
+use hassenpflug_test_support as common;
 
 use common::double_double::{parse_hex_f64, two_prod, two_sum, Dd};
 use common::reference::{

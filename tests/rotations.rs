@@ -1,11 +1,11 @@
 //! Section 2 of the paper: general rotations, (2.1)–(2.24).
 //!
 //! Tolerances are multiples of ε = `f64::EPSILON`. The accuracy tests at the
-//! end compare with a double-double reference (`tests/common/`, itself
+//! end compare with a double-double reference (`support/`, itself
 //! checked against mpmath by `tests/reference_check.rs`); run
 //! `cargo test --test rotations -- --nocapture accuracy` to see the figures.
 
-mod common;
+use hassenpflug_test_support as common;
 
 use core::f64::consts::{FRAC_PI_2, PI};
 
@@ -35,7 +35,7 @@ fn max_diff<T: TestScalar>(a: Rotation<S, T>, b: Rotation<S, T>) -> f64 {
 }
 
 // The properties of rotations for f32 and f64, from one body.
-crate::for_f32_and_f64! {
+common::for_f32_and_f64! {
     properties;
 
     const EPS: f64 = <T as TestScalar>::EPS;
@@ -620,7 +620,7 @@ mod accuracy {
     /// for `exp`, at the exact length of ū).
     #[test]
     fn beyond_pi_from_axis_angle_within_4_eps_and_exp_within_its_bound() {
-        let mut rng = reference::SplitMix64::new(0xB1_0D_E5);
+        let mut rng = super::common::SplitMix64::new(0xB1_0D_E5);
         let (mut rodrigues, mut exp) = (0.0f64, 0.0f64);
         for i in 0..100_000 {
             let axis: [f64; 3] = core::array::from_fn(|_| rng.uniform(-1.0, 1.0));
@@ -737,7 +737,8 @@ fn exp_of_a_vector_whose_length_overflows() {
 /// (2.12) by routes independent of the library's own construction and checks.
 mod independent {
     use super::common::double_double::Dd;
-    use super::common::reference::{self, SplitMix64};
+    use super::common::reference;
+    use super::common::SplitMix64;
     use super::*;
 
     fn random_axis_angle(rng: &mut SplitMix64) -> ([f64; 3], f64) {

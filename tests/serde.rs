@@ -7,9 +7,9 @@
 //! Run with `cargo test --features serde --test serde`.
 #![cfg(feature = "serde")]
 
-mod common;
+use hassenpflug_test_support as common;
 
-use common::reference::SplitMix64;
+use common::SplitMix64;
 use core::fmt::Debug;
 
 use hassenpflug::euler_angles::{EulerAngles, Sequence};
@@ -29,8 +29,8 @@ hassenpflug::frame! {
     pub Enu = "enu";
 }
 
-/// The shared SplitMix64 (`tests/common/reference.rs`), with this file's
-/// draws.
+/// The shared SplitMix64 (`hassenpflug_test_support`), with this file's
+/// draws (`rng.0` for its own).
 struct Rng(SplitMix64);
 
 impl Rng {
@@ -38,18 +38,10 @@ impl Rng {
         Rng(SplitMix64::new(seed))
     }
 
-    fn next(&mut self) -> u64 {
-        self.0.next_u64()
-    }
-
-    fn uniform(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-
     /// Any finite f64: random bits, redrawn while not finite.
     fn any(&mut self) -> f64 {
         loop {
-            let x = f64::from_bits(self.next());
+            let x = f64::from_bits(self.0.next_u64());
             if x.is_finite() {
                 return x;
             }
@@ -62,10 +54,10 @@ impl Rng {
 
     fn rotation(&mut self) -> Rotation<Ned> {
         let q = EulerParameters::<Ned, Ned>::normalize([
-            self.uniform(),
-            self.uniform(),
-            self.uniform(),
-            self.uniform(),
+            self.0.signed(),
+            self.0.signed(),
+            self.0.signed(),
+            self.0.signed(),
         ])
         .unwrap();
         Rotation::from_rows_unchecked(q.to_transform().to_rows())
@@ -124,15 +116,15 @@ fn every_type_round_trips_bit_for_bit() {
             rng.any(),
             rng.any(),
         ]));
-        let axis = Column::<Ned>::new(rng.uniform(), rng.uniform(), 0.5);
+        let axis = Column::<Ned>::new(rng.0.signed(), rng.0.signed(), 0.5);
         let motion = AxisAngleMotion::<Ned, Frd>::new(
             axis,
-            rng.uniform() * 3.0,
-            Velocity::new(rng.uniform(), rng.uniform(), rng.uniform()),
-            rng.uniform(),
+            rng.0.signed() * 3.0,
+            Velocity::new(rng.0.signed(), rng.0.signed(), rng.0.signed()),
+            rng.0.signed(),
         );
         round_trip(motion.unwrap());
-        let sequence = Sequence::ALL[(rng.next() % 24) as usize];
+        let sequence = Sequence::ALL[(rng.0.next_u64() % 24) as usize];
         round_trip(EulerAngles::<Ned, Frd>::from_transform(e, sequence));
     }
     // f32 too, and the signed zero and the subnormals.

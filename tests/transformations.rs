@@ -10,7 +10,7 @@
 
 use std::cell::RefCell;
 
-mod common;
+use hassenpflug_test_support as common;
 
 use common::scalar::{column_of, TestScalar};
 use common::strategies::{quaternion_rows, rotation_rows, wide};
@@ -175,7 +175,7 @@ fn exact_rotations() -> Vec<Rows> {
 // everything else, saying why (f32 and f64, from one body)
 // ---------------------------------------------------------------------------
 
-crate::for_f32_and_f64! {
+common::for_f32_and_f64! {
     checked_construction;
 
     const EPS: f64 = <T as TestScalar>::EPS;
@@ -528,7 +528,7 @@ crate::for_f32_and_f64! {
 // ---------------------------------------------------------------------------
 
 // Sections (1.12)-(1.22) for f32 and f64, from one body.
-crate::for_f32_and_f64! {
+common::for_f32_and_f64! {
     products_and_rotations;
 
     const EPS: f64 = <T as TestScalar>::EPS;
@@ -872,7 +872,7 @@ fn noise(delta: f64) -> impl Strategy<Value = Rows> {
 
 // orthonormalize for f32 and f64, from one body: Q, N and H in f64, M
 // rounded to T.
-crate::for_f32_and_f64! {
+common::for_f32_and_f64! {
     orthonormalize;
 
     const EPS: f64 = <T as TestScalar>::EPS;

@@ -14,7 +14,7 @@
 use core::mem::size_of;
 
 use approx::{assert_relative_eq, assert_ulps_eq, relative_eq, ulps_eq};
-mod common;
+use hassenpflug_test_support as common;
 
 use common::strategies::wide;
 use hassenpflug::{Column, NormalizeError, Rotation, Row, Tensor, Transform};
@@ -70,7 +70,7 @@ macro_rules! prop_assert_within {
 
 // One body for f32 and f64: every bound is in ε of the scalar the test
 // runs in.
-crate::for_f32_and_f64! {
+common::for_f32_and_f64! {
     tilde;
 
     use common::scalar::{column_distance, column_of, tensor_distance, unit_column_of, TestScalar};
@@ -202,7 +202,7 @@ crate::for_f32_and_f64! {
 // ---------------------------------------------------------------------------
 
 // (1.2)–(1.8) for f32 and f64, from one body.
-crate::for_f32_and_f64! {
+common::for_f32_and_f64! {
     norm_dot_dyad_cross;
 
     use common::scalar::{column_distance, column_of, TestScalar};
@@ -640,7 +640,7 @@ fn approx_comparisons() {
 // ---------------------------------------------------------------------------
 
 // Each for f32 and f64, from one body.
-crate::for_f32_and_f64! {
+common::for_f32_and_f64! {
     normalize_slices;
 
     use common::scalar::{column_of, TestScalar};

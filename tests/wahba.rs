@@ -4,9 +4,9 @@
 //! 10⁴ Monte Carlo runs, the degenerate cases, the shortest rotation and
 //! point-set registration.
 
-mod common;
+use hassenpflug_test_support as common;
 
-use common::reference::SplitMix64;
+use common::SplitMix64;
 use hassenpflug::wahba::{self, Attitude, Observation, WahbaError};
 use hassenpflug::{Column, EulerParameters, Point, Pose, Rotation, Transform};
 
@@ -20,8 +20,8 @@ const EPS: f64 = f64::EPSILON;
 /// truth: 8 ε.
 const BOUND: f64 = 8.0;
 
-/// The shared SplitMix64 (`tests/common/reference.rs`), with this file's
-/// draws.
+/// The shared SplitMix64 (`hassenpflug_test_support`), with this file's
+/// draws (`rng.0` for its own).
 struct Rng(SplitMix64);
 
 impl Rng {
@@ -29,30 +29,18 @@ impl Rng {
         Rng(SplitMix64::new(seed))
     }
 
-    fn next(&mut self) -> u64 {
-        self.0.next_u64()
-    }
-
-    fn uniform(&mut self) -> f64 {
-        ((self.next() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-
-    fn gaussian(&mut self) -> f64 {
-        (-2.0 * self.uniform().ln()).sqrt() * (core::f64::consts::TAU * self.uniform()).cos()
-    }
-
     fn unit<A>(&mut self) -> Column<A> {
-        Column::new(self.gaussian(), self.gaussian(), self.gaussian())
+        Column::new(self.0.gaussian(), self.0.gaussian(), self.0.gaussian())
             .try_normalize()
             .unwrap()
     }
 
     fn attitude(&mut self) -> Transform<N, B> {
         let q = [
-            self.gaussian(),
-            self.gaussian(),
-            self.gaussian(),
-            self.gaussian(),
+            self.0.gaussian(),
+            self.0.gaussian(),
+            self.0.gaussian(),
+            self.0.gaussian(),
         ];
         EulerParameters::<N, B>::normalize(q)
             .unwrap()
@@ -83,7 +71,7 @@ fn noise_free(rng: &mut Rng, truth: Transform<N, B>, count: usize) -> Vec<Observ
         let seen: Vec<Observation<N, B>> = (0..count)
             .map(|_| {
                 let r: Column<N> = rng.unit();
-                Observation::new(r, truth.transpose() * r, 0.5 + rng.uniform()).unwrap()
+                Observation::new(r, truth.transpose() * r, 0.5 + rng.0.open_unit()).unwrap()
             })
             .collect();
         if seen[0].reference().cross(seen[1].reference()).norm() >= 0.5 {
@@ -129,7 +117,7 @@ fn near_half_turns_too() {
     let mut worst = 0.0f64;
     for _ in 0..500 {
         let axis: Column<N> = rng.unit();
-        let angle = core::f64::consts::PI - 1e-9 * rng.uniform();
+        let angle = core::f64::consts::PI - 1e-9 * rng.0.open_unit();
         let truth: Transform<N, B> =
             Transform::<N, N>::from_rotation(Rotation::from_axis_angle(axis, angle).unwrap())
                 .retag();
@@ -159,7 +147,7 @@ fn with_noise_they_agree_and_beat_the_truth() {
                 let r: Column<N> = rng.unit();
                 let b = truth.transpose() * r;
                 let noise =
-                    Column::<B>::new(rng.gaussian(), rng.gaussian(), rng.gaussian()) * sigma;
+                    Column::<B>::new(rng.0.gaussian(), rng.0.gaussian(), rng.0.gaussian()) * sigma;
                 Observation::new(r, b + noise - b * b.dot(noise), 1.0 / (sigma * sigma)).unwrap()
             })
             .collect();
@@ -205,7 +193,7 @@ fn the_covariance_matches_monte_carlo() {
             .map(|(&r, sigma)| {
                 let b = truth.transpose() * r;
                 let noise =
-                    Column::<B>::new(rng.gaussian(), rng.gaussian(), rng.gaussian()) * sigma;
+                    Column::<B>::new(rng.0.gaussian(), rng.0.gaussian(), rng.0.gaussian()) * sigma;
                 Observation::new(r, b + noise - b * b.dot(noise), 1.0 / (sigma * sigma)).unwrap()
             })
             .collect();
@@ -337,14 +325,14 @@ fn registration_recovers_the_pose() {
     for n in 0..2000 {
         let e: Transform<N, Scan> = rng.attitude().retag();
         let origin = Point::<N>::new(
-            rng.gaussian() * 10.0,
-            rng.gaussian() * 10.0,
-            rng.gaussian() * 10.0,
+            rng.0.gaussian() * 10.0,
+            rng.0.gaussian() * 10.0,
+            rng.0.gaussian() * 10.0,
         );
         let truth = Pose::new(e, origin);
         let pairs: Vec<(Point<N>, Point<Scan>)> = (0..3 + n % 10)
             .map(|_| {
-                let p = Point::<Scan>::new(rng.gaussian(), rng.gaussian(), rng.gaussian());
+                let p = Point::<Scan>::new(rng.0.gaussian(), rng.0.gaussian(), rng.0.gaussian());
                 (truth * p, p)
             })
             .collect();
@@ -365,7 +353,7 @@ fn registration_recovers_the_pose() {
     // A mirrored set: the best proper rotation, never a reflection.
     let pairs: Vec<(Point<N>, Point<Scan>)> = (0..6)
         .map(|_| {
-            let p = [rng.gaussian(), rng.gaussian(), rng.gaussian()];
+            let p = [rng.0.gaussian(), rng.0.gaussian(), rng.0.gaussian()];
             (Point::new(-p[0], p[1], p[2]), Point::from_array(p))
         })
         .collect();

@@ -1,19 +1,11 @@
 //! The alternative kernels (`src/k_proposed.rs`) against the library's own
-//! double-double reference (`../tests/common`, checked against mpmath), next
+//! double-double reference (`../support`, checked against mpmath), next
 //! to the current kernels (the twin): the largest element error in ε over
 //! the reference's deterministic cases. Run with
 //! `cargo test --release --test proposed_accuracy -- --nocapture`.
 
-// The two modules of `../tests/common` this needs (the others need
-// proptest and the frames crate, which this crate does not depend on).
-#[path = "../../tests/common/double_double.rs"]
-#[allow(dead_code, clippy::all)]
-mod double_double;
-#[path = "../../tests/common/reference.rs"]
-#[allow(dead_code, clippy::all)]
-mod reference;
-
 use hassenpflug_benches::{k_proposed as p, k_twin as t};
+use hassenpflug_test_support::reference;
 use reference::{cases, max_abs_diff_mat, max_abs_diff_vec};
 
 const EPS: f64 = f64::EPSILON;
@@ -94,7 +86,7 @@ fn alternative_kernels_against_the_current_ones() {
 /// had before (a0, a1, a2, a3, the proposed column) and the peers.
 #[test]
 fn hamilton_product_orders() {
-    use crate::double_double::Dd;
+    use hassenpflug_test_support::double_double::Dd;
     let qs: Vec<[f64; 4]> = cases(100_000, 0xC0FFEE)
         .into_iter()
         .map(|(axis, angle)| reference::vec_to_f64(&reference::quaternion(axis, angle)))

@@ -101,12 +101,11 @@ fn refusals() {
     assert!(postcard::from_bytes::<Geodetic>(&bytes).is_err());
 }
 
-#[path = "../../tests/common/deserialize.rs"]
-mod deserialize;
+use hassenpflug_test_support::deserialize;
 
 /// Every deserialiser of both crates on the committed fuzz corpus
 /// (`tests/data/corpus/deserialize/`) and on random bytes, with
-/// `tests/common/deserialize.rs`' checks, which the fuzz target
+/// `hassenpflug_test_support::deserialize`'s checks, which the fuzz target
 /// `deserialize` runs too.
 #[test]
 fn every_deserialiser_on_the_corpus_and_random_bytes() {

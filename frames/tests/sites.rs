@@ -19,6 +19,7 @@ use hassenpflug_frames::earth::wgs84::{SEMI_MAJOR_AXIS as A, SEMI_MINOR_AXIS as 
 use hassenpflug_frames::{
     AzElRange, AzElRangeError, Ecef, Enu, FixedSite, Geodetic, LocalLevel, Ned,
 };
+use hassenpflug_test_support::SplitMix64;
 
 const EPS: f64 = f64::EPSILON;
 const NM: f64 = 1e-9;
@@ -28,23 +29,6 @@ hassenpflug_frames::site! {
     pub Roving = "roving";
     /// A fixed site.
     pub Tower = "tower" at (52.0, 4.5, 10.0);
-}
-
-/// SplitMix64: a reproducible stream of uniform numbers.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
-    }
 }
 
 /// The special sites, then random ones: latitude, longitude (degrees),
@@ -60,7 +44,7 @@ fn sites(n: usize) -> Vec<(f64, f64, f64)> {
         (-45.0, -179.999_999, 10.0),
         (89.999_999, -120.0, 3000.0),
     ];
-    let mut rng = Rng(0x5173_5eed);
+    let mut rng = SplitMix64::new(0x5173_5eed);
     while out.len() < n {
         out.push((
             rng.uniform(-90.0, 90.0),
@@ -80,7 +64,7 @@ fn level(lat: f64, lon: f64, h: f64) -> LocalLevel<Roving> {
 /// within 2²³ m (8388 km) of the Earth's centre, where half a unit in the
 /// last place of an ECEF element is 0.47 nm: beyond, it is 0.93 nm, and
 /// three of them are more than 1 nm.
-fn offsets(rng: &mut Rng, n: usize) -> Vec<[f64; 3]> {
+fn offsets(rng: &mut SplitMix64, n: usize) -> Vec<[f64; 3]> {
     let mut out = vec![
         [0.0, 0.0, 0.0],
         [0.0, 0.0, -1000.0],
@@ -102,7 +86,7 @@ fn offsets(rng: &mut Rng, n: usize) -> Vec<[f64; 3]> {
 
 #[test]
 fn local_positions_round_trip_within_a_nanometre() {
-    let mut rng = Rng(0x00c0_ffee);
+    let mut rng = SplitMix64::new(0x00c0_ffee);
     let (mut worst_ecef, mut worst_local, mut worst_pose) = (0.0f64, 0.0f64, 0.0f64);
     for (lat, lon, h) in sites(200) {
         let site = level(lat, lon, h);
@@ -152,7 +136,7 @@ fn angle_error(a: f64, b: f64) -> f64 {
 
 #[test]
 fn az_el_range_round_trips() {
-    let mut rng = Rng(0xa2e1);
+    let mut rng = SplitMix64::new(0xa2e1);
     let (mut az_worst, mut el_worst, mut range_worst) = (0.0f64, 0.0f64, 0.0f64);
     let mut cases: Vec<(f64, f64, f64)> = vec![
         (0.0, FRAC_PI_2, 1000.0),   // the zenith
@@ -188,7 +172,7 @@ fn az_el_range_round_trips() {
 
 #[test]
 fn az_el_range_from_ecef_and_back_within_a_nanometre() {
-    let mut rng = Rng(0xec3f);
+    let mut rng = SplitMix64::new(0xec3f);
     let mut worst = 0.0f64;
     for (lat, lon, h) in sites(100) {
         let site = level(lat, lon, h);
@@ -255,7 +239,7 @@ fn closed_form_cases_at_the_origin_of_longitude() {
 /// ε = asin(d̂ · up), α = atan2(d̂ · east, d̂ · north).
 #[test]
 fn azimuth_and_elevation_against_the_ellipsoid_normal() {
-    let mut rng = Rng(0x0002_a11e);
+    let mut rng = SplitMix64::new(0x0002_a11e);
     let (mut az_worst, mut el_worst) = (0.0f64, 0.0f64);
     for (lat, lon, _) in sites(300).into_iter().filter(|s| s.0.abs() < 89.0) {
         let site = level(lat, lon, 0.0);

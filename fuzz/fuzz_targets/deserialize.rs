@@ -1,8 +1,7 @@
-//! Every deserialiser on libFuzzer's inputs (`tests/common/deserialize.rs`,
-//! which `tests/serde.rs` runs on the committed corpus too).
+//! Every deserialiser on libFuzzer's inputs (`support/src/deserialize.rs`,
+//! which `frames/tests/serde.rs` runs on the committed corpus too).
 #![no_main]
 
-#[path = "../../tests/common/deserialize.rs"]
-mod deserialize;
+use hassenpflug_test_support::deserialize;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| deserialize::check(data));

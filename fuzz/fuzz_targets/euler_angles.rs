@@ -1,8 +1,7 @@
-//! The contracts of the `euler_angles` family (`tests/common/contracts.rs`,
+//! The contracts of the `euler_angles` family (`support/src/contracts.rs`,
 //! which the stable tests run too) on libFuzzer's inputs.
 #![no_main]
 
-#[path = "../../tests/common/contracts.rs"]
-mod contracts;
+use hassenpflug_test_support::contracts;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| contracts::euler_angles(data));

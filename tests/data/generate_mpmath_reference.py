@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Writes tests/data/mpmath_rodrigues.txt, the mpmath reference used by
 tests/reference_check.rs to validate the double-double reference in
-tests/common/.
+support/ (the crate hassenpflug-test-support).
 
 Usage:  pip install mpmath && python3 tests/data/generate_mpmath_reference.py
 
 Deterministic: a fixed seed and a SplitMix64 generator written here (the same
-algorithm as tests/common/reference.rs), so re-running gives an identical
+algorithm as support/src/reference.rs), so re-running gives an identical
 file. Everything is computed with mp.dps = 60 from exact f64 inputs.
 
 Record types (one per line, fields separated by single spaces; `#` starts a

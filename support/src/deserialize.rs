@@ -4,7 +4,7 @@
 //! or a rotation orthonormal within the default tolerance, Euler
 //! parameters unit within it, every number finite) and saves again, to
 //! the same value. Run by `fuzz/fuzz_targets/deserialize.rs` and, on the
-//! committed corpus and random bytes, by `tests/serde.rs`.
+//! committed corpus and random bytes, by `frames/tests/serde.rs`.
 
 #![allow(dead_code)]
 

@@ -71,7 +71,7 @@ pub fn quaternion() -> impl Strategy<Value = [f64; 4]> {
     })
 }
 
-pub use super::contracts::quaternion_rows;
+pub use crate::contracts::quaternion_rows;
 
 /// The rows of a random rotation.
 pub fn rotation_rows() -> impl Strategy<Value = [[f64; 3]; 3]> {

@@ -2,7 +2,7 @@
 
 #![allow(dead_code)]
 
-use super::reference::Case;
+use crate::reference::Case;
 
 /// The worst error recorded so far, in ε, with its case and the count.
 #[derive(Default)]

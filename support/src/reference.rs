@@ -18,7 +18,8 @@
 
 #![allow(dead_code)]
 
-use super::double_double::{pow2, Dd};
+use crate::double_double::{pow2, Dd};
+use crate::rng::SplitMix64;
 use std::f64::consts::PI;
 
 pub type DdVec3 = [Dd; 3];
@@ -213,45 +214,6 @@ pub fn max_abs_diff_vec<const N: usize>(v: &[f64; N], r: &[Dd; N]) -> f64 {
 // ---------------------------------------------------------------------------
 // Deterministic case generators
 // ---------------------------------------------------------------------------
-
-/// SplitMix64 (Steele, Lea, Flood 2014): tiny, seedable, reproducible.
-#[derive(Clone, Debug)]
-pub struct SplitMix64 {
-    state: u64,
-}
-
-impl SplitMix64 {
-    pub fn new(seed: u64) -> Self {
-        SplitMix64 { state: seed }
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1) with 53 random bits.
-    pub fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * pow2(-53)
-    }
-
-    /// Uniform in [lo, hi).
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next_f64()
-    }
-
-    /// Integer in [0, n) (modulo bias is irrelevant here).
-    pub fn below(&mut self, n: u64) -> u64 {
-        self.next_u64() % n
-    }
-
-    pub fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
-        &items[self.below(items.len() as u64) as usize]
-    }
-}
 
 /// `10^-k` correctly rounded (parsed, not computed with `powi`).
 pub fn pow10_neg(k: u32) -> f64 {
