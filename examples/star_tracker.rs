@@ -22,6 +22,9 @@ hassenpflug::frame! {
 }
 
 /// A reproducible stream of Gaussian numbers (SplitMix64 and Box–Muller).
+/// The tests draw from the one SplitMix64 of the test-support crate; an
+/// example is a self-contained program for users of the published crate,
+/// which cannot depend on that unpublished one, so it keeps these lines.
 struct Noise(u64);
 
 impl Noise {
