@@ -5,7 +5,7 @@
 //!
 //! - [`SplitMix64`] ([`rng`]): the one seeded generator of the tests.
 //! - [`double_double`]: the `Dd` double-double type (~32 digits).
-//! - [`reference`]: high-precision reference rotations (Rodrigues, exp map,
+//! - [`reference`](mod@reference): high-precision reference rotations (Rodrigues, exp map,
 //!   quaternions) computed in `Dd`, and deterministic case generators,
 //!   validated against mpmath by `tests/reference_check.rs`.
 //! - [`strategies`]: the proptest strategies the test files share.

@@ -1,4 +1,4 @@
-//! One test body for `f32` and `f64` (glam's pattern): [`for_f32_and_f64!`]
+//! One test body for `f32` and `f64` (glam's pattern): [`for_f32_and_f64!`](crate::for_f32_and_f64)
 //! writes its body twice, in modules `in_f32` and `in_f64`, with `T` the scalar;
 //! [`TestScalar`] gives the body ε, a range of scales that does not
 //! overflow or underflow in `T`, and the conversions to and from `f64` the

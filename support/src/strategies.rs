@@ -26,7 +26,7 @@ pub fn column<A: 'static>() -> impl Strategy<Value = Column<A>> {
     ]
 }
 
-/// A unit column: any column of [`column`] that is not zero, normalised.
+/// A unit column: any column of [`column()`] that is not zero, normalised.
 pub fn unit_column<A: 'static>() -> impl Strategy<Value = Column<A>> {
     column::<A>().prop_filter_map("zero column", |x| x.try_normalize().ok())
 }
