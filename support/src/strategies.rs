@@ -26,7 +26,7 @@ pub fn column<A: hassenpflug::Frame>() -> impl Strategy<Value = Column<A>> {
     ]
 }
 
-/// A unit column: any column of [`column`] that is not zero, normalised.
+/// A unit column: any column of [`column()`] that is not zero, normalised.
 pub fn unit_column<A: hassenpflug::Frame>() -> impl Strategy<Value = Column<A>> {
     column::<A>().prop_filter_map("zero column", |x| x.try_normalize().ok())
 }
@@ -71,7 +71,7 @@ pub fn quaternion() -> impl Strategy<Value = [f64; 4]> {
     })
 }
 
-pub use super::contracts::quaternion_rows;
+pub use crate::contracts::quaternion_rows;
 
 /// The rows of a random rotation.
 pub fn rotation_rows() -> impl Strategy<Value = [[f64; 3]; 3]> {
