@@ -1,4 +1,4 @@
-//! The four attitude integrators of `hassenpflug::attitude` on a coning
+//! The four attitude integrators of `hassenpflug::propagation` on a coning
 //! motion, whose exact attitude is known in closed form:
 //!
 //! E^s_r(t) = R_z(Ωt) · R_x(β) · R_z(−Ωt),
@@ -20,8 +20,10 @@ use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use hassenpflug::attitude::{direct_step, euler_parameters_rk4_step, exponential_step, rkmk4_step};
 use hassenpflug::kinematics::{AngularVelocity, TimeStep};
+use hassenpflug::propagation::{
+    direct_step, euler_parameters_rk4_step, exponential_step, rkmk4_step,
+};
 use hassenpflug::{Column, EulerParameters, Rotation, Transform};
 
 hassenpflug::frame! {

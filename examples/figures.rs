@@ -239,12 +239,12 @@ fn about_an_axis() -> String {
     let theta = 100f64.to_radians();
     let cone: Vec<[f64; 3]> = (0..=40)
         .map(|k| {
-            let r =
-                Rotation::from_axis_angle(axis, theta * f64::from(k) / 40.0).unwrap_or_default();
+            let r = Rotation::try_from_axis_angle(axis, theta * f64::from(k) / 40.0)
+                .unwrap_or_default();
             (r * x).to_array()
         })
         .collect();
-    let turned = (Rotation::from_axis_angle(axis, theta).unwrap_or_default() * x).to_array();
+    let turned = (Rotation::try_from_axis_angle(axis, theta).unwrap_or_default() * x).to_array();
     let along = (axis * axis.dot(x)).to_array();
     let mut f = Figure::new(105.0);
     f.arrow(ORIGIN, (axis * 1.5).to_array(), "black", "ā");
@@ -330,7 +330,7 @@ fn site_axes() -> String {
         })
         .collect();
     f.path(&equator, "gray");
-    let geodetic = Geodetic::from_degrees(50.0, 10.0, 0.0).unwrap_or(site.geodetic());
+    let geodetic = Geodetic::try_from_degrees(50.0, 10.0, 0.0).unwrap_or(site.geodetic());
     // From 30° S to the pole: further south it would cross the caption.
     let meridian: Vec<[f64; 3]> = (0..=24)
         .map(|k| {

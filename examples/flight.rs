@@ -37,8 +37,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // descending at 3.7 m/s (a 3° glide path). A position is a point: the
     // site's pose X^ecef_ned = (E^ecef_ned, r̄^ecef_O) moves it to ECEF.
     let r_ned = Point::<Ned<Airfield>>::new(-5_656.854, -5_656.854, -600.0);
-    let p_ecef: Point<Ecef> = airfield.from_ned(r_ned);
-    let aircraft = Geodetic::from_ecef(p_ecef)?;
+    let p_ecef: Point<Ecef> = airfield.ecef_of_ned(r_ned);
+    let aircraft = Geodetic::try_from_ecef(p_ecef)?;
     println!("The aircraft at {aircraft:.6}");
     println!("  {:.3}   relative to the airfield", r_ned.named("r"));
     println!("  {:.3}\n", p_ecef);
@@ -60,7 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("  |v| = {:.3} m/s\n", v_ecef.norm());
 
     // The Earth rotation angle at 2026-06-21 12:00 UT1, 9668 days after J2000.
-    let theta = earth::rotation_angle(earth::DaysSinceJ2000::new(9_668.0)?);
+    let theta = earth::rotation_angle(earth::DaysSinceJ2000::try_new(9_668.0)?);
     let e_eci_ecef: Transform<Eci, Ecef> = earth::eci_from_ecef(theta);
     println!("The Earth: θ = {theta:.9} rad ({:.4}°)", theta.to_degrees());
     println!("  {:.11}", EARTH_ROTATION);

@@ -69,12 +69,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let r_frd: Point<Frd> = x_frd_lidar * r_lidar;
     let r_ned: Point<Ned<Airfield>> = x_ned_frd * r_frd;
     let r_ecef: Point<Ecef> = x_ecef_ned * r_ned;
-    let geodetic = Geodetic::from_ecef(r_ecef)?;
+    let geodetic = Geodetic::try_from_ecef(r_ecef)?;
     println!("  {:.3}", r_frd.named("r"));
     println!("  {:.3}", r_ned.named("r"));
     println!("  {:.3}", r_ecef.named("r"));
     println!("  {geodetic:.7}");
-    let look: AzElRange<Airfield> = airfield.look_at(r_ecef)?;
+    let look: AzElRange<Airfield> = airfield.try_look_at(r_ecef)?;
     println!("  {look:.3}\n");
 
     // The whole chain as one pose, X^ecef_lidar = X^ecef_ned · X^ned_frd · X^frd_lidar.
@@ -88,13 +88,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // And back: geodetic → ECEF → NED (from the airfield's origin) → body →
     // lidar. Each inverse is Xᵀ: (E^r_s, −E^r_s r̄^s_{O_r}).
     let back_ecef: Point<Ecef> = geodetic.to_ecef();
-    let back_ned: Point<Ned<Airfield>> = airfield.to_ned(back_ecef);
+    let back_ned: Point<Ned<Airfield>> = airfield.ned_of(back_ecef);
     let back_frd: Point<Frd> = x_ned_frd.inverse() * back_ned;
     let back_lidar: Point<Lidar> = x_frd_lidar.inverse() * back_frd;
     println!("Back to the lidar");
     println!("  {:.6}", back_lidar.named("r"));
     let round_trip = (back_lidar - r_lidar).norm();
-    let through_ecef = (airfield.to_ned(r_ecef) - r_ned).norm();
+    let through_ecef = (airfield.ned_of(r_ecef) - r_ned).norm();
     println!(
         "  round trip through geodetic coordinates: {:.3} nm (φ, λ and h rounded to f64, \
          and the ECEF elements: half a unit in their last place is 0.47 nm)",

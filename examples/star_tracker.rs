@@ -58,7 +58,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ];
     let sigma = (5.0f64 / 3600.0).to_radians();
     let start: Transform<Inertial, Body> =
-        EulerParameters::normalize([0.8, 0.2, -0.4, 0.4])?.to_transform();
+        EulerParameters::try_normalize([0.8, 0.2, -0.4, 0.4])?.to_transform();
     let omega = Column::<Body>::new(0.01, -0.02, 0.03); // rad/s
     let mut noise = Noise(2026);
     println!(
@@ -78,7 +78,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let b = truth.transpose() * r;
                 let n = Column::<Body>::new(noise.gaussian(), noise.gaussian(), noise.gaussian())
                     * sigma;
-                Observation::new(r, b + n - b * b.dot(n), 1.0 / (sigma * sigma))
+                Observation::try_new(r, b + n - b * b.dot(n), 1.0 / (sigma * sigma))
             })
             .collect::<Result<_, _>>()?;
         let error = |a: &Attitude<Inertial, Body>| {

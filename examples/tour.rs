@@ -266,7 +266,7 @@ fn section_2() -> Result<(), Box<dyn std::error::Error>> {
     );
     let axis = Column::<S>::new(1.0, 1.0, 1.0);
     let angle = 2.0 * PI / 3.0;
-    let r = Rotation::from_axis_angle(axis, angle)?;
+    let r = Rotation::try_from_axis_angle(axis, angle)?;
     show("2.3, ā = (1, 1, 1)/√3, ϑ = 2π/3", r);
     show("2.2, x̄_R^s = R̄ · ē_1", (r * Column::e1()).named("x_R"));
     show("2.4, [R̄]ᵀ", r.transpose());
@@ -287,7 +287,7 @@ fn section_2() -> Result<(), Box<dyn std::error::Error>> {
         "the angle back: 2 atan2(‖q̄‖, q0); (2.10)'s arccos loses digits near 0 and π",
     );
     let (a_pi, theta_pi) =
-        Rotation::<S>::from_axis_angle(Column::new(1.0, -1.0, 0.0), PI)?.axis_angle();
+        Rotation::<S>::try_from_axis_angle(Column::new(1.0, -1.0, 0.0), PI)?.axis_angle();
     show("2.12, a half turn: ā up to sign", a_pi.named("a"));
     say!("ϑ = {theta_pi} = π  (2.12)");
 
@@ -368,7 +368,7 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
     );
 
     let axis = Column::<S>::new(0.0, 0.6, 0.8);
-    let motion = AxisAngleMotion::<S, R>::new(axis, 1.2, Derivative::new(1.0, 0.0, 0.0), 0.5)?;
+    let motion = AxisAngleMotion::<S, R>::try_new(axis, 1.2, Derivative::new(1.0, 0.0, 0.0), 0.5)?;
     show(
         "3.16, ω̄^r from ϑ, ϑ̇, ā, ȧ",
         motion.angular_velocity_in_turning(),
@@ -381,11 +381,11 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
         &format!("|ω| = {w:.6}, √(ϑ̇² + 4 sin²(ϑ/2) ȧ²) = {rhs:.6}"),
         "3.17, with the square the text loses",
     );
-    let back = AxisAngleMotion::from_turning(axis, 1.2, motion.angular_velocity_in_turning())?;
+    let back = AxisAngleMotion::try_from_turning(axis, 1.2, motion.angular_velocity_in_turning())?;
     say!("ϑ̇ = a̲ · ω̄^r = {:.6}  (3.18)", back.angle_rate());
     show("3.20, ȧ = K_r · ω̄^r", back.axis_rate().named("a"));
     if let Err(e) =
-        AxisAngleMotion::<S, R>::from_turning(axis, 0.0, motion.angular_velocity_in_turning())
+        AxisAngleMotion::<S, R>::try_from_turning(axis, 0.0, motion.angular_velocity_in_turning())
     {
         for line in wrap(&format!("at ϑ = 0: {e}  (3.20)"), WIDTH) {
             say!("{line}");
@@ -395,8 +395,8 @@ fn section_3() -> Result<(), Box<dyn std::error::Error>> {
 }
 
 fn section_4() -> Result<(), Box<dyn std::error::Error>> {
-    use hassenpflug::attitude::{euler_parameters_rk4_step, rkmk4_step};
     use hassenpflug::kinematics::{AngularVelocity, TimeStep};
+    use hassenpflug::propagation::{euler_parameters_rk4_step, rkmk4_step};
     use hassenpflug::EulerParameters;
 
     heading(
@@ -415,7 +415,7 @@ fn section_4() -> Result<(), Box<dyn std::error::Error>> {
         "4.2 Euler symmetric parameters",
         "Parameters are checked unit when made, and the Hamilton product of q^s_r and q^r_q gives q^s_q as E^s_r E^r_q does.",
     );
-    let q = EulerParameters::<S, R>::from_axis_angle(
+    let q = EulerParameters::<S, R>::try_from_axis_angle(
         Column::new(1.0, 1.0, 1.0),
         2.0 * core::f64::consts::PI / 3.0,
     )?;

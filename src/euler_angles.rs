@@ -16,7 +16,7 @@
 //! So the intrinsic (a, b, c) through (α, β, γ) is the extrinsic
 //! (c, b, a) through (γ, β, α). The aerospace yaw ψ, pitch θ and roll φ
 //! of a body r in its NED base s are the intrinsic z-y-x sequence,
-//! E^ned_frd = R₃(ψ) R₂(θ) R₁(φ) ([`EulerAngles::yaw_pitch_roll`]).
+//! E^ned_frd = R₃(ψ) R₂(θ) R₁(φ) ([`EulerAngles::try_yaw_pitch_roll`]).
 //!
 //! The angles of a rotation matrix ([`EulerAngles::from_transform`]) are
 //! read from its elements, one atan2 each (Shuster and Markley, "General
@@ -46,14 +46,14 @@
 //! back within 4 ε + 40 η: where the angles are read from elements, the
 //! first and third each carry η over as up to η/|cos β| ≤ 20 η (measured
 //! 9.8 η for E(q) near lock, 17 η in the contract sweep of
-//! `tests/contracts.rs`). [`Transform::orthonormalize`] first if η is large.
+//! `tests/contracts.rs`). [`Transform::try_orthonormalize`] first if η is large.
 //!
 //! ```
 //! use hassenpflug::euler_angles::{EulerAngles, Sequence};
 //! use hassenpflug::{Column, Transform};
 //! hassenpflug::frame! { pub Ned = "ned"; pub Frd = "frd"; }
 //! // Heading 30°, nose 5° up, wings level.
-//! let attitude = EulerAngles::<Ned, Frd>::yaw_pitch_roll(
+//! let attitude = EulerAngles::<Ned, Frd>::try_yaw_pitch_roll(
 //!     30f64.to_radians(), 5f64.to_radians(), 0.0)?;
 //! let e: Transform<Ned, Frd> = attitude.to_transform();
 //! // The nose, ē_1 of frd, points north-north-east and a little up (−down).
@@ -104,7 +104,7 @@ impl Axis {
 /// Whether each turn is about an axis of the frame as turned so far
 /// (intrinsic) or of the fixed frame s (extrinsic).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Order {
+pub enum Convention {
     /// About the turned axes: E^s_r = R_a(α) R_b(β) R_c(γ).
     Intrinsic,
     /// About the fixed axes: E^s_r = R_c(γ) R_b(β) R_a(α).
@@ -115,18 +115,18 @@ pub enum Order {
 /// is intrinsic or extrinsic: one of 24.
 ///
 /// ```
-/// use hassenpflug::euler_angles::{Axis, Order, Sequence};
-/// let zyx = Sequence::new([Axis::E3, Axis::E2, Axis::E1], Order::Intrinsic)?;
+/// use hassenpflug::euler_angles::{Axis, Convention, Sequence};
+/// let zyx = Sequence::try_new([Axis::E3, Axis::E2, Axis::E1], Convention::Intrinsic)?;
 /// assert_eq!(zyx, Sequence::YAW_PITCH_ROLL);
 /// assert_eq!(zyx.to_string(), "intrinsic z-y-x");
-/// assert!(Sequence::new([Axis::E3, Axis::E3, Axis::E1], Order::Intrinsic).is_err());
+/// assert!(Sequence::try_new([Axis::E3, Axis::E3, Axis::E1], Convention::Intrinsic).is_err());
 /// assert_eq!(Sequence::ALL.len(), 24);
 /// # Ok::<(), hassenpflug::euler_angles::EulerAnglesError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Sequence {
     axes: [Axis; 3],
-    order: Order,
+    convention: Convention,
 }
 
 impl Sequence {
@@ -134,7 +134,7 @@ impl Sequence {
     /// E^ned_frd = R₃(ψ) R₂(θ) R₁(φ).
     pub const YAW_PITCH_ROLL: Sequence = Sequence {
         axes: [Axis::E3, Axis::E2, Axis::E1],
-        order: Order::Intrinsic,
+        convention: Convention::Intrinsic,
     };
 
     /// Every sequence: the six Tait–Bryan and six proper, intrinsic, then
@@ -160,29 +160,32 @@ impl Sequence {
         while i < 12 {
             all[i] = Sequence {
                 axes: AXES[i],
-                order: Order::Intrinsic,
+                convention: Convention::Intrinsic,
             };
             all[12 + i] = Sequence {
                 axes: AXES[i],
-                order: Order::Extrinsic,
+                convention: Convention::Extrinsic,
             };
             i += 1;
         }
         all
     };
 
-    /// The sequence of `axes`, turned `order`-wise.
+    /// The sequence of `axes`, intrinsic or extrinsic as `convention` says.
     ///
     /// # Errors
     /// [`EulerAnglesError::RepeatedAxis`] if two consecutive axes are equal.
-    pub const fn new(axes: [Axis; 3], order: Order) -> Result<Self, EulerAnglesError> {
+    pub const fn try_new(
+        axes: [Axis; 3],
+        convention: Convention,
+    ) -> Result<Self, EulerAnglesError> {
         if axes[0] as u8 == axes[1] as u8 {
             return Err(EulerAnglesError::RepeatedAxis { position: 0 });
         }
         if axes[1] as u8 == axes[2] as u8 {
             return Err(EulerAnglesError::RepeatedAxis { position: 1 });
         }
-        Ok(Sequence { axes, order })
+        Ok(Sequence { axes, convention })
     }
 
     /// The three axes, in the order named.
@@ -193,8 +196,8 @@ impl Sequence {
 
     /// Intrinsic or extrinsic.
     #[must_use]
-    pub const fn order(self) -> Order {
-        self.order
+    pub const fn convention(self) -> Convention {
+        self.convention
     }
 
     /// A proper Euler sequence (the first axis is the third, z-x-z); else
@@ -209,7 +212,7 @@ impl Sequence {
     }
 
     fn extrinsic(self) -> bool {
-        matches!(self.order, Order::Extrinsic)
+        matches!(self.convention, Convention::Extrinsic)
     }
 }
 
@@ -217,9 +220,9 @@ impl Sequence {
 impl fmt::Display for Sequence {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let [a, b, c] = self.axes.map(Axis::letter);
-        let order = match self.order {
-            Order::Intrinsic => "intrinsic",
-            Order::Extrinsic => "extrinsic",
+        let order = match self.convention {
+            Convention::Intrinsic => "intrinsic",
+            Convention::Extrinsic => "extrinsic",
         };
         write!(f, "{order} {a}-{b}-{c}")
     }
@@ -230,7 +233,7 @@ impl fmt::Display for Sequence {
 ///
 /// | method | |
 /// |---|---|
-/// | [`new`](Self::new), [`yaw_pitch_roll`](Self::yaw_pitch_roll) | from angles, checked finite |
+/// | [`try_new`](Self::try_new), [`try_yaw_pitch_roll`](Self::try_yaw_pitch_roll) | from angles, checked finite |
 /// | [`from_transform`](Self::from_transform), [`from_euler_parameters`](Self::from_euler_parameters), [`from_rotation`](Self::from_rotation) | the angles of a rotation |
 /// | [`to_transform`](Self::to_transform), [`to_euler_parameters`](Self::to_euler_parameters), [`to_rotation`](Self::to_rotation) | the rotation of the angles |
 /// | [`angles`](Self::angles), [`sequence`](Self::sequence) | the numbers and their meaning |
@@ -266,7 +269,7 @@ impl<S, R, T: Scalar> EulerAngles<S, R, T> {
     ///
     /// # Errors
     /// [`EulerAnglesError::NotFinite`] for a NaN or infinite angle.
-    pub fn new(sequence: Sequence, angles: [T; 3]) -> Result<Self, EulerAnglesError> {
+    pub fn try_new(sequence: Sequence, angles: [T; 3]) -> Result<Self, EulerAnglesError> {
         if let Some(index) = angles.iter().position(|a| !a.is_finite()) {
             return Err(EulerAnglesError::NotFinite { index });
         }
@@ -283,8 +286,8 @@ impl<S, R, T: Scalar> EulerAngles<S, R, T> {
     ///
     /// # Errors
     /// [`EulerAnglesError::NotFinite`] for a NaN or infinite angle.
-    pub fn yaw_pitch_roll(yaw: T, pitch: T, roll: T) -> Result<Self, EulerAnglesError> {
-        Self::new(Sequence::YAW_PITCH_ROLL, [yaw, pitch, roll])
+    pub fn try_yaw_pitch_roll(yaw: T, pitch: T, roll: T) -> Result<Self, EulerAnglesError> {
+        Self::try_new(Sequence::YAW_PITCH_ROLL, [yaw, pitch, roll])
     }
 
     /// The angles, in the order the sequence names their axes.

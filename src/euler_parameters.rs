@@ -28,8 +28,8 @@ use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform
 /// [`to_xyzw`](Self::to_xyzw) and [`try_from_xyzw`](Self::try_from_xyzw).
 ///
 /// **Sign.** (q0, q̄) and (−q0, −q̄) give the same E^s_r (4.7). The
-/// constructors from a rotation (`identity`, `from_axis_angle`,
-/// `from_rotation_vector`, `from_transform`) return the canonical one:
+/// constructors from a rotation (`identity`, `try_from_axis_angle`,
+/// `try_exp`, `from_transform`) return the canonical one:
 /// q0 > 0, or, for a half turn (q0 = 0), the first non-zero of q1, q2, q3
 /// positive. `try_from_array`, `try_from_xyzw` and `normalize` keep the sign
 /// you give them, and a product the sign it comes out with;
@@ -39,7 +39,7 @@ use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform
 /// use hassenpflug::{Column, EulerParameters, Transform};
 /// use core::f64::consts::FRAC_PI_2;
 /// hassenpflug::frame! { pub S = "s"; pub R = "r"; }
-/// let q = EulerParameters::<S, R>::from_axis_angle(Column::e3(), FRAC_PI_2)?;
+/// let q = EulerParameters::<S, R>::try_from_axis_angle(Column::e3(), FRAC_PI_2)?;
 /// let x_s = q.rotate(Column::<R>::e1()); // E^s_r · x̄^r
 /// assert!((x_s - Column::e2()).norm() < 2.0 * f64::EPSILON);
 /// let e_sr: Transform<S, R> = q.to_transform();
@@ -151,7 +151,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     ///
     /// # Errors
     /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::Zero`].
-    pub fn normalize(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
+    pub fn try_normalize(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::normalize(q) {
             Ok(q) => Ok(Self::from_data(q)),
             Err(e) => Err(e),
@@ -175,9 +175,9 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// canonical (q0 ≥ 0).
     ///
     /// # Errors
-    /// As [`Rotation::from_axis_angle`]: a zero or non-finite axis, a
+    /// As [`Rotation::try_from_axis_angle`]: a zero or non-finite axis, a
     /// non-finite angle.
-    pub fn from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
+    pub fn try_from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
         match quaternion_kernel::from_axis_angle(axis.components, angle) {
             Ok(q) => Ok(Self::from_data(q)),
             Err(e) => Err(e),
@@ -194,7 +194,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// `tests/contracts.rs`).
     ///
     /// One norm, one `sin_cos` and one division: cheaper than
-    /// `from_axis_angle(ū, ū.norm())`, which normalises ū first.
+    /// `try_from_axis_angle(ū, ū.norm())`, which normalises ū first.
     ///
     /// # Errors
     /// [`AxisAngleError::NonFiniteRotationVector`].
@@ -202,12 +202,12 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// ```
     /// use hassenpflug::{Column, EulerParameters};
     /// hassenpflug::frame! { pub S; pub R; }
-    /// let half_turn = EulerParameters::<S, R>::from_rotation_vector(Column::new(0.0, 0.0, core::f64::consts::PI))?;
+    /// let half_turn = EulerParameters::<S, R>::try_exp(Column::new(0.0, 0.0, core::f64::consts::PI))?;
     /// assert!(half_turn.to_array()[0].abs() < 1e-16);
     /// assert_eq!(half_turn.to_array()[3], 1.0);
     /// # Ok::<(), hassenpflug::rotation::AxisAngleError>(())
     /// ```
-    pub fn from_rotation_vector(rotation_vector: Column<S, T>) -> Result<Self, AxisAngleError> {
+    pub fn try_exp(rotation_vector: Column<S, T>) -> Result<Self, AxisAngleError> {
         match quaternion_kernel::from_rotation_vector(rotation_vector.components) {
             Ok(q) => Ok(Self::from_data(q)),
             Err(e) => Err(e),

@@ -66,7 +66,7 @@
 //!
 //! The modules follow the paper: [`vector`], [`tensor`], [`transform`] and
 //! [`rotation`] for sections 1 and 2, [`kinematics`] for section 3,
-//! [`euler_parameters`] and [`attitude`] for section 4, and [`notation`] for
+//! [`euler_parameters`] and [`propagation`] for section 4, and [`notation`] for
 //! printing. The book in `docs/` reads the paper section by section beside
 //! this code.
 //!
@@ -162,7 +162,6 @@ compile_error!(
 #[cfg(feature = "std")]
 extern crate std;
 
-pub mod attitude;
 pub mod batch;
 pub mod euler_angles;
 pub mod euler_parameters;
@@ -181,6 +180,7 @@ pub mod orthonormal;
 pub mod point;
 pub mod pose;
 pub mod product;
+pub mod propagation;
 pub mod rotation;
 pub mod scalar;
 #[cfg(feature = "serde")]

@@ -19,7 +19,7 @@ use crate::scalar::Scalar;
 /// of up to 50 passes this check (over its 1,000 chains, the worst f64
 /// product of 50 measured 42 ε and of 200, 83 ε). Longer chains, and a
 /// matrix read from six-decimal text, want
-/// [`orthonormalize`](crate::Transform::orthonormalize).
+/// [`try_orthonormalize`](crate::Transform::try_orthonormalize).
 pub const TOLERANCE_IN_EPSILON: u32 = crate::kernel::scalar::TOLERANCE_IN_EPSILON;
 
 /// The default tolerance [`TOLERANCE_IN_EPSILON`] · ε in the scalar type `T`.
@@ -123,7 +123,7 @@ macro_rules! rotation_matrix_api {
             /// magnitudes of its six products, or, relative to the cube of
             /// its largest element, below the smallest normal number. No
             /// other error.
-            pub fn orthonormalize(
+            pub fn try_orthonormalize(
                 rows: [[T; 3]; 3],
             ) -> Result<Self, $crate::RotationMatrixError<T>> {
                 match $crate::kernel::orthonormal::nearest_rotation(

@@ -35,7 +35,7 @@ use crate::{Frame, Point, Rotation, Scalar, Transform};
 /// | [`transform`](Self::transform), [`origin`](Self::origin) | E^s_r, r̄^s_{O_r} |
 /// | [`inverse`](Self::inverse) | (E^r_s, −E^r_s r̄^s_{O_r}) |
 /// | [`to_homogeneous`](Self::to_homogeneous), [`try_from_homogeneous`](Self::try_from_homogeneous) | [E ō; 0̲ 1] |
-/// | [`interpolate`](Self::interpolate), [`angle_to`](Self::angle_to), [`distance_to`](Self::distance_to) | between two poses |
+/// | [`interpolate`](Self::interpolate), [`angle_to`](Self::angle_to), [`distance`](Self::distance) | between two poses |
 /// | `Pose<S, R> * Point<R>` | r̄^s = E^s_r r̄^r + r̄^s_{O_r} |
 /// | `Pose<S, R> * Column<R>` | x̄^s = E^s_r x̄^r: a vector turns, it does not move |
 /// | `Pose<S, R> * Pose<R, Q>` | the pose of q in s |
@@ -224,7 +224,7 @@ impl<S, R, T: Scalar> Pose<S, R, T> {
 
     /// The distance between the two poses' origins, in frame s.
     #[must_use]
-    pub fn distance_to(self, other: Self) -> T {
+    pub fn distance(self, other: Self) -> T {
         self.origin().distance(other.origin())
     }
 }

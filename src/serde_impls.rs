@@ -497,7 +497,7 @@ record! {
 }
 
 /// `{"to": "s", "from": "r", "axis_angle_rates": [[a₁, a₂, a₃], ϑ, [ȧ₁, ȧ₂, ȧ₃], ϑ̇]}`,
-/// checked by [`AxisAngleMotion::new`](crate::kinematics::AxisAngleMotion::new).
+/// checked by [`AxisAngleMotion::try_new`](crate::kinematics::AxisAngleMotion::try_new).
 impl<S: Frame, R: Frame, T: Scalar + Serialize> Serialize
     for crate::kinematics::AxisAngleMotion<S, R, T>
 {
@@ -530,7 +530,7 @@ impl<'de, S: Frame, R: Frame, T: Scalar + Deserialize<'de>> Deserialize<'de>
             &fields,
             &["to", "from", "axis_angle_rates"],
         )?;
-        let checked = crate::kinematics::AxisAngleMotion::<S, R, T>::new(
+        let checked = crate::kinematics::AxisAngleMotion::<S, R, T>::try_new(
             Column::from_array(axis),
             angle,
             Derivative::from_array(rate),
@@ -648,7 +648,7 @@ impl<'de, S: Frame, R: Frame, T: Scalar + Deserialize<'de>> Deserialize<'de>
             &fields,
             &["to", "from", "euler_angles"],
         )?;
-        crate::euler_angles::EulerAngles::new(sequence, angles)
+        crate::euler_angles::EulerAngles::try_new(sequence, angles)
             .map_err(|e| refused("EulerAngles", e))
     }
 }

@@ -29,7 +29,7 @@
 //! 1/σᵢ² of a measurement whose noise is σᵢ per axis across its direction
 //! (Shuster, J. Astronaut. Sci. 38(3), 1990; Markley and Crassidis 5.61).
 //!
-//! And [`shortest_rotation`], the rotation taking one direction to another,
+//! And [`try_shortest_rotation`], the rotation taking one direction to another,
 //! and [`register`], the pose between two frames from matched points
 //! (Horn 1987, by the same eigenvector, so a reflection never comes out).
 //!
@@ -45,7 +45,7 @@
 //! let stars = [Column::<Inertial>::new(1.0, 0.0, 0.0), Column::new(0.0, 1.0, 0.0), Column::new(0.0, 0.6, 0.8)];
 //! let seen: Vec<Observation<Inertial, Body>> = stars
 //!     .iter()
-//!     .map(|&r| Observation::new(r, truth.transpose() * r, 1.0))
+//!     .map(|&r| Observation::try_new(r, truth.transpose() * r, 1.0))
 //!     .collect::<Result<_, _>>()?;
 //! let found = wahba::q_method(&seen)?;
 //! assert!(found.transform().to_rotation().angle_to(truth.to_rotation()) < 1e-15);
@@ -92,7 +92,7 @@ impl<N, B, T: Scalar> Observation<N, B, T> {
     /// # Errors
     /// [`WahbaError::Direction`] for a zero, NaN or infinite direction,
     /// [`WahbaError::Weight`] for a weight that is not finite and positive.
-    pub fn new(
+    pub fn try_new(
         reference: Column<N, T>,
         measured: Column<B, T>,
         weight: T,
@@ -354,7 +354,7 @@ pub fn triad<N, B, T: Scalar>(
 /// # Errors
 /// [`WahbaError::Direction`] for a zero, NaN or infinite direction
 /// (`measured` is true for `to`).
-pub fn shortest_rotation<S, T: Scalar>(
+pub fn try_shortest_rotation<S, T: Scalar>(
     from: Column<S, T>,
     to: Column<S, T>,
 ) -> Result<Rotation<S, T>, WahbaError<T>> {

@@ -107,7 +107,7 @@ fn max_diff_mat<T: Real>(got: &[[T; 3]; 3], exact: &DdMat3) -> f64 {
 fn parameters<T: Real>(rng: &mut SplitMix64) -> [T; 4] {
     loop {
         let q: [T; 4] = core::array::from_fn(|_| T::of(rng.uniform(-1.0, 1.0)));
-        if let Ok(p) = EulerParameters::<S, R, T>::normalize(q) {
+        if let Ok(p) = EulerParameters::<S, R, T>::try_normalize(q) {
             if q.iter().map(|x| x.f64().powi(2)).sum::<f64>() > 0.01 {
                 return p.to_array();
             }
@@ -319,7 +319,7 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         }
         // 6: the product normalised, as SciPy's is: the difference of the
         // two rows above is that normalisation.
-        let normalised = EulerParameters::<S, Q, T>::normalize(product)
+        let normalised = EulerParameters::<S, Q, T>::try_normalize(product)
             .unwrap()
             .to_array();
         worst[6] = worst[6].max(max_diff(&normalised, &exact_product) / eps::<T>());
@@ -397,16 +397,14 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         let u = Column::<S, T>::from_array(core::array::from_fn(|_| {
             T::of(rng_vector.uniform(-3.0, 3.0))
         }));
-        let q = EulerParameters::<S, R, T>::from_rotation_vector(u)
-            .unwrap()
-            .to_array();
+        let q = EulerParameters::<S, R, T>::try_exp(u).unwrap().to_array();
         let exact = reference::exp_map_quaternion(u.to_array().map(TestScalar::f64));
         let minus = exact.map(|x| -x);
         worst[13] = worst[13].max(max_diff(&q, &exact).min(max_diff(&q, &minus)) / eps::<T>());
         // 5: R(ā, ϑ) from an axis and an angle in [−π, π].
         let axis: [T; 3] = core::array::from_fn(|_| T::of(rng_axis.uniform(-1.0, 1.0)));
         let angle = T::of(rng_axis.uniform(-std::f64::consts::PI, std::f64::consts::PI));
-        if let Ok(r) = Rotation::<S, T>::from_axis_angle(Column::from_array(axis), angle) {
+        if let Ok(r) = Rotation::<S, T>::try_from_axis_angle(Column::from_array(axis), angle) {
             let exact = reference::rodrigues(axis.map(TestScalar::f64), angle.f64());
             worst[5] = worst[5].max(max_diff_mat(&r.to_rows(), &exact) / eps::<T>());
         }
@@ -543,8 +541,8 @@ fn the_accuracy_table() {
             scipy: None,
         },
         Row {
-            operation: "R̄(ā, ϑ), −π ≤ ϑ ≤ π (`Rotation::from_axis_angle`)",
-            book: "<span class=\"math\">\\underline{\\overline{R}}(\\overline{a}, \\vartheta)</span>, <span class=\"math\">-\\pi \\leq \\vartheta \\leq \\pi</span> (`Rotation::from_axis_angle`)",
+            operation: "R̄(ā, ϑ), −π ≤ ϑ ≤ π (`Rotation::try_from_axis_angle`)",
+            book: "<span class=\"math\">\\underline{\\overline{R}}(\\overline{a}, \\vartheta)</span>, <span class=\"math\">-\\pi \\leq \\vartheta \\leq \\pi</span> (`Rotation::try_from_axis_angle`)",
             f64: w64[5],
             f32: w32[5],
             bound: 4.0,

@@ -17,7 +17,7 @@ fn layer_of_module(module: &str) -> Option<usize> {
         "vector" | "tensor" | "transform" | "rotation" | "euler_parameters" | "kinematics"
         | "batch" | "orthonormal" | "point" | "pose" | "euler_angles" => 2,
         "product" => 3,
-        "attitude" | "wahba" => 4,
+        "propagation" | "wahba" => 4,
         "serde_impls" | "strategies" | "interop" => EDGES,
         _ => return None,
     })
@@ -344,5 +344,5 @@ fn the_cycle_finder_finds_a_circle_and_only_a_circle() {
 fn the_parser_sees_a_group_and_a_path() {
     let paths = crate_paths("use crate::{Column, kernel::matrix};\nlet x = crate::frame::Tags;");
     assert_eq!(paths, ["Column", "kernel", "frame"]);
-    assert_eq!(code("a // crate::attitude\nb"), "a \nb");
+    assert_eq!(code("a // crate::propagation\nb"), "a \nb");
 }

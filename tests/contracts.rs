@@ -133,9 +133,12 @@ mod reproducers {
             (axis.norm_squared() - 1.0).abs() <= 2.0 * f64::EPSILON,
             "{axis:?}"
         );
-        let q =
-            Rotation::<S, f32>::orthonormalize([[1., 1e-45, 1e-45], [0., 1., 0.], [0., 0., 1.]])
-                .unwrap();
+        let q = Rotation::<S, f32>::try_orthonormalize([
+            [1., 1e-45, 1e-45],
+            [0., 1., 0.],
+            [0., 0., 1.],
+        ])
+        .unwrap();
         let (axis, _) = q.axis_angle();
         assert!(
             (axis.norm_squared() - 1.0).abs() <= 2.0 * f32::EPSILON,
@@ -158,12 +161,12 @@ mod reproducers {
     #[test]
     fn four_and_six_orthonormalize_does_not_depend_on_the_scale() {
         let diag = |a: f64, b: f64, c: f64| [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]];
-        let unit = Transform::<S, R>::orthonormalize(diag(1.0, 1.0, 1e-30)).unwrap();
-        let small = Transform::<S, R>::orthonormalize(diag(1e-100, 1e-100, 1e-130)).unwrap();
+        let unit = Transform::<S, R>::try_orthonormalize(diag(1.0, 1.0, 1e-30)).unwrap();
+        let small = Transform::<S, R>::try_orthonormalize(diag(1e-100, 1e-100, 1e-130)).unwrap();
         assert_eq!(unit, small);
         assert_eq!(unit, Transform::identity());
         let f = |a: f32, b: f32, c: f32| [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]];
-        let small = Transform::<S, R, f32>::orthonormalize(f(1e-11, 1e-11, 1e-31)).unwrap();
+        let small = Transform::<S, R, f32>::try_orthonormalize(f(1e-11, 1e-11, 1e-31)).unwrap();
         assert_eq!(small, Transform::identity());
         // Nearly singular f32 matrices of either orientation: the same
         // answer at every power-of-two scale.
@@ -181,12 +184,12 @@ mod reproducers {
                 r.map(|q| q.to_rows())
                     .map_err(|e| matches!(e, RotationMatrixError::Degenerate { .. }))
             };
-            let base = kind(Transform::<S, R, f32>::orthonormalize(m));
+            let base = kind(Transform::<S, R, f32>::try_orthonormalize(m));
             for e in -120..=120 {
                 let s = 2f32.powi(e / 2) * 2f32.powi(e - e / 2);
                 let scaled = m.map(|r| r.map(|x| x * s));
                 assert_eq!(
-                    kind(Transform::<S, R, f32>::orthonormalize(scaled)),
+                    kind(Transform::<S, R, f32>::try_orthonormalize(scaled)),
                     base,
                     "matrix {k} at 2^{e}"
                 );
@@ -208,7 +211,7 @@ mod reproducers {
                 [-1e20, -1.0, -1.0],
             ],
         ] {
-            let q = Transform::<S, R>::orthonormalize(m).unwrap();
+            let q = Transform::<S, R>::try_orthonormalize(m).unwrap();
             assert!(Transform::<S, R>::try_from_rows(q.to_rows()).is_ok());
             // The well-determined direction: the first column, M's own
             // first column (which dominates M by 10²⁰) normalised.
@@ -228,8 +231,8 @@ mod reproducers {
     /// orthonormalize keeps within 8 times that.
     #[test]
     fn seven_accuracy_within_the_conditioning_of_the_polar_factor() {
-        let r1 = Rotation::<S>::from_axis_angle(Column::new(0.3, -0.5, 0.8), 1.1).unwrap();
-        let r2 = Rotation::<S>::from_axis_angle(Column::new(-0.7, 0.2, 0.4), 2.3).unwrap();
+        let r1 = Rotation::<S>::try_from_axis_angle(Column::new(0.3, -0.5, 0.8), 1.1).unwrap();
+        let r2 = Rotation::<S>::try_from_axis_angle(Column::new(-0.7, 0.2, 0.4), 2.3).unwrap();
         let exact = r1 * r2;
         let mut worst: f64 = 0.0;
         for e3 in (0..=14).step_by(2) {
@@ -242,7 +245,7 @@ mod reproducers {
                 ]);
                 let m = (r1 * d * r2).to_rows();
                 let bound = 8.0 * f64::EPSILON * (1.0 + 1.0 / (s2 + s3));
-                match Rotation::<S>::orthonormalize(m) {
+                match Rotation::<S>::try_orthonormalize(m) {
                     Ok(q) => {
                         let error = q.angle_to(exact);
                         worst = worst.max(error / bound);
@@ -262,19 +265,19 @@ mod reproducers {
     #[test]
     fn eight_geodetic_latitude_for_a_tiny_z() {
         let x = hassenpflug::Point::<Ecef>::new(20000.0, 0.0, 1.6e-153);
-        let g = Geodetic::from_ecef(x).unwrap();
+        let g = Geodetic::try_from_ecef(x).unwrap();
         let back = g.to_ecef();
         assert!(
             (back - x).norm() <= 8.0 * f64::EPSILON * 6_378_137.0,
             "{back:?}"
         );
-        let on_plane = Geodetic::from_ecef(hassenpflug::Point::new(20000.0, 0.0, 0.0)).unwrap();
+        let on_plane = Geodetic::try_from_ecef(hassenpflug::Point::new(20000.0, 0.0, 0.0)).unwrap();
         assert!((g.latitude() - on_plane.latitude()).abs() <= 1e-15);
         assert_eq!(g.height(), on_plane.height());
     }
 }
 
-/// The norm of `EulerParameters::from_rotation_vector` is within 2 ε of 1,
+/// The norm of `EulerParameters::try_exp` is within 2 ε of 1,
 /// as its docs say, in `f64` and in `f32`, over rotation vectors of
 /// lengths 10⁻³⁰ to 10³⁰.
 #[test]
@@ -292,11 +295,11 @@ fn from_rotation_vector_is_unit_within_two_epsilon() {
     for _ in 0..1_000_000 {
         let s = 10f64.powf(unit() * 30.0);
         let u = [unit() * s, unit() * s, unit() * s];
-        let q = EulerParameters::<S, R>::from_rotation_vector(Column::from_array(u)).unwrap();
+        let q = EulerParameters::<S, R>::try_exp(Column::from_array(u)).unwrap();
         // |q| − 1 from |q|² − 1, which the f64 sum rounds by ε at most.
         worst64 = worst64.max((q.norm_error() / 2.0).abs() / f64::EPSILON);
         let v = u.map(|x| x as f32);
-        let q = EulerParameters::<S, R, f32>::from_rotation_vector(Column::from_array(v)).unwrap();
+        let q = EulerParameters::<S, R, f32>::try_exp(Column::from_array(v)).unwrap();
         worst32 = worst32.max(deviation32(q.to_array()));
     }
     println!("max ||q| − 1|: f64 {worst64:.2} ε, f32 {worst32:.2} ε");
@@ -309,12 +312,12 @@ fn from_rotation_vector_is_unit_within_two_epsilon() {
     for _ in 0..1_000_000 {
         let e = unit();
         let u = [unit(), unit(), unit()].map(|x| x * 2f64.powf(e * 1024.0));
-        if let Ok(q) = EulerParameters::<S, R>::from_rotation_vector(Column::from_array(u)) {
+        if let Ok(q) = EulerParameters::<S, R>::try_exp(Column::from_array(u)) {
             worst64 = worst64.max((q.norm_error() / 2.0).abs() / f64::EPSILON);
             huge += usize::from(Column::<S>::from_array(u).norm() > 2f64.powi(1022));
         }
         let v = [unit(), unit(), unit()].map(|x| (x * 2f64.powf(e * 128.0)) as f32);
-        if let Ok(q) = EulerParameters::<S, R, f32>::from_rotation_vector(Column::from_array(v)) {
+        if let Ok(q) = EulerParameters::<S, R, f32>::try_exp(Column::from_array(v)) {
             worst32 = worst32.max(deviation32(q.to_array()));
         }
     }

@@ -18,7 +18,7 @@ use hassenpflug_test_support as common;
 use common::SplitMix64;
 use core::f64::consts::{FRAC_PI_2, PI};
 
-use hassenpflug::euler_angles::{Axis, EulerAngles, EulerAnglesError, Order, Sequence};
+use hassenpflug::euler_angles::{Axis, Convention, EulerAngles, EulerAnglesError, Sequence};
 use hassenpflug::{EulerParameters, Transform};
 
 hassenpflug::frame! {
@@ -43,10 +43,10 @@ impl Rng {
     /// error, not the input's own distance from a rotation.
     fn transform(&mut self) -> Transform<S, R> {
         let q = [0; 4].map(|_| self.0.uniform(-1.0, 1.0));
-        let e = EulerParameters::<S, R>::normalize(q)
+        let e = EulerParameters::<S, R>::try_normalize(q)
             .unwrap()
             .to_transform();
-        Transform::orthonormalize(e.to_rows()).unwrap()
+        Transform::try_orthonormalize(e.to_rows()).unwrap()
     }
 }
 
@@ -103,7 +103,7 @@ fn twenty_four_sequences_rebuild_the_rotation() {
                 for _ in 0..500 {
                     let middle = lock + offset;
                     let given = [rng.0.uniform(-PI, PI), middle, rng.0.uniform(-PI, PI)];
-                    let e = EulerAngles::<S, R>::new(sequence, given)
+                    let e = EulerAngles::<S, R>::try_new(sequence, given)
                         .unwrap()
                         .to_transform();
                     let angles = EulerAngles::from_transform(e, sequence);
@@ -154,9 +154,9 @@ fn at_gimbal_lock_the_third_angle_is_zero() {
                 let (alpha, gamma) = (rng.0.uniform(-PI, PI), rng.0.uniform(-PI, PI));
                 let middle = exact_turn(axes[1], lock);
                 let (first, third) = (elementary(axes[0], alpha), elementary(axes[2], gamma));
-                let m = match sequence.order() {
-                    Order::Intrinsic => mul(mul(first, middle), third),
-                    Order::Extrinsic => mul(mul(third, middle), first),
+                let m = match sequence.convention() {
+                    Convention::Intrinsic => mul(mul(first, middle), third),
+                    Convention::Extrinsic => mul(mul(third, middle), first),
                 };
                 let e = Transform::<S, R>::from_rows_unchecked(m);
                 for angles in [
@@ -219,11 +219,11 @@ fn the_rotation_of_given_angles_is_the_product_of_the_turns() {
                 rng.0.uniform(-PI, PI),
             ];
             let [r1, r2, r3] = [0, 1, 2].map(|n| elementary(axes[n], a[n]));
-            let expected = match sequence.order() {
-                Order::Intrinsic => mul(mul(r1, r2), r3),
-                Order::Extrinsic => mul(mul(r3, r2), r1),
+            let expected = match sequence.convention() {
+                Convention::Intrinsic => mul(mul(r1, r2), r3),
+                Convention::Extrinsic => mul(mul(r3, r2), r1),
             };
-            let got = EulerAngles::<S, R>::new(sequence, a)
+            let got = EulerAngles::<S, R>::try_new(sequence, a)
                 .unwrap()
                 .to_transform();
             let d = max_diff(got, Transform::from_rows_unchecked(expected));
@@ -254,7 +254,7 @@ fn the_rotation_of_given_angles_is_the_product_of_the_turns() {
             ],
             [-sth, sph * cth, cph * cth],
         ];
-        let got = EulerAngles::<S, R>::yaw_pitch_roll(psi, theta, phi)
+        let got = EulerAngles::<S, R>::try_yaw_pitch_roll(psi, theta, phi)
             .unwrap()
             .to_transform();
         assert!(max_diff(got, Transform::from_rows_unchecked(dcm)) <= 4.0 * EPS);
@@ -267,9 +267,10 @@ fn the_rotation_of_given_angles_is_the_product_of_the_turns() {
 /// `[0.43045933 0.09229596 0.70105738 0.56098553]`, and to 17 digits below.
 #[test]
 fn scipy_from_euler_example() {
-    let sequence = Sequence::new([Axis::E3, Axis::E2, Axis::E1], Order::Extrinsic).unwrap();
+    let sequence =
+        Sequence::try_new([Axis::E3, Axis::E2, Axis::E1], Convention::Extrinsic).unwrap();
     let angles = [90f64, 45.0, 30.0].map(f64::to_radians);
-    let q = EulerAngles::<S, R>::new(sequence, angles)
+    let q = EulerAngles::<S, R>::try_new(sequence, angles)
         .unwrap()
         .to_euler_parameters()
         .to_array();
@@ -297,11 +298,11 @@ fn scipy_sequence(name: &str) -> Sequence {
     };
     let c: Vec<char> = name.chars().collect();
     let order = if c[0].is_ascii_uppercase() {
-        Order::Intrinsic
+        Convention::Intrinsic
     } else {
-        Order::Extrinsic
+        Convention::Extrinsic
     };
-    Sequence::new([axis(c[0]), axis(c[1]), axis(c[2])], order).unwrap()
+    Sequence::try_new([axis(c[0]), axis(c[1]), axis(c[2])], order).unwrap()
 }
 
 /// Beside SciPy 1.17.1's `as_euler` on the same Euler parameters
@@ -319,7 +320,7 @@ fn beside_scipy_as_euler_on_the_same_inputs() {
         let x: Vec<f64> = f[1..].iter().map(|v| v.parse().unwrap()).collect();
         let q = EulerParameters::<S, R>::try_from_array([x[0], x[1], x[2], x[3]]).unwrap();
         let e = q.to_transform();
-        let scipy = EulerAngles::<S, R>::new(sequence, [x[4], x[5], x[6]]).unwrap();
+        let scipy = EulerAngles::<S, R>::try_new(sequence, [x[4], x[5], x[6]]).unwrap();
         // The second 40 of each sequence's 80 are the near-lock ones.
         let k = usize::from(n % 80 >= 40);
         count[k] += 1;
@@ -349,19 +350,19 @@ fn beside_scipy_as_euler_on_the_same_inputs() {
 #[test]
 fn bad_input_is_refused() {
     assert_eq!(
-        Sequence::new([Axis::E1, Axis::E1, Axis::E2], Order::Intrinsic),
+        Sequence::try_new([Axis::E1, Axis::E1, Axis::E2], Convention::Intrinsic),
         Err(EulerAnglesError::RepeatedAxis { position: 0 })
     );
     assert_eq!(
-        Sequence::new([Axis::E1, Axis::E2, Axis::E2], Order::Extrinsic),
+        Sequence::try_new([Axis::E1, Axis::E2, Axis::E2], Convention::Extrinsic),
         Err(EulerAnglesError::RepeatedAxis { position: 1 })
     );
     assert_eq!(
-        EulerAngles::<S, R>::new(Sequence::YAW_PITCH_ROLL, [0.0, f64::NAN, 0.0]),
+        EulerAngles::<S, R>::try_new(Sequence::YAW_PITCH_ROLL, [0.0, f64::NAN, 0.0]),
         Err(EulerAnglesError::NotFinite { index: 1 })
     );
     assert_eq!(
-        EulerAngles::<S, R>::yaw_pitch_roll(f64::INFINITY, 0.0, 0.0),
+        EulerAngles::<S, R>::try_yaw_pitch_roll(f64::INFINITY, 0.0, 0.0),
         Err(EulerAnglesError::NotFinite { index: 0 })
     );
     assert!(EulerAnglesError::NotFinite { index: 2 }
@@ -369,7 +370,7 @@ fn bad_input_is_refused() {
         .contains("angle 2"));
     let text = format!(
         "{:?}",
-        EulerAngles::<S, R>::yaw_pitch_roll(0.1, 0.2, 0.3).unwrap()
+        EulerAngles::<S, R>::try_yaw_pitch_roll(0.1, 0.2, 0.3).unwrap()
     );
     assert!(
         // The bases by their symbols, `frame! { S = "s"; R = "r"; }`.
@@ -399,7 +400,7 @@ fn matrices_a_few_eps_from_orthonormal() {
         for n in 0..20_000 {
             let q = [0; 4].map(|_| rng.0.uniform(-1.0, 1.0));
             let e = if n % 2 == 0 {
-                EulerParameters::<S, R>::normalize(q)
+                EulerParameters::<S, R>::try_normalize(q)
                     .unwrap()
                     .to_transform()
             } else {
@@ -412,10 +413,10 @@ fn matrices_a_few_eps_from_orthonormal() {
                     lock + offset,
                     rng.0.uniform(-PI, PI),
                 ];
-                let exact = EulerAngles::<S, R>::new(sequence, given)
+                let exact = EulerAngles::<S, R>::try_new(sequence, given)
                     .unwrap()
                     .to_euler_parameters();
-                EulerParameters::<S, R>::normalize(exact.to_array())
+                EulerParameters::<S, R>::try_normalize(exact.to_array())
                     .unwrap()
                     .to_transform()
             };

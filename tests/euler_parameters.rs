@@ -142,7 +142,7 @@ common::for_f32_and_f64! {
     /// there.
     fn params_t<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = EulerParameters<A, B, T>> {
         euler_parameters::<A, B>()
-            .prop_map(|q| EulerParameters::normalize(q.to_array().map(T::of)).expect("unit parameters"))
+            .prop_map(|q| EulerParameters::try_normalize(q.to_array().map(T::of)).expect("unit parameters"))
     }
 
     fn omega_t() -> impl Strategy<Value = AngularVelocity<R, R, S, T>> {
@@ -172,7 +172,7 @@ common::for_f32_and_f64! {
         /// (measured: 6 ε).
         #[test]
         fn from_axis_angle_is_4_2(a in axis_t(), t in angle_t()) {
-            let q = Params::from_axis_angle(a, t).unwrap();
+            let q = Params::try_from_axis_angle(a, t).unwrap();
             let unit = a64(a.to_array());
             let n = norm3(unit);
             let unit = unit.map(|x| x / n);
@@ -180,7 +180,7 @@ common::for_f32_and_f64! {
             let expected = [c, s * unit[0], s * unit[1], s * unit[2]];
             let sign = if c < 0.0 { -1.0 } else { 1.0 };
             prop_assert!(max_diff4(a64(q.to_array()), expected.map(|x| sign * x)) <= 2.0 * EPS);
-            let rodrigues = Transform::<S, R, T>::from_rotation(Rotation::from_axis_angle(a, t).unwrap());
+            let rodrigues = Transform::<S, R, T>::from_rotation(Rotation::try_from_axis_angle(a, t).unwrap());
             let d = max_diff_rows(r64(q.to_transform().to_rows()), r64(rodrigues.to_rows()));
             prop_assert!(d <= 12.0 * EPS, "{} ε", d / EPS);
             let r = max_diff_rows(r64(q.to_rotation().to_rows()), r64(rodrigues.to_rows()));
@@ -195,8 +195,8 @@ common::for_f32_and_f64! {
         #[test]
         fn from_rotation_vector_is_4_2_of_the_norm(a in axis_t(), t in -15.0..15.0_f64) {
             let u = a * T::of(t);
-            let q = Params::from_rotation_vector(u).unwrap();
-            let via_axis = Params::from_axis_angle(u, u.norm()).unwrap();
+            let q = Params::try_exp(u).unwrap();
+            let via_axis = Params::try_from_axis_angle(u, u.norm()).unwrap();
             let d = max_diff4(a64(q.to_array()), a64(via_axis.to_array()));
             prop_assert!(d <= 2.0 * EPS, "{} ε", d / EPS);
             prop_assert!(is_canonical(a64(q.to_array())));
@@ -242,9 +242,9 @@ common::for_f32_and_f64! {
             scale in -T::MAX_DECADE..T::MAX_DECADE,
             f in 0.0..1.0_f64,
         ) {
-            let q = Params::from_axis_angle(a, t).unwrap();
+            let q = Params::try_from_axis_angle(a, t).unwrap();
             let from_rotation = Params::from_transform(Transform::from_rotation(
-                Rotation::from_axis_angle(a, t).unwrap(),
+                Rotation::try_from_axis_angle(a, t).unwrap(),
             ));
             let scaled = raw.map(|x| T::of(x * 10f64.powi(scale)));
             let mut all = vec![
@@ -260,7 +260,7 @@ common::for_f32_and_f64! {
                 ("conjugate", q.conjugate().conjugate()),
             ];
             if scaled.iter().any(|x| *x != T::of(0.0)) {
-                all.push(("normalize", Params::normalize(scaled).unwrap()));
+                all.push(("try_normalize", Params::try_normalize(scaled).unwrap()));
             }
             for (name, x) in all {
                 prop_assert!(x.norm_error().f64().abs() <= 6.0 * EPS, "{}: {} ε", name, x.norm_error().f64() / EPS);
@@ -333,7 +333,7 @@ common::for_f32_and_f64! {
         /// 8 ε of the half turn (measured: 4.5 ε).
         #[test]
         fn constructors_return_the_canonical_form(a in axis_t(), t in -20.0..20.0_f64) {
-            let q = Params::from_axis_angle(a, T::of(t)).unwrap();
+            let q = Params::try_from_axis_angle(a, T::of(t)).unwrap();
             prop_assert!(q.to_array()[0] > T::of(0.0), "{:?}", q);
             let m = exact_half_turn(a64(a.to_array())).map(|r| r.map(T::of));
             let half = Params::from_transform(Transform::from_rows_unchecked(m));
@@ -504,8 +504,8 @@ proptest! {
         let theta_rate = |t: f64| (c[0] + c[1] * t, c[2] + c[3] * (c[3] * t).cos());
         let motion = |t: f64| {
             let (t1, t2) = theta(t);
-            let q_sq = EulerParameters::<S, Q>::from_axis_angle(a, t1).unwrap();
-            let q_qr = EulerParameters::<Q, R>::from_axis_angle(b, t2).unwrap();
+            let q_sq = EulerParameters::<S, Q>::try_from_axis_angle(a, t1).unwrap();
+            let q_qr = EulerParameters::<Q, R>::try_from_axis_angle(b, t2).unwrap();
             (q_sq, q_qr, q_sq * q_qr)
         };
         let (q_sq, q_qr, q) = motion(t);
@@ -548,7 +548,7 @@ fn slerp_has_a_constant_rate_on_short_arcs() {
         .map(|k| 1e-3 * 1.005f64.powi(k))
         .chain((1..=300).map(|k| 10f64.powi(-k)));
     for arc in arcs {
-        let q = Params::from_axis_angle(Column::new(1.0, -2.0, 0.5), arc).unwrap();
+        let q = Params::try_from_axis_angle(Column::new(1.0, -2.0, 0.5), arc).unwrap();
         let whole = p.angle_to(q);
         for i in 1..10 {
             let t = f64::from(i) / 10.0;
@@ -564,7 +564,7 @@ fn slerp_has_a_constant_rate_on_short_arcs() {
 fn exact_cases_at_0_half_pi_and_pi() {
     let e3 = Column::<S>::e3();
     // ϑ = 0: exactly the identity.
-    let zero = Params::from_axis_angle(e3, 0.0).unwrap();
+    let zero = Params::try_from_axis_angle(e3, 0.0).unwrap();
     assert_eq!(zero, Params::identity());
     assert_eq!(zero.to_array(), [1.0, 0.0, 0.0, 0.0]);
     assert_eq!(
@@ -578,7 +578,7 @@ fn exact_cases_at_0_half_pi_and_pi() {
     assert_eq!(zero.angle(), 0.0);
 
     // ϑ = π/2 about ē_3: q = (√½, 0, 0, √½), E = [[0, −1, 0], [1, 0, 0], [0, 0, 1]].
-    let quarter = Params::from_axis_angle(e3, FRAC_PI_2).unwrap();
+    let quarter = Params::try_from_axis_angle(e3, FRAC_PI_2).unwrap();
     assert!(max_diff4(quarter.to_array(), [FRAC_1_SQRT_2, 0.0, 0.0, FRAC_1_SQRT_2]) <= EPS);
     let e = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
     assert!(max_diff_rows(quarter.to_transform().to_rows(), e) <= 2.0 * EPS);
@@ -593,7 +593,7 @@ fn exact_cases_at_0_half_pi_and_pi() {
     assert!((Params::identity().angle_to(quarter) - FRAC_PI_2).abs() <= 2.0 * EPS);
 
     // ϑ = π about ē_3: E = diag(−1, −1, 1); the matrix gives q = (0, 0, 0, 1).
-    let half = Params::from_axis_angle(e3, PI).unwrap();
+    let half = Params::try_from_axis_angle(e3, PI).unwrap();
     assert!(max_diff4(half.to_array(), [0.0, 0.0, 0.0, 1.0]) <= EPS);
     let e = [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]];
     assert!(max_diff_rows(half.to_transform().to_rows(), e) <= 2.0 * EPS);
@@ -731,7 +731,7 @@ fn try_from_array_checks_finite_and_unit() {
                 "xyzw"
             );
             assert_eq!(
-                Params::normalize(q),
+                Params::try_normalize(q),
                 Err(EulerParametersError::NotFinite { index })
             );
         }
@@ -817,29 +817,36 @@ fn try_from_array_checks_finite_and_unit() {
 
 #[test]
 fn normalize_repairs_any_non_zero_length() {
-    assert_eq!(Params::normalize([0.0; 4]), Err(EulerParametersError::Zero));
     assert_eq!(
-        Params::normalize([0.0, -0.0, 0.0, -0.0]),
+        Params::try_normalize([0.0; 4]),
         Err(EulerParametersError::Zero)
     );
     assert_eq!(
-        Params::normalize([2.0, 0.0, 0.0, 0.0]).unwrap().to_array(),
+        Params::try_normalize([0.0, -0.0, 0.0, -0.0]),
+        Err(EulerParametersError::Zero)
+    );
+    assert_eq!(
+        Params::try_normalize([2.0, 0.0, 0.0, 0.0])
+            .unwrap()
+            .to_array(),
         [1.0, 0.0, 0.0, 0.0]
     );
     assert_eq!(
-        Params::normalize([-2.0, 0.0, 0.0, 0.0]).unwrap().to_array(),
+        Params::try_normalize([-2.0, 0.0, 0.0, 0.0])
+            .unwrap()
+            .to_array(),
         [-1.0, 0.0, 0.0, 0.0]
     );
     for scale in [1e-310, 1e-300, 1.0, 1e300, 1e307] {
-        let q = Params::normalize([3.0, 0.0, -4.0, 0.0].map(|x| x * scale)).unwrap();
+        let q = Params::try_normalize([3.0, 0.0, -4.0, 0.0].map(|x| x * scale)).unwrap();
         assert!(
             max_diff4(q.to_array(), [0.6, 0.0, -0.8, 0.0]) <= EPS,
             "{scale:e}: {q:?}"
         );
-        let q = Params::normalize([scale; 4]).unwrap();
+        let q = Params::try_normalize([scale; 4]).unwrap();
         assert_eq!(q.to_array(), [0.5; 4], "{scale:e}");
     }
-    let e = Params::normalize([0.0; 4]).unwrap_err();
+    let e = Params::try_normalize([0.0; 4]).unwrap_err();
     assert!(!e.to_string().is_empty());
 }
 
@@ -847,7 +854,7 @@ fn normalize_repairs_any_non_zero_length() {
 /// correctly rounded), exactly π, beyond π, huge and non-finite vectors.
 #[test]
 fn from_rotation_vector_exact_cases() {
-    let q = |u: [f64; 3]| Params::from_rotation_vector(Column::from_array(u)).map(|q| q.to_array());
+    let q = |u: [f64; 3]| Params::try_exp(Column::from_array(u)).map(|q| q.to_array());
     assert_eq!(q([0.0; 3]), Ok([1.0, 0.0, 0.0, 0.0]));
     assert_eq!(q([0.0, 0.0, 1e-300]), Ok([1.0, 0.0, 0.0, 5e-301]));
     assert_eq!(q([3e-320, -4e-320, 0.0]), Ok([1.0, 1.5e-320, -2e-320, 0.0]));
@@ -964,7 +971,7 @@ mod accuracy {
                 case,
             );
 
-            let q = Params::from_axis_angle(Column::from_array(case.axis), case.angle)
+            let q = Params::try_from_axis_angle(Column::from_array(case.axis), case.angle)
                 .unwrap()
                 .to_array();
             let error = reference::max_abs_diff_vec(&q, &exact)
@@ -974,7 +981,7 @@ mod accuracy {
             // The rotation vector rounded to f64 moves the exact parameters
             // by at most ½ε ϑ/2 in each component; the bound allows for it.
             let u = Column::<S>::from_array(case.axis) * case.angle;
-            let q = Params::from_rotation_vector(u).unwrap().to_array();
+            let q = Params::try_exp(u).unwrap().to_array();
             let error = reference::max_abs_diff_vec(&q, &exact)
                 .min(reference::max_abs_diff_vec(&q, &minus));
             rotation_vector.record(error / EPS, case);
@@ -1000,7 +1007,7 @@ mod accuracy {
 #[test]
 fn slerp_with_a_nan_or_infinite_t_is_nan() {
     let a = Params::identity();
-    let b = Params::from_axis_angle(Column::e3(), 1.0).unwrap();
+    let b = Params::try_from_axis_angle(Column::e3(), 1.0).unwrap();
     for t in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         for (p, q) in [(a, b), (a, a), (b, a)] {
             let m = p.slerp(q, t);

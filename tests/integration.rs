@@ -1,5 +1,5 @@
 //! Section 4: attitude propagation by the four integrators of
-//! `hassenpflug::attitude`, against two motions whose attitude is known in
+//! `hassenpflug::propagation`, against two motions whose attitude is known in
 //! closed form.
 //!
 //! - A constant body angular velocity ω̄^r: E^s_r(t) = E0 · e^{t ω̃^r}.
@@ -22,8 +22,10 @@
 
 use hassenpflug_test_support as common;
 
-use hassenpflug::attitude::{direct_step, euler_parameters_rk4_step, exponential_step, rkmk4_step};
 use hassenpflug::kinematics::{AngularVelocity, TensorRate, TimeStep};
+use hassenpflug::propagation::{
+    direct_step, euler_parameters_rk4_step, exponential_step, rkmk4_step,
+};
 use hassenpflug::{Column, EulerParameters, Rotation, Transform};
 
 hassenpflug::frame! {
@@ -53,7 +55,7 @@ struct Constant {
 
 impl Constant {
     fn new(omega: [f64; 3]) -> Self {
-        let start = Rotation::<S>::from_axis_angle(Column::new(1.0, 2.0, -2.0), 0.7).unwrap();
+        let start = Rotation::<S>::try_from_axis_angle(Column::new(1.0, 2.0, -2.0), 0.7).unwrap();
         Self {
             start: Transform::from_rotation(start),
             omega: Column::from_array(omega),
@@ -544,7 +546,7 @@ common::for_f32_and_f64! {
             AngularVelocity::<R, R, S, T>::from_array(motion.omega(t.f64()).to_array().map(T::of))
         };
         let start = motion.attitude(0.0).to_rows().map(|r| r.map(T::of));
-        let mut e = Transform::<S, R, T>::orthonormalize(start).expect("a rotation");
+        let mut e = Transform::<S, R, T>::try_orthonormalize(start).expect("a rotation");
         let mut q = EulerParameters::from_transform(e);
         let (mut orthonormality, mut norm) = (0.0f64, 0.0f64);
         for n in 0..steps {

@@ -32,9 +32,9 @@ use std::cell::Cell;
 use std::fmt::Debug;
 
 use hassenpflug::kinematics::{
-    axis_rate_tensor_reference, axis_rate_tensor_turning, axis_rate_threshold, Acceleration,
-    AngularAcceleration, AngularVelocity, AxisAngleMotion, AxisRateError, Derivative, Order0,
-    Order1, TensorRate, TimeStep, Velocity,
+    axis_rate_threshold, try_axis_rate_tensor_reference, try_axis_rate_tensor_turning,
+    Acceleration, AngularAcceleration, AngularVelocity, AxisAngleMotion, AxisRateError, Derivative,
+    Order0, Order1, TensorRate, TimeStep, Velocity,
 };
 use hassenpflug::{AxisAngleError, Column, Notation, Rotation, Tensor, Transform};
 use proptest::prelude::*;
@@ -109,9 +109,9 @@ fn axis_ddot(t: f64) -> Column<S> {
     (bdd - ad * (2.0 * a.dot(bd)) - a * (ad.dot(bd) + a.dot(bdd))) / n
 }
 
-/// E^s_r(t) = R(ā(t), ϑ(t)) by `Rotation::from_axis_angle`.
+/// E^s_r(t) = R(ā(t), ϑ(t)) by `Rotation::try_from_axis_angle`.
 fn e_sr(t: f64) -> Transform<S, R> {
-    Transform::from_rotation(Rotation::from_axis_angle(b(t), theta(t)).unwrap())
+    Transform::from_rotation(Rotation::try_from_axis_angle(b(t), theta(t)).unwrap())
 }
 
 fn e_flat(t: f64) -> [f64; 9] {
@@ -120,7 +120,7 @@ fn e_flat(t: f64) -> [f64; 9] {
 
 /// (ā, ϑ, ȧ, ϑ̇) at t, from the analytic derivatives.
 fn motion(t: f64) -> AxisAngleMotion<S, R> {
-    AxisAngleMotion::new(
+    AxisAngleMotion::try_new(
         axis(t),
         theta(t),
         Velocity::of_components(axis_dot(t)),
@@ -350,7 +350,7 @@ fn transformation_rate_matches_finite_differences() {
 /// tensor of (Δϑ_1, Δϑ_2, Δϑ_3) (3.2), up to second order; so a vector
 /// turned by them is x̄_Δ = x̄ + Δϑ̃·x̄ (3.3) and the change is
 /// Δx̄ = Δϑ̃·x̄ (3.4). The turns are exact rotations
-/// (`Rotation::from_axis_angle`), so the neglected part is the second-order
+/// (`Rotation::try_from_axis_angle`), so the neglected part is the second-order
 /// term ½ΣΔϑ̃_i² + Σ_{i<j} Δϑ̃_i·Δϑ̃_j, each element at most
 /// ½ΣΔϑ_i² + Σ_{i<j}|Δϑ_i Δϑ_j|; and it falls as the square of the turn.
 #[test]
@@ -363,7 +363,7 @@ fn three_small_turns_about_the_axes_are_one_cross_tensor_3_1_to_3_4() {
         let h = 10f64.powi(-k);
         let d = direction.map(|c| c * h);
         let turn = |i: usize| {
-            Rotation::from_axis_angle(axes[i], d[i])
+            Rotation::try_from_axis_angle(axes[i], d[i])
                 .unwrap()
                 .to_tensor()
         };
@@ -540,22 +540,22 @@ fn axis_angle_rates_along_the_motion() {
         for (what, recovered, delta_w) in [
             (
                 "from_turning",
-                AxisAngleMotion::from_turning(a, th, w_r),
+                AxisAngleMotion::try_from_turning(a, th, w_r),
                 16.0 * EPS * w,
             ),
             (
                 "from_reference",
-                AxisAngleMotion::from_reference(a, th, w_s),
+                AxisAngleMotion::try_from_reference(a, th, w_s),
                 16.0 * EPS * w,
             ),
             (
                 "from_turning (fd)",
-                AxisAngleMotion::from_turning(a, th, w_r_fd),
+                AxisAngleMotion::try_from_turning(a, th, w_r_fd),
                 3.0 * bound_e,
             ),
             (
                 "from_reference (fd)",
-                AxisAngleMotion::from_reference(a, th, w_s_fd),
+                AxisAngleMotion::try_from_reference(a, th, w_s_fd),
                 3.0 * bound_e,
             ),
         ] {
@@ -572,8 +572,8 @@ fn axis_angle_rates_along_the_motion() {
             );
         }
         // ȧ = K_r·ω̄^r = K_s·ω̄^s with the tensors themselves.
-        let k_r: Tensor<S, R> = axis_rate_tensor_turning(a, th).unwrap();
-        let k_s: Tensor<S, S> = axis_rate_tensor_reference(a, th).unwrap();
+        let k_r: Tensor<S, R> = try_axis_rate_tensor_turning(a, th).unwrap();
+        let k_s: Tensor<S, S> = try_axis_rate_tensor_reference(a, th).unwrap();
         worst.check(
             "(3.20) K_r·ω^r",
             max_abs((k_r * w_r.to_column()).to_array(), ad.to_array()),
@@ -850,7 +850,7 @@ common::for_f32_and_f64! {
         ]
     }
 
-    /// The raw axis rate (before `AxisAngleMotion::new` removes its component
+    /// The raw axis rate (before `AxisAngleMotion::try_new` removes its component
     /// along ā) and the motion.
     fn motion_strategy(
         angle: impl Strategy<Value = T>,
@@ -863,14 +863,14 @@ common::for_f32_and_f64! {
         )
             .prop_map(|(a, angle, rate, angle_rate)| {
                 let rate = Column::from_array(rate.map(T::of));
-                let m = AxisAngleMotion::new(a, angle, Velocity::of_components(rate), T::of(angle_rate))
+                let m = AxisAngleMotion::try_new(a, angle, Velocity::of_components(rate), T::of(angle_rate))
                     .unwrap();
                 (m, rate)
             })
     }
 
     /// |ϑ̇| + 2‖ȧ‖ + ‖ȧ₀‖: a bound on ‖ω̄‖ from (3.16), plus the raw axis rate
-    /// ȧ₀ given to `AxisAngleMotion::new`. The projection there leaves
+    /// ȧ₀ given to `AxisAngleMotion::try_new`. The projection there leaves
     /// a̲·ȧ ≈ ε‖ȧ₀‖, not ε‖ȧ‖, and that residual reaches a̲·ω̄ (3.18) through
     /// sin ϑ a̲·ȧ: with ‖ȧ₀‖ = 3.4, ‖ȧ‖ = 0.15 and ϑ̇ = 0 it was 5.5 ε against a
     /// scale of 0.29 without the ȧ₀ term.
@@ -970,9 +970,9 @@ common::for_f32_and_f64! {
             (axis_strategy(), regular_angle()),
             |(a, angle)| {
                 let e: Transform<S, R, T> =
-                    Transform::from_rotation(Rotation::from_axis_angle(a, angle).unwrap());
-                let k_r: Tensor<S, R, T> = axis_rate_tensor_turning(a, angle).unwrap();
-                let k_s: Tensor<S, S, T> = axis_rate_tensor_reference(a, angle).unwrap();
+                    Transform::from_rotation(Rotation::try_from_axis_angle(a, angle).unwrap());
+                let k_r: Tensor<S, R, T> = try_axis_rate_tensor_turning(a, angle).unwrap();
+                let k_s: Tensor<S, S, T> = try_axis_rate_tensor_reference(a, angle).unwrap();
                 let product: Tensor<S, R, T> = k_s * e;
                 let scale = 1.0 + (1.0 / (0.5 * angle.f64()).tan()).abs();
                 within(
@@ -1027,9 +1027,9 @@ common::for_f32_and_f64! {
                 let cot = 1.0 / (0.5 * m.angle().f64()).tan();
                 let scale = (1.0 + cot.abs()) * omega_scale(m, raw);
                 let body =
-                    AxisAngleMotion::from_turning(m.axis(), m.angle(), m.angular_velocity_in_turning())
+                    AxisAngleMotion::try_from_turning(m.axis(), m.angle(), m.angular_velocity_in_turning())
                         .unwrap();
-                let spatial = AxisAngleMotion::from_reference(
+                let spatial = AxisAngleMotion::try_from_reference(
                     m.axis(),
                     m.angle(),
                     m.angular_velocity_in_reference(),
@@ -1298,26 +1298,26 @@ fn singular_angles_are_refused() {
         assert!((0.5 * angle).sin().abs() < threshold);
         assert_singular(
             "from_turning",
-            AxisAngleMotion::<S, R>::from_turning(axis, angle, w_r),
+            AxisAngleMotion::<S, R>::try_from_turning(axis, angle, w_r),
             angle,
         );
         assert_singular(
             "from_reference",
-            AxisAngleMotion::<S, R>::from_reference(axis, angle, w_s),
+            AxisAngleMotion::<S, R>::try_from_reference(axis, angle, w_s),
             angle,
         );
         assert_singular(
             "K_r",
-            axis_rate_tensor_turning::<S, R, f64>(axis, angle),
+            try_axis_rate_tensor_turning::<S, R, f64>(axis, angle),
             angle,
         );
         assert_singular(
             "K_s",
-            axis_rate_tensor_reference::<S, f64>(axis, angle),
+            try_axis_rate_tensor_reference::<S, f64>(axis, angle),
             angle,
         );
     }
-    let message = axis_rate_tensor_reference::<S, f64>(axis, 0.0)
+    let message = try_axis_rate_tensor_reference::<S, f64>(axis, 0.0)
         .unwrap_err()
         .to_string();
     assert!(message.contains("(3.20) is singular"), "{message}");
@@ -1351,14 +1351,14 @@ fn just_above_the_threshold_is_finite() {
             if factor == 2.0 {
                 assert!((half_sin / (2.0 * threshold) - 1.0).abs() < 1e-7);
             }
-            let body = AxisAngleMotion::<S, R>::from_turning(axis, angle, w_r).unwrap();
-            let spatial = AxisAngleMotion::<S, R>::from_reference(axis, angle, w_s).unwrap();
+            let body = AxisAngleMotion::<S, R>::try_from_turning(axis, angle, w_r).unwrap();
+            let spatial = AxisAngleMotion::<S, R>::try_from_reference(axis, angle, w_s).unwrap();
             for m in [body, spatial] {
                 assert!(finite(&m.axis_rate().to_array()) && m.angle_rate().is_finite());
                 assert!(finite(&m.angular_velocity_in_turning().to_array()));
             }
-            let k_r = axis_rate_tensor_turning::<S, R, f64>(axis, angle).unwrap();
-            let k_s = axis_rate_tensor_reference::<S, f64>(axis, angle).unwrap();
+            let k_r = try_axis_rate_tensor_turning::<S, R, f64>(axis, angle).unwrap();
+            let k_s = try_axis_rate_tensor_reference::<S, f64>(axis, angle).unwrap();
             assert!(finite(&flat(k_r.to_rows())) && finite(&flat(k_s.to_rows())));
             let largest = max_norm(flat(k_r.to_rows()));
             let cot = 1.0 / (0.5 * angle).tan();
@@ -1390,23 +1390,23 @@ fn bad_axis_or_angle_is_an_axis_angle_error() {
     for (a, angle, expected) in cases {
         let want = Err(AxisRateError::AxisAngle(expected));
         assert_eq!(
-            AxisAngleMotion::<S, R>::from_turning(a, angle, w_r).map(|_| ()),
+            AxisAngleMotion::<S, R>::try_from_turning(a, angle, w_r).map(|_| ()),
             want
         );
         assert_eq!(
-            AxisAngleMotion::<S, R>::from_reference(a, angle, w_s).map(|_| ()),
+            AxisAngleMotion::<S, R>::try_from_reference(a, angle, w_s).map(|_| ()),
             want
         );
         assert_eq!(
-            axis_rate_tensor_turning::<S, R, f64>(a, angle).map(|_| ()),
+            try_axis_rate_tensor_turning::<S, R, f64>(a, angle).map(|_| ()),
             want
         );
         assert_eq!(
-            axis_rate_tensor_reference::<S, f64>(a, angle).map(|_| ()),
+            try_axis_rate_tensor_reference::<S, f64>(a, angle).map(|_| ()),
             want
         );
         assert_eq!(
-            AxisAngleMotion::<S, R>::new(a, angle, Velocity::zero(), 0.0).map(|_| ()),
+            AxisAngleMotion::<S, R>::try_new(a, angle, Velocity::zero(), 0.0).map(|_| ()),
             Err(expected)
         );
     }
@@ -1414,20 +1414,21 @@ fn bad_axis_or_angle_is_an_axis_angle_error() {
     // with NaN in it; so does a NaN rate given to `new`.
     let nan_w = AngularVelocity::<R, R, S>::new(f64::NAN, 0.0, 0.0);
     assert_eq!(
-        AxisAngleMotion::<S, R>::from_turning(axis, 1.0, nan_w).map(|_| ()),
+        AxisAngleMotion::<S, R>::try_from_turning(axis, 1.0, nan_w).map(|_| ()),
         Err(AxisRateError::NonFiniteAngularVelocity)
     );
     let nan_w = AngularVelocity::<S, R, S>::new(0.0, f64::INFINITY, 0.0);
     assert_eq!(
-        AxisAngleMotion::<S, R>::from_reference(axis, 1.0, nan_w).map(|_| ()),
+        AxisAngleMotion::<S, R>::try_from_reference(axis, 1.0, nan_w).map(|_| ()),
         Err(AxisRateError::NonFiniteAngularVelocity)
     );
     assert_eq!(
-        AxisAngleMotion::<S, R>::new(axis, 1.0, Velocity::new(f64::NAN, 0.0, 0.0), 0.0).map(|_| ()),
+        AxisAngleMotion::<S, R>::try_new(axis, 1.0, Velocity::new(f64::NAN, 0.0, 0.0), 0.0)
+            .map(|_| ()),
         Err(AxisAngleError::NonFiniteRate)
     );
     assert_eq!(
-        AxisAngleMotion::<S, R>::new(axis, 1.0, Velocity::zero(), f64::NAN).map(|_| ()),
+        AxisAngleMotion::<S, R>::try_new(axis, 1.0, Velocity::zero(), f64::NAN).map(|_| ()),
         Err(AxisAngleError::NonFiniteRate)
     );
 }
@@ -1497,7 +1498,7 @@ fn display_names_the_bases() {
 #[test]
 fn huge_axis_rates_stay_finite_or_are_refused() {
     let big = 1.5e308;
-    let along = AxisAngleMotion::<S, R>::new(
+    let along = AxisAngleMotion::<S, R>::try_new(
         Column::new(1.0, 1.0, 1.0),
         1.0,
         Velocity::of_components(Column::new(big, big, big)),
@@ -1509,7 +1510,7 @@ fn huge_axis_rates_stay_finite_or_are_refused() {
     assert!(rate.norm() <= 8.0 * f64::EPSILON * big, "{rate:?}");
     assert!(along.angular_velocity_in_turning().to_column().is_finite());
 
-    let across = AxisAngleMotion::<S, R>::new(
+    let across = AxisAngleMotion::<S, R>::try_new(
         Column::e3(),
         1.0,
         Velocity::of_components(Column::new(big, -big, 0.0)),
@@ -1522,7 +1523,7 @@ fn huge_axis_rates_stay_finite_or_are_refused() {
     // MAX·(2/3, 2/3, −4/3), beyond the range.
     let m = f64::MAX;
     assert_eq!(
-        AxisAngleMotion::<S, R>::new(
+        AxisAngleMotion::<S, R>::try_new(
             Column::new(1.0, 1.0, 1.0),
             1.0,
             Velocity::of_components(Column::new(m, m, -m)),

@@ -42,12 +42,6 @@ const EXCEPTIONS: &[(&str, &str)] = &[
         "hassenpflug::wahba::register",
         "point-set registration (Horn/Kabsch), a solver; fails on degenerate point sets",
     ),
-    // A query of the site, not a conversion: a point at the site has no
-    // direction, and the error says so.
-    (
-        "hassenpflug_frames::LocalLevel::look_at",
-        "the look angles of a point, a query whose failure (the point at the site) is an answer",
-    ),
 ];
 
 /// What a function must be named by the rule, from its return type.
@@ -181,8 +175,8 @@ fn public_functions_returning_result_or_option_are_named_try_or_checked() {
 #[test]
 fn the_parser_reads_the_snapshot_lines() {
     assert_eq!(
-        parse("fn hassenpflug::Rotation::from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError>"),
-        Some(("hassenpflug::Rotation::from_axis_angle".into(), Returns::Result))
+        parse("fn hassenpflug::Rotation::try_from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError>"),
+        Some(("hassenpflug::Rotation::try_from_axis_angle".into(), Returns::Result))
     );
     assert_eq!(
         parse("const fn hassenpflug::Tensor::try_inverse<U>(self, f: impl Fn(T) -> (T, T)) -> Option<Tensor<B, A, T>> where U: Copy"),

@@ -152,9 +152,15 @@ fn debug_names_the_bases() {
     );
     let velocity = hassenpflug::kinematics::Velocity::<S, S>::of_components(Column::zero());
     assert_eq!(
-        format!("{:?}", velocity.retag::<S, R, hassenpflug::kinematics::Order2>()),
+        format!(
+            "{:?}",
+            velocity.retag::<S, R, hassenpflug::kinematics::Order2>()
+        ),
         "Derivative<s, r, Order2>([0.0, 0.0, 0.0])"
     );
     let batch = hassenpflug::batch::Columns::<Ned, 2>::from_columns(&[Column::e1(); 2]);
-    assert!(format!("{batch:?}").starts_with("Columns<ned, 2>("), "{batch:?}");
+    assert!(
+        format!("{batch:?}").starts_with("Columns<ned, 2>("),
+        "{batch:?}"
+    );
 }

@@ -151,7 +151,7 @@ fn interpolation_is_exact_at_its_ends_and_right_at_its_middle() {
     assert!(middle.transform().to_rotation().angle_to(quarter) <= 2.0 * EPS);
     assert_eq!(middle.origin(), Point::new(1.0, 0.0, 0.0));
     assert!((a.angle_to(b) - FRAC_PI_2).abs() <= 2.0 * EPS);
-    assert_eq!(a.distance_to(b), 2.0);
+    assert_eq!(a.distance(b), 2.0);
 }
 
 #[test]

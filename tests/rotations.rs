@@ -52,7 +52,7 @@ common::for_f32_and_f64! {
 
     /// A rotation from [`axis_t`] and [`angle_t`].
     fn rotation_t() -> impl Strategy<Value = Rotation<S, T>> {
-        (axis_t(), angle_t()).prop_map(|(a, t)| Rotation::from_axis_angle(a, t).expect("valid input"))
+        (axis_t(), angle_t()).prop_map(|(a, t)| Rotation::try_from_axis_angle(a, t).expect("valid input"))
     }
 
     /// The same numbers in f64 (exact).
@@ -84,15 +84,15 @@ common::for_f32_and_f64! {
             let (x64, t64) = (in_f64(x), t.f64());
             let unit = in_f64(a).try_normalize().unwrap();
             let expected = x64 + unit.cross(x64) * t64.sin() + unit.cross(unit.cross(x64)) * (1.0 - t64.cos());
-            let got = in_f64(Rotation::from_axis_angle(a, t).unwrap() * x);
+            let got = in_f64(Rotation::try_from_axis_angle(a, t).unwrap() * x);
             prop_assert!((got - expected).norm() <= 8.0 * EPS, "{}", (got - expected).norm() / EPS);
         }
 
         /// (2.4): the transpose is the rotation through −ϑ, and the inverse.
         #[test]
         fn transpose_is_the_opposite_angle(a in axis_t(), t in angle_t()) {
-            let r = Rotation::from_axis_angle(a, t).unwrap();
-            let back = Rotation::from_axis_angle(a, -t).unwrap();
+            let r = Rotation::try_from_axis_angle(a, t).unwrap();
+            let back = Rotation::try_from_axis_angle(a, -t).unwrap();
             prop_assert!(max_diff(r.transpose(), back) <= 2.0 * EPS);
             prop_assert!(max_diff(r.transpose() * r, Rotation::identity()) <= 16.0 * EPS);
         }
@@ -127,7 +127,7 @@ common::for_f32_and_f64! {
             let t = T::of(t);
             prop_assume!(t > T::of(0.0));
             let unit = a.try_normalize().unwrap();
-            let (b, u) = Rotation::from_axis_angle(unit, t).unwrap().axis_angle();
+            let (b, u) = Rotation::try_from_axis_angle(unit, t).unwrap().axis_angle();
             let (u, t) = (u.f64(), t.f64());
             prop_assert!((u - t).abs() <= 8.0 * EPS * t, "angle {t}: {}", (u - t).abs() / (EPS * t));
             // Near π the axis is defined by the matrix to within ε / (π − ϑ)
@@ -317,13 +317,13 @@ fn exp_series_converges_to_the_closed_form() {
 
 #[test]
 fn exact_cases_at_zero_quarter_and_half_turns() {
-    let identity = Rotation::<S>::from_axis_angle(Column::new(0.0, 0.0, 5.0), 0.0).unwrap();
+    let identity = Rotation::<S>::try_from_axis_angle(Column::new(0.0, 0.0, 5.0), 0.0).unwrap();
     assert_eq!(identity, Rotation::identity());
     assert_eq!(Rotation::<S>::exp(Column::zero()), Rotation::identity());
     assert_eq!(Rotation::<S>::identity().axis_angle(), (Column::e1(), 0.0));
     assert_eq!(Rotation::<S>::identity().log(), Column::zero());
 
-    let quarter = Rotation::<S>::from_axis_angle(Column::e3(), FRAC_PI_2).unwrap();
+    let quarter = Rotation::<S>::try_from_axis_angle(Column::e3(), FRAC_PI_2).unwrap();
     let expected = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
     assert_abs_diff_eq!(
         quarter,
@@ -340,7 +340,7 @@ fn exact_cases_at_zero_quarter_and_half_turns() {
         .into_iter()
         .enumerate()
     {
-        let half = Rotation::from_axis_angle(e, PI).unwrap();
+        let half = Rotation::try_from_axis_angle(e, PI).unwrap();
         let exact = (e * e.transpose()) * 2.0 - Tensor::identity();
         assert!(largest(half.to_tensor() - exact) <= EPS, "axis {i}");
         let (a, t) = half.axis_angle();
@@ -362,7 +362,7 @@ fn half_turn_about_mixed_sign_axes() {
         [1.0, -1e-8, 0.0],
     ] {
         let axis = Column::<S>::from_array(raw).try_normalize().unwrap();
-        let r = Rotation::from_axis_angle(axis, PI).unwrap();
+        let r = Rotation::try_from_axis_angle(axis, PI).unwrap();
         let (a, t) = r.axis_angle();
         assert_eq!(t, PI, "{raw:?}");
         assert!(a.cross(axis).norm() <= 4.0 * EPS, "{raw:?}: {a:?}");
@@ -390,23 +390,23 @@ fn tiny_angles_lose_nothing() {
 fn bad_input_is_an_error() {
     let e1 = Column::<S>::e1();
     assert_eq!(
-        Rotation::from_axis_angle(Column::<S>::zero(), 1.0),
+        Rotation::try_from_axis_angle(Column::<S>::zero(), 1.0),
         Err(AxisAngleError::ZeroAxis)
     );
     assert_eq!(
-        Rotation::from_axis_angle(Column::<S>::new(f64::NAN, 0.0, 1.0), 1.0),
+        Rotation::try_from_axis_angle(Column::<S>::new(f64::NAN, 0.0, 1.0), 1.0),
         Err(AxisAngleError::NonFiniteAxis)
     );
     assert_eq!(
-        Rotation::from_axis_angle(Column::<S>::new(f64::INFINITY, 0.0, 1.0), 1.0),
+        Rotation::try_from_axis_angle(Column::<S>::new(f64::INFINITY, 0.0, 1.0), 1.0),
         Err(AxisAngleError::NonFiniteAxis)
     );
     assert_eq!(
-        Rotation::from_axis_angle(e1, f64::NAN),
+        Rotation::try_from_axis_angle(e1, f64::NAN),
         Err(AxisAngleError::NonFiniteAngle)
     );
     assert_eq!(
-        Rotation::from_axis_angle(e1, f64::NEG_INFINITY),
+        Rotation::try_from_axis_angle(e1, f64::NEG_INFINITY),
         Err(AxisAngleError::NonFiniteAngle)
     );
     // The angle is checked on the result (a NaN element): every axis
@@ -419,21 +419,21 @@ fn bad_input_is_an_error() {
     ] {
         for angle in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             assert_eq!(
-                Rotation::from_axis_angle(axis, angle),
+                Rotation::try_from_axis_angle(axis, angle),
                 Err(AxisAngleError::NonFiniteAngle),
                 "{axis:?} {angle}"
             );
         }
     }
     assert_eq!(
-        Rotation::from_axis_angle(Column::<S>::zero(), f64::NAN),
+        Rotation::try_from_axis_angle(Column::<S>::zero(), f64::NAN),
         Err(AxisAngleError::NonFiniteAngle)
     );
     assert_eq!(
-        Rotation::from_axis_angle(Column::<S>::new(f64::NAN, 0.0, 0.0), f64::INFINITY),
+        Rotation::try_from_axis_angle(Column::<S>::new(f64::NAN, 0.0, 0.0), f64::INFINITY),
         Err(AxisAngleError::NonFiniteAngle)
     );
-    assert!(Rotation::from_axis_angle(e1, f64::MAX).is_ok());
+    assert!(Rotation::try_from_axis_angle(e1, f64::MAX).is_ok());
     assert_eq!(
         Rotation::try_exp(Column::<S>::new(0.0, f64::NAN, 0.0)),
         Err(AxisAngleError::NonFiniteRotationVector)
@@ -442,7 +442,7 @@ fn bad_input_is_an_error() {
     assert!(Rotation::try_exp(Column::<S>::new(0.0, 1.0, 0.0)).is_ok());
     assert!(AxisAngleError::ZeroAxis.to_string().contains("zero"));
     // A tiny but non-zero axis is a direction.
-    assert!(Rotation::from_axis_angle(Column::<S>::new(0.0, 0.0, 1e-310), 1.0).is_ok());
+    assert!(Rotation::try_from_axis_angle(Column::<S>::new(0.0, 0.0, 1e-310), 1.0).is_ok());
 }
 
 /// Every way through `exp` off its fast path (ū·ū zero, subnormal, below
@@ -491,7 +491,11 @@ fn exp_is_exact_off_its_fast_path() {
         Column::new(f64::MAX, 0.0, 0.0),
     ] {
         let r = Rotation::exp(u);
-        assert_eq!(r, Rotation::from_axis_angle(u, u.norm()).unwrap(), "{u:?}");
+        assert_eq!(
+            r,
+            Rotation::try_from_axis_angle(u, u.norm()).unwrap(),
+            "{u:?}"
+        );
         assert!(r.to_rows().iter().flatten().all(|x| x.is_finite()));
     }
     // Not finite: a matrix of NaN, every element.
@@ -517,7 +521,7 @@ fn rotations_about_the_coordinate_axes_match_from_axis_angle() {
             (Rotation::about_e2(t), Column::e2()),
             (Rotation::about_e3(t), Column::e3()),
         ] {
-            assert!(max_diff(r, Rotation::from_axis_angle(e, t).unwrap()) <= 2.0 * EPS);
+            assert!(max_diff(r, Rotation::try_from_axis_angle(e, t).unwrap()) <= 2.0 * EPS);
         }
     }
 }
@@ -525,7 +529,7 @@ fn rotations_about_the_coordinate_axes_match_from_axis_angle() {
 #[test]
 fn passive_reading_and_retagging() {
     // (2.5), (1.20), (1.21): E^s_r = R̄, R^r_r = R^s_s.
-    let r = Rotation::<S>::from_axis_angle(Column::new(1.0, 2.0, 3.0), 0.8).unwrap();
+    let r = Rotation::<S>::try_from_axis_angle(Column::new(1.0, 2.0, 3.0), 0.8).unwrap();
     let e_sr = Transform::<S, R>::from_rotation(r);
     assert_eq!(e_sr.to_rows(), r.to_rows());
     assert_eq!(e_sr.to_rotation(), r);
@@ -540,7 +544,7 @@ fn passive_reading_and_retagging() {
 
 #[test]
 fn f32_rotations() {
-    let r = Rotation::<S, f32>::from_axis_angle(Column::new(1.0, 1.0, 0.0), 1.0).unwrap();
+    let r = Rotation::<S, f32>::try_from_axis_angle(Column::new(1.0, 1.0, 0.0), 1.0).unwrap();
     assert!(r.orthonormality_error() <= 4.0 * f32::EPSILON);
     let (a, t) = r.axis_angle();
     assert!((t - 1.0).abs() <= 4.0 * f32::EPSILON);
@@ -571,8 +575,8 @@ mod accuracy {
     fn accuracy_from_axis_angle_and_exp_every_element_within_4_eps() {
         let (mut rodrigues, mut exp) = (Worst::default(), Worst::default());
         for case in all_cases() {
-            let r =
-                Rotation::<S>::from_axis_angle(Column::from_array(case.axis), case.angle).unwrap();
+            let r = Rotation::<S>::try_from_axis_angle(Column::from_array(case.axis), case.angle)
+                .unwrap();
             let exact = reference::rodrigues(case.axis, case.angle);
             rodrigues.record(
                 reference::max_abs_diff_mat(&r.to_rows(), &exact) / EPS,
@@ -588,7 +592,7 @@ mod accuracy {
         }
         rodrigues.check("from_axis_angle, max element error", 4.0, CASES);
         exp.check("exp, max element error", 4.0, CASES);
-        book_states("from_axis_angle", 4.0, &rodrigues);
+        book_states("try_from_axis_angle", 4.0, &rodrigues);
         book_states("exp", 4.0, &exp);
     }
 
@@ -629,7 +633,7 @@ mod accuracy {
             }
             let limit = if i % 2 == 0 { 1e3 } else { 1e6 };
             let angle = rng.uniform(-limit, limit);
-            let r = Rotation::<S>::from_axis_angle(Column::from_array(axis), angle).unwrap();
+            let r = Rotation::<S>::try_from_axis_angle(Column::from_array(axis), angle).unwrap();
             let exact = reference::rodrigues(axis, angle);
             rodrigues = rodrigues.max(reference::max_abs_diff_mat(&r.to_rows(), &exact) / EPS);
             let u = Column::<S>::from_array(axis) * angle;
@@ -807,7 +811,7 @@ mod independent {
         for _ in 0..20_000 {
             let (a, t) = random_axis_angle(&mut rng);
             let axis = Column::<S>::from_array(a).try_normalize().unwrap();
-            let r = Rotation::<S>::from_axis_angle(axis, t).unwrap();
+            let r = Rotation::<S>::try_from_axis_angle(axis, t).unwrap();
             let m = r.to_rows();
             let trace = m[0][0] + m[1][1] + m[2][2];
             let minors = (m[1][1] * m[2][2] - m[1][2] * m[2][1])
@@ -849,7 +853,7 @@ mod independent {
                 rng.uniform(-1.0, 1.0),
                 rng.uniform(-1.0, 1.0),
             ];
-            let r = Rotation::<S>::from_axis_angle(Column::from_array(a), t).unwrap();
+            let r = Rotation::<S>::try_from_axis_angle(Column::from_array(a), t).unwrap();
             let got = (r * Column::<S>::from_array(x)).to_array();
             let exact = turned(
                 reference::unit_axis(a),
@@ -873,7 +877,7 @@ mod independent {
     /// the turned unit vectors ē_ri^s (1.14). The turned vectors come from
     /// (2.1) written as a vector formula in double-double, applied to ē_1,
     /// ē_2, ē_3 one by one (1.16), and the matrix from
-    /// `Transform::from_rotation` of `Rotation::from_axis_angle`: two
+    /// `Transform::from_rotation` of `Rotation::try_from_axis_angle`: two
     /// computations that share only the rounded sin ϑ and cos ϑ.
     #[test]
     fn turned_unit_vectors_are_the_columns_of_the_transformation_1_17_1_18() {
@@ -882,7 +886,7 @@ mod independent {
         for _ in 0..20_000 {
             let (a, t) = random_axis_angle(&mut rng);
             let e_sr = Transform::<S, R>::from_rotation(
-                Rotation::from_axis_angle(Column::from_array(a), t).unwrap(),
+                Rotation::try_from_axis_angle(Column::from_array(a), t).unwrap(),
             );
             let u = reference::unit_axis(a);
             for j in 0..3 {
@@ -913,7 +917,7 @@ mod independent {
         for _ in 0..20_000 {
             let (a, t) = random_axis_angle(&mut rng);
             let axis = reference::unit_axis(a).map(|x| x.to_f64());
-            let m = Rotation::<S>::from_axis_angle(Column::from_array(a), t)
+            let m = Rotation::<S>::try_from_axis_angle(Column::from_array(a), t)
                 .unwrap()
                 .to_rows();
             let trace = m[0][0] + m[1][1] + m[2][2] - 1.0;
@@ -938,7 +942,7 @@ mod independent {
         let mut rng = SplitMix64::new(0x0001_0022);
         for _ in 0..20_000 {
             let (a, t) = random_axis_angle(&mut rng);
-            let r = Rotation::<S>::from_axis_angle(Column::from_array(a), t).unwrap();
+            let r = Rotation::<S>::try_from_axis_angle(Column::from_array(a), t).unwrap();
             let inverse = r.to_tensor().try_inverse().unwrap();
             let d = largest(inverse - r.transpose().to_tensor());
             assert!(d <= 16.0 * EPS, "{} ε", d / EPS);

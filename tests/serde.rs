@@ -53,7 +53,7 @@ impl Rng {
     }
 
     fn rotation(&mut self) -> Rotation<Ned> {
-        let q = EulerParameters::<Ned, Ned>::normalize([
+        let q = EulerParameters::<Ned, Ned>::try_normalize([
             self.0.signed(),
             self.0.signed(),
             self.0.signed(),
@@ -117,7 +117,7 @@ fn every_type_round_trips_bit_for_bit() {
             rng.any(),
         ]));
         let axis = Column::<Ned>::new(rng.0.signed(), rng.0.signed(), 0.5);
-        let motion = AxisAngleMotion::<Ned, Frd>::new(
+        let motion = AxisAngleMotion::<Ned, Frd>::try_new(
             axis,
             rng.0.signed() * 3.0,
             Velocity::new(rng.0.signed(), rng.0.signed(), rng.0.signed()),
@@ -221,7 +221,7 @@ fn a_matrix_that_is_not_a_rotation_is_refused_with_the_hint() {
         [0.2955, 0.9553, 0.0],
         [0.0, 0.0, 1.0],
     ];
-    let repaired = Transform::<Ned, Frd>::orthonormalize(rows).unwrap();
+    let repaired = Transform::<Ned, Frd>::try_orthonormalize(rows).unwrap();
     assert!((repaired[(0, 1)] + 0.2955).abs() < 1e-4);
     // A reflection, in a rotation's and in a pose's record.
     let e = refused::<Rotation<Ned>>(r#"{"base":"ned","rotation":[[1,0,0],[0,1,0],[0,0,-1]]}"#);
@@ -318,7 +318,7 @@ fn malformed_records_are_errors_not_panics() {
 
 #[test]
 fn euler_angles_name_their_sequence() {
-    let a = EulerAngles::<Ned, Frd>::yaw_pitch_roll(0.5, 0.25, -0.125).unwrap();
+    let a = EulerAngles::<Ned, Frd>::try_yaw_pitch_roll(0.5, 0.25, -0.125).unwrap();
     let text = serde_json::to_string(&a).unwrap();
     assert_eq!(
         text,

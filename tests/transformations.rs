@@ -511,7 +511,7 @@ common::for_f32_and_f64! {
         let text = Transform::<S, R, T>::try_from_rows(m).unwrap_err().to_string();
         assert!(text.contains("(1, 2)") && text.contains("NaN"), "{text}");
 
-        let text = Transform::<S, R, T>::orthonormalize(reflection)
+        let text = Transform::<S, R, T>::try_orthonormalize(reflection)
             .unwrap_err()
             .to_string();
         assert!(text.contains("determinant -1e0"), "{text}");
@@ -902,7 +902,7 @@ common::for_f32_and_f64! {
             // M in T: its rounding (half an ulp of T per element) is part of N.
             let m_t = m.map(|r| r.map(T::of));
             let m = r64(m_t);
-            let o = Transform::<S, R, T>::orthonormalize(m_t);
+            let o = Transform::<S, R, T>::try_orthonormalize(m_t);
             prop_assert!(o.is_ok(), "{:?}", o);
             let o_t = o.unwrap().to_rows();
             prop_assert!(Transform::<S, R, T>::try_from_rows(o_t).is_ok());
@@ -920,7 +920,7 @@ common::for_f32_and_f64! {
                     "‖O − M‖ = {:e} > ‖P − M‖ = {:e}", d, frobenius_distance(other, m));
             }
             // The same for a Rotation.
-            prop_assert_eq!(Rotation::<S, T>::orthonormalize(m_t).unwrap().to_rows(), o_t);
+            prop_assert_eq!(Rotation::<S, T>::try_orthonormalize(m_t).unwrap().to_rows(), o_t);
         }
 
         /// On a rotation it changes elements by at most about its own η (the
@@ -929,11 +929,11 @@ common::for_f32_and_f64! {
         #[test]
         fn orthonormalize_is_idempotent(q in rows_t()) {
             let eta = eta(Transform::<S, S, T>::try_from_rows(q).unwrap());
-            let o = Transform::<S, R, T>::orthonormalize(q).unwrap();
+            let o = Transform::<S, R, T>::try_orthonormalize(q).unwrap();
             prop_assert_within!(distance(r64(o.to_rows()), r64(q)), 4.0 * EPS + eta, "orthonormalize(Q) = Q");
             let eta_o = o.orthonormality_error().f64();
             prop_assert!(eta_o <= 4.0 * EPS, "η = {} ε", eta_o / EPS);
-            let oo = Transform::<S, R, T>::orthonormalize(o.to_rows()).unwrap();
+            let oo = Transform::<S, R, T>::try_orthonormalize(o.to_rows()).unwrap();
             prop_assert_within!(distance(r64(oo.to_rows()), r64(o.to_rows())), 4.0 * EPS, "orthonormalize twice");
         }
 
@@ -951,7 +951,7 @@ common::for_f32_and_f64! {
             let ut: Rows = core::array::from_fn(|i| core::array::from_fn(|j| u[j][i]));
             let h = mul(mul(u, diag), ut);
             let m = mul(q, h).map(|r| r.map(T::of));
-            let o = Transform::<S, R, T>::orthonormalize(m).unwrap();
+            let o = Transform::<S, R, T>::try_orthonormalize(m).unwrap();
             let eta = eta(Transform::<S, S>::try_from_rows(q).unwrap())
                 + eta(Transform::<S, S>::try_from_rows(u).unwrap());
             let bound = 64.0 * EPS + 16.0 * eta;
@@ -970,7 +970,7 @@ fn orthonormalize_diagonal_gives_identity() {
         [1e6, 1e6, 2e6],
     ] {
         let m = [[d[0], 0.0, 0.0], [0.0, d[1], 0.0], [0.0, 0.0, d[2]]];
-        let o = Transform::<S, R>::orthonormalize(m).unwrap();
+        let o = Transform::<S, R>::try_orthonormalize(m).unwrap();
         assert!(
             distance(o.to_rows(), IDENTITY) <= 4.0 * EPS,
             "{d:?} -> {:?}",
@@ -979,7 +979,7 @@ fn orthonormalize_diagonal_gives_identity() {
     }
     // Any exact rotation comes back within a few ε (24 signed permutations).
     for q in exact_rotations() {
-        let o = Transform::<S, R>::orthonormalize(q).unwrap();
+        let o = Transform::<S, R>::try_orthonormalize(q).unwrap();
         assert!(
             distance(o.to_rows(), q) <= 2.0 * EPS,
             "{q:?} -> {:?}",
@@ -987,7 +987,7 @@ fn orthonormalize_diagonal_gives_identity() {
         );
         // diag(1, 2, 3)·Q has polar factor Q... only if Q commutes; use Q·diag.
         let m = mul(q, [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]]);
-        let o = Rotation::<S>::orthonormalize(m).unwrap();
+        let o = Rotation::<S>::try_orthonormalize(m).unwrap();
         assert!(
             distance(o.to_rows(), q) <= 4.0 * EPS,
             "{q:?} -> {:?}",
@@ -1019,16 +1019,16 @@ fn orthonormalize_at_any_scale_and_conditioning() {
         1e200,
         f64::MAX,
     ] {
-        let o = Transform::<S, R>::orthonormalize(scaled(q, k)).unwrap();
+        let o = Transform::<S, R>::try_orthonormalize(scaled(q, k)).unwrap();
         assert_eq!(o.to_rows(), q, "{k}");
-        let o = Rotation::<S>::orthonormalize(scaled(IDENTITY, k)).unwrap();
+        let o = Rotation::<S>::try_orthonormalize(scaled(IDENTITY, k)).unwrap();
         assert_eq!(o.to_rows(), IDENTITY, "{k}");
     }
     for d in [1e8, 1e16, 1e150, 1e-16, 1e-20, 1e-300, f64::MIN_POSITIVE] {
         for i in 0..3 {
             let mut m = IDENTITY;
             m[i][i] = d;
-            let o = Transform::<S, R>::orthonormalize(m).unwrap();
+            let o = Transform::<S, R>::try_orthonormalize(m).unwrap();
             assert!(
                 distance(o.to_rows(), IDENTITY) <= 2.0 * EPS,
                 "{d} at {i}: {:?}",
@@ -1040,7 +1040,7 @@ fn orthonormalize_at_any_scale_and_conditioning() {
     // rotation (the stretch is not symmetric about it), but it is a rotation,
     // and diag(1e8, 1, 1)·Q gives Q back.
     let stretched = mul([[1e8, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], q);
-    let o = Transform::<S, R>::orthonormalize(stretched).unwrap();
+    let o = Transform::<S, R>::try_orthonormalize(stretched).unwrap();
     assert!(distance(o.to_rows(), q) <= 2.0 * EPS, "{:?}", o.to_rows());
     assert!(o.orthonormality_error() <= 2.0 * EPS);
 }
@@ -1102,12 +1102,12 @@ fn orthonormalize_rejects_degenerate_matrices() {
         ([[1e300, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 1e300),
     ] {
         assert_eq!(
-            Transform::<S, R>::orthonormalize(m),
+            Transform::<S, R>::try_orthonormalize(m),
             Err(RotationMatrixError::Degenerate { determinant: det }),
             "{m:?}"
         );
         assert_eq!(
-            Rotation::<S>::orthonormalize(m),
+            Rotation::<S>::try_orthonormalize(m),
             Err(RotationMatrixError::Degenerate { determinant: det }),
             "{m:?}"
         );
@@ -1117,7 +1117,7 @@ fn orthonormalize_rejects_degenerate_matrices() {
             let mut m = IDENTITY;
             m[i][j] = bad;
             assert_eq!(
-                Transform::<S, R>::orthonormalize(m),
+                Transform::<S, R>::try_orthonormalize(m),
                 Err(RotationMatrixError::NotFinite { row: i, column: j })
             );
         }
@@ -1133,7 +1133,7 @@ proptest! {
     fn orthonormalize_rejects_reflections(q in rotation_rows(), i in 0..3usize, n in noise(1e-3)) {
         let mut m: Rows = core::array::from_fn(|r| core::array::from_fn(|c| q[r][c] + n[r][c]));
         m[i] = m[i].map(|x| -x);
-        match Transform::<S, R>::orthonormalize(m) {
+        match Transform::<S, R>::try_orthonormalize(m) {
             Err(RotationMatrixError::Degenerate { determinant }) => {
                 prop_assert!((determinant + 1.0).abs() < 1e-2, "{}", determinant);
             }

@@ -42,7 +42,7 @@ impl Rng {
             self.0.gaussian(),
             self.0.gaussian(),
         ];
-        EulerParameters::<N, B>::normalize(q)
+        EulerParameters::<N, B>::try_normalize(q)
             .unwrap()
             .to_transform()
     }
@@ -71,7 +71,7 @@ fn noise_free(rng: &mut Rng, truth: Transform<N, B>, count: usize) -> Vec<Observ
         let seen: Vec<Observation<N, B>> = (0..count)
             .map(|_| {
                 let r: Column<N> = rng.unit();
-                Observation::new(r, truth.transpose() * r, 0.5 + rng.0.open_unit()).unwrap()
+                Observation::try_new(r, truth.transpose() * r, 0.5 + rng.0.open_unit()).unwrap()
             })
             .collect();
         if seen[0].reference().cross(seen[1].reference()).norm() >= 0.5 {
@@ -119,7 +119,7 @@ fn near_half_turns_too() {
         let axis: Column<N> = rng.unit();
         let angle = core::f64::consts::PI - 1e-9 * rng.0.open_unit();
         let truth: Transform<N, B> =
-            Transform::<N, N>::from_rotation(Rotation::from_axis_angle(axis, angle).unwrap())
+            Transform::<N, N>::from_rotation(Rotation::try_from_axis_angle(axis, angle).unwrap())
                 .retag();
         let seen = noise_free(&mut rng, truth, 4);
         for (name, solve) in SOLVERS {
@@ -148,7 +148,8 @@ fn with_noise_they_agree_and_beat_the_truth() {
                 let b = truth.transpose() * r;
                 let noise =
                     Column::<B>::new(rng.0.gaussian(), rng.0.gaussian(), rng.0.gaussian()) * sigma;
-                Observation::new(r, b + noise - b * b.dot(noise), 1.0 / (sigma * sigma)).unwrap()
+                Observation::try_new(r, b + noise - b * b.dot(noise), 1.0 / (sigma * sigma))
+                    .unwrap()
             })
             .collect();
         let answers: Vec<Attitude<N, B>> = SOLVERS.iter().map(|(_, s)| s(&seen).unwrap()).collect();
@@ -194,7 +195,8 @@ fn the_covariance_matches_monte_carlo() {
                 let b = truth.transpose() * r;
                 let noise =
                     Column::<B>::new(rng.0.gaussian(), rng.0.gaussian(), rng.0.gaussian()) * sigma;
-                Observation::new(r, b + noise - b * b.dot(noise), 1.0 / (sigma * sigma)).unwrap()
+                Observation::try_new(r, b + noise - b * b.dot(noise), 1.0 / (sigma * sigma))
+                    .unwrap()
             })
             .collect();
         let found = wahba::q_method(&seen).unwrap();
@@ -227,7 +229,7 @@ fn the_covariance_matches_monte_carlo() {
 #[test]
 fn what_cannot_be_determined_says_why() {
     let e1 = Column::<N>::new(1.0, 0.0, 0.0);
-    let one = [Observation::new(e1, Column::<B>::new(0.0, 1.0, 0.0), 1.0).unwrap()];
+    let one = [Observation::try_new(e1, Column::<B>::new(0.0, 1.0, 0.0), 1.0).unwrap()];
     assert_eq!(
         wahba::q_method(&one).unwrap_err(),
         WahbaError::TooFew {
@@ -236,8 +238,8 @@ fn what_cannot_be_determined_says_why() {
         }
     );
     let parallel = [
-        Observation::new(e1, Column::<B>::new(0.0, 1.0, 0.0), 1.0).unwrap(),
-        Observation::new(e1 * -2.0, Column::<B>::new(0.0, -1.0, 0.0), 1.0).unwrap(),
+        Observation::try_new(e1, Column::<B>::new(0.0, 1.0, 0.0), 1.0).unwrap(),
+        Observation::try_new(e1 * -2.0, Column::<B>::new(0.0, -1.0, 0.0), 1.0).unwrap(),
     ];
     for (name, solve) in SOLVERS {
         assert!(
@@ -254,7 +256,7 @@ fn what_cannot_be_determined_says_why() {
         .map(|i| {
             let mut r = [0.0; 3];
             r[i] = 1.0;
-            Observation::new(Column::from_array(r), -Column::from_array(r), 1.0).unwrap()
+            Observation::try_new(Column::from_array(r), -Column::from_array(r), 1.0).unwrap()
         })
         .collect();
     for (name, solve) in SOLVERS {
@@ -265,15 +267,15 @@ fn what_cannot_be_determined_says_why() {
         );
     }
     assert!(matches!(
-        Observation::<N, B>::new(Column::zero(), e1.retag(), 1.0),
+        Observation::<N, B>::try_new(Column::zero(), e1.retag(), 1.0),
         Err(WahbaError::Direction { measured: false })
     ));
     assert!(matches!(
-        Observation::<N, B>::new(e1, Column::new(f64::NAN, 0.0, 0.0), 1.0),
+        Observation::<N, B>::try_new(e1, Column::new(f64::NAN, 0.0, 0.0), 1.0),
         Err(WahbaError::Direction { measured: true })
     ));
     assert_eq!(
-        Observation::<N, B>::new(e1, e1.retag(), -1.0).unwrap_err(),
+        Observation::<N, B>::try_new(e1, e1.retag(), -1.0).unwrap_err(),
         WahbaError::Weight(-1.0)
     );
     assert!(WahbaError::<f64>::TooFew {
@@ -289,7 +291,7 @@ fn the_shortest_rotation() {
     let mut rng = Rng::new(0x5407_7e57);
     for _ in 0..10_000 {
         let (a, b): (Column<N>, Column<N>) = (rng.unit(), rng.unit());
-        let r = wahba::shortest_rotation(a, b).unwrap();
+        let r = wahba::try_shortest_rotation(a, b).unwrap();
         assert!(
             (r * a - b).norm() <= 4.0 * EPS,
             "{}",
@@ -305,13 +307,13 @@ fn the_shortest_rotation() {
         }
         // Nearly opposite directions, and opposite ones exactly.
         let nearly = -a + a.cross(b).try_normalize().unwrap() * 1e-9;
-        let r = wahba::shortest_rotation(a, nearly).unwrap();
+        let r = wahba::try_shortest_rotation(a, nearly).unwrap();
         assert!((r * a - nearly.try_normalize().unwrap()).norm() <= 4.0 * EPS);
-        let r = wahba::shortest_rotation(a, -a).unwrap();
+        let r = wahba::try_shortest_rotation(a, -a).unwrap();
         assert!((r * a + a).norm() <= 4.0 * EPS);
         assert!(r.orthonormality_error() <= 4.0 * EPS);
     }
-    assert!(wahba::shortest_rotation(Column::<N>::zero(), Column::new(1.0, 0.0, 0.0)).is_err());
+    assert!(wahba::try_shortest_rotation(Column::<N>::zero(), Column::new(1.0, 0.0, 0.0)).is_err());
 }
 
 hassenpflug::frame! {
@@ -339,7 +341,7 @@ fn registration_recovers_the_pose() {
         let found = wahba::register(&pairs).unwrap();
         worst = (
             worst.0.max(found.angle_to(truth) / EPS),
-            worst.1.max(found.distance_to(truth) / EPS),
+            worst.1.max(found.distance(truth) / EPS),
         );
         assert!(found.transform().determinant() > 0.0);
     }
@@ -390,7 +392,7 @@ fn opposite_directions_that_round_apart() {
         Column::<N>::new(1e-160, 1e-160, 1e-160),
         Column::<N>::new(-1.92e69, -1.92e69, -1.92e69),
     );
-    let r = wahba::shortest_rotation(a, b).unwrap();
+    let r = wahba::try_shortest_rotation(a, b).unwrap();
     let (ua, ub) = (a.try_normalize().unwrap(), b.try_normalize().unwrap());
     assert!(
         (r * ua - ub).norm() <= 4.0 * EPS,
@@ -398,6 +400,6 @@ fn opposite_directions_that_round_apart() {
         (r * ua - ub).norm()
     );
     // And parallel ones that round apart: about no angle.
-    let r = wahba::shortest_rotation(a, -b).unwrap();
+    let r = wahba::try_shortest_rotation(a, -b).unwrap();
     assert!((r * ua - ua).norm() <= 4.0 * EPS);
 }

@@ -91,7 +91,7 @@ fn exp(u: DVec3) -> DMat3 {
     }
 }
 
-/// `attitude::direct_step` in glam.
+/// `propagation::direct_step` in glam.
 pub fn direct_step(e: DMat3, t: f64, h: f64, omega: impl Fn(f64) -> DVec3) -> DMat3 {
     let (w0, w_mid, w1) = (omega(t), omega(t + h * 0.5), omega(t + h));
     let f = |y: DMat3, w: DVec3| y * tilde(w);
@@ -102,7 +102,7 @@ pub fn direct_step(e: DMat3, t: f64, h: f64, omega: impl Fn(f64) -> DVec3) -> DM
     polar_step(e + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
 }
 
-/// `attitude::euler_parameters_rk4_step` in glam: q̇ = q ⊗ (0, ½ω̄^r), the
+/// `propagation::euler_parameters_rk4_step` in glam: q̇ = q ⊗ (0, ½ω̄^r), the
 /// halving done to ω̄ as the library does it.
 pub fn quat_rk4_step(q: DQuat, t: f64, h: f64, omega: impl Fn(f64) -> DVec3) -> DQuat {
     let (w0, w_mid, w1) = (omega(t) * 0.5, omega(t + h * 0.5) * 0.5, omega(t + h) * 0.5);
@@ -114,7 +114,7 @@ pub fn quat_rk4_step(q: DQuat, t: f64, h: f64, omega: impl Fn(f64) -> DVec3) -> 
     (q + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0)).normalize()
 }
 
-/// `attitude::exponential_step` in glam.
+/// `propagation::exponential_step` in glam.
 pub fn exponential_step(e: DMat3, t: f64, h: f64, omega: impl Fn(f64) -> DVec3) -> DMat3 {
     let w = omega(t + h * 0.5);
     polar_step(e * exp(w * h))
@@ -126,7 +126,7 @@ fn dexp_inverse(u: DVec3, w: DVec3) -> DVec3 {
     w + uxw * 0.5 + u.cross(uxw) / 12.0
 }
 
-/// `attitude::rkmk4_step` in glam.
+/// `propagation::rkmk4_step` in glam.
 pub fn rkmk4_step(e: DMat3, t: f64, h: f64, omega: impl Fn(f64) -> DVec3) -> DMat3 {
     let (w0, w_mid, w1) = (omega(t), omega(t + h * 0.5), omega(t + h));
     let k1 = w0;

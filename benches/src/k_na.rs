@@ -91,7 +91,7 @@ fn polar_step(m: Matrix3<f64>) -> Matrix3<f64> {
     (m + m.try_inverse().unwrap_or(m).transpose()) * 0.5
 }
 
-/// `attitude::direct_step` in nalgebra.
+/// `propagation::direct_step` in nalgebra.
 pub fn direct_step(
     e: Matrix3<f64>,
     t: f64,
@@ -107,7 +107,7 @@ pub fn direct_step(
     polar_step(e + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
 }
 
-/// `attitude::euler_parameters_rk4_step` in nalgebra: q̇ = q ⊗ (0, ½ω̄^r),
+/// `propagation::euler_parameters_rk4_step` in nalgebra: q̇ = q ⊗ (0, ½ω̄^r),
 /// the halving done to ω̄ as the library does it.
 pub fn quat_rk4_step(
     q: UnitQuaternion<f64>,
@@ -125,7 +125,7 @@ pub fn quat_rk4_step(
     UnitQuaternion::new_normalize(y + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
 }
 
-/// `attitude::exponential_step` in nalgebra.
+/// `propagation::exponential_step` in nalgebra.
 pub fn exponential_step(
     e: Matrix3<f64>,
     t: f64,
@@ -142,7 +142,7 @@ fn dexp_inverse(u: Vector3<f64>, w: Vector3<f64>) -> Vector3<f64> {
     w + uxw * 0.5 + u.cross(&uxw) / 12.0
 }
 
-/// `attitude::rkmk4_step` in nalgebra.
+/// `propagation::rkmk4_step` in nalgebra.
 pub fn rkmk4_step(
     e: Matrix3<f64>,
     t: f64,

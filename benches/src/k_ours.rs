@@ -1,7 +1,7 @@
 //! hassenpflug, tagged: every operation through the public API.
 
-use hassenpflug::attitude;
 use hassenpflug::kinematics::{AngularVelocity, TimeStep};
+use hassenpflug::propagation;
 use hassenpflug::{Column, EulerParameters, Point, Pose, Rotation, Transform};
 
 use crate::plain;
@@ -135,30 +135,30 @@ crate::ops! { "ours";
         fb |o, p| bump_m(p, o.to_array()[0] * 0.0);
     rodrigues: (Column<S>, f64) => Rotation<S>,
         gen |i| (col(plain::v3(i)), plain::angle(i)),
-        |d, p| Rotation::from_axis_angle(p.0, p.1).unwrap_or_else(|_| Rotation::identity()),
+        |d, p| Rotation::try_from_axis_angle(p.0, p.1).unwrap_or_else(|_| Rotation::identity()),
         fb |o, p| {
             let z = o[(0, 0)] * 0.0;
             (bump_v(p.0, z), p.1 + z)
         };
     rotvec_to_quat: Column<S> => EulerParameters<S, R>,
         gen |i| col(plain::v3(i)),
-        |d, p| EulerParameters::from_rotation_vector(*p).unwrap_or_else(|_| EulerParameters::identity()),
+        |d, p| EulerParameters::try_exp(*p).unwrap_or_else(|_| EulerParameters::identity()),
         fb |o, p| bump_v(p, o.to_array()[0] * 0.0);
     direct_step: (Transform<S, R>, f64) => Transform<S, R>,
         gen |i| (tr(plain::rot(i)), plain::T + plain::DT * i as f64),
-        |d, p| attitude::direct_step(p.0, p.1, TimeStep(d.dt), omega),
+        |d, p| propagation::direct_step(p.0, p.1, TimeStep(d.dt), omega),
         fb |o, p| (o, p.1 + 0.001);
     quat_rk4_step: (EulerParameters<S, R>, f64) => EulerParameters<S, R>,
         gen |i| (ep(plain::quat(i)), plain::T + plain::DT * i as f64),
-        |d, p| attitude::euler_parameters_rk4_step(p.0, p.1, TimeStep(d.dt), omega),
+        |d, p| propagation::euler_parameters_rk4_step(p.0, p.1, TimeStep(d.dt), omega),
         fb |o, p| (o, p.1 + 0.001);
     exponential_step: (Transform<S, R>, f64) => Transform<S, R>,
         gen |i| (tr(plain::rot(i)), plain::T + plain::DT * i as f64),
-        |d, p| attitude::exponential_step(p.0, p.1, TimeStep(d.dt), omega),
+        |d, p| propagation::exponential_step(p.0, p.1, TimeStep(d.dt), omega),
         fb |o, p| (o, p.1 + 0.001);
     rkmk4_step: (Transform<S, R>, f64) => Transform<S, R>,
         gen |i| (tr(plain::rot(i)), plain::T + plain::DT * i as f64),
-        |d, p| attitude::rkmk4_step(p.0, p.1, TimeStep(d.dt), omega),
+        |d, p| propagation::rkmk4_step(p.0, p.1, TimeStep(d.dt), omega),
         fb |o, p| (o, p.1 + 0.001);
     pose_point: Point<R> => Point<S>,
         gen |i| Point::from_array(plain::v3(i)),

@@ -4,7 +4,7 @@
 //! `tests/proposed_accuracy.rs` what it would cost in accuracy, against the
 //! double-double reference. (The earlier proposals, a fast path for
 //! `try_normalize`, Rodrigues with one `sin_cos` of the half angle, exp
-//! with one norm, `EulerParameters::from_rotation_vector`, E·ω̃ as cross
+//! with one norm, `EulerParameters::try_exp`, E·ω̃ as cross
 //! products, the polar step with one division and the two-comparison pivot
 //! of `from_transform`, are in the library now.)
 
@@ -39,7 +39,7 @@ pub fn rodrigues<T: Scalar>(a: V3<T>, angle: T) -> M3<T> {
     ]
 }
 
-/// `Rotation::from_axis_angle` with the `rodrigues` above.
+/// `Rotation::try_from_axis_angle` with the `rodrigues` above.
 #[inline(always)]
 pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleError> {
     if !angle.is_finite() {
@@ -52,7 +52,7 @@ pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, Axis
     }
 }
 
-/// `attitude::exponential_step` with glam's test in exp: ϑ = √(ū·ū) and
+/// `propagation::exponential_step` with glam's test in exp: ϑ = √(ū·ū) and
 /// ϑ > 0, one comparison, instead of `well_scaled` and a rescaling path.
 /// Since the rescaling path is a function of its own it saves no
 /// instructions (283 both) and about 1 ns, and it loses every ū whose ū·ū

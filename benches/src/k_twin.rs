@@ -6,7 +6,7 @@
 
 use hassenpflug::kernel::error::AxisAngleError;
 use hassenpflug::kernel::error::NormalizeError;
-use hassenpflug::kernel::{attitude, batch, matrix, pose, quaternion, rotation, vector};
+use hassenpflug::kernel::{batch, matrix, pose, propagation, quaternion, rotation, vector};
 use hassenpflug::Scalar;
 
 use crate::plain;
@@ -122,10 +122,10 @@ pub fn tr_transpose<T: Scalar>(e: Cols<T>) -> Cols<T> {
     Cols(matrix::transpose(e.0))
 }
 
-/// `Rotation::from_axis_angle`.
+/// `Rotation::try_from_axis_angle`.
 ///
 /// # Errors
-/// As `Rotation::from_axis_angle`.
+/// As `Rotation::try_from_axis_angle`.
 #[inline(always)]
 pub fn from_axis_angle<T: Scalar>(axis: V3<T>, angle: T) -> Result<Cols<T>, AxisAngleError> {
     match rotation::from_axis_angle(axis, angle) {
@@ -158,38 +158,38 @@ pub fn euler_from_transform<T: Scalar>(e: Cols<T>) -> Q4<T> {
     quaternion::from_matrix_canonical(&e.0)
 }
 
-/// `EulerParameters::from_rotation_vector`.
+/// `EulerParameters::try_exp`.
 ///
 /// # Errors
-/// As `EulerParameters::from_rotation_vector`.
+/// As `EulerParameters::try_exp`.
 #[inline]
 pub fn euler_from_rotation_vector<T: Scalar>(u: V3<T>) -> Result<Q4<T>, AxisAngleError> {
     quaternion::from_rotation_vector(u)
 }
 
-/// `attitude::direct_step`.
+/// `propagation::direct_step`.
 pub fn direct_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
-    attitude::direct_step(&e.0, t, h, omega, Cols)
+    propagation::direct_step(&e.0, t, h, omega, Cols)
 }
 
-/// `attitude::euler_parameters_rk4_step`.
+/// `propagation::euler_parameters_rk4_step`.
 pub fn euler_parameters_rk4_step<T: Scalar>(
     q: Q4<T>,
     t: T,
     h: T,
     omega: impl Fn(T) -> V3<T>,
 ) -> Q4<T> {
-    attitude::euler_parameters_rk4_step(&q, t, h, omega)
+    propagation::euler_parameters_rk4_step(&q, t, h, omega)
 }
 
-/// `attitude::exponential_step`.
+/// `propagation::exponential_step`.
 pub fn exponential_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
-    Cols(attitude::exponential_step(&e.0, t, h, omega))
+    Cols(propagation::exponential_step(&e.0, t, h, omega))
 }
 
-/// `attitude::rkmk4_step`.
+/// `propagation::rkmk4_step`.
 pub fn rkmk4_step<T: Scalar>(e: Cols<T>, t: T, h: T, omega: impl Fn(T) -> V3<T>) -> Cols<T> {
-    Cols(attitude::rkmk4_step(&e.0, t, h, omega))
+    Cols(propagation::rkmk4_step(&e.0, t, h, omega))
 }
 
 /// The data every input of an operation shares.

@@ -25,7 +25,7 @@ pub fn angle(i: usize) -> f64 {
 /// The i-th rotation matrix, rows, by the library's Rodrigues formula.
 #[must_use]
 pub fn rot(i: usize) -> [[f64; 3]; 3] {
-    Rotation::<P>::from_axis_angle(Column::from_array(v3(i + 7919)), angle(i))
+    Rotation::<P>::try_from_axis_angle(Column::from_array(v3(i + 7919)), angle(i))
         .expect("a non-zero axis")
         .to_rows()
 }
@@ -33,7 +33,7 @@ pub fn rot(i: usize) -> [[f64; 3]; 3] {
 /// The i-th unit quaternion [q0, q1, q2, q3], scalar first, q0 ≥ 0.
 #[must_use]
 pub fn quat(i: usize) -> [f64; 4] {
-    EulerParameters::<P, P>::from_axis_angle(Column::from_array(v3(i + 104_729)), angle(i + 3))
+    EulerParameters::<P, P>::try_from_axis_angle(Column::from_array(v3(i + 104_729)), angle(i + 3))
         .expect("a non-zero axis")
         .to_array()
 }

@@ -1,5 +1,5 @@
 //! Just enough double-double arithmetic for the last digits of
-//! [`Geodetic::from_ecef`](crate::Geodetic::from_ecef).
+//! [`Geodetic::try_from_ecef`](crate::Geodetic::try_from_ecef).
 //!
 //! A [`Dd`] is the unevaluated sum `hi + lo` of two `f64` with
 //! |lo| ≤ ulp(hi)/2: about 106 significant bits. The error-free

@@ -142,7 +142,7 @@ const DAYS_LIMIT: f64 = 1.0e6;
 /// ```
 /// use hassenpflug_frames::earth::{DaysSinceJ2000, TimeError};
 /// // A Julian date where days since J2000 are expected.
-/// let e = DaysSinceJ2000::new(2_460_000.5).unwrap_err();
+/// let e = DaysSinceJ2000::try_new(2_460_000.5).unwrap_err();
 /// assert_eq!(e, TimeError::OutOfRange { days: 2_460_000.5, limit: 1.0e6 });
 /// assert!(e.to_string().contains("JulianDate"));
 /// ```
@@ -203,13 +203,13 @@ impl core::error::Error for TimeError {}
 /// ```
 /// use hassenpflug_frames::earth::{rotation_angle, DaysSinceJ2000, TimeError};
 /// // 2026-06-21 12:00 UT1, 9668 days after J2000.0.
-/// let t = DaysSinceJ2000::new(9_668.0)?;
+/// let t = DaysSinceJ2000::try_new(9_668.0)?;
 /// assert_eq!(t.days(), 9_668.0);
 /// let theta = rotation_angle(t);
 /// assert!((0.0..core::f64::consts::TAU).contains(&theta));
 /// // The same date as a Julian date is refused.
 /// assert!(matches!(
-///     DaysSinceJ2000::new(2_461_213.0),
+///     DaysSinceJ2000::try_new(2_461_213.0),
 ///     Err(TimeError::OutOfRange { .. })
 /// ));
 /// # Ok::<(), TimeError>(())
@@ -228,14 +228,14 @@ impl DaysSinceJ2000 {
     ///
     /// ```
     /// use hassenpflug_frames::earth::{DaysSinceJ2000, TimeError};
-    /// assert_eq!(DaysSinceJ2000::new(-1.25)?.days(), -1.25);
+    /// assert_eq!(DaysSinceJ2000::try_new(-1.25)?.days(), -1.25);
     /// assert_eq!(
-    ///     DaysSinceJ2000::new(f64::NAN).unwrap_err().to_string(),
+    ///     DaysSinceJ2000::try_new(f64::NAN).unwrap_err().to_string(),
     ///     "not a time: NaN is NaN or infinite"
     /// );
     /// # Ok::<(), TimeError>(())
     /// ```
-    pub fn new(days: f64) -> Result<Self, TimeError> {
+    pub fn try_new(days: f64) -> Result<Self, TimeError> {
         if !days.is_finite() {
             return Err(TimeError::NotFinite { value: days });
         }
@@ -271,8 +271,8 @@ impl From<JulianDate> for DaysSinceJ2000 {
 /// parts keep the resolution of the smaller, so that
 /// [`to_days_since_j2000`](Self::to_days_since_j2000) is exact to its own
 /// last bit. Any split works; the usual ones are the Julian date and 0
-/// ([`new`](Self::new)), the MJD zero point 2 400 000.5 and the MJD
-/// ([`from_modified`](Self::from_modified)), J2000.0 and the days since,
+/// ([`try_new`](Self::try_new)), the MJD zero point 2 400 000.5 and the MJD
+/// ([`try_from_modified`](Self::try_from_modified)), J2000.0 and the days since,
 /// or the date at 0 h and the time of day.
 ///
 /// `==` compares the parts: the same date split two ways is not `==`;
@@ -281,7 +281,7 @@ impl From<JulianDate> for DaysSinceJ2000 {
 /// ```
 /// use hassenpflug_frames::earth::{rotation_angle, JulianDate, TimeError};
 /// // 2023-02-25 02:57:46.7 UT1: the date at 0 h, and the time of day.
-/// let jd = JulianDate::from_parts(2_460_000.5, 0.123_456_789)?;
+/// let jd = JulianDate::try_from_parts(2_460_000.5, 0.123_456_789)?;
 /// assert_eq!(jd.to_days_since_j2000().days(), 8_455.5 + 0.123_456_789);
 /// let theta = rotation_angle(jd.into());
 /// # let _ = theta;
@@ -309,15 +309,15 @@ impl JulianDate {
     ///
     /// ```
     /// use hassenpflug_frames::earth::{JulianDate, TimeError};
-    /// let jd = JulianDate::new(2_460_000.5)?;
+    /// let jd = JulianDate::try_new(2_460_000.5)?;
     /// assert_eq!(jd.parts(), (2_460_000.5, 0.0));
     /// assert_eq!(jd.to_days_since_j2000().days(), 8_455.5);
     /// // An MJD where a Julian date is expected: 2.39 × 10⁶ days before J2000.
-    /// assert!(matches!(JulianDate::new(60_000.5), Err(TimeError::OutOfRange { .. })));
+    /// assert!(matches!(JulianDate::try_new(60_000.5), Err(TimeError::OutOfRange { .. })));
     /// # Ok::<(), TimeError>(())
     /// ```
-    pub fn new(jd: f64) -> Result<Self, TimeError> {
-        Self::from_parts(jd, 0.0)
+    pub fn try_new(jd: f64) -> Result<Self, TimeError> {
+        Self::try_from_parts(jd, 0.0)
     }
 
     /// The Julian date `day` + `fraction`, kept in its two parts.
@@ -335,15 +335,15 @@ impl JulianDate {
     /// ```
     /// use hassenpflug_frames::earth::{JulianDate, TimeError};
     /// // SOFA's "J2000 method": J2000.0 and the days since.
-    /// let jd = JulianDate::from_parts(2_451_545.0, -1_421.3)?;
+    /// let jd = JulianDate::try_from_parts(2_451_545.0, -1_421.3)?;
     /// assert_eq!(jd.to_days_since_j2000().days(), -1_421.3);
     /// assert!(matches!(
-    ///     JulianDate::from_parts(2_451_545.0, f64::INFINITY),
+    ///     JulianDate::try_from_parts(2_451_545.0, f64::INFINITY),
     ///     Err(TimeError::NotFinite { .. })
     /// ));
     /// # Ok::<(), TimeError>(())
     /// ```
-    pub fn from_parts(day: f64, fraction: f64) -> Result<Self, TimeError> {
+    pub fn try_from_parts(day: f64, fraction: f64) -> Result<Self, TimeError> {
         for value in [day, fraction] {
             if !value.is_finite() {
                 return Err(TimeError::NotFinite { value });
@@ -365,19 +365,19 @@ impl JulianDate {
     /// kept exactly as the parts (2 400 000.5, `mjd`).
     ///
     /// # Errors
-    /// As [`from_parts`](Self::from_parts): [`TimeError::NotFinite`] if
+    /// As [`try_from_parts`](Self::try_from_parts): [`TimeError::NotFinite`] if
     /// `mjd` is NaN or infinite, [`TimeError::OutOfRange`] if |`mjd` −
     /// 51 544.5| > 10⁶.
     ///
     /// ```
     /// use hassenpflug_frames::earth::{JulianDate, TimeError};
-    /// let j2000 = JulianDate::from_modified(51_544.5)?;
+    /// let j2000 = JulianDate::try_from_modified(51_544.5)?;
     /// assert_eq!(j2000.parts(), (2_400_000.5, 51_544.5));
     /// assert_eq!(j2000.to_days_since_j2000().days(), 0.0);
     /// # Ok::<(), TimeError>(())
     /// ```
-    pub fn from_modified(mjd: f64) -> Result<Self, TimeError> {
-        Self::from_parts(MJD_ZERO, mjd)
+    pub fn try_from_modified(mjd: f64) -> Result<Self, TimeError> {
+        Self::try_from_parts(MJD_ZERO, mjd)
     }
 
     /// The two parts (day, fraction), as given: JD = day + fraction.
@@ -411,8 +411,8 @@ impl JulianDate {
     /// ```
     /// use hassenpflug_frames::earth::{DaysSinceJ2000, JulianDate, TimeError};
     /// // SOFA's t_era00 date, JD(UT1) = 2 400 000.5 + 54 388.0.
-    /// let t = JulianDate::from_parts(2_400_000.5, 54_388.0)?.to_days_since_j2000();
-    /// assert_eq!(t, DaysSinceJ2000::new(2_843.5)?);
+    /// let t = JulianDate::try_from_parts(2_400_000.5, 54_388.0)?.to_days_since_j2000();
+    /// assert_eq!(t, DaysSinceJ2000::try_new(2_843.5)?);
     /// # Ok::<(), TimeError>(())
     /// ```
     #[must_use]
@@ -452,13 +452,13 @@ impl JulianDate {
 /// UT1 − UTC); using UTC instead turns the Earth by up to 6.6 × 10⁻⁵ rad,
 /// 400 m at the equator. `t` is finite and within ±10⁶ days of J2000.0 by
 /// construction, so θ is always finite; a Julian date where the day count
-/// is expected is a compile error (or, through [`DaysSinceJ2000::new`],
+/// is expected is a compile error (or, through [`DaysSinceJ2000::try_new`],
 /// a [`TimeError::OutOfRange`]).
 ///
 /// ```
 /// use hassenpflug_frames::earth::{rotation_angle, JulianDate};
 /// // The SOFA test case t_era00: JD(UT1) = 2400000.5 + 54388.0.
-/// let t = JulianDate::from_parts(2_400_000.5, 54_388.0)?.to_days_since_j2000();
+/// let t = JulianDate::try_from_parts(2_400_000.5, 54_388.0)?.to_days_since_j2000();
 /// let theta = rotation_angle(t);
 /// assert!((theta - 0.402_283_724_002_815_8).abs() < 1e-12);
 /// # Ok::<(), hassenpflug_frames::earth::TimeError>(())

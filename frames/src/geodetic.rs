@@ -36,17 +36,17 @@ const MAX_RADIUS: f64 = 2.0 * A / f64::EPSILON;
 ///   conversions from ECEF give λ ∈ [−π, π]);
 /// - h: the distance along the normal from the ellipsoid, positive outside.
 ///
-/// The fields are checked on construction ([`new`](Self::new)), so every
+/// The fields are checked on construction ([`try_new`](Self::try_new)), so every
 /// `Geodetic` converts to a finite ECEF column.
 ///
 /// ```
 /// use hassenpflug_frames::Geodetic;
-/// let mont_blanc = Geodetic::from_degrees(45.832_622, 6.865_169, 4_808.7)?;
+/// let mont_blanc = Geodetic::try_from_degrees(45.832_622, 6.865_169, 4_808.7)?;
 /// let x = mont_blanc.to_ecef();
-/// let back = Geodetic::from_ecef(x)?;
+/// let back = Geodetic::try_from_ecef(x)?;
 /// assert!((back.latitude() - mont_blanc.latitude()).abs() < 1e-15);
 /// assert!((back.height() - mont_blanc.height()).abs() < 1e-8);
-/// assert!(Geodetic::new(2.0, 0.0, 0.0).is_err()); // |φ| > π/2
+/// assert!(Geodetic::try_new(2.0, 0.0, 0.0).is_err()); // |φ| > π/2
 /// # Ok::<(), hassenpflug_frames::GeodeticError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -102,7 +102,11 @@ impl Geodetic {
     /// [`GeodeticError::Latitude`] if the latitude is NaN or |φ| > π/2 (the
     /// `f64` nearest π/2 is accepted), [`GeodeticError::Longitude`] or
     /// [`GeodeticError::Height`] if they are NaN or infinite.
-    pub const fn new(latitude: f64, longitude: f64, height: f64) -> Result<Self, GeodeticError> {
+    pub const fn try_new(
+        latitude: f64,
+        longitude: f64,
+        height: f64,
+    ) -> Result<Self, GeodeticError> {
         // Written with comparisons, not a range's `contains`, to be a
         // `const fn` (a fixed site's position is checked at compile time).
         if !(latitude >= -FRAC_PI_2 && latitude <= FRAC_PI_2) {
@@ -125,8 +129,8 @@ impl Geodetic {
     /// metres.
     ///
     /// # Errors
-    /// As [`new`](Self::new); ±90° is accepted.
-    pub const fn from_degrees(
+    /// As [`try_new`](Self::try_new); ±90° is accepted.
+    pub const fn try_from_degrees(
         latitude: f64,
         longitude: f64,
         height: f64,
@@ -138,7 +142,7 @@ impl Geodetic {
         } else {
             latitude.to_radians()
         };
-        Self::new(phi, longitude.to_radians(), height)
+        Self::try_new(phi, longitude.to_radians(), height)
     }
 
     /// The geodetic latitude φ, radians, in [−π/2, π/2].
@@ -214,7 +218,7 @@ impl Geodetic {
     /// [`GeodeticError::EcefNotFinite`] for a NaN or infinite element, and
     /// [`GeodeticError::Height`] for a point so far out (beyond 10³⁰⁸ m)
     /// that its height overflows.
-    pub fn from_ecef(x: Point<Ecef>) -> Result<Self, GeodeticError> {
+    pub fn try_from_ecef(x: Point<Ecef>) -> Result<Self, GeodeticError> {
         let [x, y, z] = x.to_array();
         if let Some(index) = [x, y, z].iter().position(|v| !v.is_finite()) {
             return Err(GeodeticError::EcefNotFinite { index });
@@ -233,7 +237,7 @@ impl Geodetic {
             let (c0, s0) = closed_form(2.0 * r_half, z);
             refined(x, y, z, c0, s0)
         };
-        Self::new(latitude, longitude, height)
+        Self::try_new(latitude, longitude, height)
     }
 }
 

@@ -48,10 +48,10 @@
 //! assert!((wind_ecef.norm() - 5.0).abs() < 1e-14);
 //! // A point moves too: 1 km north and 100 m up of the airfield.
 //! let p = Point::<Ned<Airfield>>::new(1000.0, 0.0, -100.0);
-//! let p_ecef: Point<Ecef> = airfield.from_ned(p);
-//! let where_it_is = Geodetic::from_ecef(p_ecef)?;
+//! let p_ecef: Point<Ecef> = airfield.ecef_of_ned(p);
+//! let where_it_is = Geodetic::try_from_ecef(p_ecef)?;
 //! assert!((where_it_is.height() - 100.08).abs() < 0.01); // the Earth curves away
-//! assert!((airfield.to_ned(p_ecef) - p).norm() < 1e-9);
+//! assert!((airfield.ned_of(p_ecef) - p).norm() < 1e-9);
 //! # Ok::<(), hassenpflug_frames::GeodeticError>(())
 //! ```
 //!

@@ -98,7 +98,7 @@ macro_rules! site {
     () => {};
     (@fixed $name:ident ($lat:expr, $lon:expr, $h:expr)) => {
         impl $crate::FixedSite for $name {
-            const POSITION: $crate::Geodetic = match $crate::Geodetic::from_degrees($lat, $lon, $h) {
+            const POSITION: $crate::Geodetic = match $crate::Geodetic::try_from_degrees($lat, $lon, $h) {
                 ::core::result::Result::Ok(position) => position,
                 ::core::result::Result::Err(_) => ::core::panic!(::core::concat!(
                     "site ", ::core::stringify!($name),

@@ -5,10 +5,10 @@
 //!
 //! | type | record |
 //! |---|---|
-//! | [`Geodetic`] | `{"datum": "WGS 84", "lat_lon_h": [φ, λ, h]}` (radians, radians, metres), checked by [`Geodetic::new`] |
-//! | [`AzElRange<S>`] | `{"site": "tower", "az_el_range": [α, ε, ρ]}` (radians, radians, metres), checked by [`AzElRange::new`] |
-//! | [`DaysSinceJ2000`] | `{"time_scale": "UT1", "days_since_j2000": [d]}`, checked by [`DaysSinceJ2000::new`] |
-//! | [`JulianDate`] | `{"time_scale": "UT1", "julian_date_parts": [day, fraction]}`, checked by [`JulianDate::from_parts`] |
+//! | [`Geodetic`] | `{"datum": "WGS 84", "lat_lon_h": [φ, λ, h]}` (radians, radians, metres), checked by [`Geodetic::try_new`] |
+//! | [`AzElRange<S>`] | `{"site": "tower", "az_el_range": [α, ε, ρ]}` (radians, radians, metres), checked by [`AzElRange::try_new`] |
+//! | [`DaysSinceJ2000`] | `{"time_scale": "UT1", "days_since_j2000": [d]}`, checked by [`DaysSinceJ2000::try_new`] |
+//! | [`JulianDate`] | `{"time_scale": "UT1", "julian_date_parts": [day, fraction]}`, checked by [`JulianDate::try_from_parts`] |
 //!
 //! A [`LocalLevel`](crate::LocalLevel) is not loaded from a file: binding
 //! a site to coordinates is `LocalLevel::assume_at`, the named escape
@@ -19,7 +19,7 @@
 //! ```
 //! # #[cfg(feature = "serde")] {
 //! use hassenpflug_frames::Geodetic;
-//! let g = Geodetic::from_degrees(52.0, 4.5, 10.0).unwrap();
+//! let g = Geodetic::try_from_degrees(52.0, 4.5, 10.0).unwrap();
 //! let text = serde_json::to_string(&g).unwrap();
 //! assert!(text.starts_with(r#"{"datum":"WGS 84","lat_lon_h":[0.9075712110370514,"#));
 //! assert_eq!(serde_json::from_str::<Geodetic>(&text).unwrap(), g);
@@ -63,7 +63,7 @@ impl<'de> Deserialize<'de> for Geodetic {
         let fields = [("datum", Expected::Name("WGS 84"))];
         let [lat, lon, h]: [f64; 3] =
             load(deserializer, "Geodetic", &fields, &["datum", "lat_lon_h"])?;
-        Geodetic::new(lat, lon, h).map_err(|e| refused("Geodetic", e))
+        Geodetic::try_new(lat, lon, h).map_err(|e| refused("Geodetic", e))
     }
 }
 
@@ -87,7 +87,7 @@ impl<'de, S: Site> Deserialize<'de> for AzElRange<S> {
         let fields = [("site", Expected::Name(S::NAME))];
         let [az, el, range]: [f64; 3] =
             load(deserializer, "AzElRange", &fields, &["site", "az_el_range"])?;
-        AzElRange::new(az, el, range).map_err(|e| refused("AzElRange", e))
+        AzElRange::try_new(az, el, range).map_err(|e| refused("AzElRange", e))
     }
 }
 
@@ -111,7 +111,7 @@ impl<'de> Deserialize<'de> for DaysSinceJ2000 {
         let fields = [("time_scale", Expected::Name("UT1"))];
         let keys = &["time_scale", "days_since_j2000"];
         let [days]: [f64; 1] = load(deserializer, "DaysSinceJ2000", &fields, keys)?;
-        DaysSinceJ2000::new(days).map_err(|e| refused("DaysSinceJ2000", e))
+        DaysSinceJ2000::try_new(days).map_err(|e| refused("DaysSinceJ2000", e))
     }
 }
 
@@ -136,6 +136,6 @@ impl<'de> Deserialize<'de> for JulianDate {
         let fields = [("time_scale", Expected::Name("UT1"))];
         let keys = &["time_scale", "julian_date_parts"];
         let [day, fraction]: [f64; 2] = load(deserializer, "JulianDate", &fields, keys)?;
-        JulianDate::from_parts(day, fraction).map_err(|e| refused("JulianDate", e))
+        JulianDate::try_from_parts(day, fraction).map_err(|e| refused("JulianDate", e))
     }
 }

@@ -67,11 +67,11 @@
 //!     pub Tower = "tower" at (52.0, 4.5, 10.0);
 //! }
 //! let tower = LocalLevel::<Tower>::fixed();
-//! let aircraft: Point<Ecef> = Geodetic::from_degrees(52.01, 4.51, 300.0)?.to_ecef();
-//! let seen: Point<Ned<Tower>> = tower.to_ned(aircraft);
+//! let aircraft: Point<Ecef> = Geodetic::try_from_degrees(52.01, 4.51, 300.0)?.to_ecef();
+//! let seen: Point<Ned<Tower>> = tower.ned_of(aircraft);
 //! let [north, east, down] = seen.to_array();
 //! assert!((north - 1113.0).abs() < 1.0 && (east - 686.0).abs() < 1.0 && down < -280.0);
-//! let look = tower.look_at(aircraft)?;
+//! let look = tower.try_look_at(aircraft)?;
 //! assert!((look.azimuth().to_degrees() - 31.6).abs() < 0.1); // north-north-east
 //! assert!((tower.point_at(look) - aircraft).norm() < 1e-8);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -111,9 +111,9 @@ pub trait FixedSite: Site {
 /// | [`ecef_from_ned`](Self::ecef_from_ned), [`ned_from_ecef`](Self::ned_from_ecef) | E^ecef_ned, E^ned_ecef (for vectors) |
 /// | [`ecef_from_enu`](Self::ecef_from_enu), [`enu_from_ecef`](Self::enu_from_ecef) | E^ecef_enu, E^enu_ecef |
 /// | [`pose_ned`](Self::pose_ned), [`pose_enu`](Self::pose_enu) | X^ecef_ned, X^ecef_enu (for points) |
-/// | [`to_ned`](Self::to_ned), [`from_ned`](Self::from_ned) | r̄^ned_P ↔ r̄^ecef_P |
-/// | [`to_enu`](Self::to_enu), [`from_enu`](Self::from_enu) | r̄^enu_P ↔ r̄^ecef_P |
-/// | [`look_at`](Self::look_at), [`point_at`](Self::point_at) | azimuth, elevation and range ↔ r̄^ecef_P |
+/// | [`ned_of`](Self::ned_of), [`ecef_of_ned`](Self::ecef_of_ned) | r̄^ned_P ↔ r̄^ecef_P |
+/// | [`enu_of`](Self::enu_of), [`ecef_of_enu`](Self::ecef_of_enu) | r̄^enu_P ↔ r̄^ecef_P |
+/// | [`try_look_at`](Self::try_look_at), [`point_at`](Self::point_at) | azimuth, elevation and range ↔ r̄^ecef_P |
 ///
 /// Accuracy (`frames/tests/sites.rs`: 200 sites, both poles and the
 /// antimeridian among them, 50 points each up to 100 km across and 1000 km
@@ -121,7 +121,7 @@ pub trait FixedSite: Site {
 /// within 1 nm (measured 0.84 nm: the rounding of the ECEF elements, half
 /// a unit in their last place, 0.47 nm each, is all that is left); ECEF →
 /// NED → ECEF within 1 nm (0.04 nm); ECEF → azimuth, elevation and range
-/// → ECEF within 1 nm (0.07 nm). Prefer [`to_ned`](Self::to_ned) to
+/// → ECEF within 1 nm (0.07 nm). Prefer [`ned_of`](Self::ned_of) to
 /// `pose_ned().inverse() *`: the inverse pose subtracts two products of
 /// 6·10⁶ m, each rounded by up to about 2 nm, and is within 5 nm
 /// (measured 2.2 nm).
@@ -267,43 +267,43 @@ impl<S: Site> LocalLevel<S> {
     /// a unit in its last place, 0.47 nm at the Earth's radius). NaN in,
     /// NaN out.
     #[must_use]
-    pub fn to_ned(&self, p: Point<Ecef>) -> Point<Ned<S>> {
+    pub fn ned_of(&self, p: Point<Ecef>) -> Point<Ned<S>> {
         Point::from_column(self.ned_from_ecef() * (p - self.origin))
     }
 
     /// r̄^ecef_P = E^ecef_ned · r̄^ned_P + r̄^ecef_{O_S}.
     #[must_use]
-    pub fn from_ned(&self, p: Point<Ned<S>>) -> Point<Ecef> {
+    pub fn ecef_of_ned(&self, p: Point<Ned<S>>) -> Point<Ecef> {
         self.origin + self.ecef_from_ned * p.to_column()
     }
 
     /// r̄^enu_P = E^enu_ecef · (r̄^ecef_P − r̄^ecef_{O_S}).
     #[must_use]
-    pub fn to_enu(&self, p: Point<Ecef>) -> Point<Enu<S>> {
+    pub fn enu_of(&self, p: Point<Ecef>) -> Point<Enu<S>> {
         Point::from_column(self.enu_from_ecef() * (p - self.origin))
     }
 
     /// r̄^ecef_P = E^ecef_enu · r̄^enu_P + r̄^ecef_{O_S}.
     #[must_use]
-    pub fn from_enu(&self, p: Point<Enu<S>>) -> Point<Ecef> {
+    pub fn ecef_of_enu(&self, p: Point<Enu<S>>) -> Point<Ecef> {
         self.origin + self.ecef_from_enu() * p.to_column()
     }
 
     /// Azimuth, elevation and range of the point `p` from the site:
-    /// [`AzElRange::from_enu`] of [`to_enu`](Self::to_enu)`(p)`.
+    /// [`AzElRange::try_from_enu`] of [`enu_of`](Self::enu_of)`(p)`.
     ///
     /// # Errors
-    /// As [`AzElRange::from_enu`]: a NaN or infinite ECEF element, or a
+    /// As [`AzElRange::try_from_enu`]: a NaN or infinite ECEF element, or a
     /// range that overflows.
-    pub fn look_at(&self, p: Point<Ecef>) -> Result<AzElRange<S>, AzElRangeError> {
-        AzElRange::from_enu(self.to_enu(p))
+    pub fn try_look_at(&self, p: Point<Ecef>) -> Result<AzElRange<S>, AzElRangeError> {
+        AzElRange::try_from_enu(self.enu_of(p))
     }
 
     /// The ECEF position of the point at `look` from the site:
-    /// [`from_enu`](Self::from_enu) of [`AzElRange::to_enu`].
+    /// [`ecef_of_enu`](Self::ecef_of_enu) of [`AzElRange::to_enu`].
     #[must_use]
     pub fn point_at(&self, look: AzElRange<S>) -> Point<Ecef> {
-        self.from_enu(look.to_enu())
+        self.ecef_of_enu(look.to_enu())
     }
 }
 
@@ -324,7 +324,7 @@ impl<S: Site> LocalLevel<S> {
 /// use hassenpflug_frames::Enu;
 /// hassenpflug_frames::site! { pub Pad = "pad"; }
 /// // 100 m east and 100 m up: azimuth 90°, elevation 45°, range 100√2 m.
-/// let look = AzElRange::from_enu(Point::<Enu<Pad>>::new(100.0, 0.0, 100.0))?;
+/// let look = AzElRange::try_from_enu(Point::<Enu<Pad>>::new(100.0, 0.0, 100.0))?;
 /// assert!((look.azimuth() - 2.0 * FRAC_PI_4).abs() <= 4.0 * f64::EPSILON);
 /// assert!((look.elevation() - FRAC_PI_4).abs() <= 4.0 * f64::EPSILON);
 /// assert!((look.range() - 100.0 * 2f64.sqrt()).abs() <= 1e-13);
@@ -416,7 +416,7 @@ impl core::error::Error for AzElRangeError {}
 
 impl<S> AzElRange<S> {
     /// The azimuth α, radians: clockwise from north, seen from above.
-    /// [`from_enu`](Self::from_enu) gives it in [0, 2π).
+    /// [`try_from_enu`](Self::try_from_enu) gives it in [0, 2π).
     #[must_use]
     pub fn azimuth(&self) -> f64 {
         self.azimuth
@@ -441,7 +441,7 @@ impl<S> AzElRange<S> {
     /// finite one is kept as it is), [`AzElRangeError::Elevation`] outside
     /// [−π/2, π/2] (the `f64` nearest π/2 is accepted),
     /// [`AzElRangeError::Range`] for a NaN, negative or infinite range.
-    pub fn new(azimuth: f64, elevation: f64, range: f64) -> Result<Self, AzElRangeError> {
+    pub fn try_new(azimuth: f64, elevation: f64, range: f64) -> Result<Self, AzElRangeError> {
         if !azimuth.is_finite() {
             return Err(AzElRangeError::Azimuth(azimuth));
         }
@@ -459,17 +459,21 @@ impl<S> AzElRange<S> {
         })
     }
 
-    /// As [`new`](Self::new), in degrees, degrees and metres.
+    /// As [`try_new`](Self::try_new), in degrees, degrees and metres.
     ///
     /// # Errors
-    /// As [`new`](Self::new); ±90° of elevation is accepted.
-    pub fn from_degrees(azimuth: f64, elevation: f64, range: f64) -> Result<Self, AzElRangeError> {
+    /// As [`try_new`](Self::try_new); ±90° of elevation is accepted.
+    pub fn try_from_degrees(
+        azimuth: f64,
+        elevation: f64,
+        range: f64,
+    ) -> Result<Self, AzElRangeError> {
         let el = if Float::abs(elevation) == 90.0 {
             Float::copysign(FRAC_PI_2, elevation)
         } else {
             elevation.to_radians()
         };
-        Self::new(azimuth.to_radians(), el, range)
+        Self::try_new(azimuth.to_radians(), el, range)
     }
 
     /// Azimuth, elevation and range of the ENU position `p`:
@@ -483,7 +487,7 @@ impl<S> AzElRange<S> {
     /// [`AzElRangeError::NotFinite`] for a NaN or infinite element;
     /// [`AzElRangeError::Range`] if the distance overflows (elements
     /// beyond about 10³⁰⁸ m).
-    pub fn from_enu(p: Point<Enu<S>>) -> Result<Self, AzElRangeError> {
+    pub fn try_from_enu(p: Point<Enu<S>>) -> Result<Self, AzElRangeError> {
         let [e, n, u] = p.to_array();
         if let Some(index) = [e, n, u].iter().position(|x| !x.is_finite()) {
             return Err(AzElRangeError::NotFinite { index });
@@ -511,13 +515,13 @@ impl<S> AzElRange<S> {
     }
 
     /// Azimuth, elevation and range of the NED position `p`: as
-    /// [`from_enu`](Self::from_enu) of (e, n, u) = (r̄₂, r̄₁, −r̄₃).
+    /// [`try_from_enu`](Self::try_from_enu) of (e, n, u) = (r̄₂, r̄₁, −r̄₃).
     ///
     /// # Errors
-    /// As [`from_enu`](Self::from_enu), the index that of the NED element.
-    pub fn from_ned(p: Point<Ned<S>>) -> Result<Self, AzElRangeError> {
+    /// As [`try_from_enu`](Self::try_from_enu), the index that of the NED element.
+    pub fn try_from_ned(p: Point<Ned<S>>) -> Result<Self, AzElRangeError> {
         let [n, e, d] = p.to_array();
-        Self::from_enu(Point::new(e, n, -d)).map_err(|error| match error {
+        Self::try_from_enu(Point::new(e, n, -d)).map_err(|error| match error {
             AzElRangeError::NotFinite { index } => AzElRangeError::NotFinite {
                 index: [1, 0, 2][index],
             },

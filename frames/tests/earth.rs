@@ -12,7 +12,7 @@ use hassenpflug_frames::earth::{
 
 /// The checked day count `days` since J2000.0, for times known good.
 fn at(days: f64) -> DaysSinceJ2000 {
-    DaysSinceJ2000::new(days).expect("within 10⁶ days of J2000")
+    DaysSinceJ2000::try_new(days).expect("within 10⁶ days of J2000")
 }
 
 /// max |a_ij − b_ij|.
@@ -134,23 +134,23 @@ fn era_rate_is_the_rate_of_the_rotation_angle() {
 #[test]
 fn rotation_angle_matches_sofa_through_the_typed_times() {
     let sofa = 0.402_283_724_002_815_8;
-    let jd = JulianDate::from_parts(2_400_000.5, 54_388.0).unwrap();
+    let jd = JulianDate::try_from_parts(2_400_000.5, 54_388.0).unwrap();
     assert_eq!(jd.parts(), (2_400_000.5, 54_388.0));
     assert_eq!(jd.to_f64(), 2_454_388.5);
     let t = jd.to_days_since_j2000();
     assert_eq!(t.days(), 2_843.5);
     assert_eq!(DaysSinceJ2000::from(jd), t);
-    let direct = DaysSinceJ2000::new(2_843.5).unwrap();
+    let direct = DaysSinceJ2000::try_new(2_843.5).unwrap();
     assert_eq!(direct, t);
     for t in [t, direct] {
         let theta = earth::rotation_angle(t);
         // SOFA checks it to 1e-12; the f64 evaluation is within 2 ε·2π.
         assert!((theta - sofa).abs() <= 2.0 * f64::EPSILON * TAU, "{theta}");
     }
-    // The same through the MJD and through JulianDate::new.
+    // The same through the MJD and through JulianDate::try_new.
     for jd in [
-        JulianDate::from_modified(54_388.0).unwrap(),
-        JulianDate::new(2_454_388.5).unwrap(),
+        JulianDate::try_from_modified(54_388.0).unwrap(),
+        JulianDate::try_new(2_454_388.5).unwrap(),
     ] {
         assert_eq!(jd.to_days_since_j2000(), direct);
     }
@@ -161,7 +161,7 @@ fn rotation_angle_matches_sofa_through_the_typed_times() {
 #[test]
 fn a_julian_date_is_not_a_day_count() {
     for jd in [2_451_545.0, 2_460_000.5, 2_454_388.5] {
-        let e = DaysSinceJ2000::new(jd).unwrap_err();
+        let e = DaysSinceJ2000::try_new(jd).unwrap_err();
         assert_eq!(
             e,
             TimeError::OutOfRange {
@@ -177,30 +177,30 @@ fn a_julian_date_is_not_a_day_count() {
     }
     // Out of range but not like a Julian date: no hint.
     for days in [-2_460_000.5, 1.0e7, 1.0e12, -1.000_000_1e6] {
-        let e = DaysSinceJ2000::new(days).unwrap_err();
+        let e = DaysSinceJ2000::try_new(days).unwrap_err();
         assert_eq!(e, TimeError::OutOfRange { days, limit: 1.0e6 });
         assert!(!e.to_string().contains("JulianDate"), "{e}");
     }
     // The limit itself is in, the next f64 out, either side.
     let limit = 1.0e6_f64;
-    assert_eq!(DaysSinceJ2000::new(limit).unwrap().days(), limit);
-    assert_eq!(DaysSinceJ2000::new(-limit).unwrap().days(), -limit);
+    assert_eq!(DaysSinceJ2000::try_new(limit).unwrap().days(), limit);
+    assert_eq!(DaysSinceJ2000::try_new(-limit).unwrap().days(), -limit);
     let beyond = f64::from_bits(limit.to_bits() + 1);
     assert!(matches!(
-        DaysSinceJ2000::new(beyond),
+        DaysSinceJ2000::try_new(beyond),
         Err(TimeError::OutOfRange { .. })
     ));
     assert!(matches!(
-        DaysSinceJ2000::new(-beyond),
+        DaysSinceJ2000::try_new(-beyond),
         Err(TimeError::OutOfRange { .. })
     ));
     // And for Julian dates: 2 451 545 ± 10⁶ are in, just beyond is out,
     // with days = JD − 2 451 545.
-    assert!(JulianDate::new(1_451_545.0).is_ok());
-    assert!(JulianDate::new(3_451_545.0).is_ok());
+    assert!(JulianDate::try_new(1_451_545.0).is_ok());
+    assert!(JulianDate::try_new(3_451_545.0).is_ok());
     let late = f64::from_bits(3_451_545.0_f64.to_bits() + 1);
     assert_eq!(
-        JulianDate::new(late),
+        JulianDate::try_new(late),
         Err(TimeError::OutOfRange {
             days: late - 2_451_545.0,
             limit: 1.0e6
@@ -208,18 +208,18 @@ fn a_julian_date_is_not_a_day_count() {
     );
     // An MJD where a Julian date is expected.
     assert_eq!(
-        JulianDate::new(60_000.5),
+        JulianDate::try_new(60_000.5),
         Err(TimeError::OutOfRange {
             days: 60_000.5 - 2_451_545.0,
             limit: 1.0e6
         })
     );
     assert!(matches!(
-        JulianDate::from_modified(2_460_000.5),
+        JulianDate::try_from_modified(2_460_000.5),
         Err(TimeError::OutOfRange { .. })
     ));
     assert!(matches!(
-        JulianDate::from_parts(2_460_000.5, 2_460_000.5),
+        JulianDate::try_from_parts(2_460_000.5, 2_460_000.5),
         Err(TimeError::OutOfRange { .. })
     ));
 }
@@ -231,24 +231,26 @@ fn non_finite_times_are_refused() {
             TimeError::NotFinite { value } => value.to_bits() == x.to_bits(),
             _ => false,
         };
-        assert!(same(DaysSinceJ2000::new(x).unwrap_err()));
-        assert!(same(JulianDate::new(x).unwrap_err()));
-        assert!(same(JulianDate::from_modified(x).unwrap_err()));
-        assert!(same(JulianDate::from_parts(x, 0.5).unwrap_err()));
-        assert!(same(JulianDate::from_parts(2_451_545.0, x).unwrap_err()));
-        let message = DaysSinceJ2000::new(x).unwrap_err().to_string();
+        assert!(same(DaysSinceJ2000::try_new(x).unwrap_err()));
+        assert!(same(JulianDate::try_new(x).unwrap_err()));
+        assert!(same(JulianDate::try_from_modified(x).unwrap_err()));
+        assert!(same(JulianDate::try_from_parts(x, 0.5).unwrap_err()));
+        assert!(same(
+            JulianDate::try_from_parts(2_451_545.0, x).unwrap_err()
+        ));
+        let message = DaysSinceJ2000::try_new(x).unwrap_err().to_string();
         assert!(message.contains(&x.to_string()), "{message}");
     }
     // Infinities that would cancel in the sum are refused too.
     assert!(matches!(
-        JulianDate::from_parts(f64::INFINITY, f64::NEG_INFINITY),
+        JulianDate::try_from_parts(f64::INFINITY, f64::NEG_INFINITY),
         Err(TimeError::NotFinite { .. })
     ));
 }
 
 #[test]
 fn the_modified_julian_date_of_j2000_is_j2000() {
-    let jd = JulianDate::from_modified(51_544.5).unwrap();
+    let jd = JulianDate::try_from_modified(51_544.5).unwrap();
     assert_eq!(jd.parts(), (2_400_000.5, 51_544.5));
     assert_eq!(jd.to_f64(), 2_451_545.0);
     let t = jd.to_days_since_j2000();
@@ -282,7 +284,7 @@ fn exact_units(parts: &[f64]) -> i128 {
 #[test]
 fn two_parts_keep_the_day_count_exact() {
     let (day, fraction) = (2_460_000.5, 0.123_456_789);
-    let two_part = JulianDate::from_parts(day, fraction)
+    let two_part = JulianDate::try_from_parts(day, fraction)
         .unwrap()
         .to_days_since_j2000()
         .days();
@@ -302,7 +304,7 @@ fn two_parts_keep_the_day_count_exact() {
     }
 
     // One f64 Julian date first rounds to ulp(2.46e6) = 2⁻³¹ days.
-    let single = JulianDate::new(day + fraction)
+    let single = JulianDate::try_new(day + fraction)
         .unwrap()
         .to_days_since_j2000()
         .days();

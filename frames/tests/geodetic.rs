@@ -58,9 +58,9 @@ fn round_trips_over_a_dense_grid() {
     for lat in latitudes() {
         for lon in longitudes() {
             for h in HEIGHTS {
-                let g = Geodetic::from_degrees(lat, lon, h).unwrap();
+                let g = Geodetic::try_from_degrees(lat, lon, h).unwrap();
                 let x = g.to_ecef();
-                let back = Geodetic::from_ecef(x).unwrap();
+                let back = Geodetic::try_from_ecef(x).unwrap();
                 let x_back = back.to_ecef();
                 let scale = f64::EPSILON * x.to_column().norm();
                 n += 1;
@@ -117,7 +117,7 @@ fn round_trips_over_a_dense_grid() {
 
 #[test]
 fn the_centre_of_the_earth_is_below_the_poles() {
-    let g = Geodetic::from_ecef(ecef(0.0, 0.0, 0.0)).unwrap();
+    let g = Geodetic::try_from_ecef(ecef(0.0, 0.0, 0.0)).unwrap();
     assert_eq!(g.latitude(), FRAC_PI_2);
     assert_eq!(g.longitude(), 0.0);
     assert!((g.height() + B).abs() < 1e-9, "h = {}", g.height());
@@ -127,7 +127,7 @@ fn the_centre_of_the_earth_is_below_the_poles() {
 fn the_polar_axis_gives_the_poles() {
     for z in [1e-300, 1.0, 1e3, B - 1e4, B, B + 1.0, B + 1e7, 1e15] {
         for sign in [1.0, -1.0] {
-            let g = Geodetic::from_ecef(ecef(0.0, 0.0, sign * z)).unwrap();
+            let g = Geodetic::try_from_ecef(ecef(0.0, 0.0, sign * z)).unwrap();
             let at = format!("z = {}", sign * z);
             assert!(g.latitude().is_finite() && g.height().is_finite(), "{at}");
             assert_eq!(g.longitude(), 0.0, "{at}");
@@ -142,7 +142,7 @@ fn the_polar_axis_gives_the_poles() {
         }
     }
     // Near the axis, a nanometre off it.
-    let g = Geodetic::from_ecef(ecef(1e-9, -1e-9, B + 100.0)).unwrap();
+    let g = Geodetic::try_from_ecef(ecef(1e-9, -1e-9, B + 100.0)).unwrap();
     assert!((g.latitude() - FRAC_PI_2).abs() < 1e-15);
     assert!((g.height() - 100.0).abs() < 1e-9);
 }
@@ -164,7 +164,7 @@ fn points_near_the_centre_have_a_finite_nearest_normal() {
         (50_000.0, 0.0, 10.0),
     ] {
         let p = ecef(x, y, z);
-        let g = Geodetic::from_ecef(p).unwrap();
+        let g = Geodetic::try_from_ecef(p).unwrap();
         let at = format!("({x}, {y}, {z}) → {g}");
         assert!(g.latitude().is_finite() && g.height().is_finite(), "{at}");
         // The nearest point of the ellipsoid is at least b − |p| and at most
@@ -183,7 +183,7 @@ fn points_near_the_centre_have_a_finite_nearest_normal() {
 fn far_points_have_the_geocentric_latitude() {
     for d in [1e12, 1e20, 1e23, 1e100, 1e300, f64::MAX / 2.0] {
         for (c, s) in [(1.0, 0.0), (0.6, 0.8), (0.0, -1.0)] {
-            let g = Geodetic::from_ecef(ecef(d * c, 0.0, d * s)).unwrap();
+            let g = Geodetic::try_from_ecef(ecef(d * c, 0.0, d * s)).unwrap();
             let geocentric = f64::atan2(s, c);
             let at = format!("d = {d:e}, latitude {geocentric}: {g}");
             // The geodetic latitude is the geocentric one up to ~a e²/d.
@@ -197,22 +197,26 @@ fn far_points_have_the_geocentric_latitude() {
     // Every element at the largest finite value: the height overflows.
     let m = f64::MAX;
     assert_eq!(
-        Geodetic::from_ecef(ecef(m, m, m)),
+        Geodetic::try_from_ecef(ecef(m, m, m)),
         Err(GeodeticError::Height(f64::INFINITY))
     );
 }
 
 #[test]
 fn the_antimeridian_from_both_sides() {
-    let east = Geodetic::from_degrees(10.0, 180.0, 0.0).unwrap().to_ecef();
-    let west = Geodetic::from_degrees(10.0, -180.0, 0.0).unwrap().to_ecef();
-    let ge = Geodetic::from_ecef(east).unwrap();
-    let gw = Geodetic::from_ecef(west).unwrap();
+    let east = Geodetic::try_from_degrees(10.0, 180.0, 0.0)
+        .unwrap()
+        .to_ecef();
+    let west = Geodetic::try_from_degrees(10.0, -180.0, 0.0)
+        .unwrap()
+        .to_ecef();
+    let ge = Geodetic::try_from_ecef(east).unwrap();
+    let gw = Geodetic::try_from_ecef(west).unwrap();
     assert_eq!(ge.longitude(), PI);
     assert_eq!(gw.longitude(), -PI);
     assert_eq!(ge.latitude(), gw.latitude());
     // Exactly on it: y = 0, x < 0.
-    let g = Geodetic::from_ecef(ecef(-A, 0.0, 0.0)).unwrap();
+    let g = Geodetic::try_from_ecef(ecef(-A, 0.0, 0.0)).unwrap();
     assert_eq!((g.latitude(), g.longitude(), g.height()), (0.0, PI, 0.0));
 }
 
@@ -227,7 +231,7 @@ fn exact_values_on_the_axes() {
         (ecef(0.0, 0.0, -B), (-FRAC_PI_2, 0.0, 0.0)),
     ];
     for (p, (lat, lon, h)) in cases {
-        let g = Geodetic::from_ecef(p).unwrap();
+        let g = Geodetic::try_from_ecef(p).unwrap();
         assert_eq!(g.latitude(), lat, "{p}");
         assert_eq!(g.longitude(), lon, "{p}");
         assert!((g.height() - h).abs() < 1e-9, "{p}: {}", g.height());
@@ -237,55 +241,55 @@ fn exact_values_on_the_axes() {
 #[test]
 fn bad_input_is_an_error() {
     assert!(
-        matches!(Geodetic::new(f64::NAN, 0.0, 0.0), Err(GeodeticError::Latitude(x)) if x.is_nan())
+        matches!(Geodetic::try_new(f64::NAN, 0.0, 0.0), Err(GeodeticError::Latitude(x)) if x.is_nan())
     );
     let above = f64::from_bits(FRAC_PI_2.to_bits() + 1);
     assert_eq!(
-        Geodetic::new(above, 0.0, 0.0),
+        Geodetic::try_new(above, 0.0, 0.0),
         Err(GeodeticError::Latitude(above))
     );
     assert_eq!(
-        Geodetic::new(-above, 0.0, 0.0),
+        Geodetic::try_new(-above, 0.0, 0.0),
         Err(GeodeticError::Latitude(-above))
     );
-    assert!(Geodetic::new(FRAC_PI_2, 0.0, 0.0).is_ok());
-    assert!(Geodetic::new(-FRAC_PI_2, 0.0, 0.0).is_ok());
+    assert!(Geodetic::try_new(FRAC_PI_2, 0.0, 0.0).is_ok());
+    assert!(Geodetic::try_new(-FRAC_PI_2, 0.0, 0.0).is_ok());
     assert_eq!(
-        Geodetic::new(0.0, f64::INFINITY, 0.0),
+        Geodetic::try_new(0.0, f64::INFINITY, 0.0),
         Err(GeodeticError::Longitude(f64::INFINITY))
     );
     assert!(matches!(
-        Geodetic::new(0.0, f64::NAN, 0.0),
+        Geodetic::try_new(0.0, f64::NAN, 0.0),
         Err(GeodeticError::Longitude(_))
     ));
     assert_eq!(
-        Geodetic::new(0.0, 0.0, f64::NEG_INFINITY),
+        Geodetic::try_new(0.0, 0.0, f64::NEG_INFINITY),
         Err(GeodeticError::Height(f64::NEG_INFINITY))
     );
     assert!(matches!(
-        Geodetic::new(0.0, 0.0, f64::NAN),
+        Geodetic::try_new(0.0, 0.0, f64::NAN),
         Err(GeodeticError::Height(_))
     ));
-    assert!(Geodetic::from_degrees(90.0, 0.0, 0.0).is_ok());
-    assert!(Geodetic::from_degrees(-90.0, 0.0, 0.0).is_ok());
-    assert!(Geodetic::from_degrees(90.000_001, 0.0, 0.0).is_err());
+    assert!(Geodetic::try_from_degrees(90.0, 0.0, 0.0).is_ok());
+    assert!(Geodetic::try_from_degrees(-90.0, 0.0, 0.0).is_ok());
+    assert!(Geodetic::try_from_degrees(90.000_001, 0.0, 0.0).is_err());
     for index in 0..3 {
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             let mut v = [1.0, 2.0, 3.0];
             v[index] = bad;
             assert_eq!(
-                Geodetic::from_ecef(Point::from_array(v)),
+                Geodetic::try_from_ecef(Point::from_array(v)),
                 Err(GeodeticError::EcefNotFinite { index })
             );
         }
     }
-    let message = Geodetic::new(2.0, 0.0, 0.0).unwrap_err().to_string();
+    let message = Geodetic::try_new(2.0, 0.0, 0.0).unwrap_err().to_string();
     assert!(message.contains("latitude"), "{message}");
 }
 
 #[test]
 fn display_prints_degrees_and_metres() {
-    let g = Geodetic::from_degrees(45.5, -73.25, 120.0).unwrap();
+    let g = Geodetic::try_from_degrees(45.5, -73.25, 120.0).unwrap();
     assert_eq!(
         format!("{g:.3}"),
         "φ = 45.500°, λ = -73.250°, h = 120.000 m"

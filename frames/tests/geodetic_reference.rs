@@ -1,4 +1,4 @@
-//! `Geodetic::to_ecef` and `Geodetic::from_ecef` against an independent
+//! `Geodetic::to_ecef` and `Geodetic::try_from_ecef` against an independent
 //! reference: `tests/data/geodetic_reference.txt`, computed with mpmath at 60
 //! digits by `tests/data/generate_geodetic_reference.py` (the WGS 84
 //! ellipsoid with 1/f = 298.257223563 exact; the inverse by Newton's method
@@ -139,7 +139,7 @@ fn to_ecef_matches_the_reference() {
             continue;
         };
         n += 1;
-        let x = Geodetic::new(lat, lon, h).unwrap().to_ecef().to_array();
+        let x = Geodetic::try_new(lat, lon, h).unwrap().to_ecef().to_array();
         let norm = exact.iter().map(|e| e.hi * e.hi).sum::<f64>().sqrt();
         for i in 0..3 {
             let err = exact[i].error(x[i]).abs();
@@ -174,7 +174,7 @@ fn from_ecef_matches_the_reference() {
     let cases = cases();
     for case in &cases {
         let [x, y, z] = case.point;
-        let g = Geodetic::from_ecef(Point::<Ecef>::new(x, y, z)).unwrap();
+        let g = Geodetic::try_from_ecef(Point::<Ecef>::new(x, y, z)).unwrap();
         let [phi, lambda, h] = case.geodetic;
         let at = || format!("x̄ = ({x:e}, {y:e}, {z:e}), h {:.6e}", h.hi);
         let d_phi = phi.error(g.latitude());

@@ -15,7 +15,7 @@ hassenpflug_frames::site! {
 }
 
 fn at(lat_deg: f64, lon_deg: f64) -> LocalLevel<Here> {
-    LocalLevel::assume_at(Geodetic::from_degrees(lat_deg, lon_deg, 0.0).unwrap())
+    LocalLevel::assume_at(Geodetic::try_from_degrees(lat_deg, lon_deg, 0.0).unwrap())
 }
 
 fn close(a: Column<Ecef>, b: Column<Ecef>, tol: f64) -> bool {
@@ -100,10 +100,10 @@ fn down_is_the_ellipsoid_normal_and_north_is_along_the_meridian() {
             );
             // North: the direction the surface point moves as φ grows.
             let dphi = 1e-4;
-            let ahead = Geodetic::from_degrees(lat + dphi, lon, 0.0)
+            let ahead = Geodetic::try_from_degrees(lat + dphi, lon, 0.0)
                 .unwrap()
                 .to_ecef();
-            let behind = Geodetic::from_degrees(lat - dphi, lon, 0.0)
+            let behind = Geodetic::try_from_degrees(lat - dphi, lon, 0.0)
                 .unwrap()
                 .to_ecef();
             let along = ahead - behind;
@@ -113,10 +113,10 @@ fn down_is_the_ellipsoid_normal_and_north_is_along_the_meridian() {
                 "{lat}, {lon}"
             );
             // East: the direction the point moves as λ grows.
-            let ahead = Geodetic::from_degrees(lat, lon + dphi, 0.0)
+            let ahead = Geodetic::try_from_degrees(lat, lon + dphi, 0.0)
                 .unwrap()
                 .to_ecef();
-            let behind = Geodetic::from_degrees(lat, lon - dphi, 0.0)
+            let behind = Geodetic::try_from_degrees(lat, lon - dphi, 0.0)
                 .unwrap()
                 .to_ecef();
             let along = ahead - behind;
@@ -173,8 +173,9 @@ fn every_local_level_transformation_is_a_rotation() {
 fn two_sites_relate_through_ecef() {
     // From the tower's NED to the airfield's NED, 0.01° to the north.
     let airfield =
-        LocalLevel::<Airfield>::assume_at(Geodetic::from_degrees(52.0, 4.5, 0.0).unwrap());
-    let tower = LocalLevel::<Tower>::assume_at(Geodetic::from_degrees(52.01, 4.5, 0.0).unwrap());
+        LocalLevel::<Airfield>::assume_at(Geodetic::try_from_degrees(52.0, 4.5, 0.0).unwrap());
+    let tower =
+        LocalLevel::<Tower>::assume_at(Geodetic::try_from_degrees(52.01, 4.5, 0.0).unwrap());
     let e: Transform<Ned<Airfield>, Ned<Tower>> = airfield.ned_from_ecef() * tower.ecef_from_ned();
     // The tower's down is tilted slightly towards the airfield's north...
     let down = e * Column::<Ned<Tower>>::e3();
@@ -192,8 +193,8 @@ fn two_sites_relate_through_ecef() {
 fn a_position_in_the_local_level() {
     // 1 km above the airfield is 1 km up in its ENU, 1 km "down" negative.
     let airfield =
-        LocalLevel::<Airfield>::assume_at(Geodetic::from_degrees(52.0, 4.5, 0.0).unwrap());
-    let above = Geodetic::from_degrees(52.0, 4.5, 1_000.0).unwrap();
+        LocalLevel::<Airfield>::assume_at(Geodetic::try_from_degrees(52.0, 4.5, 0.0).unwrap());
+    let above = Geodetic::try_from_degrees(52.0, 4.5, 1_000.0).unwrap();
     let offset = above.to_ecef() - airfield.origin();
     let d: Column<Ned<Airfield>> = airfield.ned_from_ecef() * offset;
     assert!((d - Column::new(0.0, 0.0, -1_000.0)).norm() < 1e-9, "{d}");

@@ -31,7 +31,7 @@ fn round_trips() {
     let tower = LocalLevel::<Tower>::fixed();
     for i in 0..500 {
         let t = f64::from(i);
-        let g = Geodetic::new(
+        let g = Geodetic::try_new(
             (0.0031 * t).sin() * 1.5,
             0.1 * t - 25.0,
             1e3 * (0.7 * t).cos(),
@@ -39,16 +39,16 @@ fn round_trips() {
         .unwrap();
         round_trip(g);
         let p: Point<Ecef> = g.to_ecef();
-        round_trip(tower.look_at(p).unwrap());
-        round_trip(DaysSinceJ2000::new(0.37 * t - 91.3).unwrap());
-        round_trip(JulianDate::from_parts(2_460_000.5, 0.001 * t).unwrap());
+        round_trip(tower.try_look_at(p).unwrap());
+        round_trip(DaysSinceJ2000::try_new(0.37 * t - 91.3).unwrap());
+        round_trip(JulianDate::try_from_parts(2_460_000.5, 0.001 * t).unwrap());
     }
-    round_trip(Geodetic::new(core::f64::consts::FRAC_PI_2, -0.0, 5e-324).unwrap());
+    round_trip(Geodetic::try_new(core::f64::consts::FRAC_PI_2, -0.0, 5e-324).unwrap());
     // The site's position, saved and bound again by the escape hatch.
     let text = serde_json::to_string(&tower.geodetic()).unwrap();
     let again = LocalLevel::<Tower>::assume_at(serde_json::from_str(&text).unwrap());
     assert_eq!(again.ecef_from_ned(), tower.ecef_from_ned());
-    let _: Point<Ned<Tower>> = again.to_ned(tower.origin());
+    let _: Point<Ned<Tower>> = again.ned_of(tower.origin());
 }
 
 fn refused<V: DeserializeOwned + Debug>(json: &str) -> String {
@@ -57,7 +57,7 @@ fn refused<V: DeserializeOwned + Debug>(json: &str) -> String {
 
 #[test]
 fn refusals() {
-    let look = AzElRange::<Tower>::from_degrees(45.0, 10.0, 1200.0).unwrap();
+    let look = AzElRange::<Tower>::try_from_degrees(45.0, 10.0, 1200.0).unwrap();
     let text = serde_json::to_string(&look).unwrap();
     assert!(
         text.starts_with(r#"{"site":"tower","az_el_range":["#),
@@ -92,7 +92,7 @@ fn refusals() {
     );
     // NaN: JSON has none, and a binary record that holds one is refused.
     assert!(refused::<Geodetic>(r#"{"datum":"WGS 84","lat_lon_h":[null,0,0]}"#).contains("null"));
-    let mut bytes = postcard::to_stdvec(&Geodetic::new(0.5, 0.25, 0.0).unwrap()).unwrap();
+    let mut bytes = postcard::to_stdvec(&Geodetic::try_new(0.5, 0.25, 0.0).unwrap()).unwrap();
     let at = bytes
         .windows(8)
         .position(|w| w == 0.25f64.to_le_bytes())

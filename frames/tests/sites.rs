@@ -56,7 +56,7 @@ fn sites(n: usize) -> Vec<(f64, f64, f64)> {
 }
 
 fn level(lat: f64, lon: f64, h: f64) -> LocalLevel<Roving> {
-    LocalLevel::assume_at(Geodetic::from_degrees(lat, lon, h).unwrap())
+    LocalLevel::assume_at(Geodetic::try_from_degrees(lat, lon, h).unwrap())
 }
 
 /// A local offset: up to 100 km across, from 1 km down to 1000 km up
@@ -93,22 +93,22 @@ fn local_positions_round_trip_within_a_nanometre() {
         for d in offsets(&mut rng, 50) {
             // NED → ECEF → NED, and the same through ENU.
             let ned = Point::<Ned<Roving>>::from_array(d);
-            let p = site.from_ned(ned);
-            let back = site.to_ned(p);
+            let p = site.ecef_of_ned(ned);
+            let back = site.ned_of(p);
             worst_local = worst_local.max((back - ned).norm());
             let enu = Point::<Enu<Roving>>::new(d[1], d[0], -d[2]);
-            let back = site.to_enu(site.from_enu(enu));
+            let back = site.enu_of(site.ecef_of_enu(enu));
             worst_local = worst_local.max((back - enu).norm());
             // The pose says the same as the methods: to the last bit one
             // way; the other way the inverse pose subtracts Eᵀō after the
             // product, where `to_ned` subtracts ō first.
             assert_eq!(site.pose_ned() * ned, p);
-            assert_eq!(site.pose_enu() * enu, site.from_enu(enu));
+            assert_eq!(site.pose_enu() * enu, site.ecef_of_enu(enu));
             let by_pose = site.pose_ned().inverse() * p;
-            worst_pose = worst_pose.max((by_pose - site.to_ned(p)).norm());
+            worst_pose = worst_pose.max((by_pose - site.ned_of(p)).norm());
             // ECEF → NED → ECEF.
             let q = Point::<Ecef>::from_array(p.to_array());
-            let again = site.from_ned(site.to_ned(q));
+            let again = site.ecef_of_ned(site.ned_of(q));
             worst_ecef = worst_ecef.max((again - q).norm());
         }
     }
@@ -154,9 +154,9 @@ fn az_el_range_round_trips() {
         ));
     }
     for (az, el, range) in cases {
-        let look = AzElRange::<Roving>::new(az, el, range).unwrap();
-        let back = AzElRange::from_enu(look.to_enu()).unwrap();
-        let back_ned = AzElRange::from_ned(look.to_ned()).unwrap();
+        let look = AzElRange::<Roving>::try_new(az, el, range).unwrap();
+        let back = AzElRange::try_from_enu(look.to_enu()).unwrap();
+        let back_ned = AzElRange::try_from_ned(look.to_ned()).unwrap();
         assert_eq!(back, back_ned, "ENU and NED give the same");
         range_worst = range_worst.max((back.range() - range).abs() / range / EPS);
         el_worst = el_worst.max(angle_error(back.elevation(), el));
@@ -177,8 +177,8 @@ fn az_el_range_from_ecef_and_back_within_a_nanometre() {
     for (lat, lon, h) in sites(100) {
         let site = level(lat, lon, h);
         for d in offsets(&mut rng, 50) {
-            let p = site.from_ned(Point::from_array(d));
-            let look = site.look_at(p).unwrap();
+            let p = site.ecef_of_ned(Point::from_array(d));
+            let look = site.try_look_at(p).unwrap();
             assert!((0.0..TAU).contains(&look.azimuth()), "{look:?}");
             assert!(
                 (-FRAC_PI_2..=FRAC_PI_2).contains(&look.elevation()),
@@ -199,7 +199,7 @@ fn az_el_range_from_ecef_and_back_within_a_nanometre() {
 fn closed_form_cases_at_the_origin_of_longitude() {
     let site = level(0.0, 0.0, 0.0);
     assert_eq!(site.origin().to_array(), [A, 0.0, 0.0]);
-    let at = |x: f64, y: f64, z: f64| site.look_at(Point::new(A + x, y, z)).unwrap();
+    let at = |x: f64, y: f64, z: f64| site.try_look_at(Point::new(A + x, y, z)).unwrap();
     let zenith = at(1000.0, 0.0, 0.0);
     assert_eq!(
         (zenith.azimuth(), zenith.elevation(), zenith.range()),
@@ -225,7 +225,7 @@ fn closed_form_cases_at_the_origin_of_longitude() {
     assert!((below.elevation() + (0.75f64).atan()).abs() <= EPS);
     assert_eq!(below.azimuth(), 0.0);
     // And the site itself: range 0, both angles 0 by convention.
-    let here = site.look_at(site.origin()).unwrap();
+    let here = site.try_look_at(site.origin()).unwrap();
     assert_eq!(
         (here.azimuth(), here.elevation(), here.range()),
         (0.0, 0.0, 0.0)
@@ -256,7 +256,7 @@ fn azimuth_and_elevation_against_the_ellipsoid_normal() {
                 rng.uniform(-1e5, 1e5),
             );
             let p = site.origin() + d;
-            let look = site.look_at(p).unwrap();
+            let look = site.try_look_at(p).unwrap();
             let unit = (p - site.origin()) / (p - site.origin()).norm();
             let el = unit.dot(up).asin();
             let az = unit.dot(east).atan2(unit.dot(north)).rem_euclid(TAU);
@@ -282,17 +282,17 @@ fn azimuth_and_elevation_against_the_ellipsoid_normal() {
 fn the_pose_of_a_site_against_to_ecef() {
     let mut worst = 0.0f64;
     for (lat, lon, h) in sites(300) {
-        let g = Geodetic::from_degrees(lat, lon, h).unwrap();
+        let g = Geodetic::try_from_degrees(lat, lon, h).unwrap();
         let site = LocalLevel::<Roving>::assume_at(g);
         assert_eq!(site.pose_ned() * Point::origin(), g.to_ecef());
         assert_eq!(site.pose_enu() * Point::origin(), g.to_ecef());
         assert_eq!(site.origin(), g.to_ecef());
         for dh in [1.0, 1000.0, 1.0e5] {
-            let above = Geodetic::new(g.latitude(), g.longitude(), h + dh)
+            let above = Geodetic::try_new(g.latitude(), g.longitude(), h + dh)
                 .unwrap()
                 .to_ecef();
             let by_pose = site.pose_ned() * Point::new(0.0, 0.0, -dh);
-            let by_enu = site.from_enu(Point::new(0.0, 0.0, dh));
+            let by_enu = site.ecef_of_enu(Point::new(0.0, 0.0, dh));
             worst = worst
                 .max((by_pose - above).norm())
                 .max((by_enu - above).norm());
@@ -306,7 +306,7 @@ fn the_pose_of_a_site_against_to_ecef() {
 fn a_fixed_site_is_its_constants() {
     assert_eq!(
         Tower::POSITION,
-        Geodetic::from_degrees(52.0, 4.5, 10.0).unwrap()
+        Geodetic::try_from_degrees(52.0, 4.5, 10.0).unwrap()
     );
     let tower = LocalLevel::<Tower>::fixed();
     assert_eq!(tower.geodetic(), Tower::POSITION);
@@ -323,47 +323,53 @@ fn a_fixed_site_is_its_constants() {
 fn bad_input_is_refused_with_the_amounts() {
     use AzElRangeError::*;
     let nan = f64::NAN;
-    assert!(matches!(AzElRange::<Roving>::new(nan, 0.0, 1.0), Err(Azimuth(x)) if x.is_nan()));
+    assert!(matches!(AzElRange::<Roving>::try_new(nan, 0.0, 1.0), Err(Azimuth(x)) if x.is_nan()));
     assert_eq!(
-        AzElRange::<Roving>::new(f64::INFINITY, 0.0, 1.0),
+        AzElRange::<Roving>::try_new(f64::INFINITY, 0.0, 1.0),
         Err(Azimuth(f64::INFINITY))
     );
-    assert_eq!(AzElRange::<Roving>::new(0.0, 1.6, 1.0), Err(Elevation(1.6)));
-    assert!(matches!(AzElRange::<Roving>::new(0.0, nan, 1.0), Err(Elevation(x)) if x.is_nan()));
-    assert_eq!(AzElRange::<Roving>::new(0.0, 0.0, -1.0), Err(Range(-1.0)));
     assert_eq!(
-        AzElRange::<Roving>::new(0.0, 0.0, f64::INFINITY),
+        AzElRange::<Roving>::try_new(0.0, 1.6, 1.0),
+        Err(Elevation(1.6))
+    );
+    assert!(matches!(AzElRange::<Roving>::try_new(0.0, nan, 1.0), Err(Elevation(x)) if x.is_nan()));
+    assert_eq!(
+        AzElRange::<Roving>::try_new(0.0, 0.0, -1.0),
+        Err(Range(-1.0))
+    );
+    assert_eq!(
+        AzElRange::<Roving>::try_new(0.0, 0.0, f64::INFINITY),
         Err(Range(f64::INFINITY))
     );
-    assert!(AzElRange::<Roving>::new(0.0, FRAC_PI_2, 0.0).is_ok());
-    assert!(AzElRange::<Roving>::new(-7.0, -FRAC_PI_2, -0.0).is_ok());
-    assert!(AzElRange::<Roving>::from_degrees(45.0, 90.0, 1.0).is_ok());
+    assert!(AzElRange::<Roving>::try_new(0.0, FRAC_PI_2, 0.0).is_ok());
+    assert!(AzElRange::<Roving>::try_new(-7.0, -FRAC_PI_2, -0.0).is_ok());
+    assert!(AzElRange::<Roving>::try_from_degrees(45.0, 90.0, 1.0).is_ok());
     assert_eq!(
-        AzElRange::<Roving>::from_degrees(45.0, 90.0, 1.0)
+        AzElRange::<Roving>::try_from_degrees(45.0, 90.0, 1.0)
             .unwrap()
             .elevation(),
         FRAC_PI_2
     );
     // A local position with NaN, named by its own index, NED or ENU.
     assert_eq!(
-        AzElRange::from_enu(Point::<Enu<Roving>>::new(0.0, nan, 0.0)),
+        AzElRange::try_from_enu(Point::<Enu<Roving>>::new(0.0, nan, 0.0)),
         Err(NotFinite { index: 1 })
     );
     assert_eq!(
-        AzElRange::from_ned(Point::<Ned<Roving>>::new(0.0, nan, 0.0)),
+        AzElRange::try_from_ned(Point::<Ned<Roving>>::new(0.0, nan, 0.0)),
         Err(NotFinite { index: 1 })
     );
     assert_eq!(
-        AzElRange::from_ned(Point::<Ned<Roving>>::new(nan, 0.0, 0.0)),
+        AzElRange::try_from_ned(Point::<Ned<Roving>>::new(nan, 0.0, 0.0)),
         Err(NotFinite { index: 0 })
     );
     // A distance that overflows.
     let far = Point::<Enu<Roving>>::new(f64::MAX, f64::MAX, 0.0);
-    assert_eq!(AzElRange::from_enu(far), Err(Range(f64::INFINITY)));
+    assert_eq!(AzElRange::try_from_enu(far), Err(Range(f64::INFINITY)));
     // Through a site: an ECEF NaN.
     let site = level(10.0, 20.0, 0.0);
     assert!(matches!(
-        site.look_at(Point::new(nan, 0.0, 0.0)),
+        site.try_look_at(Point::new(nan, 0.0, 0.0)),
         Err(NotFinite { .. })
     ));
     // Messages carry the amounts; the error is an Error.
@@ -375,7 +381,7 @@ fn bad_input_is_refused_with_the_amounts() {
 
 #[test]
 fn az_el_range_prints_in_degrees_with_its_site() {
-    let look = AzElRange::<Tower>::from_degrees(45.0, 10.0, 1200.0).unwrap();
+    let look = AzElRange::<Tower>::try_from_degrees(45.0, 10.0, 1200.0).unwrap();
     assert_eq!(
         format!("{look:.1}"),
         "az 45.0°, el 10.0°, range 1200.0 m from tower"

@@ -183,7 +183,7 @@ pub enum RotationMatrixError<T> {
         /// The largest |det E − 1| accepted.
         tolerance: T,
     },
-    /// `orthonormalize` was given a matrix whose determinant is not
+    /// `try_orthonormalize` was given a matrix whose determinant is not
     /// positive beyond its own rounding error: a reflection (det < 0), or a
     /// matrix so nearly singular that rounding decides its orientation
     /// (or, relative to its largest element, below the smallest normal
@@ -208,7 +208,7 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for RotationMatrixError<T> {
                 f,
                 "not a rotation matrix: rows not orthonormal, max |E·Eᵀ − I| = {deviation:e} \
                  exceeds the tolerance {tolerance:e}; if it is a rotation written with a few \
-                 decimals (four leave about 1e-4), `orthonormalize` gives the nearest rotation"
+                 decimals (four leave about 1e-4), `try_orthonormalize` gives the nearest rotation"
             ),
             Self::NotProper {
                 determinant,
@@ -261,7 +261,7 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for EulerParametersError<T> {
             } => write!(
                 f,
                 "not Euler parameters: q0² + q̲·q̄ − 1 = {deviation:e} exceeds the tolerance {tolerance:e} (4.6); \
-                 `EulerParameters::normalize` gives the unit parameters along them"
+                 `EulerParameters::try_normalize` gives the unit parameters along them"
             ),
             Self::Zero => f.write_str("cannot normalise Euler parameters that are all zero"),
         }

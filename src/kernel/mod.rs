@@ -12,10 +12,9 @@
 //!   (they carry no tags) and re-exported by the typed layer.
 //!
 //! Nothing here imports anything from outside `kernel`. It is public only
-//! with the `internals` feature, for the benchmarks, and is not part of the
+//! under `--cfg hassenpflug_internals`, for the benchmarks, and is not part of the
 //! semver promise.
 
-pub mod attitude;
 pub mod batch;
 pub mod compensated;
 pub mod eigen;
@@ -25,6 +24,7 @@ pub mod kinematics;
 pub mod matrix;
 pub mod orthonormal;
 pub mod pose;
+pub mod propagation;
 pub mod quaternion;
 pub mod rotation;
 pub mod scalar;

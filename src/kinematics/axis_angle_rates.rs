@@ -11,7 +11,7 @@ use crate::kernel::kinematics::{self, AxisAngleState};
 use crate::kernel::rotation;
 use crate::{AxisAngleError, Column, Scalar, Tensor, Transform};
 
-/// The threshold of (3.20): [`AxisAngleMotion::from_turning`] and the K tensors
+/// The threshold of (3.20): [`AxisAngleMotion::try_from_turning`] and the K tensors
 /// refuse an angle with |sin(ϑ/2)| below √ε (1.5 × 10⁻⁸ for `f64`).
 ///
 /// (3.20) has cot(ϑ/2) in it, which is infinite at ϑ = 0, ±2π. Close to
@@ -49,7 +49,7 @@ tagged!(@no_approx AxisAngleMotion<S, R>, state: AxisAngleState<T>);
 /// [`AxisRateError::Singular`] near ϑ = 0, ±2π (see
 /// [`axis_rate_threshold`]); [`AxisRateError::AxisAngle`] for a zero or
 /// non-finite axis or angle.
-pub fn axis_rate_tensor_turning<S, R, T: Scalar>(
+pub fn try_axis_rate_tensor_turning<S, R, T: Scalar>(
     axis: Column<S, T>,
     angle: T,
 ) -> Result<Tensor<S, R, T>, AxisRateError<T>> {
@@ -63,8 +63,8 @@ pub fn axis_rate_tensor_turning<S, R, T: Scalar>(
 /// K_r = K_s · E^s_r (3.21).
 ///
 /// # Errors
-/// As [`axis_rate_tensor_turning`].
-pub fn axis_rate_tensor_reference<S, T: Scalar>(
+/// As [`try_axis_rate_tensor_turning`].
+pub fn try_axis_rate_tensor_reference<S, T: Scalar>(
     axis: Column<S, T>,
     angle: T,
 ) -> Result<Tensor<S, S, T>, AxisRateError<T>> {
@@ -85,7 +85,7 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     /// A zero or non-finite axis, a non-finite angle, or a non-finite rate
     /// ([`AxisAngleError::NonFiniteRate`], also for an axis rate whose part
     /// across ā overflows).
-    pub fn new(
+    pub fn try_new(
         axis: Column<S, T>,
         angle: T,
         axis_rate: Derivative<S, S, Order1, T>,
@@ -104,7 +104,7 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     /// # Errors
     /// [`AxisRateError::Singular`] near ϑ = 0, ±2π, where (3.20) is
     /// singular; [`AxisRateError::AxisAngle`] for bad input.
-    pub fn from_turning(
+    pub fn try_from_turning(
         axis: Column<S, T>,
         angle: T,
         omega: AngularVelocity<R, R, S, T>,
@@ -116,8 +116,8 @@ impl<S, R, T: Scalar> AxisAngleMotion<S, R, T> {
     /// and ȧ = K_s · ω̄^s (3.20).
     ///
     /// # Errors
-    /// As [`from_turning`](Self::from_turning).
-    pub fn from_reference(
+    /// As [`try_from_turning`](Self::try_from_turning).
+    pub fn try_from_reference(
         axis: Column<S, T>,
         angle: T,
         omega: AngularVelocity<S, R, S, T>,

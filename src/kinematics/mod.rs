@@ -25,8 +25,8 @@ mod order;
 
 pub use angular_velocity::{AngularAcceleration, AngularVelocity};
 pub use axis_angle_rates::{
-    axis_rate_tensor_reference, axis_rate_tensor_turning, axis_rate_threshold, AxisAngleMotion,
-    AxisRateError,
+    axis_rate_threshold, try_axis_rate_tensor_reference, try_axis_rate_tensor_turning,
+    AxisAngleMotion, AxisRateError,
 };
 pub use derivative::{Acceleration, Derivative, TensorRate, TimeStep, Velocity};
 pub use order::{

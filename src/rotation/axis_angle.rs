@@ -30,13 +30,13 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// ```
     /// use hassenpflug::{Column, Rotation};
     /// hassenpflug::frame! { pub S = "s"; }
-    /// let quarter = Rotation::<S>::from_axis_angle(Column::e3(), core::f64::consts::FRAC_PI_2)?;
+    /// let quarter = Rotation::<S>::try_from_axis_angle(Column::e3(), core::f64::consts::FRAC_PI_2)?;
     /// let x = quarter * Column::e1();
     /// assert!((x - Column::e2()).norm() < 2.0 * f64::EPSILON);
     /// # Ok::<(), hassenpflug::rotation::AxisAngleError>(())
     /// ```
     #[inline]
-    pub fn from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
+    pub fn try_from_axis_angle(axis: Column<S, T>, angle: T) -> Result<Self, AxisAngleError> {
         match rotation::from_axis_angle(axis.components, angle) {
             Ok(columns) => Ok(Self::from_data(columns)),
             Err(e) => Err(e),
@@ -68,7 +68,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     }
 
     /// The unit axis ā and the angle ϑ ∈ [0, π] of the rotation: the inverse
-    /// of [`from_axis_angle`](Self::from_axis_angle), (2.10)–(2.12).
+    /// of [`try_from_axis_angle`](Self::try_from_axis_angle), (2.10)–(2.12).
     ///
     /// (2.10) and (2.11) alone fail where the paper warns: arccos of the
     /// trace loses half the digits near 0 and π, and 2 sin ϑ ā vanishes at π.
@@ -90,7 +90,7 @@ impl<S, T: Scalar> Rotation<S, T> {
     /// use core::f64::consts::PI;
     /// hassenpflug::frame! { pub S = "s"; }
     /// let axis = Column::<S>::new(1.0, -1.0, 0.0);
-    /// let half_turn = Rotation::from_axis_angle(axis, PI)?;
+    /// let half_turn = Rotation::try_from_axis_angle(axis, PI)?;
     /// let (a, angle) = half_turn.axis_angle();
     /// assert_eq!(angle, PI);
     /// assert!(a.cross(axis).norm() < 4.0 * f64::EPSILON); // ±(1, −1, 0)/√2

@@ -19,11 +19,11 @@
 use core::fmt::{Debug, Display, LowerExp};
 
 use hassenpflug::kinematics::{
-    axis_rate_tensor_reference, axis_rate_tensor_turning, axis_rate_threshold, AngularVelocity,
-    AxisAngleMotion, AxisRateError, Derivative, TimeStep,
+    axis_rate_threshold, try_axis_rate_tensor_reference, try_axis_rate_tensor_turning,
+    AngularVelocity, AxisAngleMotion, AxisRateError, Derivative, TimeStep,
 };
 use hassenpflug::{
-    attitude, AxisAngleError, Column, EulerParameters, EulerParametersError, NormalizeError,
+    propagation, AxisAngleError, Column, EulerParameters, EulerParametersError, NormalizeError,
     Rotation, RotationMatrixError, Scalar, Tensor, Transform,
 };
 
@@ -165,7 +165,7 @@ impl<'a> Bytes<'a> {
                 } else {
                     core::f64::consts::PI - small
                 };
-                match Rotation::<S>::from_axis_angle(Column::from_array(axis), angle) {
+                match Rotation::<S>::try_from_axis_angle(Column::from_array(axis), angle) {
                     Ok(r) => r.to_rows().map(|row| row.map(lit)),
                     Err(_) => [[T::zero(); 3]; 3],
                 }
@@ -317,7 +317,7 @@ pub fn rotation_matrix_for<T: Real>(rows: [[T; 3]; 3]) {
         }
         Err(e) => panic!("try_from_rows: an undocumented error {e:?} for {rows:?}"),
     }
-    match Transform::<S, R, T>::orthonormalize(rows) {
+    match Transform::<S, R, T>::try_orthonormalize(rows) {
         Ok(q) => {
             assert!(
                 Transform::<S, R, T>::try_from_rows(q.to_rows()).is_ok(),
@@ -445,7 +445,7 @@ fn euler_parameters_for<T: Real>(b: &mut Bytes) {
         (Err(a), Err(b)) => assert_eq!(a, b),
         (a, b) => panic!("try_from_xyzw {a:?} against try_from_array {b:?}"),
     }
-    match EulerParameters::<S, R, T>::normalize(q) {
+    match EulerParameters::<S, R, T>::try_normalize(q) {
         Ok(p) => unit_parameters(p, q),
         Err(EulerParametersError::NotFinite { index }) => {
             assert!(!q[index].is_finite());
@@ -454,9 +454,9 @@ fn euler_parameters_for<T: Real>(b: &mut Bytes) {
         Err(e) => panic!("normalize: undocumented {e:?}"),
     }
     let (axis, angle) = (b.column::<T>(), b.scalar::<T>());
-    let from_rotation = Rotation::<S, T>::from_axis_angle(Column::from_array(axis), angle);
+    let from_rotation = Rotation::<S, T>::try_from_axis_angle(Column::from_array(axis), angle);
     let from_parameters =
-        EulerParameters::<S, R, T>::from_axis_angle(Column::from_array(axis), angle);
+        EulerParameters::<S, R, T>::try_from_axis_angle(Column::from_array(axis), angle);
     match (from_rotation, from_parameters) {
         (Ok(r), Ok(p)) => {
             assert!(is_rotation(&r.to_rows(), 1.0));
@@ -482,7 +482,7 @@ fn euler_parameters_for<T: Real>(b: &mut Bytes) {
     }
     let u = b.column::<T>();
     let norm_finite = Column::<S, T>::from_array(u).norm().is_finite();
-    match EulerParameters::<S, R, T>::from_rotation_vector(Column::from_array(u)) {
+    match EulerParameters::<S, R, T>::try_exp(Column::from_array(u)) {
         Ok(p) => {
             assert!(norm_finite);
             assert!(p.to_array()[0] >= T::zero());
@@ -659,7 +659,7 @@ pub fn inverse_for<T: Real>(rows: [[T; 3]; 3]) {
     }
 }
 
-/// `AxisAngleMotion::new`, `from_turning`, `from_reference` and the K
+/// `AxisAngleMotion::try_new`, `from_turning`, `from_reference` and the K
 /// tensors of (3.20).
 pub fn axis_angle_motion(data: &[u8]) {
     let mut b = Bytes::new(data);
@@ -676,7 +676,7 @@ fn axis_angle_motion_for<T: Real>(b: &mut Bytes) {
         b.column::<T>(),
     );
     let axis_ok = all_finite(&axis) && axis.iter().any(|x| *x != T::zero());
-    match AxisAngleMotion::<S, R, T>::new(
+    match AxisAngleMotion::<S, R, T>::try_new(
         Column::from_array(axis),
         angle,
         Derivative::from_array(rate),
@@ -703,15 +703,15 @@ fn axis_angle_motion_for<T: Real>(b: &mut Bytes) {
         Err(AxisAngleError::NonFiniteRate) => {
             assert!(axis_ok && angle.is_finite());
         }
-        Err(e) => panic!("AxisAngleMotion::new: undocumented {e:?}"),
+        Err(e) => panic!("AxisAngleMotion::try_new: undocumented {e:?}"),
     }
     let singular = !(f((angle * lit(0.5)).sin()).abs() >= f(axis_rate_threshold::<T>()));
-    let turning = AxisAngleMotion::<S, R, T>::from_turning(
+    let turning = AxisAngleMotion::<S, R, T>::try_from_turning(
         Column::from_array(axis),
         angle,
         AngularVelocity::from_array(w),
     );
-    let reference = AxisAngleMotion::<S, R, T>::from_reference(
+    let reference = AxisAngleMotion::<S, R, T>::try_from_reference(
         Column::from_array(axis),
         angle,
         AngularVelocity::from_array(w),
@@ -732,8 +732,10 @@ fn axis_angle_motion_for<T: Real>(b: &mut Bytes) {
         }
     }
     for k in [
-        axis_rate_tensor_turning::<S, R, T>(Column::from_array(axis), angle).map(|t| t.to_rows()),
-        axis_rate_tensor_reference::<S, T>(Column::from_array(axis), angle).map(|t| t.to_rows()),
+        try_axis_rate_tensor_turning::<S, R, T>(Column::from_array(axis), angle)
+            .map(|t| t.to_rows()),
+        try_axis_rate_tensor_reference::<S, T>(Column::from_array(axis), angle)
+            .map(|t| t.to_rows()),
     ] {
         match k {
             Ok(k) => {
@@ -768,9 +770,9 @@ fn attitude_for<T: Real>(b: &mut Bytes) {
         && speed <= f(T::max_value()).sqrt()
         && speed * f(dt).abs() <= 10.0;
     for next in [
-        attitude::direct_step(e, t, TimeStep(dt), omega),
-        attitude::exponential_step(e, t, TimeStep(dt), omega),
-        attitude::rkmk4_step(e, t, TimeStep(dt), omega),
+        propagation::direct_step(e, t, TimeStep(dt), omega),
+        propagation::exponential_step(e, t, TimeStep(dt), omega),
+        propagation::rkmk4_step(e, t, TimeStep(dt), omega),
     ] {
         let rows = next.to_rows();
         if next.is_finite() {
@@ -781,7 +783,7 @@ fn attitude_for<T: Real>(b: &mut Bytes) {
         }
     }
     let q = EulerParameters::from_transform(e);
-    let next = attitude::euler_parameters_rk4_step(q, t, TimeStep(dt), omega);
+    let next = propagation::euler_parameters_rk4_step(q, t, TimeStep(dt), omega);
     if next.is_finite() {
         assert!(f(next.norm_error()).abs() <= 4.0 * eps::<T>());
     } else {
@@ -900,18 +902,18 @@ fn pose_for<T: Real>(b: &mut Bytes) {
 /// round trip rounds.
 const EARTH: f64 = 6_378_137.0;
 
-/// `Geodetic::new`, `from_degrees`, `from_ecef` and the round trips.
+/// `Geodetic::try_new`, `from_degrees`, `from_ecef` and the round trips.
 pub fn geodetic(data: &[u8]) {
     use hassenpflug::Point;
     use hassenpflug_frames::{Ecef, Geodetic, GeodeticError};
     let mut b = Bytes::new(data);
     let (lat, lon, h) = (b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>());
-    match Geodetic::new(lat, lon, h) {
+    match Geodetic::try_new(lat, lon, h) {
         Ok(g) => {
             assert!(lat.abs() <= core::f64::consts::FRAC_PI_2 && lon.is_finite() && h.is_finite());
             let x = g.to_ecef();
             if x.is_finite() && h.abs() < 1e9 {
-                let back = Geodetic::from_ecef(x).expect("a finite ECEF position");
+                let back = Geodetic::try_from_ecef(x).expect("a finite ECEF position");
                 let again = back.to_ecef();
                 // (N + h) cos φ rounds at the scale of the Earth's radius.
                 let scale = EARTH + x.to_column().norm();
@@ -926,10 +928,10 @@ pub fn geodetic(data: &[u8]) {
         Err(GeodeticError::Latitude(x)) => assert!(!(x.abs() <= core::f64::consts::FRAC_PI_2)),
         Err(GeodeticError::Longitude(x)) => assert!(!x.is_finite()),
         Err(GeodeticError::Height(x)) => assert!(!x.is_finite()),
-        Err(e) => panic!("Geodetic::new: undocumented {e:?}"),
+        Err(e) => panic!("Geodetic::try_new: undocumented {e:?}"),
     }
     let x = b.column::<f64>();
-    match Geodetic::from_ecef(Point::<Ecef>::from_array(x)) {
+    match Geodetic::try_from_ecef(Point::<Ecef>::from_array(x)) {
         Ok(g) => {
             assert!(all_finite(&x));
             let back = g.to_ecef();
@@ -946,11 +948,11 @@ pub fn geodetic(data: &[u8]) {
             assert_eq!(x.iter().position(|v| !v.is_finite()), Some(index));
         }
         Err(GeodeticError::Height(_)) => assert!(Column::<Ecef>::from_array(x).norm() > 1e300),
-        Err(e) => panic!("Geodetic::from_ecef: undocumented {e:?}"),
+        Err(e) => panic!("Geodetic::try_from_ecef: undocumented {e:?}"),
     }
 }
 
-/// `AzElRange::new`, `AzElRange::from_enu` and a site's local level from
+/// `AzElRange::try_new`, `AzElRange::try_from_enu` and a site's local level from
 /// fuzzed coordinates (`LocalLevel::assume_at`): what each accepts and
 /// refuses, and the round trips within their bounds.
 pub fn site(data: &[u8]) {
@@ -963,7 +965,7 @@ pub fn site(data: &[u8]) {
     }
     let mut b = Bytes::new(data);
     let (az, el, range) = (b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>());
-    match AzElRange::<Fuzzed>::new(az, el, range) {
+    match AzElRange::<Fuzzed>::try_new(az, el, range) {
         Ok(look) => {
             assert!(az.is_finite() && el.abs() <= FRAC_PI_2 && range >= 0.0 && range.is_finite());
             assert_eq!(
@@ -975,7 +977,7 @@ pub fn site(data: &[u8]) {
             // Where the elements are normal numbers (and the norm cannot
             // overflow), the angles and the range come back.
             if range > 1e-290 && range < 1e300 && el.abs() < FRAC_PI_2 - 1e-6 {
-                let back = AzElRange::from_enu(p).expect("a finite position");
+                let back = AzElRange::try_from_enu(p).expect("a finite position");
                 assert!((back.range() - range).abs() <= 4.0 * f64::EPSILON * range);
                 assert!((back.elevation() - el).abs() <= 4.0 * f64::EPSILON);
                 let reduced = az.rem_euclid(TAU);
@@ -997,10 +999,10 @@ pub fn site(data: &[u8]) {
             assert!(az.is_finite() && el.abs() <= FRAC_PI_2);
             assert!(!(x >= 0.0 && x.is_finite()) && x.to_bits() == range.to_bits());
         }
-        Err(e) => panic!("AzElRange::new: undocumented {e:?}"),
+        Err(e) => panic!("AzElRange::try_new: undocumented {e:?}"),
     }
     let x = b.column::<f64>();
-    match AzElRange::<Fuzzed>::from_enu(Point::<Enu<Fuzzed>>::from_array(x)) {
+    match AzElRange::<Fuzzed>::try_from_enu(Point::<Enu<Fuzzed>>::from_array(x)) {
         Ok(look) => {
             assert!(all_finite(&x));
             assert!((0.0..TAU).contains(&look.azimuth()), "{look:?}");
@@ -1018,32 +1020,32 @@ pub fn site(data: &[u8]) {
             assert_eq!(x.iter().position(|v| !v.is_finite()), Some(index));
         }
         Err(AzElRangeError::Range(r)) => assert!(all_finite(&x) && r == f64::INFINITY),
-        Err(e) => panic!("AzElRange::from_enu: undocumented {e:?}"),
+        Err(e) => panic!("AzElRange::try_from_enu: undocumented {e:?}"),
     }
     let (lat, lon, h) = (b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>());
     let d = b.column::<f64>();
-    if let Ok(g) = Geodetic::new(lat, lon, h) {
+    if let Ok(g) = Geodetic::try_new(lat, lon, h) {
         let site = LocalLevel::<Fuzzed>::assume_at(g);
         assert_eq!(site.origin(), g.to_ecef());
         assert!(site.ecef_from_ned().orthonormality_error() <= 4.0 * f64::EPSILON);
         let size = Point::<Ned<Fuzzed>>::from_array(d).to_column().norm();
         if all_finite(&d) && h.abs() < 1e7 && size < 1e7 {
-            let p = site.from_ned(Point::from_array(d));
+            let p = site.ecef_of_ned(Point::from_array(d));
             assert!(p.is_finite());
             let scale = EARTH + h.abs() + size;
-            let back = site.to_ned(p);
+            let back = site.ned_of(p);
             assert!(
                 (back - Point::from_array(d)).norm() <= 8.0 * f64::EPSILON * scale,
                 "{d:?} came back as {back:?}"
             );
-            let look = site.look_at(p).expect("a finite point");
+            let look = site.try_look_at(p).expect("a finite point");
             assert!((site.point_at(look) - p).norm() <= 8.0 * f64::EPSILON * scale);
         }
     }
 }
 
-/// The typed times of `hassenpflug_frames::earth` (`DaysSinceJ2000::new`,
-/// `JulianDate::new`, `from_parts`, `from_modified`): `Ok` exactly when
+/// The typed times of `hassenpflug_frames::earth` (`DaysSinceJ2000::try_new`,
+/// `JulianDate::try_new`, `from_parts`, `from_modified`): `Ok` exactly when
 /// the numbers are finite and the time lies within 10⁶ days of J2000.0,
 /// the documented error otherwise, and for every `Ok` time an Earth
 /// rotation angle that is finite and in [0, 2π).
@@ -1063,19 +1065,29 @@ mod earth_time {
         let (x, y) = (b.time(), b.time());
         time_days_since_j2000(x);
         time_days_since_j2000(y);
-        time_julian_date("JulianDate::new", JulianDate::new(x), x, 0.0);
-        time_julian_date("JulianDate::from_parts", JulianDate::from_parts(x, y), x, y);
-        time_julian_date("JulianDate::from_parts", JulianDate::from_parts(y, x), y, x);
+        time_julian_date("JulianDate::try_new", JulianDate::try_new(x), x, 0.0);
         time_julian_date(
-            "JulianDate::from_modified",
-            JulianDate::from_modified(y),
+            "JulianDate::try_from_parts",
+            JulianDate::try_from_parts(x, y),
+            x,
+            y,
+        );
+        time_julian_date(
+            "JulianDate::try_from_parts",
+            JulianDate::try_from_parts(y, x),
+            y,
+            x,
+        );
+        time_julian_date(
+            "JulianDate::try_from_modified",
+            JulianDate::try_from_modified(y),
             TIME_MJD_ZERO,
             y,
         );
         // Each error displays its amounts.
         for e in [
-            DaysSinceJ2000::new(x).err(),
-            JulianDate::from_parts(x, y).err(),
+            DaysSinceJ2000::try_new(x).err(),
+            JulianDate::try_from_parts(x, y).err(),
         ]
         .into_iter()
         .flatten()
@@ -1143,14 +1155,14 @@ mod earth_time {
     }
 
     fn time_days_since_j2000(x: f64) {
-        match DaysSinceJ2000::new(x) {
+        match DaysSinceJ2000::try_new(x) {
             Ok(t) => {
                 assert!(
                     x.is_finite() && x.abs() <= TIME_LIMIT,
-                    "DaysSinceJ2000::new({x:e}) accepted"
+                    "DaysSinceJ2000::try_new({x:e}) accepted"
                 );
                 assert_eq!(t.days().to_bits(), x.to_bits());
-                time_angle_of(t, "DaysSinceJ2000::new");
+                time_angle_of(t, "DaysSinceJ2000::try_new");
             }
             Err(TimeError::NotFinite { value }) => {
                 assert!(
@@ -1161,7 +1173,7 @@ mod earth_time {
             Err(e @ TimeError::OutOfRange { days, limit }) => {
                 assert!(
                     x.is_finite() && x.abs() > TIME_LIMIT,
-                    "DaysSinceJ2000::new({x:e}) refused"
+                    "DaysSinceJ2000::try_new({x:e}) refused"
                 );
                 assert!(
                     days.to_bits() == x.to_bits() && limit == TIME_LIMIT,
@@ -1170,7 +1182,7 @@ mod earth_time {
                 let hint = e.to_string().contains("JulianDate");
                 assert_eq!(hint, x > TIME_LIMIT && x < 1.0e7, "{x:e}: {e}");
             }
-            Err(e) => panic!("DaysSinceJ2000::new({x:e}): undocumented {e:?}"),
+            Err(e) => panic!("DaysSinceJ2000::try_new({x:e}): undocumented {e:?}"),
         }
     }
 
@@ -1210,7 +1222,7 @@ mod earth_time {
                 );
                 assert_eq!(DaysSinceJ2000::from(jd), t);
                 // The invariant of DaysSinceJ2000 holds for the converted time.
-                assert_eq!(DaysSinceJ2000::new(t.days()), Ok(t), "{what}");
+                assert_eq!(DaysSinceJ2000::try_new(t.days()), Ok(t), "{what}");
                 let jd_f64 = jd.to_f64();
                 assert!(
                     (jd_f64 - TIME_J2000).abs() <= TIME_LIMIT,
@@ -1237,20 +1249,20 @@ mod earth_time {
     }
 }
 
-/// `Sequence::new`, `EulerAngles::new` and the angles of a rotation: what
+/// `Sequence::try_new`, `EulerAngles::try_new` and the angles of a rotation: what
 /// is accepted and refused; for every rotation `try_from_rows` accepts,
 /// angles in their ranges that rebuild it within 4 ε + 40 η.
 pub fn euler_angles(data: &[u8]) {
-    use hassenpflug::euler_angles::{Axis, EulerAngles, EulerAnglesError, Order, Sequence};
+    use hassenpflug::euler_angles::{Axis, Convention, EulerAngles, EulerAnglesError, Sequence};
     let mut b = Bytes::new(data);
     let axis = |x: u8| [Axis::E1, Axis::E2, Axis::E3][usize::from(x % 3)];
     let axes = [axis(b.u8()), axis(b.u8()), axis(b.u8())];
     let order = if b.u8() & 1 == 0 {
-        Order::Intrinsic
+        Convention::Intrinsic
     } else {
-        Order::Extrinsic
+        Convention::Extrinsic
     };
-    let sequence = match Sequence::new(axes, order) {
+    let sequence = match Sequence::try_new(axes, order) {
         Ok(s) => {
             assert!(axes[0] != axes[1] && axes[1] != axes[2]);
             s
@@ -1260,10 +1272,10 @@ pub fn euler_angles(data: &[u8]) {
             assert!(position == 0 || axes[0] != axes[1]);
             return;
         }
-        Err(e) => panic!("Sequence::new: undocumented {e:?}"),
+        Err(e) => panic!("Sequence::try_new: undocumented {e:?}"),
     };
     let angles = [b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>()];
-    match EulerAngles::<S, R>::new(sequence, angles) {
+    match EulerAngles::<S, R>::try_new(sequence, angles) {
         Ok(a) => {
             assert!(all_finite(&angles));
             let e = a.to_transform();
@@ -1276,7 +1288,7 @@ pub fn euler_angles(data: &[u8]) {
         Err(EulerAnglesError::NotFinite { index }) => {
             assert_eq!(angles.iter().position(|v| !v.is_finite()), Some(index));
         }
-        Err(e) => panic!("EulerAngles::new: undocumented {e:?}"),
+        Err(e) => panic!("EulerAngles::try_new: undocumented {e:?}"),
     }
     let rows = b.rotation_rows();
     if let Ok(e) = Transform::<S, R>::try_from_rows(rows) {
@@ -1291,7 +1303,7 @@ pub fn euler_angles(data: &[u8]) {
             middle && a[0].abs() <= pi && a[2].abs() <= pi,
             "{sequence}: {a:?}"
         );
-        let rebuilt = EulerAngles::<S, R>::new(sequence, a)
+        let rebuilt = EulerAngles::<S, R>::try_new(sequence, a)
             .unwrap()
             .to_transform()
             .to_rows();
@@ -1308,7 +1320,7 @@ pub fn euler_angles(data: &[u8]) {
     }
 }
 
-/// `Observation::new`, the four solvers of `wahba`, `shortest_rotation`
+/// `Observation::try_new`, the four solvers of `wahba`, `try_shortest_rotation`
 /// and `register`: what each accepts and refuses, and for every answer a
 /// rotation, a finite non-negative loss no larger than the identity's
 /// (for the optimal three), and the shortest rotation taking its first
@@ -1321,7 +1333,7 @@ pub fn wahba(data: &[u8]) {
     let mut seen = Vec::new();
     for _ in 0..count {
         let (r, m, w) = (b.column::<f64>(), b.column::<f64>(), b.scalar::<f64>());
-        match Observation::<S, R>::new(Column::from_array(r), Column::from_array(m), w) {
+        match Observation::<S, R>::try_new(Column::from_array(r), Column::from_array(m), w) {
             Ok(o) => {
                 assert!(all_finite(&r) && all_finite(&m) && w > 0.0 && w.is_finite());
                 seen.push(o);
@@ -1334,7 +1346,7 @@ pub fn wahba(data: &[u8]) {
                 );
             }
             Err(WahbaError::Weight(x)) => assert!(!(x > 0.0 && x.is_finite())),
-            Err(e) => panic!("Observation::new: undocumented {e:?}"),
+            Err(e) => panic!("Observation::try_new: undocumented {e:?}"),
         }
     }
     let identity_loss: f64 = seen
@@ -1384,7 +1396,9 @@ pub fn wahba(data: &[u8]) {
         }
     }
     let (from, to) = (b.column::<f64>(), b.column::<f64>());
-    if let Ok(r) = wahba::shortest_rotation(Column::<S>::from_array(from), Column::from_array(to)) {
+    if let Ok(r) =
+        wahba::try_shortest_rotation(Column::<S>::from_array(from), Column::from_array(to))
+    {
         let (a, t) = (
             Column::<S>::from_array(from).try_normalize().unwrap(),
             Column::<S>::from_array(to).try_normalize().unwrap(),

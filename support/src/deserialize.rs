@@ -72,14 +72,14 @@ pub fn check(data: &[u8]) {
     each::<Velocity<S, R>>(data, |v| finite(&v.to_array()));
     each::<TensorRate<S, R, Order1>>(data, |x| finite(x.to_rows().as_flattened()));
     each::<Geodetic>(data, |g| {
-        Geodetic::new(g.latitude(), g.longitude(), g.height()).is_ok()
+        Geodetic::try_new(g.latitude(), g.longitude(), g.height()).is_ok()
     });
     each::<AzElRange<Site>>(data, |a| {
-        AzElRange::<Site>::new(a.azimuth(), a.elevation(), a.range()).is_ok()
+        AzElRange::<Site>::try_new(a.azimuth(), a.elevation(), a.range()).is_ok()
     });
-    each::<DaysSinceJ2000>(data, |t| DaysSinceJ2000::new(t.days()).is_ok());
+    each::<DaysSinceJ2000>(data, |t| DaysSinceJ2000::try_new(t.days()).is_ok());
     each::<JulianDate>(data, |j| {
         let (day, fraction) = j.parts();
-        JulianDate::from_parts(day, fraction).is_ok()
+        JulianDate::try_from_parts(day, fraction).is_ok()
     });
 }

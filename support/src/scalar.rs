@@ -78,7 +78,8 @@ pub fn column_of<A: hassenpflug::Frame, T: TestScalar>() -> impl Strategy<Value 
 }
 
 /// A unit column in `T`: any non-zero column of [`column_of`], normalised.
-pub fn unit_column_of<A: hassenpflug::Frame, T: TestScalar>() -> impl Strategy<Value = Column<A, T>> {
+pub fn unit_column_of<A: hassenpflug::Frame, T: TestScalar>() -> impl Strategy<Value = Column<A, T>>
+{
     column_of::<A, T>().prop_filter_map("zero column", |x| x.try_normalize().ok())
 }
 

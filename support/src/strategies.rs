@@ -54,14 +54,16 @@ pub fn angle() -> impl Strategy<Value = f64> {
 
 /// A rotation R̄ in base `A` from [`axis`] and [`angle`].
 pub fn rotation_by_axis_angle<A: hassenpflug::Frame>() -> impl Strategy<Value = Rotation<A>> {
-    (axis::<A>(), angle()).prop_map(|(a, t)| Rotation::from_axis_angle(a, t).expect("valid input"))
+    (axis::<A>(), angle())
+        .prop_map(|(a, t)| Rotation::try_from_axis_angle(a, t).expect("valid input"))
 }
 
 /// Canonical Euler parameters of E^a_b, from (4.2) with [`axis`] and
 /// [`angle`].
-pub fn euler_parameters<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = EulerParameters<A, B>> {
+pub fn euler_parameters<A: hassenpflug::Frame, B: hassenpflug::Frame>(
+) -> impl Strategy<Value = EulerParameters<A, B>> {
     (axis::<A>(), angle())
-        .prop_map(|(a, t)| EulerParameters::from_axis_angle(a, t).expect("valid input"))
+        .prop_map(|(a, t)| EulerParameters::try_from_axis_angle(a, t).expect("valid input"))
 }
 
 /// A random quaternion, not too short to normalise accurately (|q|² ≥ 0.01).
@@ -79,7 +81,8 @@ pub fn rotation_rows() -> impl Strategy<Value = [[f64; 3]; 3]> {
 }
 
 /// A random transformation E^a_b.
-pub fn transform<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = Transform<A, B>> {
+pub fn transform<A: hassenpflug::Frame, B: hassenpflug::Frame>(
+) -> impl Strategy<Value = Transform<A, B>> {
     rotation_rows().prop_map(|rows| Transform::try_from_rows(rows).expect("a rotation"))
 }
 
@@ -89,7 +92,7 @@ pub fn rotation<A: hassenpflug::Frame>() -> impl Strategy<Value = Rotation<A>> {
 }
 
 /// An angular velocity ω̄ of r relative to s in e, elements in (−10, 10).
-pub fn omega<E: hassenpflug::Frame, R: hassenpflug::Frame, S: hassenpflug::Frame>() -> impl Strategy<Value = AngularVelocity<E, R, S>>
-{
+pub fn omega<E: hassenpflug::Frame, R: hassenpflug::Frame, S: hassenpflug::Frame>(
+) -> impl Strategy<Value = AngularVelocity<E, R, S>> {
     prop::array::uniform3(-10.0..10.0_f64).prop_map(AngularVelocity::from_array)
 }

@@ -8,5 +8,5 @@ hassenpflug::frame! {
 
 fn main() {
     let axis_r = Column::<R>::new(0.0, 0.0, 1.0);
-    let _rotation = Rotation::<S>::from_axis_angle(axis_r, 1.0);
+    let _rotation = Rotation::<S>::try_from_axis_angle(axis_r, 1.0);
 }

@@ -11,6 +11,6 @@ hassenpflug_frames::site! {
 
 fn main() {
     let airfield = LocalLevel::<Airfield>::fixed();
-    let tower: Point<Ecef> = Geodetic::from_degrees(52.001, 4.5, 30.0).unwrap().to_ecef();
+    let tower: Point<Ecef> = Geodetic::try_from_degrees(52.001, 4.5, 30.0).unwrap().to_ecef();
     let _seen: Point<Ned<Airfield>> = airfield.ned_from_ecef() * tower;
 }

@@ -4,6 +4,6 @@
 use hassenpflug_frames::earth::JulianDate;
 
 fn main() {
-    let jd = JulianDate::new(2_460_000.5).unwrap();
+    let jd = JulianDate::try_new(2_460_000.5).unwrap();
     let _theta = hassenpflug_frames::earth::rotation_angle(jd);
 }

@@ -11,6 +11,6 @@ hassenpflug_frames::site! {
 
 fn main() {
     let _airfield: LocalLevel<Airfield> = LocalLevel::<Tower>::fixed();
-    let tower = Geodetic::from_degrees(52.01, 4.5, 0.0).unwrap();
+    let tower = Geodetic::try_from_degrees(52.01, 4.5, 0.0).unwrap();
     let _e: Transform<Ecef, Ned<Airfield>> = tower.ecef_from_ned::<Airfield>();
 }

@@ -11,7 +11,7 @@ hassenpflug::frame! {
 
 fn main() {
     let r = Column::<Inertial>::new(1.0, 0.0, 0.0);
-    let in_body = Observation::new(r, Column::<Body>::new(0.0, 1.0, 0.0), 1.0).unwrap();
-    let in_tracker = Observation::new(r, Column::<Tracker>::new(0.0, 0.0, 1.0), 1.0).unwrap();
+    let in_body = Observation::try_new(r, Column::<Body>::new(0.0, 1.0, 0.0), 1.0).unwrap();
+    let in_tracker = Observation::try_new(r, Column::<Tracker>::new(0.0, 0.0, 1.0), 1.0).unwrap();
     let _ = wahba::q_method(&[in_body, in_tracker]);
 }

@@ -10,8 +10,8 @@ hassenpflug::frame! {
 
 fn main() {
     let seen = [
-        Observation::new(Column::<Inertial>::new(1.0, 0.0, 0.0), Column::<Body>::new(0.0, 1.0, 0.0), 1.0).unwrap(),
-        Observation::new(Column::<Inertial>::new(0.0, 1.0, 0.0), Column::<Body>::new(-1.0, 0.0, 0.0), 1.0).unwrap(),
+        Observation::try_new(Column::<Inertial>::new(1.0, 0.0, 0.0), Column::<Body>::new(0.0, 1.0, 0.0), 1.0).unwrap(),
+        Observation::try_new(Column::<Inertial>::new(0.0, 1.0, 0.0), Column::<Body>::new(-1.0, 0.0, 0.0), 1.0).unwrap(),
     ];
     let found = wahba::q_method(&seen).unwrap();
     let _e_bn: Transform<Body, Inertial> = found.transform();

@@ -8,7 +8,7 @@ hassenpflug::frame! {
 }
 
 fn main() {
-    let q_sr = EulerParameters::<S, R>::from_axis_angle(Column::e3(), 0.5).unwrap();
+    let q_sr = EulerParameters::<S, R>::try_from_axis_angle(Column::e3(), 0.5).unwrap();
     let q_rq = EulerParameters::<R, Q>::identity();
     let q_sq: EulerParameters<S, Q> = q_sr * q_rq;
     let q_rs: EulerParameters<R, S> = q_sr.conjugate();

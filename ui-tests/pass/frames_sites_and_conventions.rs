@@ -17,13 +17,13 @@ fn main() {
     assert!((v_ecef - again).norm() < 1e-14);
 
     // A run-time site, bound by the escape hatch.
-    let tower = LocalLevel::<Tower>::assume_at(Geodetic::from_degrees(52.001, 4.501, 0.0).unwrap());
+    let tower = LocalLevel::<Tower>::assume_at(Geodetic::try_from_degrees(52.001, 4.501, 0.0).unwrap());
     let e: Transform<Ned<Airfield>, Ned<Tower>> = airfield.ned_from_ecef() * tower.ecef_from_ned();
     let _x: Column<Ned<Airfield>> = e * Column::<Ned<Tower>>::new(1.0, 0.0, 0.0);
 
     // A point at the tower, seen from the airfield.
-    let p: Point<Ned<Airfield>> = airfield.to_ned(tower.origin());
-    assert!((airfield.from_ned(p) - tower.origin()).norm() < 1e-8);
+    let p: Point<Ned<Airfield>> = airfield.ned_of(tower.origin());
+    assert!((airfield.ecef_of_ned(p) - tower.origin()).norm() < 1e-8);
 
     // Body and camera: E^frd_optical = E^frd_flu · E^flu_optical.
     let e_frd_optical: Transform<Frd, Optical> = Frd::FROM_FLU * Flu::FROM_OPTICAL;

@@ -9,7 +9,7 @@ hassenpflug::frame! {
 
 fn main() {
     let e_sr = Transform::<S, R>::from_rotation(
-        Rotation::from_axis_angle(Column::new(1.0, 2.0, 2.0) / 3.0, 0.8).expect("a unit axis"),
+        Rotation::try_from_axis_angle(Column::new(1.0, 2.0, 2.0) / 3.0, 0.8).expect("a unit axis"),
     );
     let w_r = AngularVelocity::<R, R, S>::new(0.3, -0.2, 0.9); // ω̄^r
     let w_s: AngularVelocity<S, R, S> = e_sr * w_r; // ω̄^s = E^s_r·ω̄^r

@@ -21,7 +21,7 @@
 //! Orders and drift are measured in `tests/integration.rs` and by
 //! `cargo run --release --example attitude`.
 
-use crate::kernel::attitude as kernel;
+use crate::kernel::propagation as kernel;
 use crate::kinematics::{AngularVelocity, TimeStep};
 use crate::{EulerParameters, Scalar, Transform};
 
