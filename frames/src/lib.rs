@@ -82,5 +82,5 @@ pub mod site;
 pub use body::{Flu, Frd, Optical};
 pub use earth::{Ecef, Eci};
 pub use geodetic::{Geodetic, GeodeticError};
-pub use local::{Enu, Ned, Site};
+pub use local::{Enu, Ned, RunTimeSite, Site};
 pub use site::{AzElRange, AzElRangeError, FixedSite, LocalLevel};

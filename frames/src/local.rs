@@ -62,6 +62,9 @@ pub trait Site: 'static {
     const NED_NAME: &'static str;
     /// The symbol of the site's ENU base, e.g. `"enu(airfield)"`.
     const ENU_NAME: &'static str;
+    /// Where its coordinates come from: [`Constant`] for a
+    /// [`FixedSite`](crate::FixedSite), [`RunTime`] for a [`RunTimeSite`].
+    type Coordinates;
 }
 
 /// Declares sites: uninhabited types that implement [`Site`], and with
@@ -110,39 +113,78 @@ macro_rules! site {
         // fails to compile there, used or not.
         const _: $crate::Geodetic = <$name as $crate::FixedSite>::POSITION;
     };
-    ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:literal at ($lat:expr, $lon:expr, $h:expr $(,)?); $($rest:tt)*) => {
-        $crate::site! { $(#[$attr])* $vis $name = $symbol; }
-        $crate::site! { @fixed $name ($lat, $lon, $h) }
-        $crate::site! { $($rest)* }
-    };
-    ($(#[$attr:meta])* $vis:vis $name:ident at ($lat:expr, $lon:expr, $h:expr $(,)?); $($rest:tt)*) => {
-        $crate::site! { $(#[$attr])* $vis $name; }
-        $crate::site! { @fixed $name ($lat, $lon, $h) }
-        $crate::site! { $($rest)* }
-    };
-    ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:literal; $($rest:tt)*) => {
-        $(#[$attr])*
+    (@declare [$($attrs:tt)*] $vis:vis $name:ident = $symbol:literal, $coordinates:ident) => {
+        $($attrs)*
         #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
         $vis enum $name {}
         impl $crate::Site for $name {
             const NAME: &'static str = $symbol;
             const NED_NAME: &'static str = ::core::concat!("ned(", $symbol, ")");
             const ENU_NAME: &'static str = ::core::concat!("enu(", $symbol, ")");
+            type Coordinates = $crate::local::$coordinates;
         }
-        $crate::site! { $($rest)* }
     };
-    ($(#[$attr:meta])* $vis:vis $name:ident; $($rest:tt)*) => {
-        $(#[$attr])*
+    (@declare [$($attrs:tt)*] $vis:vis $name:ident, $coordinates:ident) => {
+        $($attrs)*
         #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
         $vis enum $name {}
         impl $crate::Site for $name {
             const NAME: &'static str = ::core::stringify!($name);
             const NED_NAME: &'static str = ::core::concat!("ned(", ::core::stringify!($name), ")");
             const ENU_NAME: &'static str = ::core::concat!("enu(", ::core::stringify!($name), ")");
+            type Coordinates = $crate::local::$coordinates;
         }
+    };
+    (@run_time $name:ident) => {
+        impl $crate::RunTimeSite for $name {}
+    };
+    ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:literal at ($lat:expr, $lon:expr, $h:expr $(,)?); $($rest:tt)*) => {
+        $crate::site! { @declare [$(#[$attr])*] $vis $name = $symbol, Constant }
+        $crate::site! { @fixed $name ($lat, $lon, $h) }
+        $crate::site! { $($rest)* }
+    };
+    ($(#[$attr:meta])* $vis:vis $name:ident at ($lat:expr, $lon:expr, $h:expr $(,)?); $($rest:tt)*) => {
+        $crate::site! { @declare [$(#[$attr])*] $vis $name, Constant }
+        $crate::site! { @fixed $name ($lat, $lon, $h) }
+        $crate::site! { $($rest)* }
+    };
+    ($(#[$attr:meta])* $vis:vis $name:ident = $symbol:literal; $($rest:tt)*) => {
+        $crate::site! { @declare [$(#[$attr])*] $vis $name = $symbol, RunTime }
+        $crate::site! { @run_time $name }
+        $crate::site! { $($rest)* }
+    };
+    ($(#[$attr:meta])* $vis:vis $name:ident; $($rest:tt)*) => {
+        $crate::site! { @declare [$(#[$attr])*] $vis $name, RunTime }
+        $crate::site! { @run_time $name }
         $crate::site! { $($rest)* }
     };
 }
+
+/// The [`Site::Coordinates`] of a site declared with its coordinates: they
+/// are constants of its type ([`FixedSite`](crate::FixedSite)), and its
+/// local level is [`LocalLevel::fixed`](crate::LocalLevel::fixed), never
+/// bound elsewhere.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Constant {}
+
+/// The [`Site::Coordinates`] of a site declared without coordinates: its
+/// position is known at run time ([`RunTimeSite`]) and bound to it by
+/// [`LocalLevel::assume_at`](crate::LocalLevel::assume_at).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum RunTime {}
+
+/// A site whose coordinates are known only at run time (read from a file,
+/// or a ship's, which move): the only sites
+/// [`LocalLevel::assume_at`](crate::LocalLevel::assume_at) binds.
+/// [`site!`](crate::site!) implements it for a site declared without
+/// `at (..)`. A site is this or a [`FixedSite`](crate::FixedSite), never
+/// both: the two traits ask for different [`Site::Coordinates`].
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` is a fixed site: its coordinates are constants of its type and cannot be rebound",
+    label = "declared `at (..)` in `site!`",
+    note = "use `LocalLevel::<{Self}>::fixed()`; a site known only at run time is declared without `at (..)`"
+)]
+pub trait RunTimeSite: Site<Coordinates = RunTime> {}
 
 /// Local level, North-East-Down, at site `S`:
 ///

@@ -41,10 +41,12 @@
 //!   `site! { pub Tower = "tower" at (52.0, 4.5, 0.0); }` (degrees,
 //!   degrees, metres; checked when the crate compiles). Its local level,
 //!   [`LocalLevel::fixed`], comes from those constants and no others:
-//!   another site's coordinates cannot reach it.
+//!   another site's coordinates cannot reach it, and `assume_at` does not
+//!   compile for it (`ui-tests/fail/frames_fixed_site_rebound.rs`).
 //! - **A site known at run time** (read from a file, or a ship whose
 //!   local level moves with it) is bound to its coordinates by
-//!   [`LocalLevel::assume_at`], the escape hatch, named so that every
+//!   [`LocalLevel::assume_at`], the escape hatch (for a [`RunTimeSite`],
+//!   one declared without `at (..)`), named so that every
 //!   place that does it can be found. A moving site is still one site:
 //!   rebuild its local level from each new fix with `assume_at`.
 //!
@@ -86,7 +88,7 @@ use num_traits::Float;
 
 use crate::earth::Ecef;
 use crate::geodetic::Geodetic;
-use crate::local::{Enu, Ned, Site};
+use crate::local::{Enu, Ned, RunTimeSite, Site};
 
 /// A site whose coordinates are constants of its type: declare one with
 /// [`site!`](crate::site!)`{ pub Tower = "tower" at (lat°, lon°, h m); }`.
@@ -94,7 +96,7 @@ use crate::local::{Enu, Ned, Site};
 /// Its [`POSITION`](Self::POSITION) is a checked [`Geodetic`] (the macro
 /// checks it when the crate compiles), so every fixed site has a local
 /// level, [`LocalLevel::fixed`].
-pub trait FixedSite: Site {
+pub trait FixedSite: Site<Coordinates = crate::local::Constant> {
     /// Where the site is: its latitude, longitude and height.
     const POSITION: Geodetic;
 }
@@ -162,7 +164,7 @@ impl<S: FixedSite> LocalLevel<S> {
     }
 }
 
-impl<S: Site> LocalLevel<S> {
+impl<S: RunTimeSite> LocalLevel<S> {
     /// The local level of site `S` at `position`: the escape hatch that
     /// binds a site known at run time to its coordinates. You promise that
     /// `position` is where `S` is (for a moving site, where it is now);
@@ -172,7 +174,9 @@ impl<S: Site> LocalLevel<S> {
     pub fn assume_at(position: Geodetic) -> Self {
         Self::build(position)
     }
+}
 
+impl<S: Site> LocalLevel<S> {
     fn build(geodetic: Geodetic) -> Self {
         let (sp, cp) = Float::sin_cos(geodetic.latitude());
         let (sl, cl) = Float::sin_cos(geodetic.longitude());

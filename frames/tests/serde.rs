@@ -44,11 +44,16 @@ fn round_trips() {
         round_trip(JulianDate::try_from_parts(2_460_000.5, 0.001 * t).unwrap());
     }
     round_trip(Geodetic::try_new(core::f64::consts::FRAC_PI_2, -0.0, 5e-324).unwrap());
-    // The site's position, saved and bound again by the escape hatch.
-    let text = serde_json::to_string(&tower.geodetic()).unwrap();
-    let again = LocalLevel::<Tower>::assume_at(serde_json::from_str(&text).unwrap());
-    assert_eq!(again.ecef_from_ned(), tower.ecef_from_ned());
-    let _: Point<Ned<Tower>> = again.ned_of(tower.origin());
+    // A run-time site's position, saved and bound again by the escape
+    // hatch (a fixed site is never rebound: it has `fixed()`).
+    let radar = LocalLevel::<Radar>::assume_at(tower.geodetic());
+    let text = serde_json::to_string(&radar.geodetic()).unwrap();
+    let again = LocalLevel::<Radar>::assume_at(serde_json::from_str(&text).unwrap());
+    assert_eq!(
+        again.ecef_from_ned().to_rows(),
+        tower.ecef_from_ned().to_rows()
+    );
+    let _: Point<Ned<Radar>> = again.ned_of(tower.origin());
 }
 
 fn refused<V: DeserializeOwned + Debug>(json: &str) -> String {

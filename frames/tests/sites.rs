@@ -311,9 +311,12 @@ fn a_fixed_site_is_its_constants() {
     let tower = LocalLevel::<Tower>::fixed();
     assert_eq!(tower.geodetic(), Tower::POSITION);
     assert_eq!(tower.origin(), Tower::POSITION.to_ecef());
+    // The same axes as a run-time site bound to the same coordinates.
     assert_eq!(
-        tower.ecef_from_ned(),
-        LocalLevel::<Tower>::assume_at(Tower::POSITION).ecef_from_ned()
+        tower.ecef_from_ned().to_rows(),
+        LocalLevel::<Roving>::assume_at(Tower::POSITION)
+            .ecef_from_ned()
+            .to_rows()
     );
     let text = format!("{tower:?}");
     assert!(text.contains("tower"), "{text}");
