@@ -78,17 +78,53 @@ use crate::{
 
 /// A record's fixed fields: each key with the value the target type
 /// expects there (a base's name, the order of the parameters, a
-/// derivative's order).
-#[derive(Clone, Copy)]
-#[doc(hidden)]
+/// derivative's order). With [`save`] and [`load`], the way a crate that
+/// defines its own tagged types (as `hassenpflug-frames` does) writes
+/// records like this crate's: the fixed fields first, checked on loading
+/// and named in the error, then the data.
+///
+/// ```
+/// use hassenpflug::serde_impls::{load, save, Expected};
+/// use serde::{Deserialize, Deserializer, Serialize, Serializer};
+///
+/// /// A wind velocity in some base, saved as `{"base": "ned", "wind": [..]}`.
+/// #[derive(Debug, PartialEq)]
+/// struct Wind([f64; 3]);
+/// const FIELDS: &[(&str, Expected)] = &[("base", Expected::Name("ned"))];
+/// impl Serialize for Wind {
+///     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+///         let finite = self.0.iter().all(|x| x.is_finite());
+///         save(s, "Wind", FIELDS, "wind", &self.0, finite)
+///     }
+/// }
+/// impl<'de> Deserialize<'de> for Wind {
+///     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+///         load(d, "Wind", FIELDS, &["base", "wind"]).map(Wind)
+///     }
+/// }
+/// let text = serde_json::to_string(&Wind([1.0, -2.0, 0.5])).unwrap();
+/// assert_eq!(text, r#"{"base":"ned","wind":[1.0,-2.0,0.5]}"#);
+/// assert_eq!(serde_json::from_str::<Wind>(&text).unwrap(), Wind([1.0, -2.0, 0.5]));
+/// let wrong = serde_json::from_str::<Wind>(r#"{"base":"enu","wind":[0,0,0]}"#);
+/// assert!(wrong.unwrap_err().to_string().contains(r#""base" is "enu""#));
+/// assert!(serde_json::to_string(&Wind([f64::NAN, 0.0, 0.0])).is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Expected {
+    /// A name: the field holds this string (a base's [`Frame::NAME`]).
     Name(&'static str),
+    /// A count: the field holds this unsigned integer (a derivative's order).
     Count(u64),
 }
 
-/// Writes `{key₁: value₁, …, data_key: data}` after checking that every
-/// number of the data is finite.
-#[doc(hidden)]
+/// Writes the record `{key₁: value₁, …, data_key: data}`: each fixed
+/// field of `fields` with its expected value, then the data.
+///
+/// # Errors
+/// The serializer's error if `finite` is false (the caller says whether
+/// every number of `data` is finite: a NaN or an infinity is never
+/// written, as no checked constructor would load it back), or if the
+/// serializer fails. [`Expected`] has an example.
 pub fn save<S: Serializer, D: Serialize>(
     serializer: S,
     type_name: &'static str,
@@ -262,9 +298,15 @@ impl<'de, D: Deserialize<'de>> Visitor<'de> for Record<'_, D> {
 }
 
 /// Reads the record `{key₁: value₁, …, data_key: data}` (the keys are
-/// `keys`, the data's last) and returns the data, every fixed field
-/// checked.
-#[doc(hidden)]
+/// `keys`, the fixed fields' in the order of `fields`, the data's last)
+/// and returns the data, every fixed field checked. The caller checks the
+/// data's content, as its type's checked constructor does.
+///
+/// # Errors
+/// The deserializer's error naming `type_name` and the field: a fixed
+/// field whose value is not the expected one (both values named), an
+/// unknown, repeated or missing field, or data that does not parse.
+/// [`Expected`] has an example.
 pub fn load<'de, De: Deserializer<'de>, D: Deserialize<'de>>(
     deserializer: De,
     type_name: &'static str,

@@ -318,6 +318,54 @@ fn the_edges_are_named_by_nothing_outside_them() {
     }
 }
 
+/// The names of the error types a file defines: `pub enum XError` and
+/// `pub struct XError`.
+fn error_types_defined(code: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for keyword in ["pub enum ", "pub struct "] {
+        let mut rest = code;
+        while let Some(i) = rest.find(keyword) {
+            rest = &rest[i + keyword.len()..];
+            let name: String = rest
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_')
+                .collect();
+            if name.ends_with("Error") {
+                out.push(name);
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn every_public_error_is_defined_in_kernel_error() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut all = Vec::new();
+    files(&src, &mut all);
+    let mut in_kernel = Vec::new();
+    for path in &all {
+        let relative = path.strip_prefix(&src).unwrap();
+        let defined = error_types_defined(&code(&std::fs::read_to_string(path).unwrap()));
+        if relative == Path::new("kernel/error.rs") {
+            in_kernel = defined;
+        } else {
+            assert!(
+                defined.is_empty(),
+                "{relative:?} defines {defined:?}: define errors in src/kernel/error.rs and re-export them"
+            );
+        }
+    }
+    assert!(
+        in_kernel.len() >= 9 && in_kernel.iter().any(|e| e == "WahbaError"),
+        "kernel/error.rs defines only {in_kernel:?}"
+    );
+    assert_eq!(
+        error_types_defined("pub enum AError<T> {}\npub struct B;\npub struct CError {}"),
+        ["AError", "CError"]
+    );
+}
+
 #[test]
 fn the_cycle_finder_finds_a_circle_and_only_a_circle() {
     let graph = |edges: &[(&str, &str)]| {

@@ -18,6 +18,17 @@ const SNAPSHOTS: &[&str] = &["api/hassenpflug.txt", "api/hassenpflug-frames.txt"
 /// literature for a computation whose failure is part of its answer, not
 /// a fallible constructor or conversion.
 const EXCEPTIONS: &[(&str, &str)] = &[
+    // The record helpers for other crates' `Serialize`/`Deserialize`
+    // impls follow serde's own names, whose `serialize` and `deserialize`
+    // return `Result` too.
+    (
+        "hassenpflug::serde_impls::save",
+        "serde's convention: a serialize step returns Result",
+    ),
+    (
+        "hassenpflug::serde_impls::load",
+        "serde's convention: a deserialize step returns Result",
+    ),
     // Wahba's problem: the solvers keep their names from the literature
     // (Davenport's q-method, Shuster's QUEST, Markley's SVD method, TRIAD);
     // `try_quest` names no method anyone knows. Each can fail on the data
