@@ -137,7 +137,10 @@ impl<A, T: Scalar> Column<A, T> {
     /// underflow are rescaled first. A norm below the normal range is
     /// within twice the smallest subnormal number (2⁻¹⁰⁷³ in `f64`), half
     /// of it from its last rounding. NaN in, NaN out; an infinite element
-    /// gives infinity.
+    /// gives infinity, and finite elements give infinity only when ‖x̄‖
+    /// itself rounds beyond the largest finite number (near it, the norm is
+    /// carried in two parts so that the last product cannot overflow;
+    /// `tests/vectors.rs`, `a_norm_near_the_largest_number_is_finite_when_it_rounds_below_it`).
     #[must_use]
     #[inline]
     pub fn norm(self) -> T {

@@ -441,6 +441,46 @@ fn norm_does_not_overflow() {
     assert!(Column::<S>::new(f64::NAN, 1.0, 0.0).norm().is_nan());
 }
 
+/// Within rounding of the largest finite number, m · √(s̲ · s̄) can round
+/// past it although the norm does not (issue 29's input): the norm is then
+/// finite and within 2 ε of the double-double reference (the bound of
+/// `norm`, as the contract states it), and infinite
+/// only when the reference is, for a sweep of columns around f64::MAX.
+#[test]
+fn a_norm_near_the_largest_number_is_finite_when_it_rounds_below_it() {
+    let c = [7.935150391448511e307, 1.613082294795292e308, 0.0];
+    let reference = common::reference::norm(c).to_f64();
+    assert_eq!(reference, f64::MAX, "the exact norm rounds to f64::MAX");
+    assert_eq!(Column::<S>::from_array(c).norm(), f64::MAX);
+    let mut rng = common::rng::SplitMix64::new(29);
+    let (mut finite, mut infinite) = (0, 0);
+    for _ in 0..20_000 {
+        let t = rng.uniform(0.0, std::f64::consts::FRAC_PI_2);
+        let p = rng.uniform(-1.0, 1.0).asin();
+        let r = f64::MAX * rng.uniform(0.999_999_999_99, 1.0);
+        let c = [r * t.cos() * p.cos(), r * t.sin() * p.cos(), r * p.sin()];
+        if !c.iter().all(|x| x.is_finite()) {
+            continue;
+        }
+        let exact = common::reference::norm(c).to_f64();
+        let n = Column::<S>::from_array(c).norm();
+        if exact.is_finite() {
+            finite += 1;
+            assert!(
+                (n - exact).abs() <= 2.0 * EPS * exact,
+                "{c:?}: {n:e}, not {exact:e}"
+            );
+        } else {
+            infinite += 1;
+            assert_eq!(n, f64::INFINITY, "{c:?}");
+        }
+    }
+    assert!(
+        finite > 1000,
+        "only {finite} finite norms drawn ({infinite} beyond)"
+    );
+}
+
 #[test]
 fn try_normalize_errors() {
     assert_eq!(

@@ -139,7 +139,39 @@ fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
         return m;
     }
     let scaled = div(*c, m);
-    m * dot(&scaled, &scaled).sqrt()
+    let n = m * dot(&scaled, &scaled).sqrt();
+    if n.is_finite() {
+        return n;
+    }
+    norm_near_overflow(&scaled, m)
+}
+
+/// m · ‖s̄‖ for finite elements whose plain product m · √(s̲ · s̄) rounded
+/// to infinity: within rounding of the largest finite number, that product
+/// can overflow although the norm does not. Here √(s̲ · s̄) is carried as
+/// hi + lo (the squares and their sum compensated, the square root's
+/// residual by a fused multiply-add) and multiplied at half scale, so the
+/// result is infinite only if the norm itself rounds beyond the largest
+/// finite number.
+#[cold]
+fn norm_near_overflow<T: Scalar>(s: &V3<T>, m: T) -> T {
+    let (mut hi, mut lo) = (T::zero(), T::zero());
+    for x in s {
+        let square = *x * *x;
+        let square_error = x.mul_add(*x, -square);
+        let sum = hi + square;
+        let back = sum - hi;
+        lo = lo + ((hi - (sum - back)) + (square - back)) + square_error;
+        hi = sum;
+    }
+    let d = hi + lo;
+    let d_lo = lo - (d - hi);
+    let r = d.sqrt();
+    let r_lo = ((-r).mul_add(r, d) + d_lo) / (r + r);
+    let half = m / (T::one() + T::one());
+    let p = half * r;
+    let p_lo = half.mul_add(r, -p) + half * r_lo;
+    (p + p_lo) * (T::one() + T::one())
 }
 
 /// x̄ / ‖x̄‖: the usual case, x² a normal number well inside the range, as

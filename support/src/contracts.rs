@@ -542,16 +542,19 @@ fn normalize_for<T: Real>(b: &mut Bytes) {
     let columns: [[T; 3]; 4] = core::array::from_fn(|_| b.column());
     for c in columns {
         let x = Column::<S, T>::from_array(c);
-        let reference = {
-            let m = c.iter().fold(0.0f64, |a, v| a.max(f(*v).abs()));
-            if m == 0.0 || !m.is_finite() {
-                m
-            } else {
-                m * c.iter().map(|v| (f(*v) / m).powi(2)).sum::<f64>().sqrt()
-            }
+        // In double-double, after an exact power-of-two rescaling, so that
+        // a norm within rounding of the largest number is finite here too.
+        let reference = if all_finite(&c) {
+            crate::reference::norm(c.map(f)).to_f64()
+        } else {
+            f64::INFINITY
         };
         let norm = f(x.norm());
-        if all_finite(&c) && reference.is_finite() && reference <= f(T::max_value()) {
+        if reference.is_finite() && reference <= f(T::max_value()) {
+            assert!(
+                norm.is_finite(),
+                "norm of {c:?} is {norm:e}, not {reference:e}"
+            );
             assert!(
                 (norm - reference).abs()
                     <= 2.0 * eps::<T>() * reference + f(T::min_positive_value()) * 4.0,
