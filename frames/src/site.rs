@@ -319,7 +319,15 @@ impl<S: Site> LocalLevel<S> {
 /// Azimuth, elevation and range → ENU → back: each angle within 4 ε
 /// (relative to max(|angle|, 1); measured 1.0 ε) and the range within
 /// 4 ε relative (1.82 ε), over 10⁵ cases with the zenith and the horizon
-/// (`frames/tests/sites.rs`).
+/// (`frames/tests/sites.rs`), wherever the ENU elements are normal
+/// numbers. At any range, each element keeps up to 2⁻¹⁰⁷⁴ m of absolute
+/// rounding, so the bounds are 4 ε + 4 · 2⁻¹⁰⁷⁴/(ρ cos β) for the
+/// azimuth, 4 ε + 4 · 2⁻¹⁰⁷⁴/ρ for the elevation and 4 ερ + 4 · 2⁻¹⁰⁷⁴
+/// for the range: at ρ = 10⁻³¹⁵ m the azimuth comes back 1.2 · 10⁷ ε off
+/// (`az_el_range_round_trips_at_every_scale`, ranges from 10⁻³²³ to
+/// 1.6 · 10³⁰⁸ m). Within 4 ε of the largest finite number, the ENU
+/// point's norm can round past it, and `try_from_enu` answers
+/// [`AzElRangeError::Range`] with infinity.
 ///
 /// ```
 /// use core::f64::consts::FRAC_PI_4;

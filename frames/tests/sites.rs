@@ -170,6 +170,59 @@ fn az_el_range_round_trips() {
     assert!(range_worst <= 4.0, "range {range_worst} ε");
 }
 
+/// The round trip at every scale: where `to_enu` gives subnormal
+/// elements, each keeps an absolute rounding of up to 2⁻¹⁰⁷⁴ m, which
+/// costs the azimuth up to that over ρ cos β and the elevation up to that
+/// over ρ; the bound the docs state, 4 ε + 4 · 2⁻¹⁰⁷⁴/(ρ cos β) and
+/// 4 ε + 4 · 2⁻¹⁰⁷⁴/ρ, holds from the smallest ranges to the largest, and
+/// the first term alone does not (issue 29's case, ρ = 10⁻³¹⁵ m).
+#[test]
+fn az_el_range_round_trips_at_every_scale() {
+    let tiny = f64::from_bits(1);
+    let mut rng = SplitMix64::new(0x29a2);
+    let mut beyond_4_eps = 0;
+    let mut cases = vec![(1.0, 0.5, 1e-315)];
+    while cases.len() < 100_000 {
+        cases.push((
+            rng.uniform(0.0, TAU),
+            rng.uniform(-1.5, 1.5),
+            10f64.powf(rng.uniform(-323.0, 308.2)),
+        ));
+    }
+    for (az, el, range) in cases {
+        let look = AzElRange::<Roving>::try_new(az, el, range).unwrap();
+        let back = AzElRange::try_from_enu(look.to_enu()).unwrap();
+        let horizontal = range * el.cos();
+        let d_az = (back.azimuth() - az).abs();
+        let d_az = d_az.min((d_az - TAU).abs());
+        let az_bound = 4.0 * EPS * az.max(1.0) + 4.0 * tiny / horizontal;
+        let el_bound = 4.0 * EPS + 4.0 * tiny / range;
+        assert!(
+            d_az <= az_bound,
+            "{az} {el} {range:e}: azimuth off by {d_az:e} > {az_bound:e}"
+        );
+        let d_el = (back.elevation() - el).abs();
+        assert!(
+            d_el <= el_bound,
+            "{az} {el} {range:e}: elevation off by {d_el:e} > {el_bound:e}"
+        );
+        let d_range = (back.range() - range).abs();
+        assert!(
+            d_range <= 4.0 * EPS * range + 4.0 * tiny,
+            "{az} {el} {range:e}: range off by {d_range:e}"
+        );
+        if d_az > 4.0 * EPS * az.max(1.0) || d_el > 4.0 * EPS {
+            beyond_4_eps += 1;
+        }
+    }
+    let look = AzElRange::<Roving>::try_new(1.0, 0.5, 1e-315).unwrap();
+    let back = AzElRange::try_from_enu(look.to_enu()).unwrap();
+    let off = (back.azimuth() - 1.0).abs() / EPS;
+    println!("ρ = 1e-315: azimuth {off:.3e} ε off; {beyond_4_eps} of 10⁵ cases beyond 4 ε");
+    assert!(off > 1e6, "the subnormal term is needed: {off} ε");
+    assert!(beyond_4_eps > 100);
+}
+
 #[test]
 fn az_el_range_from_ecef_and_back_within_a_nanometre() {
     let mut rng = SplitMix64::new(0xec3f);

@@ -977,18 +977,33 @@ pub fn site(data: &[u8]) {
             );
             let p = look.to_enu();
             assert!(p.is_finite(), "{look:?} gave {p:?}");
-            // Where the elements are normal numbers (and the norm cannot
-            // overflow), the angles and the range come back.
-            if range > 1e-290 && range < 1e300 && el.abs() < FRAC_PI_2 - 1e-6 {
-                let back = AzElRange::try_from_enu(p).expect("a finite position");
-                assert!((back.range() - range).abs() <= 4.0 * f64::EPSILON * range);
-                assert!((back.elevation() - el).abs() <= 4.0 * f64::EPSILON);
+            // The angles and the range come back at every range, within
+            // 4 ε and the absolute rounding of subnormal elements, as the
+            // docs state it: 2⁻¹⁰⁷⁴ m over ρ cos β for the azimuth, over ρ
+            // for the elevation.
+            // Within 4 ε of the largest finite number the point's norm can
+            // round past it: then `Range(inf)`, as the docs say.
+            let tiny = f64::from_bits(1);
+            if range > 0.0
+                && range <= f64::MAX * (1.0 - 4.0 * f64::EPSILON)
+                && el.abs() < FRAC_PI_2 - 1e-6
+            {
+                let back = AzElRange::try_from_enu(p)
+                    .unwrap_or_else(|e| panic!("{look:?} gave {p:?}, then {e:?}"));
+                assert!(
+                    (back.range() - range).abs() <= 4.0 * f64::EPSILON * range + 4.0 * tiny,
+                    "{look:?} came back as {back:?}"
+                );
+                assert!(
+                    (back.elevation() - el).abs() <= 4.0 * f64::EPSILON + 4.0 * tiny / range,
+                    "{look:?} came back as {back:?}"
+                );
                 let reduced = az.rem_euclid(TAU);
                 let d = (back.azimuth() - reduced).abs();
                 let d = d.min((d - TAU).abs());
                 // The azimuth as given may be large: its reduction rounds.
                 assert!(
-                    d <= 8.0 * f64::EPSILON * az.abs().max(1.0),
+                    d <= 8.0 * f64::EPSILON * az.abs().max(1.0) + 4.0 * tiny / (range * el.cos()),
                     "{az} came back as {}",
                     back.azimuth()
                 );
@@ -1013,16 +1028,24 @@ pub fn site(data: &[u8]) {
                 look.elevation().abs() <= FRAC_PI_2 && look.range() >= 0.0,
                 "{look:?}"
             );
+            // Back within 8 ε of the range, and the absolute rounding of
+            // subnormal elements, at every scale.
             let size = look.range();
-            if size > 1e-290 && size < 1e300 {
-                let back = look.to_enu();
-                assert!((back - Point::from_array(x)).norm() <= 8.0 * f64::EPSILON * size);
-            }
+            let back = look.to_enu();
+            assert!(
+                (back - Point::from_array(x)).norm()
+                    <= 8.0 * f64::EPSILON * size + 8.0 * f64::from_bits(1),
+                "{x:?} came back as {back:?}"
+            );
         }
         Err(AzElRangeError::NotFinite { index }) => {
             assert_eq!(x.iter().position(|v| !v.is_finite()), Some(index));
         }
-        Err(AzElRangeError::Range(r)) => assert!(all_finite(&x) && r == f64::INFINITY),
+        Err(AzElRangeError::Range(r)) => {
+            // Only a norm that rounds beyond the largest finite number.
+            assert!(all_finite(&x) && r == f64::INFINITY);
+            assert!(!crate::reference::norm(x).to_f64().is_finite(), "{x:?}");
+        }
         Err(e) => panic!("AzElRange::try_from_enu: undocumented {e:?}"),
     }
     let (lat, lon, h) = (b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>());
