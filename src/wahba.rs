@@ -55,8 +55,9 @@
 use core::fmt;
 
 pub use crate::kernel::error::WahbaError;
+use crate::kernel::scalar::{self, lit};
 use crate::kernel::wahba as kernel;
-use crate::kernel::{quaternion, scalar::lit, vector};
+use crate::kernel::{quaternion, vector};
 use crate::{Column, EulerParameters, Frame, Point, Pose, Rotation, Scalar, Tensor, Transform};
 
 /// One observation: the unit direction r̄^n known in the reference base n,
@@ -379,6 +380,13 @@ pub type MatchedPoints<S, R, T = f64> = (Point<S, T>, Point<R, T>);
 /// need its sign fixed), and the origin r̄^s_{O_r} = c̄^s − E c̄^r from the
 /// centroids.
 ///
+/// The answer does not depend on the unit of length: points whose
+/// coordinates or spread lie beyond 2^±200 are rescaled by a power of two
+/// first (exactly), so a set scaled by 2ᵏ gives the same rotation, within
+/// 8 ε, and its origin scaled by 2ᵏ, for every k whose points are normal
+/// numbers (`tests/wahba.rs`, `registration_is_the_same_at_every_power_of_two_scale`:
+/// k from −1000 to 1000, measured 0.26 ε and 0.5 ε).
+///
 /// # Errors
 /// [`WahbaError::TooFew`] below three points, [`WahbaError::NotUnique`]
 /// if they lie on one line (the turn about it is free), and
@@ -395,17 +403,54 @@ pub fn register<S, R, T: Scalar>(
     if pairs.iter().any(|(s, r)| !s.is_finite() || !r.is_finite()) {
         return Err(WahbaError::Direction { measured: false });
     }
+    // A rotation does not depend on the unit of length: coordinates far
+    // outside the range where the profile's squares and the eigensolver's
+    // products stay normal are first brought to unit size by a power of
+    // two (exact), the points for their sums, then the centred points for
+    // the profile. Inside that range nothing is rescaled, so the bits of
+    // every ordinary registration are as they were.
+    let (low, high) = (
+        scalar::times_power_of_two(T::one(), -RESCALE_BEYOND),
+        scalar::times_power_of_two(T::one(), RESCALE_BEYOND),
+    );
+    let largest = pairs.iter().fold(T::zero(), |m, (s, r)| {
+        m.max(vector::largest_abs(&s.to_array()))
+            .max(vector::largest_abs(&r.to_array()))
+    });
+    let k_points = if largest > high {
+        scalar::exponent(largest)
+    } else {
+        0
+    };
+    let scaled = |x: [T; 3], k: i32| x.map(|v| scalar::times_power_of_two(v, -k));
     let n = T::from(pairs.len()).unwrap_or_else(T::nan);
     let (mut cs, mut cr) = ([T::zero(); 3], [T::zero(); 3]);
     for (s, r) in pairs {
-        cs = vector::add(cs, s.to_array());
-        cr = vector::add(cr, r.to_array());
+        cs = vector::add(cs, scaled(s.to_array(), k_points));
+        cr = vector::add(cr, scaled(r.to_array(), k_points));
     }
     let (cs, cr) = (vector::div(cs, n), vector::div(cr, n));
+    let centred = |(s, r): &MatchedPoints<S, R, T>| {
+        (
+            vector::sub(scaled(s.to_array(), k_points), cs),
+            vector::sub(scaled(r.to_array(), k_points), cr),
+        )
+    };
+    let spread = pairs.iter().fold(T::zero(), |m, pair| {
+        let (ds, dr) = centred(pair);
+        m.max(vector::largest_abs(&ds))
+            .max(vector::largest_abs(&dr))
+    });
+    let k_spread = if spread > T::zero() && (spread < low || spread > high) {
+        scalar::exponent(spread)
+    } else {
+        0
+    };
     let mut b = [[T::zero(); 3]; 3];
     let mut size = T::zero();
-    for (s, r) in pairs {
-        let (ds, dr) = (vector::sub(s.to_array(), cs), vector::sub(r.to_array(), cr));
+    for pair in pairs {
+        let (ds, dr) = centred(pair);
+        let (ds, dr) = (scaled(ds, k_spread), scaled(dr, k_spread));
         kernel::add_to_profile(&mut b, &ds, &dr, T::one());
         size = size + vector::dot(&ds, &ds) + vector::dot(&dr, &dr);
     }
@@ -413,6 +458,12 @@ pub fn register<S, R, T: Scalar>(
     unique(gap, size)?;
     let e: Transform<S, R, T> =
         Transform::from_data(quaternion::to_matrix(&kernel::polish(&q, &b)));
-    let origin = Point::from_array(vector::sub(cs, (e * Column::from_array(cr)).to_array()));
-    Ok(Pose::new(e, origin))
+    let origin = vector::sub(cs, (e * Column::from_array(cr)).to_array());
+    let origin = origin.map(|v| scalar::times_power_of_two(v, k_points));
+    Ok(Pose::new(e, Point::from_array(origin)))
 }
+
+/// Coordinates of magnitude beyond 2^±this are rescaled by `register`:
+/// its profile holds their squares and the eigensolver multiplies those
+/// again, which must stay normal numbers.
+const RESCALE_BEYOND: i32 = 200;

@@ -320,6 +320,47 @@ hassenpflug::frame! {
     pub Scan = "scan";
 }
 
+/// A rotation does not depend on the unit of length: the tetrahedron
+/// (0, ē₁, ē₂, ē₃) scaled by 2ᵏ, turned by R̄₃(0.4) and moved by 2ᵏ·(3, −1, 2),
+/// is registered to the same rotation within 8 ε and the same origin
+/// within 8 ε of its size, for every k from −1000 to 1000 (issue 29: from
+/// 10⁷⁷ to 10¹⁵⁰ and 10⁻⁹⁰ to 10⁻¹⁶⁰ it gave the identity).
+#[test]
+fn registration_is_the_same_at_every_power_of_two_scale() {
+    let truth = Pose::<N, Scan>::new(
+        Transform::from_rotation(Rotation::about_e3(0.4)),
+        Point::new(3.0, -1.0, 2.0),
+    );
+    let unit = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+    ];
+    let (mut worst_angle, mut worst_origin) = (0.0f64, 0.0f64);
+    for k in -1000..=1000 {
+        let scale = 2f64.powi(k);
+        let pairs: Vec<(Point<N>, Point<Scan>)> = unit
+            .iter()
+            .map(|p| {
+                let r = Point::<Scan>::from_array(p.map(|x| x * scale));
+                let s = truth.transform() * r.to_column();
+                let o = truth.origin().to_array().map(|x| x * scale);
+                (Point::from_array(o) + s, r)
+            })
+            .collect();
+        let found = wahba::register(&pairs).unwrap_or_else(|e| panic!("2^{k}: {e}"));
+        let angle = found.angle_to(truth) / EPS;
+        let origin_error = (found.origin().to_column() - truth.origin().to_column() * scale).norm()
+            / (scale * EPS);
+        assert!(angle <= 8.0, "2^{k}: {angle} ε from the rotation");
+        assert!(origin_error <= 8.0, "2^{k}: origin {origin_error} ε off");
+        worst_angle = worst_angle.max(angle);
+        worst_origin = worst_origin.max(origin_error);
+    }
+    println!("registration at 2^-1000 .. 2^1000: angle {worst_angle:.2} ε, origin {worst_origin:.2} ε of the size");
+}
+
 #[test]
 fn registration_recovers_the_pose() {
     let mut rng = Rng::new(0x000c_10d5);

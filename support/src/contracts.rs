@@ -1452,6 +1452,56 @@ pub fn wahba(data: &[u8]) {
         Err(WahbaError::NotUnique { .. } | WahbaError::Direction { .. }) => {}
         Err(e) => panic!("register: undocumented {e:?}"),
     }
+    // A generated problem, at a power-of-two scale from the bytes: the
+    // tetrahedron (0, ē₁, ē₂, ē₃) scaled by 2ᵏ, turned by a rotation from
+    // the bytes and moved by 2ᵏ·(3, −1, 2). A rotation does not depend on
+    // the unit of length: the registration is the truth at every scale.
+    let (axis, angle) = (b.column::<f64>(), b.scalar::<f64>());
+    let k = i32::from(b.u8()) * 8 - 1020;
+    if let Ok(rotation) = Rotation::<S>::try_from_axis_angle(Column::from_array(axis), angle) {
+        let e = Transform::<S, R>::from_rotation(rotation);
+        let scale =
+            (0..k.unsigned_abs()).fold(1.0f64, |x, _| if k < 0 { x * 0.5 } else { x * 2.0 });
+        let unit = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
+        let origin = Column::<S>::new(3.0, -1.0, 2.0) * scale;
+        let pairs: Vec<(Point<S>, Point<R>)> = unit
+            .iter()
+            .map(|p| {
+                let r = Column::<R>::from_array(p.map(|x| x * scale));
+                (
+                    Point::from_array((e * r + origin).to_array()),
+                    Point::from_array(r.to_array()),
+                )
+            })
+            .collect();
+        let found = wahba::register(&pairs)
+            .unwrap_or_else(|err| panic!("register at 2^{k}, {rotation:?}: {err}"));
+        let turn = (found.transform() * e.transpose()).to_rows();
+        let off = turn
+            .iter()
+            .enumerate()
+            .map(|(i, row)| {
+                row.iter()
+                    .enumerate()
+                    .map(|(j, x)| (x - if i == j { 1.0 } else { 0.0 }).abs())
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max);
+        assert!(
+            off <= 16.0 * f64::EPSILON,
+            "register at 2^{k}: {off:e} from the truth"
+        );
+        let moved = (found.origin().to_column() - origin).norm();
+        assert!(
+            moved <= 16.0 * f64::EPSILON * scale,
+            "register at 2^{k}: origin {moved:e} off at scale {scale:e}"
+        );
+    }
 }
 
 /// A family's name and its check of one input.
