@@ -181,6 +181,15 @@ impl<N, B, T: Scalar> Attitude<N, B, T> {
 
     /// F⁻¹, F = Σ wᵢ (I − b̄ᵢ b̄ᵢᵀ): the covariance of the small-angle error
     /// δθ̄^b, rad², when each weight is 1/σᵢ² (module docs).
+    ///
+    /// Symmetric and positive semi-definite: F is formed without
+    /// cancellation (the diagonal of I − b̄b̄ᵀ as the other elements'
+    /// squares) and from weights near the largest number by a power of two,
+    /// and where F is within rounding of singular, so that its computed
+    /// inverse would not be positive semi-definite, every element is
+    /// infinite (an unbounded error about some axis). Nearly parallel
+    /// directions δ apart give variances up to (1 + cos²δ)/sin²δ, within
+    /// 16 ε (`tests/wahba.rs`, δ = 10⁻⁴ to 10⁻¹²).
     #[must_use]
     pub fn covariance(&self) -> Tensor<B, B, T> {
         self.covariance
@@ -198,12 +207,34 @@ fn finish<N, B, T: Scalar>(
     let mut information = [[T::zero(); 3]; 3];
     for o in observations {
         let d = (o.reference - transform * o.measured).to_array();
-        loss = loss + o.weight * vector::dot(&d, &d) * lit(0.5);
+        let squares = vector::dot(&d, &d);
+        let mut term = o.weight * squares * lit(0.5);
+        if term.is_infinite() {
+            // w·|d|² can overflow where ½w·|d|² does not.
+            term = o.weight * lit(0.5) * squares;
+        }
+        loss = loss + term;
         kernel::add_to_information(&mut information, &o.measured.to_array(), o.weight);
     }
+    // Weights near the largest number overflow F, although F⁻¹ is
+    // representable: then F is formed from the weights over a power of two
+    // near the largest, and its inverse divided by it.
+    let mut k = 0;
+    if information.iter().flatten().any(|x| !x.is_finite()) {
+        k = scalar::exponent(max_weight(observations));
+        information = [[T::zero(); 3]; 3];
+        for o in observations {
+            let w = scalar::times_power_of_two(o.weight, -k);
+            kernel::add_to_information(&mut information, &o.measured.to_array(), w);
+        }
+    }
+    // F within rounding of singular has an inverse that is no covariance
+    // (negative variances, from rounding): that is an unbounded one.
     let covariance = match crate::kernel::matrix::try_inverse(&information) {
-        Some(p) => Tensor::from_data(p),
-        None => Tensor::from_rows([[T::infinity(); 3]; 3]),
+        Some(p) if kernel::is_positive_semidefinite(&p) => {
+            Tensor::from_data(p.map(|c| c.map(|x| scalar::times_power_of_two(x, -k))))
+        }
+        _ => Tensor::from_rows([[T::infinity(); 3]; 3]),
     };
     Attitude {
         transform,
@@ -242,18 +273,31 @@ fn profile<N, B, T: Scalar>(
         return Err(WahbaError::Parallel { sine });
     }
     // B / Σw: the same optimum, and no overflow in QUEST's quartic
-    // whatever the weights' scale.
-    let total = weight_sum(observations);
+    // whatever the weights' scale. A sum that overflows (weights near the
+    // largest number) is taken over the weights divided by a power of two
+    // near the largest; otherwise the division is by 1, and exact.
+    let mut total = weight_sum(observations);
+    let mut k = 0;
+    if !total.is_finite() {
+        k = scalar::exponent(max_weight(observations));
+        total = observations.iter().fold(T::zero(), |s, o| {
+            s + scalar::times_power_of_two(o.weight, -k)
+        });
+    }
     let mut b = [[T::zero(); 3]; 3];
     for o in observations {
         kernel::add_to_profile(
             &mut b,
             &o.reference.to_array(),
             &o.measured.to_array(),
-            o.weight / total,
+            scalar::times_power_of_two(o.weight, -k) / total,
         );
     }
     Ok(b)
+}
+
+fn max_weight<N, B, T: Scalar>(observations: &[Observation<N, B, T>]) -> T {
+    observations.iter().fold(T::zero(), |m, o| m.max(o.weight))
 }
 
 /// [`WahbaError::NotUnique`] unless the optimum's gap (between K's top

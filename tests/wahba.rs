@@ -444,3 +444,101 @@ fn opposite_directions_that_round_apart() {
     let r = wahba::try_shortest_rotation(a, -b).unwrap();
     assert!((r * ua - ua).norm() <= 4.0 * EPS);
 }
+
+/// Weights whose sum overflows (issue 29: 2 × 10³⁰⁸ answered `NotUnique`
+/// and TRIAD an infinite covariance): the optimum does not depend on the
+/// weights' scale, and F⁻¹ = diag(1/w, 1/w, 1/(2w)) is representable
+/// (subnormal), so every solver gives the identity and that covariance.
+#[test]
+fn weights_near_the_largest_number() {
+    let tiny = f64::from_bits(1);
+    for w in [1e307, 1e308, f64::MAX] {
+        let pair = [
+            Observation::<N, B>::try_new(Column::e1(), Column::e1(), w).unwrap(),
+            Observation::<N, B>::try_new(Column::e2(), Column::e2(), w).unwrap(),
+        ];
+        let mut answers: Vec<(&str, Attitude<N, B>)> = SOLVERS
+            .iter()
+            .map(|(name, solve)| {
+                (
+                    *name,
+                    solve(&pair).unwrap_or_else(|e| panic!("{name} at {w:e}: {e}")),
+                )
+            })
+            .collect();
+        answers.push(("TRIAD", wahba::triad(pair[0], pair[1]).unwrap()));
+        let expected = [1.0 / w, 1.0 / w, 0.5 / w];
+        for (name, a) in answers {
+            assert!(
+                max_diff(a.transform(), Transform::identity()) <= BOUND * EPS,
+                "{name} at {w:e}: {:?}",
+                a.transform()
+            );
+            let p = a.covariance().to_rows();
+            for i in 0..3 {
+                assert!(
+                    (p[i][i] - expected[i]).abs() <= 8.0 * EPS * expected[i] + 4.0 * tiny,
+                    "{name} at {w:e}: variance {i} is {:e}, not {:e}",
+                    p[i][i],
+                    expected[i]
+                );
+                for j in (0..3).filter(|j| *j != i) {
+                    assert_eq!(p[i][j], 0.0, "{name} at {w:e}: ({i}, {j})");
+                }
+            }
+        }
+    }
+}
+
+/// Nearly parallel measured directions (issue 29: a variance of −2·10¹⁶):
+/// F = (I − ē₁ē₁ᵀ) + (I − b̄b̄ᵀ) with b̄ = (cos δ, sin δ, 0) is positive
+/// definite, det = sin²δ, and its inverse is (1 + cos²δ)/sin²δ, cos δ/sin δ
+/// and 1 in the first block, ½ beside: every solver's covariance is that,
+/// within 16 ε, at δ = 10⁻⁴, 10⁻⁸ and 10⁻¹², from every solver that answers.
+#[test]
+fn the_covariance_of_nearly_parallel_directions_is_positive_definite() {
+    for delta in [1e-4, 1e-8, 1e-12] {
+        let (s, c) = f64::sin_cos(delta);
+        let b2 = Column::new(c, s, 0.0);
+        let observations = [
+            Observation::<N, B>::try_new(Column::e1(), Column::e1(), 1.0).unwrap(),
+            Observation::<N, B>::try_new(Column::new(c, s, 0.0), b2, 1.0).unwrap(),
+        ];
+        let expected = [
+            [(1.0 + c * c) / (s * s), c / s, 0.0],
+            [c / s, 1.0, 0.0],
+            [0.0, 0.0, 0.5],
+        ];
+        let mut answers: Vec<(&str, Attitude<N, B>)> = Vec::new();
+        for (name, solve) in SOLVERS {
+            match solve(&observations) {
+                Ok(a) => answers.push((name, a)),
+                Err(WahbaError::Parallel { .. } | WahbaError::NotUnique { .. }) => {}
+                Err(e) => panic!("{name} at {delta:e}: {e}"),
+            }
+        }
+        if let Ok(a) = wahba::triad(observations[0], observations[1]) {
+            answers.push(("TRIAD", a));
+        }
+        // The three optimal solvers refuse the closest pairs (their gap is
+        // within rounding); TRIAD answers every one.
+        let needed = if delta >= 1e-4 { 4 } else { 1 };
+        assert!(
+            answers.len() >= needed,
+            "{} answers at δ = {delta:e}",
+            answers.len()
+        );
+        for (name, a) in answers {
+            let p = a.covariance().to_rows();
+            for i in 0..3 {
+                for j in 0..3 {
+                    let (x, want) = (p[i][j], expected[i][j]);
+                    assert!(
+                        (x - want).abs() <= 16.0 * EPS * want.abs(),
+                        "{name} at δ = {delta:e}: ({i}, {j}) is {x:e}, not {want:e}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -21,13 +21,53 @@ pub fn add_to_profile<T: Scalar>(b: &mut M3<T>, r: &V3<T>, m: &V3<T>, w: T) {
 
 /// F += w (I − b̄ b̄ᵀ): one observation's term of the Fisher information of
 /// the small-angle attitude error in base b, when w = 1/σ² (Shuster 1990).
+/// For a unit b̄, I − b̄ b̄ᵀ = −b̃ b̃, whose diagonal is the sum of the other
+/// two elements' squares: written so, it has no cancellation (1 − b₁² of
+/// a b̄ near ē₁ is 0 in rounding, and two nearly parallel directions then
+/// made F indefinite and the covariance's variances negative).
 pub fn add_to_information<T: Scalar>(f: &mut M3<T>, m: &V3<T>, w: T) {
     for (j, column) in f.iter_mut().enumerate() {
         for (i, x) in column.iter_mut().enumerate() {
-            let delta = if i == j { T::one() } else { T::zero() };
-            *x = *x + w * (delta - m[i] * m[j]);
+            let term = if i == j {
+                let (k, l) = ((i + 1) % 3, (i + 2) % 3);
+                m[k] * m[k] + m[l] * m[l]
+            } else {
+                -(m[i] * m[j])
+            };
+            *x = *x + w * term;
         }
     }
+}
+
+/// Whether the symmetric matrix `p` (by columns) is positive semi-definite
+/// to rounding: the pivots of its LDLᵀ factorisation are none of them
+/// negative beyond 64 ε of the variance they come from, and a zero pivot
+/// has a zero column below it to rounding.
+#[must_use]
+pub fn is_positive_semidefinite<T: Scalar>(p: &M3<T>) -> bool {
+    let tolerance = lit::<T>(64.0) * T::epsilon();
+    let mut a = *p;
+    for k in 0..3 {
+        let d = a[k][k];
+        if d < -tolerance * p[k][k].abs() || d.is_nan() {
+            return false;
+        }
+        for i in k + 1..3 {
+            if d <= T::zero() {
+                // A zero pivot: what remains of its column must vanish.
+                if a[k][i].abs() > tolerance * (p[i][i].abs() * p[k][k].abs()).sqrt() {
+                    return false;
+                }
+                continue;
+            }
+            let l = a[k][i] / d;
+            let pivot_column = a[k];
+            for (j, column) in a.iter_mut().enumerate().take(i + 1).skip(k + 1) {
+                column[i] = column[i] - l * pivot_column[j];
+            }
+        }
+    }
+    true
 }
 
 /// Davenport's q-method: the unit eigenvector of K's largest eigenvalue,

@@ -1394,7 +1394,12 @@ pub fn wahba(data: &[u8]) {
                     "{name}: {e:?}"
                 );
                 let loss = a.loss();
-                assert!(loss.is_finite() && loss >= 0.0, "{name}: loss {loss}");
+                // Infinite only where the identity's is too: weights near the
+                // largest number make a loss beyond it.
+                assert!(
+                    loss >= 0.0 && (loss.is_finite() || identity_loss.is_infinite()),
+                    "{name}: loss {loss}, the identity's {identity_loss}"
+                );
                 // The optimum is no worse than the identity, to rounding.
                 // (And the smallest normal number: with subnormal weights the
                 // losses underflow, and their rounding is absolute.)
@@ -1404,6 +1409,7 @@ pub fn wahba(data: &[u8]) {
                     loss <= identity_loss + slack || identity_loss.is_infinite(),
                     "{name}: {loss} > {identity_loss}"
                 );
+                covariance_is_a_covariance(name, a.covariance().to_rows());
             }
             Err(WahbaError::TooFew { given, needed }) => {
                 assert!(given < needed && given == seen.len())
@@ -1416,7 +1422,10 @@ pub fn wahba(data: &[u8]) {
     }
     if seen.len() >= 2 {
         match wahba::triad(seen[0], seen[1]) {
-            Ok(a) => assert!(a.transform().orthonormality_error() <= 16.0 * f64::EPSILON),
+            Ok(a) => {
+                assert!(a.transform().orthonormality_error() <= 16.0 * f64::EPSILON);
+                covariance_is_a_covariance("triad", a.covariance().to_rows());
+            }
             Err(WahbaError::Parallel { .. }) => {}
             Err(e) => panic!("triad: undocumented {e:?}"),
         }
@@ -1501,6 +1510,36 @@ pub fn wahba(data: &[u8]) {
             moved <= 16.0 * f64::EPSILON * scale,
             "register at 2^{k}: origin {moved:e} off at scale {scale:e}"
         );
+    }
+}
+
+/// A covariance is symmetric and positive semi-definite: variances not
+/// negative, each covariance within the geometric mean of its variances
+/// (Cauchy–Schwarz), to rounding; or all infinite, when F is singular.
+fn covariance_is_a_covariance(name: &str, p: [[f64; 3]; 3]) {
+    if p.iter().flatten().all(|x| *x == f64::INFINITY) {
+        return;
+    }
+    assert!(
+        p.iter().flatten().all(|x| x.is_finite()),
+        "{name}: covariance {p:?}"
+    );
+    let tolerance = 64.0 * f64::EPSILON;
+    // Rounding in the inverse is absolute, at ε of its largest variance.
+    let absolute = tolerance * p[0][0].max(p[1][1]).max(p[2][2]) + 4.0 * f64::from_bits(1);
+    for i in 0..3 {
+        assert!(p[i][i] >= 0.0, "{name}: variance {i} of {p:?} is negative");
+        for j in 0..i {
+            let scale = p[i][i].sqrt() * p[j][j].sqrt();
+            assert!(
+                (p[i][j] - p[j][i]).abs() <= tolerance * scale + absolute,
+                "{name}: covariance {p:?} is not symmetric"
+            );
+            assert!(
+                p[i][j].abs() <= (p[i][i].sqrt() * p[j][j].sqrt()) * (1.0 + tolerance) + absolute,
+                "{name}: covariance ({i}, {j}) of {p:?} exceeds its variances"
+            );
+        }
     }
 }
 
