@@ -340,8 +340,17 @@ pub fn q_method<N, B, T: Scalar>(
 /// QUEST (Shuster and Oh 1981): λ_max of K by Newton's method from Σw,
 /// then the Gibbs vector, with sequential rotations near 180°, and the
 /// same Newton step as [`q_method`] (within 8 ε on noise-free
-/// observations; measured 3.5 ε, and 33 ε without the step). The same answer as [`q_method`] to within
-/// rounding, without an eigensolver.
+/// observations; measured 3.5 ε, and 33 ε without the step).
+///
+/// This runs the q-method's eigensolver too, for the gap that decides
+/// uniqueness, and checks QUEST against its eigenvector: where Newton's
+/// iteration from Σw settles on the wrong root (very unequal weights,
+/// nearly parallel references: issue 29 found 0.029 rad at a weight ratio
+/// of 10⁻⁸), QUEST's parameters are more than 64 ε (1 + 1/gap) from the
+/// eigenvector's or fall short of its value q̲ K q by more than 16 ε, and
+/// the eigenvector is used. So the answer is
+/// [`q_method`]'s to within the conditioning of the problem, ε / gap
+/// (`tests/wahba.rs`, `quest_is_the_q_method_at_unequal_weights`).
 ///
 /// # Errors
 /// As [`q_method`].
@@ -349,9 +358,35 @@ pub fn quest<N, B, T: Scalar>(
     observations: &[Observation<N, B, T>],
 ) -> Result<Attitude<N, B, T>, WahbaError<T>> {
     let b = profile(observations, 2)?;
-    let (_, gap) = kernel::q_method(&b);
+    let (eigenvector, gap) = kernel::q_method(&b);
     unique(gap, T::one())?;
     let q = kernel::quest(&b, T::one());
+    // ‖q − p‖ for the nearer sign: half the angle between the two.
+    let distance = |sign: T| {
+        (0..4)
+            .fold(T::zero(), |sum, i| {
+                let d = q[i] - sign * eigenvector[i];
+                sum + d * d
+            })
+            .sqrt()
+    };
+    let apart = distance(T::one()).min(distance(-T::one()));
+    let tolerance = lit::<T>(64.0) * T::epsilon() * (T::one() + T::one() / gap);
+    // And it must reach K's largest eigenvalue, q̲ K q = tr(E(q)ᵀ B), to
+    // rounding (B is over Σw, so λ_max ≤ 1): near the uniqueness threshold
+    // the distance alone allows any answer.
+    let k = crate::kernel::eigen::trace_form(&b);
+    let value = |p: &[T; 4]| {
+        (0..4).fold(T::zero(), |sum, i| {
+            sum + p[i] * (0..4).fold(T::zero(), |row, j| row + k[i][j] * p[j])
+        })
+    };
+    let reaches = value(&q) >= value(&eigenvector) - lit::<T>(16.0) * T::epsilon();
+    let q = if apart <= tolerance && reaches {
+        q
+    } else {
+        eigenvector
+    };
     Ok(finish(
         observations,
         quaternion::to_matrix(&kernel::polish(&q, &b)),

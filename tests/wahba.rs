@@ -542,3 +542,41 @@ fn the_covariance_of_nearly_parallel_directions_is_positive_definite() {
         }
     }
 }
+
+/// QUEST where Newton's iteration from Σw settled on the wrong root
+/// (issue 29): two noise-free observations, the second weighted 10⁻⁸ or
+/// 10⁻¹² of the first, gave an attitude 0.029 rad (1.99 rad) from the
+/// q-method's. QUEST is now the q-method's answer to within the problem's
+/// conditioning, 64 ε over the weight ratio.
+#[test]
+fn quest_is_the_q_method_at_unequal_weights() {
+    let r1 = Column::new(
+        -0.45816793118244753,
+        0.15780648292484237,
+        0.8747452547930097,
+    );
+    let b1 = Column::new(
+        -0.10823783799531994,
+        -0.9788380458955538,
+        0.17366821912334054,
+    );
+    let r2 = Column::new(
+        0.9903052565618156,
+        0.10904757013904538,
+        -0.08604723280156486,
+    );
+    let b2 = Column::new(0.302526771387829, 0.33080155416896134, -0.8938947837150948);
+    for w2 in [1e-4, 1e-8, 1e-12] {
+        let observations = [
+            Observation::<N, B>::try_new(r1, b1, 1.0).unwrap(),
+            Observation::<N, B>::try_new(r2, b2, w2).unwrap(),
+        ];
+        let q = wahba::q_method(&observations).unwrap().transform();
+        let quest = wahba::quest(&observations).unwrap().transform();
+        let apart = q.to_rotation().angle_to(quest.to_rotation());
+        assert!(
+            apart <= 64.0 * EPS / w2,
+            "weight {w2:e}: QUEST {apart:e} rad from the q-method"
+        );
+    }
+}

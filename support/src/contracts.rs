@@ -1385,9 +1385,11 @@ pub fn wahba(data: &[u8]) {
         ("quest", wahba::quest),
         ("svd", wahba::svd),
     ];
+    let mut losses: Vec<(&str, f64)> = Vec::new();
     for (name, solve) in solvers {
         match solve(&seen) {
             Ok(a) => {
+                losses.push((name, a.loss()));
                 let e = a.transform();
                 assert!(
                     e.is_finite() && e.orthonormality_error() <= 16.0 * f64::EPSILON,
@@ -1418,6 +1420,18 @@ pub fn wahba(data: &[u8]) {
                 assert!(seen.len() >= 2)
             }
             Err(e) => panic!("{name}: undocumented {e:?}"),
+        }
+    }
+    // The three solve one problem: where they answer, their losses are
+    // the optimum's to rounding (QUEST once settled on the wrong root).
+    let slack =
+        64.0 * f64::EPSILON * seen.iter().map(|o| o.weight()).sum::<f64>() + f64::MIN_POSITIVE;
+    for (name, loss) in &losses {
+        for (other, other_loss) in &losses {
+            assert!(
+                *loss <= *other_loss + slack || other_loss.is_infinite(),
+                "{name}'s loss {loss:e} beyond {other}'s {other_loss:e}"
+            );
         }
     }
     if seen.len() >= 2 {
