@@ -317,9 +317,12 @@ fn weight_sum<N, B, T: Scalar>(observations: &[Observation<N, B, T>]) -> T {
 /// Davenport's q-method: E^n_b = E(q) for the unit eigenvector q of the
 /// largest eigenvalue of K (q̲ K q = tr(E(q)ᵀ B)), by Jacobi's method,
 /// then one Newton step on SO(3) for tr(Eᵀ B), which takes off the
-/// eigensolver's rounding: on noise-free observations every element within
-/// 8 ε of the truth (`tests/wahba.rs`; measured 2.88 ε, and 16.5 ε
-/// without the step when it was added).
+/// eigensolver's rounding: on noise-free observations whose first two
+/// directions are at least 30° apart, every element within 8 ε of the
+/// truth (`tests/wahba.rs`; measured 2.88 ε, and 16.5 ε without the step
+/// when it was added). The attitude from nearer directions is worse
+/// conditioned, its error growing as ε over the sine of their angle
+/// (8.1 ε was found at 24°, issue 29).
 ///
 /// # Errors
 /// [`WahbaError::TooFew`] below two observations, [`WahbaError::Parallel`]
