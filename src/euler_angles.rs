@@ -35,12 +35,16 @@
 //! first carries the whole turn, as in SciPy.
 //!
 //! Accuracy, the rotation rebuilt from the extracted angles against the
-//! input, every element, all 24 sequences (`tests/euler_angles.rs`):
+//! input, every element, all 24 sequences, in `f64` (`tests/euler_angles.rs`):
 //!
-//! | input | away from lock | 10⁻⁸ rad from lock and closer |
-//! |---|---:|---:|
-//! | a rotation orthonormal to the last bits | 3.50 ε (bound 4 ε) | 5.50 ε (bound 8 ε) |
-//! | E(q) of Euler parameters, beside SciPy 1.17's `as_euler` on the same q | 5.00 ε (SciPy 5.00 ε) | 4.47 ε (SciPy 8.1 × 10⁷ ε: it zeroes the third angle within 10⁻⁷ of lock) |
+//! | input | more than 0.05 rad from lock | nearer: 0.05 to 10⁻⁸ rad | 10⁻⁸ rad and closer |
+//! |---|---:|---:|---:|
+//! | a rotation orthonormal to the last bits | 3.50 ε (bound 4 ε) | 5.75 ε (bound 8 ε) | 5.50 ε (bound 8 ε) |
+//! | E(q) of Euler parameters, beside SciPy 1.17's `as_euler` on the same q | 5.00 ε (SciPy 5.00 ε) | | 4.47 ε (SciPy 8.1 × 10⁷ ε: it zeroes the third angle within 10⁻⁷ of lock) |
+//!
+//! (The middle column is `between_away_and_near_lock`; an independent
+//! check found 5.0 ε at 10⁻⁶ rad in `f64` and 4.5 ε at 10⁻³ rad in `f32`,
+//! issue 29, within its bound.)
 //!
 //! A matrix that is a rotation only to within η = max |E·Eᵀ − I| comes
 //! back within 4 ε + 40 η: where the angles are read from elements, the
@@ -305,7 +309,11 @@ impl<S, R, T: Scalar> EulerAngles<S, R, T> {
     /// E^s_r of the angles: R_a(α) R_b(β) R_c(γ) (intrinsic) or
     /// R_c(γ) R_b(β) R_a(α) (extrinsic), the products in double-double and
     /// each element rounded once, so within half a unit in its last place
-    /// of the product of the rounded sines and cosines.
+    /// of the product of the rounded sines and cosines, plus what the pair
+    /// cannot hold of a product of three: 2⁻ᵖ of an ulp for a p-bit
+    /// scalar's pair, which shows in `f32` (an element 0.527 ulp off was
+    /// found for intrinsic y-x-y (−2.4074803e-36, −70234860000.0,
+    /// 1.0963853e-26), issue 29), not in `f64`.
     #[must_use]
     pub fn to_transform(self) -> Transform<S, R, T> {
         let m = euler::to_matrix(

@@ -122,6 +122,43 @@ fn twenty_four_sequences_rebuild_the_rotation() {
     println!("rebuilt from the angles: {worst_away:.2} ε away from lock, {worst_near:.2} ε at and near it");
 }
 
+/// Between "away" and "near" (issue 29: 5.0 ε at 10⁻⁶ rad from lock,
+/// beyond the 4 ε then promised "away from lock"): the middle angle in
+/// bands 10⁻ᵏ … 10¹⁻ᵏ rad from its lock, k = 1 … 7, every sequence, the
+/// others random. Read from the elements (more than 0.05 rad from lock)
+/// within 4 ε; from the Euler parameters (nearer) within the 8 ε of the
+/// near-lock column (measured 5.75 ε, at 10⁻⁵ … 10⁻⁴ rad).
+#[test]
+fn between_away_and_near_lock() {
+    let mut rng = Rng::new(0x29e0_1e25);
+    let mut worst = [0.0f64; 7];
+    for sequence in Sequence::ALL {
+        for lock in locks(sequence) {
+            for (band, k) in (1..=7).enumerate() {
+                let offset = 10f64.powi(-k) * if lock > 0.0 { -1.0 } else { 1.0 };
+                for _ in 0..400 {
+                    let scale = rng.0.uniform(1.0, 10.0);
+                    let given = [
+                        rng.0.uniform(-PI, PI),
+                        lock + offset * scale,
+                        rng.0.uniform(-PI, PI),
+                    ];
+                    let Ok(angles) = EulerAngles::<S, R>::try_new(sequence, given) else {
+                        continue;
+                    };
+                    let e = angles.to_transform();
+                    let back = EulerAngles::from_transform(e, sequence);
+                    let d = max_diff(back.to_transform(), e) / EPS;
+                    worst[band] = worst[band].max(d);
+                    assert!(d <= 8.0, "{sequence} at {:?}: {d} ε", given);
+                }
+            }
+        }
+    }
+    println!("10⁻¹ … 10⁻⁷ rad from lock: {worst:.2?} ε");
+    assert!(worst[0] <= 4.0, "0.1 to 1 rad from lock: {} ε", worst[0]);
+}
+
 /// At lock exactly the third angle, as the sequence names it, is 0.
 #[test]
 fn at_gimbal_lock_the_third_angle_is_zero() {
