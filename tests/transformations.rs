@@ -1222,3 +1222,42 @@ fn fused_and_plain_batches_are_within_their_bound_of_the_exact_products() {
         worst_plain.borrow()
     );
 }
+
+/// The same answer at every power-of-two scale (issue 29): for a matrix
+/// with subnormal elements, M and 2⁶⁰·M differed by one ulp, because the
+/// scaling to unit size rounded twice on the way into the subnormals. Now
+/// it rounds once, and 2ʲ·M gives the bits of M for j from −60 to 60.
+#[test]
+fn try_orthonormalize_is_the_same_at_every_power_of_two_scale() {
+    let m = [
+        [
+            0.002567166349202903,
+            -1.7276011106392665e-230,
+            5.747823641813589e-293,
+        ],
+        [3.5e-323, 2.7853e-319, 5.159217418032826e-56],
+        [-20.400310900023612, 0.0, 0.0],
+    ];
+    let at_one = Transform::<S, R>::try_orthonormalize(m).unwrap().to_rows();
+    for j in -60..=60 {
+        let scale = 2f64.powi(j);
+        let scaled = m.map(|row| row.map(|x| x * scale));
+        if scaled
+            .iter()
+            .flatten()
+            .zip(m.iter().flatten())
+            .any(|(a, b)| a / scale != *b)
+        {
+            // 2ʲ·M itself rounded (its subnormals lost bits): not the same matrix.
+            continue;
+        }
+        let rows = Transform::<S, R>::try_orthonormalize(scaled)
+            .unwrap()
+            .to_rows();
+        assert_eq!(
+            rows.map(|r| r.map(f64::to_bits)),
+            at_one.map(|r| r.map(f64::to_bits)),
+            "2^{j}·M"
+        );
+    }
+}

@@ -31,12 +31,17 @@ pub fn exponent<T: Scalar>(x: T) -> i32 {
     i32::from(exponent) + bits - 1
 }
 
-/// x · 2ᵏ, exact unless the result leaves the normal range: two factors,
-/// each in range for every k between two finite numbers' exponents.
+/// x · 2ᵏ, exact unless the result leaves the normal range, and then
+/// rounded once: one factor 2ᵏ where it is a normal number, else two, each
+/// in range for every k between two finite numbers' exponents.
 #[inline]
 #[must_use]
 pub fn times_power_of_two<T: Scalar>(x: T, k: i32) -> T {
     let two = T::one() + T::one();
+    let factor = two.powi(k);
+    if factor.is_normal() {
+        return x * factor;
+    }
     x * two.powi(k / 2) * two.powi(k - k / 2)
 }
 

@@ -317,6 +317,34 @@ pub fn rotation_matrix_for<T: Real>(rows: [[T; 3]; 3]) {
         }
         Err(e) => panic!("try_from_rows: an undocumented error {e:?} for {rows:?}"),
     }
+    // The polar factor does not depend on the scale: at a power of two
+    // drawn from the matrix's own bits, the same answer, bit for bit,
+    // wherever 2ʲ·M is M scaled exactly.
+    let j = i32::try_from(f(rows[0][0]).to_bits() % 121).unwrap_or(0) - 60;
+    let factor = T::from(2f64.powi(j)).unwrap_or_else(T::one);
+    let scaled = rows.map(|row| row.map(|x| x * factor));
+    let exact = scaled
+        .iter()
+        .flatten()
+        .zip(rows.iter().flatten())
+        .all(|(a, x)| f(*a / factor).to_bits() == f(*x).to_bits());
+    if exact {
+        let (one, other) = (
+            Transform::<S, R, T>::try_orthonormalize(rows).map(Transform::to_rows),
+            Transform::<S, R, T>::try_orthonormalize(scaled).map(Transform::to_rows),
+        );
+        match (one, other) {
+            (Ok(a), Ok(b)) => assert!(
+                a.iter()
+                    .flatten()
+                    .zip(b.iter().flatten())
+                    .all(|(x, y)| f(*x).to_bits() == f(*y).to_bits()),
+                "orthonormalize of {rows:?} and of 2^{j} times it: {a:?}, {b:?}"
+            ),
+            (Err(_), Err(_)) => {}
+            (a, b) => panic!("orthonormalize of {rows:?}: {a:?}, at 2^{j}: {b:?}"),
+        }
+    }
     match Transform::<S, R, T>::try_orthonormalize(rows) {
         Ok(q) => {
             assert!(
