@@ -31,8 +31,8 @@ use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform
 /// constructors from a rotation (`identity`, `try_from_axis_angle`,
 /// `try_exp`, `from_transform`) return the canonical one:
 /// q0 > 0, or, for a half turn (q0 = 0), the first non-zero of q1, q2, q3
-/// positive. `try_from_array`, `try_from_xyzw` and `normalize` keep the sign
-/// you give them, and a product the sign it comes out with;
+/// positive. `try_from_array`, `try_from_xyzw` and `try_normalize` keep the
+/// sign you give them, and a product the sign it comes out with;
 /// [`canonical`](Self::canonical) restores it.
 ///
 /// ```

@@ -579,7 +579,7 @@ impl<'de, S: Frame, R: Frame, T: Scalar + Deserialize<'de>> Deserialize<'de>
             angle_rate,
         )
         .map_err(|e| refused("AxisAngleMotion", e))?;
-        // `new` normalises ā and takes ȧ's part along it off; a record it
+        // `try_new` normalises ā and takes ȧ's part along it off; a record it
         // changes by no more than rounding (one this crate saved) keeps
         // its bits.
         let tolerance = T::epsilon() * lit(4.0);

@@ -393,7 +393,7 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         if angle > 0.0 && angle < 3.1 {
             worst[12] = worst[12].max(max_diff(&log, &exact_log) / (angle * eps::<T>()));
         }
-        // 13: from_rotation_vector against (4.2) at the exact length.
+        // 13: EulerParameters::try_exp against (4.2) at the exact length.
         let u = Column::<S, T>::from_array(core::array::from_fn(|_| {
             T::of(rng_vector.uniform(-3.0, 3.0))
         }));
@@ -533,8 +533,8 @@ fn the_accuracy_table() {
             scipy: None,
         },
         Row {
-            operation: "ū → q, at the exact ‖ū‖ (`from_rotation_vector`)",
-            book: "<span class=\"math\">\\overline{u}\\to q</span>, at the exact <span class=\"math\">\\lVert\\overline{u}\\rVert</span> (`from_rotation_vector`)",
+            operation: "ū → q, at the exact ‖ū‖ (`EulerParameters::try_exp`)",
+            book: "<span class=\"math\">\\overline{u}\\to q</span>, at the exact <span class=\"math\">\\lVert\\overline{u}\\rVert</span> (`EulerParameters::try_exp`)",
             f64: w64[13],
             f32: w32[13],
             bound: 3.0,
