@@ -14,7 +14,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 target_dir="${CARGO_TARGET_DIR:-$root/target}"
 
-cargo package --workspace --exclude hassenpflug-book --exclude hassenpflug-test-support "$@"
+cargo package --workspace --exclude hassenpflug-book --exclude hassenpflug-test-support --exclude api-snapshot "$@"
 
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT

@@ -309,11 +309,12 @@ impl<S, R, T: Scalar> EulerAngles<S, R, T> {
     /// E^s_r of the angles: R_a(α) R_b(β) R_c(γ) (intrinsic) or
     /// R_c(γ) R_b(β) R_a(α) (extrinsic), the products in double-double and
     /// each element rounded once, so within half a unit in its last place
-    /// of the product of the rounded sines and cosines, plus what the pair
-    /// cannot hold of a product of three: 2⁻ᵖ of an ulp for a p-bit
-    /// scalar's pair, which shows in `f32` (an element 0.527 ulp off was
-    /// found for intrinsic y-x-y (−2.4074803e-36, −70234860000.0,
-    /// 1.0963853e-26), issue 29), not in `f64`.
+    /// of the product of the rounded sines and cosines, plus the pair's
+    /// own rounding, which is relative to the largest of the products an
+    /// element sums: where those cancel it shows in `f32` (an element
+    /// 0.527 ulp off was found for intrinsic y-x-y (−2.4074803e-36,
+    /// −70234860000.0, 1.0963853e-26), issue 29); in `f64` no case beyond
+    /// half an ulp is known.
     #[must_use]
     pub fn to_transform(self) -> Transform<S, R, T> {
         let m = euler::to_matrix(
