@@ -379,12 +379,8 @@ pub fn quest<N, B, T: Scalar>(
     // rounding (B is over Σw, so λ_max ≤ 1): near the uniqueness threshold
     // the distance alone allows any answer.
     let k = crate::kernel::eigen::trace_form(&b);
-    let value = |p: &[T; 4]| {
-        (0..4).fold(T::zero(), |sum, i| {
-            sum + p[i] * (0..4).fold(T::zero(), |row, j| row + k[i][j] * p[j])
-        })
-    };
-    let reaches = value(&q) >= value(&eigenvector) - lit::<T>(16.0) * T::epsilon();
+    let reaches = kernel::trace_value(&k, &q)
+        >= kernel::trace_value(&k, &eigenvector) - lit::<T>(16.0) * T::epsilon();
     let q = if apart <= tolerance && reaches {
         q
     } else {

@@ -155,6 +155,8 @@ fn norm_rescaled<T: Scalar>(c: &V3<T>) -> T {
 /// finite number.
 #[cold]
 fn norm_near_overflow<T: Scalar>(s: &V3<T>, m: T) -> T {
+    // Two-sum and two-product written out: `compensated` builds on this
+    // module, and using it here would close an import cycle.
     let (mut hi, mut lo) = (T::zero(), T::zero());
     for x in s {
         let square = *x * *x;

@@ -117,6 +117,14 @@ pub fn polish<T: Scalar>(q: &Q4<T>, b: &M3<T>) -> Q4<T> {
     p.map(|v| v / n)
 }
 
+/// q̲ K q = tr(E(q)ᵀ B) for K = [`trace_form`](super::eigen::trace_form)(B):
+/// the value a unit q reaches, K's largest eigenvalue at the optimum.
+#[must_use]
+pub fn trace_value<T: Scalar>(k: &super::eigen::K4<T>, q: &Q4<T>) -> T {
+    let kq: Q4<T> = core::array::from_fn(|i| (0..4).fold(T::zero(), |s, j| s + k[i][j] * q[j]));
+    quaternion::dot4(q, &kq)
+}
+
 /// QUEST (Shuster and Oh, "Three-axis attitude determination from vector
 /// observations", J. Guidance 4(1), 1981): λ_max by Newton's method on
 /// K's characteristic polynomial from λ = Σ wᵢ, then the Gibbs vector
@@ -133,10 +141,7 @@ pub fn quest<T: Scalar>(b: &M3<T>, weight_sum: T) -> Q4<T> {
     // largest |q0| of its own problem) wins. The value alone cannot choose:
     // it is quadratic in the error, blind to 10⁻⁸ rad.
     let k = super::eigen::trace_form(b);
-    let value = |q: &Q4<T>| {
-        let kq: Q4<T> = core::array::from_fn(|i| (0..4).fold(T::zero(), |s, j| s + k[i][j] * q[j]));
-        quaternion::dot4(q, &kq)
-    };
+    let value = |q: &Q4<T>| trace_value(&k, q);
     let mut candidates: [Option<(T, T, Q4<T>)>; 4] = [None; 4];
     let mut lambda_max = T::nan();
     for axis in 0..4 {

@@ -1511,8 +1511,7 @@ pub fn wahba(data: &[u8]) {
     let k = i32::from(b.u8()) * 8 - 1020;
     if let Ok(rotation) = Rotation::<S>::try_from_axis_angle(Column::from_array(axis), angle) {
         let e = Transform::<S, R>::from_rotation(rotation);
-        let scale =
-            (0..k.unsigned_abs()).fold(1.0f64, |x, _| if k < 0 { x * 0.5 } else { x * 2.0 });
+        let scale = 2f64.powi(k);
         let unit = [
             [0.0, 0.0, 0.0],
             [1.0, 0.0, 0.0],
