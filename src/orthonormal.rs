@@ -108,12 +108,18 @@ macro_rules! rotation_matrix_api {
             /// eigenvector (Horn 1987; Bar-Itzhack 2000): the same polar
             /// factor, which always comes out a rotation.
             ///
-            /// The polar factor of M = U diag(σ₁, σ₂, σ₃) Vᵀ is determined to
-            /// about ε σ₁/(σ₂ + σ₃) (Higham 2008, "Functions of Matrices",
-            /// 8.1): the result is within 8 ε (1 + σ₁/(σ₂ + σ₃)) of it
-            /// (`tests/contracts.rs`, measured at a tenth of that), and a
+            /// The result is the polar factor of a matrix within 8 ε ‖M‖_F
+            /// of M: H = Qᵀ M is symmetric and positive semi-definite to
+            /// that (measured 1.57 ε ‖M‖_F, against a double-double
+            /// polar factor in `support/src/contracts.rs`). Every inverse
+            /// in the iteration is formed from compensated 2×2 minors, so
+            /// that two nearly parallel columns do not tilt it. Hence a
             /// direction in which M is well determined (σ₁ ≫ σ₂) is kept to
-            /// a few ε whatever σ₂ and σ₃.
+            /// a few ε whatever σ₂ and σ₃; and since the polar factor of
+            /// M = U diag(σ₁, σ₂, σ₃) Vᵀ is determined to about
+            /// ε σ₁/(σ₂ + σ₃) (Higham 2008, "Functions of Matrices", 8.1),
+            /// every element is within 8 ε (1 + σ₁/(σ₂ + σ₃)) of it
+            /// (measured at 0.057 of that).
             ///
             /// # Errors
             /// [`NotFinite`](crate::RotationMatrixError::NotFinite) for a NaN

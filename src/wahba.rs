@@ -322,7 +322,11 @@ fn weight_sum<N, B, T: Scalar>(observations: &[Observation<N, B, T>]) -> T {
 /// truth (`tests/wahba.rs`; measured 2.88 ε, and 16.5 ε without the step
 /// when it was added). The attitude from nearer directions is worse
 /// conditioned, its error growing as ε over the sine of their angle
-/// (8.1 ε was found at 24°, issue 29).
+/// (8.1 ε was found at 24°, issue 29). On any input, every element is
+/// within 16 ε (1 + 1/gap) of the optimum computed in double-double from
+/// the same observations, gap = λ₁ − λ₂ of K for B/Σw
+/// (`support/src/contracts.rs`; measured 3.44 ε (1 + 1/gap)), and it
+/// refuses as not unique only where that gap is below 32 ε.
 ///
 /// # Errors
 /// [`WahbaError::TooFew`] below two observations, [`WahbaError::Parallel`]
@@ -349,11 +353,14 @@ pub fn q_method<N, B, T: Scalar>(
 /// uniqueness, and checks QUEST against its eigenvector: where Newton's
 /// iteration from Σw settles on the wrong root (very unequal weights,
 /// nearly parallel references: issue 29 found 0.029 rad at a weight ratio
-/// of 10⁻⁸), QUEST's parameters are more than 64 ε (1 + 1/gap) from the
+/// of 10⁻⁸), QUEST's parameters are more than 4 ε (1 + 1/gap) from the
 /// eigenvector's or fall short of its value q̲ K q by more than 16 ε, and
 /// the eigenvector is used. So the answer is
 /// [`q_method`]'s to within the conditioning of the problem, ε / gap
-/// (`tests/wahba.rs`, `quest_is_the_q_method_at_unequal_weights`).
+/// (`tests/wahba.rs`, `quest_is_the_q_method_at_unequal_weights`): every
+/// element within 16 ε (1 + 1/gap) of the double-double q-method's
+/// (`support/src/contracts.rs`; measured 4.20 ε (1 + 1/gap), where 64 ε
+/// in this check had let 0.023 rad through at a gap of 8·10⁻¹³).
 ///
 /// # Errors
 /// As [`q_method`].
@@ -374,7 +381,7 @@ pub fn quest<N, B, T: Scalar>(
             .sqrt()
     };
     let apart = distance(T::one()).min(distance(-T::one()));
-    let tolerance = lit::<T>(64.0) * T::epsilon() * (T::one() + T::one() / gap);
+    let tolerance = lit::<T>(4.0) * T::epsilon() * (T::one() + T::one() / gap);
     // And it must reach K's largest eigenvalue, q̲ K q = tr(E(q)ᵀ B), to
     // rounding (B is over Σw, so λ_max ≤ 1): near the uniqueness threshold
     // the distance alone allows any answer.
@@ -393,6 +400,8 @@ pub fn quest<N, B, T: Scalar>(
 }
 
 /// Markley's SVD method: B = U Σ Vᵀ, E^n_b = U diag(1, 1, det U det V) Vᵀ.
+/// Every element within 16 ε (1 + 1/gap) of the double-double q-method's
+/// optimum, gap = 2(σ₂ + d σ₃) (measured 1.18 ε (1 + 1/gap)).
 ///
 /// # Errors
 /// As [`q_method`]; not unique when σ₂ + d σ₃ of B/Σw is within 16 ε of

@@ -72,21 +72,9 @@ fn hamilton(a: DdQuat, b: DdQuat) -> DdQuat {
     ]
 }
 
-/// The polar factor of `m` in double-double: Newton's iteration
-/// Q ← ½(Q + Q⁻ᵀ), quadratic from a matrix within a few ε of a rotation.
+/// The polar factor of `m` in double-double (scaled Newton iteration).
 fn polar(m: [[f64; 3]; 3]) -> DdMat3 {
-    let mut q = m.map(|r| r.map(Dd::from));
-    for _ in 0..4 {
-        let c = |i: usize, j: usize| {
-            let (i1, i2, j1, j2) = ((i + 1) % 3, (i + 2) % 3, (j + 1) % 3, (j + 2) % 3);
-            q[i1][j1] * q[i2][j2] - q[i1][j2] * q[i2][j1]
-        };
-        let det = q[0][0] * c(0, 0) + q[0][1] * c(0, 1) + q[0][2] * c(0, 2);
-        let next: DdMat3 =
-            core::array::from_fn(|i| core::array::from_fn(|j| (q[i][j] + c(i, j) / det) * 0.5));
-        q = next;
-    }
-    q
+    common::dd_algebra::polar_factor(m).expect("a matrix near a rotation")
 }
 
 fn max_diff<const N: usize, T: Real>(got: &[T; N], exact: &[Dd; N]) -> f64 {

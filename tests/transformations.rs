@@ -1261,3 +1261,36 @@ fn try_orthonormalize_is_the_same_at_every_power_of_two_scale() {
         );
     }
 }
+
+/// The direction in which M is well determined is kept (issue 29): M is
+/// nearly of rank one, its third column dominating by 10³⁸ and its second
+/// nearly parallel to it, so M's third column normalised is where the polar
+/// factor takes ē₃. The plain 2×2 minors of the two nearly parallel
+/// columns cancelled to an absolute error that tilted that direction by
+/// 1.4·10⁻³ rad; compensated minors keep it within 2 ε.
+#[test]
+fn try_orthonormalize_keeps_the_well_determined_direction() {
+    let m = [
+        [
+            3.7188100610756466e-287,
+            1940865.8828446772,
+            -3.695159197923943e44,
+        ],
+        [
+            1.110813900183484e-148,
+            1940865.88284467,
+            -3.695159197923943e44,
+        ],
+        [
+            -1.8556458765401154e-9,
+            -326705.7313811022,
+            6.220057238359739e43,
+        ],
+    ];
+    let q = Transform::<S, R>::try_orthonormalize(m).unwrap();
+    let third = Column::<S>::new(m[0][2], m[1][2], m[2][2])
+        .try_normalize()
+        .unwrap();
+    let off = (q.column(2) - third).norm();
+    assert!(off <= 2.0 * f64::EPSILON, "{off:e}");
+}

@@ -580,3 +580,68 @@ fn quest_is_the_q_method_at_unequal_weights() {
         );
     }
 }
+
+/// QUEST's check against the eigenvector let too much through (issue 29,
+/// found by the contract against the double-double q-method): with
+/// nearly parallel references and a gap of 8·10⁻¹³ it accepted an
+/// attitude 0.023 rad from the optimum, inside 64 ε (1 + 1/gap) on the
+/// parameters but 85 times the problem's conditioning; at 8 ε, one 0.44
+/// rad off at a gap of 37 ε, where the optimum is determined to 0.1 rad.
+/// Now every solver is within 16 ε (1 + 1/gap) of the double-double
+/// optimum on both.
+#[test]
+fn every_solver_is_the_double_double_optimum_at_a_small_gap() {
+    let cases = [
+        [
+            (
+                [1.0, 1.861692225528343e-240, 6.4613533010627016e-192],
+                [1.3785049288049534e-56, 2.13451764928e-6, 0.9999999999977218],
+                1.4965438315403983,
+            ),
+            (
+                [0.0, 6.027620079329959e-205, 1.0],
+                [4.438025700478378e-233, 2.181137765297301e-168, 1.0],
+                7670089.448454599,
+            ),
+        ],
+        [
+            (
+                [-2.146141795947243e-101, 1.0, 0.0],
+                [0.004897211039296265, 0.5943965510444651, 0.8041571720941628],
+                5.32620911153e-312,
+            ),
+            (
+                [
+                    -0.7071067811865476,
+                    -7.071067811865474e-41,
+                    -0.7071067811865476,
+                ],
+                [-0.0, 0.7071067811865475, 0.7071067811865475],
+                1.9117825008789064e-298,
+            ),
+        ],
+    ];
+    type Solver = fn(&[Observation<N, B>]) -> Result<Attitude<N, B>, WahbaError<f64>>;
+    let solvers: [(&str, Solver); 3] = [
+        ("q_method", wahba::q_method),
+        ("quest", wahba::quest),
+        ("svd", wahba::svd),
+    ];
+    for (k, case) in cases.iter().enumerate() {
+        let observations = case.map(|(r, b, w)| {
+            Observation::<N, B>::try_new(Column::from_array(r), Column::from_array(b), w).unwrap()
+        });
+        let (optimum, gap) = common::contracts::q_method_in_double_double(&observations);
+        assert!(gap > 30.0 * EPS && gap < 1e-12, "case {k}: gap {gap:e}");
+        for (name, solve) in solvers {
+            let rows = solve(&observations).unwrap().transform().to_rows();
+            let apart = (0..9).fold(0.0f64, |w, n| {
+                w.max((rows[n / 3][n % 3] - optimum[n / 3][n % 3]).abs())
+            });
+            assert!(
+                apart <= 16.0 * EPS * (1.0 + 1.0 / gap),
+                "case {k}, {name}: {apart:e} from the optimum"
+            );
+        }
+    }
+}

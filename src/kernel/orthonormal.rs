@@ -115,8 +115,7 @@ pub fn nearest_rotation<T: Scalar>(
                 q = matrix::map(q, |x| x / largest);
             }
         }
-        let det = matrix::det(&q);
-        let inverse_t = matrix::map(matrix::cofactor(&q), |c| c / det);
+        let inverse_t = accurate_inverse_transpose(&q);
         let gamma = if scaling {
             (frobenius(&inverse_t) / frobenius(&q)).sqrt()
         } else {
@@ -131,8 +130,7 @@ pub fn nearest_rotation<T: Scalar>(
         // Quadratic convergence: a step this small means the next is at the
         // rounding level, so one more iteration finishes.
         if step <= T::epsilon().sqrt() * lit(1e-2) {
-            let det = matrix::det(&q);
-            let inverse_t = matrix::map(matrix::cofactor(&q), |c| c / det);
+            let inverse_t = accurate_inverse_transpose(&q);
             q = matrix::zip(q, inverse_t, |a, b| half * (a + b));
             break;
         }
@@ -161,6 +159,20 @@ pub fn maximum_trace_rotation<T: Scalar>(m: &M3<T>) -> M3<T> {
     let q = super::eigen::top_eigenvector(&k);
     let norm = super::quaternion::dot4(&q, &q).sqrt();
     super::quaternion::to_matrix(&q.map(|x| x / norm))
+}
+
+/// M⁻ᵀ = cofactor(M) / det M with every cofactor to within an ulp or so of
+/// itself (compensated 2×2 minors): plain minors of two nearly parallel
+/// columns cancel to an absolute error of ε·|a|·|b|, which tilts even the
+/// direction in which M is well determined.
+fn accurate_inverse_transpose<T: Scalar>(m: &M3<T>) -> M3<T> {
+    let c = [
+        super::compensated::cross(&m[1], &m[2]),
+        super::compensated::cross(&m[2], &m[0]),
+        super::compensated::cross(&m[0], &m[1]),
+    ];
+    let det = m[0][0] * c[0][0] + m[0][1] * c[0][1] + m[0][2] * c[0][2];
+    matrix::map(c, |c| c / det)
 }
 
 /// One Newton step towards the orthogonal polar factor, ½(M + M⁻ᵀ): it

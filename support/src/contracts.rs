@@ -356,6 +356,7 @@ pub fn rotation_matrix_for<T: Real>(rows: [[T; 3]; 3]) {
                 clearly_positive_by_a_margin(&rows, 0.25).unwrap_or(true),
                 "{rows:?}"
             );
+            is_the_polar_factor(&rows, &q.to_rows());
         }
         Err(RotationMatrixError::NotFinite { row, column }) => {
             assert_eq!(first_not_finite(&rows), Some((row, column)), "{rows:?}");
@@ -369,6 +370,73 @@ pub fn rotation_matrix_for<T: Real>(rows: [[T; 3]; 3]) {
         }
         Err(e) => panic!("orthonormalize: an undocumented error {e:?} for {rows:?}"),
     }
+}
+
+/// `orthonormalize`'s Q of M against the polar factor, in double-double.
+///
+/// Backward: Q is the polar factor of a matrix within 8 ε ‖M‖_F of M,
+/// that is H = Qᵀ M is symmetric and positive semi-definite to that
+/// (‖H − Hᵀ‖_F/2 ≤ 8 ε ‖M‖_F, and ½(H + Hᵀ) + 8 ε ‖M‖_F I positive
+/// definite; measured 1.57 ε). This keeps the direction in which M is well determined
+/// (σ₁ ≫ σ₂) to a few ε whatever σ₂ and σ₃.
+///
+/// Forward: every element within 8 ε (1 + σ₁/(σ₂ + σ₃)) of the
+/// double-double polar factor, with σ₁/(σ₂ + σ₃) ≤ 1.2 ‖M‖²_F/‖cof M‖_F
+/// (‖cof M‖²_F = σ₁²σ₂² + σ₁²σ₃² + σ₂²σ₃², ‖M‖_F ≥ σ₁); skipped where
+/// the double-double iteration itself does not settle.
+fn is_the_polar_factor<T: Real>(rows: &[[T; 3]; 3], q: &[[T; 3]; 3]) {
+    use crate::dd_algebra::{self, Dd3};
+    use crate::double_double::Dd;
+    let m = rows.map(|row| row.map(f));
+    let largest = m.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+    // M scaled exactly to a largest element in [1, 2), so that no
+    // product below leaves the range; Q does not change.
+    let k = largest.log2().floor() as i32;
+    let m = dd_algebra::from_f64(m).map(|row| row.map(|x| x.ldexp(-k)));
+    let q = dd_algebra::from_f64(q.map(|row| row.map(f)));
+    let eps = eps::<T>();
+    let size = dd_algebra::frobenius(&m);
+    let tolerance = size * (8.0 * eps);
+    let h = dd_algebra::mul(&dd_algebra::transpose(&q), &m);
+    let skew: Dd3 = core::array::from_fn(|i| core::array::from_fn(|j| (h[i][j] - h[j][i]) * 0.5));
+    let asymmetry = dd_algebra::frobenius(&skew);
+    assert!(
+        asymmetry <= tolerance,
+        "orthonormalize of {rows:?}: QᵀM is {:e} ‖M‖ from symmetric",
+        (asymmetry / size).to_f64()
+    );
+    // Cholesky of ½(H + Hᵀ) + τI: every pivot positive.
+    let mut a: Dd3 = core::array::from_fn(|i| {
+        core::array::from_fn(|j| {
+            (h[i][j] + h[j][i]) * 0.5 + if i == j { tolerance } else { Dd::ZERO }
+        })
+    });
+    for p in 0..3 {
+        assert!(
+            a[p][p] > Dd::ZERO,
+            "orthonormalize of {rows:?}: QᵀM is not positive semi-definite (pivot {p})"
+        );
+        let pivot = a[p];
+        for row in a.iter_mut().skip(p + 1) {
+            let l = row[p] / pivot[p];
+            for (x, y) in row.iter_mut().zip(pivot).skip(p + 1) {
+                *x -= l * y;
+            }
+        }
+    }
+    let Some(polar) = dd_algebra::polar_factor(dd_algebra::to_f64(&m)) else {
+        return;
+    };
+    let cofactor = dd_algebra::frobenius(&dd_algebra::cofactor(&m));
+    let condition = (size.sqr() / cofactor).to_f64() * 1.2;
+    let bound = 8.0 * eps * (1.0 + condition);
+    let apart = (0..9).fold(0.0f64, |w, n| {
+        w.max((q[n / 3][n % 3] - polar[n / 3][n % 3]).abs().to_f64())
+    });
+    assert!(
+        apart <= bound,
+        "orthonormalize of {rows:?}: {apart:e} from the polar factor, beyond {bound:e}"
+    );
 }
 
 /// det M against `8 ε · factor` times the magnitude of its six products,
@@ -1329,6 +1397,7 @@ pub fn euler_angles(data: &[u8]) {
         Err(e) => panic!("Sequence::try_new: undocumented {e:?}"),
     };
     let angles = [b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>()];
+    to_transform_is_the_rounded_product(sequence, [b.scalar::<f32>(), b.scalar(), b.scalar()]);
     match EulerAngles::<S, R>::try_new(sequence, angles) {
         Ok(a) => {
             assert!(all_finite(&angles));
@@ -1338,6 +1407,7 @@ pub fn euler_angles(data: &[u8]) {
                 e.orthonormality_error() <= 4.0 * f64::EPSILON,
                 "{a:?}: {e:?}"
             );
+            to_transform_is_the_rounded_product(sequence, angles);
         }
         Err(EulerAnglesError::NotFinite { index }) => {
             assert_eq!(angles.iter().position(|v| !v.is_finite()), Some(index));
@@ -1371,6 +1441,56 @@ pub fn euler_angles(data: &[u8]) {
             d <= 4.0 * f64::EPSILON + 40.0 * eta,
             "{sequence}: {d:e} with η {eta:e}"
         );
+    }
+}
+
+/// `EulerAngles::to_transform` against the product of its turns
+/// R_k(θ) = e^{θ ẽ_k} formed exactly (double-double) from the sines and
+/// cosines rounded in `T`: every element within half an ulp of it, plus
+/// the rounding of the library's compensated pair, 16 ε² relative to the
+/// products' size (at most 1).
+fn to_transform_is_the_rounded_product<T: Real>(
+    sequence: hassenpflug::euler_angles::Sequence,
+    angles: [T; 3],
+) {
+    use crate::double_double::Dd;
+    use crate::reference::{mat_mul, DdMat3};
+    use hassenpflug::euler_angles::{Axis, Convention, EulerAngles};
+    let Ok(a) = EulerAngles::<S, R, T>::try_new(sequence, angles) else {
+        return;
+    };
+    let rows = a.to_transform().to_rows();
+    let turn = |axis: Axis, angle: T| -> DdMat3 {
+        let (s, c) = angle.sin_cos();
+        let (s, c, o, l) = (Dd::from_f64(f(s)), Dd::from_f64(f(c)), Dd::ZERO, Dd::ONE);
+        match axis {
+            Axis::E1 => [[l, o, o], [o, c, -s], [o, s, c]],
+            Axis::E2 => [[c, o, s], [o, l, o], [-s, o, c]],
+            Axis::E3 => [[c, -s, o], [s, c, o], [o, o, l]],
+        }
+    };
+    let [x, y, z] = core::array::from_fn(|i| turn(sequence.axes()[i], angles[i]));
+    let product = match sequence.convention() {
+        Convention::Intrinsic => mat_mul(&mat_mul(&x, &y), &z),
+        Convention::Extrinsic => mat_mul(&mat_mul(&z, &y), &x),
+    };
+    let eps = eps::<T>();
+    let smallest = f(T::min_positive_value()) * eps;
+    for i in 0..3 {
+        for j in 0..3 {
+            let exact = product[i][j];
+            let size = exact.to_f64().abs();
+            let ulp = if size == 0.0 {
+                smallest
+            } else {
+                (2f64.powi(size.log2().floor() as i32) * eps).max(smallest)
+            };
+            let off = (Dd::from_f64(f(rows[i][j])) - exact).abs().to_f64();
+            assert!(
+                off <= 0.5 * ulp + 16.0 * eps * eps,
+                "{sequence} {angles:?}: element ({i}, {j}) {off:e} from the product, ulp {ulp:e}"
+            );
+        }
     }
 }
 
@@ -1413,9 +1533,14 @@ pub fn wahba(data: &[u8]) {
         ("quest", wahba::quest),
         ("svd", wahba::svd),
     ];
+    let reference = (seen.len() >= 2).then(|| q_method_in_double_double(&seen));
     let mut losses: Vec<(&str, f64)> = Vec::new();
     for (name, solve) in solvers {
-        match solve(&seen) {
+        let answer = solve(&seen);
+        if let Some((optimum, gap)) = reference {
+            agrees_with_the_double_double_q_method(name, &answer, &optimum, gap, &seen);
+        }
+        match answer {
             Ok(a) => {
                 losses.push((name, a.loss()));
                 let e = a.transform();
@@ -1551,6 +1676,79 @@ pub fn wahba(data: &[u8]) {
             moved <= 16.0 * f64::EPSILON * scale,
             "register at 2^{k}: origin {moved:e} off at scale {scale:e}"
         );
+    }
+}
+
+/// Davenport's q-method in double-double on the observations as stored
+/// (unit directions, weights): B = Σ (wᵢ/Σw) r̄ᵢ b̄ᵢᵀ, its optimal E^s_r
+/// rounded to `f64`, and K's gap λ₁ − λ₂ (of B/Σw, as the solvers see it).
+pub fn q_method_in_double_double<N, B>(
+    seen: &[hassenpflug::wahba::Observation<N, B>],
+) -> ([[f64; 3]; 3], f64) {
+    use crate::double_double::Dd;
+    let largest = seen.iter().fold(0.0f64, |m, o| m.max(o.weight()));
+    // Weights over a power of two near the largest: exact, and no sum
+    // overflows.
+    let k = largest.log2().floor() as i32;
+    let weights: Vec<Dd> = seen
+        .iter()
+        .map(|o| Dd::from_f64(o.weight()).ldexp(-k))
+        .collect();
+    let total: Dd = weights.iter().copied().sum();
+    let mut b = [[Dd::ZERO; 3]; 3];
+    for (o, w) in seen.iter().zip(&weights) {
+        let (r, m) = (o.reference().to_array(), o.measured().to_array());
+        for i in 0..3 {
+            for j in 0..3 {
+                b[i][j] += Dd::from_prod(r[i], m[j]) * *w / total;
+            }
+        }
+    }
+    let (e, _, gap) = crate::dd_algebra::q_method(&b);
+    (crate::dd_algebra::to_f64(&e), gap.to_f64())
+}
+
+/// A Wahba solver's answer against the double-double q-method's on the
+/// same input: an attitude within 16 ε (1 + 1/gap) of the optimum, the
+/// conditioning of the problem (measured 3.44 ε for q_method, 4.20 ε for
+/// quest, 1.18 ε for svd); a refusal as not unique only where the
+/// true gap is within rounding (16 ε) of the solver's threshold, 16 ε
+/// (q_method, quest) or 2 · 16 ε (svd's σ₂ + d σ₃ is half of K's gap);
+/// as parallel only where every direction is within 16 ε of one line
+/// in a base, which bounds σ₂ + σ₃ of B/Σw by 32 ε and so the gap by 64 ε.
+fn agrees_with_the_double_double_q_method(
+    name: &str,
+    answer: &Result<hassenpflug::wahba::Attitude<S, R>, hassenpflug::wahba::WahbaError<f64>>,
+    optimum: &[[f64; 3]; 3],
+    gap: f64,
+    seen: &[hassenpflug::wahba::Observation<S, R>],
+) {
+    use hassenpflug::wahba::WahbaError;
+    let e = f64::EPSILON;
+    match answer {
+        Ok(a) => {
+            let rows = a.transform().to_rows();
+            let apart = (0..9).fold(0.0f64, |w, n| {
+                w.max((rows[n / 3][n % 3] - optimum[n / 3][n % 3]).abs())
+            });
+            let bound = 16.0 * e * (1.0 + 1.0 / gap.max(0.0));
+            assert!(
+                apart <= bound,
+                "{name}: {apart:e} from the double-double q-method (gap {gap:e}) for {seen:?}"
+            );
+        }
+        Err(WahbaError::NotUnique { .. }) => {
+            let threshold = if name == "svd" { 32.0 * e } else { 16.0 * e };
+            assert!(
+                gap <= threshold + 16.0 * e,
+                "{name}: not unique, but the double-double gap is {gap:e}, for {seen:?}"
+            );
+        }
+        Err(WahbaError::Parallel { .. }) => assert!(
+            gap <= 64.0 * e + 16.0 * e,
+            "{name}: parallel, but the double-double gap is {gap:e}, for {seen:?}"
+        ),
+        Err(_) => {}
     }
 }
 

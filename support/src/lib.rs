@@ -5,6 +5,8 @@
 //!
 //! - [`SplitMix64`] ([`rng`]): the one seeded generator of the tests.
 //! - [`double_double`]: the `Dd` double-double type (~32 digits).
+//! - [`dd_algebra`]: reference linear algebra in `Dd`: the polar factor,
+//!   a symmetric 4×4 eigensolver, Davenport's q-method.
 //! - [`reference`](mod@reference): high-precision reference rotations (Rodrigues, exp map,
 //!   quaternions) computed in `Dd`, and deterministic case generators,
 //!   validated against mpmath by `tests/reference_check.rs`.
@@ -27,6 +29,7 @@
 //! features with their own (`serde = [..., "hassenpflug-test-support/serde"]`).
 
 pub mod contracts;
+pub mod dd_algebra;
 #[cfg(feature = "serde")]
 pub mod deserialize;
 pub mod double_double;
