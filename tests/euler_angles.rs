@@ -467,3 +467,17 @@ fn matrices_a_few_eps_from_orthonormal() {
     println!("a few ε from orthonormal: error − 4 ε ≤ {worst:.2} η");
     assert!(worst <= 40.0, "{worst} η");
 }
+
+/// `to_transform` in `f32` where an element's products cancel (issue 29:
+/// intrinsic y-x-y (−2.4074803e-36, −70234860000.0, 1.0963853e-26) gave an
+/// element 0.527 ulp from the product of the rounded sines and cosines,
+/// beyond the half ulp then promised): within the half ulp plus the
+/// pair's own rounding, 16 ε² of the products' size, as the doc now says,
+/// checked against the product formed exactly, in `f32` and in `f64`.
+#[test]
+fn to_transform_where_the_products_cancel() {
+    let y_x_y = Sequence::try_new([Axis::E2, Axis::E1, Axis::E2], Convention::Intrinsic).unwrap();
+    let angles = [-2.4074803e-36f32, -70234860000.0, 1.0963853e-26];
+    common::contracts::to_transform_is_the_rounded_product(y_x_y, angles);
+    common::contracts::to_transform_is_the_rounded_product(y_x_y, angles.map(f64::from));
+}

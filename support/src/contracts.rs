@@ -1449,7 +1449,7 @@ pub fn euler_angles(data: &[u8]) {
 /// cosines rounded in `T`: every element within half an ulp of it, plus
 /// the rounding of the library's compensated pair, 16 ε² relative to the
 /// products' size (at most 1).
-fn to_transform_is_the_rounded_product<T: Real>(
+pub fn to_transform_is_the_rounded_product<T: Real>(
     sequence: hassenpflug::euler_angles::Sequence,
     angles: [T; 3],
 ) {
