@@ -590,6 +590,8 @@ fn quest_is_the_q_method_at_unequal_weights() {
 /// Now every solver is within 16 ε (1 + 1/gap) of the double-double
 /// optimum on both.
 #[test]
+// The inputs' own bits, one of them 1/√2 rounded.
+#[allow(clippy::approx_constant)]
 fn every_solver_is_the_double_double_optimum_at_a_small_gap() {
     let cases = [
         [
