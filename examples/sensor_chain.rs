@@ -24,6 +24,11 @@ hassenpflug::frame! {
     pub Lidar = "lidar";
 }
 
+hassenpflug_frames::body! {
+    /// The aircraft, which owns its FRD base.
+    pub Aircraft = "aircraft";
+}
+
 hassenpflug_frames::site! {
     /// The airfield (Amsterdam Schiphol, roughly; ellipsoidal height): the
     /// origin of the local level.
@@ -41,7 +46,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // 300 m up, heading 30°, pitched up 2°, banked 5° right (yaw, pitch,
     // roll: E^ned_frd = R̄₃(ψ) R̄₂(θ) R̄₁(φ)).
     let (yaw, pitch, roll) = (30f64.to_radians(), 2f64.to_radians(), 5f64.to_radians());
-    let e_ned_frd: Transform<Ned<Airfield>, Frd> = Transform::from_rotation(
+    let e_ned_frd: Transform<Ned<Airfield>, Frd<Aircraft>> = Transform::from_rotation(
         Rotation::about_e3(yaw) * Rotation::about_e2(pitch) * Rotation::about_e1(roll),
     );
     let x_ned_frd = Pose::new(
@@ -53,9 +58,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // X^frd_lidar: the lidar 3 m ahead of the body origin and 0.5 m below,
     // looking forward and 20° down.
-    let e_frd_lidar: Transform<Frd, Lidar> =
+    let e_frd_lidar: Transform<Frd<Aircraft>, Lidar> =
         Transform::from_rotation(Rotation::about_e2(-20f64.to_radians()));
-    let x_frd_lidar = Pose::new(e_frd_lidar, Point::<Frd>::new(3.0, 0.0, 0.5));
+    let x_frd_lidar = Pose::new(e_frd_lidar, Point::<Frd<Aircraft>>::new(3.0, 0.0, 0.5));
     println!("The lidar's mounting");
     println!("  {:.4}\n", x_frd_lidar);
 
@@ -66,7 +71,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("  {:.3}", r_lidar.named("r"));
 
     // Link by link, each base named by its type.
-    let r_frd: Point<Frd> = x_frd_lidar * r_lidar;
+    let r_frd: Point<Frd<Aircraft>> = x_frd_lidar * r_lidar;
     let r_ned: Point<Ned<Airfield>> = x_ned_frd * r_frd;
     let r_ecef: Point<Ecef> = x_ecef_ned * r_ned;
     let geodetic = Geodetic::try_from_ecef(r_ecef)?;
@@ -89,7 +94,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // lidar. Each inverse is Xᵀ: (E^r_s, −E^r_s r̄^s_{O_r}).
     let back_ecef: Point<Ecef> = geodetic.to_ecef();
     let back_ned: Point<Ned<Airfield>> = airfield.ned_of(back_ecef);
-    let back_frd: Point<Frd> = x_ned_frd.inverse() * back_ned;
+    let back_frd: Point<Frd<Aircraft>> = x_ned_frd.inverse() * back_ned;
     let back_lidar: Point<Lidar> = x_frd_lidar.inverse() * back_frd;
     println!("Back to the lidar");
     println!("  {:.6}", back_lidar.named("r"));

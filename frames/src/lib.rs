@@ -1,15 +1,15 @@
 //! A catalogue of conventional bases for [`hassenpflug`], each with its axis
 //! convention written down, their exact relations, and the Earth: so that a
-//! NED/ENU or FRD/FLU mix-up, or the north of one airfield used at another,
-//! is a compile error.
+//! NED/ENU or FRD/FLU mix-up, the north of one airfield used at another, or
+//! one camera's axes used for another's, is a compile error.
 //!
 //! | base | ē_1, ē_2, ē_3 | symbol |
 //! |---|---|---|
 //! | [`Ned<S>`](Ned) | north, east, down at site `S` | `ned`, `ned(site)` |
 //! | [`Enu<S>`](Enu) | east, north, up at site `S` | `enu`, `enu(site)` |
-//! | [`Frd`] | forward, right, down (aircraft body) | `frd` |
-//! | [`Flu`] | forward, left, up (ROS body, ISO 8855 vehicle) | `flu` |
-//! | [`Optical`] | image right, image down, optical axis (camera) | `optical` |
+//! | [`Frd<B>`](Frd) | forward, right, down of body `B` (aircraft) | `frd(body)` |
+//! | [`Flu<B>`](Flu) | forward, left, up of body `B` (ROS, ISO 8855 vehicle) | `flu(body)` |
+//! | [`Optical<B>`](Optical) | image right, image down, optical axis of camera `B` | `optical(body)` |
 //! | [`Ecef`] | WGS 84 Earth-centred, Earth-fixed | `ecef` |
 //! | [`Eci`] | ECEF turned back by the Earth rotation angle | `eci` |
 //!
@@ -18,7 +18,11 @@
 //! - exact constants between conventions, named as the notation reads:
 //!   [`Ned::FROM_ENU`] is E^ned_enu, [`Frd::FROM_FLU`] is E^frd_flu, and
 //!   [`Enu::FROM_NED`], [`Flu::FROM_FRD`], [`Flu::FROM_OPTICAL`],
-//!   [`Optical::FROM_FLU`], [`Frd::FROM_OPTICAL`], [`Optical::FROM_FRD`];
+//!   [`Optical::FROM_FLU`], [`Frd::FROM_OPTICAL`], [`Optical::FROM_FRD`],
+//!   each between the bases of one site or one body;
+//! - bodies ([`body!`]): each vehicle, camera or sensor owns its FRD, FLU
+//!   and optical bases, so one aircraft's FRD velocity is not another's
+//!   and one camera's point is not another camera's;
 //! - sites with their origins ([`site`](mod@site)): a site's [`LocalLevel`] gives
 //!   its NED and ENU frames as poses in ECEF, X^ecef_ned, the NED or ENU
 //!   position of an ECEF point seen from the site and back, and azimuth,
@@ -65,6 +69,67 @@
 #![deny(missing_docs)]
 #![warn(clippy::must_use_candidate)]
 
+/// `Frame`, and the traits `frame!` derives, for an uninhabited base that
+/// is generic over its owner, a site or a body (derives would demand them
+/// of the owner).
+macro_rules! owned_base {
+    ($base:ident, $owner:ident, $name:ident) => {
+        impl<S: $owner> hassenpflug::Frame for $base<S> {
+            const NAME: &'static str = S::$name;
+        }
+
+        impl<S> $base<S> {
+            fn never(&self) -> ! {
+                match *self {
+                    Self::Never(never, _) => match never {},
+                }
+            }
+        }
+
+        impl<S> core::fmt::Debug for $base<S> {
+            fn fmt(&self, _: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                self.never()
+            }
+        }
+
+        impl<S> Clone for $base<S> {
+            fn clone(&self) -> Self {
+                *self
+            }
+        }
+
+        impl<S> Copy for $base<S> {}
+
+        impl<S> PartialEq for $base<S> {
+            fn eq(&self, _: &Self) -> bool {
+                self.never()
+            }
+        }
+
+        impl<S> Eq for $base<S> {}
+
+        impl<S> PartialOrd for $base<S> {
+            fn partial_cmp(&self, other: &Self) -> Option<core::cmp::Ordering> {
+                Some(self.cmp(other))
+            }
+        }
+
+        impl<S> Ord for $base<S> {
+            fn cmp(&self, _: &Self) -> core::cmp::Ordering {
+                self.never()
+            }
+        }
+
+        impl<S> core::hash::Hash for $base<S> {
+            fn hash<H: core::hash::Hasher>(&self, _: &mut H) {
+                self.never()
+            }
+        }
+    };
+}
+
+pub(crate) use owned_base;
+
 /// The README's example, run as a doctest.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
@@ -79,7 +144,7 @@ pub mod local;
 pub mod serde_impls;
 pub mod site;
 
-pub use body::{Flu, Frd, Optical};
+pub use body::{Body, Flu, Frd, Optical};
 pub use earth::{Ecef, Eci};
 pub use geodetic::{Geodetic, GeodeticError};
 pub use local::{Enu, Ned, RunTimeSite, Site};

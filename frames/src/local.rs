@@ -37,11 +37,9 @@
 //! annotations needed".
 
 use core::convert::Infallible;
-use core::fmt;
-use core::hash::{Hash, Hasher};
 use core::marker::PhantomData;
 
-use hassenpflug::{Frame, Transform};
+use hassenpflug::Transform;
 
 /// A place on the Earth that owns local-level bases: `Ned<S>` and `Enu<S>`
 /// are the NED and ENU bases of site `S`.
@@ -218,66 +216,8 @@ pub enum Enu<S> {
     Never(Infallible, PhantomData<fn() -> S>),
 }
 
-/// `Frame`, and the traits `frame!` derives, for an uninhabited base that
-/// is generic over its site (derives would demand them of the site).
-macro_rules! site_base {
-    ($base:ident, $name:ident) => {
-        impl<S: Site> Frame for $base<S> {
-            const NAME: &'static str = S::$name;
-        }
-
-        impl<S> $base<S> {
-            fn never(&self) -> ! {
-                match *self {
-                    Self::Never(never, _) => match never {},
-                }
-            }
-        }
-
-        impl<S> fmt::Debug for $base<S> {
-            fn fmt(&self, _: &mut fmt::Formatter<'_>) -> fmt::Result {
-                self.never()
-            }
-        }
-
-        impl<S> Clone for $base<S> {
-            fn clone(&self) -> Self {
-                *self
-            }
-        }
-
-        impl<S> Copy for $base<S> {}
-
-        impl<S> PartialEq for $base<S> {
-            fn eq(&self, _: &Self) -> bool {
-                self.never()
-            }
-        }
-
-        impl<S> Eq for $base<S> {}
-
-        impl<S> PartialOrd for $base<S> {
-            fn partial_cmp(&self, other: &Self) -> Option<core::cmp::Ordering> {
-                Some(self.cmp(other))
-            }
-        }
-
-        impl<S> Ord for $base<S> {
-            fn cmp(&self, _: &Self) -> core::cmp::Ordering {
-                self.never()
-            }
-        }
-
-        impl<S> Hash for $base<S> {
-            fn hash<H: Hasher>(&self, _: &mut H) {
-                self.never()
-            }
-        }
-    };
-}
-
-site_base!(Ned, NED_NAME);
-site_base!(Enu, ENU_NAME);
+crate::owned_base!(Ned, Site, NED_NAME);
+crate::owned_base!(Enu, Site, ENU_NAME);
 
 /// The signed permutation that swaps the first two axes and reverses the
 /// third: E^ned_enu and E^enu_ned alike.

@@ -11,6 +11,13 @@ hassenpflug_frames::site! {
     pub Airfield = "airfield";
 }
 
+hassenpflug_frames::body! {
+    /// A body.
+    pub Uav = "uav";
+    /// A second body, to check the constants of any body.
+    pub Camera = "camera";
+}
+
 const IDENTITY: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
 /// Every element is 0 or ±1, each row and column has one nonzero, and the
@@ -35,12 +42,12 @@ fn every_constant_is_a_proper_signed_permutation() {
     assert_signed_permutation(<Ned<Here>>::FROM_ENU);
     assert_signed_permutation(<Enu<Here>>::FROM_NED);
     assert_signed_permutation(Ned::<Airfield>::FROM_ENU);
-    assert_signed_permutation(Frd::FROM_FLU);
-    assert_signed_permutation(Flu::FROM_FRD);
-    assert_signed_permutation(Flu::FROM_OPTICAL);
-    assert_signed_permutation(Optical::FROM_FLU);
-    assert_signed_permutation(Frd::FROM_OPTICAL);
-    assert_signed_permutation(Optical::FROM_FRD);
+    assert_signed_permutation(Frd::<Uav>::FROM_FLU);
+    assert_signed_permutation(Flu::<Uav>::FROM_FRD);
+    assert_signed_permutation(Flu::<Uav>::FROM_OPTICAL);
+    assert_signed_permutation(Optical::<Uav>::FROM_FLU);
+    assert_signed_permutation(Frd::<Uav>::FROM_OPTICAL);
+    assert_signed_permutation(Optical::<Uav>::FROM_FRD);
 }
 
 #[test]
@@ -50,15 +57,15 @@ fn the_matrices_are_the_documented_ones() {
         [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]]
     );
     assert_eq!(
-        Frd::FROM_FLU.to_rows(),
+        Frd::<Uav>::FROM_FLU.to_rows(),
         [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
     );
     assert_eq!(
-        Flu::FROM_OPTICAL.to_rows(),
+        Flu::<Uav>::FROM_OPTICAL.to_rows(),
         [[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]]
     );
     assert_eq!(
-        Frd::FROM_OPTICAL.to_rows(),
+        Frd::<Uav>::FROM_OPTICAL.to_rows(),
         [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
     );
 }
@@ -77,10 +84,22 @@ fn round_trips_are_the_identity_exactly() {
         (Enu::<Airfield>::FROM_NED * Ned::<Airfield>::FROM_ENU).to_rows(),
         IDENTITY
     );
-    assert_eq!((Frd::FROM_FLU * Flu::FROM_FRD).to_rows(), IDENTITY);
-    assert_eq!((Flu::FROM_OPTICAL * Optical::FROM_FLU).to_rows(), IDENTITY);
-    assert_eq!((Optical::FROM_FLU * Flu::FROM_OPTICAL).to_rows(), IDENTITY);
-    assert_eq!((Frd::FROM_OPTICAL * Optical::FROM_FRD).to_rows(), IDENTITY);
+    assert_eq!(
+        (Frd::<Uav>::FROM_FLU * Flu::<Uav>::FROM_FRD).to_rows(),
+        IDENTITY
+    );
+    assert_eq!(
+        (Flu::<Uav>::FROM_OPTICAL * Optical::<Uav>::FROM_FLU).to_rows(),
+        IDENTITY
+    );
+    assert_eq!(
+        (Optical::<Uav>::FROM_FLU * Flu::<Uav>::FROM_OPTICAL).to_rows(),
+        IDENTITY
+    );
+    assert_eq!(
+        (Frd::<Uav>::FROM_OPTICAL * Optical::<Uav>::FROM_FRD).to_rows(),
+        IDENTITY
+    );
     // And the column NED → ENU → NED comes back bit for bit.
     let x = Column::<Ned<Here>>::new(0.1, -2.5e-300, 7.0e300);
     assert_eq!(<Ned<Here>>::FROM_ENU * (<Enu<Here>>::FROM_NED * x), x);
@@ -89,52 +108,70 @@ fn round_trips_are_the_identity_exactly() {
 #[test]
 fn transposes_are_inverses() {
     assert_eq!(<Ned<Here>>::FROM_ENU.transpose(), <Enu<Here>>::FROM_NED);
-    assert_eq!(Frd::FROM_FLU.transpose(), Flu::FROM_FRD);
-    assert_eq!(Flu::FROM_OPTICAL.transpose(), Optical::FROM_FLU);
-    assert_eq!(Frd::FROM_OPTICAL.transpose(), Optical::FROM_FRD);
+    assert_eq!(Frd::<Uav>::FROM_FLU.transpose(), Flu::<Uav>::FROM_FRD);
+    assert_eq!(
+        Flu::<Uav>::FROM_OPTICAL.transpose(),
+        Optical::<Uav>::FROM_FLU
+    );
+    assert_eq!(
+        Frd::<Uav>::FROM_OPTICAL.transpose(),
+        Optical::<Uav>::FROM_FRD
+    );
 }
 
 #[test]
 fn compositions_agree() {
     // E^frd_optical = E^frd_flu · E^flu_optical, and the other ways round.
-    assert_eq!(Frd::FROM_FLU * Flu::FROM_OPTICAL, Frd::FROM_OPTICAL);
-    assert_eq!(Optical::FROM_FLU * Flu::FROM_FRD, Optical::FROM_FRD);
-    assert_eq!(Flu::FROM_FRD * Frd::FROM_OPTICAL, Flu::FROM_OPTICAL);
-    assert_eq!(Optical::FROM_FRD * Frd::FROM_FLU, Optical::FROM_FLU);
+    assert_eq!(
+        Frd::<Uav>::FROM_FLU * Flu::<Uav>::FROM_OPTICAL,
+        Frd::<Uav>::FROM_OPTICAL
+    );
+    assert_eq!(
+        Optical::<Uav>::FROM_FLU * Flu::<Uav>::FROM_FRD,
+        Optical::<Uav>::FROM_FRD
+    );
+    assert_eq!(
+        Flu::<Uav>::FROM_FRD * Frd::<Uav>::FROM_OPTICAL,
+        Flu::<Uav>::FROM_OPTICAL
+    );
+    assert_eq!(
+        Optical::<Uav>::FROM_FRD * Frd::<Uav>::FROM_FLU,
+        Optical::<Uav>::FROM_FLU
+    );
 }
 
 #[test]
 fn axes_point_where_the_names_say() {
     // FLU's left is FRD's −right; FLU's up is FRD's −down.
     assert_eq!(
-        (Frd::FROM_FLU * Column::<Flu>::new(0.0, 1.0, 0.0)).to_array(),
+        (Frd::<Camera>::FROM_FLU * Column::<Flu<Camera>>::new(0.0, 1.0, 0.0)).to_array(),
         [0.0, -1.0, 0.0]
     );
     assert_eq!(
-        (Frd::FROM_FLU * Column::<Flu>::new(0.0, 0.0, 1.0)).to_array(),
+        (Frd::<Camera>::FROM_FLU * Column::<Flu<Camera>>::new(0.0, 0.0, 1.0)).to_array(),
         [0.0, 0.0, -1.0]
     );
     // The optical axis (z) is forward; image right (x) is FRD right; image
     // down (y) is FRD down.
     assert_eq!(
-        Frd::FROM_OPTICAL * Column::<Optical>::e3(),
-        Column::<Frd>::e1()
+        Frd::<Camera>::FROM_OPTICAL * Column::<Optical<Camera>>::e3(),
+        Column::<Frd<Camera>>::e1()
     );
     assert_eq!(
-        Frd::FROM_OPTICAL * Column::<Optical>::e1(),
-        Column::<Frd>::e2()
+        Frd::<Camera>::FROM_OPTICAL * Column::<Optical<Camera>>::e1(),
+        Column::<Frd<Camera>>::e2()
     );
     assert_eq!(
-        Frd::FROM_OPTICAL * Column::<Optical>::e2(),
-        Column::<Frd>::e3()
+        Frd::<Camera>::FROM_OPTICAL * Column::<Optical<Camera>>::e2(),
+        Column::<Frd<Camera>>::e3()
     );
     assert_eq!(
-        Flu::FROM_OPTICAL * Column::<Optical>::e1(),
-        -Column::<Flu>::e2()
+        Flu::<Camera>::FROM_OPTICAL * Column::<Optical<Camera>>::e1(),
+        -Column::<Flu<Camera>>::e2()
     );
     assert_eq!(
-        Flu::FROM_OPTICAL * Column::<Optical>::e2(),
-        -Column::<Flu>::e3()
+        Flu::<Camera>::FROM_OPTICAL * Column::<Optical<Camera>>::e2(),
+        -Column::<Flu<Camera>>::e3()
     );
     // ENU's east is NED's east; ENU's up is NED's −down.
     assert_eq!(
@@ -170,7 +207,22 @@ fn site_symbols() {
         "E^ned(airfield)_enu(airfield) = [[0, 1, 0], [1, 0, 0], [0, 0, -1]]"
     );
     assert_eq!(
-        format!("{}", Frd::FROM_FLU),
-        "E^frd_flu = [[1, 0, 0], [0, -1, 0], [0, 0, -1]]"
+        format!("{}", Frd::<Uav>::FROM_FLU),
+        "E^frd(uav)_flu(uav) = [[1, 0, 0], [0, -1, 0], [0, 0, -1]]"
+    );
+}
+
+#[test]
+fn body_symbols() {
+    use hassenpflug::Frame;
+    use hassenpflug_frames::Body;
+    assert_eq!(Uav::NAME, "uav");
+    assert_eq!(<Frd<Uav>>::NAME, "frd(uav)");
+    assert_eq!(<Flu<Camera>>::NAME, "flu(camera)");
+    assert_eq!(<Optical<Camera>>::NAME, "optical(camera)");
+    // The constants belong to every body, exact for each.
+    assert_eq!(
+        Frd::<Uav>::FROM_FLU.to_rows(),
+        Frd::<Camera>::FROM_FLU.to_rows()
     );
 }

@@ -6,11 +6,15 @@ hassenpflug_frames::site! {
     pub Airfield = "airfield";
 }
 
-fn sideslip(_v: Velocity<Frd, Ned<Airfield>>) -> f64 {
+hassenpflug_frames::body! {
+    pub Aircraft = "aircraft";
+}
+
+fn sideslip(_v: Velocity<Frd<Aircraft>, Ned<Airfield>>) -> f64 {
     0.0
 }
 
 fn main() {
-    let v_flu = Velocity::<Flu, Ned<Airfield>>::new(50.0, 2.0, 0.0);
+    let v_flu = Velocity::<Flu<Aircraft>, Ned<Airfield>>::new(50.0, 2.0, 0.0);
     let _beta = sideslip(v_flu);
 }

@@ -8,6 +8,10 @@ hassenpflug_frames::site! {
     pub Tower = "tower";
 }
 
+hassenpflug_frames::body! {
+    pub Aircraft = "aircraft";
+}
+
 fn main() {
     let airfield = LocalLevel::<Airfield>::fixed();
     let v_ned = Column::<Ned<Airfield>>::new(10.0, 0.0, -1.0);
@@ -26,6 +30,6 @@ fn main() {
     assert!((airfield.ecef_of_ned(p) - tower.origin()).norm() < 1e-8);
 
     // Body and camera: E^frd_optical = E^frd_flu · E^flu_optical.
-    let e_frd_optical: Transform<Frd, Optical> = Frd::FROM_FLU * Flu::FROM_OPTICAL;
+    let e_frd_optical: Transform<Frd<Aircraft>, Optical<Aircraft>> = Frd::FROM_FLU * Flu::FROM_OPTICAL;
     assert_eq!(e_frd_optical, Frd::FROM_OPTICAL);
 }
