@@ -58,7 +58,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ];
     let sigma = (5.0f64 / 3600.0).to_radians();
     let start: Transform<Inertial, Body> =
-        EulerParameters::try_normalize([0.8, 0.2, -0.4, 0.4])?.to_transform();
+        EulerParameters::try_normalize_wxyz([0.8, 0.2, -0.4, 0.4])?.to_transform();
     let omega = Column::<Body>::new(0.01, -0.02, 0.03); // rad/s
     let mut noise = Noise(2026);
     println!(

@@ -429,7 +429,7 @@ fn section_4() -> Result<(), Box<dyn std::error::Error>> {
     say!("q0² + q̲·q̄ − 1 = {:.1e}  (4.6)", q.norm_error());
     let w_r = AngularVelocity::<R, R, S>::new(0.0, 0.0, 1.0);
     let rate = q.derivative_from_turning(w_r);
-    say!("q̇ = {:.4?}  (4.13)", rate.to_array());
+    say!("q̇ = {:.4?}  (4.13)", rate.to_wxyz());
     say!("[q0 q̲] · q̇ = {:.1e}  (4.14)", q.constraint_rate(rate));
     let mut p = EulerParameters::<S, R>::identity();
     for i in 0..100 {

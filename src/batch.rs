@@ -251,7 +251,7 @@ mod tests {
 
     for_f32_and_f64! {
         fn transform() -> Transform<S, R, T> {
-            let q = EulerParameters::<S, R, T>::try_normalize([0.9, 0.1, -0.3, 0.2]).unwrap();
+            let q = EulerParameters::<S, R, T>::try_normalize_wxyz([0.9, 0.1, -0.3, 0.2]).unwrap();
             q.to_transform()
         }
 
@@ -318,7 +318,7 @@ mod tests {
 
         #[test]
         fn euler_parameters_agree_with_rotate() {
-            let q = EulerParameters::<S, R, T>::try_normalize([0.9, 0.1, -0.3, 0.2]).unwrap();
+            let q = EulerParameters::<S, R, T>::try_normalize_wxyz([0.9, 0.1, -0.3, 0.2]).unwrap();
             let x: [Column<R, T>; 16] = columns();
             let mut y = [Column::<S, T>::zero(); 16];
             q.rotate_slice(&x, &mut y);

@@ -341,8 +341,7 @@ impl<S, R, T: Scalar> EulerAngles<S, R, T> {
     /// (module docs for the ranges and the choice at gimbal lock).
     #[must_use]
     pub fn from_euler_parameters(q: EulerParameters<S, R, T>, sequence: Sequence) -> Self {
-        let angles =
-            euler::from_quaternion(&q.to_array(), sequence.indices(), sequence.extrinsic());
+        let angles = euler::from_quaternion(&q.to_wxyz(), sequence.indices(), sequence.extrinsic());
         Self {
             angles,
             sequence,

@@ -21,18 +21,20 @@ use crate::{AxisAngleError, Column, Frame, Notation, Rotation, Scalar, Transform
 /// (the Hamilton product, matching E^s_r · E^r_q), and the conjugate (4.4)
 /// is `EulerParameters<R, S>`.
 ///
-/// **Component order.** [`to_array`](Self::to_array) and
-/// [`try_from_array`](Self::try_from_array) are `[q0, q1, q2, q3]`, scalar
-/// first, as the paper, Eigen's constructor and Drake. glam, SciPy, ROS and
-/// nalgebra's storage are scalar last, `[x, y, z, w]`: use
-/// [`to_xyzw`](Self::to_xyzw) and [`try_from_xyzw`](Self::try_from_xyzw).
+/// **Component order.** Every constructor and accessor of four numbers
+/// says its order in its name; none takes a bare array.
+/// [`to_wxyz`](Self::to_wxyz) and [`try_from_wxyz`](Self::try_from_wxyz) are
+/// `[q0, q1, q2, q3]`, scalar first, as the paper, Eigen's constructor and
+/// Drake. glam, SciPy, ROS and nalgebra's storage are scalar last,
+/// `[x, y, z, w]`: [`to_xyzw`](Self::to_xyzw) and
+/// [`try_from_xyzw`](Self::try_from_xyzw).
 ///
 /// **Sign.** (q0, q̄) and (−q0, −q̄) give the same E^s_r (4.7). The
 /// constructors from a rotation (`identity`, `try_from_axis_angle`,
 /// `try_exp`, `from_transform`) return the canonical one:
 /// q0 > 0, or, for a half turn (q0 = 0), the first non-zero of q1, q2, q3
-/// positive. `try_from_array`, `try_from_xyzw` and `try_normalize` keep the
-/// sign you give them, and a product the sign it comes out with;
+/// positive. `try_from_wxyz`, `try_from_xyzw` and `try_normalize_wxyz`/`_xyzw`
+/// keep the sign you give them, and a product the sign it comes out with;
 /// [`canonical`](Self::canonical) restores it.
 ///
 /// ```
@@ -61,10 +63,11 @@ pub struct EulerParametersRate<S, R, T = f64> {
 macro_rules! four_components {
     ($ty:ident) => {
         impl<S, R, T> $ty<S, R, T> {
-            /// The components `[q0, q1, q2, q3]`, scalar first.
+            /// The components `[q0, q1, q2, q3]`, scalar first (`[w, x, y,
+            /// z]`: the paper, nalgebra, Eigen's constructor).
             #[must_use]
             #[inline]
-            pub fn to_array(self) -> [T; 4] {
+            pub fn to_wxyz(self) -> [T; 4] {
                 self.q
             }
 
@@ -86,35 +89,36 @@ four_components!(EulerParameters);
 four_components!(EulerParametersRate);
 
 impl<S, R, T> EulerParameters<S, R, T> {
-    /// The parameters `[q0, q1, q2, q3]`, taken on trust as a unit quaternion.
+    /// The parameters `[q0, q1, q2, q3]` (scalar first, `[w, x, y, z]`),
+    /// taken on trust as a unit quaternion.
     ///
     /// For values you have just computed as unit; prefer
-    /// [`try_from_array`](Self::try_from_array).
+    /// [`try_from_wxyz`](Self::try_from_wxyz).
     #[must_use]
     #[inline]
-    pub const fn from_array_unchecked(q: [T; 4]) -> Self {
+    pub const fn from_wxyz_unchecked(q: [T; 4]) -> Self {
         Self::from_data(q)
     }
 }
 
 impl<S, R, T> EulerParametersRate<S, R, T> {
-    /// The rate `[q̇0, q̇1, q̇2, q̇3]`.
+    /// The rate `[q̇0, q̇1, q̇2, q̇3]`, scalar first.
     #[must_use]
     #[inline]
-    pub const fn from_array(q: [T; 4]) -> Self {
+    pub const fn from_wxyz(q: [T; 4]) -> Self {
         Self::from_data(q)
     }
 }
 
 impl<S, R, T: Scalar> EulerParameters<S, R, T> {
-    /// The default tolerance of [`try_from_array`](Self::try_from_array) on
+    /// The default tolerance of [`try_from_wxyz`](Self::try_from_wxyz) on
     /// |q0² + q̲·q̄ − 1|: [`TOLERANCE_IN_EPSILON`](crate::TOLERANCE_IN_EPSILON) · ε.
     #[must_use]
     pub fn tolerance() -> T {
         crate::kernel::scalar::default_tolerance()
     }
 
-    /// The parameters `[q0, q1, q2, q3]` (scalar first), if they are finite
+    /// The parameters `[q0, q1, q2, q3]` (scalar first, `[w, x, y, z]`), if they are finite
     /// and of unit norm within [`tolerance`](Self::tolerance) (4.6). Within
     /// 4 ε of unit (parameters this crate made, a few products of them)
     /// they are kept bit for bit; farther, they are divided by their norm,
@@ -125,18 +129,19 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     ///
     /// # Errors
     /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::NotUnit`].
-    pub fn try_from_array(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
+    pub fn try_from_wxyz(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::check_unit(&q) {
             Ok(()) => Ok(Self::from_data(quaternion_kernel::nearly_unit(q))),
             Err(e) => Err(e),
         }
     }
 
-    /// As [`try_from_array`](Self::try_from_array) (normalised as it is), from
-    /// the scalar-last order `[q1, q2, q3, q0]` (`[x, y, z, w]`).
+    /// As [`try_from_wxyz`](Self::try_from_wxyz) (normalised as it is), from
+    /// the scalar-last order `[q1, q2, q3, q0]` (`[x, y, z, w]`: glam,
+    /// SciPy, ROS, Eigen's `coeffs()`).
     ///
     /// # Errors
-    /// As `try_from_array`; `index` counts in the order given.
+    /// As `try_from_wxyz`; `index` counts in the order given.
     pub fn try_from_xyzw(xyzw: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::from_xyzw(xyzw) {
             Ok(q) => Ok(Self::from_data(quaternion_kernel::nearly_unit(q))),
@@ -144,15 +149,32 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
         }
     }
 
-    /// The unit quaternion along `[q0, q1, q2, q3]`, of any non-zero length:
-    /// the repair for parameters that drifted off (4.6). The sign is kept,
-    /// so that an integration that renormalises each step does not jump
-    /// between q and −q.
+    /// The unit quaternion along `[q0, q1, q2, q3]` (scalar first), of any
+    /// non-zero length: the repair for parameters that drifted off (4.6).
+    /// The sign is kept, so that an integration that renormalises each
+    /// step does not jump between q and −q.
     ///
     /// # Errors
     /// [`EulerParametersError::NotFinite`] or [`EulerParametersError::Zero`].
-    pub fn try_normalize(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
+    pub fn try_normalize_wxyz(q: [T; 4]) -> Result<Self, EulerParametersError<T>> {
         match quaternion_kernel::normalize(q) {
+            Ok(q) => Ok(Self::from_data(q)),
+            Err(e) => Err(e),
+        }
+    }
+
+    /// As [`try_normalize_wxyz`](Self::try_normalize_wxyz), from the
+    /// scalar-last order `[q1, q2, q3, q0]` (`[x, y, z, w]`).
+    ///
+    /// # Errors
+    /// As `try_normalize_wxyz`; `index` counts in the order given.
+    pub fn try_normalize_xyzw(xyzw: [T; 4]) -> Result<Self, EulerParametersError<T>> {
+        // Checked in the order given, so that `index` counts in it.
+        if let Some(index) = xyzw.iter().position(|x| !x.is_finite()) {
+            return Err(EulerParametersError::NotFinite { index });
+        }
+        let [x, y, z, w] = xyzw;
+        match quaternion_kernel::normalize([w, x, y, z]) {
             Ok(q) => Ok(Self::from_data(q)),
             Err(e) => Err(e),
         }
@@ -168,7 +190,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// The identity, (1, 0̄): E^s_r = I.
     #[must_use]
     pub fn identity() -> Self {
-        Self::from_array_unchecked(quaternion_kernel::identity())
+        Self::from_wxyz_unchecked(quaternion_kernel::identity())
     }
 
     /// q0 = cos(ϑ/2), q̄ = sin(ϑ/2) ā (4.2): the parameters of E^s_r = R̄(ϑ, ā),
@@ -203,8 +225,8 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// use hassenpflug::{Column, EulerParameters};
     /// hassenpflug::frame! { pub S; pub R; }
     /// let half_turn = EulerParameters::<S, R>::try_exp(Column::new(0.0, 0.0, core::f64::consts::PI))?;
-    /// assert!(half_turn.to_array()[0].abs() < 1e-16);
-    /// assert_eq!(half_turn.to_array()[3], 1.0);
+    /// assert!(half_turn.to_wxyz()[0].abs() < 1e-16);
+    /// assert_eq!(half_turn.to_wxyz()[3], 1.0);
     /// # Ok::<(), hassenpflug::rotation::AxisAngleError>(())
     /// ```
     pub fn try_exp(rotation_vector: Column<S, T>) -> Result<Self, AxisAngleError> {
@@ -255,7 +277,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// The conjugate (q0, −q̄): the parameters of E^r_s = E^s_r(q0, −q̄) (4.4).
     #[must_use]
     pub fn conjugate(self) -> EulerParameters<R, S, T> {
-        EulerParameters::from_array_unchecked(quaternion_kernel::conjugate(&self.q))
+        EulerParameters::from_wxyz_unchecked(quaternion_kernel::conjugate(&self.q))
     }
 
     /// The inverse, which for unit parameters is the conjugate (4.4).
@@ -268,7 +290,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// turn the first non-zero of q1, q2, q3 positive.
     #[must_use]
     pub fn canonical(self) -> Self {
-        Self::from_array_unchecked(quaternion_kernel::canonical(self.q))
+        Self::from_wxyz_unchecked(quaternion_kernel::canonical(self.q))
     }
 
     /// E^s_r · x̄^r: the matrix of [`to_transform`](Self::to_transform)
@@ -310,7 +332,7 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
     /// the two weights cancel, where no answer has any digits left.
     #[must_use]
     pub fn slerp(self, other: Self, t: T) -> Self {
-        Self::from_array_unchecked(quaternion_kernel::slerp(&self.q, &other.q, t))
+        Self::from_wxyz_unchecked(quaternion_kernel::slerp(&self.q, &other.q, t))
     }
 
     /// q̇ = ½ [0, −ω̲_r; ω̄^r, −ω̃^r_r] · q (4.13), from the angular velocity

@@ -14,7 +14,7 @@
 //!   its transpose. Only the conversions here are offered for matrices.
 //! - **Rotations are checked where the source does not guarantee one**: a
 //!   general matrix by [`Transform::try_from_rows`](crate::Transform::try_from_rows) (`TryFrom`), Euler
-//!   parameters by [`EulerParameters::try_from_array`](crate::EulerParameters::try_from_array) even from a peer's
+//!   parameters by [`EulerParameters::try_from_wxyz`](crate::EulerParameters::try_from_wxyz) even from a peer's
 //!   unit quaternion (which can be built unchecked), a pose's rotation as
 //!   the matrix it gives.
 //! - **Quaternions**: every peer here uses Hamilton's product with the
@@ -157,13 +157,13 @@ mod mint_impls {
     impl<S, R, T: Scalar> TryFrom<mint::Quaternion<T>> for EulerParameters<S, R, T> {
         type Error = EulerParametersError<T>;
         fn try_from(q: mint::Quaternion<T>) -> Result<Self, Self::Error> {
-            EulerParameters::try_from_array([q.s, q.v.x, q.v.y, q.v.z])
+            EulerParameters::try_from_wxyz([q.s, q.v.x, q.v.y, q.v.z])
         }
     }
 
     impl<S, R, T: Scalar> From<EulerParameters<S, R, T>> for mint::Quaternion<T> {
         fn from(q: EulerParameters<S, R, T>) -> Self {
-            let [s, x, y, z] = q.to_array();
+            let [s, x, y, z] = q.to_wxyz();
             mint::Quaternion {
                 v: mint::Vector3 { x, y, z },
                 s,
@@ -261,13 +261,13 @@ mod nalgebra_impls {
         type Error = EulerParametersError<T>;
         fn try_from(q: na::UnitQuaternion<T>) -> Result<Self, Self::Error> {
             let q = q.into_inner();
-            EulerParameters::try_from_array([q.w, q.i, q.j, q.k])
+            EulerParameters::try_from_wxyz([q.w, q.i, q.j, q.k])
         }
     }
 
     impl<S, R, T: Scalar + na::RealField> From<EulerParameters<S, R, T>> for na::UnitQuaternion<T> {
         fn from(q: EulerParameters<S, R, T>) -> Self {
-            let [w, i, j, k] = q.to_array();
+            let [w, i, j, k] = q.to_wxyz();
             na::UnitQuaternion::new_unchecked(na::Quaternion::new(w, i, j, k))
         }
     }
@@ -346,13 +346,13 @@ mod glam_impls {
             impl<S, R> TryFrom<$quat> for EulerParameters<S, R, $t> {
                 type Error = EulerParametersError<$t>;
                 fn try_from(q: $quat) -> Result<Self, Self::Error> {
-                    EulerParameters::try_from_array([q.w, q.x, q.y, q.z])
+                    EulerParameters::try_from_wxyz([q.w, q.x, q.y, q.z])
                 }
             }
 
             impl<S, R> From<EulerParameters<S, R, $t>> for $quat {
                 fn from(q: EulerParameters<S, R, $t>) -> Self {
-                    let [w, x, y, z] = q.to_array();
+                    let [w, x, y, z] = q.to_wxyz();
                     <$quat>::from_xyzw(x, y, z, w)
                 }
             }

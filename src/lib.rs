@@ -131,7 +131,7 @@
 //!   base is one: two types for the same base need a transformation of
 //!   identity between them, one type for two bases hides every mix-up;
 //! - a matrix given to `from_rows_unchecked`, parameters given to
-//!   `from_array_unchecked`, and anything re-tagged by `retag`, are what
+//!   `from_wxyz_unchecked`, and anything re-tagged by `retag`, are what
 //!   their new types say;
 //! - angles are in radians and every [`TimeStep`](kinematics::TimeStep)
 //!   and rate in one unit of time;

@@ -34,7 +34,7 @@
 //!   rotation and a pose's or a motion's matrix by
 //!   [`Transform::try_from_rows`] (orthonormal and proper within its
 //!   tolerance), Euler parameters by
-//!   [`EulerParameters::try_from_array`] (unit norm within its tolerance)
+//!   [`EulerParameters::try_from_wxyz`] (unit norm within its tolerance)
 //!   and their order by name, so that a scalar-last (JPL, ROS) file is
 //!   refused, not misread;
 //! - **finiteness**: every number of every type. JSON cannot hold NaN or
@@ -465,10 +465,10 @@ record! {
     "EulerParameters", EulerParameters<S: Frame, R: Frame>,
     fields: [("to", name::<S>()), ("from", name::<R>()), ("order", Expected::Name("scalar-first"))],
     data: "q" as [T; 4],
-    save: |x| x.to_array(),
-    // Checked as `try_from_array` checks, and kept bit for bit.
-    load: |d| EulerParameters::<S, R, T>::try_from_array(d)
-        .map(|_| EulerParameters::from_array_unchecked(d))
+    save: |x| x.to_wxyz(),
+    // Checked as `try_from_wxyz` checks, and kept bit for bit.
+    load: |d| EulerParameters::<S, R, T>::try_from_wxyz(d)
+        .map(|_| EulerParameters::from_wxyz_unchecked(d))
         .map_err(|e| refused("EulerParameters", e)),
 }
 
@@ -534,8 +534,8 @@ record! {
     "EulerParametersRate", EulerParametersRate<S: Frame, R: Frame>,
     fields: [("to", name::<S>()), ("from", name::<R>()), ("order", Expected::Name("scalar-first"))],
     data: "q_rate" as [T; 4],
-    save: |x| x.to_array(),
-    load: |d| Ok(EulerParametersRate::from_array(d)),
+    save: |x| x.to_wxyz(),
+    load: |d| Ok(EulerParametersRate::from_wxyz(d)),
 }
 
 /// `{"to": "s", "from": "r", "axis_angle_rates": [[a₁, a₂, a₃], ϑ, [ȧ₁, ȧ₂, ȧ₃], ϑ̇]}`,

@@ -52,7 +52,7 @@ pub fn euler_parameters<S: Frame, R: Frame>() -> impl Strategy<Value = EulerPara
         let q = [a * s2, a * c2, b * s3, b * c3];
         // Unit to rounding; normalised here, so that the parameters pass
         // every check (never zero: one of a and b is at least 1/√2).
-        EulerParameters::try_normalize(q).unwrap_or_default()
+        EulerParameters::try_normalize_wxyz(q).unwrap_or_default()
     })
 }
 

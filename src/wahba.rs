@@ -453,7 +453,7 @@ pub fn try_shortest_rotation<S, T: Scalar>(
         .try_normalize()
         .map_err(|_| WahbaError::Direction { measured: true })?;
     let q = kernel::between(&a.to_array(), &b.to_array());
-    Ok(EulerParameters::<S, S, T>::from_array_unchecked(q).to_rotation())
+    Ok(EulerParameters::<S, S, T>::from_wxyz_unchecked(q).to_rotation())
 }
 
 /// One point seen in two frames: (r̄^s, r̄^r).

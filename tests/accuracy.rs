@@ -95,9 +95,9 @@ fn max_diff_mat<T: Real>(got: &[[T; 3]; 3], exact: &DdMat3) -> f64 {
 fn parameters<T: Real>(rng: &mut SplitMix64) -> [T; 4] {
     loop {
         let q: [T; 4] = core::array::from_fn(|_| T::of(rng.uniform(-1.0, 1.0)));
-        if let Ok(p) = EulerParameters::<S, R, T>::try_normalize(q) {
+        if let Ok(p) = EulerParameters::<S, R, T>::try_normalize_wxyz(q) {
             if q.iter().map(|x| x.f64().powi(2)).sum::<f64>() > 0.01 {
-                return p.to_array();
+                return p.to_wxyz();
             }
         }
     }
@@ -271,7 +271,7 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         let p = parameters::<T>(&mut rng);
         let exact_q = unit(dd(q));
         // 0: E(q) for q normalised in T.
-        let e = EulerParameters::<S, R, T>::from_array_unchecked(q).to_transform();
+        let e = EulerParameters::<S, R, T>::from_wxyz_unchecked(q).to_transform();
         let exact_e = reference::quaternion_to_matrix(exact_q);
         worst[0] = worst[0].max(max_diff_mat(&e.to_rows(), &exact_e) / eps::<T>());
         if T::NAME == "f64" {
@@ -280,7 +280,7 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         }
         // 1: E(q) · x̄, the error over ‖x̄‖.
         let x: [T; 3] = core::array::from_fn(|_| T::of(rng.uniform(-1.0, 1.0)));
-        let rotated = EulerParameters::<S, R, T>::from_array_unchecked(q)
+        let rotated = EulerParameters::<S, R, T>::from_wxyz_unchecked(q)
             .rotate(Column::from_array(x))
             .to_array();
         let (exact_x, size) = exact_product(&exact_e, x);
@@ -296,9 +296,9 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         }
         // 2: q ⊗ p against the product of the normalised rotations, and
         // 3: against the exact product of the inputs as given.
-        let product = (EulerParameters::<S, R, T>::from_array_unchecked(q)
-            * EulerParameters::<R, Q, T>::from_array_unchecked(p))
-        .to_array();
+        let product = (EulerParameters::<S, R, T>::from_wxyz_unchecked(q)
+            * EulerParameters::<R, Q, T>::from_wxyz_unchecked(p))
+        .to_wxyz();
         let exact_product = hamilton(exact_q, unit(dd(p)));
         worst[2] = worst[2].max(max_diff(&product, &exact_product) / eps::<T>());
         if T::NAME == "f64" {
@@ -307,9 +307,9 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         }
         // 6: the product normalised, as SciPy's is: the difference of the
         // two rows above is that normalisation.
-        let normalised = EulerParameters::<S, Q, T>::try_normalize(product)
+        let normalised = EulerParameters::<S, Q, T>::try_normalize_wxyz(product)
             .unwrap()
-            .to_array();
+            .to_wxyz();
         worst[6] = worst[6].max(max_diff(&normalised, &exact_product) / eps::<T>());
         let exact_of_inputs = hamilton(dd(q), dd(p));
         worst[3] = worst[3].max(max_diff(&product, &exact_of_inputs) / eps::<T>());
@@ -370,7 +370,7 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         let exact_rotation = polar(rows.map(|r| r.map(TestScalar::f64)));
         let exact_q = quaternion_of(&exact_rotation);
         let t = Transform::<S, R, T>::from_rows_unchecked(rows);
-        let q = EulerParameters::from_transform(t).to_array();
+        let q = EulerParameters::from_transform(t).to_wxyz();
         let minus = exact_q.map(|x| -x);
         worst[11] = worst[11].max(max_diff(&q, &exact_q).min(max_diff(&q, &minus)) / eps::<T>());
         let log = Rotation::<S, T>::from_rows_unchecked(rows).log().to_array();
@@ -385,7 +385,7 @@ fn measure<T: Real>(cases: usize) -> [f64; 14] {
         let u = Column::<S, T>::from_array(core::array::from_fn(|_| {
             T::of(rng_vector.uniform(-3.0, 3.0))
         }));
-        let q = EulerParameters::<S, R, T>::try_exp(u).unwrap().to_array();
+        let q = EulerParameters::<S, R, T>::try_exp(u).unwrap().to_wxyz();
         let exact = reference::exp_map_quaternion(u.to_array().map(TestScalar::f64));
         let minus = exact.map(|x| -x);
         worst[13] = worst[13].max(max_diff(&q, &exact).min(max_diff(&q, &minus)) / eps::<T>());
@@ -653,7 +653,7 @@ fn the_worst_cases_keep_their_bounds() {
             }
             "to_transform" => {
                 let q = [x[0], x[1], x[2], x[3]];
-                let got = EulerParameters::<S, R>::from_array_unchecked(q).to_transform();
+                let got = EulerParameters::<S, R>::from_wxyz_unchecked(q).to_transform();
                 let error = max_diff_mat(
                     &got.to_rows(),
                     &reference::quaternion_to_matrix(unit(dd(q))),
@@ -682,10 +682,10 @@ fn measure_any_norm<T: Real>(cases: usize) -> (f64, f64) {
         let factor = rng.uniform(0.5, 2.0) * 10f64.powi(k);
         let q = parameters::<T>(&mut rng).map(|c| T::of(c.f64() * factor));
         let exact_e = reference::quaternion_to_matrix(unit(dd(q)));
-        let e = EulerParameters::<S, R, T>::from_array_unchecked(q).to_transform();
+        let e = EulerParameters::<S, R, T>::from_wxyz_unchecked(q).to_transform();
         matrix = matrix.max(max_diff_mat(&e.to_rows(), &exact_e) / eps::<T>());
         let x: [T; 3] = core::array::from_fn(|_| T::of(rng.uniform(-1.0, 1.0)));
-        let got = EulerParameters::<S, R, T>::from_array_unchecked(q)
+        let got = EulerParameters::<S, R, T>::from_wxyz_unchecked(q)
             .rotate(Column::from_array(x))
             .to_array();
         let (exact_x, size) = exact_product(&exact_e, x);

@@ -300,7 +300,7 @@ fn from_rotation_vector_is_unit_within_two_epsilon() {
         worst64 = worst64.max((q.norm_error() / 2.0).abs() / f64::EPSILON);
         let v = u.map(|x| x as f32);
         let q = EulerParameters::<S, R, f32>::try_exp(Column::from_array(v)).unwrap();
-        worst32 = worst32.max(deviation32(q.to_array()));
+        worst32 = worst32.max(deviation32(q.to_wxyz()));
     }
     println!("max ||q| − 1|: f64 {worst64:.2} ε, f32 {worst32:.2} ε");
     assert!(worst64 <= 2.0 && worst32 <= 2.0, "{worst64} {worst32}");
@@ -318,7 +318,7 @@ fn from_rotation_vector_is_unit_within_two_epsilon() {
         }
         let v = [unit(), unit(), unit()].map(|x| (x * 2f64.powf(e * 128.0)) as f32);
         if let Ok(q) = EulerParameters::<S, R, f32>::try_exp(Column::from_array(v)) {
-            worst32 = worst32.max(deviation32(q.to_array()));
+            worst32 = worst32.max(deviation32(q.to_wxyz()));
         }
     }
     println!("over the whole range ({huge} f64 lengths beyond 2^1022): f64 {worst64:.2} ε, f32 {worst32:.2} ε");

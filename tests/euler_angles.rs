@@ -43,7 +43,7 @@ impl Rng {
     /// error, not the input's own distance from a rotation.
     fn transform(&mut self) -> Transform<S, R> {
         let q = [0; 4].map(|_| self.0.uniform(-1.0, 1.0));
-        let e = EulerParameters::<S, R>::try_normalize(q)
+        let e = EulerParameters::<S, R>::try_normalize_wxyz(q)
             .unwrap()
             .to_transform();
         Transform::try_orthonormalize(e.to_rows()).unwrap()
@@ -310,7 +310,7 @@ fn scipy_from_euler_example() {
     let q = EulerAngles::<S, R>::try_new(sequence, angles)
         .unwrap()
         .to_euler_parameters()
-        .to_array();
+        .to_wxyz();
     let [x, y, z, w] = SCIPY_ZYX_90_45_30;
     let expected = [w, x, y, z];
     let sign = q[0].signum();
@@ -318,7 +318,7 @@ fn scipy_from_euler_example() {
         assert!((sign * got - want).abs() <= 2.0 * EPS, "{q:?}");
     }
     let back = EulerAngles::from_euler_parameters(
-        EulerParameters::<S, R>::try_from_array(q).unwrap(),
+        EulerParameters::<S, R>::try_from_wxyz(q).unwrap(),
         sequence,
     );
     for (got, want) in back.angles().iter().zip(angles) {
@@ -355,7 +355,7 @@ fn beside_scipy_as_euler_on_the_same_inputs() {
         let f: Vec<&str> = line.split_whitespace().collect();
         let sequence = scipy_sequence(f[0]);
         let x: Vec<f64> = f[1..].iter().map(|v| v.parse().unwrap()).collect();
-        let q = EulerParameters::<S, R>::try_from_array([x[0], x[1], x[2], x[3]]).unwrap();
+        let q = EulerParameters::<S, R>::try_from_wxyz([x[0], x[1], x[2], x[3]]).unwrap();
         let e = q.to_transform();
         let scipy = EulerAngles::<S, R>::try_new(sequence, [x[4], x[5], x[6]]).unwrap();
         // The second 40 of each sequence's 80 are the near-lock ones.
@@ -437,7 +437,7 @@ fn matrices_a_few_eps_from_orthonormal() {
         for n in 0..20_000 {
             let q = [0; 4].map(|_| rng.0.uniform(-1.0, 1.0));
             let e = if n % 2 == 0 {
-                EulerParameters::<S, R>::try_normalize(q)
+                EulerParameters::<S, R>::try_normalize_wxyz(q)
                     .unwrap()
                     .to_transform()
             } else {
@@ -453,7 +453,7 @@ fn matrices_a_few_eps_from_orthonormal() {
                 let exact = EulerAngles::<S, R>::try_new(sequence, given)
                     .unwrap()
                     .to_euler_parameters();
-                EulerParameters::<S, R>::try_normalize(exact.to_array())
+                EulerParameters::<S, R>::try_normalize_wxyz(exact.to_wxyz())
                     .unwrap()
                     .to_transform()
             };

@@ -71,7 +71,7 @@ fn column_r() -> impl Strategy<Value = Column<R>> {
 
 /// (4.3) written with the crate's tensors: I + 2 q0 q̃ + 2 q̃·q̃.
 fn matrix_by_4_3(q: Params) -> [[f64; 3]; 3] {
-    let [q0, q1, q2, q3] = q.to_array();
+    let [q0, q1, q2, q3] = q.to_wxyz();
     let q_tilde = Column::<S>::new(q1, q2, q3).tilde();
     let e: Tensor<S, S> = Tensor::identity() + q_tilde * (2.0 * q0) + q_tilde * q_tilde * 2.0;
     e.to_rows()
@@ -142,7 +142,7 @@ common::for_f32_and_f64! {
     /// there.
     fn params_t<A: hassenpflug::Frame, B: hassenpflug::Frame>() -> impl Strategy<Value = EulerParameters<A, B, T>> {
         euler_parameters::<A, B>()
-            .prop_map(|q| EulerParameters::try_normalize(q.to_array().map(T::of)).expect("unit parameters"))
+            .prop_map(|q| EulerParameters::try_normalize_wxyz(q.to_wxyz().map(T::of)).expect("unit parameters"))
     }
 
     fn omega_t() -> impl Strategy<Value = AngularVelocity<R, R, S, T>> {
@@ -155,7 +155,7 @@ common::for_f32_and_f64! {
 
     /// (4.3) written with the crate's tensors in T: I + 2 q0 q̃ + 2 q̃·q̃.
     fn matrix_by_4_3(q: Params) -> [[T; 3]; 3] {
-        let [q0, q1, q2, q3] = q.to_array();
+        let [q0, q1, q2, q3] = q.to_wxyz();
         let two = T::of(2.0);
         let q_tilde = Column::<S, T>::new(q1, q2, q3).tilde();
         let e: Tensor<S, S, T> = Tensor::identity() + q_tilde * (two * q0) + q_tilde * q_tilde * two;
@@ -179,7 +179,7 @@ common::for_f32_and_f64! {
             let (s, c) = (0.5 * t.f64()).sin_cos();
             let expected = [c, s * unit[0], s * unit[1], s * unit[2]];
             let sign = if c < 0.0 { -1.0 } else { 1.0 };
-            prop_assert!(max_diff4(a64(q.to_array()), expected.map(|x| sign * x)) <= 2.0 * EPS);
+            prop_assert!(max_diff4(a64(q.to_wxyz()), expected.map(|x| sign * x)) <= 2.0 * EPS);
             let rodrigues = Transform::<S, R, T>::from_rotation(Rotation::try_from_axis_angle(a, t).unwrap());
             let d = max_diff_rows(r64(q.to_transform().to_rows()), r64(rodrigues.to_rows()));
             prop_assert!(d <= 12.0 * EPS, "{} ε", d / EPS);
@@ -197,9 +197,9 @@ common::for_f32_and_f64! {
             let u = a * T::of(t);
             let q = Params::try_exp(u).unwrap();
             let via_axis = Params::try_from_axis_angle(u, u.norm()).unwrap();
-            let d = max_diff4(a64(q.to_array()), a64(via_axis.to_array()));
+            let d = max_diff4(a64(q.to_wxyz()), a64(via_axis.to_wxyz()));
             prop_assert!(d <= 2.0 * EPS, "{} ε", d / EPS);
-            prop_assert!(is_canonical(a64(q.to_array())));
+            prop_assert!(is_canonical(a64(q.to_wxyz())));
             let exp = Rotation::<S, T>::exp(u);
             let r = max_diff_rows(r64(q.to_rotation().to_rows()), r64(exp.to_rows()));
             prop_assert!(r <= 12.0 * EPS, "{} ε", r / EPS);
@@ -222,11 +222,11 @@ common::for_f32_and_f64! {
             let e_rs: Transform<R, S, T> = q.conjugate().to_transform();
             prop_assert_eq!(e_rs.to_rows(), q.to_transform().transpose().to_rows());
             prop_assert_eq!(q.inverse(), q.conjugate());
-            let [q0, q1, q2, q3] = q.to_array();
-            prop_assert_eq!(q.conjugate().to_array(), [q0, -q1, -q2, -q3]);
+            let [q0, q1, q2, q3] = q.to_wxyz();
+            prop_assert_eq!(q.conjugate().to_wxyz(), [q0, -q1, -q2, -q3]);
             // q ⊗ q* = (1, 0̄): E^s_r · E^r_s = I, to 6 ε (measured: 3 ε).
             let identity: EulerParameters<S, S, T> = q * q.conjugate();
-            prop_assert!(max_diff4(a64(identity.to_array()), [1.0, 0.0, 0.0, 0.0]) <= 6.0 * EPS);
+            prop_assert!(max_diff4(a64(identity.to_wxyz()), [1.0, 0.0, 0.0, 0.0]) <= 6.0 * EPS);
         }
 
         /// (4.6): every constructor gives unit parameters: |q| − 1 within 2 ε
@@ -253,18 +253,18 @@ common::for_f32_and_f64! {
                 ("from_transform(to_transform)", Params::from_transform(p.to_transform())),
                 ("identity", Params::identity()),
                 ("default", Params::default()),
-                ("canonical", Params::from_array_unchecked(q.to_array().map(|x| -x)).canonical()),
+                ("canonical", Params::from_wxyz_unchecked(q.to_wxyz().map(|x| -x)).canonical()),
                 ("slerp", q.slerp(p, T::of(f))),
-                ("try_from_array", Params::try_from_array(q.to_array()).unwrap()),
+                ("try_from_wxyz", Params::try_from_wxyz(q.to_wxyz()).unwrap()),
                 ("try_from_xyzw", Params::try_from_xyzw(q.to_xyzw()).unwrap()),
                 ("conjugate", q.conjugate().conjugate()),
             ];
             if scaled.iter().any(|x| *x != T::of(0.0)) {
-                all.push(("try_normalize", Params::try_normalize(scaled).unwrap()));
+                all.push(("try_normalize", Params::try_normalize_wxyz(scaled).unwrap()));
             }
             for (name, x) in all {
                 prop_assert!(x.norm_error().f64().abs() <= 6.0 * EPS, "{}: {} ε", name, x.norm_error().f64() / EPS);
-                prop_assert!((norm4(a64(x.to_array())) - 1.0).abs() <= 2.0 * EPS, "{}", name);
+                prop_assert!((norm4(a64(x.to_wxyz())) - 1.0).abs() <= 2.0 * EPS, "{}", name);
             }
             // The product of two unit sets is unit to rounding, to 10 ε
             // (measured: 5 ε).
@@ -277,7 +277,7 @@ common::for_f32_and_f64! {
         /// angle between q and −q is 0 to rounding (measured: 0.7 ε).
         #[test]
         fn the_sign_does_not_matter_4_7(q in params_t::<S, R>(), x in column_r_t()) {
-            let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
+            let minus = Params::from_wxyz_unchecked(q.to_wxyz().map(|c| -c));
             prop_assert_eq!(minus.to_transform().to_rows(), q.to_transform().to_rows());
             prop_assert_eq!(minus.rotate(x).to_array(), q.rotate(x).to_array());
             prop_assert!(minus.angle_to(q).f64() <= 2.0 * EPS);
@@ -314,8 +314,8 @@ common::for_f32_and_f64! {
         #[test]
         fn from_transform_inverts_to_transform(q in params_t::<S, R>()) {
             let back = Params::from_transform(q.to_transform());
-            prop_assert!(is_canonical(a64(back.to_array())));
-            let (b, q4) = (a64(back.to_array()), a64(q.to_array()));
+            prop_assert!(is_canonical(a64(back.to_wxyz())));
+            let (b, q4) = (a64(back.to_wxyz()), a64(q.to_wxyz()));
             let d = if q4[0] > 4.0 * EPS {
                 max_diff4(b, q4)
             } else {
@@ -323,7 +323,7 @@ common::for_f32_and_f64! {
             };
             prop_assert!(d <= 6.0 * EPS, "{} ε", d / EPS);
             // The sign given is irrelevant: the matrix is the same (4.7).
-            let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
+            let minus = Params::from_wxyz_unchecked(q.to_wxyz().map(|c| -c));
             prop_assert_eq!(Params::from_transform(minus.to_transform()), back);
         }
 
@@ -334,15 +334,15 @@ common::for_f32_and_f64! {
         #[test]
         fn constructors_return_the_canonical_form(a in axis_t(), t in -20.0..20.0_f64) {
             let q = Params::try_from_axis_angle(a, T::of(t)).unwrap();
-            prop_assert!(q.to_array()[0] > T::of(0.0), "{:?}", q);
+            prop_assert!(q.to_wxyz()[0] > T::of(0.0), "{:?}", q);
             let m = exact_half_turn(a64(a.to_array())).map(|r| r.map(T::of));
             let half = Params::from_transform(Transform::from_rows_unchecked(m));
-            prop_assert_eq!(half.to_array()[0], T::of(0.0));
-            prop_assert!(is_canonical(a64(half.to_array())), "{:?}", half);
+            prop_assert_eq!(half.to_wxyz()[0], T::of(0.0));
+            prop_assert!(is_canonical(a64(half.to_wxyz())), "{:?}", half);
             let exact = reference::unit_axis(a64(a.to_array()));
             let mut v = [Dd::ZERO; 4];
             v[1..].copy_from_slice(&exact);
-            let h = a64(half.to_array());
+            let h = a64(half.to_wxyz());
             let d = reference::max_abs_diff_vec(&h, &v)
                 .min(reference::max_abs_diff_vec(&h.map(|x| -x), &v));
             prop_assert!(d <= 3.0 * EPS, "{} ε", d / EPS);
@@ -357,14 +357,14 @@ common::for_f32_and_f64! {
         #[test]
         fn rate_from_turning_and_reference_agree_4_13(q in params_t::<S, R>(), w in omega_t()) {
             let w_s: AngularVelocity<S, R, S, T> = q.to_transform() * w;
-            let body = a64(q.derivative_from_turning(w).to_array());
-            let spatial = a64(q.derivative_from_reference(w_s).to_array());
+            let body = a64(q.derivative_from_turning(w).to_wxyz());
+            let spatial = a64(q.derivative_from_reference(w_s).to_wxyz());
             let size = w.norm().f64();
             let d = max_diff4(body, spatial);
             prop_assert!(d <= 6.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
-            let d = max_diff4(body, rate_by_4_13(a64(q.to_array()), a64(w.to_array()), -1.0));
+            let d = max_diff4(body, rate_by_4_13(a64(q.to_wxyz()), a64(w.to_array()), -1.0));
             prop_assert!(d <= 2.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
-            let d = max_diff4(spatial, rate_by_4_13(a64(q.to_array()), a64(w_s.to_array()), 1.0));
+            let d = max_diff4(spatial, rate_by_4_13(a64(q.to_wxyz()), a64(w_s.to_array()), 1.0));
             prop_assert!(d <= 2.0 * EPS * size, "{} ε|ω|", d / (EPS * size));
         }
 
@@ -375,15 +375,15 @@ common::for_f32_and_f64! {
         /// which at unit q is Ė because q·q̇ = 0 (4.14). To 16 ε |ω|.
         #[test]
         fn rate_of_the_parameters_is_the_rate_of_the_matrix(q in params_t::<S, R>(), w in omega_t()) {
-            let rate = a64(q.derivative_from_turning(w).to_array());
+            let rate = a64(q.derivative_from_turning(w).to_wxyz());
             let size = w.norm().f64();
             let h = 1.0 / size.max(1.0);
-            let q4 = a64(q.to_array());
+            let q4 = a64(q.to_wxyz());
             // The difference in f64, of T's parameters and rate.
             let at = |k: f64| {
                 let p: [f64; 4] = core::array::from_fn(|i| q4[i] + k * h * rate[i]);
                 let square: f64 = p.iter().map(|x| x * x).sum();
-                EulerParameters::<S, R>::from_array_unchecked(p).to_transform().to_rows().map(|r| r.map(|x| x * square))
+                EulerParameters::<S, R>::from_wxyz_unchecked(p).to_transform().to_rows().map(|r| r.map(|x| x * square))
             };
             let (plus, minus) = (at(1.0), at(-1.0));
             let difference: [[f64; 3]; 3] =
@@ -413,9 +413,9 @@ common::for_f32_and_f64! {
         #[test]
         fn slerp_is_the_geodesic(p in params_t::<S, R>(), q in params_t::<S, R>(), t in 0.0..1.0_f64) {
             let start = p.slerp(q, T::of(0.0));
-            prop_assert!(max_diff4(a64(start.to_array()), a64(p.to_array())) <= 4.0 * EPS);
+            prop_assert!(max_diff4(a64(start.to_wxyz()), a64(p.to_wxyz())) <= 4.0 * EPS);
             let end = p.slerp(q, T::of(1.0));
-            let d_end = max_diff4_up_to_sign(a64(end.to_array()), a64(q.to_array()));
+            let d_end = max_diff4_up_to_sign(a64(end.to_wxyz()), a64(q.to_wxyz()));
             prop_assert!(d_end <= 4.0 * EPS, "{} ε", d_end / EPS);
             prop_assert!(end.angle_to(q).f64() <= 8.0 * EPS);
             prop_assert!(T::of(0.0) <= p.angle_to(q) && p.angle_to(q) <= T::of(PI));
@@ -429,7 +429,7 @@ common::for_f32_and_f64! {
             prop_assert!(d1 <= 8.0 * EPS, "{} ε", d1 / EPS);
             prop_assert!(d2 <= 8.0 * EPS, "{} ε", d2 / EPS);
             // The shorter arc whatever the sign of `other`.
-            let minus = Params::from_array_unchecked(q.to_array().map(|c| -c));
+            let minus = Params::from_wxyz_unchecked(q.to_wxyz().map(|c| -c));
             prop_assert!(p.slerp(minus, T::of(t)).angle_to(m).f64() <= 4.0 * EPS);
             // The same geodesic as the matrices', where it is unique.
             if whole < PI - 1e-6 {
@@ -455,26 +455,26 @@ common::for_f32_and_f64! {
             prop_assert!((angle - p.to_rotation().angle().f64()).abs() <= 8.0 * EPS * angle.max(1.0));
         }
 
-        /// Whatever `try_from_array` accepts (up to 128 ε from unit, here scaled
+        /// Whatever `try_from_wxyz` accepts (up to 128 ε from unit, here scaled
         /// by 1 + kε for k up to ±60), its E^s_r passes `try_from_rows`, and the
         /// sign is kept.
         #[test]
         fn accepted_parameters_give_a_rotation(q in params_t::<S, R>(), k in -60.0..60.0f64) {
-            let scaled = q.to_array().map(|x| x * T::of(1.0 + k * EPS));
-            let p = Params::try_from_array(scaled).unwrap();
+            let scaled = q.to_wxyz().map(|x| x * T::of(1.0 + k * EPS));
+            let p = Params::try_from_wxyz(scaled).unwrap();
             prop_assert!(Transform::<S, R, T>::try_from_rows(p.to_transform().to_rows()).is_ok());
             // 4 ε from unit kept as given is about 16 ε in E, plus rounding.
             prop_assert!(p.to_transform().orthonormality_error().f64() <= 24.0 * EPS);
-            prop_assert!(p.to_array().iter().zip(&scaled).all(|(a, b)| *a * *b >= T::of(0.0)));
+            prop_assert!(p.to_wxyz().iter().zip(&scaled).all(|(a, b)| *a * *b >= T::of(0.0)));
         }
 
         /// The scalar-last order `[x, y, z, w]` round trips exactly.
         #[test]
         fn xyzw_round_trips(q in params_t::<S, R>()) {
-            let [q0, q1, q2, q3] = q.to_array();
+            let [q0, q1, q2, q3] = q.to_wxyz();
             prop_assert_eq!(q.to_xyzw(), [q1, q2, q3, q0]);
             prop_assert_eq!(Params::try_from_xyzw(q.to_xyzw()).unwrap(), q);
-            prop_assert_eq!(Params::try_from_array(q.to_array()).unwrap(), q);
+            prop_assert_eq!(Params::try_from_wxyz(q.to_wxyz()).unwrap(), q);
         }
     }
 }
@@ -511,8 +511,8 @@ proptest! {
         let (q_sq, q_qr, q) = motion(t);
         // Align each sample's sign with q(t): the canonical sign may flip.
         let sample = |t: f64| {
-            let p = motion(t).2.to_array();
-            let dot: f64 = (0..4).map(|i| p[i] * q.to_array()[i]).sum();
+            let p = motion(t).2.to_wxyz();
+            let dot: f64 = (0..4).map(|i| p[i] * q.to_wxyz()[i]).sum();
             p.map(|x| if dot < 0.0 { -x } else { x })
         };
         let h = 1e-3;
@@ -530,7 +530,7 @@ proptest! {
         let body: AngularVelocity<R, R, S> = w_rq_r + q_qr.to_transform().transpose() * w_qs_q;
         let spatial: AngularVelocity<S, R, S> = q_sq.to_transform() * w_rq_q + w_qs_s;
         for rate in [q.derivative_from_turning(body), q.derivative_from_reference(spatial)] {
-            let d = max_diff4(rate.to_array(), difference);
+            let d = max_diff4(rate.to_wxyz(), difference);
             prop_assert!(d <= 1e-9, "{:e}", d);
         }
     }
@@ -566,7 +566,7 @@ fn exact_cases_at_0_half_pi_and_pi() {
     // ϑ = 0: exactly the identity.
     let zero = Params::try_from_axis_angle(e3, 0.0).unwrap();
     assert_eq!(zero, Params::identity());
-    assert_eq!(zero.to_array(), [1.0, 0.0, 0.0, 0.0]);
+    assert_eq!(zero.to_wxyz(), [1.0, 0.0, 0.0, 0.0]);
     assert_eq!(
         zero.to_transform().to_rows(),
         Transform::<S, R>::identity().to_rows()
@@ -579,12 +579,12 @@ fn exact_cases_at_0_half_pi_and_pi() {
 
     // ϑ = π/2 about ē_3: q = (√½, 0, 0, √½), E = [[0, −1, 0], [1, 0, 0], [0, 0, 1]].
     let quarter = Params::try_from_axis_angle(e3, FRAC_PI_2).unwrap();
-    assert!(max_diff4(quarter.to_array(), [FRAC_1_SQRT_2, 0.0, 0.0, FRAC_1_SQRT_2]) <= EPS);
+    assert!(max_diff4(quarter.to_wxyz(), [FRAC_1_SQRT_2, 0.0, 0.0, FRAC_1_SQRT_2]) <= EPS);
     let e = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
     assert!(max_diff_rows(quarter.to_transform().to_rows(), e) <= 2.0 * EPS);
     let from_matrix = Params::from_transform(Transform::from_rows_unchecked(e));
     // 2/√8 rounds to one ulp below √½; the zeros are exact.
-    let [q0, q1, q2, q3] = from_matrix.to_array();
+    let [q0, q1, q2, q3] = from_matrix.to_wxyz();
     assert!(max_diff4([q0, q1, q2, q3], [FRAC_1_SQRT_2, 0.0, 0.0, FRAC_1_SQRT_2]) <= EPS);
     assert_eq!([q1, q2], [0.0, 0.0]);
     let x = quarter.rotate(Column::<R>::e1());
@@ -594,11 +594,11 @@ fn exact_cases_at_0_half_pi_and_pi() {
 
     // ϑ = π about ē_3: E = diag(−1, −1, 1); the matrix gives q = (0, 0, 0, 1).
     let half = Params::try_from_axis_angle(e3, PI).unwrap();
-    assert!(max_diff4(half.to_array(), [0.0, 0.0, 0.0, 1.0]) <= EPS);
+    assert!(max_diff4(half.to_wxyz(), [0.0, 0.0, 0.0, 1.0]) <= EPS);
     let e = [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]];
     assert!(max_diff_rows(half.to_transform().to_rows(), e) <= 2.0 * EPS);
     let from_matrix = Params::from_transform(Transform::from_rows_unchecked(e));
-    assert_eq!(from_matrix.to_array(), [0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(from_matrix.to_wxyz(), [0.0, 0.0, 0.0, 1.0]);
     assert_eq!(from_matrix.angle(), PI);
     assert_eq!(Params::identity().angle_to(from_matrix), PI);
     // A half turn about −ē_3 is the same matrix, and the same canonical q.
@@ -606,7 +606,7 @@ fn exact_cases_at_0_half_pi_and_pi() {
     assert_eq!(Params::from_transform(e_minus), from_matrix);
     // The rate at a half turn: q̇0 = −½ ω̲·q̄ is the whole turning rate.
     let w = AngularVelocity::<R, R, S>::new(0.0, 0.0, 2.0);
-    let rate = from_matrix.derivative_from_turning(w).to_array();
+    let rate = from_matrix.derivative_from_turning(w).to_wxyz();
     assert_eq!(rate, [-1.0, 0.0, 0.0, 0.0]);
     assert_eq!(
         from_matrix.constraint_rate(from_matrix.derivative_from_turning(w)),
@@ -642,15 +642,15 @@ fn from_transform_takes_each_of_the_four_columns() {
         (unit([0.0, 0.3, -0.4, 0.2]), 2),
     ];
     for (q, column) in cases {
-        let m = matrix_by_4_3(Params::from_array_unchecked(q));
+        let m = matrix_by_4_3(Params::from_wxyz_unchecked(q));
         assert_eq!(column_of(m), column, "{q:?}");
-        let expected = Params::from_array_unchecked(q).canonical().to_array();
-        let got = Params::from_transform(Transform::from_rows_unchecked(m)).to_array();
+        let expected = Params::from_wxyz_unchecked(q).canonical().to_wxyz();
+        let got = Params::from_transform(Transform::from_rows_unchecked(m)).to_wxyz();
         assert!(is_canonical(got), "{q:?}: {got:?}");
         assert!(max_diff4(got, expected) <= 2.0 * EPS, "{q:?}: {got:?}");
         // Drifted by 10⁻⁶ (every element scaled): still unit.
         let drifted = m.map(|r| r.map(|x| x * (1.0 + 1e-6)));
-        let q_drifted = Params::from_transform(Transform::from_rows_unchecked(drifted)).to_array();
+        let q_drifted = Params::from_transform(Transform::from_rows_unchecked(drifted)).to_wxyz();
         assert!((norm4(q_drifted) - 1.0).abs() <= 2.0 * EPS, "{q:?}");
         assert!(max_diff4(q_drifted, expected) <= 1e-6, "{q:?}");
     }
@@ -664,7 +664,7 @@ fn from_transform_takes_each_of_the_four_columns() {
         (about_e3, 0, [h, 0.0, 0.0, h]),
     ] {
         assert_eq!(column_of(m), column);
-        let got = Params::from_transform(Transform::from_rows_unchecked(m)).to_array();
+        let got = Params::from_transform(Transform::from_rows_unchecked(m)).to_wxyz();
         assert!(max_diff4(got, expected) <= EPS, "{got:?}");
     }
     // Half turns about the base vectors: q0 = 0 in the columns of q1, q2, q3.
@@ -675,7 +675,7 @@ fn from_transform_takes_each_of_the_four_columns() {
         assert_eq!(column_of(m), column);
         let mut expected = [0.0; 4];
         expected[i + 1] = 1.0;
-        let got = Params::from_transform(Transform::from_rows_unchecked(m)).to_array();
+        let got = Params::from_transform(Transform::from_rows_unchecked(m)).to_wxyz();
         assert_eq!(got, expected);
     }
 }
@@ -685,7 +685,7 @@ fn half_turns_about_mixed_sign_axes_are_canonical() {
     for direction in reference::MIXED_SIGN_DIRECTIONS {
         for sign in [1.0, -1.0] {
             let m = exact_half_turn(direction.map(|x| sign * x));
-            let q = Params::from_transform(Transform::from_rows_unchecked(m)).to_array();
+            let q = Params::from_transform(Transform::from_rows_unchecked(m)).to_wxyz();
             assert_eq!(q[0], 0.0, "{direction:?}");
             assert!(is_canonical(q), "{direction:?}: {q:?}");
             // The axis ±ā, with the sign fixed by its first non-zero component.
@@ -703,26 +703,26 @@ fn half_turns_about_mixed_sign_axes_are_canonical() {
         }
     }
     // The documented examples of the rule.
-    let canonical = |q: [f64; 4]| Params::from_array_unchecked(q).canonical().to_array();
+    let canonical = |q: [f64; 4]| Params::from_wxyz_unchecked(q).canonical().to_wxyz();
     assert_eq!(canonical([0.0, -0.6, 0.8, 0.0]), [0.0, 0.6, -0.8, 0.0]);
     assert_eq!(canonical([0.0, 0.0, -1.0, 0.0]), [0.0, 0.0, 1.0, 0.0]);
     assert_eq!(canonical([-0.0, 0.0, 0.0, -1.0]), [0.0, -0.0, -0.0, 1.0]);
     assert_eq!(canonical([-0.5, 0.5, -0.5, 0.5]), [0.5, -0.5, 0.5, -0.5]);
     assert_eq!(canonical([0.5, -0.5, -0.5, -0.5]), [0.5, -0.5, -0.5, -0.5]);
-    // Products and try_from_array keep the sign they are given.
-    let minus = Params::try_from_array([-1.0, 0.0, 0.0, 0.0]).unwrap();
-    assert_eq!(minus.to_array(), [-1.0, 0.0, 0.0, 0.0]);
-    assert_eq!((minus * Params::identity().conjugate()).to_array()[0], -1.0);
+    // Products and try_from_wxyz keep the sign they are given.
+    let minus = Params::try_from_wxyz([-1.0, 0.0, 0.0, 0.0]).unwrap();
+    assert_eq!(minus.to_wxyz(), [-1.0, 0.0, 0.0, 0.0]);
+    assert_eq!((minus * Params::identity().conjugate()).to_wxyz()[0], -1.0);
 }
 
 #[test]
-fn try_from_array_checks_finite_and_unit() {
+fn try_from_wxyz_checks_finite_and_unit() {
     for index in 0..4 {
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             let mut q = [0.5; 4];
             q[index] = bad;
             assert_eq!(
-                Params::try_from_array(q),
+                Params::try_from_wxyz(q),
                 Err(EulerParametersError::NotFinite { index })
             );
             assert_eq!(
@@ -731,7 +731,7 @@ fn try_from_array_checks_finite_and_unit() {
                 "xyzw"
             );
             assert_eq!(
-                Params::try_normalize(q),
+                Params::try_normalize_wxyz(q),
                 Err(EulerParametersError::NotFinite { index })
             );
         }
@@ -739,7 +739,7 @@ fn try_from_array_checks_finite_and_unit() {
     // The first offending component, in the order given.
     let q = [1.0, f64::NAN, 0.0, f64::INFINITY];
     assert_eq!(
-        Params::try_from_array(q),
+        Params::try_from_wxyz(q),
         Err(EulerParametersError::NotFinite { index: 1 })
     );
     assert_eq!(
@@ -750,7 +750,7 @@ fn try_from_array_checks_finite_and_unit() {
     let tolerance = f64::from(hassenpflug::TOLERANCE_IN_EPSILON) * EPS;
     assert_eq!(Params::tolerance(), tolerance);
     assert_eq!(
-        Params::try_from_array([1.0, 1.0, 0.0, 0.0]),
+        Params::try_from_wxyz([1.0, 1.0, 0.0, 0.0]),
         Err(EulerParametersError::NotUnit {
             deviation: 1.0,
             tolerance
@@ -765,34 +765,34 @@ fn try_from_array_checks_finite_and_unit() {
     // that E(q) passes Transform's check.
     let near = 1.0 + EPS; // q0² − 1 = 2 ε
     assert_eq!(
-        Params::try_from_array([near, 0.0, 0.0, 0.0])
+        Params::try_from_wxyz([near, 0.0, 0.0, 0.0])
             .unwrap()
-            .to_array(),
+            .to_wxyz(),
         [near, 0.0, 0.0, 0.0]
     );
     let inside = 1.0 + 50.0 * EPS; // q0² − 1 ≈ 100 ε
     assert_eq!(
-        Params::try_from_array([inside, 0.0, 0.0, 0.0])
+        Params::try_from_wxyz([inside, 0.0, 0.0, 0.0])
             .unwrap()
-            .to_array(),
+            .to_wxyz(),
         [1.0, 0.0, 0.0, 0.0]
     );
     assert_eq!(
-        Params::try_from_array([-inside, 0.0, 0.0, 0.0])
+        Params::try_from_wxyz([-inside, 0.0, 0.0, 0.0])
             .unwrap()
-            .to_array(),
+            .to_wxyz(),
         [-1.0, 0.0, 0.0, 0.0]
     );
     let h = FRAC_1_SQRT_2 * (1.0 - 60.0 * EPS); // 2h² − 1 ≈ −120 ε
-    let q = Params::try_from_array([h, 0.0, -h, 0.0]).unwrap();
-    assert!((q.to_array().iter().map(|x| x * x).sum::<f64>() - 1.0).abs() <= 2.0 * EPS);
+    let q = Params::try_from_wxyz([h, 0.0, -h, 0.0]).unwrap();
+    assert!((q.to_wxyz().iter().map(|x| x * x).sum::<f64>() - 1.0).abs() <= 2.0 * EPS);
     // The review's case: a half turn 127 ε from unit, whose E(q) was 504 ε
     // from orthonormal when kept as given.
     for q in [
         [0.0, (1.0 + 127.0 * EPS).sqrt(), 0.0, 0.0],
         [0.0, 0.6, (0.64 - 120.0 * EPS).sqrt(), 0.0],
     ] {
-        let p = Params::try_from_array(q).unwrap();
+        let p = Params::try_from_wxyz(q).unwrap();
         let e = p.to_transform();
         assert!(
             e.orthonormality_error() <= 8.0 * EPS,
@@ -805,11 +805,11 @@ fn try_from_array_checks_finite_and_unit() {
     }
     let outside = 1.0 + 70.0 * EPS; // ≈ 140 ε
     assert!(matches!(
-        Params::try_from_array([outside, 0.0, 0.0, 0.0]),
+        Params::try_from_wxyz([outside, 0.0, 0.0, 0.0]),
         Err(EulerParametersError::NotUnit { .. })
     ));
-    assert!(Params::try_from_array([0.0, 0.0, 0.0, 0.0]).is_err());
-    let message = Params::try_from_array([1.0, 1.0, 0.0, 0.0])
+    assert!(Params::try_from_wxyz([0.0, 0.0, 0.0, 0.0]).is_err());
+    let message = Params::try_from_wxyz([1.0, 1.0, 0.0, 0.0])
         .unwrap_err()
         .to_string();
     assert!(message.contains("(4.6)"), "{message}");
@@ -818,35 +818,35 @@ fn try_from_array_checks_finite_and_unit() {
 #[test]
 fn normalize_repairs_any_non_zero_length() {
     assert_eq!(
-        Params::try_normalize([0.0; 4]),
+        Params::try_normalize_wxyz([0.0; 4]),
         Err(EulerParametersError::Zero)
     );
     assert_eq!(
-        Params::try_normalize([0.0, -0.0, 0.0, -0.0]),
+        Params::try_normalize_wxyz([0.0, -0.0, 0.0, -0.0]),
         Err(EulerParametersError::Zero)
     );
     assert_eq!(
-        Params::try_normalize([2.0, 0.0, 0.0, 0.0])
+        Params::try_normalize_wxyz([2.0, 0.0, 0.0, 0.0])
             .unwrap()
-            .to_array(),
+            .to_wxyz(),
         [1.0, 0.0, 0.0, 0.0]
     );
     assert_eq!(
-        Params::try_normalize([-2.0, 0.0, 0.0, 0.0])
+        Params::try_normalize_wxyz([-2.0, 0.0, 0.0, 0.0])
             .unwrap()
-            .to_array(),
+            .to_wxyz(),
         [-1.0, 0.0, 0.0, 0.0]
     );
     for scale in [1e-310, 1e-300, 1.0, 1e300, 1e307] {
-        let q = Params::try_normalize([3.0, 0.0, -4.0, 0.0].map(|x| x * scale)).unwrap();
+        let q = Params::try_normalize_wxyz([3.0, 0.0, -4.0, 0.0].map(|x| x * scale)).unwrap();
         assert!(
-            max_diff4(q.to_array(), [0.6, 0.0, -0.8, 0.0]) <= EPS,
+            max_diff4(q.to_wxyz(), [0.6, 0.0, -0.8, 0.0]) <= EPS,
             "{scale:e}: {q:?}"
         );
-        let q = Params::try_normalize([scale; 4]).unwrap();
-        assert_eq!(q.to_array(), [0.5; 4], "{scale:e}");
+        let q = Params::try_normalize_wxyz([scale; 4]).unwrap();
+        assert_eq!(q.to_wxyz(), [0.5; 4], "{scale:e}");
     }
-    let e = Params::try_normalize([0.0; 4]).unwrap_err();
+    let e = Params::try_normalize_wxyz([0.0; 4]).unwrap_err();
     assert!(!e.to_string().is_empty());
 }
 
@@ -854,7 +854,7 @@ fn normalize_repairs_any_non_zero_length() {
 /// correctly rounded), exactly π, beyond π, huge and non-finite vectors.
 #[test]
 fn from_rotation_vector_exact_cases() {
-    let q = |u: [f64; 3]| Params::try_exp(Column::from_array(u)).map(|q| q.to_array());
+    let q = |u: [f64; 3]| Params::try_exp(Column::from_array(u)).map(|q| q.to_wxyz());
     assert_eq!(q([0.0; 3]), Ok([1.0, 0.0, 0.0, 0.0]));
     assert_eq!(q([0.0, 0.0, 1e-300]), Ok([1.0, 0.0, 0.0, 5e-301]));
     assert_eq!(q([3e-320, -4e-320, 0.0]), Ok([1.0, 1.5e-320, -2e-320, 0.0]));
@@ -894,7 +894,7 @@ fn from_rotation_vector_exact_cases() {
 fn rate_components() {
     let w = AngularVelocity::<R, R, S>::new(1.0, 0.0, 0.0);
     let rate = Params::identity().derivative_from_turning(w);
-    assert_eq!(rate.to_array(), [0.0, 0.5, 0.0, 0.0]);
+    assert_eq!(rate.to_wxyz(), [0.0, 0.5, 0.0, 0.0]);
     assert_eq!(rate.to_xyzw(), [0.5, 0.0, 0.0, 0.0]);
 }
 
@@ -957,13 +957,13 @@ mod accuracy {
             let minus = exact.map(|x| -x);
 
             let rows = reference::mat_to_f64(&reference::rodrigues(case.axis, case.angle));
-            let q = Params::from_transform(Transform::from_rows_unchecked(rows)).to_array();
+            let q = Params::from_transform(Transform::from_rows_unchecked(rows)).to_wxyz();
             let error = reference::max_abs_diff_vec(&q, &exact)
                 .min(reference::max_abs_diff_vec(&q, &minus));
             from.record(error / EPS, case);
 
             let rounded = reference::vec_to_f64(&exact);
-            let e = Params::from_array_unchecked(rounded)
+            let e = Params::from_wxyz_unchecked(rounded)
                 .to_transform()
                 .to_rows();
             to.record(
@@ -973,7 +973,7 @@ mod accuracy {
 
             let q = Params::try_from_axis_angle(Column::from_array(case.axis), case.angle)
                 .unwrap()
-                .to_array();
+                .to_wxyz();
             let error = reference::max_abs_diff_vec(&q, &exact)
                 .min(reference::max_abs_diff_vec(&q, &minus));
             axis_angle.record(error / EPS, case);
@@ -981,7 +981,7 @@ mod accuracy {
             // The rotation vector rounded to f64 moves the exact parameters
             // by at most ½ε ϑ/2 in each component; the bound allows for it.
             let u = Column::<S>::from_array(case.axis) * case.angle;
-            let q = Params::try_exp(u).unwrap().to_array();
+            let q = Params::try_exp(u).unwrap().to_wxyz();
             let error = reference::max_abs_diff_vec(&q, &exact)
                 .min(reference::max_abs_diff_vec(&q, &minus));
             rotation_vector.record(error / EPS, case);
@@ -1012,9 +1012,9 @@ fn slerp_with_a_nan_or_infinite_t_is_nan() {
         for (p, q) in [(a, b), (a, a), (b, a)] {
             let m = p.slerp(q, t);
             assert!(
-                m.to_array().iter().all(|x| x.is_nan()),
+                m.to_wxyz().iter().all(|x| x.is_nan()),
                 "{t}: {:?}",
-                m.to_array()
+                m.to_wxyz()
             );
             assert!(!m.is_finite());
             let r = p.to_rotation().slerp(q.to_rotation(), t);

@@ -474,7 +474,7 @@ fn every_step_length_gives_a_rotation() {
                 TimeStep(1.0),
                 omega,
             );
-            let n = q.to_array().iter().map(|x| x * x).sum::<f64>();
+            let n = q.to_wxyz().iter().map(|x| x * x).sum::<f64>();
             assert!(
                 (n - 1.0).abs() <= 4.0 * EPS,
                 "ω̄Δt = {angle_per_step}: |q|² = {n}"
@@ -505,7 +505,7 @@ fn bad_input_gives_nan_not_a_frozen_attitude() {
         (&ok_w, f64::INFINITY),
     ] {
         let q = euler_parameters_rk4_step(q0, 0.0, TimeStep(dt), omega);
-        assert!(all_nan(&q.to_array()), "{:?}", q.to_array());
+        assert!(all_nan(&q.to_wxyz()), "{:?}", q.to_wxyz());
         assert!(!q.is_finite());
         let e = direct_step(e0, 0.0, TimeStep(dt), omega);
         assert!(!e.is_finite(), "{:?}", e.to_rows());

@@ -197,7 +197,7 @@ fn mint_keeps_its_storage_order_by_name() {
     assert_eq!(Transform::<World, Body>::try_from(columns).unwrap(), e);
     let q = EulerParameters::<World, Body>::from_transform(e);
     let m: mint::Quaternion<f64> = q.into();
-    assert_eq!(m.s, q.to_array()[0]);
+    assert_eq!(m.s, q.to_wxyz()[0]);
     assert_eq!(EulerParameters::<World, Body>::try_from(m).unwrap(), q);
     let c = Column::<World>::new(1.0, 2.0, 3.0);
     let v: mint::Vector3<f64> = c.into();

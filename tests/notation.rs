@@ -126,7 +126,7 @@ fn kinematic_quantities() {
 
 #[test]
 fn euler_parameters() {
-    let q = EulerParameters::<S, R>::try_from_array([0.5, 0.5, 0.5, 0.5]).unwrap();
+    let q = EulerParameters::<S, R>::try_from_wxyz([0.5, 0.5, 0.5, 0.5]).unwrap();
     assert_eq!(q.to_string(), "q_sr = [0.5, 0.5, 0.5, 0.5]");
     assert_eq!(
         q.latex().to_string(),

@@ -51,7 +51,8 @@ const TENSOR: M = [[1.5, -0.25, 3.0], [0.5, 2.0, -1.0], [-2.5, 0.75, 0.2]];
 const TENSOR2: M = [[0.1, 0.9, -0.4], [1.1, -0.6, 0.3], [0.7, 0.2, -1.3]];
 
 fn e<S, R>(k: u32) -> Transform<S, R> {
-    let q = EulerParameters::<S, R>::try_normalize([0.9, 0.1 * f64::from(k), -0.3, 0.2]).unwrap();
+    let q =
+        EulerParameters::<S, R>::try_normalize_wxyz([0.9, 0.1 * f64::from(k), -0.3, 0.2]).unwrap();
     q.to_transform()
 }
 
@@ -132,8 +133,8 @@ fn rows() -> Vec<(&'static str, &'static str, fn())> {
             assert_eq!(r.to_rows(), mat_mat(TENSOR, rot.to_rows()));
         }),
         ("EulerParameters<A, B>", "EulerParameters<B, C>", || {
-            let q = EulerParameters::<A, B>::try_normalize([0.9, 0.1, -0.3, 0.2]).unwrap();
-            let p = EulerParameters::<B, C>::try_normalize([0.2, -0.5, 0.4, 0.7]).unwrap();
+            let q = EulerParameters::<A, B>::try_normalize_wxyz([0.9, 0.1, -0.3, 0.2]).unwrap();
+            let p = EulerParameters::<B, C>::try_normalize_wxyz([0.2, -0.5, 0.4, 0.7]).unwrap();
             let r: EulerParameters<A, C> = q * p;
             // E(q ⊗ p) = E(q) · E(p), element by element.
             let want = mat_mat(q.to_transform().to_rows(), p.to_transform().to_rows());

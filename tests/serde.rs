@@ -53,7 +53,7 @@ impl Rng {
     }
 
     fn rotation(&mut self) -> Rotation<Ned> {
-        let q = EulerParameters::<Ned, Ned>::try_normalize([
+        let q = EulerParameters::<Ned, Ned>::try_normalize_wxyz([
             self.0.signed(),
             self.0.signed(),
             self.0.signed(),
@@ -110,7 +110,7 @@ fn every_type_round_trips_bit_for_bit() {
             rng.column(),
             rng.column(),
         ]));
-        round_trip(EulerParametersRate::<Ned, Frd>::from_array([
+        round_trip(EulerParametersRate::<Ned, Frd>::from_wxyz([
             rng.any(),
             rng.any(),
             rng.any(),
@@ -257,10 +257,10 @@ fn euler_parameters_not_unit_or_in_another_order_are_refused() {
     assert!(e.contains("missing field `order`"), "{e}");
     // Parameters that are unit within the tolerance keep their bits.
     let nearly = [1.0 + 8.0 * f64::EPSILON, 0.0, 0.0, 0.0];
-    let q = EulerParameters::<Ned, Frd>::from_array_unchecked(nearly);
+    let q = EulerParameters::<Ned, Frd>::from_wxyz_unchecked(nearly);
     let back: EulerParameters<Ned, Frd> =
         serde_json::from_str(&serde_json::to_string(&q).unwrap()).unwrap();
-    assert_eq!(back.to_array(), nearly);
+    assert_eq!(back.to_wxyz(), nearly);
 }
 
 #[test]

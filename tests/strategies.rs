@@ -70,7 +70,7 @@ fn every_value_passes_the_checked_constructors() {
         assert!(Transform::<Ned, Frd>::try_from_rows(e.to_rows()).is_ok());
     }
     for q in sample(strategies::euler_parameters::<Ned, Frd>(), 2000) {
-        assert!(EulerParameters::<Ned, Frd>::try_from_array(q.to_array()).is_ok());
+        assert!(EulerParameters::<Ned, Frd>::try_from_wxyz(q.to_wxyz()).is_ok());
     }
     for x in sample(strategies::pose::<Ned, Frd>(100.0), 2000) {
         assert!(x.is_finite());

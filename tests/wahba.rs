@@ -42,7 +42,7 @@ impl Rng {
             self.0.gaussian(),
             self.0.gaussian(),
         ];
-        EulerParameters::<N, B>::try_normalize(q)
+        EulerParameters::<N, B>::try_normalize_wxyz(q)
             .unwrap()
             .to_transform()
     }

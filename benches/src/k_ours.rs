@@ -62,7 +62,7 @@ fn tr<X, Y>(m: [[f64; 3]; 3]) -> Transform<X, Y> {
 }
 
 fn ep<X, Y>(q: [f64; 4]) -> EulerParameters<X, Y> {
-    EulerParameters::try_from_array(q).expect("unit")
+    EulerParameters::try_from_wxyz(q).expect("unit")
 }
 
 /// ω̄^r of r relative to s, in r.
@@ -85,7 +85,7 @@ fn bump_m<X, Y>(m: Transform<X, Y>, z: f64) -> Transform<X, Y> {
 
 #[inline(always)]
 fn bump_q<X, Y>(q: EulerParameters<X, Y>, z: f64) -> EulerParameters<X, Y> {
-    EulerParameters::from_array_unchecked(q.to_array().map(|x| x + z))
+    EulerParameters::from_wxyz_unchecked(q.to_wxyz().map(|x| x + z))
 }
 
 crate::ops! { "ours";
@@ -120,11 +120,11 @@ crate::ops! { "ours";
     quat_compose: EulerParameters<R, S> => EulerParameters<S, S>,
         gen |i| ep(plain::quat(i)),
         |d, p| d.q_sr * *p,
-        fb |o, p| EulerParameters::from_array_unchecked(o.to_array());
+        fb |o, p| EulerParameters::from_wxyz_unchecked(o.to_wxyz());
     quat_compose_left: EulerParameters<S, S> => EulerParameters<S, R>,
         gen |i| ep(plain::quat(i)),
         |d, p| *p * d.q_sr,
-        fb |o, p| EulerParameters::from_array_unchecked(o.to_array());
+        fb |o, p| EulerParameters::from_wxyz_unchecked(o.to_wxyz());
     quat_to_mat: EulerParameters<S, R> => Transform<S, R>,
         gen |i| ep(plain::quat(i)),
         |d, p| p.to_transform(),
@@ -132,7 +132,7 @@ crate::ops! { "ours";
     mat_to_quat: Transform<S, R> => EulerParameters<S, R>,
         gen |i| tr(plain::rot(i)),
         |d, p| EulerParameters::from_transform(*p),
-        fb |o, p| bump_m(p, o.to_array()[0] * 0.0);
+        fb |o, p| bump_m(p, o.to_wxyz()[0] * 0.0);
     rodrigues: (Column<S>, f64) => Rotation<S>,
         gen |i| (col(plain::v3(i)), plain::angle(i)),
         |d, p| Rotation::try_from_axis_angle(p.0, p.1).unwrap_or_else(|_| Rotation::identity()),
@@ -143,7 +143,7 @@ crate::ops! { "ours";
     rotvec_to_quat: Column<S> => EulerParameters<S, R>,
         gen |i| col(plain::v3(i)),
         |d, p| EulerParameters::try_exp(*p).unwrap_or_else(|_| EulerParameters::identity()),
-        fb |o, p| bump_v(p, o.to_array()[0] * 0.0);
+        fb |o, p| bump_v(p, o.to_wxyz()[0] * 0.0);
     direct_step: (Transform<S, R>, f64) => Transform<S, R>,
         gen |i| (tr(plain::rot(i)), plain::T + plain::DT * i as f64),
         |d, p| propagation::direct_step(p.0, p.1, TimeStep(d.dt), omega),

@@ -159,7 +159,7 @@ impl<A> ToPlain for hassenpflug::Rotation<A> {
 }
 impl<A, B> ToPlain for hassenpflug::EulerParameters<A, B> {
     fn to_plain(&self) -> Vec<f64> {
-        self.to_array().to_plain()
+        self.to_wxyz().to_plain()
     }
 }
 impl<A> ToPlain for hassenpflug::Point<A> {

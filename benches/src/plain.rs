@@ -35,7 +35,7 @@ pub fn rot(i: usize) -> [[f64; 3]; 3] {
 pub fn quat(i: usize) -> [f64; 4] {
     EulerParameters::<P, P>::try_from_axis_angle(Column::from_array(v3(i + 104_729)), angle(i + 3))
         .expect("a non-zero axis")
-        .to_array()
+        .to_wxyz()
 }
 
 /// The fixed column of dot and cross.

@@ -261,7 +261,7 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for EulerParametersError<T> {
             } => write!(
                 f,
                 "not Euler parameters: q0² + q̲·q̄ − 1 = {deviation:e} exceeds the tolerance {tolerance:e} (4.6); \
-                 `EulerParameters::try_normalize` gives the unit parameters along them"
+                 `EulerParameters::try_normalize_wxyz` gives the unit parameters along them"
             ),
             Self::Zero => f.write_str("cannot normalise Euler parameters that are all zero"),
         }

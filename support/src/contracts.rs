@@ -514,7 +514,7 @@ fn euler_parameters_for<T: Real>(b: &mut Bytes) {
     let q: [T; 4] = quaternion(b);
     let tolerance = f(EulerParameters::<S, R, T>::tolerance());
     let square = q.iter().map(|&x| f(x) * f(x)).sum::<f64>();
-    match EulerParameters::<S, R, T>::try_from_array(q) {
+    match EulerParameters::<S, R, T>::try_from_wxyz(q) {
         Ok(p) => {
             assert!((square - 1.0).abs() <= tolerance + 4.0 * eps::<T>());
             unit_parameters(p, q);
@@ -526,22 +526,22 @@ fn euler_parameters_for<T: Real>(b: &mut Bytes) {
             assert!(all_finite(&q));
             assert!(!(f(deviation).abs() <= tolerance));
         }
-        Err(e) => panic!("try_from_array: undocumented {e:?}"),
+        Err(e) => panic!("try_from_wxyz: undocumented {e:?}"),
     }
     let [w, x, y, z] = q;
     let xyzw = [x, y, z, w];
     match (
         EulerParameters::<S, R, T>::try_from_xyzw(xyzw),
-        EulerParameters::<S, R, T>::try_from_array(q),
+        EulerParameters::<S, R, T>::try_from_wxyz(q),
     ) {
-        (Ok(a), Ok(b)) => assert_eq!(a.to_array(), b.to_array()),
+        (Ok(a), Ok(b)) => assert_eq!(a.to_wxyz(), b.to_wxyz()),
         (Err(EulerParametersError::NotFinite { index }), Err(_)) => {
             assert_eq!(xyzw.iter().position(|v| !v.is_finite()), Some(index));
         }
         (Err(a), Err(b)) => assert_eq!(a, b),
-        (a, b) => panic!("try_from_xyzw {a:?} against try_from_array {b:?}"),
+        (a, b) => panic!("try_from_xyzw {a:?} against try_from_wxyz {b:?}"),
     }
-    match EulerParameters::<S, R, T>::try_normalize(q) {
+    match EulerParameters::<S, R, T>::try_normalize_wxyz(q) {
         Ok(p) => unit_parameters(p, q),
         Err(EulerParametersError::NotFinite { index }) => {
             assert!(!q[index].is_finite());
@@ -556,8 +556,8 @@ fn euler_parameters_for<T: Real>(b: &mut Bytes) {
     match (from_rotation, from_parameters) {
         (Ok(r), Ok(p)) => {
             assert!(is_rotation(&r.to_rows(), 1.0));
-            assert!(p.to_array()[0] >= T::zero());
-            unit_parameters(p, p.to_array());
+            assert!(p.to_wxyz()[0] >= T::zero());
+            unit_parameters(p, p.to_wxyz());
         }
         (Err(e), Err(g)) => {
             assert_eq!(e, g);
@@ -581,8 +581,8 @@ fn euler_parameters_for<T: Real>(b: &mut Bytes) {
     match EulerParameters::<S, R, T>::try_exp(Column::from_array(u)) {
         Ok(p) => {
             assert!(norm_finite);
-            assert!(p.to_array()[0] >= T::zero());
-            unit_parameters(p, p.to_array());
+            assert!(p.to_wxyz()[0] >= T::zero());
+            unit_parameters(p, p.to_wxyz());
         }
         Err(AxisAngleError::NonFiniteRotationVector) => assert!(!norm_finite),
         Err(e) => panic!("from_rotation_vector: undocumented {e:?}"),
@@ -601,14 +601,14 @@ fn euler_parameters_for<T: Real>(b: &mut Bytes) {
     let rows = b.matrix::<T>();
     if let Ok(e) = Transform::<S, R, T>::try_from_rows(rows) {
         let p = EulerParameters::from_transform(e);
-        unit_parameters(p, p.to_array());
+        unit_parameters(p, p.to_wxyz());
     }
 }
 
 /// Parameters that a checked constructor gave: finite, unit within 4 ε,
 /// the sign of `given`, and an E(q) that passes the rotation check.
 fn unit_parameters<T: Real>(p: EulerParameters<S, R, T>, given: [T; 4]) {
-    let q = p.to_array();
+    let q = p.to_wxyz();
     assert!(all_finite(&q), "{q:?}");
     assert!(
         f(p.norm_error()).abs() <= 4.0 * eps::<T>(),

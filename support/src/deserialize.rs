@@ -59,7 +59,7 @@ pub fn check(data: &[u8]) {
     each::<Transform<S, R>>(data, |e| rotation_rows(e.to_rows()));
     each::<Rotation<S>>(data, |r| rotation_rows(r.to_rows()));
     each::<EulerParameters<S, R>>(data, |q| {
-        EulerParameters::<S, R>::try_from_array(q.to_array()).is_ok()
+        EulerParameters::<S, R>::try_from_wxyz(q.to_wxyz()).is_ok()
     });
     each::<Pose<S, R>>(data, |x| {
         rotation_rows(x.transform().to_rows()) && x.is_finite()

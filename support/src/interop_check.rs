@@ -60,7 +60,7 @@ pub fn check(data: &[u8]) {
         assert_eq!(glam::DMat3::from(e), g);
     }
     let q = [x[9], x[10], x[11], x[12]];
-    let expected = EulerParameters::<S, R>::try_from_array(q);
+    let expected = EulerParameters::<S, R>::try_from_wxyz(q);
     let nq = na::UnitQuaternion::new_unchecked(na::Quaternion::new(q[0], q[1], q[2], q[3]));
     assert_eq!(EulerParameters::<S, R>::try_from(nq), expected);
     let gq = glam::DQuat::from_xyzw(q[1], q[2], q[3], q[0]);
