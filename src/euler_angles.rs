@@ -284,6 +284,27 @@ impl<S, R, T: Scalar> EulerAngles<S, R, T> {
         })
     }
 
+    /// The angles `[α, β, γ]` of `sequence` in degrees, as a data sheet
+    /// gives them: each converted to radians once (x · π/180, rounded
+    /// once more; ±90° and ±180° come out as the `f64` nearest π/2 and π).
+    ///
+    /// ```
+    /// use hassenpflug::euler_angles::{EulerAngles, Sequence};
+    /// hassenpflug::frame! { pub Ned = "ned"; pub Frd = "frd"; }
+    /// // Heading 045°, nose 10° up, banked 20° right.
+    /// let a = EulerAngles::<Ned, Frd>::try_from_degrees(Sequence::YAW_PITCH_ROLL, [45.0, 10.0, 20.0])?;
+    /// assert_eq!(a.angles()[0], core::f64::consts::FRAC_PI_4);
+    /// let back = a.to_degrees();
+    /// assert!((back[1] - 10.0).abs() < 4.0 * f64::EPSILON * 10.0);
+    /// # Ok::<(), hassenpflug::euler_angles::EulerAnglesError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`EulerAnglesError::NotFinite`] for a NaN or infinite angle.
+    pub fn try_from_degrees(sequence: Sequence, degrees: [T; 3]) -> Result<Self, EulerAnglesError> {
+        Self::try_new(sequence, degrees.map(T::to_radians))
+    }
+
     /// Yaw ψ, pitch θ and roll φ (radians): the intrinsic z-y-x sequence,
     /// E^s_r = R₃(ψ) R₂(θ) R₁(φ), which for a body r in its NED base s is
     /// the aerospace convention.
@@ -298,6 +319,13 @@ impl<S, R, T: Scalar> EulerAngles<S, R, T> {
     #[must_use]
     pub fn angles(&self) -> [T; 3] {
         self.angles
+    }
+
+    /// The angles in degrees (x · 180/π each), in the order the sequence
+    /// names their axes.
+    #[must_use]
+    pub fn to_degrees(&self) -> [T; 3] {
+        self.angles.map(T::to_degrees)
     }
 
     /// The sequence the angles are of.

@@ -206,6 +206,18 @@ impl<S, R, T: Scalar> EulerParameters<S, R, T> {
         }
     }
 
+    /// As [`try_from_axis_angle`](Self::try_from_axis_angle), the angle in
+    /// degrees (converted once, x · π/180).
+    ///
+    /// # Errors
+    /// As `try_from_axis_angle`.
+    pub fn try_from_axis_angle_degrees(
+        axis: Column<S, T>,
+        degrees: T,
+    ) -> Result<Self, AxisAngleError> {
+        Self::try_from_axis_angle(axis, degrees.to_radians())
+    }
+
     /// The parameters of e^{ũ} (2.8) for the rotation vector ū = ϑā:
     /// q0 = cos(ϑ/2), q̄ = (sin(ϑ/2) / ϑ) ū (4.2) with ϑ = ‖ū‖, canonical
     /// (q0 ≥ 0). The same rotation as [`Rotation::exp`], without the matrix;

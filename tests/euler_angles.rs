@@ -481,3 +481,65 @@ fn to_transform_where_the_products_cancel() {
     common::contracts::to_transform_is_the_rounded_product(y_x_y, angles);
     common::contracts::to_transform_is_the_rounded_product(y_x_y, angles.map(f64::from));
 }
+
+/// Angles in degrees, as a data sheet gives them: the quarter and half
+/// turns come out as the `f64` nearest π/2 and π (so that gimbal lock at a
+/// pitch of 90° is lock), and any angle's rotation is within 4 ε of the
+/// rotation at the exact x · π/180, formed in double-double; `to_degrees`
+/// comes back within an ulp of the degrees given.
+#[test]
+fn angles_in_degrees() {
+    use common::double_double::Dd;
+    let ypr = Sequence::YAW_PITCH_ROLL;
+    let lock = EulerAngles::<S, R>::try_from_degrees(ypr, [30.0, 90.0, -180.0]).unwrap();
+    assert_eq!(lock.angles(), [PI / 6.0, FRAC_PI_2, -PI]);
+    let mut rng = SplitMix64::new(30);
+    for _ in 0..10_000 {
+        let degrees: [f64; 3] = core::array::from_fn(|_| rng.uniform(-720.0, 720.0));
+        let a = EulerAngles::<S, R>::try_from_degrees(ypr, degrees).unwrap();
+        let exact: [f64; 3] = degrees.map(|d| (Dd::from(d) * Dd::PI / 180.0).to_f64());
+        let by_radians = EulerAngles::<S, R>::try_new(ypr, exact).unwrap();
+        let e = a.to_transform().to_rows();
+        let f = by_radians.to_transform().to_rows();
+        let apart = (0..9).fold(0.0f64, |w, n| {
+            w.max((e[n / 3][n % 3] - f[n / 3][n % 3]).abs())
+        });
+        // Each rotation is within 4 ε of its exact one, and they differ by
+        // the angles' own difference; x · π/180 is within an ulp of each.
+        let moved: f64 = a
+            .angles()
+            .iter()
+            .zip(exact)
+            .map(|(x, y)| (x - y).abs())
+            .sum();
+        let ulp = |x: f64| 2f64.powi(x.abs().log2().floor() as i32) * f64::EPSILON;
+        assert!(a
+            .angles()
+            .iter()
+            .zip(exact)
+            .all(|(x, y)| (x - y).abs() <= ulp(y)));
+        assert!(
+            apart <= 8.0 * f64::EPSILON + moved,
+            "{degrees:?}: {apart:e}"
+        );
+        for (back, given) in a.to_degrees().iter().zip(degrees) {
+            assert!(
+                (back - given).abs() <= 2.0 * f64::EPSILON * given.abs(),
+                "{back} {given}"
+            );
+        }
+    }
+    assert_eq!(
+        EulerAngles::<S, R>::try_from_degrees(ypr, [0.0, f64::NAN, 0.0]),
+        Err(EulerAnglesError::NotFinite { index: 1 })
+    );
+    let a = EulerAngles::<S, R, f32>::try_from_degrees(ypr, [45.0, -90.0, 180.0]).unwrap();
+    assert_eq!(
+        a.angles(),
+        [
+            core::f32::consts::FRAC_PI_4,
+            -core::f32::consts::FRAC_PI_2,
+            core::f32::consts::PI
+        ]
+    );
+}

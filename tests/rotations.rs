@@ -949,3 +949,27 @@ mod independent {
         }
     }
 }
+
+/// The axis-angle constructors in degrees: a quarter turn of 90° is the
+/// quarter turn of π/2 to the bit (90 · π/180 rounds to the `f64` nearest
+/// π/2), for the matrix and for the Euler parameters; a NaN is refused
+/// as in radians.
+#[test]
+fn axis_angle_in_degrees() {
+    use hassenpflug::EulerParameters;
+    let axis = Column::<S>::new(1.0, -2.0, 0.5);
+    for (degrees, radians) in [(90.0, FRAC_PI_2), (180.0, PI), (-45.0, -PI / 4.0)] {
+        assert_eq!(
+            Rotation::try_from_axis_angle_degrees(axis, degrees).unwrap(),
+            Rotation::try_from_axis_angle(axis, radians).unwrap()
+        );
+        assert_eq!(
+            EulerParameters::<S, S>::try_from_axis_angle_degrees(axis, degrees).unwrap(),
+            EulerParameters::try_from_axis_angle(axis, radians).unwrap()
+        );
+    }
+    assert_eq!(
+        Rotation::try_from_axis_angle_degrees(axis, f64::NAN),
+        Err(AxisAngleError::NonFiniteAngle)
+    );
+}

@@ -43,6 +43,27 @@ impl<S, T: Scalar> Rotation<S, T> {
         }
     }
 
+    /// As [`try_from_axis_angle`](Self::try_from_axis_angle), the angle in
+    /// degrees (converted once, x · π/180).
+    ///
+    /// # Errors
+    /// As `try_from_axis_angle`.
+    ///
+    /// ```
+    /// use hassenpflug::{Column, Rotation};
+    /// hassenpflug::frame! { pub S = "s"; }
+    /// let quarter = Rotation::<S>::try_from_axis_angle_degrees(Column::e3(), 90.0)?;
+    /// assert_eq!(quarter, Rotation::try_from_axis_angle(Column::e3(), core::f64::consts::FRAC_PI_2)?);
+    /// # Ok::<(), hassenpflug::rotation::AxisAngleError>(())
+    /// ```
+    #[inline]
+    pub fn try_from_axis_angle_degrees(
+        axis: Column<S, T>,
+        degrees: T,
+    ) -> Result<Self, AxisAngleError> {
+        Self::try_from_axis_angle(axis, degrees.to_radians())
+    }
+
     /// The rotation through `angle` about ē_1 of the base.
     ///
     /// A NaN or infinite angle gives a matrix of NaN.
