@@ -56,7 +56,7 @@ pub trait Site: 'static {
     /// The site's symbol, e.g. `"airfield"`.
     const NAME: &'static str;
     /// The symbol of the site's NED base, e.g. `"ned(airfield)"`:
-    /// [`Frame::NAME`] of `Ned<Self>`.
+    /// [`Frame::NAME`](hassenpflug::Frame::NAME) of `Ned<Self>`.
     const NED_NAME: &'static str;
     /// The symbol of the site's ENU base, e.g. `"enu(airfield)"`.
     const ENU_NAME: &'static str;
