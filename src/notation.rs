@@ -6,8 +6,10 @@
 //! transformation as `E^s_r = [..]` and a rotation as `R^s_s = [..]`. The
 //! formatter's width and precision apply to every element: `{:.3}` prints
 //! three decimals, `{:8.3}` aligns the columns of a matrix.
-//! [`Notation::named`] prints under another symbol; a column's bar goes on
-//! the symbol's first character, so `"x_R"` prints as `x̄_R^s`.
+//! [`Notation::named`] prints under another symbol; a column's bar goes
+//! over the symbol's stem, the part before any subscript, so `"x_R"`
+//! prints as `x̄_R^s` and `"tip"` as `t̅i̅p̅^s` (a joining bar over each
+//! letter of a stem of more than one).
 //!
 //! ```
 //! use hassenpflug::{Column, Notation};
@@ -15,6 +17,7 @@
 //! let w = Column::<R>::new(0.0, 0.0, 2.5);
 //! assert_eq!(format!("{w}"), "x̄^r = [0, 0, 2.5]");
 //! assert_eq!(format!("{:.1}", w.named("ω")), "ω̄^r = [0.0, 0.0, 2.5]");
+//! assert_eq!(format!("{}", w.named("tip")), "t\u{305}i\u{305}p\u{305}^r = [0, 0, 2.5]");
 //! ```
 
 use core::fmt::{self, Display, Formatter};
@@ -157,10 +160,48 @@ pub(crate) const OVERBAR: char = '\u{0304}';
 /// Combining low line: the bar below a row's symbol.
 pub(crate) const UNDERBAR: char = '\u{0332}';
 
-/// The symbol's first character and the rest: the bar of x̄_R goes on the x.
-pub(crate) fn split_first_char(symbol: &str) -> (&str, &str) {
-    let end = symbol.chars().next().map_or(0, char::len_utf8);
-    symbol.split_at(end)
+/// Combining overline: the bar above each letter of a symbol of more than
+/// one, which joins into one bar (t̅i̅p̅, not t̄ip).
+const JOINED_OVERBAR: char = '\u{0305}';
+
+/// A symbol with its bar: over (or under) the whole stem, the part before
+/// any `_` (a subscript is not barred: x̄_R), with `marks` (the dots of a
+/// derivative) on its first letter. A stem of one letter takes `bar`
+/// itself; a longer one a joining bar under or over every letter, so that
+/// `tip` prints as t̅i̅p̅ and `x_R` as x̄_R.
+pub(crate) struct Barred<'a> {
+    pub(crate) symbol: &'a str,
+    pub(crate) marks: &'a str,
+    pub(crate) bar: char,
+}
+
+impl Display for Barred<'_> {
+    fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
+        let end = self.symbol.find('_').unwrap_or(self.symbol.len());
+        let (stem, rest) = self.symbol.split_at(end);
+        let joined = stem.chars().count() > 1;
+        let bar = match self.bar {
+            OVERBAR if joined => JOINED_OVERBAR,
+            bar => bar,
+        };
+        for (i, c) in stem.chars().enumerate() {
+            write!(f, "{c}")?;
+            if i == 0 {
+                f.write_str(self.marks)?;
+            }
+            write!(f, "{bar}")?;
+        }
+        f.write_str(rest)
+    }
+}
+
+/// [`Barred`] with a bar above: a column's symbol.
+pub(crate) fn over(symbol: &str) -> Barred<'_> {
+    Barred {
+        symbol,
+        marks: "",
+        bar: OVERBAR,
+    }
 }
 
 /// Writes `[a, b, c]`, each element with the formatter's own options.

@@ -19,7 +19,7 @@ use core::fmt;
 use crate::impls::{tagged, three_elements};
 use crate::kernel::vector::{self, V3};
 use crate::notation::{display_by_notation, write_latex_column, write_latex_upper, write_list};
-use crate::notation::{split_first_char, Notation, OVERBAR};
+use crate::notation::{over, Notation};
 use crate::{Column, Frame, Scalar};
 
 /// A point r̄^a: its position from the origin O_a of frame a, its
@@ -98,8 +98,7 @@ impl<A, T: Scalar> Point<A, T> {
 impl<A: Frame, T: fmt::Display> Notation for Point<A, T> {
     const SYMBOL: &'static str = "r";
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (head, tail) = split_first_char(symbol);
-        write!(f, "{head}{OVERBAR}{tail}^{} = ", A::NAME)?;
+        write!(f, "{}^{} = ", over(symbol), A::NAME)?;
         write_list(f, &self.components)
     }
 

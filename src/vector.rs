@@ -7,9 +7,7 @@ use crate::impls::{tagged, three_elements, vector_space};
 pub use crate::kernel::error::NormalizeError;
 use crate::kernel::matrix;
 use crate::kernel::vector::{self, V3};
-use crate::notation::{
-    display_by_notation, split_first_char, write_list, Notation, OVERBAR, UNDERBAR,
-};
+use crate::notation::{display_by_notation, over, write_list, Barred, Notation, UNDERBAR};
 use crate::notation::{
     write_latex_column, write_latex_lower, write_latex_matrix, write_latex_upper,
 };
@@ -261,8 +259,7 @@ impl<A, T: Scalar> Row<A, T> {
 impl<A: Frame, T: fmt::Display> Notation for Column<A, T> {
     const SYMBOL: &'static str = "x";
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (head, tail) = split_first_char(symbol);
-        write!(f, "{head}{OVERBAR}{tail}^{} = ", A::NAME)?;
+        write!(f, "{}^{} = ", over(symbol), A::NAME)?;
         write_list(f, &self.components)
     }
 
@@ -278,8 +275,12 @@ impl<A: Frame, T: fmt::Display> Notation for Column<A, T> {
 impl<A: Frame, T: fmt::Display> Notation for Row<A, T> {
     const SYMBOL: &'static str = "x";
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (head, tail) = split_first_char(symbol);
-        write!(f, "{head}{UNDERBAR}{tail}_{} = ", A::NAME)?;
+        let under = Barred {
+            symbol,
+            marks: "",
+            bar: UNDERBAR,
+        };
+        write!(f, "{under}_{} = ", A::NAME)?;
         write_list(f, &self.components)
     }
 

@@ -23,12 +23,33 @@ fn columns_and_rows() {
         "u\u{304}^s = [1.0, -2.0, 0.5]"
     );
     assert_eq!(format!("{}", x.named("x_R")), "x\u{304}_R^s = [1, -2, 0.5]");
+    // A stem of more than one letter: a joining bar (U+0305) over each, so
+    // that the bar spans the whole name, and not over a subscript.
+    assert_eq!(
+        format!("{}", x.named("tip")),
+        "t\u{305}i\u{305}p\u{305}^s = [1, -2, 0.5]"
+    );
+    assert_eq!(
+        format!("{}", x.named("tip_2")),
+        "t\u{305}i\u{305}p\u{305}_2^s = [1, -2, 0.5]"
+    );
+    assert_eq!(
+        format!(
+            "{}",
+            hassenpflug::Point::<S>::new(1.0, -2.0, 0.5).named("tip")
+        ),
+        "t\u{305}i\u{305}p\u{305}^s = [1, -2, 0.5]"
+    );
     assert_eq!(
         x.latex().to_string(),
         r"\overline{x}^{s} = \begin{bmatrix} 1 \\ -2 \\ 0.5 \end{bmatrix}"
     );
     let row: Row<S> = x.transpose();
     assert_eq!(row.to_string(), "x\u{332}_s = [1, -2, 0.5]");
+    assert_eq!(
+        row.named("tip").to_string(),
+        "t\u{332}i\u{332}p\u{332}_s = [1, -2, 0.5]"
+    );
     assert_eq!(
         row.latex().to_string(),
         r"\underline{x}_{s} = \begin{bmatrix} 1 & -2 & 0.5 \end{bmatrix}"
@@ -73,6 +94,11 @@ fn tensors_transformations_rotations() {
 fn kinematic_quantities() {
     let v = Velocity::<R, R>::new(1.0, 0.0, 0.0);
     assert_eq!(v.to_string(), "x\u{307}\u{304}^r = [1, 0, 0]");
+    // The dot on the first letter, the bar over all of them.
+    assert_eq!(
+        v.named("tip").to_string(),
+        "t\u{307}\u{305}i\u{305}p\u{305}^r = [1, 0, 0]"
+    );
     assert_eq!(
         v.latex().to_string(),
         r"\dot{\overline{x}}^{r} = \begin{bmatrix} 1 \\ 0 \\ 0 \end{bmatrix}"

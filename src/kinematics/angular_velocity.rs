@@ -239,13 +239,12 @@ fn write_three_base<R: Frame, S: Frame, E: Frame, T: fmt::Display>(
     dot: &str,
     components: &[T; 3],
 ) -> fmt::Result {
-    let (head, tail) = crate::notation::split_first_char(symbol);
-    write!(
-        f,
-        "{head}{dot}{OVERBAR}{tail}_{}^{} = ",
-        Pair(R::NAME, S::NAME),
-        E::NAME
-    )?;
+    let barred = crate::notation::Barred {
+        symbol,
+        marks: dot,
+        bar: OVERBAR,
+    };
+    write!(f, "{barred}_{}^{} = ", Pair(R::NAME, S::NAME), E::NAME)?;
     write_list(f, components)
 }
 

@@ -178,12 +178,19 @@ impl<A: Frame, W: Frame, N: Order, T: fmt::Display> Notation for Derivative<A, W
     /// `ẋ^a = [..]`, or `ẋ^a (taken in w) = [..]` when the bases differ;
     /// orders past two print as `x^(3)`.
     fn fmt_named(&self, symbol: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (head, tail) = crate::notation::split_first_char(symbol);
         match dots(<N::Count as typenum::Unsigned>::USIZE) {
-            Some(d) => write!(f, "{head}{d}{OVERBAR}{tail}^{}", A::NAME)?,
+            Some(d) => {
+                let barred = crate::notation::Barred {
+                    symbol,
+                    marks: d,
+                    bar: OVERBAR,
+                };
+                write!(f, "{barred}^{}", A::NAME)?;
+            }
             None => write!(
                 f,
-                "{head}{OVERBAR}{tail}^{}_({})",
+                "{}^{}_({})",
+                crate::notation::over(symbol),
                 A::NAME,
                 <N::Count as typenum::Unsigned>::USIZE
             )?,
