@@ -42,9 +42,41 @@
 //!   with a NaN or infinite element is an error too, in every format:
 //!   nothing is written that could not be read back.
 //!
-//! What is saved is loaded bit for bit (`f64` through JSON needs
-//! `serde_json`'s `float_roundtrip` feature): Euler parameters within the
-//! tolerance are kept as they are, not renormalised.
+//! What is saved is loaded bit for bit, **with `serde_json`'s
+//! `float_roundtrip` feature** (`serde_json = { version = "1", features =
+//! ["float_roundtrip"] }`): without it serde_json's parser may read the
+//! last digit of an `f64` one ulp off, and a saved rotation comes back a
+//! few ε from what was saved. Euler parameters within the tolerance are
+//! kept as they are, not renormalised.
+//!
+//! ## Repairing a record written with too few digits
+//!
+//! A file whose rotation was written with a dozen decimals is a
+//! rotation only to about 10⁻¹², far outside the checks' 128 ε, and is
+//! refused; so is one written with four. Loading it as [`Repaired<X>`]
+//! instead is the opt-in repair: the same record, the same names checked,
+//! then the matrix replaced by its nearest rotation
+//! ([`Transform::try_orthonormalize`]) or the parameters divided by their
+//! norm, with the amount repaired kept beside the value
+//! ([`Repaired::deviation`]: max |E·Eᵀ − I|, or |q·q − 1|). Above
+//! [`REPAIR_LIMIT`], 10⁻⁴, it still refuses: that is a wrong matrix, not
+//! a rounded one.
+//!
+//! ```
+//! # #[cfg(feature = "serde")] {
+//! use hassenpflug::serde_impls::Repaired;
+//! use hassenpflug::Transform;
+//! hassenpflug::frame! { pub Ned = "ned"; pub Frd = "frd"; }
+//! // A rotation about ē_3 by 0.3 rad, written with twelve decimals.
+//! let text = r#"{"to":"ned","from":"frd","rows":[[0.955336489126,-0.295520206661,0],
+//!     [0.295520206661,0.955336489126,0],[0,0,1]]}"#;
+//! assert!(serde_json::from_str::<Transform<Ned, Frd>>(text).is_err());
+//! let loaded: Repaired<Transform<Ned, Frd>> = serde_json::from_str(text).unwrap();
+//! assert!(loaded.deviation() > 1e-13 && loaded.deviation() < 1e-11);
+//! let e: Transform<Ned, Frd> = loaded.into_value();
+//! assert!(e.orthonormality_error() < 4.0 * f64::EPSILON);
+//! # }
+//! ```
 //!
 //! ```
 //! # #[cfg(feature = "serde")] {
@@ -413,6 +445,21 @@ fn refused<E: de::Error>(type_name: &'static str, error: impl fmt::Display) -> E
     E::custom(format_args!("{type_name}: {error}"))
 }
 
+/// A matrix's refusal; where it is only not orthonormal, with the way to
+/// load it repaired.
+fn refused_matrix<E: de::Error, T: fmt::Display + fmt::LowerExp>(
+    type_name: &'static str,
+    error: crate::RotationMatrixError<T>,
+) -> E {
+    match error {
+        crate::RotationMatrixError::NotOrthonormal { .. } => E::custom(format_args!(
+            "{type_name}: {error}; or load it as `serde_impls::Repaired<{type_name}<..>>`, which \
+             repairs a matrix up to {REPAIR_LIMIT:e} from orthonormal and says by how much"
+        )),
+        error => refused(type_name, error),
+    }
+}
+
 record! {
     "Column", Column<A: Frame>,
     fields: [("base", name::<A>())],
@@ -450,7 +497,7 @@ record! {
     fields: [("to", name::<S>()), ("from", name::<R>())],
     data: "rows" as [[T; 3]; 3],
     save: |x| x.to_rows(),
-    load: |d| Transform::try_from_rows(d).map_err(|e| refused("Transform", e)),
+    load: |d| Transform::try_from_rows(d).map_err(|e| refused_matrix("Transform", e)),
 }
 
 record! {
@@ -458,7 +505,7 @@ record! {
     fields: [("base", name::<S>())],
     data: "rotation" as [[T; 3]; 3],
     save: |x| x.to_rows(),
-    load: |d| Rotation::try_from_rows(d).map_err(|e| refused("Rotation", e)),
+    load: |d| Rotation::try_from_rows(d).map_err(|e| refused_matrix("Rotation", e)),
 }
 
 record! {
@@ -481,7 +528,7 @@ record! {
         let (e, o) = split_3x4(d);
         Transform::try_from_rows(e)
             .map(|e| Pose::new(e, Point::from_array(o)))
-            .map_err(|e| refused("Pose", e))
+            .map_err(|e| refused_matrix("Pose", e))
     },
 }
 
@@ -693,4 +740,151 @@ impl<'de, S: Frame, R: Frame, T: Scalar + Deserialize<'de>> Deserialize<'de>
         crate::euler_angles::EulerAngles::try_new(sequence, angles)
             .map_err(|e| refused("EulerAngles", e))
     }
+}
+
+/// The largest deviation a [`Repaired`] load repairs: max |E·Eᵀ − I| of a
+/// matrix, |q·q − 1| of Euler parameters. Four decimals leave about
+/// 10⁻⁴; beyond this a record is refused as not a rotation at all.
+pub const REPAIR_LIMIT: f64 = 1e-4;
+
+/// A value loaded by repairing its record: a matrix replaced by its
+/// nearest rotation (the polar factor, [`Transform::try_orthonormalize`]),
+/// Euler parameters divided by their norm, and how far the record was
+/// from valid, [`deviation`](Self::deviation). For files written with
+/// fewer digits than the checks need; the record is the plain type's
+/// (module docs), its names checked the same way. Loading only: save the
+/// value itself.
+///
+/// Implemented for `Transform<S, R, T>`, `Rotation<S, T>`,
+/// `EulerParameters<S, R, T>` and `Pose<S, R, T>` (whose matrix is
+/// repaired and origin kept).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Repaired<X, T = f64> {
+    value: X,
+    deviation: T,
+}
+
+impl<X: Copy, T: Copy> Repaired<X, T> {
+    /// The repaired value.
+    #[must_use]
+    pub fn value(&self) -> X {
+        self.value
+    }
+
+    /// The repaired value, taken out.
+    #[must_use]
+    pub fn into_value(self) -> X {
+        self.value
+    }
+
+    /// How far the record was from valid: max |E·Eᵀ − I| of its matrix as
+    /// written, or |q·q − 1| of its parameters (0 for a record the plain
+    /// type would load, up to rounding).
+    #[must_use]
+    pub fn deviation(&self) -> T {
+        self.deviation
+    }
+}
+
+/// The repair of a matrix as written: its nearest rotation and
+/// max |E·Eᵀ − I|, or the refusal beyond [`REPAIR_LIMIT`].
+fn repair_rows<T: Scalar + fmt::Display + fmt::LowerExp, E: de::Error>(
+    type_name: &'static str,
+    rows: [[T; 3]; 3],
+) -> Result<([[T; 3]; 3], T), E> {
+    let as_written = crate::kernel::matrix::from_rows(rows);
+    let deviation = crate::kernel::orthonormal::orthonormality_error(&as_written).max(
+        crate::kernel::orthonormal::orthonormality_error(&crate::kernel::matrix::transpose(
+            as_written,
+        )),
+    );
+    let limit: T = lit(REPAIR_LIMIT);
+    if crate::kernel::orthonormal::not_within(deviation, limit) {
+        return Err(E::custom(format_args!(
+            "{type_name}: rows {deviation:e} from orthonormal (max |E·Eᵀ − I|), beyond the \
+             repair limit {limit:e}: not a rounded rotation"
+        )));
+    }
+    match crate::kernel::orthonormal::nearest_rotation(
+        &as_written,
+        crate::kernel::scalar::default_tolerance(),
+    ) {
+        Ok(q) => Ok((crate::kernel::matrix::to_rows(q), deviation)),
+        Err(e) => Err(refused(type_name, e)),
+    }
+}
+
+/// `impl Deserialize for Repaired<$ty>`: the plain record, then the repair.
+macro_rules! repaired {
+    (
+        $name:literal, $ty:ident < $($tag:ident : $bound:path),* >,
+        fields: [$(($key:literal, $expected:expr)),*],
+        data: $data_key:literal as $data:ty,
+        repair: |$d:ident| $repair:expr $(,)?
+    ) => {
+        impl<'de, $($tag: $bound,)* T> Deserialize<'de> for Repaired<$ty<$($tag,)* T>, T>
+        where
+            T: Scalar + Deserialize<'de> + fmt::Display + fmt::LowerExp,
+        {
+            fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+                const KEYS: &[&str] = &[$($key,)* $data_key];
+                let $d: $data = load(deserializer, $name, &[$(($key, $expected)),*], KEYS)?;
+                if !all_finite(Flat::<T>::flat(&$d)) {
+                    return Err(refuse_non_finite($name));
+                }
+                let (value, deviation) = $repair;
+                Ok(Repaired { value, deviation })
+            }
+        }
+    };
+}
+
+repaired! {
+    "Transform", Transform<S: Frame, R: Frame>,
+    fields: [("to", name::<S>()), ("from", name::<R>())],
+    data: "rows" as [[T; 3]; 3],
+    repair: |d| {
+        let (rows, deviation) = repair_rows("Transform", d)?;
+        (Transform::from_rows_unchecked(rows), deviation)
+    },
+}
+
+repaired! {
+    "Rotation", Rotation<S: Frame>,
+    fields: [("base", name::<S>())],
+    data: "rotation" as [[T; 3]; 3],
+    repair: |d| {
+        let (rows, deviation) = repair_rows("Rotation", d)?;
+        (Rotation::from_rows_unchecked(rows), deviation)
+    },
+}
+
+repaired! {
+    "Pose", Pose<S: Frame, R: Frame>,
+    fields: [("to", name::<S>()), ("from", name::<R>())],
+    data: "rows" as [[T; 4]; 3],
+    repair: |d| {
+        let (e, o) = split_3x4(d);
+        let (rows, deviation) = repair_rows("Pose", e)?;
+        (Pose::new(Transform::from_rows_unchecked(rows), Point::from_array(o)), deviation)
+    },
+}
+
+repaired! {
+    "EulerParameters", EulerParameters<S: Frame, R: Frame>,
+    fields: [("to", name::<S>()), ("from", name::<R>()), ("order", Expected::Name("scalar-first"))],
+    data: "q" as [T; 4],
+    repair: |d| {
+        let norm_squared = crate::kernel::quaternion::dot4(&d, &d);
+        let deviation = (norm_squared - T::one()).abs();
+        let limit: T = lit(REPAIR_LIMIT);
+        if crate::kernel::orthonormal::not_within(deviation, limit) {
+            return Err(de::Error::custom(format_args!(
+                "EulerParameters: q·q is {norm_squared}, {deviation:e} from 1, beyond the \
+                 repair limit {limit:e}: not rounded Euler parameters"
+            )));
+        }
+        let q = EulerParameters::try_normalize_wxyz(d).map_err(|e| refused("EulerParameters", e))?;
+        (q, deviation)
+    },
 }

@@ -331,3 +331,87 @@ fn euler_angles_name_their_sequence() {
     let nan = r#"{"to":"ned","from":"frd","euler_angles":["intrinsic z-y-x",[0.5,null,0]]}"#;
     assert!(serde_json::from_str::<EulerAngles<Ned, Frd>>(nan).is_err());
 }
+
+/// The opt-in repairing load (issue 30): a rotation written with twelve
+/// decimals is refused by the plain load, whose error names the repair;
+/// as `Repaired` it loads, says how far it was (max |E·Eᵀ − I|, measured
+/// here independently), is within 10⁻¹¹ of the rotation it was written
+/// from (the decimals' own rounding), and round-trips within 4 ε of the
+/// repaired value. A matrix 10⁻³ from orthonormal is still refused.
+#[test]
+fn a_rounded_rotation_loads_repaired() {
+    use hassenpflug::serde_impls::{Repaired, REPAIR_LIMIT};
+    let truth = Transform::<Ned, Frd>::from_rotation(Rotation::about_e3(0.3));
+    let twelve = |x: f64| (x * 1e12).round() / 1e12;
+    let rows = truth.to_rows().map(|r| r.map(twelve));
+    let text = format!(r#"{{"to":"ned","from":"frd","rows":{rows:?}}}"#);
+    let plain = refused::<Transform<Ned, Frd>>(&text);
+    assert!(plain.contains("Repaired<Transform"), "{plain}");
+    let loaded: Repaired<Transform<Ned, Frd>> = serde_json::from_str(&text).unwrap();
+    let gram = |i: usize, j: usize| (0..3).map(|k| rows[i][k] * rows[j][k]).sum::<f64>();
+    let deviation = (0..9)
+        .map(|n| (gram(n / 3, n % 3) - f64::from(u8::from(n / 3 == n % 3))).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        (loaded.deviation() - deviation).abs() <= 4.0 * f64::EPSILON,
+        "{} against {deviation:e}",
+        loaded.deviation()
+    );
+    assert!(deviation > 1e-14 && deviation < 1e-11, "{deviation:e}");
+    let e = loaded.into_value();
+    assert!(e.orthonormality_error() <= 4.0 * f64::EPSILON);
+    let from_truth = e.to_rotation().angle_to(truth.to_rotation());
+    assert!(from_truth < 1e-11, "{from_truth:e}");
+    let again: Transform<Ned, Frd> =
+        serde_json::from_str(&serde_json::to_string(&e).unwrap()).unwrap();
+    let apart = (0..9).fold(0.0f64, |w, n| {
+        w.max((again.to_rows()[n / 3][n % 3] - e.to_rows()[n / 3][n % 3]).abs())
+    });
+    assert!(apart <= 4.0 * f64::EPSILON, "{apart:e}");
+
+    // 10⁻³ from orthonormal: not a rounded rotation.
+    let mut off = truth.to_rows();
+    off[0][0] += 1e-3;
+    let text = format!(r#"{{"to":"ned","from":"frd","rows":{off:?}}}"#);
+    let e = refused::<Repaired<Transform<Ned, Frd>>>(&text);
+    assert!(e.contains("beyond the repair limit"), "{e}");
+    assert!(REPAIR_LIMIT < 1e-3);
+    // The names are checked as in the plain load; a reflection is refused.
+    let text = format!(r#"{{"to":"enu","from":"frd","rows":{rows:?}}}"#);
+    assert!(refused::<Repaired<Transform<Ned, Frd>>>(&text).contains(r#""to" is "enu""#));
+    let mirror = r#"{"base":"ned","rotation":[[1,0,0],[0,1,0],[0,0,-1]]}"#;
+    assert!(refused::<Repaired<Rotation<Ned>>>(mirror).contains("determinant"));
+    // A pose keeps its origin; Euler parameters are divided by their norm.
+    let pose = format!(
+        r#"{{"to":"ned","from":"frd","rows":[[{}, {}, {}, 10.5],[{}, {}, {}, -2],[{}, {}, {}, 3]]}}"#,
+        rows[0][0],
+        rows[0][1],
+        rows[0][2],
+        rows[1][0],
+        rows[1][1],
+        rows[1][2],
+        rows[2][0],
+        rows[2][1],
+        rows[2][2]
+    );
+    let p: Repaired<Pose<Ned, Frd>> = serde_json::from_str(&pose).unwrap();
+    assert_eq!(p.value().origin().to_array(), [10.5, -2.0, 3.0]);
+    assert_eq!(p.value().transform(), e_of(&text_of_rows(rows)));
+    let q = r#"{"to":"ned","from":"frd","order":"scalar-first","q":[0.988771077936,0,0,0.149438132474]}"#;
+    assert!(serde_json::from_str::<EulerParameters<Ned, Frd>>(q).is_err());
+    let q: Repaired<EulerParameters<Ned, Frd>> = serde_json::from_str(q).unwrap();
+    assert!(q.deviation() > 0.0 && q.deviation() < 1e-11);
+    assert!(q.value().norm_error() <= 2.0 * f64::EPSILON);
+    let far = r#"{"to":"ned","from":"frd","order":"scalar-first","q":[0.99,0,0,0.149438132474]}"#;
+    assert!(refused::<Repaired<EulerParameters<Ned, Frd>>>(far).contains("repair limit"));
+}
+
+fn text_of_rows(rows: [[f64; 3]; 3]) -> String {
+    format!(r#"{{"to":"ned","from":"frd","rows":{rows:?}}}"#)
+}
+
+fn e_of(text: &str) -> Transform<Ned, Frd> {
+    serde_json::from_str::<hassenpflug::serde_impls::Repaired<Transform<Ned, Frd>>>(text)
+        .unwrap()
+        .into_value()
+}

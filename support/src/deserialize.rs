@@ -77,9 +77,48 @@ pub fn check(data: &[u8]) {
     each::<AzElRange<Site>>(data, |a| {
         AzElRange::<Site>::try_new(a.azimuth(), a.elevation(), a.range()).is_ok()
     });
+    repaired(data);
     each::<DaysSinceJ2000>(data, |t| DaysSinceJ2000::try_new(t.days()).is_ok());
     each::<JulianDate>(data, |j| {
         let (day, fraction) = j.parts();
         JulianDate::try_from_parts(day, fraction).is_ok()
     });
+}
+
+/// The repairing loads: whatever loads is a rotation (or unit parameters)
+/// whose record was within the repair limit, loads plainly once saved,
+/// and a record the plain type loads comes back repaired within 4 ε of it.
+fn repaired(data: &[u8]) {
+    use hassenpflug::serde_impls::{Repaired, REPAIR_LIMIT};
+    let loaded = serde_json::from_slice::<Repaired<Transform<S, R>>>(data);
+    if let Ok(r) = &loaded {
+        assert!(r.deviation() <= REPAIR_LIMIT, "{r:?}");
+        let e = r.value();
+        assert!(rotation_rows(e.to_rows()) && e.orthonormality_error() <= 4.0 * f64::EPSILON);
+        let again: Transform<S, R> =
+            serde_json::from_str(&serde_json::to_string(&e).unwrap()).unwrap();
+        assert_eq!(again, e);
+    }
+    if let Ok(plain) = serde_json::from_slice::<Transform<S, R>>(data) {
+        let e = loaded
+            .expect("a record the plain load takes is repaired too")
+            .value();
+        let rows = (e.to_rows(), plain.to_rows());
+        let apart = (0..9).fold(0.0f64, |w, n| {
+            w.max((rows.0[n / 3][n % 3] - rows.1[n / 3][n % 3]).abs())
+        });
+        assert!(
+            apart <= 4.0 * f64::EPSILON + plain.orthonormality_error(),
+            "{apart:e}"
+        );
+    }
+    if let Ok(q) = serde_json::from_slice::<Repaired<EulerParameters<S, R>>>(data) {
+        assert!(
+            q.deviation() <= REPAIR_LIMIT && q.value().norm_error() <= 4.0 * f64::EPSILON,
+            "{q:?}"
+        );
+    }
+    if let Ok(p) = serde_json::from_slice::<Repaired<Pose<S, R>>>(data) {
+        assert!(rotation_rows(p.value().transform().to_rows()) && p.value().is_finite());
+    }
 }
