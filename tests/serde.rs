@@ -375,7 +375,7 @@ fn a_rounded_rotation_loads_repaired() {
     let text = format!(r#"{{"to":"ned","from":"frd","rows":{off:?}}}"#);
     let e = refused::<Repaired<Transform<Ned, Frd>>>(&text);
     assert!(e.contains("beyond the repair limit"), "{e}");
-    assert!(REPAIR_LIMIT < 1e-3);
+    const { assert!(REPAIR_LIMIT < 1e-3) };
     // The names are checked as in the plain load; a reflection is refused.
     let text = format!(r#"{{"to":"enu","from":"frd","rows":{rows:?}}}"#);
     assert!(refused::<Repaired<Transform<Ned, Frd>>>(&text).contains(r#""to" is "enu""#));
