@@ -17,7 +17,7 @@
 //! Run with `cargo run --example sensor_chain`.
 
 use hassenpflug::{Column, Notation, Point, Pose, Rotation, Transform};
-use hassenpflug_frames::{AzElRange, Ecef, Frd, Geodetic, LocalLevel, Ned};
+use hassenpflug_frames::{AzElRange, Ecef, Enu, Frd, Geodetic, LocalLevel, Ned};
 
 hassenpflug::frame! {
     /// The lidar: ē_1 along its boresight, ē_2 to its right, ē_3 down.
@@ -79,7 +79,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("  {:.3}", r_ned.named("r"));
     println!("  {:.3}", r_ecef.named("r"));
     println!("  {geodetic:.7}");
-    let look: AzElRange<Airfield> = airfield.try_look_at(r_ecef)?;
+    let look: AzElRange<Enu<Airfield>> = airfield.try_look_at(r_ecef)?;
     println!("  {look:.3}\n");
 
     // The whole chain as one pose, X^ecef_lidar = X^ecef_ned · X^ned_frd · X^frd_lidar.

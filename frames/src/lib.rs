@@ -20,13 +20,16 @@
 //!   [`Enu::FROM_NED`], [`Flu::FROM_FRD`], [`Flu::FROM_OPTICAL`],
 //!   [`Optical::FROM_FLU`], [`Frd::FROM_OPTICAL`], [`Optical::FROM_FRD`],
 //!   each between the bases of one site or one body;
+//! - azimuth, elevation and range ([`AzElRange<F>`](AzElRange)) in any
+//!   frame that states its look axes ([`LookAxes`]): a site's local level,
+//!   a body, a camera, or a frame of your own;
 //! - bodies ([`body!`]): each vehicle, camera or sensor owns its FRD, FLU
 //!   and optical bases, so one aircraft's FRD velocity is not another's
 //!   and one camera's point is not another camera's;
 //! - sites with their origins ([`site`](mod@site)): a site's [`LocalLevel`] gives
 //!   its NED and ENU frames as poses in ECEF, X^ecef_ned, the NED or ENU
 //!   position of an ECEF point seen from the site and back, and azimuth,
-//!   elevation and range ([`AzElRange`]); a site's coordinates are
+//!   elevation and range; a site's coordinates are
 //!   constants of its type ([`FixedSite`]) or bound at run time by a named
 //!   escape hatch, and there is no default site;
 //! - [`Geodetic`] ↔ ECEF on the WGS 84 ellipsoid: the height within 0.93 nm
@@ -140,6 +143,7 @@ mod dd;
 pub mod earth;
 mod geodetic;
 pub mod local;
+pub mod look;
 #[cfg(feature = "serde")]
 pub mod serde_impls;
 pub mod site;
@@ -148,4 +152,5 @@ pub use body::{Body, Flu, Frd, Optical};
 pub use earth::{Ecef, Eci};
 pub use geodetic::{Geodetic, GeodeticError};
 pub use local::{Enu, Ned, RunTimeSite, Site};
-pub use site::{AzElRange, AzElRangeError, FixedSite, LocalLevel};
+pub use look::{AzElRange, AzElRangeError, LookAxes};
+pub use site::{FixedSite, LocalLevel};

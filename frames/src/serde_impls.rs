@@ -6,7 +6,7 @@
 //! | type | record |
 //! |---|---|
 //! | [`Geodetic`] | `{"datum": "WGS 84", "lat_lon_h": [φ, λ, h]}` (radians, radians, metres), checked by [`Geodetic::try_new`] |
-//! | [`AzElRange<S>`] | `{"site": "tower", "az_el_range": [α, ε, ρ]}` (radians, radians, metres), checked by [`AzElRange::try_new`] |
+//! | [`AzElRange<F>`] | `{"frame": "enu(tower)", "az_el_range": [α, β, ρ]}` (radians, radians, metres), checked by [`AzElRange::try_new`] |
 //! | [`DaysSinceJ2000`] | `{"time_scale": "UT1", "days_since_j2000": [d]}`, checked by [`DaysSinceJ2000::try_new`] |
 //! | [`JulianDate`] | `{"time_scale": "UT1", "julian_date_parts": [day, fraction]}`, checked by [`JulianDate::try_from_parts`] |
 //!
@@ -29,11 +29,12 @@
 //! ```
 
 use hassenpflug::serde_impls::{load, save, Expected};
+use hassenpflug::Frame;
 use serde::{de, Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::earth::{DaysSinceJ2000, JulianDate};
-use crate::site::AzElRange;
-use crate::{Geodetic, Site};
+use crate::look::AzElRange;
+use crate::Geodetic;
 
 fn refused<E: de::Error>(type_name: &'static str, error: impl core::fmt::Display) -> E {
     E::custom(format_args!("{type_name}: {error}"))
@@ -67,10 +68,10 @@ impl<'de> Deserialize<'de> for Geodetic {
     }
 }
 
-impl<S: Site> Serialize for AzElRange<S> {
+impl<F: Frame> Serialize for AzElRange<F> {
     fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
         let data = [self.azimuth(), self.elevation(), self.range()];
-        let fields = [("site", Expected::Name(S::NAME))];
+        let fields = [("frame", Expected::Name(F::NAME))];
         save(
             serializer,
             "AzElRange",
@@ -82,11 +83,15 @@ impl<S: Site> Serialize for AzElRange<S> {
     }
 }
 
-impl<'de, S: Site> Deserialize<'de> for AzElRange<S> {
+impl<'de, F: Frame> Deserialize<'de> for AzElRange<F> {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        let fields = [("site", Expected::Name(S::NAME))];
-        let [az, el, range]: [f64; 3] =
-            load(deserializer, "AzElRange", &fields, &["site", "az_el_range"])?;
+        let fields = [("frame", Expected::Name(F::NAME))];
+        let [az, el, range]: [f64; 3] = load(
+            deserializer,
+            "AzElRange",
+            &fields,
+            &["frame", "az_el_range"],
+        )?;
         AzElRange::try_new(az, el, range).map_err(|e| refused("AzElRange", e))
     }
 }

@@ -79,16 +79,15 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use core::f64::consts::{FRAC_PI_2, TAU};
 use core::fmt;
-use core::marker::PhantomData;
 
-use hassenpflug::{Column, Point, Pose, Transform};
+use hassenpflug::{Point, Pose, Transform};
 use num_traits::Float;
 
 use crate::earth::Ecef;
 use crate::geodetic::Geodetic;
 use crate::local::{Enu, Ned, RunTimeSite, Site};
+use crate::look::{AzElRange, AzElRangeError};
 
 /// A site whose coordinates are constants of its type: declare one with
 /// [`site!`](crate::site!)`{ pub Tower = "tower" at (lat°, lon°, h m); }`.
@@ -293,275 +292,23 @@ impl<S: Site> LocalLevel<S> {
         self.origin + self.ecef_from_enu() * p.to_column()
     }
 
-    /// Azimuth, elevation and range of the point `p` from the site:
-    /// [`AzElRange::try_from_enu`] of [`enu_of`](Self::enu_of)`(p)`.
+    /// Azimuth, elevation and range of the point `p` from the site, in its
+    /// ENU base (azimuth from north towards east, elevation above the
+    /// horizontal): [`AzElRange::try_from_point`] of
+    /// [`enu_of`](Self::enu_of)`(p)`. `AzElRange<Ned<S>>::from` gives the
+    /// same look in NED.
     ///
     /// # Errors
-    /// As [`AzElRange::try_from_enu`]: a NaN or infinite ECEF element, or a
+    /// As [`AzElRange::try_from_point`]: a NaN or infinite ECEF element, or a
     /// range that overflows.
-    pub fn try_look_at(&self, p: Point<Ecef>) -> Result<AzElRange<S>, AzElRangeError> {
-        AzElRange::try_from_enu(self.enu_of(p))
+    pub fn try_look_at(&self, p: Point<Ecef>) -> Result<AzElRange<Enu<S>>, AzElRangeError> {
+        AzElRange::try_from_point(self.enu_of(p))
     }
 
     /// The ECEF position of the point at `look` from the site:
-    /// [`ecef_of_enu`](Self::ecef_of_enu) of [`AzElRange::to_enu`].
+    /// [`ecef_of_enu`](Self::ecef_of_enu) of [`AzElRange::to_point`].
     #[must_use]
-    pub fn point_at(&self, look: AzElRange<S>) -> Point<Ecef> {
-        self.ecef_of_enu(look.to_enu())
-    }
-}
-
-/// Azimuth α, elevation β and range ρ of a point from site `S`, in its
-/// local level (see the [module](self) for the equations): α clockwise
-/// from north seen from above, radians; β above the horizontal, radians;
-/// ρ metres.
-///
-/// Azimuth, elevation and range → ENU → back: each angle within 4 ε
-/// (relative to max(|angle|, 1); measured 1.0 ε) and the range within
-/// 4 ε relative (1.82 ε), over 10⁵ cases with the zenith and the horizon
-/// (`frames/tests/sites.rs`), wherever the ENU elements are normal
-/// numbers. At any range, each element keeps up to 2⁻¹⁰⁷⁴ m of absolute
-/// rounding, so the bounds are 4 ε + 4 · 2⁻¹⁰⁷⁴/(ρ cos β) for the
-/// azimuth, 4 ε + 4 · 2⁻¹⁰⁷⁴/ρ for the elevation and 4 ερ + 4 · 2⁻¹⁰⁷⁴
-/// for the range: at ρ = 10⁻³¹⁵ m the azimuth comes back 1.2 · 10⁷ ε off
-/// (`az_el_range_round_trips_at_every_scale`, ranges from 10⁻³²³ to
-/// 1.6 · 10³⁰⁸ m). Within 4 ε of the largest finite number, the ENU
-/// point's norm can round past it, and `try_from_enu` answers
-/// [`AzElRangeError::Range`] with infinity.
-///
-/// ```
-/// use core::f64::consts::FRAC_PI_4;
-/// use hassenpflug::Point;
-/// use hassenpflug_frames::site::AzElRange;
-/// use hassenpflug_frames::Enu;
-/// hassenpflug_frames::site! { pub Pad = "pad"; }
-/// // 100 m east and 100 m up: azimuth 90°, elevation 45°, range 100√2 m.
-/// let look = AzElRange::try_from_enu(Point::<Enu<Pad>>::new(100.0, 0.0, 100.0))?;
-/// assert!((look.azimuth() - 2.0 * FRAC_PI_4).abs() <= 4.0 * f64::EPSILON);
-/// assert!((look.elevation() - FRAC_PI_4).abs() <= 4.0 * f64::EPSILON);
-/// assert!((look.range() - 100.0 * 2f64.sqrt()).abs() <= 1e-13);
-/// # Ok::<(), hassenpflug_frames::site::AzElRangeError>(())
-/// ```
-pub struct AzElRange<S> {
-    azimuth: f64,
-    elevation: f64,
-    range: f64,
-    site: PhantomData<fn() -> S>,
-}
-
-impl<S> Clone for AzElRange<S> {
-    fn clone(&self) -> Self {
-        *self
-    }
-}
-
-impl<S> Copy for AzElRange<S> {}
-
-impl<S> PartialEq for AzElRange<S> {
-    fn eq(&self, other: &Self) -> bool {
-        (self.azimuth, self.elevation, self.range) == (other.azimuth, other.elevation, other.range)
-    }
-}
-
-impl<S: Site> fmt::Debug for AzElRange<S> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("AzElRange")
-            .field("site", &S::NAME)
-            .field("azimuth", &self.azimuth)
-            .field("elevation", &self.elevation)
-            .field("range", &self.range)
-            .finish()
-    }
-}
-
-/// Prints `az 45°, el 10°, range 1200 m from tower`; the formatter's
-/// precision applies to the degrees and the metres.
-impl<S: Site> fmt::Display for AzElRange<S> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("az ")?;
-        fmt::Display::fmt(&self.azimuth.to_degrees(), f)?;
-        f.write_str("°, el ")?;
-        fmt::Display::fmt(&self.elevation.to_degrees(), f)?;
-        f.write_str("°, range ")?;
-        fmt::Display::fmt(&self.range, f)?;
-        write!(f, " m from {}", S::NAME)
-    }
-}
-
-/// Why numbers are not an azimuth, elevation and range, or a point has
-/// none.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[non_exhaustive]
-pub enum AzElRangeError {
-    /// The azimuth (radians) is NaN or infinite.
-    Azimuth(f64),
-    /// The elevation (radians) is NaN or outside [−π/2, π/2].
-    Elevation(f64),
-    /// The range (metres) is NaN, negative or infinite (for a point, its
-    /// distance overflows).
-    Range(f64),
-    /// The local position's element `index` (from 0) is NaN or infinite.
-    NotFinite {
-        /// The first offending element.
-        index: usize,
-    },
-}
-
-impl fmt::Display for AzElRangeError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Azimuth(x) => write!(f, "not an azimuth: {x} rad is not finite"),
-            Self::Elevation(x) => write!(
-                f,
-                "not an elevation: {x} rad is NaN or outside [−π/2, π/2]"
-            ),
-            Self::Range(x) => write!(f, "not a range: {x} m is NaN, negative or infinite"),
-            Self::NotFinite { index } => write!(
-                f,
-                "no azimuth, elevation and range: element {index} of the position is NaN or infinite"
-            ),
-        }
-    }
-}
-
-impl core::error::Error for AzElRangeError {}
-
-impl<S> AzElRange<S> {
-    /// The azimuth α, radians: clockwise from north, seen from above.
-    /// [`try_from_enu`](Self::try_from_enu) gives it in [0, 2π).
-    #[must_use]
-    pub fn azimuth(&self) -> f64 {
-        self.azimuth
-    }
-
-    /// The elevation β above the local horizontal, radians, in [−π/2, π/2].
-    #[must_use]
-    pub fn elevation(&self) -> f64 {
-        self.elevation
-    }
-
-    /// The range ρ, metres, ≥ 0.
-    #[must_use]
-    pub fn range(&self) -> f64 {
-        self.range
-    }
-
-    /// Azimuth, elevation and range as given.
-    ///
-    /// # Errors
-    /// [`AzElRangeError::Azimuth`] for a NaN or infinite azimuth (any
-    /// finite one is kept as it is), [`AzElRangeError::Elevation`] outside
-    /// [−π/2, π/2] (the `f64` nearest π/2 is accepted),
-    /// [`AzElRangeError::Range`] for a NaN, negative or infinite range.
-    pub fn try_new(azimuth: f64, elevation: f64, range: f64) -> Result<Self, AzElRangeError> {
-        if !azimuth.is_finite() {
-            return Err(AzElRangeError::Azimuth(azimuth));
-        }
-        if !(-FRAC_PI_2..=FRAC_PI_2).contains(&elevation) {
-            return Err(AzElRangeError::Elevation(elevation));
-        }
-        if !(range >= 0.0 && range.is_finite()) {
-            return Err(AzElRangeError::Range(range));
-        }
-        Ok(Self {
-            azimuth,
-            elevation,
-            range,
-            site: PhantomData,
-        })
-    }
-
-    /// As [`try_new`](Self::try_new), in degrees, degrees and metres.
-    ///
-    /// # Errors
-    /// As [`try_new`](Self::try_new); ±90° of elevation is accepted.
-    pub fn try_from_degrees(
-        azimuth: f64,
-        elevation: f64,
-        range: f64,
-    ) -> Result<Self, AzElRangeError> {
-        let el = if Float::abs(elevation) == 90.0 {
-            Float::copysign(FRAC_PI_2, elevation)
-        } else {
-            elevation.to_radians()
-        };
-        Self::try_new(azimuth.to_radians(), el, range)
-    }
-
-    /// Azimuth, elevation and range of the ENU position `p`:
-    /// α = atan2(e, n) in [0, 2π), β = atan2(u, √(e² + n²)), ρ = ‖r̄^enu‖.
-    ///
-    /// Straight up or down (e = n = 0) the azimuth is 0, and at the site
-    /// itself (ρ = 0) the elevation is 0 too: any angle names that point,
-    /// and [`to_enu`](Self::to_enu) gives it back.
-    ///
-    /// # Errors
-    /// [`AzElRangeError::NotFinite`] for a NaN or infinite element;
-    /// [`AzElRangeError::Range`] if the distance overflows (elements
-    /// beyond about 10³⁰⁸ m).
-    pub fn try_from_enu(p: Point<Enu<S>>) -> Result<Self, AzElRangeError> {
-        let [e, n, u] = p.to_array();
-        if let Some(index) = [e, n, u].iter().position(|x| !x.is_finite()) {
-            return Err(AzElRangeError::NotFinite { index });
-        }
-        let range = p.to_column().norm();
-        if !range.is_finite() {
-            return Err(AzElRangeError::Range(range));
-        }
-        let horizontal = Float::hypot(e, n);
-        let azimuth = Float::atan2(e, n);
-        // atan2 gives (−π, π]; a negative azimuth moved up by 2π can round
-        // to 2π itself, which is north again.
-        let azimuth = if azimuth < 0.0 {
-            azimuth + TAU
-        } else {
-            azimuth
-        };
-        let azimuth = if azimuth >= TAU { 0.0 } else { azimuth };
-        Ok(Self {
-            azimuth: azimuth + 0.0,
-            elevation: Float::atan2(u, horizontal),
-            range,
-            site: PhantomData,
-        })
-    }
-
-    /// Azimuth, elevation and range of the NED position `p`: as
-    /// [`try_from_enu`](Self::try_from_enu) of (e, n, u) = (r̄₂, r̄₁, −r̄₃).
-    ///
-    /// # Errors
-    /// As [`try_from_enu`](Self::try_from_enu), the index that of the NED element.
-    pub fn try_from_ned(p: Point<Ned<S>>) -> Result<Self, AzElRangeError> {
-        let [n, e, d] = p.to_array();
-        Self::try_from_enu(Point::new(e, n, -d)).map_err(|error| match error {
-            AzElRangeError::NotFinite { index } => AzElRangeError::NotFinite {
-                index: [1, 0, 2][index],
-            },
-            other => other,
-        })
-    }
-
-    /// r̄^enu = ρ (cos β sin α, cos β cos α, sin β).
-    #[must_use]
-    pub fn to_enu(&self) -> Point<Enu<S>> {
-        let (sa, ca) = Float::sin_cos(self.azimuth);
-        let (se, ce) = Float::sin_cos(self.elevation);
-        let horizontal = self.range * ce;
-        Point::new(horizontal * sa, horizontal * ca, self.range * se)
-    }
-
-    /// r̄^ned = ρ (cos β cos α, cos β sin α, −sin β).
-    #[must_use]
-    pub fn to_ned(&self) -> Point<Ned<S>> {
-        let [e, n, u] = self.to_enu().to_array();
-        Point::new(n, e, -u)
-    }
-
-    /// The unit line of sight in ENU, (cos β sin α, cos β cos α, sin β).
-    #[must_use]
-    pub fn direction_enu(&self) -> Column<Enu<S>> {
-        let (sa, ca) = Float::sin_cos(self.azimuth);
-        let (se, ce) = Float::sin_cos(self.elevation);
-        Column::new(ce * sa, ce * ca, se)
+    pub fn point_at(&self, look: AzElRange<Enu<S>>) -> Point<Ecef> {
+        self.ecef_of_enu(look.to_point())
     }
 }

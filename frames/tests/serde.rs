@@ -9,7 +9,7 @@ use core::fmt::Debug;
 
 use hassenpflug::Point;
 use hassenpflug_frames::earth::{DaysSinceJ2000, JulianDate};
-use hassenpflug_frames::{AzElRange, Ecef, Geodetic, LocalLevel, Ned};
+use hassenpflug_frames::{AzElRange, Ecef, Enu, Geodetic, LocalLevel, Ned};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 
@@ -62,20 +62,20 @@ fn refused<V: DeserializeOwned + Debug>(json: &str) -> String {
 
 #[test]
 fn refusals() {
-    let look = AzElRange::<Tower>::try_from_degrees(45.0, 10.0, 1200.0).unwrap();
+    let look = AzElRange::<Enu<Tower>>::try_from_degrees(45.0, 10.0, 1200.0).unwrap();
     let text = serde_json::to_string(&look).unwrap();
     assert!(
-        text.starts_with(r#"{"site":"tower","az_el_range":["#),
+        text.starts_with(r#"{"frame":"enu(tower)","az_el_range":["#),
         "{text}"
     );
-    let e = refused::<AzElRange<Radar>>(&text);
+    let e = refused::<AzElRange<Enu<Radar>>>(&text);
     assert!(
         e.contains(r#"the record's "site" is "tower", this type's is "radar""#),
         "{e}"
     );
-    let e = refused::<AzElRange<Tower>>(r#"{"site":"tower","az_el_range":[0,2,1]}"#);
+    let e = refused::<AzElRange<Enu<Tower>>>(r#"{"frame":"enu(tower)","az_el_range":[0,2,1]}"#);
     assert!(e.contains("not an elevation: 2 rad"), "{e}");
-    let e = refused::<AzElRange<Tower>>(r#"{"site":"tower","az_el_range":[0,0,-1]}"#);
+    let e = refused::<AzElRange<Enu<Tower>>>(r#"{"frame":"enu(tower)","az_el_range":[0,0,-1]}"#);
     assert!(e.contains("not a range"), "{e}");
     let e = refused::<Geodetic>(r#"{"datum":"WGS 84","lat_lon_h":[2.0,0,0]}"#);
     assert!(

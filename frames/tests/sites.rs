@@ -154,10 +154,13 @@ fn az_el_range_round_trips() {
         ));
     }
     for (az, el, range) in cases {
-        let look = AzElRange::<Roving>::try_new(az, el, range).unwrap();
-        let back = AzElRange::try_from_enu(look.to_enu()).unwrap();
-        let back_ned = AzElRange::try_from_ned(look.to_ned()).unwrap();
-        assert_eq!(back, back_ned, "ENU and NED give the same");
+        let look = AzElRange::<Enu<Roving>>::try_new(az, el, range).unwrap();
+        let back = AzElRange::try_from_point(look.to_point()).unwrap();
+        let back_ned = AzElRange::<Ned<Roving>>::try_from_point(
+            AzElRange::<Ned<Roving>>::from(look).to_point(),
+        )
+        .unwrap();
+        assert_eq!(back, AzElRange::from(back_ned), "ENU and NED give the same");
         range_worst = range_worst.max((back.range() - range).abs() / range / EPS);
         el_worst = el_worst.max(angle_error(back.elevation(), el));
         // cos ε of the f64 nearest ±π/2 is 6·10⁻¹⁷, not 0: the azimuth
@@ -190,8 +193,8 @@ fn az_el_range_round_trips_at_every_scale() {
         ));
     }
     for (az, el, range) in cases {
-        let look = AzElRange::<Roving>::try_new(az, el, range).unwrap();
-        let back = AzElRange::try_from_enu(look.to_enu()).unwrap();
+        let look = AzElRange::<Enu<Roving>>::try_new(az, el, range).unwrap();
+        let back = AzElRange::try_from_point(look.to_point()).unwrap();
         let horizontal = range * el.cos();
         let d_az = (back.azimuth() - az).abs();
         let d_az = d_az.min((d_az - TAU).abs());
@@ -215,8 +218,8 @@ fn az_el_range_round_trips_at_every_scale() {
             beyond_4_eps += 1;
         }
     }
-    let look = AzElRange::<Roving>::try_new(1.0, 0.5, 1e-315).unwrap();
-    let back = AzElRange::try_from_enu(look.to_enu()).unwrap();
+    let look = AzElRange::<Enu<Roving>>::try_new(1.0, 0.5, 1e-315).unwrap();
+    let back = AzElRange::try_from_point(look.to_point()).unwrap();
     let off = (back.azimuth() - 1.0).abs() / EPS;
     println!("ρ = 1e-315: azimuth {off:.3e} ε off; {beyond_4_eps} of 10⁵ cases beyond 4 ε");
     assert!(off > 1e6, "the subnormal term is needed: {off} ε");
@@ -379,49 +382,53 @@ fn a_fixed_site_is_its_constants() {
 fn bad_input_is_refused_with_the_amounts() {
     use AzElRangeError::*;
     let nan = f64::NAN;
-    assert!(matches!(AzElRange::<Roving>::try_new(nan, 0.0, 1.0), Err(Azimuth(x)) if x.is_nan()));
+    assert!(
+        matches!(AzElRange::<Enu<Roving>>::try_new(nan, 0.0, 1.0), Err(Azimuth(x)) if x.is_nan())
+    );
     assert_eq!(
-        AzElRange::<Roving>::try_new(f64::INFINITY, 0.0, 1.0),
+        AzElRange::<Enu<Roving>>::try_new(f64::INFINITY, 0.0, 1.0),
         Err(Azimuth(f64::INFINITY))
     );
     assert_eq!(
-        AzElRange::<Roving>::try_new(0.0, 1.6, 1.0),
+        AzElRange::<Enu<Roving>>::try_new(0.0, 1.6, 1.0),
         Err(Elevation(1.6))
     );
-    assert!(matches!(AzElRange::<Roving>::try_new(0.0, nan, 1.0), Err(Elevation(x)) if x.is_nan()));
+    assert!(
+        matches!(AzElRange::<Enu<Roving>>::try_new(0.0, nan, 1.0), Err(Elevation(x)) if x.is_nan())
+    );
     assert_eq!(
-        AzElRange::<Roving>::try_new(0.0, 0.0, -1.0),
+        AzElRange::<Enu<Roving>>::try_new(0.0, 0.0, -1.0),
         Err(Range(-1.0))
     );
     assert_eq!(
-        AzElRange::<Roving>::try_new(0.0, 0.0, f64::INFINITY),
+        AzElRange::<Enu<Roving>>::try_new(0.0, 0.0, f64::INFINITY),
         Err(Range(f64::INFINITY))
     );
-    assert!(AzElRange::<Roving>::try_new(0.0, FRAC_PI_2, 0.0).is_ok());
-    assert!(AzElRange::<Roving>::try_new(-7.0, -FRAC_PI_2, -0.0).is_ok());
-    assert!(AzElRange::<Roving>::try_from_degrees(45.0, 90.0, 1.0).is_ok());
+    assert!(AzElRange::<Enu<Roving>>::try_new(0.0, FRAC_PI_2, 0.0).is_ok());
+    assert!(AzElRange::<Enu<Roving>>::try_new(-7.0, -FRAC_PI_2, -0.0).is_ok());
+    assert!(AzElRange::<Enu<Roving>>::try_from_degrees(45.0, 90.0, 1.0).is_ok());
     assert_eq!(
-        AzElRange::<Roving>::try_from_degrees(45.0, 90.0, 1.0)
+        AzElRange::<Enu<Roving>>::try_from_degrees(45.0, 90.0, 1.0)
             .unwrap()
             .elevation(),
         FRAC_PI_2
     );
     // A local position with NaN, named by its own index, NED or ENU.
     assert_eq!(
-        AzElRange::try_from_enu(Point::<Enu<Roving>>::new(0.0, nan, 0.0)),
+        AzElRange::try_from_point(Point::<Enu<Roving>>::new(0.0, nan, 0.0)),
         Err(NotFinite { index: 1 })
     );
     assert_eq!(
-        AzElRange::try_from_ned(Point::<Ned<Roving>>::new(0.0, nan, 0.0)),
+        AzElRange::try_from_point(Point::<Ned<Roving>>::new(0.0, nan, 0.0)),
         Err(NotFinite { index: 1 })
     );
     assert_eq!(
-        AzElRange::try_from_ned(Point::<Ned<Roving>>::new(nan, 0.0, 0.0)),
+        AzElRange::try_from_point(Point::<Ned<Roving>>::new(nan, 0.0, 0.0)),
         Err(NotFinite { index: 0 })
     );
     // A distance that overflows.
     let far = Point::<Enu<Roving>>::new(f64::MAX, f64::MAX, 0.0);
-    assert_eq!(AzElRange::try_from_enu(far), Err(Range(f64::INFINITY)));
+    assert_eq!(AzElRange::try_from_point(far), Err(Range(f64::INFINITY)));
     // Through a site: an ECEF NaN.
     let site = level(10.0, 20.0, 0.0);
     assert!(matches!(
@@ -437,9 +444,9 @@ fn bad_input_is_refused_with_the_amounts() {
 
 #[test]
 fn az_el_range_prints_in_degrees_with_its_site() {
-    let look = AzElRange::<Tower>::try_from_degrees(45.0, 10.0, 1200.0).unwrap();
+    let look = AzElRange::<Enu<Tower>>::try_from_degrees(45.0, 10.0, 1200.0).unwrap();
     assert_eq!(
         format!("{look:.1}"),
-        "az 45.0°, el 10.0°, range 1200.0 m from tower"
+        "az 45.0°, el 10.0°, range 1200.0 m in enu(tower)"
     );
 }

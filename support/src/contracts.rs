@@ -1051,7 +1051,7 @@ pub fn geodetic(data: &[u8]) {
     }
 }
 
-/// `AzElRange::try_new`, `AzElRange::try_from_enu` and a site's local level from
+/// `AzElRange::try_new`, `AzElRange::try_from_point` and a site's local level from
 /// fuzzed coordinates (`LocalLevel::assume_at`): what each accepts and
 /// refuses, and the round trips within their bounds.
 pub fn site(data: &[u8]) {
@@ -1064,14 +1064,14 @@ pub fn site(data: &[u8]) {
     }
     let mut b = Bytes::new(data);
     let (az, el, range) = (b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>());
-    match AzElRange::<Fuzzed>::try_new(az, el, range) {
+    match AzElRange::<Enu<Fuzzed>>::try_new(az, el, range) {
         Ok(look) => {
             assert!(az.is_finite() && el.abs() <= FRAC_PI_2 && range >= 0.0 && range.is_finite());
             assert_eq!(
                 (look.azimuth(), look.elevation(), look.range()),
                 (az, el, range)
             );
-            let p = look.to_enu();
+            let p = look.to_point();
             assert!(p.is_finite(), "{look:?} gave {p:?}");
             // The angles and the range come back at every range, within
             // 4 ε and the absolute rounding of subnormal elements, as the
@@ -1084,7 +1084,7 @@ pub fn site(data: &[u8]) {
                 && range <= f64::MAX * (1.0 - 4.0 * f64::EPSILON)
                 && el.abs() < FRAC_PI_2 - 1e-6
             {
-                let back = AzElRange::try_from_enu(p)
+                let back = AzElRange::try_from_point(p)
                     .unwrap_or_else(|e| panic!("{look:?} gave {p:?}, then {e:?}"));
                 assert!(
                     (back.range() - range).abs() <= 4.0 * f64::EPSILON * range + 4.0 * tiny,
@@ -1116,7 +1116,7 @@ pub fn site(data: &[u8]) {
         Err(e) => panic!("AzElRange::try_new: undocumented {e:?}"),
     }
     let x = b.column::<f64>();
-    match AzElRange::<Fuzzed>::try_from_enu(Point::<Enu<Fuzzed>>::from_array(x)) {
+    match AzElRange::<Enu<Fuzzed>>::try_from_point(Point::<Enu<Fuzzed>>::from_array(x)) {
         Ok(look) => {
             assert!(all_finite(&x));
             assert!((0.0..TAU).contains(&look.azimuth()), "{look:?}");
@@ -1127,7 +1127,7 @@ pub fn site(data: &[u8]) {
             // Back within 8 ε of the range, and the absolute rounding of
             // subnormal elements, at every scale.
             let size = look.range();
-            let back = look.to_enu();
+            let back = look.to_point();
             assert!(
                 (back - Point::from_array(x)).norm()
                     <= 8.0 * f64::EPSILON * size + 8.0 * f64::from_bits(1),
@@ -1142,7 +1142,7 @@ pub fn site(data: &[u8]) {
             assert!(all_finite(&x) && r == f64::INFINITY);
             assert!(!crate::reference::norm(x).to_f64().is_finite(), "{x:?}");
         }
-        Err(e) => panic!("AzElRange::try_from_enu: undocumented {e:?}"),
+        Err(e) => panic!("AzElRange::try_from_point: undocumented {e:?}"),
     }
     let (lat, lon, h) = (b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>());
     let d = b.column::<f64>();

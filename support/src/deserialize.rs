@@ -74,8 +74,9 @@ pub fn check(data: &[u8]) {
     each::<Geodetic>(data, |g| {
         Geodetic::try_new(g.latitude(), g.longitude(), g.height()).is_ok()
     });
-    each::<AzElRange<Site>>(data, |a| {
-        AzElRange::<Site>::try_new(a.azimuth(), a.elevation(), a.range()).is_ok()
+    each::<AzElRange<hassenpflug_frames::Enu<Site>>>(data, |a| {
+        AzElRange::<hassenpflug_frames::Enu<Site>>::try_new(a.azimuth(), a.elevation(), a.range())
+            .is_ok()
     });
     repaired(data);
     each::<DaysSinceJ2000>(data, |t| DaysSinceJ2000::try_new(t.days()).is_ok());
