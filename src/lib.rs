@@ -133,11 +133,18 @@
 //! - a matrix given to `from_rows_unchecked`, parameters given to
 //!   `from_wxyz_unchecked`, and anything re-tagged by `retag`, are what
 //!   their new types say;
-//! - angles are in radians and every [`TimeStep`](kinematics::TimeStep)
-//!   and rate in one unit of time;
+//! - angles are in radians (the constructors whose names say `degrees`
+//!   take degrees) and every [`TimeStep`](kinematics::TimeStep) and rate
+//!   in one unit of time;
+//! - a position is a [`Point`] and a vector a [`Column`]: a pose moves a
+//!   point and only turns a column, so a position kept in a `Column`
+//!   compiles through a [`Pose`] and loses its translation;
 //! - ω̄ is that of the bases its type names: an angular velocity read from
 //!   a gyroscope is ω of the body relative to inertial space, in the body,
 //!   `AngularVelocity<B, B, I>`, whatever base you integrate in.
+//!
+//! The book's page "Common mistakes, and what catches them"
+//! (`docs/src/common-mistakes.md`) has each of these with the check to add.
 //!
 //! ## Features
 //!

@@ -415,3 +415,29 @@ fn e_of(text: &str) -> Transform<Ned, Frd> {
         .unwrap()
         .into_value()
 }
+
+/// The two `serde` blocks of the book's page of common mistakes
+/// (`docs/src/common-mistakes.md`, which the book's doctests cannot run:
+/// they leave the `serde` feature off), as they are written there.
+#[test]
+fn the_common_mistakes_pages_serde_blocks() -> Result<(), serde_json::Error> {
+    use hassenpflug::serde_impls::Repaired;
+    hassenpflug::frame! { pub Imu = "imu"; pub Camera = "camera"; pub World = "world"; pub Robot = "robot"; }
+    let file = r#"{"to":"imu","from":"camera","rows":[[0.955336489126,-0.295520206661,0],
+              [0.295520206661,0.955336489126,0],[0,0,1]]}"#;
+    let plain = serde_json::from_str::<Transform<Imu, Camera>>(file).unwrap_err();
+    assert!(plain.to_string().contains("Repaired"));
+    let loaded: Repaired<Transform<Imu, Camera>> = serde_json::from_str(file)?;
+    assert!(loaded.deviation() < 1e-11);
+    let e_imu_camera = loaded.into_value();
+    assert!(e_imu_camera.orthonormality_error() < 4.0 * f64::EPSILON);
+
+    let pose = Pose::<World, Robot>::new(
+        Transform::from_rotation(Rotation::about_e3(0.7)),
+        Point::new(1.25, -3.5, 0.1),
+    );
+    let text = serde_json::to_string(&pose)?;
+    let back: Pose<World, Robot> = serde_json::from_str(&text)?;
+    assert_eq!(back, pose);
+    Ok(())
+}

@@ -42,6 +42,7 @@ mod book {
         AttitudeFromObservations = "4-3-attitude-from-observations.md";
         Frames = "5-frames.md";
         PointsAndPoses = "6-points-and-poses.md";
+        CommonMistakes = "common-mistakes.md";
         FrameErrors = "frame-errors.md";
         Translation = "translation.md";
         Accuracy = "accuracy.md";
