@@ -312,6 +312,25 @@ fn rows() -> Vec<(&'static str, &'static str, fn())> {
                 AngularAcceleration::<A, P, Q>::from_array(X) * TimeStep(K);
             assert_eq!(r.to_array(), scaled(X, K));
         }),
+        ("Transform<A, B>", "Twist<B, R, S>", || {
+            use hassenpflug::kinematics::Twist;
+            let t = e::<A, B>(1);
+            let x = Twist::<B, P, Q>::new(AngularVelocity::from_array(X), Velocity::from_array(Y));
+            let r: Twist<A, P, Q> = t * x;
+            let [w, v] = [mat_vec(t.to_rows(), X), mat_vec(t.to_rows(), Y)];
+            assert_eq!(r.to_array(), [w[0], w[1], w[2], v[0], v[1], v[2]]);
+        }),
+        ("Transform<A, B>", "SpatialAcceleration<B, R, S>", || {
+            use hassenpflug::kinematics::SpatialAcceleration;
+            let t = e::<A, B>(2);
+            let x = SpatialAcceleration::<B, P, Q>::new(
+                AngularAcceleration::from_array(X),
+                Acceleration::from_array(Y),
+            );
+            let r: SpatialAcceleration<A, P, Q> = t * x;
+            let [w, v] = [mat_vec(t.to_rows(), X), mat_vec(t.to_rows(), Y)];
+            assert_eq!(r.to_array(), [w[0], w[1], w[2], v[0], v[1], v[2]]);
+        }),
     ]
 }
 

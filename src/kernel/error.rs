@@ -413,3 +413,27 @@ impl<T: fmt::Display + fmt::LowerExp> fmt::Display for WahbaError<T> {
 }
 
 impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for WahbaError<T> {}
+
+/// Why a rigid motion has no twist over a time step
+/// ([`Twist::try_from_motion`](crate::kinematics::Twist::try_from_motion)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum TwistError<T> {
+    /// The time step (given) is zero, NaN or infinite: no rate follows.
+    TimeStep(T),
+    /// An element of the motion is NaN or infinite.
+    NotFinite,
+}
+
+impl<T: fmt::Display + fmt::LowerExp> fmt::Display for TwistError<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::TimeStep(dt) => {
+                write!(f, "no twist: the time step {dt:e} is zero, NaN or infinite")
+            }
+            Self::NotFinite => f.write_str("no twist: the motion has a NaN or infinite element"),
+        }
+    }
+}
+
+impl<T: fmt::Debug + fmt::Display + fmt::LowerExp> core::error::Error for TwistError<T> {}

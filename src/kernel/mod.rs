@@ -28,5 +28,6 @@ pub mod propagation;
 pub mod quaternion;
 pub mod rotation;
 pub mod scalar;
+pub mod twist;
 pub mod vector;
 pub mod wahba;

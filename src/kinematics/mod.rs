@@ -22,6 +22,7 @@ mod angular_velocity;
 mod axis_angle_rates;
 mod derivative;
 mod order;
+mod twist;
 
 pub use angular_velocity::{AngularAcceleration, AngularVelocity};
 pub use axis_angle_rates::{
@@ -32,3 +33,4 @@ pub use derivative::{Acceleration, Derivative, TensorRate, TimeStep, Velocity};
 pub use order::{
     Counted, Lower, Lowered, Order, Order0, Order1, Order2, Order3, Order4, Raise, Raised,
 };
+pub use twist::{SpatialAcceleration, Twist, TwistError};

@@ -6,8 +6,8 @@ use core::ops::{Add, Div, Mul};
 
 use crate::kernel::{matrix, vector};
 use crate::kinematics::{
-    AngularAcceleration, AngularVelocity, Derivative, Lower, Order0, Order1, Raise, TensorRate,
-    TimeStep,
+    AngularAcceleration, AngularVelocity, Derivative, Lower, Order0, Order1, Raise,
+    SpatialAcceleration, TensorRate, TimeStep, Twist,
 };
 use crate::{Column, Rotation, Scalar, Transform};
 
@@ -156,6 +156,27 @@ macro_rules! three_base_products {
 
 three_base_products!(AngularVelocity);
 three_base_products!(AngularAcceleration);
+
+/// The products of the six-element pairs (twist, spatial acceleration).
+macro_rules! pair_products {
+    ($ty:ident) => {
+        /// E^f_e · (ω̄^e, v̄^e) = (ω̄^f, v̄^f): the same pair expressed in
+        /// another base, each half turned.
+        impl<A, B, P, Q, T: Scalar> Mul<$ty<B, P, Q, T>> for Transform<A, B, T> {
+            type Output = $ty<A, P, Q, T>;
+            #[inline]
+            fn mul(self, x: $ty<B, P, Q, T>) -> Self::Output {
+                let d = x.data;
+                let w = matrix::mul_vec(&self.columns, &[d[0], d[1], d[2]]);
+                let v = matrix::mul_vec(&self.columns, &[d[3], d[4], d[5]]);
+                $ty::from_data([w[0], w[1], w[2], v[0], v[1], v[2]])
+            }
+        }
+    };
+}
+
+pair_products!(Twist);
+pair_products!(SpatialAcceleration);
 
 /// ω̄ · Δt = Δϑ̄ (3.2), (3.8): the rotation vector of base r relative to s
 /// over a step short enough for ω to be constant, in base e.

@@ -53,6 +53,8 @@
 //! | `Transform<A, B>` | `AngularAcceleration<B, R, S>` | `AngularAcceleration<A, R, S>` | E^s_r · ω̄̇^r |
 //! | `AngularAcceleration<E, R, S>` | `T`, `/ T` | `AngularAcceleration<E, R, S>` | ω̄̇ k, ω̄̇ / k |
 //! | `AngularAcceleration<E, R, S>` | `TimeStep` | `AngularVelocity<E, R, S>` | ω̄̇ Δt = Δω̄ |
+//! | `Transform<A, B>` | `Twist<B, R, S>` | `Twist<A, R, S>` | (E^s_r ω̄^r, E^s_r v̄^r): a twist expressed in another base |
+//! | `Transform<A, B>` | `SpatialAcceleration<B, R, S>` | `SpatialAcceleration<A, R, S>` | (E^s_r ω̄̇^r, E^s_r ā^r) |
 //!
 //! Sums and differences within one set of bases, negation and `k * x` for
 //! `f32` and `f64` are in the types' own files; so are the sums of angular

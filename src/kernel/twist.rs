@@ -1,0 +1,154 @@
+//! Twists on plain arrays: the velocity of a point of a moving frame, the
+//! shift and composition of twists, and the exponential and logarithm of a
+//! twist times a time step (a screw motion).
+//!
+//! A twist is (ω̄, v̄): the angular velocity of a frame r relative to s and
+//! the velocity of r's origin taken in s, both in one base. With u = ω̄ Δt,
+//! θ = ‖u‖ and w = v̄ Δt, the motion of a constant twist over Δt is
+//!
+//! R̄ = e^{ũ},  t̄ = V w,  V = I + B ũ + C ũ²,
+//! B = (1 − cos θ)/θ²,  C = (θ − sin θ)/θ³,
+//!
+//! and its inverse w = V⁻¹ t̄ with V⁻¹ = I − ½ ũ + D ũ²,
+//! D = (1 − (θ/2) cot(θ/2))/θ² (Murray, Li and Sastry 1994, "A Mathematical
+//! Introduction to Robotic Manipulation", 2.36; Barfoot 2017, "State
+//! Estimation for Robotics", 7.1.3). Each coefficient is summed as its
+//! series below θ = 1, where the closed form cancels.
+
+use super::rotation;
+use super::scalar::{lit, Scalar};
+use super::vector::{self, V3};
+
+/// v̄_P = v̄_O + ẋ + ω̄ × x̄: the velocity of a point at x̄ from the frame's
+/// origin, moving at ẋ in the frame, when the origin moves at v̄_O and the
+/// frame turns at ω̄ (all in one base).
+#[must_use]
+#[inline]
+pub fn point_velocity<T: Scalar>(
+    v_origin: &V3<T>,
+    omega: &V3<T>,
+    x: &V3<T>,
+    apparent: &V3<T>,
+) -> V3<T> {
+    vector::add(
+        *v_origin,
+        super::kinematics::transport_velocity(*apparent, x, omega),
+    )
+}
+
+/// The twist of a frame q whose origin is at x̄ from r's origin, fixed in
+/// r: (ω̄, v̄ + ω̄ × x̄), Drake's `Shift`.
+#[must_use]
+#[inline]
+pub fn shift<T: Scalar>(omega: &V3<T>, v: &V3<T>, x: &V3<T>) -> V3<T> {
+    vector::add(*v, vector::cross(omega, x))
+}
+
+/// ∑ cₖ θ²ᵏ by Horner's rule, from the last coefficient.
+fn series<T: Scalar>(coefficients: &[f64], theta_squared: T) -> T {
+    coefficients
+        .iter()
+        .rev()
+        .fold(T::zero(), |sum, c| sum * theta_squared + lit::<T>(*c))
+}
+
+/// (1 − cos θ)/θ² = ∑ (−1)ᵏ θ²ᵏ/(2k + 2)!.
+const B_SERIES: [f64; 9] = [
+    1.0 / 2.0,
+    -1.0 / 24.0,
+    1.0 / 720.0,
+    -1.0 / 40320.0,
+    1.0 / 3628800.0,
+    -1.0 / 479001600.0,
+    1.0 / 87178291200.0,
+    -1.0 / 20922789888000.0,
+    1.0 / 6402373705728000.0,
+];
+
+/// (θ − sin θ)/θ³ = ∑ (−1)ᵏ θ²ᵏ/(2k + 3)!.
+const C_SERIES: [f64; 9] = [
+    1.0 / 6.0,
+    -1.0 / 120.0,
+    1.0 / 5040.0,
+    -1.0 / 362880.0,
+    1.0 / 39916800.0,
+    -1.0 / 6227020800.0,
+    1.0 / 1307674368000.0,
+    -1.0 / 355687428096000.0,
+    1.0 / 121645100408832000.0,
+];
+
+/// (1 − (θ/2) cot(θ/2))/θ² = ∑ −(−1)ⁿ B₂ₙ θ²ⁿ⁻²/(2n)!, n ≥ 1 (B₂ₙ the
+/// Bernoulli numbers), rounded from 60 digits.
+const D_SERIES: [f64; 12] = [
+    0.08333333333333333,
+    0.001388888888888889,
+    3.306878306878307e-05,
+    8.267195767195768e-07,
+    2.08767569878681e-08,
+    5.284190138687493e-10,
+    1.3382536530684679e-11,
+    3.3896802963225827e-13,
+    8.586062056277845e-15,
+    2.174868698558062e-16,
+    5.5090028283602295e-18,
+    1.3954464685812522e-19,
+];
+
+/// B and C of V at the angle θ.
+fn v_coefficients<T: Scalar>(theta: T) -> (T, T) {
+    if theta < T::one() {
+        let t2 = theta * theta;
+        return (series(&B_SERIES, t2), series(&C_SERIES, t2));
+    }
+    let t2 = theta * theta;
+    // 1 − cos θ = 2 sin²(θ/2): no cancellation near θ = 0 mod 2π.
+    let half = (theta * lit(0.5)).sin();
+    (
+        (half * half + half * half) / t2,
+        (theta - theta.sin()) / (t2 * theta),
+    )
+}
+
+/// D of V⁻¹ at the angle θ ≤ π (a logarithm's angle).
+fn inverse_coefficient<T: Scalar>(theta: T) -> T {
+    if theta < T::one() {
+        return series(&D_SERIES, theta * theta);
+    }
+    let half = theta * lit(0.5);
+    let (s, c) = half.sin_cos();
+    (T::one() - half * c / s) / (theta * theta)
+}
+
+/// V w = w + B (u × w) + C (u × (u × w)).
+fn apply_v<T: Scalar>(u: &V3<T>, w: &V3<T>, b: T, c: T) -> V3<T> {
+    let uw = vector::cross(u, w);
+    let uuw = vector::cross(u, &uw);
+    core::array::from_fn(|i| w[i] + b * uw[i] + c * uuw[i])
+}
+
+/// The screw motion of the constant twist (ω̄, v̄) over Δt, as the
+/// rotation (by columns) and translation (R̄, V v̄Δt) with R̄ = e^{(ω̄Δt)~}.
+#[must_use]
+pub fn exp<T: Scalar>(omega: &V3<T>, v: &V3<T>, dt: T) -> ([[T; 3]; 3], V3<T>) {
+    let u = vector::scale(*omega, dt);
+    let w = vector::scale(*v, dt);
+    let theta = vector::norm(&u);
+    let (b, c) = v_coefficients(theta);
+    (rotation::exp(u), apply_v(&u, &w, b, c))
+}
+
+/// The twist (ω̄, v̄) whose screw motion over Δt is (R̄, t̄): ω̄Δt = log R̄
+/// (the angle in [0, π]; at π one of the two half turns) and
+/// v̄Δt = V⁻¹ t̄. Divided by Δt at the end.
+#[must_use]
+pub fn log<T: Scalar>(r: &[[T; 3]; 3], t: &V3<T>, dt: T) -> (V3<T>, V3<T>) {
+    let u = rotation::log(r);
+    let theta = vector::norm(&u);
+    let d = inverse_coefficient(theta);
+    let ut = vector::cross(&u, t);
+    let uut = vector::cross(&u, &ut);
+    let half: T = lit(0.5);
+    let w: V3<T> = core::array::from_fn(|i| t[i] - half * ut[i] + d * uut[i]);
+    (vector::div(u, dt), vector::div(w, dt))
+}

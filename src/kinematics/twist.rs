@@ -1,0 +1,293 @@
+//! Frames that move: twists, spatial accelerations, and the velocity and
+//! acceleration of a point of a moving frame.
+//!
+//! Frame r moves in frame s: its axes turn at ω̄ (of r relative to s) and
+//! its origin O_r moves at v̄_{O_r}, the velocity taken in s. A point P at
+//! r̄^r_P from O_r, moving in r at ṙ^r_P, has the velocity taken in s
+//!
+//! <div class="math">
+//! \overline{v}^{s}_{P} = \overline{v}^{s}_{O_r} + \underline{\overline{E}}^{s}_{r}\left(\dot{\overline{r}}^{r}_{P} + \underline{\overline{\tilde{\omega}}}^{r}\,\overline{r}^{r}_{P}\right)
+//! </div>
+//!
+//! (the transport theorem (3.12) for r̄_P, plus the origin's motion), and
+//! the acceleration
+//!
+//! <div class="math">
+//! \overline{a}^{s}_{P} = \overline{a}^{s}_{O_r} + \underline{\overline{E}}^{s}_{r}\left(\ddot{\overline{r}}^{r}_{P} + 2\,\underline{\overline{\tilde{\omega}}}^{r}\dot{\overline{r}}^{r}_{P} + \dot{\underline{\overline{\tilde{\omega}}}}^{r}\overline{r}^{r}_{P} + \underline{\overline{\tilde{\omega}}}^{r}\underline{\overline{\tilde{\omega}}}^{r}\overline{r}^{r}_{P}\right)
+//! </div>
+//!
+//! with the Coriolis, Euler and centripetal terms. A [`Twist<E, R, S>`] is
+//! the pair (ω̄, v̄_{O_r}) expressed in base e; a
+//! [`SpatialAcceleration<E, R, S>`] the pair (ω̄̇, ā_{O_r}). The methods
+//! that need a point's position take it as a [`Point<R>`] and so are on
+//! the twist expressed in r, `Twist<R, R, S>` (the body twist): a point of
+//! another frame does not compile. Change the expressed base first with
+//! `E^r_e * twist`.
+//!
+//! A constant twist moves the frame along a screw (Chasles): over Δt,
+//! with u = ω̄Δt and θ = ‖u‖, the frame's displacement in its own base is
+//!
+//! <div class="math">
+//! \underline{\overline{R}} = e^{\underline{\overline{\tilde{u}}}}, \qquad
+//! \overline{t} = \left(\underline{\overline{I}} + \frac{1 - \cos\theta}{\theta^2}\underline{\overline{\tilde{u}}} + \frac{\theta - \sin\theta}{\theta^3}\underline{\overline{\tilde{u}}}^2\right)\overline{v}\,\Delta t,
+//! </div>
+//!
+//! [`Twist::exp`], and [`Twist::try_from_motion`] is its inverse.
+//!
+//! | method | result |
+//! |---|---|
+//! | [`Twist::new`], [`angular`](Twist::angular), [`linear`](Twist::linear) | (ω̄, v̄_{O_r}) and back |
+//! | `Transform<F, E> * Twist<E, R, S>` | `Twist<F, R, S>`, a change of expressed base |
+//! | [`velocity_of`](Twist::velocity_of), [`velocity_of_fixed`](Twist::velocity_of_fixed) | v̄_P of a point of r, taken in s |
+//! | [`acceleration_of`](Twist::acceleration_of) | ā_P of a point of r, taken in s |
+//! | [`shift`](Twist::shift) | the twist of a frame q fixed in r, at O_q (Drake's `Shift`) |
+//! | [`compose`](Twist::compose) | twist of q rel. s from q rel. r and r rel. s |
+//! | [`exp`](Twist::exp), [`try_from_motion`](Twist::try_from_motion) | the screw motion over Δt, and back |
+//! | [`Pose::step`](crate::Pose::step) | X^s_r(t + Δt) = X^s_r(t) · e^{ξ Δt} |
+
+use crate::frame::Tags;
+use crate::impls::tagged;
+use crate::kernel;
+use crate::kinematics::{Acceleration, AngularAcceleration, AngularVelocity, TimeStep, Velocity};
+use crate::pose::RigidMotion;
+use crate::{Point, Pose, Scalar};
+
+/// The twist (spatial velocity) of frame r relative to frame s, expressed
+/// in base e: ω̄ of r relative to s, and the velocity v̄ of r's origin O_r
+/// taken in s. The [module](self) has the equations.
+///
+/// ```
+/// use hassenpflug::kinematics::{AngularVelocity, Twist, Velocity};
+/// use hassenpflug::Point;
+/// hassenpflug::frame! { pub Room = "room"; pub Table = "table"; }
+/// // A table turning at 2 rad/s about its ē_3, its centre at rest.
+/// let twist = Twist::<Table, Table, Room>::new(
+///     AngularVelocity::new(0.0, 0.0, 2.0),
+///     Velocity::zero(),
+/// );
+/// // A point 0.5 m out on the table's ē_1 moves at 1 m/s along ē_2.
+/// let v = twist.velocity_of_fixed(Point::new(0.5, 0.0, 0.0));
+/// assert_eq!(v.to_array(), [0.0, 1.0, 0.0]);
+/// ```
+pub struct Twist<E, R, S, T = f64> {
+    /// [ω̄, v̄].
+    pub(crate) data: [T; 6],
+    pub(crate) tags: Tags<(R, S, E)>,
+}
+
+/// The spatial acceleration of frame r relative to frame s, expressed in
+/// base e: ω̄̇ of r relative to s, and the acceleration ā of r's origin
+/// taken in s.
+pub struct SpatialAcceleration<E, R, S, T = f64> {
+    /// [ω̄̇, ā].
+    pub(crate) data: [T; 6],
+    pub(crate) tags: Tags<(R, S, E)>,
+}
+
+tagged!(Twist<E, R, S>, data: [T; 6]);
+tagged!(SpatialAcceleration<E, R, S>, data: [T; 6]);
+
+fn halves<T: Copy>(x: [T; 6]) -> ([T; 3], [T; 3]) {
+    ([x[0], x[1], x[2]], [x[3], x[4], x[5]])
+}
+
+fn joined<T: Copy>(a: [T; 3], b: [T; 3]) -> [T; 6] {
+    [a[0], a[1], a[2], b[0], b[1], b[2]]
+}
+
+impl<E, R, S, T: Scalar> Twist<E, R, S, T> {
+    /// (ω̄, v̄_{O_r}): the angular velocity of r relative to s and the
+    /// velocity of r's origin taken in s, both expressed in e.
+    #[must_use]
+    pub fn new(omega: AngularVelocity<E, R, S, T>, v: Velocity<E, S, T>) -> Self {
+        Self::from_data(joined(omega.components, v.components))
+    }
+
+    /// Nothing moves.
+    #[must_use]
+    pub fn zero() -> Self {
+        Self::from_data([T::zero(); 6])
+    }
+
+    /// ω̄ of r relative to s, in e.
+    #[must_use]
+    pub fn angular(self) -> AngularVelocity<E, R, S, T> {
+        AngularVelocity::from_data(halves(self.data).0)
+    }
+
+    /// v̄ of r's origin, taken in s, in e.
+    #[must_use]
+    pub fn linear(self) -> Velocity<E, S, T> {
+        Velocity::from_data(halves(self.data).1)
+    }
+
+    /// `[ω₁, ω₂, ω₃, v₁, v₂, v₃]`.
+    #[must_use]
+    pub fn to_array(self) -> [T; 6] {
+        self.data
+    }
+
+    /// True when every element is finite.
+    #[must_use]
+    pub fn is_finite(self) -> bool {
+        self.data.iter().all(|x| x.is_finite())
+    }
+}
+
+impl<E, R, S, T: Scalar> SpatialAcceleration<E, R, S, T> {
+    /// (ω̄̇, ā_{O_r}): the angular acceleration of r relative to s and the
+    /// acceleration of r's origin taken in s, both expressed in e.
+    #[must_use]
+    pub fn new(omega_dot: AngularAcceleration<E, R, S, T>, a: Acceleration<E, S, T>) -> Self {
+        Self::from_data(joined(omega_dot.components, a.components))
+    }
+
+    /// Nothing accelerates.
+    #[must_use]
+    pub fn zero() -> Self {
+        Self::from_data([T::zero(); 6])
+    }
+
+    /// ω̄̇ of r relative to s, in e.
+    #[must_use]
+    pub fn angular(self) -> AngularAcceleration<E, R, S, T> {
+        AngularAcceleration::from_data(halves(self.data).0)
+    }
+
+    /// ā of r's origin, taken in s, in e.
+    #[must_use]
+    pub fn linear(self) -> Acceleration<E, S, T> {
+        Acceleration::from_data(halves(self.data).1)
+    }
+
+    /// `[ω̇₁, ω̇₂, ω̇₃, a₁, a₂, a₃]`.
+    #[must_use]
+    pub fn to_array(self) -> [T; 6] {
+        self.data
+    }
+}
+
+impl<R, S, T: Scalar> Twist<R, R, S, T> {
+    /// The velocity taken in s of the point at `p` (from O_r, in r) that
+    /// moves in r at `apparent` (ṙ^r_P): v̄_{O_r} + ṙ^r_P + ω̄ × r̄^r_P, in
+    /// r. `E^s_r *` it is v̄^s_P.
+    #[must_use]
+    pub fn velocity_of(self, p: Point<R, T>, apparent: Velocity<R, R, T>) -> Velocity<R, S, T> {
+        let (omega, v) = halves(self.data);
+        Velocity::from_data(kernel::twist::point_velocity(
+            &v,
+            &omega,
+            &p.components,
+            &apparent.components,
+        ))
+    }
+
+    /// The velocity taken in s of the point fixed in r at `p`:
+    /// v̄_{O_r} + ω̄ × r̄^r_P, in r.
+    #[must_use]
+    pub fn velocity_of_fixed(self, p: Point<R, T>) -> Velocity<R, S, T> {
+        self.velocity_of(p, Velocity::zero())
+    }
+
+    /// The acceleration taken in s of the point at `p` moving in r at
+    /// `apparent` and accelerating at `apparent_acceleration` (r̈^r_P), when
+    /// r moves with this twist and `acceleration`: ā_{O_r} + r̈ + 2ω̄ × ṙ +
+    /// ω̄̇ × r̄ + ω̄ × (ω̄ × r̄), in r ([module](self)).
+    #[must_use]
+    pub fn acceleration_of(
+        self,
+        p: Point<R, T>,
+        apparent: Velocity<R, R, T>,
+        apparent_acceleration: Acceleration<R, R, T>,
+        acceleration: SpatialAcceleration<R, R, S, T>,
+    ) -> Acceleration<R, S, T> {
+        let (omega, _) = halves(self.data);
+        let (omega_dot, a) = halves(acceleration.data);
+        let relative = kernel::kinematics::transport_acceleration(
+            apparent_acceleration.components,
+            &p.components,
+            &apparent.components,
+            &omega,
+            &omega_dot,
+        );
+        Acceleration::from_data(kernel::vector::add(a, relative))
+    }
+
+    /// The twist of a frame q fixed in r whose origin is at `origin_of_q`
+    /// (in r): the same ω̄, and v̄_{O_q} = v̄_{O_r} + ω̄ × r̄^r_{O_q} (Drake's
+    /// `SpatialVelocity::Shift`). Still expressed in r; q is taken to be
+    /// fixed in r, which the types cannot check.
+    #[must_use]
+    pub fn shift<Q>(self, origin_of_q: Point<R, T>) -> Twist<R, Q, S, T> {
+        let (omega, v) = halves(self.data);
+        Twist::from_data(joined(
+            omega,
+            kernel::twist::shift(&omega, &v, &origin_of_q.components),
+        ))
+    }
+
+    /// The twist of frame q relative to s from that of q relative to r
+    /// (`q_in_r`, expressed in r) and this one, with q's origin at
+    /// `origin_of_q` (in r): ω̄_qs = ω̄_qr + ω̄_rs and
+    /// v̄_{O_q} = v̄_{O_r} + v̄_{O_q in r} + ω̄_rs × r̄^r_{O_q}. The bases
+    /// chain as angular velocities do: q rel. r, then r rel. s.
+    #[must_use]
+    pub fn compose<Q>(
+        self,
+        q_in_r: Twist<R, Q, R, T>,
+        origin_of_q: Point<R, T>,
+    ) -> Twist<R, Q, S, T> {
+        let (omega_rs, v_r) = halves(self.data);
+        let (omega_qr, v_q_in_r) = halves(q_in_r.data);
+        Twist::from_data(joined(
+            kernel::vector::add(omega_qr, omega_rs),
+            kernel::twist::point_velocity(&v_r, &omega_rs, &origin_of_q.components, &v_q_in_r),
+        ))
+    }
+
+    /// The screw motion of this constant twist over `dt`: frame r's
+    /// displacement in its own base, (R̄, t̄) = (e^{(ω̄Δt)~}, V v̄Δt)
+    /// ([module](self)). Below θ = 1 the coefficients of V are summed as
+    /// series; a zero twist gives the identity.
+    #[must_use]
+    pub fn exp(self, dt: TimeStep<T>) -> RigidMotion<R, T> {
+        let (omega, v) = halves(self.data);
+        let (r, t) = kernel::twist::exp(&omega, &v, dt.0);
+        RigidMotion::from_parts(r, t)
+    }
+
+    /// The constant twist whose screw motion over `dt` is `motion`, the
+    /// inverse of [`exp`](Self::exp): ω̄Δt = log R̄ (angle in [0, π]; at a
+    /// half turn, one of the two), v̄Δt = V⁻¹ t̄ with
+    /// V⁻¹ = I − ½ũ + (1 − (θ/2) cot(θ/2))/θ² ũ².
+    ///
+    /// # Errors
+    /// [`TwistError::TimeStep`] if `dt` is zero, NaN or infinite;
+    /// [`TwistError::NotFinite`] if the motion has a NaN or infinite element.
+    pub fn try_from_motion(
+        motion: RigidMotion<R, T>,
+        dt: TimeStep<T>,
+    ) -> Result<Self, TwistError<T>> {
+        if dt.0 == T::zero() || !dt.0.is_finite() {
+            return Err(TwistError::TimeStep(dt.0));
+        }
+        let (r, t) = motion.parts();
+        if !kernel::matrix::is_finite(&r) || !kernel::vector::is_finite(&t) {
+            return Err(TwistError::NotFinite);
+        }
+        let (omega, v) = kernel::twist::log(&r, &t, dt.0);
+        Ok(Self::from_data(joined(omega, v)))
+    }
+}
+
+impl<S, R, T: Scalar> Pose<S, R, T> {
+    /// The pose of frame r a time `dt` later, when it moves with the
+    /// constant body twist `twist`: X^s_r(t + Δt) = X^s_r(t) · e^{ξΔt}, the
+    /// screw motion [`Twist::exp`] applied in r.
+    #[must_use]
+    pub fn step(self, twist: Twist<R, R, S, T>, dt: TimeStep<T>) -> Self {
+        self * Pose::<R, R, T>::from_motion(twist.exp(dt))
+    }
+}
+
+pub use crate::kernel::error::TwistError;
