@@ -1,49 +1,7 @@
 //! Frames that move: twists, spatial accelerations, and the velocity and
 //! acceleration of a point of a moving frame.
 //!
-//! Frame r moves in frame s: its axes turn at ω̄ (of r relative to s) and
-//! its origin O_r moves at v̄_{O_r}, the velocity taken in s. A point P at
-//! r̄^r_P from O_r, moving in r at ṙ^r_P, has the velocity taken in s
-//!
-//! <div class="math">
-//! \overline{v}^{s}_{P} = \overline{v}^{s}_{O_r} + \underline{\overline{E}}^{s}_{r}\left(\dot{\overline{r}}^{r}_{P} + \underline{\overline{\tilde{\omega}}}^{r}\,\overline{r}^{r}_{P}\right)
-//! </div>
-//!
-//! (the transport theorem (3.12) for r̄_P, plus the origin's motion), and
-//! the acceleration
-//!
-//! <div class="math">
-//! \overline{a}^{s}_{P} = \overline{a}^{s}_{O_r} + \underline{\overline{E}}^{s}_{r}\left(\ddot{\overline{r}}^{r}_{P} + 2\,\underline{\overline{\tilde{\omega}}}^{r}\dot{\overline{r}}^{r}_{P} + \dot{\underline{\overline{\tilde{\omega}}}}^{r}\overline{r}^{r}_{P} + \underline{\overline{\tilde{\omega}}}^{r}\underline{\overline{\tilde{\omega}}}^{r}\overline{r}^{r}_{P}\right)
-//! </div>
-//!
-//! with the Coriolis, Euler and centripetal terms. A [`Twist<E, R, S>`] is
-//! the pair (ω̄, v̄_{O_r}) expressed in base e; a
-//! [`SpatialAcceleration<E, R, S>`] the pair (ω̄̇, ā_{O_r}). The methods
-//! that need a point's position take it as a [`Point<R>`] and so are on
-//! the twist expressed in r, `Twist<R, R, S>` (the body twist): a point of
-//! another frame does not compile. Change the expressed base first with
-//! `E^r_e * twist`.
-//!
-//! A constant twist moves the frame along a screw (Chasles): over Δt,
-//! with u = ω̄Δt and θ = ‖u‖, the frame's displacement in its own base is
-//!
-//! <div class="math">
-//! \underline{\overline{R}} = e^{\underline{\overline{\tilde{u}}}}, \qquad
-//! \overline{t} = \left(\underline{\overline{I}} + \frac{1 - \cos\theta}{\theta^2}\underline{\overline{\tilde{u}}} + \frac{\theta - \sin\theta}{\theta^3}\underline{\overline{\tilde{u}}}^2\right)\overline{v}\,\Delta t,
-//! </div>
-//!
-//! [`Twist::exp`], and [`Twist::try_from_motion`] is its inverse.
-//!
-//! | method | result |
-//! |---|---|
-//! | [`Twist::new`], [`angular`](Twist::angular), [`linear`](Twist::linear) | (ω̄, v̄_{O_r}) and back |
-//! | `Transform<F, E> * Twist<E, R, S>` | `Twist<F, R, S>`, a change of expressed base |
-//! | [`velocity_of`](Twist::velocity_of), [`velocity_of_fixed`](Twist::velocity_of_fixed) | v̄_P of a point of r, taken in s |
-//! | [`acceleration_of`](Twist::acceleration_of) | ā_P of a point of r, taken in s |
-//! | [`shift`](Twist::shift) | the twist of a frame q fixed in r, at O_q (Drake's `Shift`) |
-//! | [`compose`](Twist::compose) | twist of q rel. s from q rel. r and r rel. s |
-//! | [`exp`](Twist::exp), [`try_from_motion`](Twist::try_from_motion) | the screw motion over Δt, and back |
-//! | [`Pose::step`](crate::Pose::step) | X^s_r(t + Δt) = X^s_r(t) · e^{ξ Δt} |
+//! The equations are in [`Twist`]'s documentation.
 
 use crate::frame::Tags;
 use crate::impls::tagged;
@@ -54,7 +12,51 @@ use crate::{Point, Pose, Scalar};
 
 /// The twist (spatial velocity) of frame r relative to frame s, expressed
 /// in base e: ω̄ of r relative to s, and the velocity v̄ of r's origin O_r
-/// taken in s. The [module](self) has the equations.
+/// taken in s.
+///
+/// Frame r moves in frame s: its axes turn at ω̄ (of r relative to s) and
+/// its origin O_r moves at v̄_{O_r}, the velocity taken in s. A point P at
+/// r̄^r_P from O_r, moving in r at ṙ^r_P, has the velocity taken in s
+///
+/// <div class="math">
+/// \overline{v}^{s}_{P} = \overline{v}^{s}_{O_r} + \underline{\overline{E}}^{s}_{r}\left(\dot{\overline{r}}^{r}_{P} + \underline{\overline{\tilde{\omega}}}^{r}\,\overline{r}^{r}_{P}\right)
+/// </div>
+///
+/// (the transport theorem (3.12) for r̄_P, plus the origin's motion), and
+/// the acceleration
+///
+/// <div class="math">
+/// \overline{a}^{s}_{P} = \overline{a}^{s}_{O_r} + \underline{\overline{E}}^{s}_{r}\left(\ddot{\overline{r}}^{r}_{P} + 2\,\underline{\overline{\tilde{\omega}}}^{r}\dot{\overline{r}}^{r}_{P} + \dot{\underline{\overline{\tilde{\omega}}}}^{r}\overline{r}^{r}_{P} + \underline{\overline{\tilde{\omega}}}^{r}\underline{\overline{\tilde{\omega}}}^{r}\overline{r}^{r}_{P}\right)
+/// </div>
+///
+/// with the Coriolis, Euler and centripetal terms. A [`Twist<E, R, S>`] is
+/// the pair (ω̄, v̄_{O_r}) expressed in base e; a
+/// [`SpatialAcceleration<E, R, S>`] the pair (ω̄̇, ā_{O_r}). The methods
+/// that need a point's position take it as a [`Point<R>`] and so are on
+/// the twist expressed in r, `Twist<R, R, S>` (the body twist): a point of
+/// another frame does not compile. Change the expressed base first with
+/// `E^r_e * twist`.
+///
+/// A constant twist moves the frame along a screw (Chasles): over Δt,
+/// with u = ω̄Δt and θ = ‖u‖, the frame's displacement in its own base is
+///
+/// <div class="math">
+/// \underline{\overline{R}} = e^{\underline{\overline{\tilde{u}}}}, \qquad
+/// \overline{t} = \left(\underline{\overline{I}} + \frac{1 - \cos\theta}{\theta^2}\underline{\overline{\tilde{u}}} + \frac{\theta - \sin\theta}{\theta^3}\underline{\overline{\tilde{u}}}^2\right)\overline{v}\,\Delta t,
+/// </div>
+///
+/// [`Twist::exp`], and [`Twist::try_from_motion`] is its inverse.
+///
+/// | method | result |
+/// |---|---|
+/// | [`Twist::new`], [`angular`](Twist::angular), [`linear`](Twist::linear) | (ω̄, v̄_{O_r}) and back |
+/// | `Transform<F, E> * Twist<E, R, S>` | `Twist<F, R, S>`, a change of expressed base |
+/// | [`velocity_of`](Twist::velocity_of), [`velocity_of_fixed`](Twist::velocity_of_fixed) | v̄_P of a point of r, taken in s |
+/// | [`acceleration_of`](Twist::acceleration_of) | ā_P of a point of r, taken in s |
+/// | [`shift`](Twist::shift) | the twist of a frame q fixed in r, at O_q (Drake's `Shift`) |
+/// | [`compose`](Twist::compose) | twist of q rel. s from q rel. r and r rel. s |
+/// | [`exp`](Twist::exp), [`try_from_motion`](Twist::try_from_motion) | the screw motion over Δt, and back |
+/// | [`Pose::step`](crate::Pose::step) | X^s_r(t + Δt) = X^s_r(t) · e^{ξ Δt} |
 ///
 /// ```
 /// use hassenpflug::kinematics::{AngularVelocity, Twist, Velocity};
@@ -132,6 +134,13 @@ impl<E, R, S, T: Scalar> Twist<E, R, S, T> {
     pub fn is_finite(self) -> bool {
         self.data.iter().all(|x| x.is_finite())
     }
+
+    /// The same numbers as the twist of p relative to q, expressed in f:
+    /// the named escape hatch, for a twist computed outside the types.
+    #[must_use]
+    pub fn retag<F, P, Q>(self) -> Twist<F, P, Q, T> {
+        Twist::from_data(self.data)
+    }
 }
 
 impl<E, R, S, T: Scalar> SpatialAcceleration<E, R, S, T> {
@@ -192,7 +201,7 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
     /// The acceleration taken in s of the point at `p` moving in r at
     /// `apparent` and accelerating at `apparent_acceleration` (r̈^r_P), when
     /// r moves with this twist and `acceleration`: ā_{O_r} + r̈ + 2ω̄ × ṙ +
-    /// ω̄̇ × r̄ + ω̄ × (ω̄ × r̄), in r ([module](self)).
+    /// ω̄̇ × r̄ + ω̄ × (ω̄ × r̄), in r ([`Twist`]).
     #[must_use]
     pub fn acceleration_of(
         self,
@@ -247,8 +256,11 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
 
     /// The screw motion of this constant twist over `dt`: frame r's
     /// displacement in its own base, (R̄, t̄) = (e^{(ω̄Δt)~}, V v̄Δt)
-    /// ([module](self)). Below θ = 1 the coefficients of V are summed as
-    /// series; a zero twist gives the identity.
+    /// ([`Twist`]). Below θ = 1 the coefficients of V are summed as
+    /// series; a zero twist gives the identity. Against the screw motion in
+    /// double-double, at angles from 0 and 10⁻³⁰⁰ to past 3
+    /// (`tests/twists.rs`): every element of R̄ within 4 ε (measured
+    /// 2.26 ε), of t̄ within 2 ε (1 + θ) ‖v̄Δt‖ (measured 0.76).
     #[must_use]
     pub fn exp(self, dt: TimeStep<T>) -> RigidMotion<R, T> {
         let (omega, v) = halves(self.data);
@@ -259,7 +271,10 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
     /// The constant twist whose screw motion over `dt` is `motion`, the
     /// inverse of [`exp`](Self::exp): ω̄Δt = log R̄ (angle in [0, π]; at a
     /// half turn, one of the two), v̄Δt = V⁻¹ t̄ with
-    /// V⁻¹ = I − ½ũ + (1 − (θ/2) cot(θ/2))/θ² ũ².
+    /// V⁻¹ = I − ½ũ + (1 − (θ/2) cot(θ/2))/θ² ũ² (its series below θ = 1).
+    /// `try_from_motion(exp(ξ))` is ξ within 4 ε (1 + θ + ‖v̄Δt‖) per
+    /// element of ξΔt below θ = π − 10⁻³ (measured 2.4); nearer π the
+    /// axis of the rotation is itself ill-conditioned.
     ///
     /// # Errors
     /// [`TwistError::TimeStep`] if `dt` is zero, NaN or infinite;

@@ -1,0 +1,395 @@
+//! Frames that move: the velocity and acceleration of a point of a moving
+//! frame, the composition of twists, against finite differences of
+//! closed-form motions (the off-axis turntable with a bead sliding on a
+//! rod, a translating and spinning body); the screw motion of a twist and
+//! its logarithm against a double-double reference at every angle from 0
+//! to past π.
+
+use hassenpflug_test_support as common;
+
+use common::double_double::Dd;
+use common::finite_difference::{d1, d1_bound, d2, d2_bound, derivative_bound, flat, Worst, TIMES};
+use common::reference::{self, DdMat3};
+use common::SplitMix64;
+use hassenpflug::kinematics::{
+    Acceleration, AngularAcceleration, AngularVelocity, SpatialAcceleration, TimeStep, Twist,
+    TwistError, Velocity,
+};
+use hassenpflug::pose::RigidMotion;
+use hassenpflug::{Column, Point, Pose, Rotation, Transform};
+
+hassenpflug::frame! {
+    /// The room.
+    pub S = "s";
+    /// The turntable, or the moving body.
+    pub R = "r";
+    /// A frame moving on the turntable.
+    pub Q = "q";
+}
+
+const EPS: f64 = f64::EPSILON;
+
+/// A motion of frame r in frame s: turning about the fixed unit axis ā by
+/// θ(t) = θ₀ + ω₀t + ½αt², its origin at c̄(t) = c̄₀ + v̄₀t + ½āt² (in s);
+/// and a point P moving in r along p̄(t) = p̄₀ + p̄₁t + ½p̄₂t² (in r), a
+/// bead sliding on a rod that the table carries.
+#[derive(Clone, Copy)]
+struct Motion {
+    axis: [f64; 3],
+    theta: [f64; 3],
+    origin: [[f64; 3]; 3],
+    bead: [[f64; 3]; 3],
+}
+
+fn quadratic(c: [f64; 3], t: f64) -> [f64; 3] {
+    [c[0] + c[1] * t + 0.5 * c[2] * t * t, c[1] + c[2] * t, c[2]]
+}
+
+fn vec_quadratic(c: [[f64; 3]; 3], t: f64) -> [[f64; 3]; 3] {
+    let at = |k: usize| quadratic([c[0][k], c[1][k], c[2][k]], t);
+    let (x, y, z) = (at(0), at(1), at(2));
+    [[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]]
+}
+
+impl Motion {
+    fn e_sr(&self, t: f64) -> Transform<S, R> {
+        let theta = quadratic(self.theta, t)[0];
+        Transform::from_rotation(
+            Rotation::try_from_axis_angle(Column::from_array(self.axis), theta).unwrap(),
+        )
+    }
+
+    /// r̄^s_P(t), the point's position in the room.
+    fn position(&self, t: f64) -> [f64; 3] {
+        let pose = Pose::new(
+            self.e_sr(t),
+            Point::from_array(vec_quadratic(self.origin, t)[0]),
+        );
+        (pose * Point::<R>::from_array(vec_quadratic(self.bead, t)[0])).to_array()
+    }
+
+    /// The body twist and spatial acceleration of r relative to s, in r.
+    fn twist(&self, t: f64) -> (Twist<R, R, S>, SpatialAcceleration<R, R, S>) {
+        let th = quadratic(self.theta, t);
+        let e_rs = self.e_sr(t).transpose();
+        let c = vec_quadratic(self.origin, t);
+        let unit = Column::<R>::from_array(self.axis).try_normalize().unwrap();
+        let twist = Twist::new(
+            AngularVelocity::from_column(unit * th[1]),
+            e_rs * Velocity::<S, S>::from_array(c[1]),
+        );
+        let acceleration = SpatialAcceleration::new(
+            AngularAcceleration::from_column(unit * th[2]),
+            e_rs * Acceleration::<S, S>::from_array(c[2]),
+        );
+        (twist, acceleration)
+    }
+}
+
+fn motions() -> Vec<(&'static str, Motion)> {
+    vec![
+        (
+            // The turntable: its axis ē₃ off the room's origin, speeding
+            // up; the bead slides outwards along the table's ē₁.
+            "off-axis turntable, bead on a rod",
+            Motion {
+                axis: [0.0, 0.0, 1.0],
+                theta: [0.3, 2.0, 0.5],
+                origin: [[1.5, -0.75, 0.25], [0.0; 3], [0.0; 3]],
+                bead: [[0.2, 0.0, 0.1], [0.4, 0.0, 0.0], [-0.3, 0.0, 0.0]],
+            },
+        ),
+        (
+            // A body translating with acceleration and spinning about a
+            // tilted axis, a point moving in it on a parabola.
+            "translating, spinning body",
+            Motion {
+                axis: [0.3, -0.5, 0.8],
+                theta: [-0.2, 1.3, -0.4],
+                origin: [[2.0, 1.0, -3.0], [0.5, -1.5, 0.25], [0.1, 0.2, -0.3]],
+                bead: [[0.5, -0.25, 0.75], [-0.2, 0.3, 0.1], [0.05, -0.1, 0.2]],
+            },
+        ),
+    ]
+}
+
+/// v̄^s_P = v̄^s_{O_r} + E^s_r (ṙ^r_P + ω̃^r r̄^r_P) and the acceleration with
+/// its Euler, centripetal and Coriolis terms, against the fourth- and
+/// sixth-order central differences of the point's closed-form path.
+#[test]
+fn point_velocity_and_acceleration_against_finite_differences() {
+    let velocity = Worst::new("v̄_P of a moving frame's point");
+    let acceleration = Worst::new("ā_P of a moving frame's point");
+    for (name, m) in motions() {
+        let path = |t: f64| m.position(t);
+        let size = (-1..=4).map(|t| {
+            path(f64::from(t))
+                .iter()
+                .fold(0.0f64, |a, x| a.max(x.abs()))
+        });
+        let delta = 8.0 * EPS * size.fold(1.0f64, f64::max);
+        let m5 = derivative_bound(&path, 5);
+        let m8 = derivative_bound(&path, 8);
+        for t in TIMES {
+            let (twist, accel) = m.twist(t);
+            let bead = vec_quadratic(m.bead, t);
+            let p = Point::<R>::from_array(bead[0]);
+            let e = m.e_sr(t);
+            let v: Velocity<S, S> = e * twist.velocity_of(p, Velocity::from_array(bead[1]));
+            let a: Acceleration<S, S> = e * twist.acceleration_of(
+                p,
+                Velocity::from_array(bead[1]),
+                Acceleration::from_array(bead[2]),
+                accel,
+            );
+            let fd_v = d1(&path, t);
+            let fd_a = d2(&path, t);
+            let err_v = (0..3).fold(0.0f64, |w, i| w.max((v.to_array()[i] - fd_v[i]).abs()));
+            let err_a = (0..3).fold(0.0f64, |w, i| w.max((a.to_array()[i] - fd_a[i]).abs()));
+            velocity.check(
+                name,
+                err_v,
+                d1_bound(delta, m5) + 16.0 * EPS * size_of(fd_v),
+            );
+            acceleration.check(
+                name,
+                err_a,
+                d2_bound(delta, m8) + 16.0 * EPS * size_of(fd_a),
+            );
+        }
+    }
+}
+
+fn size_of(x: [f64; 3]) -> f64 {
+    x.iter().fold(1.0f64, |a, v| a.max(v.abs()))
+}
+
+/// The twist of q relative to s composed from q relative to r (a second
+/// turntable riding on the first) and r relative to s: its angular part
+/// against ω̃^s = Ė^s_q E^q_s and its linear part against the velocity of
+/// q's origin, both by finite differences of the composed pose.
+#[test]
+fn composed_twists_against_finite_differences() {
+    let worst = Worst::new("twist of q rel. s, composed");
+    let (_, outer) = motions()[1];
+    let inner = Motion {
+        axis: [0.0, 1.0, 0.0],
+        theta: [0.4, -0.9, 0.3],
+        origin: [[0.3, 0.2, -0.1], [0.2, 0.0, 0.1], [0.0, 0.05, 0.0]],
+        bead: [[0.0; 3]; 3],
+    };
+    let pose_sq = |t: f64| {
+        let x_sr = Pose::new(
+            outer.e_sr(t),
+            Point::<S>::from_array(vec_quadratic(outer.origin, t)[0]),
+        );
+        let e_rq: Transform<R, Q> = inner.e_sr(t).retag();
+        let x_rq = Pose::new(
+            e_rq,
+            Point::<R>::from_array(vec_quadratic(inner.origin, t)[0]),
+        );
+        x_sr * x_rq
+    };
+    let origin = |t: f64| pose_sq(t).origin().to_array();
+    let rows = |t: f64| flat(pose_sq(t).transform().to_rows());
+    let m5_origin = derivative_bound(&origin, 5);
+    let m5_rows = derivative_bound(&rows, 5);
+    for t in TIMES {
+        let (twist_rs, _) = outer.twist(t);
+        let (inner_twist, _) = inner.twist(t);
+        // The inner motion's twist is of q relative to r, in q; in r:
+        let e_rq: Transform<R, Q> = inner.e_sr(t).retag();
+        let q_in_r: Twist<R, Q, R> = e_rq * inner_twist.retag::<Q, Q, R>();
+        let origin_of_q = Point::<R>::from_array(vec_quadratic(inner.origin, t)[0]);
+        let composed: Twist<R, Q, S> = twist_rs.compose(q_in_r, origin_of_q);
+        let e_sr = outer.e_sr(t);
+        let in_s: Twist<S, Q, S> = e_sr * composed;
+        let v_fd = d1(&origin, t);
+        let e_dot = d1(&rows, t);
+        let e = pose_sq(t).transform().to_rows();
+        // ω̃^s = Ė Eᵀ: (ω̃)₃₂, (ω̃)₁₃, (ω̃)₂₁.
+        let w_tilde = |i: usize, j: usize| (0..3).map(|k| e_dot[3 * i + k] * e[j][k]).sum::<f64>();
+        let w_fd = [w_tilde(2, 1), w_tilde(0, 2), w_tilde(1, 0)];
+        let x = in_s.to_array();
+        let err_w = (0..3).fold(0.0f64, |m, i| m.max((x[i] - w_fd[i]).abs()));
+        let err_v = (0..3).fold(0.0f64, |m, i| m.max((x[3 + i] - v_fd[i]).abs()));
+        worst.check("ω", err_w, 3.0 * d1_bound(8.0 * EPS, m5_rows) + 16.0 * EPS);
+        worst.check(
+            "v of O_q",
+            err_v,
+            d1_bound(64.0 * EPS, m5_origin) + 64.0 * EPS,
+        );
+    }
+}
+
+/// The screw motion in double-double: R̄ = e^{ũ} (the reference's
+/// exponential map) and t̄ = V w̄ with V's coefficients from the closed
+/// forms, or their series where θ is below 10⁻⁸ (where the closed forms
+/// cancel even in double-double).
+fn exp_reference(u: [f64; 3], w: [f64; 3]) -> (DdMat3, [Dd; 3]) {
+    let r = reference::exp_map(u);
+    let theta = reference::norm(u);
+    let (b, c) = if theta.hi < 1e-8 {
+        let t2 = theta.sqr();
+        (Dd::from(0.5) - t2 / 24.0, Dd::from(1.0 / 6.0) - t2 / 120.0)
+    } else {
+        let (s, _) = theta.sin_cos();
+        let half = (theta * 0.5).sin();
+        (
+            (half.sqr() * 2.0) / theta.sqr(),
+            (theta - s) / (theta.sqr() * theta),
+        )
+    };
+    let ud = u.map(Dd::from);
+    let wd = w.map(Dd::from);
+    let cross = |a: [Dd; 3], b: [Dd; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let uw = cross(ud, wd);
+    let uuw = cross(ud, uw);
+    (r, core::array::from_fn(|i| wd[i] + b * uw[i] + c * uuw[i]))
+}
+
+/// exp of a twist times Δt at every angle, against the double-double screw
+/// motion: the rotation within 4 ε per element (measured 2.26 ε), the
+/// translation within 2 ε (1 + θ) ‖w̄‖ (measured 0.76); and its logarithm
+/// back to the twist within 4 ε (1 + ‖ū‖ + ‖w̄‖) (measured 2.4) below
+/// π − 10⁻³ (nearer π the axis is ill-conditioned in the rotation itself).
+#[test]
+fn screw_motion_and_its_logarithm_at_every_angle() {
+    let rotation = Worst::new("twist exp, rotation");
+    let translation = Worst::new("twist exp, translation");
+    let logarithm = Worst::new("twist log of exp");
+    let mut rng = SplitMix64::new(311);
+    let angles = [
+        0.0,
+        1e-300,
+        1e-150,
+        1e-20,
+        1e-8,
+        1e-3,
+        0.1,
+        0.5,
+        0.999,
+        1.0,
+        1.001,
+        2.0,
+        3.0,
+        3.1,
+        core::f64::consts::PI - 1e-3,
+    ];
+    for &angle in &angles {
+        for _ in 0..200 {
+            let axis = Column::<R>::new(rng.signed(), rng.signed(), rng.signed())
+                .try_normalize()
+                .unwrap();
+            let u = (axis * angle).to_array();
+            let w = [rng.signed(), rng.signed(), rng.signed()].map(|x| x * 10.0);
+            let dt = 0.25;
+            let twist = Twist::<R, R, S>::new(
+                AngularVelocity::from_array(u.map(|x| x / dt)),
+                Velocity::from_array(w.map(|x| x / dt)),
+            );
+            // u and w as the twist holds them, times Δt (exact: Δt = 1/4).
+            let held = twist.to_array();
+            let u = [held[0], held[1], held[2]].map(|x| x * dt);
+            let w = [held[3], held[4], held[5]].map(|x| x * dt);
+            let motion = twist.exp(TimeStep(dt));
+            let (r_ref, t_ref) = exp_reference(u, w);
+            let rows = motion.rotation().to_rows();
+            let err_r = (0..9).fold(0.0f64, |m, k| {
+                m.max(
+                    (Dd::from(rows[k / 3][k % 3]) - r_ref[k / 3][k % 3])
+                        .abs()
+                        .to_f64(),
+                )
+            });
+            let t = motion.translation().to_array();
+            let err_t = (0..3).fold(0.0f64, |m, i| {
+                m.max((Dd::from(t[i]) - t_ref[i]).abs().to_f64())
+            });
+            let theta = angle;
+            let w_norm = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+            rotation.check(&format!("θ = {angle:e}"), err_r, 4.0 * EPS);
+            translation.check(
+                &format!("θ = {angle:e}"),
+                err_t,
+                2.0 * EPS * (1.0 + theta) * w_norm,
+            );
+            let back = Twist::<R, R, S>::try_from_motion(motion, TimeStep(dt)).unwrap();
+            let b = back.to_array();
+            let err_log = (0..6).fold(0.0f64, |m, i| m.max((b[i] - held[i]).abs() * dt));
+            logarithm.check(
+                &format!("θ = {angle:e}"),
+                err_log,
+                4.0 * EPS * (1.0 + theta + w_norm),
+            );
+        }
+    }
+}
+
+/// At a half turn the logarithm is one of the two screws, and its screw
+/// motion is the motion given, within 8 ε; the zero twist is the
+/// identity exactly; a zero or infinite time step, or a NaN, is refused.
+#[test]
+fn half_turns_zero_and_refusals() {
+    let half_turn = RigidMotion::<R>::new(
+        Rotation::try_from_axis_angle(Column::new(1.0, 2.0, -2.0), core::f64::consts::PI).unwrap(),
+        Column::new(0.5, -1.0, 2.0),
+    );
+    let twist = Twist::<R, R, S>::try_from_motion(half_turn, TimeStep(1.0)).unwrap();
+    let again = twist.exp(TimeStep(1.0));
+    let (a, b) = (again.rotation().to_rows(), half_turn.rotation().to_rows());
+    let err = (0..9).fold(0.0f64, |m, k| {
+        m.max((a[k / 3][k % 3] - b[k / 3][k % 3]).abs())
+    });
+    assert!(err <= 8.0 * EPS, "{err:e}");
+    let err_t = (again.translation() - half_turn.translation()).norm();
+    assert!(err_t <= 16.0 * EPS * 3.0, "{err_t:e}");
+
+    let still = Twist::<R, R, S>::zero().exp(TimeStep(2.0));
+    assert_eq!(still, RigidMotion::identity());
+    assert_eq!(
+        Twist::<R, R, S>::try_from_motion(half_turn, TimeStep(0.0)),
+        Err(TwistError::TimeStep(0.0))
+    );
+    assert!(matches!(
+        Twist::<R, R, S>::try_from_motion(half_turn, TimeStep(f64::INFINITY)),
+        Err(TwistError::TimeStep(_))
+    ));
+    let broken = RigidMotion::<R>::new(Rotation::identity(), Column::new(f64::NAN, 0.0, 0.0));
+    assert_eq!(
+        Twist::<R, R, S>::try_from_motion(broken, TimeStep(1.0)),
+        Err(TwistError::NotFinite)
+    );
+}
+
+/// Pose::step with a constant body twist follows the closed form of a
+/// constant screw: a frame turning at ω about its ē₃ while its origin
+/// moves at v along its ē₁ traces a circle of radius v/ω, and after a
+/// whole turn in 64 steps it is back where it started, within 64 ε.
+#[test]
+fn pose_steps_along_a_screw() {
+    let (omega, speed) = (2.0, 3.0);
+    let twist = Twist::<R, R, S>::new(
+        AngularVelocity::new(0.0, 0.0, omega),
+        Velocity::new(speed, 0.0, 0.0),
+    );
+    let start = Pose::<S, R>::new(Transform::identity(), Point::new(1.0, 2.0, 0.5));
+    let dt = TimeStep(core::f64::consts::TAU / omega / 64.0);
+    let mut x = start;
+    let mut farthest = 0.0f64;
+    for _ in 0..64 {
+        x = x.step(twist, dt);
+        // Every pose on the circle about (1, 2 + v/ω): its distance is v/ω.
+        let centre = Point::<S>::new(1.0, 2.0 + speed / omega, 0.5);
+        farthest = farthest.max(((x.origin() - centre).norm() - speed / omega).abs());
+    }
+    assert!(farthest <= 64.0 * EPS * 4.0, "{farthest:e}");
+    assert!((x.origin() - start.origin()).norm() <= 64.0 * EPS * 4.0);
+    assert!(x.angle_to(start) <= 64.0 * EPS, "{}", x.angle_to(start));
+}
