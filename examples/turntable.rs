@@ -5,12 +5,20 @@
 //! rate Ω, so E^s_r(t) = R̄(Ωt ē_3). The bead slides in the groove along ē_1 of r:
 //! x̄^r(t) = (r0 + A sin νt, 0, 0).
 //!
+//! Then the same bead on a table whose axis is off the room's origin and
+//! whose rate grows, r̄^r_P = (ρ₀ + ut, 0, 0.1) at c̄ = (2, 1, 0): its
+//! velocity and acceleration in the room from the table's `Twist` and
+//! `SpatialAcceleration`, v̄^s_P = v̄^s_{O_r} + E^s_r (ṙ^r_P + ω̃^r r̄^r_P)
+//! and the Coriolis, Euler and centripetal terms, beside central finite
+//! differences of the closed-form path.
+//!
 //! Run with `cargo run --example turntable`.
 
 use hassenpflug::kinematics::{
-    Acceleration, AngularAcceleration, AngularVelocity, TimeStep, Velocity,
+    Acceleration, AngularAcceleration, AngularVelocity, SpatialAcceleration, TimeStep, Twist,
+    Velocity,
 };
-use hassenpflug::{Column, Notation, Rotation, Transform};
+use hassenpflug::{Column, Notation, Point, Pose, Rotation, Transform};
 
 hassenpflug::frame! {
     /// The room: stationary.
@@ -133,4 +141,90 @@ fn main() {
         // `Derivative<S, S, ..>`):
         // let nonsense = v_app + v_s; // ẋ^r + ẋ^s
     }
+    off_axis();
+}
+
+hassenpflug::frame! {
+    /// The room, for the table off its origin.
+    pub Room = "room";
+    /// The turntable off the room's origin: ē₃ its axis, the rod along ē₁.
+    pub Table = "table";
+}
+
+const CENTRE: [f64; 3] = [2.0, 1.0, 0.0];
+const OMEGA0: f64 = 1.5; // ω₀, rad/s
+const ALPHA: f64 = 0.4; // α, rad/s²
+const RHO0: f64 = 0.2; // ρ₀, m
+const U: f64 = 0.3; // u, m/s: the bead's speed along the rod
+
+fn angle(t: f64) -> f64 {
+    0.25 + OMEGA0 * t + 0.5 * ALPHA * t * t
+}
+
+fn table_in_room(t: f64) -> Pose<Room, Table> {
+    Pose::new(
+        Transform::from_rotation(Rotation::about_e3(angle(t))),
+        Point::from_array(CENTRE),
+    )
+}
+
+fn bead(t: f64) -> Point<Table> {
+    Point::new(RHO0 + U * t, 0.0, 0.1)
+}
+
+/// The bead in the room, in closed form.
+fn path(t: f64) -> [f64; 3] {
+    (table_in_room(t) * bead(t)).to_array()
+}
+
+/// The same bead on a table whose axis is off the room's origin, and
+/// speeding up: the table's twist, its spatial acceleration, and each term.
+fn off_axis() {
+    let t = 1.0;
+    let omega = OMEGA0 + ALPHA * t;
+    let twist =
+        Twist::<Table, Table, Room>::new(AngularVelocity::new(0.0, 0.0, omega), Velocity::zero());
+    let acceleration = SpatialAcceleration::<Table, Table, Room>::new(
+        AngularAcceleration::new(0.0, 0.0, ALPHA),
+        Acceleration::zero(),
+    );
+    let e = table_in_room(t).transform();
+    let apparent = Velocity::<Table, Table>::new(U, 0.0, 0.0);
+    let v: Velocity<Room, Room> = e * twist.velocity_of(bead(t), apparent);
+    let a: Acceleration<Room, Room> =
+        e * twist.acceleration_of(bead(t), apparent, Acceleration::zero(), acceleration);
+
+    let r = bead(t).to_column();
+    let w = Column::<Table>::new(0.0, 0.0, omega);
+    let w_dot = Column::<Table>::new(0.0, 0.0, ALPHA);
+    let apparent_column = Column::<Table>::new(U, 0.0, 0.0);
+    println!("\n── Off the axis: the table's centre at {CENTRE:?} m, ω = ω₀ + αt ──");
+    println!("The bead at t = {t} s, the table turning at {omega:.2} rad/s");
+    println!("  {:.6}", table_in_room(t));
+    println!("  position {:.6}", (table_in_room(t) * bead(t)).named("r"));
+    println!("  velocity {:.6}", v.named("r"));
+    println!("  acceleration {:.6}", a.named("r"));
+    println!("    of which, in the room:");
+    println!(
+        "      Coriolis    2ω×ṙ     {:.6}",
+        e * (w.cross(apparent_column) * 2.0)
+    );
+    println!("      Euler       ω̇×r      {:.6}", e * w_dot.cross(r));
+    println!("      centripetal ω×(ω×r)  {:.6}", e * w.cross(w.cross(r)));
+
+    // Central differences of the closed-form path, h = 2⁻¹⁰ s.
+    let h = 1.0 / 1024.0;
+    let (m, p) = (path(t - h), path(t + h));
+    let c = path(t);
+    let fd_v: [f64; 3] = core::array::from_fn(|i| (p[i] - m[i]) / (2.0 * h));
+    let fd_a: [f64; 3] = core::array::from_fn(|i| (p[i] - 2.0 * c[i] + m[i]) / (h * h));
+    let apart = |x: [f64; 3], y: [f64; 3]| (0..3).fold(0.0f64, |d, i| d.max((x[i] - y[i]).abs()));
+    let dv = apart(v.to_array(), fd_v);
+    let da = apart(a.to_array(), fd_a);
+    println!("Central differences of the path (h = 2⁻¹⁰ s), second order:");
+    println!("  velocity {fd_v:.6?}, {dv:.2e} m/s from the twist's");
+    println!("  acceleration {fd_a:.6?}, {da:.2e} m/s² from the twist's");
+    // The truncation error of both stencils is h²/6 |x⃛| and h²/12 |x⁽⁴⁾|,
+    // about 10⁻⁶ here; the formulas agree to that.
+    assert!(dv < 1e-5 && da < 1e-5, "the twist disagrees with the path");
 }
