@@ -16,6 +16,8 @@
 //! | `RigidMotion<S>` | `{"base": "s", "rows": [[R̄₁₁, R̄₁₂, R̄₁₃, t₁], …]}` |
 //! | `AngularVelocity<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "omega": […]}` |
 //! | `AngularAcceleration<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "omega_rate": […]}` |
+//! | `Twist<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "twist": [ω₁, ω₂, ω₃, v₁, v₂, v₃]}` |
+//! | `SpatialAcceleration<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "spatial_acceleration": [ω̇₁, …, a₃]}` |
 //! | `Derivative<A, W, N>` | `{"base": "a", "taken_in": "w", "order": n, "components": […]}` |
 //! | `TensorRate<A, B, N>` | `{"upper": "a", "lower": "b", "order": n, "rows": […]}` |
 //! | `EulerParametersRate<S, R>` | `{"to": "s", "from": "r", "order": "scalar-first", "q_rate": [q̇0, …]}` |
@@ -101,7 +103,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::kernel::scalar::lit;
 
-use crate::kinematics::{AngularAcceleration, AngularVelocity, Derivative, Order, TensorRate};
+use crate::kinematics::{
+    AngularAcceleration, AngularVelocity, Derivative, Order, SpatialAcceleration, TensorRate, Twist,
+};
 use crate::pose::RigidMotion;
 use crate::{
     Column, EulerParameters, EulerParametersRate, Frame, Point, Pose, Rotation, Row, Scalar,
@@ -551,6 +555,22 @@ record! {
     data: "omega" as [T; 3],
     save: |x| x.to_array(),
     load: |d| Ok(AngularVelocity::from_array(d)),
+}
+
+record! {
+    "Twist", Twist<E: Frame, R: Frame, S: Frame>,
+    fields: [("in", name::<E>()), ("of", name::<R>()), ("relative_to", name::<S>())],
+    data: "twist" as [T; 6],
+    save: |x| x.to_array(),
+    load: |d| Ok(Twist::from_data(d)),
+}
+
+record! {
+    "SpatialAcceleration", SpatialAcceleration<E: Frame, R: Frame, S: Frame>,
+    fields: [("in", name::<E>()), ("of", name::<R>()), ("relative_to", name::<S>())],
+    data: "spatial_acceleration" as [T; 6],
+    save: |x| x.to_array(),
+    load: |d| Ok(SpatialAcceleration::from_data(d)),
 }
 
 record! {

@@ -1,6 +1,6 @@
 //! Strategies for your own property tests (feature `proptest`): rotations
 //! uniform on SO(3), transformations, Euler parameters, columns, points,
-//! poses and angular velocities, each in the bases you name.
+//! poses, angular velocities and twists, each in the bases you name.
 //!
 //! A uniform rotation is Shoemake's: from u₁, u₂, u₃ uniform in [0, 1),
 //!
@@ -38,7 +38,7 @@ use core::f64::consts::TAU;
 
 use proptest::prelude::*;
 
-use crate::kinematics::AngularVelocity;
+use crate::kinematics::{AngularVelocity, Twist, Velocity};
 use crate::pose::RigidMotion;
 use crate::{Column, EulerParameters, Frame, Point, Pose, Rotation, Transform};
 
@@ -86,6 +86,18 @@ pub fn pose<S: Frame, R: Frame>(scale: f64) -> impl Strategy<Value = Pose<S, R>>
 /// [`column()`]`(scale)`.
 pub fn rigid_motion<S: Frame>(scale: f64) -> impl Strategy<Value = RigidMotion<S>> {
     (rotation::<S>(), column::<S>(scale)).prop_map(|(r, t)| RigidMotion::new(r, t))
+}
+
+/// A twist of r relative to s in e: ω̄ with each element in [−`max_omega`,
+/// `max_omega`] rad per unit time and v̄ with each in [−`max_speed`,
+/// `max_speed`].
+pub fn twist<E: Frame, R: Frame, S: Frame>(
+    max_omega: f64,
+    max_speed: f64,
+) -> impl Strategy<Value = Twist<E, R, S>> {
+    let (w, v) = (max_omega.abs(), max_speed.abs());
+    (prop::array::uniform3(-w..=w), prop::array::uniform3(-v..=v))
+        .prop_map(|(w, v)| Twist::new(AngularVelocity::from_array(w), Velocity::from_array(v)))
 }
 
 /// An angular velocity ω̄ of r relative to s, expressed in e, each element

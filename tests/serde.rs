@@ -105,6 +105,16 @@ fn every_type_round_trips_bit_for_bit() {
             rng.column(),
         ));
         round_trip(Velocity::<Ned, Frd>::from_array(rng.column()));
+        round_trip(hassenpflug::kinematics::Twist::<Frd, Frd, Ned>::new(
+            AngularVelocity::from_array(rng.column()),
+            Velocity::from_array(rng.column()),
+        ));
+        round_trip(
+            hassenpflug::kinematics::SpatialAcceleration::<Frd, Frd, Ned>::new(
+                AngularAcceleration::from_array(rng.column()),
+                hassenpflug::kinematics::Acceleration::from_array(rng.column()),
+            ),
+        );
         round_trip(TensorRate::<Ned, Frd, Order2>::from_rows([
             rng.column(),
             rng.column(),
@@ -440,4 +450,27 @@ fn the_common_mistakes_pages_serde_blocks() -> Result<(), serde_json::Error> {
     let back: Pose<World, Robot> = serde_json::from_str(&text)?;
     assert_eq!(back, pose);
     Ok(())
+}
+
+/// A twist's record names its three bases, and another twist's does not
+/// load: of r relative to s is not of s relative to r.
+#[test]
+fn a_twist_names_its_bases() {
+    use hassenpflug::kinematics::Twist;
+    let x = Twist::<Frd, Frd, Ned>::new(
+        AngularVelocity::new(0.0, 0.0, 1.0),
+        Velocity::new(1.0, 2.0, 3.0),
+    );
+    let text = serde_json::to_string(&x).unwrap();
+    assert_eq!(
+        text,
+        r#"{"in":"frd","of":"frd","relative_to":"ned","twist":[0.0,0.0,1.0,1.0,2.0,3.0]}"#
+    );
+    let e = refused::<Twist<Frd, Ned, Frd>>(&text);
+    assert!(e.contains(r#""of" is "frd", this type's is "ned""#), "{e}");
+    let seven = refused::<Twist<Frd, Frd, Ned>>(&text.replace("3.0]", "3.0,4.0]"));
+    assert!(
+        seven.contains("trailing") || seven.contains("length") || seven.contains("6"),
+        "{seven}"
+    );
 }

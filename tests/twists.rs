@@ -393,3 +393,43 @@ fn pose_steps_along_a_screw() {
     assert!((x.origin() - start.origin()).norm() <= 64.0 * EPS * 4.0);
     assert!(x.angle_to(start) <= 64.0 * EPS, "{}", x.angle_to(start));
 }
+
+proptest::proptest! {
+    /// Shift, Drake's `V_WBq = V_WBp.Shift(p_BpBq)`: the velocity of a point
+    /// fixed in r is the same from the twist at O_r and from the twist
+    /// shifted to a point p of r (a frame q with r's axes at p), within
+    /// the rounding of the cross products.
+    #[test]
+    fn a_shifted_twist_gives_the_same_point_velocities(
+        w in proptest::array::uniform3(-10.0f64..10.0),
+        v in proptest::array::uniform3(-10.0f64..10.0),
+        p in proptest::array::uniform3(-10.0f64..10.0),
+        x in proptest::array::uniform3(-10.0f64..10.0),
+    ) {
+        let twist = Twist::<R, R, S>::new(AngularVelocity::from_array(w), Velocity::from_array(v));
+        let at_p: Twist<Q, Q, S> = twist.shift::<Q>(Point::from_array(p)).retag();
+        let sum: [f64; 3] = core::array::from_fn(|i| p[i] + x[i]);
+        let direct = twist.velocity_of_fixed(Point::from_array(sum)).to_array();
+        let shifted = at_p.velocity_of_fixed(Point::from_array(x)).to_array();
+        let size = 10.0 + 10.0 * 30.0;
+        for i in 0..3 {
+            proptest::prop_assert!((direct[i] - shifted[i]).abs() <= 16.0 * EPS * size * 3.0);
+        }
+    }
+
+    /// Composing with a frame q at rest in r is shifting to q's origin,
+    /// to the bit.
+    #[test]
+    fn composing_with_a_frame_at_rest_is_a_shift(
+        w in proptest::array::uniform3(-10.0f64..10.0),
+        v in proptest::array::uniform3(-10.0f64..10.0),
+        p in proptest::array::uniform3(-10.0f64..10.0),
+    ) {
+        let twist = Twist::<R, R, S>::new(AngularVelocity::from_array(w), Velocity::from_array(v));
+        let at_rest = Twist::<R, Q, R>::zero();
+        proptest::prop_assert_eq!(
+            twist.compose(at_rest, Point::from_array(p)),
+            twist.shift::<Q>(Point::from_array(p))
+        );
+    }
+}

@@ -120,11 +120,22 @@ fn inverse_coefficient<T: Scalar>(theta: T) -> T {
     (T::one() - half * c / s) / (theta * theta)
 }
 
-/// V w = w + B (u × w) + C (u × (u × w)).
-fn apply_v<T: Scalar>(u: &V3<T>, w: &V3<T>, b: T, c: T) -> V3<T> {
-    let uw = vector::cross(u, w);
-    let uuw = vector::cross(u, &uw);
-    core::array::from_fn(|i| w[i] + b * uw[i] + c * uuw[i])
+/// w + b (â × w) + c (â × (â × w)) for the unit axis â: V w with
+/// b = Bθ, c = Cθ², or V⁻¹ w with b = −θ/2, c = Dθ². On the unit axis,
+/// not on u = θâ, so that no product overflows where the result does not.
+fn along_axis<T: Scalar>(axis: &V3<T>, w: &V3<T>, b: T, c: T) -> V3<T> {
+    let aw = vector::cross(axis, w);
+    let aaw = vector::cross(axis, &aw);
+    core::array::from_fn(|i| w[i] + b * aw[i] + c * aaw[i])
+}
+
+/// The unit axis of u and its length θ, or `None` for u = 0.
+fn axis_and_angle<T: Scalar>(u: &V3<T>) -> Option<(V3<T>, T)> {
+    let theta = vector::norm(u);
+    if theta == T::zero() || !theta.is_finite() {
+        return None;
+    }
+    Some((vector::div(*u, theta), theta))
 }
 
 /// The screw motion of the constant twist (ω̄, v̄) over Δt, as the
@@ -133,9 +144,15 @@ fn apply_v<T: Scalar>(u: &V3<T>, w: &V3<T>, b: T, c: T) -> V3<T> {
 pub fn exp<T: Scalar>(omega: &V3<T>, v: &V3<T>, dt: T) -> ([[T; 3]; 3], V3<T>) {
     let u = vector::scale(*omega, dt);
     let w = vector::scale(*v, dt);
-    let theta = vector::norm(&u);
-    let (b, c) = v_coefficients(theta);
-    (rotation::exp(u), apply_v(&u, &w, b, c))
+    let t = match axis_and_angle(&u) {
+        Some((axis, theta)) => {
+            let (b, c) = v_coefficients(theta);
+            along_axis(&axis, &w, b * theta, c * theta * theta)
+        }
+        None if vector::is_finite(&u) => w,
+        None => [T::nan(); 3],
+    };
+    (rotation::exp(u), t)
 }
 
 /// The twist (ω̄, v̄) whose screw motion over Δt is (R̄, t̄): ω̄Δt = log R̄
@@ -144,11 +161,12 @@ pub fn exp<T: Scalar>(omega: &V3<T>, v: &V3<T>, dt: T) -> ([[T; 3]; 3], V3<T>) {
 #[must_use]
 pub fn log<T: Scalar>(r: &[[T; 3]; 3], t: &V3<T>, dt: T) -> (V3<T>, V3<T>) {
     let u = rotation::log(r);
-    let theta = vector::norm(&u);
-    let d = inverse_coefficient(theta);
-    let ut = vector::cross(&u, t);
-    let uut = vector::cross(&u, &ut);
-    let half: T = lit(0.5);
-    let w: V3<T> = core::array::from_fn(|i| t[i] - half * ut[i] + d * uut[i]);
+    let w = match axis_and_angle(&u) {
+        Some((axis, theta)) => {
+            let d = inverse_coefficient(theta);
+            along_axis(&axis, t, -theta * lit(0.5), d * theta * theta)
+        }
+        None => *t,
+    };
     (vector::div(u, dt), vector::div(w, dt))
 }

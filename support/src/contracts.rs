@@ -1782,11 +1782,93 @@ fn covariance_is_a_covariance(name: &str, p: [[f64; 3]; 3]) {
     }
 }
 
+/// `Twist::exp`, `Twist::try_from_motion` and `Pose::step` on arbitrary
+/// twists and time steps, in `f64` and `f32`: the screw motion of a finite
+/// twist over a finite step is a rotation (to 16 ε) and a finite
+/// translation wherever ‖v̄Δt‖ (1 + θ) is finite; its logarithm is refused
+/// only for a zero, NaN or infinite step or a non-finite motion, and
+/// below θ = 3 gives back ω̄Δt within 8 ε (1 + θ + ‖v̄Δt‖) and v̄Δt
+/// within 8 ε (1 + θ)(1 + ‖v̄Δt‖) · (1 + θ).
+pub fn twist(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    twist_for::<f64>(&mut b);
+    twist_for::<f32>(&mut b);
+}
+
+fn twist_for<T: Real>(b: &mut Bytes) {
+    use hassenpflug::kinematics::{TimeStep, Twist, TwistError, Velocity};
+    let (w, v, dt) = (b.column::<T>(), b.column::<T>(), b.scalar::<T>());
+    let twist = Twist::<R, R, S, T>::new(AngularVelocity::from_array(w), Velocity::from_array(v));
+    let motion = twist.exp(TimeStep(dt));
+    let u: [f64; 3] = w.map(|x| f(x) * f(dt));
+    let wd: [f64; 3] = v.map(|x| f(x) * f(dt));
+    let theta = u.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let length = wd.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let e = eps::<T>();
+    let finite_in = all_finite(&w) && all_finite(&v) && dt.is_finite();
+    // Away from overflow: the screw's translation, and the twist itself
+    // (the logarithm divides by Δt again).
+    let big = f(T::max_value()) / 16.0;
+    let moderate = theta.is_finite()
+        && length.is_finite()
+        && theta < 1e6
+        && length * (1.0 + theta) < big
+        && w.iter().chain(&v).all(|x| f(*x).abs() < big);
+    if finite_in && moderate {
+        let rows = motion.rotation().to_rows();
+        assert!(
+            is_rotation(&rows, 16.0 / 128.0),
+            "exp of {w:?}, {v:?}, {dt:?}: {rows:?}"
+        );
+        assert!(
+            all_finite(&motion.translation().to_array()),
+            "{w:?} {v:?} {dt:?}"
+        );
+    }
+    match Twist::<R, R, S, T>::try_from_motion(motion, TimeStep(dt)) {
+        Ok(back) => {
+            assert!(dt != T::zero() && dt.is_finite());
+            if finite_in && moderate && theta < 3.0 && theta > 0.0 {
+                let x = back.to_array();
+                let got_u: [f64; 3] = core::array::from_fn(|i| f(x[i]) * f(dt));
+                let got_w: [f64; 3] = core::array::from_fn(|i| f(x[3 + i]) * f(dt));
+                // The step's own rounding: ω̄Δt is rounded, and so is v̄Δt.
+                let bound_u = 8.0 * e * (1.0 + theta + length);
+                let bound_w = 8.0 * e * (1.0 + theta) * (1.0 + length) * (1.0 + theta);
+                for i in 0..3 {
+                    assert!(
+                        (got_u[i] - u[i]).abs() <= bound_u,
+                        "log exp ω: {got_u:?} {u:?}"
+                    );
+                    assert!(
+                        (got_w[i] - wd[i]).abs() <= bound_w,
+                        "log exp v: {got_w:?} {wd:?}"
+                    );
+                }
+            }
+        }
+        Err(TwistError::TimeStep(x)) => {
+            assert!(x == T::zero() || !x.is_finite());
+            assert_eq!(f(x).to_bits(), f(dt).to_bits());
+        }
+        Err(TwistError::NotFinite) => {
+            let (r, t) = (motion.rotation().to_rows(), motion.translation().to_array());
+            assert!(!r.iter().flatten().all(|x| x.is_finite()) || !all_finite(&t));
+        }
+        Err(e) => panic!("Twist::try_from_motion: undocumented {e:?}"),
+    }
+    if finite_in && moderate {
+        let start = hassenpflug::Pose::<S, R, T>::identity();
+        let next = start.step(twist, TimeStep(dt));
+        assert!(is_rotation(&next.transform().to_rows(), 16.0 / 128.0));
+    }
+}
+
 /// A family's name and its check of one input.
 pub type Family = (&'static str, fn(&[u8]));
 
 /// Every family by name, for the corpus replay and the fuzz targets.
-pub const FAMILIES: [Family; 12] = [
+pub const FAMILIES: [Family; 13] = [
     ("rotation_matrix", rotation_matrix),
     ("euler_parameters", euler_parameters),
     ("normalize", normalize),
@@ -1799,4 +1881,5 @@ pub const FAMILIES: [Family; 12] = [
     ("earth_time", earth_time),
     ("euler_angles", euler_angles),
     ("wahba", wahba),
+    ("twist", twist),
 ];

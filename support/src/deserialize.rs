@@ -70,6 +70,8 @@ pub fn check(data: &[u8]) {
     each::<AngularVelocity<S, R, S>>(data, |w| finite(&w.to_array()));
     each::<AngularAcceleration<S, R, S>>(data, |w| finite(&w.to_array()));
     each::<Velocity<S, R>>(data, |v| finite(&v.to_array()));
+    each::<hassenpflug::kinematics::Twist<S, R, S>>(data, |x| finite(&x.to_array()));
+    each::<hassenpflug::kinematics::SpatialAcceleration<S, R, S>>(data, |x| finite(&x.to_array()));
     each::<TensorRate<S, R, Order1>>(data, |x| finite(x.to_rows().as_flattened()));
     each::<Geodetic>(data, |g| {
         Geodetic::try_new(g.latitude(), g.longitude(), g.height()).is_ok()
