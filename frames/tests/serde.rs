@@ -70,7 +70,7 @@ fn refusals() {
     );
     let e = refused::<AzElRange<Enu<Radar>>>(&text);
     assert!(
-        e.contains(r#"the record's "site" is "tower", this type's is "radar""#),
+        e.contains(r#"the record's "frame" is "enu(tower)", this type's is "enu(radar)""#),
         "{e}"
     );
     let e = refused::<AzElRange<Enu<Tower>>>(r#"{"frame":"enu(tower)","az_el_range":[0,2,1]}"#);
