@@ -3,8 +3,14 @@
 //! base, and the tool tip moved from the tool's frame to the base's. The
 //! same chain multiplied out as plain 4×4 matrices checks the answer.
 //!
+//! Then the arm moving: each joint's twist from its rate, carried down
+//! the chain to the tool (`Twist::chain`), the tool tip's velocity, and
+//! the geometric Jacobian J with ξ = J q̇, checked against central finite
+//! differences of the forward kinematics.
+//!
 //! `cargo run --example arm`
 
+use hassenpflug::kinematics::{Jacobian, Joint, JointRate, Twist};
 use hassenpflug::{Column, Notation, Point, Pose, Rotation, Transform};
 
 hassenpflug::frame! {
@@ -93,4 +99,85 @@ fn main() {
     );
     assert!(error <= 4.0 * f64::EPSILON, "{error:e}");
     assert!((back - tip_t).norm() <= 4.0 * f64::EPSILON);
+    moving();
+}
+
+/// The three joints, as the poses above: the waist about the base's ē₃,
+/// 0.30 m up; the shoulder about link 1's ē₂; the elbow about link 2's
+/// ē₂, at the end of the 0.45 m upper arm.
+fn joints() -> (Joint<Base, Link1>, Joint<Link1, Link2>, Joint<Link2, Tool>) {
+    (
+        Joint::try_revolute(
+            Pose::from_translation(Point::new(0.0, 0.0, 0.30)),
+            Column::e3(),
+        )
+        .unwrap(),
+        Joint::try_revolute(Pose::identity(), Column::e2()).unwrap(),
+        Joint::try_revolute(
+            Pose::from_translation(Point::new(0.45, 0.0, 0.0)),
+            Column::e2(),
+        )
+        .unwrap(),
+    )
+}
+
+/// The tool's pose in the base at the joint angles `q`, and its twist
+/// relative to the base, in the tool, at the joint rates `rates`.
+fn tool(q: [f64; 3], rates: [f64; 3]) -> (Pose<Base, Tool>, Twist<Tool, Tool, Base>) {
+    let (waist, shoulder, elbow) = joints();
+    let (x_b1, x_12, x_2t) = (waist.pose(q[0]), shoulder.pose(q[1]), elbow.pose(q[2]));
+    // Link by link: the twist of 1 rel. b, of 2 rel. b, of t rel. b, each
+    // in its own link; a joint's rate is typed by its two frames.
+    let v1: Twist<Link1, Link1, Base> = waist.twist(JointRate::new(rates[0]));
+    let v2: Twist<Link2, Link2, Base> = v1.chain(x_12, shoulder.twist(JointRate::new(rates[1])));
+    let vt: Twist<Tool, Tool, Base> = v2.chain(x_2t, elbow.twist(JointRate::new(rates[2])));
+    (x_b1 * x_12 * x_2t, vt)
+}
+
+fn moving() {
+    let q = [0.6, -0.4, 1.1];
+    let rates = [0.5, -0.8, 1.2];
+    let tip = Point::<Tool>::new(0.40, 0.0, 0.0);
+    let (x_bt, vt) = tool(q, rates);
+    let e_bt = x_bt.transform();
+    // The tip's velocity taken in the base, and the tool's twist in the base.
+    let v_tip = e_bt * vt.velocity_of_fixed(tip);
+    let in_base: Twist<Base, Tool, Base> = e_bt * vt;
+
+    // The geometric Jacobian: the tool's twist (in the base, at the tool's
+    // origin) per unit rate of each joint.
+    let unit = |k: usize| core::array::from_fn(|i| f64::from(u8::from(i == k)));
+    let jacobian = Jacobian::<Base, Tool, Base, 3>::from_columns(core::array::from_fn(|k| {
+        e_bt * tool(q, unit(k)).1
+    }));
+    let by_jacobian = jacobian.twist(rates);
+
+    // Central differences of the forward kinematics along q(t) = q + q̇ t.
+    let h = 1e-5;
+    let at = |t: f64| {
+        let (x, _) = tool(core::array::from_fn(|i| q[i] + rates[i] * t), [0.0; 3]);
+        (x * tip).to_array()
+    };
+    let (m, p) = (at(-h), at(h));
+    let fd: [f64; 3] = core::array::from_fn(|i| (p[i] - m[i]) / (2.0 * h));
+    let apart = (0..3).fold(0.0f64, |d, i| d.max((v_tip.to_array()[i] - fd[i]).abs()));
+    let j_apart = (0..6).fold(0.0f64, |d, i| {
+        d.max((by_jacobian.to_array()[i] - in_base.to_array()[i]).abs())
+    });
+
+    println!("\nThe arm moving: joint rates {rates:?} rad/s");
+    println!(
+        "  the tool's twist in the base, [ω̄, v̄ of its origin]: {:.6?}",
+        in_base.to_array()
+    );
+    println!("  tip velocity {:.6}", v_tip.named("r"));
+    println!("  central differences of the forward kinematics (h = 1e-5 s): {fd:.6?}");
+    println!("  difference {apart:.1e} m/s (truncation h² |r⃛|/6 and rounding ε/h, about 1e-10)");
+    println!("  geometric Jacobian J (rows ω₁ ω₂ ω₃ v₁ v₂ v₃, one column per joint):");
+    for row in jacobian.to_rows() {
+        println!("    {row:9.5?}");
+    }
+    println!("  J q̇ against the chain's twist: {j_apart:.1e}");
+    assert!(apart <= 1e-9, "{apart:e}");
+    assert!(j_apart <= 16.0 * f64::EPSILON, "{j_apart:e}");
 }

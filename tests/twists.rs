@@ -433,3 +433,71 @@ proptest::proptest! {
         );
     }
 }
+
+/// A chain of a revolute, a prismatic and a revolute joint with a tool
+/// offset: the tool tip's velocity from the joints' twists carried down
+/// the chain, and the geometric Jacobian's J q̇, against the fourth-order
+/// central difference of the forward kinematics along q(t) = q₀ + q̇t.
+#[test]
+fn a_joint_chain_against_finite_differences() {
+    use hassenpflug::kinematics::{Jacobian, Joint, JointRate};
+    hassenpflug::frame! { pub Base = "b"; pub Slider = "1"; pub Arm = "2"; pub Tool = "t"; }
+    let waist = Joint::try_revolute(
+        Pose::<Base, Q>::new(
+            Transform::from_rotation(Rotation::about_e1(0.2)),
+            Point::new(0.1, 0.0, 0.3),
+        ),
+        Column::new(0.0, 0.3, 1.0),
+    )
+    .unwrap();
+    let slide =
+        Joint::try_prismatic(Pose::<Q, Slider>::identity(), Column::new(1.0, 0.0, 0.2)).unwrap();
+    let elbow = Joint::try_revolute(
+        Pose::<Slider, Arm>::from_translation(Point::new(0.0, 0.1, 0.0)),
+        Column::e2(),
+    )
+    .unwrap();
+    let x_at = Pose::<Arm, Tool>::new(
+        Transform::from_rotation(Rotation::about_e3(0.4)),
+        Point::new(0.35, 0.0, -0.05),
+    );
+    let chain = |q: [f64; 3], rates: [f64; 3]| {
+        let (x_bq, x_q1, x_12) = (waist.pose(q[0]), slide.pose(q[1]), elbow.pose(q[2]));
+        let v_q = waist.twist(JointRate::new(rates[0]));
+        let v_1 = v_q.chain(x_q1, slide.twist(JointRate::new(rates[1])));
+        let v_2 = v_1.chain(x_12, elbow.twist(JointRate::new(rates[2])));
+        let v_t = v_2.chain(x_at, Twist::zero());
+        (x_bq * x_q1 * x_12 * x_at, v_t)
+    };
+    let tip = Point::<Tool>::new(0.05, 0.02, 0.1);
+    let worst = Worst::new("joint chain, tip velocity");
+    for (q0, rates) in [
+        ([0.3, 0.2, -0.7], [0.9, -0.4, 1.3]),
+        ([-1.2, 0.0, 2.0], [-0.5, 0.25, 0.0]),
+    ] {
+        let path = |t: f64| {
+            let q = core::array::from_fn(|i| q0[i] + rates[i] * t);
+            (chain(q, [0.0; 3]).0 * tip).to_array()
+        };
+        let m5 = derivative_bound(&path, 5);
+        for t in TIMES {
+            let q = core::array::from_fn(|i| q0[i] + rates[i] * t);
+            let (x, v_t) = chain(q, rates);
+            let v: Velocity<Base, Base> = x.transform() * v_t.velocity_of_fixed(tip);
+            let fd = d1(&path, t);
+            let err = (0..3).fold(0.0f64, |m, i| m.max((v.to_array()[i] - fd[i]).abs()));
+            worst.check("tip", err, d1_bound(16.0 * EPS, m5) + 16.0 * EPS);
+            let unit = |k: usize| core::array::from_fn(|i| f64::from(u8::from(i == k)));
+            let j = Jacobian::<Base, Tool, Base, 3>::from_columns(core::array::from_fn(|k| {
+                x.transform() * chain(q, unit(k)).1
+            }));
+            let by_j = j.twist(rates).to_array();
+            let direct = (x.transform() * v_t).to_array();
+            let apart = (0..6).fold(0.0f64, |m, i| m.max((by_j[i] - direct[i]).abs()));
+            assert!(
+                apart <= 16.0 * EPS,
+                "J q̇ is {apart:e} from the chain's twist"
+            );
+        }
+    }
+}

@@ -21,6 +21,7 @@
 mod angular_velocity;
 mod axis_angle_rates;
 mod derivative;
+mod joint;
 mod order;
 mod twist;
 
@@ -30,6 +31,7 @@ pub use axis_angle_rates::{
     AxisAngleMotion, AxisRateError,
 };
 pub use derivative::{Acceleration, Derivative, TensorRate, TimeStep, Velocity};
+pub use joint::{Jacobian, Joint, JointKind, JointRate};
 pub use order::{
     Counted, Lower, Lowered, Order, Order0, Order1, Order2, Order3, Order4, Raise, Raised,
 };
