@@ -501,3 +501,37 @@ fn a_joint_chain_against_finite_differences() {
         }
     }
 }
+
+/// The screw of a twist (Chasles): the screw motion over Δt moves every
+/// point as the turn by ‖ω̄‖Δt about the line through q̄ along ŝ and the
+/// slide h‖ω̄‖Δt along it (built here by Rodrigues' formula about that
+/// line, not by V); a pure translation has an infinite pitch; the zero
+/// twist has no screw.
+#[test]
+fn the_screw_of_a_twist() {
+    let mut rng = SplitMix64::new(312);
+    let worst = Worst::new("screw motion about its line");
+    for _ in 0..2000 {
+        let w = [rng.signed(), rng.signed(), rng.signed()].map(|x| x * 3.0);
+        let v = [rng.signed(), rng.signed(), rng.signed()].map(|x| x * 5.0);
+        let twist = Twist::<R, R, S>::new(AngularVelocity::from_array(w), Velocity::from_array(v));
+        let screw = twist.screw().unwrap();
+        let dt = 0.375;
+        let motion = twist.exp(TimeStep(dt));
+        let p = Point::<R>::new(rng.signed(), rng.signed(), rng.signed());
+        let turn = screw.magnitude * dt;
+        let about_line = Rotation::try_from_axis_angle(screw.axis, turn).unwrap();
+        let expected =
+            screw.point + about_line * (p - screw.point) + screw.axis * (screw.pitch * turn);
+        let got = motion * p;
+        let size = 1.0 + screw.point.to_column().norm() + (screw.pitch * turn).abs() + 2.0;
+        worst.check("p moved", (got - expected).norm(), 16.0 * EPS * size);
+        // ω̄ ∥ ŝ and the line's point is the nearest to O_r: q̄ ⊥ ŝ.
+        assert!(screw.point.to_column().dot(screw.axis).abs() <= 8.0 * EPS * size);
+    }
+    let sliding = Twist::<R, R, S>::new(AngularVelocity::zero(), Velocity::new(0.0, 3.0, 4.0));
+    let screw = sliding.screw().unwrap();
+    assert_eq!((screw.pitch, screw.magnitude), (f64::INFINITY, 5.0));
+    assert_eq!(screw.axis.to_array(), [0.0, 0.6, 0.8]);
+    assert!(Twist::<R, R, S>::zero().screw().is_none());
+}

@@ -8,7 +8,7 @@ use crate::impls::tagged;
 use crate::kernel;
 use crate::kinematics::{Acceleration, AngularAcceleration, AngularVelocity, TimeStep, Velocity};
 use crate::pose::RigidMotion;
-use crate::{Point, Pose, Scalar};
+use crate::{Column, Point, Pose, Scalar};
 
 /// The twist (spatial velocity) of frame r relative to frame s, expressed
 /// in base e: ω̄ of r relative to s, and the velocity v̄ of r's origin O_r
@@ -56,6 +56,7 @@ use crate::{Point, Pose, Scalar};
 /// | [`shift`](Twist::shift) | the twist of a frame q fixed in r, at O_q (Drake's `Shift`) |
 /// | [`compose`](Twist::compose) | twist of q rel. s from q rel. r and r rel. s |
 /// | [`exp`](Twist::exp), [`try_from_motion`](Twist::try_from_motion) | the screw motion over Δt, and back |
+/// | [`screw`](Twist::screw) | its axis, point, pitch and magnitude ([`Screw`]) |
 /// | [`Pose::step`](crate::Pose::step) | X^s_r(t + Δt) = X^s_r(t) · e^{ξ Δt} |
 ///
 /// ```
@@ -292,6 +293,84 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
         }
         let (omega, v) = kernel::twist::log(&r, &t, dt.0);
         Ok(Self::from_data(joined(omega, v)))
+    }
+}
+
+/// The screw of a twist (Chasles): the line it turns about and slides
+/// along, in the moving frame r. With ω̄ ≠ 0̄: the direction ŝ = ω̄/‖ω̄‖,
+/// the point of the line nearest O_r, q̄ = ω̄ × v̄/‖ω̄‖², the pitch
+/// h = ω̄·v̄/‖ω̄‖² (length per radian) and the magnitude ‖ω̄‖; a pure
+/// translation (ω̄ = 0̄) has the direction v̄/‖v̄‖, q̄ = 0̄, an infinite pitch
+/// and the magnitude ‖v̄‖. Over Δt the frame turns by ‖ω̄‖Δt about the line
+/// and slides h‖ω̄‖Δt along it.
+pub struct Screw<R, T = f64> {
+    /// ŝ, unit.
+    pub axis: Column<R, T>,
+    /// q̄, the point of the line nearest the frame's origin.
+    pub point: Point<R, T>,
+    /// h: the slide per radian of turn (infinite for a pure translation).
+    pub pitch: T,
+    /// ‖ω̄‖, or ‖v̄‖ for a pure translation.
+    pub magnitude: T,
+}
+
+impl<R, T: Copy> Clone for Screw<R, T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<R, T: Copy> Copy for Screw<R, T> {}
+
+impl<R, T: PartialEq> PartialEq for Screw<R, T> {
+    fn eq(&self, other: &Self) -> bool {
+        self.axis == other.axis
+            && self.point == other.point
+            && self.pitch == other.pitch
+            && self.magnitude == other.magnitude
+    }
+}
+
+impl<R: crate::Frame, T: core::fmt::Debug> core::fmt::Debug for Screw<R, T> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Screw")
+            .field("axis", &self.axis)
+            .field("point", &self.point)
+            .field("pitch", &self.pitch)
+            .field("magnitude", &self.magnitude)
+            .finish()
+    }
+}
+
+impl<R, S, T: Scalar> Twist<R, R, S, T> {
+    /// The screw of this twist, or `None` for the zero twist (no line) or
+    /// one with a NaN or infinite element.
+    #[must_use]
+    pub fn screw(self) -> Option<Screw<R, T>> {
+        if !self.is_finite() {
+            return None;
+        }
+        let (omega, v) = halves(self.data);
+        let w = kernel::vector::norm(&omega);
+        if w == T::zero() {
+            let speed = kernel::vector::norm(&v);
+            return kernel::vector::try_normalize(v).ok().map(|axis| Screw {
+                axis: Column::from_data(axis),
+                point: Point::origin(),
+                pitch: T::infinity(),
+                magnitude: speed,
+            });
+        }
+        let axis = kernel::vector::div(omega, w);
+        // On the unit axis, so that ‖ω̄‖² does not overflow.
+        let point = kernel::vector::div(kernel::vector::cross(&axis, &v), w);
+        let pitch = kernel::vector::dot(&axis, &v) / w;
+        Some(Screw {
+            axis: Column::from_data(axis),
+            point: Point::from_data(point),
+            pitch,
+            magnitude: w,
+        })
     }
 }
 
