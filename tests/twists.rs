@@ -515,7 +515,7 @@ fn the_screw_of_a_twist() {
         let w = [rng.signed(), rng.signed(), rng.signed()].map(|x| x * 3.0);
         let v = [rng.signed(), rng.signed(), rng.signed()].map(|x| x * 5.0);
         let twist = Twist::<R, R, S>::new(AngularVelocity::from_array(w), Velocity::from_array(v));
-        let screw = twist.screw().unwrap();
+        let screw = twist.try_screw().unwrap();
         let dt = 0.375;
         let motion = twist.exp(TimeStep(dt));
         let p = Point::<R>::new(rng.signed(), rng.signed(), rng.signed());
@@ -530,8 +530,58 @@ fn the_screw_of_a_twist() {
         assert!(screw.point.to_column().dot(screw.axis).abs() <= 8.0 * EPS * size);
     }
     let sliding = Twist::<R, R, S>::new(AngularVelocity::zero(), Velocity::new(0.0, 3.0, 4.0));
-    let screw = sliding.screw().unwrap();
+    let screw = sliding.try_screw().unwrap();
     assert_eq!((screw.pitch, screw.magnitude), (f64::INFINITY, 5.0));
     assert_eq!(screw.axis.to_array(), [0.0, 0.6, 0.8]);
-    assert!(Twist::<R, R, S>::zero().screw().is_none());
+    assert!(Twist::<R, R, S>::zero().try_screw().is_none());
+}
+
+/// Pose integration of a varying body twist, against the closed-form
+/// motion of a translating, spinning body from t = 0 to 1: the fourth-order
+/// Munthe-Kaas step's error falls 16-fold per halving of Δt (between 12
+/// and 20, over four halvings), the exponential step at the midpoint
+/// twist 4-fold (3 to 5); both stay poses (orthonormal to rounding).
+#[test]
+fn pose_integration_orders() {
+    let (_, m) = motions()[1];
+    let exact_at = |t: f64| {
+        Pose::new(
+            m.e_sr(t),
+            Point::<S>::from_array(vec_quadratic(m.origin, t)[0]),
+        )
+    };
+    let twist_at = |t: f64| m.twist(t).0;
+    let error = |x: Pose<S, R>| {
+        let exact = exact_at(1.0);
+        x.angle_to(exact).max((x.origin() - exact.origin()).norm())
+    };
+    let run = |steps: u32, fourth: bool| {
+        let h = 1.0 / f64::from(steps);
+        let mut x = exact_at(0.0);
+        for k in 0..steps {
+            let t = f64::from(k) * h;
+            x = if fourth {
+                x.step_rk4(twist_at, t, TimeStep(h))
+            } else {
+                x.step(twist_at(t + 0.5 * h), TimeStep(h))
+            };
+        }
+        assert!(x.transform().orthonormality_error() <= 64.0 * EPS);
+        error(x)
+    };
+    for (fourth, low, high, name) in [
+        (true, 12.0, 20.0, "Munthe-Kaas"),
+        (false, 3.0, 5.0, "midpoint exp"),
+    ] {
+        let errors: Vec<f64> = [4, 8, 16, 32, 64].iter().map(|&n| run(n, fourth)).collect();
+        for pair in errors.windows(2) {
+            let ratio = pair[0] / pair[1];
+            assert!(
+                (low..=high).contains(&ratio),
+                "{name}: errors {errors:?}, ratio {ratio}"
+            );
+        }
+        let shown: Vec<String> = errors.iter().map(|e| format!("{e:.2e}")).collect();
+        println!("{name}: errors at 4 … 64 steps {shown:?}");
+    }
 }

@@ -170,3 +170,42 @@ pub fn log<T: Scalar>(r: &[[T; 3]; 3], t: &V3<T>, dt: T) -> (V3<T>, V3<T>) {
     };
     (vector::div(u, dt), vector::div(w, dt))
 }
+
+/// The bracket of two twists (ω̄, v̄) in one base, as the commutator of
+/// their 4 × 4 matrices: [ξ₁, ξ₂] = (ω̄₁ × ω̄₂, ω̄₁ × v̄₂ − ω̄₂ × v̄₁).
+#[must_use]
+pub fn bracket<T: Scalar>(a: &[T; 6], b: &[T; 6]) -> [T; 6] {
+    let (wa, va) = ([a[0], a[1], a[2]], [a[3], a[4], a[5]]);
+    let (wb, vb) = ([b[0], b[1], b[2]], [b[3], b[4], b[5]]);
+    let w = vector::cross(&wa, &wb);
+    let v = vector::sub(vector::cross(&wa, &vb), vector::cross(&wb, &va));
+    [w[0], w[1], w[2], v[0], v[1], v[2]]
+}
+
+/// dexp⁻¹ of the right-multiplied exponential to third order, what a
+/// fourth-order Munthe-Kaas step needs: for X(t + τ) = X(t) e^{u(τ)} and
+/// Ẋ = X ξ, u̇ = ξ + ½[u, ξ] + (1/12)[u, [u, ξ]] + O(‖u‖⁴).
+#[must_use]
+pub fn dexp_inverse<T: Scalar>(u: &[T; 6], xi: &[T; 6]) -> [T; 6] {
+    let once = bracket(u, xi);
+    let twice = bracket(u, &once);
+    let (half, twelfth): (T, T) = (lit(0.5), lit(1.0 / 12.0));
+    core::array::from_fn(|i| xi[i] + half * once[i] + twelfth * twice[i])
+}
+
+/// The fourth-order Munthe-Kaas step (Munthe-Kaas 1999, "High order
+/// Runge-Kutta methods on manifolds", Appl. Numer. Math. 29) for
+/// Ẋ = X ξ(t): the increment u with X(t + h) = X(t) e^{u}, from the
+/// twists at t, t + h/2 and t + h.
+#[must_use]
+pub fn munthe_kaas_increment<T: Scalar>(xi: [[T; 6]; 3], h: T) -> [T; 6] {
+    let half: T = lit(0.5);
+    let scale = |x: &[T; 6], k: T| x.map(|v| v * k);
+    let k1 = xi[0];
+    let k2 = dexp_inverse(&scale(&k1, h * half), &xi[1]);
+    let k3 = dexp_inverse(&scale(&k2, h * half), &xi[1]);
+    let k4 = dexp_inverse(&scale(&k3, h), &xi[2]);
+    let two: T = lit(2.0);
+    let sixth = h / lit(6.0);
+    core::array::from_fn(|i| sixth * (k1[i] + two * k2[i] + two * k3[i] + k4[i]))
+}

@@ -56,8 +56,9 @@ use crate::{Column, Point, Pose, Scalar};
 /// | [`shift`](Twist::shift) | the twist of a frame q fixed in r, at O_q (Drake's `Shift`) |
 /// | [`compose`](Twist::compose) | twist of q rel. s from q rel. r and r rel. s |
 /// | [`exp`](Twist::exp), [`try_from_motion`](Twist::try_from_motion) | the screw motion over Δt, and back |
-/// | [`screw`](Twist::screw) | its axis, point, pitch and magnitude ([`Screw`]) |
+/// | [`try_screw`](Twist::try_screw) | its axis, point, pitch and magnitude ([`Screw`]) |
 /// | [`Pose::step`](crate::Pose::step) | X^s_r(t + Δt) = X^s_r(t) · e^{ξ Δt} |
+/// | [`Pose::step_rk4`](crate::Pose::step_rk4) | the same for a twist that varies, fourth order (Munthe-Kaas) |
 ///
 /// ```
 /// use hassenpflug::kinematics::{AngularVelocity, Twist, Velocity};
@@ -346,7 +347,7 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
     /// The screw of this twist, or `None` for the zero twist (no line) or
     /// one with a NaN or infinite element.
     #[must_use]
-    pub fn screw(self) -> Option<Screw<R, T>> {
+    pub fn try_screw(self) -> Option<Screw<R, T>> {
         if !self.is_finite() {
             return None;
         }
@@ -381,6 +382,31 @@ impl<S, R, T: Scalar> Pose<S, R, T> {
     #[must_use]
     pub fn step(self, twist: Twist<R, R, S, T>, dt: TimeStep<T>) -> Self {
         self * Pose::<R, R, T>::from_motion(twist.exp(dt))
+    }
+
+    /// The pose a time `dt` after `t` when frame r moves with the body
+    /// twist `twist_at(τ)`, by the fourth-order Munthe-Kaas step:
+    /// X(t + Δt) = X(t) · e^{u} with u from the twists at t, t + Δt/2 and
+    /// t + Δt, each corrected by dexp⁻¹ to third order (Munthe-Kaas 1999).
+    /// The pose stays a pose (one exponential per step); the error per
+    /// step is O(Δt⁵) (`tests/twists.rs` measures the order against a
+    /// closed-form motion: the error falls 16-fold per halving of Δt).
+    #[must_use]
+    pub fn step_rk4(
+        self,
+        twist_at: impl Fn(T) -> Twist<R, R, S, T>,
+        t: T,
+        dt: TimeStep<T>,
+    ) -> Self {
+        let h = dt.0;
+        let half: T = crate::kernel::scalar::lit(0.5);
+        let xi = [
+            twist_at(t).data,
+            twist_at(t + h * half).data,
+            twist_at(t + h).data,
+        ];
+        let u = kernel::twist::munthe_kaas_increment(xi, h);
+        self.step(Twist::from_data(u), TimeStep(T::one()))
     }
 }
 
