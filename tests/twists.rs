@@ -220,6 +220,48 @@ fn composed_twists_against_finite_differences() {
             d1_bound(64.0 * EPS, m5_origin) + 64.0 * EPS,
         );
     }
+
+    // The spatial acceleration, composed with the Coriolis term: against
+    // the derivative of ω̄^s_qs (the composed twist's, checked above) and
+    // the second derivative of q's origin.
+    let acceleration = Worst::new("spatial acceleration of q rel. s, composed");
+    let composed_at = |t: f64| {
+        let (twist_rs, accel_rs) = outer.twist(t);
+        let (inner_twist, inner_accel) = inner.twist(t);
+        let e_rq: Transform<R, Q> = inner.e_sr(t).retag();
+        let q_in_r: Twist<R, Q, R> = e_rq * inner_twist.retag::<Q, Q, R>();
+        let x = inner_accel.to_array();
+        let q_accel_in_r: SpatialAcceleration<R, Q, R> = e_rq
+            * SpatialAcceleration::<Q, Q, R>::new(
+                AngularAcceleration::from_array([x[0], x[1], x[2]]),
+                Acceleration::from_array([x[3], x[4], x[5]]),
+            );
+        let origin_of_q = Point::<R>::from_array(vec_quadratic(inner.origin, t)[0]);
+        let e_sr = outer.e_sr(t);
+        let twist: Twist<S, Q, S> = e_sr * twist_rs.compose(q_in_r, origin_of_q);
+        let accel: SpatialAcceleration<S, Q, S> =
+            e_sr * twist_rs.compose_acceleration(accel_rs, q_in_r, q_accel_in_r, origin_of_q);
+        (twist.to_array(), accel.to_array())
+    };
+    let omega_s = |t: f64| {
+        let x = composed_at(t).0;
+        [x[0], x[1], x[2]]
+    };
+    let m5_omega = derivative_bound(&omega_s, 5);
+    let m8_origin = derivative_bound(&origin, 8);
+    for t in TIMES {
+        let a = composed_at(t).1;
+        let alpha_fd = d1(&omega_s, t);
+        let a_fd = d2(&origin, t);
+        let err_alpha = (0..3).fold(0.0f64, |m, i| m.max((a[i] - alpha_fd[i]).abs()));
+        let err_a = (0..3).fold(0.0f64, |m, i| m.max((a[3 + i] - a_fd[i]).abs()));
+        acceleration.check("ω̇", err_alpha, d1_bound(64.0 * EPS, m5_omega) + 64.0 * EPS);
+        acceleration.check(
+            "a of O_q",
+            err_a,
+            d2_bound(64.0 * EPS, m8_origin) + 64.0 * EPS,
+        );
+    }
 }
 
 /// The screw motion in double-double: R̄ = e^{ũ} (the reference's
@@ -583,5 +625,38 @@ fn pose_integration_orders() {
         }
         let shown: Vec<String> = errors.iter().map(|e| format!("{e:.2e}")).collect();
         println!("{name}: errors at 4 … 64 steps {shown:?}");
+    }
+}
+
+/// Ẋ^s_r = (E^s_r ω̃^r, E^s_r v̄^r) against central differences of the
+/// closed-form pose, and the twist read back from it.
+#[test]
+fn the_rate_of_a_pose() {
+    let worst = Worst::new("Ẋ of a pose from its twist");
+    for (name, m) in motions() {
+        let pose_at = |t: f64| {
+            Pose::new(
+                m.e_sr(t),
+                Point::<S>::from_array(vec_quadratic(m.origin, t)[0]),
+            )
+        };
+        let rows = |t: f64| flat(pose_at(t).transform().to_rows());
+        let origin = |t: f64| pose_at(t).origin().to_array();
+        let (m5_rows, m5_origin) = (derivative_bound(&rows, 5), derivative_bound(&origin, 5));
+        for t in TIMES {
+            let (twist, _) = m.twist(t);
+            let (e_dot, v) = pose_at(t).rate(twist);
+            let (fd_rows, fd_v) = (d1(&rows, t), d1(&origin, t));
+            let e_dot = flat(e_dot.to_rows());
+            let err_e = (0..9).fold(0.0f64, |w, k| w.max((e_dot[k] - fd_rows[k]).abs()));
+            let err_v = (0..3).fold(0.0f64, |w, i| w.max((v.to_array()[i] - fd_v[i]).abs()));
+            worst.check(name, err_e, d1_bound(8.0 * EPS, m5_rows) + 16.0 * EPS);
+            worst.check(name, err_v, d1_bound(64.0 * EPS, m5_origin) + 64.0 * EPS);
+            let (e_dot, v) = pose_at(t).rate(twist);
+            let back = Twist::from_pose_rate(pose_at(t), e_dot, v).to_array();
+            let x = twist.to_array();
+            let apart = (0..6).fold(0.0f64, |w, i| w.max((back[i] - x[i]).abs()));
+            assert!(apart <= 16.0 * EPS * 4.0, "{name}: {apart:e}");
+        }
     }
 }

@@ -6,7 +6,9 @@
 use crate::frame::Tags;
 use crate::impls::tagged;
 use crate::kernel;
-use crate::kinematics::{Acceleration, AngularAcceleration, AngularVelocity, TimeStep, Velocity};
+use crate::kinematics::{
+    Acceleration, AngularAcceleration, AngularVelocity, Order1, TensorRate, TimeStep, Velocity,
+};
 use crate::pose::RigidMotion;
 use crate::{Column, Point, Pose, Scalar};
 
@@ -55,8 +57,10 @@ use crate::{Column, Point, Pose, Scalar};
 /// | [`acceleration_of`](Twist::acceleration_of) | ā_P of a point of r, taken in s |
 /// | [`shift`](Twist::shift) | the twist of a frame q fixed in r, at O_q (Drake's `Shift`) |
 /// | [`compose`](Twist::compose) | twist of q rel. s from q rel. r and r rel. s |
+/// | [`compose_acceleration`](Twist::compose_acceleration) | the same for spatial accelerations, with the 2ω̄ × v̄ term |
 /// | [`exp`](Twist::exp), [`try_from_motion`](Twist::try_from_motion) | the screw motion over Δt, and back |
 /// | [`try_screw`](Twist::try_screw) | its axis, point, pitch and magnitude ([`Screw`]) |
+/// | [`Pose::rate`](crate::Pose::rate), [`from_pose_rate`](Twist::from_pose_rate) | Ẋ = (E ω̃, E v̄) from the twist, and back |
 /// | [`Pose::step`](crate::Pose::step) | X^s_r(t + Δt) = X^s_r(t) · e^{ξ Δt} |
 /// | [`Pose::step_rk4`](crate::Pose::step_rk4) | the same for a twist that varies, fourth order (Munthe-Kaas) |
 ///
@@ -142,6 +146,26 @@ impl<E, R, S, T: Scalar> Twist<E, R, S, T> {
     #[must_use]
     pub fn retag<F, P, Q>(self) -> Twist<F, P, Q, T> {
         Twist::from_data(self.data)
+    }
+}
+
+impl<R, S, T: Scalar> Twist<R, R, S, T> {
+    /// The body twist from the pose and its rate, the inverse of
+    /// [`Pose::rate`]: ω̄^r the axial column of E^r_s Ė^s_r (its
+    /// skew-symmetric part: a rate that is not tangent to the rotations
+    /// loses the rest), v̄^r = E^r_s ṙ^s_{O_r}.
+    #[must_use]
+    pub fn from_pose_rate(
+        pose: Pose<S, R, T>,
+        e_dot: TensorRate<S, R, Order1, T>,
+        origin_rate: Velocity<S, S, T>,
+    ) -> Self {
+        let e_rs = pose.transform().transpose();
+        let omega = (e_rs * e_dot).axial();
+        Twist::new(
+            AngularVelocity::from_data(omega.components),
+            e_rs * origin_rate,
+        )
     }
 }
 
@@ -254,6 +278,43 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
             kernel::vector::add(omega_qr, omega_rs),
             kernel::twist::point_velocity(&v_r, &omega_rs, &origin_of_q.components, &v_q_in_r),
         ))
+    }
+
+    /// The spatial acceleration of frame q relative to s from that of q
+    /// relative to r (`q_in_r`, `q_acceleration_in_r`, expressed in r) and
+    /// of r relative to s (this twist and `acceleration`), with q's origin
+    /// at `origin_of_q` (in r): the composition for moving frames (Drake's
+    /// `ComposeWithMovingFrameAcceleration`),
+    ///
+    /// ω̄̇_qs = ω̄̇_qr + ω̄̇_rs + ω̄_rs × ω̄_qr,
+    /// ā_{O_q} = ā_{O_r} + ā_{O_q in r} + 2 ω̄_rs × v̄_{O_q in r} + ω̄̇_rs × r̄ + ω̄_rs × (ω̄_rs × r̄),
+    ///
+    /// with r̄ = r̄^r_{O_q}: the Coriolis term needs r's twist, which is why
+    /// this is a method of it.
+    #[must_use]
+    pub fn compose_acceleration<Q>(
+        self,
+        acceleration: SpatialAcceleration<R, R, S, T>,
+        q_in_r: Twist<R, Q, R, T>,
+        q_acceleration_in_r: SpatialAcceleration<R, Q, R, T>,
+        origin_of_q: Point<R, T>,
+    ) -> SpatialAcceleration<R, Q, S, T> {
+        let (omega_rs, _) = halves(self.data);
+        let (alpha_rs, a_r) = halves(acceleration.data);
+        let (omega_qr, v_q) = halves(q_in_r.data);
+        let (alpha_qr, a_q) = halves(q_acceleration_in_r.data);
+        let alpha = kernel::vector::add(
+            kernel::vector::add(alpha_qr, alpha_rs),
+            kernel::vector::cross(&omega_rs, &omega_qr),
+        );
+        let relative = kernel::kinematics::transport_acceleration(
+            a_q,
+            &origin_of_q.components,
+            &v_q,
+            &omega_rs,
+            &alpha_rs,
+        );
+        SpatialAcceleration::from_data(joined(alpha, kernel::vector::add(a_r, relative)))
     }
 
     /// The screw motion of this constant twist over `dt`: frame r's
@@ -376,6 +437,17 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
 }
 
 impl<S, R, T: Scalar> Pose<S, R, T> {
+    /// Ẋ^s_r from the body twist: Ė^s_r = E^s_r ω̃^r (3.10) and
+    /// ṙ^s_{O_r} = E^s_r v̄^r, the origin's velocity taken in s.
+    #[must_use]
+    pub fn rate(
+        self,
+        twist: Twist<R, R, S, T>,
+    ) -> (TensorRate<S, R, Order1, T>, Velocity<S, S, T>) {
+        let e = self.transform();
+        (e * twist.angular().tilde(), e * twist.linear())
+    }
+
     /// The pose of frame r a time `dt` later, when it moves with the
     /// constant body twist `twist`: X^s_r(t + Δt) = X^s_r(t) · e^{ξΔt}, the
     /// screw motion [`Twist::exp`] applied in r.
