@@ -35,4 +35,4 @@ pub use joint::{Jacobian, Joint, JointKind, JointRate};
 pub use order::{
     Counted, Lower, Lowered, Order, Order0, Order1, Order2, Order3, Order4, Raise, Raised,
 };
-pub use twist::{Screw, SpatialAcceleration, Twist, TwistError};
+pub use twist::{PoseRate, Screw, SpatialAcceleration, Twist, TwistError};

@@ -83,6 +83,10 @@ pub struct Twist<E, R, S, T = f64> {
     pub(crate) tags: Tags<(R, S, E)>,
 }
 
+/// Ẋ^s_r: the rate of the orientation, Ė^s_r, and of the origin,
+/// ṙ^s_{O_r} taken in s ([`Pose::rate`](crate::Pose::rate)).
+pub type PoseRate<S, R, T = f64> = (TensorRate<S, R, Order1, T>, Velocity<S, S, T>);
+
 /// The spatial acceleration of frame r relative to frame s, expressed in
 /// base e: ω̄̇ of r relative to s, and the acceleration ā of r's origin
 /// taken in s.
@@ -440,10 +444,7 @@ impl<S, R, T: Scalar> Pose<S, R, T> {
     /// Ẋ^s_r from the body twist: Ė^s_r = E^s_r ω̃^r (3.10) and
     /// ṙ^s_{O_r} = E^s_r v̄^r, the origin's velocity taken in s.
     #[must_use]
-    pub fn rate(
-        self,
-        twist: Twist<R, R, S, T>,
-    ) -> (TensorRate<S, R, Order1, T>, Velocity<S, S, T>) {
+    pub fn rate(self, twist: Twist<R, R, S, T>) -> PoseRate<S, R, T> {
         let e = self.transform();
         (e * twist.angular().tilde(), e * twist.linear())
     }
