@@ -237,4 +237,33 @@ crate::ops! { "glam";
         gen |i| v(plain::v3(i)),
         |d, p| d.e_sa * (d.e_ab * (d.e_br * *p)),
         fb |o, p| o;
+    twist_exp: [DVec3; 2] => DAffine3,
+        gen |i| [v(plain::v3(i)), v(plain::v3(i + 1))],
+        |d, p| screw_motion(p[0] * d.dt, p[1] * d.dt),
+        fb |o, p| p.map(|x| x + DVec3::splat(o.matrix3.x_axis.x * 0.0));
+    twist_shift: [DVec3; 2] => [DVec3; 2],
+        gen |i| [v(plain::v3(i)), v(plain::v3(i + 1))],
+        |d, p| [p[0], p[1] + p[0].cross(d.b)],
+        fb |o, p| o;
+}
+
+/// The screw motion of u = ω̄Δt, w = v̄Δt from glam's operations, as a
+/// glam user would write it: the rotation from the scaled axis and
+/// t̄ = w + B u × w + C u × (u × w), the closed forms with a series
+/// below 10⁻⁴.
+fn screw_motion(u: DVec3, w: DVec3) -> DAffine3 {
+    let theta = u.length();
+    let (b, c) = if theta < 1e-4 {
+        let t2 = theta * theta;
+        (0.5 - t2 / 24.0, 1.0 / 6.0 - t2 / 120.0)
+    } else {
+        let t2 = theta * theta;
+        (
+            (1.0 - theta.cos()) / t2,
+            (theta - theta.sin()) / (t2 * theta),
+        )
+    };
+    let uw = u.cross(w);
+    let t = w + b * uw + c * u.cross(uw);
+    DAffine3::from_mat3_translation(DMat3::from_quat(DQuat::from_scaled_axis(u)), t)
 }

@@ -252,4 +252,33 @@ crate::ops! { "nalgebra";
         gen |i| v(plain::v3(i)),
         |d, p| d.e_sa * (d.e_ab * (d.e_br * p)),
         fb |o, p| o;
+    twist_exp: [Vector3<f64>; 2] => Isometry3<f64>,
+        gen |i| [Vector3::from(plain::v3(i)), Vector3::from(plain::v3(i + 1))],
+        |d, p| screw_motion(p[0] * d.dt, p[1] * d.dt),
+        fb |o, p| p.map(|x| x.add_scalar(o.translation.vector.x * 0.0));
+    twist_shift: [Vector3<f64>; 2] => [Vector3<f64>; 2],
+        gen |i| [Vector3::from(plain::v3(i)), Vector3::from(plain::v3(i + 1))],
+        |d, p| [p[0], p[1] + p[0].cross(&d.b)],
+        fb |o, p| o;
+}
+
+/// The screw motion of u = ω̄Δt, w = v̄Δt from nalgebra's operations, as
+/// a nalgebra user would write it (nalgebra has no SE(3) exponential): the
+/// rotation from the scaled axis and t̄ = w + B u × w + C u × (u × w), the
+/// closed forms with a series below 10⁻⁴.
+fn screw_motion(u: Vector3<f64>, w: Vector3<f64>) -> Isometry3<f64> {
+    let theta = u.norm();
+    let (b, c) = if theta < 1e-4 {
+        let t2 = theta * theta;
+        (0.5 - t2 / 24.0, 1.0 / 6.0 - t2 / 120.0)
+    } else {
+        let t2 = theta * theta;
+        (
+            (1.0 - theta.cos()) / t2,
+            (theta - theta.sin()) / (t2 * theta),
+        )
+    };
+    let uw = u.cross(&w);
+    let t = w + uw * b + u.cross(&uw) * c;
+    Isometry3::from_parts(Translation3::from(t), UnitQuaternion::from_scaled_axis(u))
 }

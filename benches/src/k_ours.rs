@@ -1,6 +1,6 @@
 //! hassenpflug, tagged: every operation through the public API.
 
-use hassenpflug::kinematics::{AngularVelocity, TimeStep};
+use hassenpflug::kinematics::{AngularVelocity, TimeStep, Twist, Velocity};
 use hassenpflug::propagation;
 use hassenpflug::{Column, EulerParameters, Point, Pose, Rotation, Transform};
 
@@ -176,4 +176,29 @@ crate::ops! { "ours";
         gen |i| col(plain::v3(i)),
         |d, p| d.e_sa * (d.e_ab * (d.e_br * *p)),
         fb |o, p| o.retag();
+    twist_exp: Twist<R, R, S> => hassenpflug::pose::RigidMotion<R>,
+        gen |i| twist(i),
+        |d, p| p.exp(TimeStep(d.dt)),
+        fb |o, p| bump_t(p, o.rotation()[(0, 0)] * 0.0);
+    twist_shift: Twist<R, R, S> => Twist<R, A, S>,
+        gen |i| twist(i),
+        |d, p| p.shift::<A>(Point::from_array(d.b.to_array())),
+        fb |o, p| o.retag();
+}
+
+/// The i-th twist: ω̄ and v̄ from the shared inputs.
+fn twist(i: usize) -> Twist<R, R, S> {
+    Twist::new(
+        AngularVelocity::from_array(plain::v3(i)),
+        Velocity::from_array(plain::v3(i + 1)),
+    )
+}
+
+#[inline(always)]
+fn bump_t(t: Twist<R, R, S>, z: f64) -> Twist<R, R, S> {
+    let x = t.to_array().map(|x| x + z);
+    Twist::new(
+        AngularVelocity::from_array([x[0], x[1], x[2]]),
+        Velocity::from_array([x[3], x[4], x[5]]),
+    )
 }

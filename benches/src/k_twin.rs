@@ -6,7 +6,7 @@
 
 use hassenpflug::kernel::error::AxisAngleError;
 use hassenpflug::kernel::error::NormalizeError;
-use hassenpflug::kernel::{batch, matrix, pose, propagation, quaternion, rotation, vector};
+use hassenpflug::kernel::{batch, matrix, pose, propagation, quaternion, rotation, twist, vector};
 use hassenpflug::Scalar;
 
 use crate::plain;
@@ -332,4 +332,21 @@ crate::ops! { "twin";
         gen |i| plain::v3(i),
         |d, p| tr_mul_col(d.e_sa, tr_mul_col(d.e_ab, tr_mul_col(d.e_br, *p))),
         fb |o, p| o;
+    twist_exp: [f64; 6] => PoseT,
+        gen |i| six(i),
+        |d, p| {
+            let (r, t) = twist::exp_twist(p, d.dt);
+            PoseT::new(r, t)
+        },
+        fb |o, p| p.map(|v| v + o.0[0][0] * 0.0);
+    twist_shift: [f64; 6] => [f64; 6],
+        gen |i| six(i),
+        |d, p| twist::shift_twist(p, &d.b),
+        fb |o, p| o;
+}
+
+/// The i-th twist as [ω̄, v̄], the tagged benchmark's inputs.
+fn six(i: usize) -> [f64; 6] {
+    let (w, v) = (plain::v3(i), plain::v3(i + 1));
+    [w[0], w[1], w[2], v[0], v[1], v[2]]
 }

@@ -117,6 +117,31 @@ fn quat_plain(w: f64, x: f64, y: f64, z: f64) -> Vec<f64> {
     vec![s * w, s * x, s * y, s * z]
 }
 
+impl<A> ToPlain for hassenpflug::pose::RigidMotion<A> {
+    fn to_plain(&self) -> Vec<f64> {
+        hassenpflug::Pose::<A, A>::from_motion(*self).to_plain()
+    }
+}
+impl<E, R, S> ToPlain for hassenpflug::kinematics::Twist<E, R, S> {
+    fn to_plain(&self) -> Vec<f64> {
+        self.to_array().to_vec()
+    }
+}
+impl ToPlain for [f64; 6] {
+    fn to_plain(&self) -> Vec<f64> {
+        self.to_vec()
+    }
+}
+impl ToPlain for [glam::DVec3; 2] {
+    fn to_plain(&self) -> Vec<f64> {
+        self.iter().flat_map(|v| v.to_array()).collect()
+    }
+}
+impl ToPlain for [nalgebra::Vector3<f64>; 2] {
+    fn to_plain(&self) -> Vec<f64> {
+        self.iter().flat_map(|v| [v.x, v.y, v.z]).collect()
+    }
+}
 impl ToPlain for f64 {
     fn to_plain(&self) -> Vec<f64> {
         vec![*self]

@@ -36,6 +36,22 @@ pub fn point_velocity<T: Scalar>(
     )
 }
 
+/// [`shift`] of a twist stored as [ω̄, v̄]: the whole twist of q.
+#[must_use]
+#[inline]
+pub fn shift_twist<T: Scalar>(xi: &[T; 6], x: &V3<T>) -> [T; 6] {
+    let (omega, v) = ([xi[0], xi[1], xi[2]], [xi[3], xi[4], xi[5]]);
+    let v = shift(&omega, &v, x);
+    [omega[0], omega[1], omega[2], v[0], v[1], v[2]]
+}
+
+/// [`exp`] of a twist stored as [ω̄, v̄].
+#[must_use]
+#[inline]
+pub fn exp_twist<T: Scalar>(xi: &[T; 6], dt: T) -> ([[T; 3]; 3], V3<T>) {
+    exp(&[xi[0], xi[1], xi[2]], &[xi[3], xi[4], xi[5]], dt)
+}
+
 /// The twist of a frame q whose origin is at x̄ from r's origin, fixed in
 /// r: (ω̄, v̄ + ω̄ × x̄), Drake's `Shift`.
 #[must_use]

@@ -258,10 +258,9 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
     /// fixed in r, which the types cannot check.
     #[must_use]
     pub fn shift<Q>(self, origin_of_q: Point<R, T>) -> Twist<R, Q, S, T> {
-        let (omega, v) = halves(self.data);
-        Twist::from_data(joined(
-            omega,
-            kernel::twist::shift(&omega, &v, &origin_of_q.components),
+        Twist::from_data(kernel::twist::shift_twist(
+            &self.data,
+            &origin_of_q.components,
         ))
     }
 
@@ -330,8 +329,7 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
     /// 2.26 ε), of t̄ within 2 ε (1 + θ) ‖v̄Δt‖ (measured 0.76).
     #[must_use]
     pub fn exp(self, dt: TimeStep<T>) -> RigidMotion<R, T> {
-        let (omega, v) = halves(self.data);
-        let (r, t) = kernel::twist::exp(&omega, &v, dt.0);
+        let (r, t) = kernel::twist::exp_twist(&self.data, dt.0);
         RigidMotion::from_parts(r, t)
     }
 
