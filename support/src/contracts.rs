@@ -1862,6 +1862,39 @@ fn twist_for<T: Real>(b: &mut Bytes) {
         let next = start.step(twist, TimeStep(dt));
         assert!(is_rotation(&next.transform().to_rows(), 16.0 / 128.0));
     }
+    // A joint about the bytes' axis: refused exactly for a zero or
+    // non-finite axis; its pose at a finite angle is a pose, and its twist
+    // at a finite rate lies along its unit axis.
+    use hassenpflug::kinematics::{Joint, JointRate};
+    let (axis, q) = (b.column::<T>(), b.scalar::<T>());
+    let bad = Column::<R, T>::from_array(axis).try_normalize().is_err();
+    for revolute in [true, false] {
+        let home = hassenpflug::Pose::<S, R, T>::identity();
+        let joint = if revolute {
+            Joint::try_revolute(home, Column::from_array(axis))
+        } else {
+            Joint::try_prismatic(home, Column::from_array(axis))
+        };
+        match joint {
+            Ok(j) => {
+                assert!(!bad, "{axis:?}");
+                assert!((f(j.axis().norm()) - 1.0).abs() <= 4.0 * e);
+                if q.is_finite() && f(q).abs() < 1e6 {
+                    let x = j.pose(q);
+                    assert!(is_rotation(&x.transform().to_rows(), 16.0 / 128.0));
+                    let rate = lit::<T>(0.5);
+                    let xi = j.twist(JointRate::new(rate)).to_array();
+                    let along = if revolute { &xi[..3] } else { &xi[3..] };
+                    let norm = along.iter().map(|x| f(*x) * f(*x)).sum::<f64>().sqrt();
+                    assert!((norm - 0.5).abs() <= 4.0 * e, "{xi:?}");
+                }
+            }
+            Err(AxisAngleError::ZeroAxis | AxisAngleError::NonFiniteAxis) => {
+                assert!(bad, "{axis:?}")
+            }
+            Err(e) => panic!("Joint: undocumented {e:?}"),
+        }
+    }
 }
 
 /// A family's name and its check of one input.
