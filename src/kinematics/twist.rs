@@ -449,19 +449,28 @@ impl<S, R, T: Scalar> Pose<S, R, T> {
 
     /// The pose of frame r a time `dt` later, when it moves with the
     /// constant body twist `twist`: X^s_r(t + Δt) = X^s_r(t) · e^{ξΔt}, the
-    /// screw motion [`Twist::exp`] applied in r.
+    /// screw motion [`Twist::exp`] applied in r, then one Newton step
+    /// ½(E + E⁻ᵀ) of the polar decomposition on the orientation, which keeps
+    /// it orthonormal over any number of steps (2 ε after 10⁴ steps,
+    /// `tests/twists.rs`; 180 ε without it).
     #[must_use]
     pub fn step(self, twist: Twist<R, R, S, T>, dt: TimeStep<T>) -> Self {
-        self * Pose::<R, R, T>::from_motion(twist.exp(dt))
+        let moved = self * Pose::<R, R, T>::from_motion(twist.exp(dt));
+        // One Newton step of the polar decomposition, as the attitude
+        // integrators take (`propagation`): the products' rounding would
+        // otherwise drift the orientation from orthonormal, linearly.
+        let e = kernel::orthonormal::polar_step(&moved.transform().columns);
+        Pose::new(crate::Transform::from_data(e), moved.origin())
     }
 
     /// The pose a time `dt` after `t` when frame r moves with the body
     /// twist `twist_at(τ)`, by the fourth-order Munthe-Kaas step:
     /// X(t + Δt) = X(t) · e^{u} with u from the twists at t, t + Δt/2 and
     /// t + Δt, each corrected by dexp⁻¹ to third order (Munthe-Kaas 1999).
-    /// The pose stays a pose (one exponential per step); the error per
-    /// step is O(Δt⁵) (`tests/twists.rs` measures the order against a
-    /// closed-form motion: the error falls 16-fold per halving of Δt).
+    /// The pose stays a pose (one exponential and one polar step per step,
+    /// as [`step`](Self::step)); the error per step is O(Δt⁵)
+    /// (`tests/twists.rs` measures the order against a closed-form motion:
+    /// the error falls 16-fold per halving of Δt).
     #[must_use]
     pub fn step_rk4(
         self,
