@@ -463,26 +463,29 @@ impl<F: LookAxes> AzElRange<F> {
     }
 }
 
+impl<F> AzElRange<F> {
+    /// The same numbers tagged with frame g: only for two frames whose look
+    /// axes are the same directions (a site's NED and ENU).
+    fn same_look<G>(self) -> AzElRange<G> {
+        AzElRange {
+            azimuth: self.azimuth,
+            elevation: self.elevation,
+            range: self.range,
+            frame: PhantomData,
+        }
+    }
+}
+
 /// The same look in the site's NED base: the numbers are the same.
 impl<S: Site> From<AzElRange<Enu<S>>> for AzElRange<Ned<S>> {
     fn from(look: AzElRange<Enu<S>>) -> Self {
-        Self {
-            azimuth: look.azimuth,
-            elevation: look.elevation,
-            range: look.range,
-            frame: PhantomData,
-        }
+        look.same_look()
     }
 }
 
 /// The same look in the site's ENU base: the numbers are the same.
 impl<S: Site> From<AzElRange<Ned<S>>> for AzElRange<Enu<S>> {
     fn from(look: AzElRange<Ned<S>>) -> Self {
-        Self {
-            azimuth: look.azimuth,
-            elevation: look.elevation,
-            range: look.range,
-            frame: PhantomData,
-        }
+        look.same_look()
     }
 }

@@ -107,51 +107,73 @@ fn joined<T: Copy>(a: [T; 3], b: [T; 3]) -> [T; 6] {
     [a[0], a[1], a[2], b[0], b[1], b[2]]
 }
 
-impl<E, R, S, T: Scalar> Twist<E, R, S, T> {
-    /// (ω̄, v̄_{O_r}): the angular velocity of r relative to s and the
-    /// velocity of r's origin taken in s, both expressed in e.
-    #[must_use]
-    pub fn new(omega: AngularVelocity<E, R, S, T>, v: Velocity<E, S, T>) -> Self {
-        Self::from_data(joined(omega.components, v.components))
-    }
+/// The methods a twist and a spatial acceleration share: the pair from
+/// its halves, zero, each half, the six numbers, finiteness and the named
+/// escape hatch.
+macro_rules! pair {
+    ($ty:ident, $angular:ident, $linear:ident, $what:literal, $new:literal, $zero:literal, $a:literal, $l:literal, $array:literal) => {
+        impl<E, R, S, T: Scalar> $ty<E, R, S, T> {
+            #[doc = $new]
+            #[must_use]
+            pub fn new(angular: $angular<E, R, S, T>, linear: $linear<E, S, T>) -> Self {
+                Self::from_data(joined(angular.components, linear.components))
+            }
 
-    /// Nothing moves.
-    #[must_use]
-    pub fn zero() -> Self {
-        Self::from_data([T::zero(); 6])
-    }
+            #[doc = $zero]
+            #[must_use]
+            pub fn zero() -> Self {
+                Self::from_data([T::zero(); 6])
+            }
 
-    /// ω̄ of r relative to s, in e.
-    #[must_use]
-    pub fn angular(self) -> AngularVelocity<E, R, S, T> {
-        AngularVelocity::from_data(halves(self.data).0)
-    }
+            #[doc = $a]
+            #[must_use]
+            pub fn angular(self) -> $angular<E, R, S, T> {
+                $angular::from_data(halves(self.data).0)
+            }
 
-    /// v̄ of r's origin, taken in s, in e.
-    #[must_use]
-    pub fn linear(self) -> Velocity<E, S, T> {
-        Velocity::from_data(halves(self.data).1)
-    }
+            #[doc = $l]
+            #[must_use]
+            pub fn linear(self) -> $linear<E, S, T> {
+                $linear::from_data(halves(self.data).1)
+            }
 
-    /// `[ω₁, ω₂, ω₃, v₁, v₂, v₃]`.
-    #[must_use]
-    pub fn to_array(self) -> [T; 6] {
-        self.data
-    }
+            #[doc = $array]
+            #[must_use]
+            pub fn to_array(self) -> [T; 6] {
+                self.data
+            }
 
-    /// True when every element is finite.
-    #[must_use]
-    pub fn is_finite(self) -> bool {
-        self.data.iter().all(|x| x.is_finite())
-    }
+            /// True when every element is finite.
+            #[must_use]
+            pub fn is_finite(self) -> bool {
+                self.data.iter().all(|x| x.is_finite())
+            }
 
-    /// The same numbers as the twist of p relative to q, expressed in f:
-    /// the named escape hatch, for a twist computed outside the types.
-    #[must_use]
-    pub fn retag<F, P, Q>(self) -> Twist<F, P, Q, T> {
-        Twist::from_data(self.data)
-    }
+            #[doc = ::core::concat!("The same numbers as the ", $what, " of p relative to q, expressed in f: the named escape hatch, for one computed outside the types.")]
+            #[must_use]
+            pub fn retag<F, P, Q>(self) -> $ty<F, P, Q, T> {
+                $ty::from_data(self.data)
+            }
+        }
+    };
 }
+
+pair!(
+    Twist, AngularVelocity, Velocity, "twist",
+    "(ω̄, v̄_{O_r}): the angular velocity of r relative to s and the velocity of r's origin taken in s, both expressed in e.",
+    "Nothing moves.",
+    "ω̄ of r relative to s, in e.",
+    "v̄ of r's origin, taken in s, in e.",
+    "`[ω₁, ω₂, ω₃, v₁, v₂, v₃]`."
+);
+pair!(
+    SpatialAcceleration, AngularAcceleration, Acceleration, "spatial acceleration",
+    "(ω̄̇, ā_{O_r}): the angular acceleration of r relative to s and the acceleration of r's origin taken in s, both expressed in e.",
+    "Nothing accelerates.",
+    "ω̄̇ of r relative to s, in e.",
+    "ā of r's origin, taken in s, in e.",
+    "`[ω̇₁, ω̇₂, ω̇₃, a₁, a₂, a₃]`."
+);
 
 impl<R, S, T: Scalar> Twist<R, R, S, T> {
     /// The body twist from the pose and its rate, the inverse of
@@ -170,39 +192,6 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
             AngularVelocity::from_data(omega.components),
             e_rs * origin_rate,
         )
-    }
-}
-
-impl<E, R, S, T: Scalar> SpatialAcceleration<E, R, S, T> {
-    /// (ω̄̇, ā_{O_r}): the angular acceleration of r relative to s and the
-    /// acceleration of r's origin taken in s, both expressed in e.
-    #[must_use]
-    pub fn new(omega_dot: AngularAcceleration<E, R, S, T>, a: Acceleration<E, S, T>) -> Self {
-        Self::from_data(joined(omega_dot.components, a.components))
-    }
-
-    /// Nothing accelerates.
-    #[must_use]
-    pub fn zero() -> Self {
-        Self::from_data([T::zero(); 6])
-    }
-
-    /// ω̄̇ of r relative to s, in e.
-    #[must_use]
-    pub fn angular(self) -> AngularAcceleration<E, R, S, T> {
-        AngularAcceleration::from_data(halves(self.data).0)
-    }
-
-    /// ā of r's origin, taken in s, in e.
-    #[must_use]
-    pub fn linear(self) -> Acceleration<E, S, T> {
-        Acceleration::from_data(halves(self.data).1)
-    }
-
-    /// `[ω̇₁, ω̇₂, ω̇₃, a₁, a₂, a₃]`.
-    #[must_use]
-    pub fn to_array(self) -> [T; 6] {
-        self.data
     }
 }
 
