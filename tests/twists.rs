@@ -297,7 +297,8 @@ fn exp_reference(u: [f64; 3], w: [f64; 3]) -> (DdMat3, [Dd; 3]) {
 }
 
 /// exp of a twist times Δt at every angle, against the double-double screw
-/// motion: the rotation within 4 ε per element (measured 2.26 ε), the
+/// motion, at angles from 0 to 5: the rotation within 4 ε per element
+/// (measured 2.85 ε), the
 /// translation within 2 ε (1 + θ) ‖w̄‖ (measured 0.76); and its logarithm
 /// back to the twist within 4 ε (1 + ‖ū‖ + ‖w̄‖) (measured 2.4) below
 /// π − 10⁻³ (nearer π the axis is ill-conditioned in the rotation itself).
@@ -323,6 +324,8 @@ fn screw_motion_and_its_logarithm_at_every_angle() {
         3.0,
         3.1,
         core::f64::consts::PI - 1e-3,
+        core::f64::consts::PI,
+        5.0,
     ];
     for &angle in &angles {
         for _ in 0..200 {
@@ -362,6 +365,12 @@ fn screw_motion_and_its_logarithm_at_every_angle() {
                 err_t,
                 2.0 * EPS * (1.0 + theta) * w_norm,
             );
+            // At π the logarithm's axis is one of two (the round trip is
+            // half_turns_zero_and_refusals'), and beyond π it is another
+            // screw: the exponential alone is checked there.
+            if angle >= core::f64::consts::PI {
+                continue;
+            }
             let back = Twist::<R, R, S>::try_from_motion(motion, TimeStep(dt)).unwrap();
             let b = back.to_array();
             let err_log = (0..6).fold(0.0f64, |m, i| m.max((b[i] - held[i]).abs() * dt));

@@ -313,9 +313,9 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
     /// displacement in its own base, (R̄, t̄) = (e^{(ω̄Δt)~}, V v̄Δt)
     /// ([`Twist`]). Below θ = 1 the coefficients of V are summed as
     /// series; a zero twist gives the identity. Against the screw motion in
-    /// double-double, at angles from 0 and 10⁻³⁰⁰ to past 3
+    /// double-double, at angles from 0 and 10⁻³⁰⁰ to π and 5
     /// (`tests/twists.rs`): every element of R̄ within 4 ε (measured
-    /// 2.26 ε), of t̄ within 2 ε (1 + θ) ‖v̄Δt‖ (measured 0.76).
+    /// 2.85 ε), of t̄ within 2 ε (1 + θ) ‖v̄Δt‖ (measured 0.76).
     #[must_use]
     pub fn exp(self, dt: TimeStep<T>) -> RigidMotion<R, T> {
         let (r, t) = kernel::twist::exp_twist(&self.data, dt.0);
