@@ -1,6 +1,7 @@
 //! Strategies for your own property tests (feature `proptest`): rotations
 //! uniform on SO(3), transformations, Euler parameters, columns, points,
-//! poses, angular velocities and twists, each in the bases you name.
+//! poses, angular velocities, twists, spatial accelerations and joints,
+//! each in the bases you name.
 //!
 //! A uniform rotation is Shoemake's: from u₁, u₂, u₃ uniform in [0, 1),
 //!
@@ -38,7 +39,9 @@ use core::f64::consts::TAU;
 
 use proptest::prelude::*;
 
-use crate::kinematics::{AngularVelocity, Twist, Velocity};
+use crate::kinematics::{
+    Acceleration, AngularAcceleration, AngularVelocity, Joint, SpatialAcceleration, Twist, Velocity,
+};
 use crate::pose::RigidMotion;
 use crate::{Column, EulerParameters, Frame, Point, Pose, Rotation, Transform};
 
@@ -98,6 +101,36 @@ pub fn twist<E: Frame, R: Frame, S: Frame>(
     let (w, v) = (max_omega.abs(), max_speed.abs());
     (prop::array::uniform3(-w..=w), prop::array::uniform3(-v..=v))
         .prop_map(|(w, v)| Twist::new(AngularVelocity::from_array(w), Velocity::from_array(v)))
+}
+
+/// A spatial acceleration of r relative to s in e: ω̄̇ with each element in
+/// [−`max_angular`, `max_angular`] and ā with each in [−`max_linear`,
+/// `max_linear`].
+pub fn spatial_acceleration<E: Frame, R: Frame, S: Frame>(
+    max_angular: f64,
+    max_linear: f64,
+) -> impl Strategy<Value = SpatialAcceleration<E, R, S>> {
+    let (w, a) = (max_angular.abs(), max_linear.abs());
+    (prop::array::uniform3(-w..=w), prop::array::uniform3(-a..=a)).prop_map(|(w, a)| {
+        SpatialAcceleration::new(
+            AngularAcceleration::from_array(w),
+            Acceleration::from_array(a),
+        )
+    })
+}
+
+/// A joint between p and c: revolute or prismatic, at a home pose from
+/// [`pose`] (origin within `scale`), about a uniformly random unit axis.
+pub fn joint<P: Frame, C: Frame>(scale: f64) -> impl Strategy<Value = Joint<P, C>> {
+    (pose::<P, C>(scale), rotation::<C>(), any::<bool>()).prop_map(|(home, turn, revolute)| {
+        let axis = turn * Column::e3();
+        if revolute {
+            Joint::try_revolute(home, axis)
+        } else {
+            Joint::try_prismatic(home, axis)
+        }
+        .expect("a unit axis")
+    })
 }
 
 /// An angular velocity ω̄ of r relative to s, expressed in e, each element

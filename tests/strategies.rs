@@ -85,4 +85,19 @@ fn every_value_passes_the_checked_constructors() {
     for w in sample(strategies::angular_velocity::<Frd, Frd, Ned>(3.0), 500) {
         assert!(w.to_array().iter().all(|v| v.abs() <= 3.0));
     }
+    for x in sample(strategies::twist::<Frd, Frd, Ned>(3.0, 10.0), 500) {
+        let a = x.to_array();
+        assert!(a[..3].iter().all(|v| v.abs() <= 3.0) && a[3..].iter().all(|v| v.abs() <= 10.0));
+    }
+    for x in sample(
+        strategies::spatial_acceleration::<Frd, Frd, Ned>(1.0, 9.81),
+        500,
+    ) {
+        let a = x.to_array();
+        assert!(a[..3].iter().all(|v| v.abs() <= 1.0) && a[3..].iter().all(|v| v.abs() <= 9.81));
+    }
+    for j in sample(strategies::joint::<Ned, Frd>(2.0), 500) {
+        assert!((j.axis().norm() - 1.0).abs() <= 4.0 * f64::EPSILON);
+        assert!(j.pose(0.7).is_finite());
+    }
 }

@@ -78,6 +78,24 @@ impl<P, C, T: Copy> Clone for Joint<P, C, T> {
 
 impl<P, C, T: Copy> Copy for Joint<P, C, T> {}
 
+impl<P: crate::Frame, C: crate::Frame, T: core::fmt::Debug> core::fmt::Debug for Joint<P, C, T> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Joint")
+            .field("parent", &P::NAME)
+            .field("child", &C::NAME)
+            .field("kind", &self.kind)
+            .field("axis", &self.axis)
+            .field("home", &self.home)
+            .finish()
+    }
+}
+
+impl<P, C, T: PartialEq> PartialEq for Joint<P, C, T> {
+    fn eq(&self, other: &Self) -> bool {
+        self.kind == other.kind && self.axis == other.axis && self.home == other.home
+    }
+}
+
 impl<P, C, T: Scalar> Joint<P, C, T> {
     /// A revolute joint: at q = 0 the child is at `home`; it turns about
     /// `axis` (in c, normalised here) through the child's origin.
