@@ -17,6 +17,8 @@
 //! | `AngularVelocity<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "omega": […]}` |
 //! | `AngularAcceleration<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "omega_rate": […]}` |
 //! | `Twist<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "twist": [ω₁, ω₂, ω₃, v₁, v₂, v₃]}` |
+//! | `JointRate<P, C>` | `{"parent": "p", "child": "c", "rate": q̇}` |
+//! | `Joint<P, C>` | `{"parent": "p", "child": "c", "joint": ["revolute", [a₁, a₂, a₃], [[E₁₁, E₁₂, E₁₃, o₁], …]]}` (or `"prismatic"`): the kind, the axis in c and the home pose, checked by `Joint::try_revolute` or `try_prismatic` |
 //! | `SpatialAcceleration<E, R, S>` | `{"in": "e", "of": "r", "relative_to": "s", "spatial_acceleration": [ω̇₁, …, a₃]}` |
 //! | `Derivative<A, W, N>` | `{"base": "a", "taken_in": "w", "order": n, "components": […]}` |
 //! | `TensorRate<A, B, N>` | `{"upper": "a", "lower": "b", "order": n, "rows": […]}` |
@@ -907,4 +909,119 @@ repaired! {
         let q = EulerParameters::try_normalize_wxyz(d).map_err(|e| refused("EulerParameters", e))?;
         (q, deviation)
     },
+}
+
+impl<P: Frame, C: Frame, T: Scalar + Serialize> Serialize
+    for crate::kinematics::JointRate<P, C, T>
+{
+    fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
+        let fields = [("parent", name::<P>()), ("child", name::<C>())];
+        let rate = self.value();
+        save(
+            serializer,
+            "JointRate",
+            &fields,
+            "rate",
+            &rate,
+            rate.is_finite(),
+        )
+    }
+}
+
+impl<'de, P: Frame, C: Frame, T> Deserialize<'de> for crate::kinematics::JointRate<P, C, T>
+where
+    T: Scalar + Deserialize<'de>,
+{
+    fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+        let fields = [("parent", name::<P>()), ("child", name::<C>())];
+        let rate: T = load(
+            deserializer,
+            "JointRate",
+            &fields,
+            &["parent", "child", "rate"],
+        )?;
+        if !rate.is_finite() {
+            return Err(refuse_non_finite("JointRate"));
+        }
+        Ok(Self::new(rate))
+    }
+}
+
+/// A joint's kind as its record writes it.
+fn joint_kind_name(kind: crate::kinematics::JointKind) -> &'static str {
+    match kind {
+        crate::kinematics::JointKind::Revolute => "revolute",
+        crate::kinematics::JointKind::Prismatic => "prismatic",
+    }
+}
+
+impl<P: Frame, C: Frame, T: Scalar + Serialize> Serialize for crate::kinematics::Joint<P, C, T> {
+    fn serialize<Se: Serializer>(&self, serializer: Se) -> Result<Se::Ok, Se::Error> {
+        let fields = [("parent", name::<P>()), ("child", name::<C>())];
+        let home = self.home();
+        let rows = rows_3x4(home.transform().to_rows(), home.origin().to_array());
+        let axis = self.axis().to_array();
+        let finite = all_finite(&axis) && all_finite(rows.as_flattened());
+        let data = (joint_kind_name(self.kind()), axis, rows);
+        save(serializer, "Joint", &fields, "joint", &data, finite)
+    }
+}
+
+impl<'de, P: Frame, C: Frame, T> Deserialize<'de> for crate::kinematics::Joint<P, C, T>
+where
+    T: Scalar + Deserialize<'de> + fmt::Display + fmt::LowerExp,
+{
+    fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+        use crate::kinematics::Joint;
+        let fields = [("parent", name::<P>()), ("child", name::<C>())];
+        let (kind, axis, rows): (alloc_free::Kind, [T; 3], [[T; 4]; 3]) = load(
+            deserializer,
+            "Joint",
+            &fields,
+            &["parent", "child", "joint"],
+        )?;
+        if !all_finite(&axis) || !all_finite(rows.as_flattened()) {
+            return Err(refuse_non_finite("Joint"));
+        }
+        let (e, o) = split_3x4(rows);
+        let e = Transform::try_from_rows(e).map_err(|e| refused_matrix("Joint", e))?;
+        let home = Pose::new(e, Point::from_array(o));
+        let axis = Column::from_array(axis);
+        match kind {
+            alloc_free::Kind::Revolute => Joint::try_revolute(home, axis),
+            alloc_free::Kind::Prismatic => Joint::try_prismatic(home, axis),
+        }
+        .map_err(|e| refused("Joint", e))
+    }
+}
+
+/// The joint's kind read without allocating (`no_std`): one of two names.
+mod alloc_free {
+    use core::fmt;
+    use serde::de::{self, Deserialize, Deserializer, Visitor};
+
+    pub(super) enum Kind {
+        Revolute,
+        Prismatic,
+    }
+
+    impl<'de> Deserialize<'de> for Kind {
+        fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+            struct Names;
+            impl Visitor<'_> for Names {
+                type Value = Kind;
+                fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                    f.write_str("\"revolute\" or \"prismatic\"")
+                }
+                fn visit_str<E: de::Error>(self, v: &str) -> Result<Kind, E> {
+                    match v {
+                        "revolute" => Ok(Kind::Revolute),
+                        "prismatic" => Ok(Kind::Prismatic),
+                        other => Err(E::unknown_variant(other, &["revolute", "prismatic"])),
+                    }
+                }
+            }
+            deserializer.deserialize_str(Names)
+        }
+    }
 }

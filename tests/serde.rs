@@ -474,3 +474,44 @@ fn a_twist_names_its_bases() {
         "{seven}"
     );
 }
+
+/// A joint and a joint rate round-trip and name their frames; a joint's
+/// record with a zero axis or an unknown kind is refused, as its checked
+/// constructor refuses it.
+#[test]
+fn joints_and_their_rates() {
+    use hassenpflug::kinematics::{Joint, JointRate};
+    let home = Pose::<Ned, Frd>::new(
+        Transform::from_rotation(Rotation::about_e3(0.3)),
+        Point::new(0.5, 0.0, -0.25),
+    );
+    for joint in [
+        Joint::try_revolute(home, hassenpflug::Column::new(0.0, 0.0, 2.0)).unwrap(),
+        Joint::try_prismatic(home, hassenpflug::Column::new(1.0, 1.0, 0.0)).unwrap(),
+    ] {
+        let text = serde_json::to_string(&joint).unwrap();
+        assert!(
+            text.starts_with(r#"{"parent":"ned","child":"frd","joint":["#),
+            "{text}"
+        );
+        let back: Joint<Ned, Frd> = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, joint);
+        assert!(refused::<Joint<Enu, Frd>>(&text).contains(r#""parent" is "ned""#));
+    }
+    let zero = r#"{"parent":"ned","child":"frd","joint":["revolute",[0,0,0],[[1,0,0,0],[0,1,0,0],[0,0,1,0]]]}"#;
+    assert!(
+        refused::<Joint<Ned, Frd>>(zero).contains("Joint"),
+        "{}",
+        refused::<Joint<Ned, Frd>>(zero)
+    );
+    let screw = zero.replace("revolute\",[0,0,0]", "helical\",[0,0,1]");
+    assert!(refused::<Joint<Ned, Frd>>(&screw).contains("helical"));
+    let rate = JointRate::<Ned, Frd>::new(0.75);
+    let text = serde_json::to_string(&rate).unwrap();
+    assert_eq!(text, r#"{"parent":"ned","child":"frd","rate":0.75}"#);
+    assert_eq!(
+        serde_json::from_str::<JointRate<Ned, Frd>>(&text).unwrap(),
+        rate
+    );
+    assert!(refused::<JointRate<Frd, Ned>>(&text).contains(r#""parent" is "ned""#));
+}

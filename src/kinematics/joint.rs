@@ -98,7 +98,8 @@ impl<P, C, T: PartialEq> PartialEq for Joint<P, C, T> {
 
 impl<P, C, T: Scalar> Joint<P, C, T> {
     /// A revolute joint: at q = 0 the child is at `home`; it turns about
-    /// `axis` (in c, normalised here) through the child's origin.
+    /// `axis` (in c, normalised here unless it is unit within 4 ε, when it
+    /// is kept bit for bit) through the child's origin.
     ///
     /// # Errors
     /// [`AxisAngleError::ZeroAxis`] or [`AxisAngleError::NonFiniteAxis`].
@@ -107,7 +108,7 @@ impl<P, C, T: Scalar> Joint<P, C, T> {
     }
 
     /// A prismatic joint: at q = 0 the child is at `home`; it slides along
-    /// `axis` (in c, normalised here).
+    /// `axis` (in c, normalised as for [`try_revolute`](Self::try_revolute)).
     ///
     /// # Errors
     /// [`AxisAngleError::ZeroAxis`] or [`AxisAngleError::NonFiniteAxis`].
@@ -120,7 +121,13 @@ impl<P, C, T: Scalar> Joint<P, C, T> {
         axis: Column<C, T>,
         kind: JointKind,
     ) -> Result<Self, AxisAngleError> {
-        let axis = kernel::vector::unit_axis(axis.components, T::zero())?;
+        let unit = kernel::vector::unit_axis(axis.components, T::zero())?;
+        // An axis already unit to rounding (one this crate normalised, read
+        // back from a record) is kept bit for bit.
+        let a = axis.components;
+        let off = (kernel::vector::dot(&a, &a) - T::one()).abs();
+        let four_eps = T::epsilon() * crate::kernel::scalar::lit(4.0);
+        let axis = if off <= four_eps { a } else { unit };
         Ok(Self { home, axis, kind })
     }
 
@@ -134,6 +141,12 @@ impl<P, C, T: Scalar> Joint<P, C, T> {
     #[must_use]
     pub fn kind(&self) -> JointKind {
         self.kind
+    }
+
+    /// X^p_c(0): the child's pose at joint coordinate 0.
+    #[must_use]
+    pub fn home(&self) -> Pose<P, C, T> {
+        self.home
     }
 
     /// X^p_c(q): the child's pose in the parent at joint coordinate `q`.

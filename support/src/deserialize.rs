@@ -72,6 +72,11 @@ pub fn check(data: &[u8]) {
     each::<Velocity<S, R>>(data, |v| finite(&v.to_array()));
     each::<hassenpflug::kinematics::Twist<S, R, S>>(data, |x| finite(&x.to_array()));
     each::<hassenpflug::kinematics::SpatialAcceleration<S, R, S>>(data, |x| finite(&x.to_array()));
+    each::<hassenpflug::kinematics::JointRate<S, R>>(data, |x| x.value().is_finite());
+    each::<hassenpflug::kinematics::Joint<S, R>>(data, |j| {
+        (j.axis().norm() - 1.0).abs() <= 4.0 * f64::EPSILON
+            && rotation_rows(j.home().transform().to_rows())
+    });
     each::<TensorRate<S, R, Order1>>(data, |x| finite(x.to_rows().as_flattened()));
     each::<Geodetic>(data, |g| {
         Geodetic::try_new(g.latitude(), g.longitude(), g.height()).is_ok()
