@@ -396,8 +396,10 @@ impl<R: crate::Frame, T: core::fmt::Debug> core::fmt::Debug for Screw<R, T> {
 }
 
 impl<R, S, T: Scalar> Twist<R, R, S, T> {
-    /// The screw of this twist, or `None` for the zero twist (no line) or
-    /// one with a NaN or infinite element.
+    /// The screw of this twist, or `None` for the zero twist (no line), one
+    /// with a NaN or infinite element, or one whose magnitude (‖ω̄‖, or ‖v̄‖
+    /// for a pure translation) overflows. For a tiny ‖ω̄‖ the line's point
+    /// and the pitch can be beyond the range: infinite, not wrong.
     #[must_use]
     pub fn try_screw(self) -> Option<Screw<R, T>> {
         if !self.is_finite() {
@@ -405,8 +407,14 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
         }
         let (omega, v) = halves(self.data);
         let w = kernel::vector::norm(&omega);
+        if !w.is_finite() {
+            return None;
+        }
         if w == T::zero() {
             let speed = kernel::vector::norm(&v);
+            if !speed.is_finite() {
+                return None;
+            }
             return kernel::vector::try_normalize(v).ok().map(|axis| Screw {
                 axis: Column::from_data(axis),
                 point: Point::origin(),
@@ -414,7 +422,10 @@ impl<R, S, T: Scalar> Twist<R, R, S, T> {
                 magnitude: speed,
             });
         }
-        let axis = kernel::vector::div(omega, w);
+        // Normalised at any scale (ω̄/‖ω̄‖ is not unit for subnormal ω̄).
+        let Ok(axis) = kernel::vector::try_normalize(omega) else {
+            return None;
+        };
         // On the unit axis, so that ‖ω̄‖² does not overflow.
         let point = kernel::vector::div(kernel::vector::cross(&axis, &v), w);
         let pitch = kernel::vector::dot(&axis, &v) / w;

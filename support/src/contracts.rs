@@ -550,6 +550,19 @@ fn euler_parameters_for<T: Real>(b: &mut Bytes) {
         Err(e) => panic!("normalize: undocumented {e:?}"),
     }
     let (axis, angle) = (b.column::<T>(), b.scalar::<T>());
+    // In degrees: the radians constructor's answer at x · π/180, errors
+    // included.
+    assert_eq!(
+        Rotation::<S, T>::try_from_axis_angle_degrees(Column::from_array(axis), angle),
+        Rotation::<S, T>::try_from_axis_angle(Column::from_array(axis), angle.to_radians())
+    );
+    assert_eq!(
+        EulerParameters::<S, R, T>::try_from_axis_angle_degrees(Column::from_array(axis), angle),
+        EulerParameters::<S, R, T>::try_from_axis_angle(
+            Column::from_array(axis),
+            angle.to_radians()
+        )
+    );
     let from_rotation = Rotation::<S, T>::try_from_axis_angle(Column::from_array(axis), angle);
     let from_parameters =
         EulerParameters::<S, R, T>::try_from_axis_angle(Column::from_array(axis), angle);
@@ -1164,6 +1177,34 @@ pub fn site(data: &[u8]) {
             assert!((site.point_at(look) - p).norm() <= 8.0 * f64::EPSILON * scale);
         }
     }
+    // A look in a body's FRD: refused exactly for a non-finite element
+    // (named in FRD's order) or a distance that overflows; otherwise the
+    // point back within 8 ε of its size.
+    hassenpflug_frames::body! {
+        /// The body the fuzzer looks from.
+        Looker = "looker";
+    }
+    let x = b.column::<f64>();
+    let p = Point::<hassenpflug_frames::Frd<Looker>>::from_array(x);
+    match AzElRange::try_from_point(p) {
+        Ok(look) => {
+            let size = p.to_column().norm();
+            assert!(all_finite(&x) && size.is_finite());
+            assert!((0.0..core::f64::consts::TAU).contains(&look.azimuth()));
+            assert!(look.elevation().abs() <= FRAC_PI_2);
+            if size > 1e-290 {
+                assert!(
+                    (look.to_point() - p).norm() <= 8.0 * f64::EPSILON * size,
+                    "{x:?}"
+                );
+            }
+        }
+        Err(AzElRangeError::NotFinite { index }) => {
+            assert_eq!(x.iter().position(|v| !v.is_finite()), Some(index));
+        }
+        Err(AzElRangeError::Range(r)) => assert!(all_finite(&x) && !r.is_finite()),
+        Err(e) => panic!("AzElRange::try_from_point in FRD: undocumented {e:?}"),
+    }
 }
 
 /// The typed times of `hassenpflug_frames::earth` (`DaysSinceJ2000::try_new`,
@@ -1398,6 +1439,15 @@ pub fn euler_angles(data: &[u8]) {
     };
     let angles = [b.scalar::<f64>(), b.scalar::<f64>(), b.scalar::<f64>()];
     to_transform_is_the_rounded_product(sequence, [b.scalar::<f32>(), b.scalar(), b.scalar()]);
+    // In degrees: refused exactly where an angle is not finite, named by
+    // its index; otherwise the angles x · π/180.
+    match EulerAngles::<S, R>::try_from_degrees(sequence, angles) {
+        Ok(a) => assert_eq!(a.angles(), angles.map(f64::to_radians)),
+        Err(EulerAnglesError::NotFinite { index }) => {
+            assert_eq!(angles.iter().position(|v| !v.is_finite()), Some(index));
+        }
+        Err(e) => panic!("EulerAngles::try_from_degrees: undocumented {e:?}"),
+    }
     match EulerAngles::<S, R>::try_new(sequence, angles) {
         Ok(a) => {
             assert!(all_finite(&angles));
@@ -1824,6 +1874,42 @@ fn twist_for<T: Real>(b: &mut Bytes) {
             all_finite(&motion.translation().to_array()),
             "{w:?} {v:?} {dt:?}"
         );
+    }
+    // The screw: none exactly for the zero twist or a non-finite one; else
+    // a unit axis, its point perpendicular to it, a magnitude ≥ 0.
+    match twist.try_screw() {
+        Some(screw) => {
+            assert!(
+                all_finite(&w) && all_finite(&v) && (w.iter().chain(&v).any(|x| *x != T::zero()))
+            );
+            assert!((f(screw.axis.norm()) - 1.0).abs() <= 8.0 * e, "{screw:?}");
+            assert!(screw.magnitude >= T::zero());
+            let q = screw.point.to_column();
+            let size = 1.0 + f(q.norm());
+            // Where ω̄ and v̄ are normal numbers (subnormal ones carry only a
+            // few bits, which the division by ‖ω̄‖ magnifies).
+            let normal = |x: &[T; 3]| {
+                x.iter()
+                    .all(|c| *c == T::zero() || f(c.abs()) >= f(T::min_positive_value()))
+            };
+            assert!(
+                f(q.dot(screw.axis)).abs() <= 16.0 * e * size
+                    || !q.is_finite()
+                    || !(normal(&w) && normal(&v)),
+                "{screw:?}"
+            );
+        }
+        None => {
+            let big = |x: &[T; 3]| !Column::<R, T>::from_array(*x).norm().is_finite();
+            let zero_w = w.iter().all(|x| *x == T::zero());
+            assert!(
+                !(all_finite(&w) && all_finite(&v))
+                    || (zero_w && v.iter().all(|x| *x == T::zero()))
+                    || big(&w)
+                    || (zero_w && big(&v)),
+                "no screw for {w:?} {v:?}"
+            );
+        }
     }
     match Twist::<R, R, S, T>::try_from_motion(motion, TimeStep(dt)) {
         Ok(back) => {
